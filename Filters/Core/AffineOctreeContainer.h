@@ -13,7 +13,7 @@
 namespace aoc
 {
 
-constexpr std::uint16_t FormatMajorVersion = 3;
+constexpr std::uint16_t FormatMajorVersion = 4;
 constexpr std::uint16_t FormatMinorVersion = 0;
 
 struct FrameRecord

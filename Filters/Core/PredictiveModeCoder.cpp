@@ -27,8 +27,10 @@ using Point = std::array<double, 3>;
 /// Motion entries move in steps of this fraction of the error bound (measured on the shared
 /// sequences: 0.1 spends too much on the motion, 0.35 too much on vertex corrections).
 constexpr double MotionStepFraction = 0.2;
-/// Encoder-side guess of what one corrected vertex costs beyond its residual, for choosing updates.
-constexpr double EstimatedCorrectionFlagBits = 6.0;
+/// Encoder-side guess of what one corrected vertex costs beyond its residual, for choosing updates:
+/// more than its flag, since an update that leaves a group without corrections also saves the
+/// flags of the group's other vertices (10 measured best over the shared sequences).
+constexpr double EstimatedCorrectionFlagBits = 10.0;
 /// Residual magnitudes beyond this escape to exact floats rather than risk integer overflow.
 constexpr double MaximumResidualCode = 2147483647.0;
 
@@ -593,56 +595,90 @@ std::size_t BlockStart(std::size_t block, std::size_t blocks, std::size_t number
   return block * numberOfPoints / blocks;
 }
 
-/// Neighbours of lower index in the same block: the only ones whose correction flag is known
-/// when a block's decoder reaches a vertex.
-void BuildEarlierNeighbours(SequenceState& state, std::size_t blocks)
+/// The groups of every block (counting sort by cluster, vertex order kept), the neighbours within
+/// each block, and fresh models.
+void BuildGroups(SequenceState& state, std::size_t blocks)
 {
   const std::size_t numberOfPoints = state.ClusterOfVertex.size();
-  state.EarlierNeighbourOffsets.assign(numberOfPoints + 1, 0);
-  state.EarlierNeighbours.clear();
+  const std::size_t clusters = state.ClusterSize.size();
+  std::vector<std::uint32_t>& offsets = state.GroupOffsets;
+  offsets.assign(blocks * clusters + 1, 0);
+  std::vector<std::size_t> blockOfVertex(numberOfPoints);
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
-    const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
-    for (std::size_t i = begin; i < end; ++i)
+    for (std::size_t i = BlockStart(b, blocks, numberOfPoints);
+         i < BlockStart(b + 1, blocks, numberOfPoints);
+         ++i)
     {
-      for (std::uint32_t k = state.NeighbourOffsets[i]; k < state.NeighbourOffsets[i + 1]; ++k)
-      {
-        const std::uint32_t n = state.Neighbours[k];
-        if (n >= begin && n < i)
-        {
-          state.EarlierNeighbours.push_back(n);
-        }
-      }
-      state.EarlierNeighbourOffsets[i + 1] =
-        static_cast<std::uint32_t>(state.EarlierNeighbours.size());
+      blockOfVertex[i] = b;
+      ++offsets[b * clusters + state.ClusterOfVertex[i] + 1];
     }
   }
+  for (std::size_t g = 0; g < blocks * clusters; ++g)
+  {
+    offsets[g + 1] += offsets[g];
+  }
+  std::vector<std::uint32_t> next(offsets.begin(), offsets.end() - 1);
+  state.GroupMembers.resize(numberOfPoints);
+  for (std::size_t i = 0; i < numberOfPoints; ++i)
+  {
+    state.GroupMembers[next[blockOfVertex[i] * clusters + state.ClusterOfVertex[i]]++] =
+      static_cast<std::uint32_t>(i);
+  }
+  state.BlockNeighbourOffsets.assign(numberOfPoints + 1, 0);
+  state.BlockNeighbours.clear();
+  for (std::size_t i = 0; i < numberOfPoints; ++i)
+  {
+    for (std::uint32_t k = state.NeighbourOffsets[i]; k < state.NeighbourOffsets[i + 1]; ++k)
+    {
+      if (blockOfVertex[state.Neighbours[k]] == blockOfVertex[i])
+      {
+        state.BlockNeighbours.push_back(state.Neighbours[k]);
+      }
+    }
+    state.BlockNeighbourOffsets[i + 1] = static_cast<std::uint32_t>(state.BlockNeighbours.size());
+  }
+  state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
 }
 
-/// The CSR list of the earlier neighbours, as raw arrays for the per-vertex loops.
-struct EarlierNeighbourList
+/// The correction flag's neighbour context: neighbours in the same block (never another block's,
+/// which another thread may be coding) whose flag this frame has set so far. Both sides clear a
+/// block's flags before coding it, so a flag not yet coded reads as 0 on both.
+struct BlockNeighbourContext
 {
   const std::uint32_t* Offsets;
   const std::uint32_t* Neighbours;
 
-  explicit EarlierNeighbourList(const SequenceState& state)
-    : Offsets(state.EarlierNeighbourOffsets.data())
-    , Neighbours(state.EarlierNeighbours.data())
+  explicit BlockNeighbourContext(const SequenceState& state)
+    : Offsets(state.BlockNeighbourOffsets.data())
+    , Neighbours(state.BlockNeighbours.data())
   {
   }
 
-  int CorrectionContext(const std::uint8_t* corrected, std::size_t vertex) const
+  int Of(const std::uint8_t* coded, std::uint32_t vertex) const
   {
     int correctedNeighbours = 0;
     for (std::uint32_t k = this->Offsets[vertex]; k < this->Offsets[vertex + 1]; ++k)
     {
-      correctedNeighbours += corrected[this->Neighbours[k]];
+      correctedNeighbours += coded[this->Neighbours[k]];
     }
     return std::min(correctedNeighbours, 2);
   }
 };
+
+/// The vertices of one group: members [First, Last) of GroupMembers.
+struct GroupRange
+{
+  const std::uint32_t* First;
+  const std::uint32_t* Last;
+};
+
+GroupRange GroupOf(const SequenceState& state, std::size_t group)
+{
+  const std::uint32_t* members = state.GroupMembers.data();
+  return { members + state.GroupOffsets[group], members + state.GroupOffsets[group + 1] };
+}
 
 double EstimatedIntegerBits(std::int64_t value)
 {
@@ -682,7 +718,7 @@ private:
 };
 
 /// What a predicted frame codes for one corrected vertex: integer steps from its prediction, or
-/// (escaped) its exact coordinates.
+/// (escaped) the bits of its exact float coordinates.
 struct Correction
 {
   std::int64_t Code[3];
@@ -746,7 +782,8 @@ struct BlockGeometry
   }
 };
 
-/// Adds the vertices of one block to its BlockGeometry entries, keeping the box in registers.
+/// Adds the vertices of one block to its BlockGeometry entries, group by group, keeping the box
+/// and the group's sum in registers.
 class BlockGeometryAccumulator
 {
 public:
@@ -760,16 +797,21 @@ public:
   {
   }
 
-  void Add(const float* vertex, std::uint32_t cluster)
+  void Add(const float* vertex, Point& groupSum)
   {
-    double* sum = this->Sums + 3 * cluster;
     for (int axis = 0; axis < 3; ++axis)
     {
       const double value = vertex[axis];
       this->BoxLo[axis] = std::min(this->BoxLo[axis], value);
       this->BoxHi[axis] = std::max(this->BoxHi[axis], value);
-      sum[axis] += value;
+      groupSum[axis] += value;
     }
+  }
+
+  /// A block holds one group per cluster, so its sum is the block's sum for that cluster.
+  void FinishGroup(std::uint32_t cluster, const Point& groupSum)
+  {
+    std::copy(groupSum.begin(), groupSum.end(), this->Sums + 3 * cluster);
   }
 
   void Finish()
@@ -899,7 +941,10 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<MotionUpdate> Updates;
   /// The new reconstruction, and the copy of it the state keeps as the next reference.
   std::vector<float> Current, Reference;
-  std::vector<std::uint8_t> Corrected;
+  /// Per vertex: corrected this frame; the encoder's copy of the flags coded so far, which the
+  /// neighbour context reads as the decoder will.
+  std::vector<std::uint8_t> Corrected, Coded;
+  std::vector<std::uint8_t> GroupCorrected;
   std::vector<std::vector<Correction>> BlockCorrections;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
@@ -933,11 +978,15 @@ void MeasureReference(WorkerPool& pool, BlockGeometry& geometry, SequenceState& 
     [&](std::size_t b)
     {
       BlockGeometryAccumulator accumulator(geometry, b, clusters);
-      for (std::size_t i = BlockStart(b, blocks, numberOfPoints);
-           i < BlockStart(b + 1, blocks, numberOfPoints);
-           ++i)
+      for (std::uint32_t c = 0; c < clusters; ++c)
       {
-        accumulator.Add(positions + 3 * i, state.ClusterOfVertex[i]);
+        Point sum{ 0.0, 0.0, 0.0 };
+        const GroupRange group = GroupOf(state, b * clusters + c);
+        for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+        {
+          accumulator.Add(positions + 3 * *i, sum);
+        }
+        accumulator.FinishGroup(c, sum);
       }
       accumulator.Finish();
     });
@@ -1032,6 +1081,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   }
 
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
+  BuildGroups(state, BlockCount(numberOfPoints));
   state.LastReconstruction = reconstruction;
   MeasureReference(this->Workspace->Pool, this->Workspace->Geometry, state);
   this->State = std::move(state);
@@ -1083,6 +1133,7 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   RequireFinite(decoded, "intra");
 
   BuildClusters(decoded.data(), ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
+  BuildGroups(state, BlockCount(numberOfPoints));
   state.LastReconstruction = decoded;
   MeasureReference(this->Workspace->Pool, this->Workspace->Geometry, state);
   reconstruction = std::move(decoded);
@@ -1099,16 +1150,13 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   PredictedWorkspace& work = *this->Workspace;
   const std::size_t numberOfPoints = state.ClusterOfVertex.size();
   const std::size_t clusters = state.ClusterSize.size();
+  const std::size_t blocks = BlockCount(numberOfPoints);
   const char* const wrongReference =
     "predictive mode: the reference is not the frame this encoder coded last";
-  if (reconstruction.size() != state.LastReconstruction.size())
+  if (reconstruction.size() != state.LastReconstruction.size() ||
+    state.VertexContexts.size() != blocks)
   {
     throw CodecError(wrongReference);
-  }
-  const std::size_t blocks = BlockCount(numberOfPoints);
-  if (state.VertexContexts.size() != blocks)
-  {
-    BuildEarlierNeighbours(state, blocks);
   }
   const float* previous = reconstruction.data();
   const float* reference = state.LastReconstruction.data();
@@ -1117,11 +1165,10 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   const double step = CorrectionStep(bound);
   const double inverseStep = step > 0.0 ? 1.0 / step : 0.0;
   const Point* centroids = state.LastCentroids.data();
-  const std::uint32_t* clusterOfVertex = state.ClusterOfVertex.data();
 
   // Least-squares motion of each cluster from the previous reconstruction to this frame; the
   // same pass checks that the previous reconstruction is the one this coder produced.
-  work.Fits.assign(blocks * clusters, FitSums{});
+  work.Fits.resize(blocks * clusters);
   work.BlockWrongReference.assign(blocks, 0);
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
@@ -1129,13 +1176,16 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
       const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
       work.BlockWrongReference[b] = SameRange(previous, reference, 3 * begin, 3 * end) ? 0 : 1;
-      FitSums* fits = work.Fits.data() + clusters * b;
-      for (std::size_t i = begin; i < end; ++i)
+      for (std::uint32_t c = 0; c < clusters; ++c)
       {
-        const std::uint32_t c = clusterOfVertex[i];
-        const float* p = previous + 3 * i;
-        const float* x = positions + 3 * i;
-        fits[c].Add(p, centroids[c], x);
+        FitSums sums{};
+        const Point centroid = centroids[c];
+        const GroupRange group = GroupOf(state, b * clusters + c);
+        for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+        {
+          sums.Add(previous + 3 * *i, centroid, positions + 3 * *i);
+        }
+        work.Fits[clusters * b + c] = sums;
       }
     });
   if (std::find(work.BlockWrongReference.begin(), work.BlockWrongReference.end(), 1) !=
@@ -1201,48 +1251,51 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
 
   // Estimated correction bits of every candidate, per block and cluster. Keep and translation
   // share D, so their predictions differ by a translation only.
-  work.BlockBits.assign(3 * blocks * clusters, 0.0);
+  work.BlockBits.resize(3 * blocks * clusters);
   const double squaredBound = bound * bound;
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
-      double* bits = work.BlockBits.data() + 3 * clusters * b;
-      const std::array<Motion, 3>* candidateMotion = work.CandidateMotion.data();
       const IntegerBitsTable& estimatedBits = work.EstimatedBits;
-      for (std::size_t i = BlockStart(b, blocks, numberOfPoints);
-           i < BlockStart(b + 1, blocks, numberOfPoints);
-           ++i)
+      for (std::uint32_t c = 0; c < clusters; ++c)
       {
-        const std::uint32_t c = clusterOfVertex[i];
-        const std::array<Motion, 3>& candidates = candidateMotion[c];
-        const float* p = previous + 3 * i;
-        const float* x = positions + 3 * i;
-        const Point shared = PredictVertex(p, centroids[c], candidates[0]);
-        const Point full = PredictVertex(p, centroids[c], candidates[2]);
-        double d[3][3];
-        for (int axis = 0; axis < 3; ++axis)
+        const std::array<Motion, 3> candidates = work.CandidateMotion[c];
+        const Point centroid = centroids[c];
+        double bits[3] = { 0.0, 0.0, 0.0 };
+        const GroupRange group = GroupOf(state, b * clusters + c);
+        for (const std::uint32_t* i = group.First; i != group.Last; ++i)
         {
-          d[0][axis] = shared[axis] - x[axis];
-          d[1][axis] = (shared[axis] - candidates[0][axis] + candidates[1][axis]) - x[axis];
-          d[2][axis] = full[axis] - x[axis];
-        }
-        for (int update = 0; update < 3; ++update)
-        {
-          const double* e = d[update];
-          if (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] > squaredBound)
+          const float* p = previous + 3 * *i;
+          const float* x = positions + 3 * *i;
+          const Point shared = PredictVertex(p, centroid, candidates[0]);
+          const Point full = PredictVertex(p, centroid, candidates[2]);
+          double d[3][3];
+          for (int axis = 0; axis < 3; ++axis)
           {
-            double residual = EstimatedCorrectionFlagBits;
-            for (int axis = 0; axis < 3; ++axis)
+            d[0][axis] = shared[axis] - x[axis];
+            d[1][axis] = (shared[axis] - candidates[0][axis] + candidates[1][axis]) - x[axis];
+            d[2][axis] = full[axis] - x[axis];
+          }
+          for (int update = 0; update < 3; ++update)
+          {
+            const double* e = d[update];
+            if (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] > squaredBound)
             {
-              residual +=
-                step > 0.0 ? estimatedBits.OfRounded(std::fabs(e[axis]) * inverseStep) : 32.0;
+              double residual = EstimatedCorrectionFlagBits;
+              for (int axis = 0; axis < 3; ++axis)
+              {
+                residual +=
+                  step > 0.0 ? estimatedBits.OfRounded(std::fabs(e[axis]) * inverseStep) : 32.0;
+              }
+              bits[update] += residual;
             }
-            bits[3 * c + update] += residual;
           }
         }
+        std::copy(bits, bits + 3, work.BlockBits.data() + 3 * (clusters * b + c));
       }
     });
 
+  // The motion stream opens block 0's substream: block 0's coder goes on where it ends.
   MotionModels& motionModels = state.MotionContexts;
   RangeEncoder motionCoder;
   work.ChosenMotion.resize(clusters);
@@ -1273,11 +1326,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       motionModels.Entry[entry].Encode(motionCoder, work.CandidateCodes[c][best][entry]);
     }
   }
-  const std::vector<std::uint8_t> motionBytes = motionCoder.Finish();
 
   work.Current.resize(3 * numberOfPoints);
   work.Reference.resize(3 * numberOfPoints);
   work.Corrected.resize(numberOfPoints);
+  work.Coded.resize(numberOfPoints);
+  work.GroupCorrected.resize(blocks * clusters);
   work.BlockBytes.resize(blocks);
   work.CorrectedPerBlock.assign(blocks, 0);
   work.Geometry.Reset(blocks, clusters);
@@ -1293,85 +1347,112 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       {
-        const Motion* motion = work.ChosenMotion.data();
         float* current = work.Current.data();
         float* nextReference = work.Reference.data();
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         const BoundTest withinBound(bound);
-        for (std::size_t i = begin; i < end; ++i)
+        for (std::uint32_t c = 0; c < clusters; ++c)
         {
-          const std::uint32_t c = clusterOfVertex[i];
-          const float* x = positions + 3 * i;
-          const Point prediction = PredictVertex(previous + 3 * i, centroids[c], motion[c]);
-          float out[3];
-          Correction correction{ { 0, 0, 0 }, false };
-          CorrectedPosition(prediction, correction.Code, step, out);
-          corrected[i] = withinBound.Holds(out, x) ? 0 : 1;
-          if (corrected[i])
+          const Motion motion = work.ChosenMotion[c];
+          const Point centroid = centroids[c];
+          const std::size_t correctionsBefore = corrections.size();
+          Point sum{ 0.0, 0.0, 0.0 };
+          const GroupRange group = GroupOf(state, b * clusters + c);
+          for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
-            bool representable = step > 0.0;
-            for (int axis = 0; axis < 3 && representable; ++axis)
+            const std::uint32_t i = *vertex;
+            const float* x = positions + 3 * i;
+            const Point prediction = PredictVertex(previous + 3 * i, centroid, motion);
+            float out[3];
+            Correction correction{ { 0, 0, 0 }, false };
+            CorrectedPosition(prediction, correction.Code, step, out);
+            corrected[i] = withinBound.Holds(out, x) ? 0 : 1;
+            if (corrected[i])
             {
-              const double scaled = std::round((x[axis] - prediction[axis]) / step);
-              representable = std::fabs(scaled) < MaximumResidualCode;
-              correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
+              bool representable = step > 0.0;
+              for (int axis = 0; axis < 3 && representable; ++axis)
+              {
+                const double scaled = std::round((x[axis] - prediction[axis]) / step);
+                representable = std::fabs(scaled) < MaximumResidualCode;
+                correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
+              }
+              if (representable)
+              {
+                CorrectedPosition(prediction, correction.Code, step, out);
+                representable = withinBound.Holds(out, x);
+              }
+              if (!representable)
+              {
+                std::copy(x, x + 3, out);
+              }
+              correction.Escaped = !representable;
+              corrections.push_back(correction);
             }
-            if (representable)
+            for (int axis = 0; axis < 3; ++axis)
             {
-              CorrectedPosition(prediction, correction.Code, step, out);
-              representable = withinBound.Holds(out, x);
+              current[3 * i + axis] = out[axis];
+              nextReference[3 * i + axis] = out[axis];
             }
-            if (!representable)
-            {
-              std::copy(x, x + 3, out);
-            }
-            correction.Escaped = !representable;
-            corrections.push_back(correction);
+            geometry.Add(out, sum);
           }
-          for (int axis = 0; axis < 3; ++axis)
-          {
-            current[3 * i + axis] = out[axis];
-            nextReference[3 * i + axis] = out[axis];
-          }
-          geometry.Add(out, c);
+          geometry.FinishGroup(c, sum);
+          work.GroupCorrected[b * clusters + c] = corrections.size() > correctionsBefore ? 1 : 0;
         }
         geometry.Finish();
       }
 
-      RangeEncoder coder;
+      RangeEncoder coder = b == 0 ? std::move(motionCoder) : RangeEncoder();
       VertexModels& models = state.VertexContexts[b];
-      const EarlierNeighbourList earlier(state);
+      const BlockNeighbourContext neighbours(state);
       const std::uint8_t* correctedLast = state.CorrectedLastFrame.data();
+      const std::uint8_t* groupCorrectedLast = state.GroupCorrectedLastFrame.data();
+      std::uint8_t* coded = work.Coded.data();
+      std::fill(coded + begin, coded + end, std::uint8_t{ 0 });
       const Correction* correction = corrections.data();
-      for (std::size_t i = begin; i < end; ++i)
+      for (std::size_t g = b * clusters; g < (b + 1) * clusters; ++g)
       {
-        coder.Encode(models.Corrected[correctedLast[i]][earlier.CorrectionContext(corrected, i)],
-          corrected[i]);
-        if (!corrected[i])
+        const GroupRange group = GroupOf(state, g);
+        if (group.First == group.Last)
         {
           continue;
         }
-        coder.Encode(models.Escape, correction->Escaped ? 1 : 0);
-        for (int axis = 0; axis < 3; ++axis)
+        coder.Encode(models.GroupCorrected[groupCorrectedLast[g]]
+                                          [static_cast<int>(work.Updates[g - b * clusters])],
+          work.GroupCorrected[g]);
+        if (!work.GroupCorrected[g])
         {
-          if (correction->Escaped)
-          {
-            coder.EncodeDirect(FloatBits(positions[3 * i + axis]), 32);
-          }
-          else
-          {
-            models.Residual[axis].Encode(coder, correction->Code[axis]);
-          }
+          continue;
         }
-        ++correction;
+        for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
+        {
+          const std::uint32_t i = *vertex;
+          coder.Encode(models.Corrected[correctedLast[i]][neighbours.Of(coded, i)], corrected[i]);
+          coded[i] = corrected[i];
+          if (!corrected[i])
+          {
+            continue;
+          }
+          coder.Encode(models.Escape, correction->Escaped ? 1 : 0);
+          for (int axis = 0; axis < 3; ++axis)
+          {
+            if (correction->Escaped)
+            {
+              coder.EncodeDirect(FloatBits(positions[3 * i + axis]), 32);
+            }
+            else
+            {
+              models.Residual[axis].Encode(coder, correction->Code[axis]);
+            }
+          }
+          ++correction;
+        }
       }
       work.BlockBytes[b] = coder.Finish();
       work.CorrectedPerBlock[b] = corrections.size();
     });
 
   std::vector<std::uint8_t> payload;
-  AppendVarint(payload, motionBytes.size());
-  std::size_t totalBytes = payload.size() + motionBytes.size();
+  std::size_t totalBytes = 0;
   for (std::size_t b = 0; b < blocks; ++b)
   {
     if (b + 1 < blocks)
@@ -1381,7 +1462,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     totalBytes += work.BlockBytes[b].size();
   }
   payload.reserve(totalBytes + payload.size());
-  payload.insert(payload.end(), motionBytes.begin(), motionBytes.end());
   std::size_t correctedVertices = 0;
   for (std::size_t b = 0; b < blocks; ++b)
   {
@@ -1394,6 +1474,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   state.ClusterMotion.swap(work.ChosenMotion);
   state.LastUpdate.swap(work.Updates);
   state.CorrectedLastFrame.swap(work.Corrected);
+  state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
   state.LastReconstruction.swap(work.Reference);
   reconstruction.swap(work.Current);
   statistics.Matrices = updatedClusters;
@@ -1409,30 +1490,25 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   PredictedWorkspace& work = *this->Workspace;
   const std::size_t numberOfPoints = state.ClusterOfVertex.size();
   const std::size_t clusters = state.ClusterSize.size();
+  const std::size_t blocks = BlockCount(numberOfPoints);
   const char* const wrongReference = "predictive mode: a predicted packet must follow the frame "
                                      "this decoder decoded last (decode from the previous "
                                      "keyframe)";
-  if (reconstruction.size() != state.LastReconstruction.size())
+  if (reconstruction.size() != state.LastReconstruction.size() ||
+    state.VertexContexts.size() != blocks)
   {
     throw CodecError(wrongReference);
   }
-  const std::size_t blocks = BlockCount(numberOfPoints);
-  if (state.VertexContexts.size() != blocks)
-  {
-    BuildEarlierNeighbours(state, blocks);
-  }
 
-  // Substream spans: the motion stream's and every block's but the last one's length, then the
-  // streams back to back.
+  // Substream spans: every block's but the last one's length, then the streams back to back.
   std::size_t position = 0;
-  const std::uint64_t motionSize = ReadVarint(payload, position);
   std::vector<ByteSpan>& spans = work.Spans;
-  spans.assign(blocks + 1, ByteSpan{});
-  std::uint64_t declared = motionSize;
+  spans.assign(blocks, ByteSpan{});
+  std::uint64_t declared = 0;
   for (std::size_t b = 0; b + 1 < blocks; ++b)
   {
-    spans[b + 1].Size = ReadVarint(payload, position);
-    declared += spans[b + 1].Size;
+    spans[b].Size = ReadVarint(payload, position);
+    declared += spans[b].Size;
   }
   if (declared > payload.Size - position)
   {
@@ -1440,21 +1516,18 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       std::to_string(declared) + " bytes but " + std::to_string(payload.Size - position) +
       " follow");
   }
-  spans[0] = { payload.Data + position, static_cast<std::size_t>(motionSize) };
-  position += spans[0].Size;
   for (std::size_t b = 0; b + 1 < blocks; ++b)
   {
-    spans[b + 1].Data = payload.Data + position;
-    position += spans[b + 1].Size;
+    spans[b].Data = payload.Data + position;
+    position += spans[b].Size;
   }
-  spans[blocks] = { payload.Data + position, payload.Size - position };
+  spans[blocks - 1] = { payload.Data + position, payload.Size - position };
 
   const float* previous = reconstruction.data();
   const float* reference = state.LastReconstruction.data();
   const double bound = this->Parameters.MaximumError * state.LastRootCubeEdge;
   const double step = CorrectionStep(bound);
   const Point* centroids = state.LastCentroids.data();
-  const std::uint32_t* clusterOfVertex = state.ClusterOfVertex.data();
 
   RangeDecoder motionCoder(spans[0].Data, spans[0].Size);
   MotionModels motionModels = state.MotionContexts;
@@ -1478,12 +1551,13 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     work.ChosenMotion[c] =
       ApplyMotionCodes(state.ClusterMotion[c], codes, MotionSteps(bound, state.ClusterRadius[c]));
   }
-  RequireIntactStream(motionCoder, "predicted");
 
   work.Current.resize(3 * numberOfPoints);
   work.Reference.resize(3 * numberOfPoints);
   work.Corrected.resize(numberOfPoints);
+  work.GroupCorrected.resize(blocks * clusters);
   work.DecodedModels.resize(blocks);
+  work.BlockCorrections.resize(blocks);
   work.CorrectedPerBlock.assign(blocks, 0);
   work.BlockWrongReference.assign(blocks, 0);
   work.BlockTruncated.assign(blocks, 0);
@@ -1499,55 +1573,96 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
         work.BlockWrongReference[b] = 1;
         return;
       }
-      RangeDecoder coder(spans[b + 1].Data, spans[b + 1].Size);
+      // First the entropy decoding of the flags and corrections, then the reconstruction (as in
+      // the encoder, each loop then runs at its own full speed).
+      RangeDecoder coder = b == 0 ? motionCoder : RangeDecoder(spans[b].Data, spans[b].Size);
       VertexModels& models = work.DecodedModels[b];
       models = state.VertexContexts[b];
-      const EarlierNeighbourList earlier(state);
+      const BlockNeighbourContext neighbours(state);
       const std::uint8_t* correctedLast = state.CorrectedLastFrame.data();
+      const std::uint8_t* groupCorrectedLast = state.GroupCorrectedLastFrame.data();
       std::uint8_t* corrected = work.Corrected.data();
-      const Motion* motion = work.ChosenMotion.data();
+      std::fill(corrected + begin, corrected + end, std::uint8_t{ 0 });
+      std::vector<Correction>& corrections = work.BlockCorrections[b];
+      corrections.clear();
+      for (std::size_t g = b * clusters; g < (b + 1) * clusters; ++g)
+      {
+        const GroupRange group = GroupOf(state, g);
+        work.GroupCorrected[g] = 0;
+        if (group.First == group.Last ||
+          coder.Decode(models.GroupCorrected[groupCorrectedLast[g]][static_cast<int>(
+            work.Updates[g - b * clusters])]) == 0)
+        {
+          continue;
+        }
+        work.GroupCorrected[g] = 1;
+        for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
+        {
+          const std::uint32_t i = *vertex;
+          corrected[i] = static_cast<std::uint8_t>(
+            coder.Decode(models.Corrected[correctedLast[i]][neighbours.Of(corrected, i)]));
+          if (!corrected[i])
+          {
+            continue;
+          }
+          Correction correction{ { 0, 0, 0 }, coder.Decode(models.Escape) == 1 };
+          for (int axis = 0; axis < 3; ++axis)
+          {
+            if (correction.Escaped)
+            {
+              correction.Code[axis] = coder.DecodeDirect(32);
+            }
+            else
+            {
+              correction.Code[axis] = models.Residual[axis].Decode(coder);
+            }
+          }
+          corrections.push_back(correction);
+        }
+      }
+      work.CorrectedPerBlock[b] = corrections.size();
+      work.BlockTruncated[b] = coder.IsOverrun() ? 1 : 0;
+
       float* current = work.Current.data();
       float* nextReference = work.Reference.data();
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
-      std::size_t correctedVertices = 0;
-      for (std::size_t i = begin; i < end; ++i)
+      const Correction* correction = corrections.data();
+      for (std::uint32_t c = 0; c < clusters; ++c)
       {
-        const std::uint32_t c = clusterOfVertex[i];
-        const Point prediction = PredictVertex(previous + 3 * i, centroids[c], motion[c]);
-        float out[3];
-        std::int64_t code[3] = { 0, 0, 0 };
-        const int isCorrected =
-          coder.Decode(models.Corrected[correctedLast[i]][earlier.CorrectionContext(corrected, i)]);
-        corrected[i] = static_cast<std::uint8_t>(isCorrected);
-        correctedVertices += static_cast<std::size_t>(isCorrected);
-        if (isCorrected && coder.Decode(models.Escape) == 1)
+        const Motion motion = work.ChosenMotion[c];
+        const Point centroid = centroids[c];
+        Point sum{ 0.0, 0.0, 0.0 };
+        const GroupRange group = GroupOf(state, b * clusters + c);
+        for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
         {
-          for (int axis = 0; axis < 3; ++axis)
-          {
-            out[axis] = BitsFloat(coder.DecodeDirect(32));
-          }
-        }
-        else
-        {
-          if (isCorrected)
+          const std::uint32_t i = *vertex;
+          float out[3];
+          if (corrected[i] && correction->Escaped)
           {
             for (int axis = 0; axis < 3; ++axis)
             {
-              code[axis] = models.Residual[axis].Decode(coder);
+              out[axis] = BitsFloat(static_cast<std::uint32_t>(correction->Code[axis]));
             }
           }
-          CorrectedPosition(prediction, code, step, out);
+          else
+          {
+            static constexpr std::int64_t Uncorrected[3] = { 0, 0, 0 };
+            CorrectedPosition(PredictVertex(previous + 3 * i, centroid, motion),
+              corrected[i] ? correction->Code : Uncorrected,
+              step,
+              out);
+          }
+          correction += corrected[i];
+          for (int axis = 0; axis < 3; ++axis)
+          {
+            current[3 * i + axis] = out[axis];
+            nextReference[3 * i + axis] = out[axis];
+          }
+          geometry.Add(out, sum);
         }
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          current[3 * i + axis] = out[axis];
-          nextReference[3 * i + axis] = out[axis];
-        }
-        geometry.Add(out, c);
+        geometry.FinishGroup(c, sum);
       }
       geometry.Finish();
-      work.CorrectedPerBlock[b] = correctedVertices;
-      work.BlockTruncated[b] = coder.IsOverrun() ? 1 : 0;
       work.BlockNonFinite[b] = geometry.SumsAreFinite() ? 0 : 1;
     });
   for (std::size_t b = 0; b < blocks; ++b)
@@ -1577,6 +1692,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.ClusterMotion.swap(work.ChosenMotion);
   state.LastUpdate.swap(work.Updates);
   state.CorrectedLastFrame.swap(work.Corrected);
+  state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
   state.LastReconstruction.swap(work.Reference);
   reconstruction.swap(work.Current);
   this->Decoded = FrameStatistics();

@@ -15,8 +15,9 @@
 // float rounding still misses the bound, the exact float32 coordinates). The encoder checks every
 // reconstructed float against the bound, so the guarantee holds by construction. The vertices of a
 // predicted frame are coded as a few independent index-ordered blocks (substreams), which threads
-// code in parallel; models learn across the frames of an intra period (Docs/FORMAT.md, "Packet
-// payload").
+// code in parallel, and within a block group by group (a group: one cluster's vertices in that
+// block), a group without corrections costing a single flag; models learn across the frames of an
+// intra period (Docs/FORMAT.md, "Packet payload").
 #ifndef AffineOctreePredictiveModeCoder_h
 #define AffineOctreePredictiveModeCoder_h
 
@@ -69,8 +70,10 @@ public:
   /// Adaptive models of one vertex block's substream, learning over the intra period too.
   struct VertexModels
   {
-    /// Context: corrected in the previous frame x corrected earlier neighbours of the block (0, 1,
-    /// 2+).
+    /// Whether a group has any correction; context: it had one in the previous frame.
+    BitModel GroupCorrected[2][3];
+    /// Context: corrected in the previous frame x neighbours in the block already coded as
+    /// corrected in this frame (0, 1, 2+).
     BitModel Corrected[2][3];
     BitModel Escape;
     SignedIntegerModel Residual[3];
@@ -94,9 +97,12 @@ public:
     /// block, the blocks added in order), which the next predicted frame's bound and motion use.
     double LastRootCubeEdge = 0.0;
     std::vector<std::array<double, 3>> LastCentroids;
-    /// Predicted frames only; empty after an intra frame until the first predicted one builds them.
-    /// Per vertex, its neighbours of lower index in the same vertex block (CSR).
-    std::vector<std::uint32_t> EarlierNeighbourOffsets, EarlierNeighbours;
+    /// Group b x clusters + c holds cluster c's vertices in vertex block b, in index order (CSR).
+    /// Predicted frames visit the vertices group by group: a group's motion stays in registers.
+    std::vector<std::uint32_t> GroupOffsets, GroupMembers;
+    std::vector<std::uint8_t> GroupCorrectedLastFrame;
+    /// Per vertex, its mesh neighbours in the same vertex block (CSR).
+    std::vector<std::uint32_t> BlockNeighbourOffsets, BlockNeighbours;
     MotionModels MotionContexts;
     std::vector<VertexModels> VertexContexts;
   };

@@ -192,9 +192,13 @@ public:
         this->Tree[parent] += this->Tree[i];
       }
     }
+    this->FitTopBit();
   }
 
   std::uint32_t Size() const { return static_cast<std::uint32_t>(this->Tree.size() - 1); }
+
+  /// Makes room for Append() up to `size` indices.
+  void Reserve(std::uint32_t size) { this->Tree.reserve(std::size_t{ size } + 1); }
 
   /// Adds index Size(), present or not.
   void Append(bool present)
@@ -209,6 +213,7 @@ public:
     }
     this->Tree.push_back(sum);
     this->Count += present ? 1 : 0;
+    this->FitTopBit();
   }
 
   /// Indices that are present (or, with `present` false, absent).
@@ -233,23 +238,17 @@ public:
   std::uint32_t Select(std::uint32_t rank, bool present = true) const
   {
     const std::uint32_t size = this->Size();
-    std::uint32_t topBit = 1;
-    while (topBit <= size / 2)
-    {
-      topBit <<= 1;
-    }
     std::uint32_t position = 0;
-    for (std::uint32_t bit = topBit; bit != 0 && size > 0; bit >>= 1)
+    for (std::uint32_t bit = this->TopBit; bit != 0; bit >>= 1)
     {
-      if (position + bit <= size)
+      const std::uint32_t next = position + bit;
+      if (next <= size)
       {
-        const std::uint32_t count =
-          present ? this->Tree[position + bit] : bit - this->Tree[position + bit];
-        if (count <= rank)
-        {
-          position += bit;
-          rank -= count;
-        }
+        const std::uint32_t count = present ? this->Tree[next] : bit - this->Tree[next];
+        // Selects rather than branches: which way the descent turns is unpredictable.
+        const bool below = count <= rank;
+        position = below ? next : position;
+        rank -= below ? count : 0;
       }
     }
     return position;
@@ -270,6 +269,21 @@ public:
 
 private:
   std::vector<std::uint32_t> Tree;
+  /// The largest power of two not above Size() (0 if empty): where Select's descent starts.
+  std::uint32_t TopBit = 0;
+
+  void FitTopBit()
+  {
+    const std::uint32_t size = this->Size();
+    if (size > 0)
+    {
+      this->TopBit = std::max<std::uint32_t>(this->TopBit, 1);
+      while (this->TopBit <= size / 2)
+      {
+        this->TopBit <<= 1;
+      }
+    }
+  }
 };
 
 /// Signed rank of `id` among the points that are (`seen`) or are not seen, counted away from
@@ -313,12 +327,20 @@ std::int64_t PointAtRankOffset(const CountingTree& unseen,
 class Adjacency
 {
 public:
-  explicit Adjacency(std::uint32_t numberOfPoints)
+  /// `numberOfIds`, the ids of all cells, bounds the edges; the per-edge tables are reserved for
+  /// that many (untouched until used, so an inflated count in a corrupt stream costs only address
+  /// space).
+  Adjacency(std::uint32_t numberOfPoints, std::uint32_t numberOfIds)
     : OutHead(numberOfPoints, -1)
     , InHead(numberOfPoints, -1)
     , OpenEdges(numberOfPoints, 0)
     , OpenTree(0, false)
   {
+    this->OutLinks.reserve(numberOfIds);
+    this->InLinks.reserve(numberOfIds);
+    this->Apexes.reserve(numberOfIds);
+    this->IsOpen.reserve(numberOfIds);
+    this->OpenTree.Reserve(numberOfIds);
   }
 
   /// Whether an edge at `point` has been traversed one way only (the point is on the border of
@@ -354,8 +376,8 @@ public:
     this->OpenEdges[from] += change;
     this->OpenEdges[to] += change;
     const auto index = static_cast<std::int32_t>(this->OutLinks.size());
-    this->OutLinks.push_back({ to, this->OutHead[from] });
-    this->InLinks.push_back({ from, this->InHead[to] });
+    this->OutLinks.emplace_back(to, this->OutHead[from]);
+    this->InLinks.emplace_back(from, this->InHead[to]);
     this->Apexes.push_back(static_cast<std::int32_t>(apex));
     this->IsOpen.push_back(reverse < 0);
     this->OutHead[from] = index;
@@ -422,6 +444,13 @@ private:
   /// that end lists the same way.
   struct Link
   {
+    // For emplace_back: a braced temporary, stored as two 4-byte fields and copied as one 8-byte
+    // word, stalls store forwarding.
+    Link(std::uint32_t end, std::int32_t next)
+      : End(end)
+      , Next(next)
+    {
+    }
     std::uint32_t End;
     std::int32_t Next;
   };
@@ -486,13 +515,16 @@ struct ListingGoal
 class AdjacencyState
 {
 public:
-  explicit AdjacencyState(std::uint32_t numberOfPoints)
+  AdjacencyState(std::uint32_t numberOfPoints, std::uint32_t numberOfIds)
     : Unseen(numberOfPoints, true)
     , Seen(numberOfPoints, 0)
-    , Edges(numberOfPoints)
+    , Edges(numberOfPoints, numberOfIds)
     , Stamp(numberOfPoints, 0)
-    , InCache(numberOfPoints, 0)
+    , OutOfPrevious(numberOfPoints, 0)
+    , OutOfFirst(numberOfPoints, 0)
+    , CacheSlot(numberOfPoints, -1)
   {
+    this->Candidates.reserve(MaximumCandidates);
   }
 
   /// Lists in Candidates, in order, the candidates for the id at `position` of a cell of `size`
@@ -510,7 +542,11 @@ public:
     // generations differently: on wrap-around no stale stamp may survive.
     if (++this->Generation == 0)
     {
-      std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
+      for (std::vector<std::uint32_t>* stamps :
+        { &this->Stamp, &this->OutOfPrevious, &this->OutOfFirst })
+      {
+        std::fill(stamps->begin(), stamps->end(), 0);
+      }
       this->Generation = 1;
     }
     for (std::int64_t k = std::max<std::int64_t>(position - ExcludedPrevious, 0); k < position; ++k)
@@ -543,9 +579,26 @@ public:
       // A consistently oriented surface traverses a shared edge once each way, so the open
       // edges w -> previous (and first -> w, for the id that closes a polygon) name the likely
       // next ids; both at once is a gap being filled. Listing that stops in this step has just
-      // listed a point, so the flag is set.
-      auto opensInto = [this, previous](std::uint32_t w)
-      { return !this->Edges.HasEdge(previous, w); };
+      // listed a point, so the flag is set. HasEdge(previous, w) is whether w is stamped in
+      // OutOfPrevious (AnyNeighbour scans as far as FindEdge), HasEdge(first, w) likewise.
+      const std::uint32_t generation = this->Generation;
+      auto stampOutOf = [this, generation](std::uint32_t point, std::vector<std::uint32_t>& stamps)
+      {
+        this->Edges.AnyNeighbour(point,
+          true,
+          [generation, &stamps](std::uint32_t w)
+          {
+            stamps[w] = generation;
+            return false;
+          });
+      };
+      stampOutOf(previous, this->OutOfPrevious);
+      if (closing)
+      {
+        stampOutOf(first, this->OutOfFirst);
+      }
+      auto opensInto = [this, generation](std::uint32_t w)
+      { return this->OutOfPrevious[w] != generation; };
       auto opensOutOfFirst = [this, first](std::uint32_t w)
       { return !this->Edges.HasEdge(w, first); };
       if (closing &&
@@ -553,7 +606,7 @@ public:
           false,
           [&](std::uint32_t w)
           {
-            return !isListed(w) && opensInto(w) && this->Edges.HasEdge(first, w) &&
+            return !isListed(w) && opensInto(w) && this->OutOfFirst[w] == generation &&
               opensOutOfFirst(w) && add(w);
           }))
       {
@@ -585,15 +638,16 @@ public:
         return sharedEdge;
       }
     }
-    if (goal.SharedEdgeOnly || (goal.Sought >= 0 && !this->InCache[goal.Sought]))
+    if (goal.SharedEdgeOnly || (goal.Sought >= 0 && this->CacheSlot[goal.Sought] < 0))
     {
       return sharedEdge;
     }
     for (int border = 1; border >= 0; --border)
     {
-      for (int k = 0; k < this->CacheCount; ++k)
+      for (int slot = this->Newest; slot >= 0; slot = this->Older[slot])
       {
-        if (this->Edges.IsOnBorder(this->Cache[k]) == (border == 1) && add(this->Cache[k]))
+        const std::uint32_t point = this->CachedPoint[slot];
+        if (this->Edges.IsOnBorder(point) == (border == 1) && add(point))
         {
           return sharedEdge;
         }
@@ -621,7 +675,7 @@ public:
       {
         this->Edges.AddEdge(static_cast<std::uint32_t>(cell[k]),
           static_cast<std::uint32_t>(cell[k + 1]),
-          isPolygon ? cell[(k + size - 1) % size] : -1);
+          isPolygon ? cell[k > 0 ? k - 1 : size - 1] : -1);
       }
       if (isPolygon)
       {
@@ -650,34 +704,68 @@ public:
 private:
   std::vector<std::uint32_t> Stamp;
   std::uint32_t Generation = 0;
-  std::uint32_t Cache[CacheSize] = {};
+  /// Per point, the generation in which ListCandidates found it at the end of an edge out of the
+  /// previous id (or the first id) of the cell: one walk of that point's list answers what would
+  /// otherwise take a walk per neighbour tested.
+  std::vector<std::uint32_t> OutOfPrevious, OutOfFirst;
+  /// The recent-point cache, most recently touched first: a list threaded through slots, so that
+  /// touching a point (three times per triangle, mostly points deep in the cache) moves no data.
+  std::uint32_t CachedPoint[CacheSize] = {};
+  std::int8_t Newer[CacheSize] = {};
+  std::int8_t Older[CacheSize] = {};
+  int Newest = -1;
+  int Oldest = -1;
   int CacheCount = 0;
-  /// Per point, whether it is in Cache (most sought points are not: the scan is skipped).
-  std::vector<std::uint8_t> InCache;
+  /// Per point, its slot in the cache, -1 if none (most sought points are not cached: the scan
+  /// is skipped).
+  std::vector<std::int8_t> CacheSlot;
+  static_assert(CacheSize <= 127, "cache slots are stored as std::int8_t");
 
   /// Moves `point` to the front of the recent-point cache.
   void Touch(std::uint32_t point)
   {
-    int k = 0;
-    if (this->InCache[point])
+    int slot = this->CacheSlot[point];
+    if (slot == this->Newest && slot >= 0)
     {
-      while (this->Cache[k] != point)
+      return;
+    }
+    if (slot >= 0 || this->CacheCount == CacheSize)
+    {
+      if (slot < 0)
       {
-        ++k;
+        slot = this->Oldest;
+        this->CacheSlot[this->CachedPoint[slot]] = -1;
+      }
+      // Unlink the slot; it is not the newest, so it has a newer neighbour.
+      const int newer = this->Newer[slot];
+      const int older = this->Older[slot];
+      this->Older[newer] = static_cast<std::int8_t>(older);
+      if (older >= 0)
+      {
+        this->Newer[older] = static_cast<std::int8_t>(newer);
+      }
+      else
+      {
+        this->Oldest = newer;
       }
     }
     else
     {
-      if (this->CacheCount == CacheSize)
+      slot = this->CacheCount++;
+      if (this->Oldest < 0)
       {
-        this->InCache[this->Cache[CacheSize - 1]] = 0;
+        this->Oldest = slot;
       }
-      this->InCache[point] = 1;
-      k = std::min(this->CacheCount, CacheSize - 1);
-      this->CacheCount = std::min(this->CacheCount + 1, CacheSize);
     }
-    std::copy_backward(this->Cache, this->Cache + k, this->Cache + k + 1);
-    this->Cache[0] = point;
+    this->CachedPoint[slot] = point;
+    this->CacheSlot[point] = static_cast<std::int8_t>(slot);
+    this->Newer[slot] = -1;
+    this->Older[slot] = static_cast<std::int8_t>(this->Newest);
+    if (this->Newest >= 0)
+    {
+      this->Newer[this->Newest] = static_cast<std::int8_t>(slot);
+    }
+    this->Newest = slot;
   }
 };
 
@@ -773,8 +861,9 @@ void AcceptId(IdModels& models,
   std::int64_t size,
   std::int64_t id)
 {
-  const std::int64_t apex = ApexAt(state, kind, cell, position, size);
-  if (apex >= 0 && !state.Seen[id])
+  // Only new ids need the apex (a list walk).
+  const std::int64_t apex = state.Seen[id] ? -1 : ApexAt(state, kind, cell, position, size);
+  if (apex >= 0)
   {
     const auto point = static_cast<std::uint32_t>(id);
     const std::int64_t offsets[2] = {
@@ -1264,7 +1353,8 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology)
   header.Encode(coder, totalIds);
   if (UsesAdjacencyCoding(topology.NumberOfPoints, totalIds))
   {
-    AdjacencyState state(static_cast<std::uint32_t>(topology.NumberOfPoints));
+    AdjacencyState state(
+      static_cast<std::uint32_t>(topology.NumberOfPoints), static_cast<std::uint32_t>(totalIds));
     for (int kind = 0; kind < 4; ++kind)
     {
       AdjacencyModels models;
@@ -1306,7 +1396,8 @@ Topology DecodeTopology(ByteSpan bytes)
   std::uint64_t decodedIds = 0;
   if (UsesAdjacencyCoding(topology.NumberOfPoints, totalIds))
   {
-    AdjacencyState state(static_cast<std::uint32_t>(topology.NumberOfPoints));
+    AdjacencyState state(
+      static_cast<std::uint32_t>(topology.NumberOfPoints), static_cast<std::uint32_t>(totalIds));
     for (int kind = 0; kind < 4; ++kind)
     {
       AdjacencyModels models;

@@ -176,13 +176,13 @@ void TestRoundTrip()
   }
   const std::vector<std::uint8_t> bytes = aoctest::ReadBytes(path);
   AOC_CHECK(bytes.size() == bytesWritten);
-  // The layout of FORMAT.md: magic, little-endian version 3.0, 40-byte header, then frame 0:
+  // The layout of FORMAT.md: magic, little-endian version 4.0, 40-byte header, then frame 0:
   // descriptor 37 << 2 | explicit time | intra as a two-byte varint, the time, payload, CRC; the
   // keyframe index right after the last record (count, then frame and offset steps, CRC), the
   // trailer pointing to it.
   const std::vector<std::uint64_t> offsets = RecordOffsets(frames);
   AOC_CHECK(std::memcmp(bytes.data(), "AOCTREE\0", 8) == 0);
-  AOC_CHECK(bytes[8] == 3 && bytes[9] == 0 && bytes[10] == 0 && bytes[11] == 0);
+  AOC_CHECK(bytes[8] == 4 && bytes[9] == 0 && bytes[10] == 0 && bytes[11] == 0);
   AOC_CHECK(LoadU32(bytes, 12) == 40);
   AOC_CHECK(LoadU32(bytes, 36) == aoc::Crc32(bytes.data(), 36));
   AOC_CHECK(bytes[40] == (0x80 | ((37 << 2 | 3) & 0x7F)) && bytes[41] == 1);
@@ -468,21 +468,24 @@ void TestVersions()
   const std::vector<std::uint8_t> bytes = aoctest::ReadBytes(original);
   const std::string patched = folder / "patched.aoc";
 
+  const std::uint16_t major = aoc::FormatMajorVersion;
+  const std::string current = "version " + std::to_string(major) + ".0";
+  const std::string newer = "version " + std::to_string(major + 1) + ".1";
   std::vector<std::uint8_t> newerMajor = bytes;
-  SetVersion(newerMajor, 4, 1);
+  SetVersion(newerMajor, major + 1, 1);
   aoctest::WriteBytes(patched, newerMajor);
   aoc::FileReader reader;
-  AOC_CHECK_THROWS(reader.Open(patched), "version 4.1", "version 3.0", "newer");
+  AOC_CHECK_THROWS(reader.Open(patched), newer, current, "newer");
   // Refused on the version alone, even if the rest of the header is laid out differently.
   newerMajor[20] ^= 0xFF;
   aoctest::WriteBytes(patched, newerMajor);
-  AOC_CHECK_THROWS(reader.Open(patched), "version 4.1", "version 3.0");
+  AOC_CHECK_THROWS(reader.Open(patched), newer, current);
 
   std::vector<std::uint8_t> newerMinor = bytes;
-  SetVersion(newerMinor, 3, 7);
+  SetVersion(newerMinor, major, 7);
   aoctest::WriteBytes(patched, newerMinor);
   reader.Open(patched);
-  AOC_CHECK(reader.MajorVersion() == 3 && reader.MinorVersion() == 7);
+  AOC_CHECK(reader.MajorVersion() == major && reader.MinorVersion() == 7);
   AOC_CHECK(reader.NumberOfFrames() == frames.size() && reader.Damage().empty());
   AOC_CHECK(reader.ReadPacket(6) == frames[6].Packet);
 
