@@ -5,7 +5,6 @@
 #include "RangeCoder.h"
 #include "TopologyCoder.h"
 
-#include <cmath>
 #include <string>
 
 namespace aoc
@@ -51,8 +50,9 @@ const std::vector<float>& FrameDecoder::Decode(const std::uint8_t* packet, std::
 {
   Internals& state = *this->State;
   const bool intra = IsIntraPacket(packet, size);
-  // Decode into copies so a corrupt packet leaves the decoder on its last good frame.
-  std::vector<float> reconstruction = state.Reconstruction;
+  // A mode leaves the reconstruction as it was when it refuses a packet, and the topology is only
+  // replaced once the whole packet has decoded, so a corrupt packet leaves the decoder on its last
+  // good frame.
   Topology topology;
   if (intra)
   {
@@ -75,7 +75,7 @@ const std::vector<float>& FrameDecoder::Decode(const std::uint8_t* packet, std::
       throw CodecError("intra packet declares " + std::to_string(topology.NumberOfPoints) +
         " points, more than its " + std::to_string(payloadSize) + " position bytes can hold");
     }
-    state.Coder->DecodeIntra({ packet + position, payloadSize }, topology, reconstruction);
+    state.Coder->DecodeIntra({ packet + position, payloadSize }, topology, state.Reconstruction);
   }
   else
   {
@@ -83,16 +83,8 @@ const std::vector<float>& FrameDecoder::Decode(const std::uint8_t* packet, std::
     {
       throw CodecError("predicted packet with no previous frame to predict from");
     }
-    state.Coder->DecodePredicted({ packet + 1, size - 1 }, reconstruction);
+    state.Coder->DecodePredicted({ packet + 1, size - 1 }, state.Reconstruction);
   }
-  for (float value : reconstruction)
-  {
-    if (!std::isfinite(value))
-    {
-      throw CodecError("packet decodes to non-finite coordinates (corrupt data)");
-    }
-  }
-  state.Reconstruction.swap(reconstruction);
   if (intra)
   {
     state.CurrentTopology = std::move(topology);

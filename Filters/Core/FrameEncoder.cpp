@@ -1,5 +1,6 @@
 #include "AffineOctreeCodec.h"
 
+#include "FiniteCheck.h"
 #include "ModeCoder.h"
 #include "PacketLayout.h"
 #include "TopologyCoder.h"
@@ -17,6 +18,7 @@ struct FrameEncoder::Internals
   Topology CurrentTopology;
   std::vector<float> Reconstruction;
   std::vector<float> Error;
+  std::vector<double> SquaredError;
   bool HasReference = false;
 };
 
@@ -33,15 +35,14 @@ namespace
 {
 void RequireFinite(const float* positions, std::size_t numberOfPoints)
 {
-  for (std::size_t i = 0; i < 3 * numberOfPoints; ++i)
+  if (AllFinite(positions, 3 * numberOfPoints))
   {
-    if (!std::isfinite(positions[i]))
-    {
-      static const char* const axes[] = { "x", "y", "z" };
-      throw CodecError("vertex " + std::to_string(i / 3) + " has a non-finite " + axes[i % 3] +
-        " coordinate (" + std::to_string(positions[i]) + ")");
-    }
+    return;
   }
+  const std::size_t i = FirstNonFinite(positions, 3 * numberOfPoints);
+  static const char* const axes[] = { "x", "y", "z" };
+  throw CodecError("vertex " + std::to_string(i / 3) + " has a non-finite " + axes[i % 3] +
+    " coordinate (" + std::to_string(positions[i]) + ")");
 }
 }
 
@@ -83,22 +84,30 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
   }
   state.HasReference = true;
 
+  // The per-vertex square roots in a loop of their own, without the running maximum, which
+  // compilers then vectorize; the square root is monotonic, so the largest error is the root of
+  // the largest square.
   const std::size_t numberOfPoints = topology.NumberOfPoints;
+  state.SquaredError.resize(numberOfPoints);
   state.Error.resize(numberOfPoints);
-  double maximum = 0.0;
+  const float* reconstruction = state.Reconstruction.data();
+  double maximumSquared = 0.0;
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {
     double squared = 0.0;
     for (int axis = 0; axis < 3; ++axis)
     {
-      const double d =
-        static_cast<double>(state.Reconstruction[3 * i + axis]) - positions[3 * i + axis];
+      const double d = static_cast<double>(reconstruction[3 * i + axis]) - positions[3 * i + axis];
       squared += d * d;
     }
-    const double distance = std::sqrt(squared);
-    state.Error[i] = static_cast<float>(distance);
-    maximum = std::max(maximum, distance);
+    state.SquaredError[i] = squared;
+    maximumSquared = std::max(maximumSquared, squared);
   }
+  for (std::size_t i = 0; i < numberOfPoints; ++i)
+  {
+    state.Error[i] = static_cast<float>(std::sqrt(state.SquaredError[i]));
+  }
+  const double maximum = std::sqrt(maximumSquared);
   frame.MaxError =
     frame.RootCubeEdge > 0.0 ? maximum / frame.RootCubeEdge : (maximum > 0.0 ? INFINITY : 0.0);
   frame.Bytes = packet.size();

@@ -38,6 +38,8 @@ public:
   virtual std::vector<std::uint8_t> EncodePredicted(const float* positions,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics) = 0;
+  /// Decoders throw CodecError on a payload they cannot decode whole or that decodes to a
+  /// non-finite coordinate, and leave `reconstruction` as it was when they throw.
   virtual void DecodePredicted(ByteSpan payload, std::vector<float>& reconstruction) = 0;
   /// What the last successful decode found in its payload: Matrices and DirectVertices, counted
   /// as the encoder counts them for FrameStatistics.

@@ -1,6 +1,7 @@
 #include "PaperModeCoder.h"
 
 #include "AffineFit.h"
+#include "FiniteCheck.h"
 #include "OctreePartition.h"
 #include "PositionCoder.h"
 #include "Quantizer.h"
@@ -375,12 +376,13 @@ void PaperModeCoder::DecodeIntra(ByteSpan payload,
   std::vector<float>& reconstruction)
 {
   RangeDecoder coder(payload.Data, payload.Size);
-  reconstruction.resize(3 * topology.NumberOfPoints);
-  LosslessPositionCoder().Decode(coder, reconstruction.data(), topology.NumberOfPoints);
+  this->Decoding.resize(3 * topology.NumberOfPoints);
+  LosslessPositionCoder().Decode(coder, this->Decoding.data(), topology.NumberOfPoints);
   if (coder.IsOverrun())
   {
     throw CodecError("intra frame payload is truncated");
   }
+  this->Commit(reconstruction);
   this->Decoded = FrameStatistics();
   this->Decoded.DirectVertices = topology.NumberOfPoints;
 }
@@ -395,9 +397,22 @@ std::vector<std::uint8_t> PaperModeCoder::EncodePredicted(const float* positions
 
 void PaperModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& reconstruction)
 {
-  PredictedFrameDecoder decoder(reconstruction, payload, this->Parameters.QuantizationBits);
-  decoder.Decode(reconstruction);
+  this->Decoding = reconstruction;
+  PredictedFrameDecoder decoder(this->Decoding, payload, this->Parameters.QuantizationBits);
+  decoder.Decode(this->Decoding);
+  this->Commit(reconstruction);
   this->Decoded = decoder.Counts();
+}
+
+void PaperModeCoder::Commit(std::vector<float>& reconstruction)
+{
+  if (!AllFinite(this->Decoding.data(), this->Decoding.size()))
+  {
+    throw CodecError("paper payload decodes vertex " +
+      std::to_string(FirstNonFinite(this->Decoding.data(), this->Decoding.size()) / 3) +
+      " to a non-finite coordinate (corrupt data)");
+  }
+  reconstruction.swap(this->Decoding);
 }
 
 } // namespace aoc

@@ -32,7 +32,12 @@ public:
   static constexpr double DirectGridSpan = 2.0;
 
 private:
+  /// Checks the frame decoded into Decoding and swaps it into `reconstruction`.
+  void Commit(std::vector<float>& reconstruction);
+
   CodecParameters Parameters;
+  /// The frame being decoded: frames decode in place, so a corrupt one is decoded here instead.
+  std::vector<float> Decoding;
 };
 
 } // namespace aoc

@@ -1,5 +1,6 @@
 #include "PredictiveModeCoder.h"
 
+#include "FiniteCheck.h"
 #include "PacketLayout.h"
 #include "RangeCoder.h"
 #include "WorkerPool.h"
@@ -563,13 +564,11 @@ void RequireIntactStream(const RangeDecoder& decoder, const char* what)
 
 void RequireFinite(const std::vector<float>& positions, const char* what)
 {
-  for (std::size_t i = 0; i < positions.size(); ++i)
+  if (!AllFinite(positions.data(), positions.size()))
   {
-    if (!std::isfinite(positions[i]))
-    {
-      throw CodecError(std::string("predictive ") + what + " payload decodes vertex " +
-        std::to_string(i / 3) + " to a non-finite coordinate (corrupt data)");
-    }
+    throw CodecError(std::string("predictive ") + what + " payload decodes vertex " +
+      std::to_string(FirstNonFinite(positions.data(), positions.size()) / 3) +
+      " to a non-finite coordinate (corrupt data)");
   }
 }
 
