@@ -124,7 +124,15 @@ double CorrectionStep(double bound)
   return 2.0 * bound / std::sqrt(3.0);
 }
 
-/// The one formula both sides reconstruct a corrected (or, with a zero code, predicted) vertex by.
+/// The formulas both sides reconstruct a vertex by: uncorrected, and corrected by `code` steps.
+void PredictedPosition(const Point& prediction, float* out)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    out[axis] = static_cast<float>(prediction[axis]);
+  }
+}
+
 void CorrectedPosition(const Point& prediction, const std::int64_t code[3], double step, float* out)
 {
   for (int axis = 0; axis < 3; ++axis)
@@ -133,20 +141,39 @@ void CorrectedPosition(const Point& prediction, const std::int64_t code[3], doub
   }
 }
 
-inline Point PredictVertex(const float* previous, const Point& centroid, const Motion& motion)
+/// A cluster's motion x' = x + t + D (x - c) as the map both sides evaluate per vertex,
+/// x' = b + A x with A = I + D and b = t - D c: 9 products and 9 sums a vertex, and few enough
+/// constants to stay in registers.
+struct VertexMap
 {
-  Point prediction;
-  const double relative[3] = {
-    previous[0] - centroid[0], previous[1] - centroid[1], previous[2] - centroid[2]
-  };
-  for (int row = 0; row < 3; ++row)
+  double Offset[3];
+  double Linear[9];
+
+  VertexMap(const Motion& motion, const Point& centroid)
   {
-    prediction[row] = static_cast<double>(previous[row]) + motion[row] +
-      motion[3 + 3 * row] * relative[0] + motion[4 + 3 * row] * relative[1] +
-      motion[5 + 3 * row] * relative[2];
+    for (int row = 0; row < 3; ++row)
+    {
+      const double* d = motion.data() + 3 + 3 * row;
+      this->Offset[row] =
+        motion[row] - d[0] * centroid[0] - d[1] * centroid[1] - d[2] * centroid[2];
+      for (int column = 0; column < 3; ++column)
+      {
+        this->Linear[3 * row + column] = d[column] + (row == column ? 1.0 : 0.0);
+      }
+    }
   }
-  return prediction;
-}
+
+  Point operator()(const float* x) const
+  {
+    Point mapped;
+    for (int row = 0; row < 3; ++row)
+    {
+      const double* a = this->Linear + 3 * row;
+      mapped[row] = this->Offset[row] + a[0] * x[0] + a[1] * x[1] + a[2] * x[2];
+    }
+    return mapped;
+  }
+};
 
 /// Steps of the 12 motion entries of a cluster: translation in world units, D per unit radius.
 Motion MotionSteps(double bound, double clusterRadius)
@@ -641,29 +668,40 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
 }
 
-/// The correction flag's neighbour context: neighbours in the same block (never another block's,
-/// which another thread may be coding) whose flag this frame has set so far. Both sides clear a
-/// block's flags before coding it, so a flag not yet coded reads as 0 on both.
-struct BlockNeighbourContext
+/// The correction flag's neighbour context: how many of a vertex's neighbours in the same block
+/// (never another block's, which another thread may be coding) this frame has coded as corrected
+/// so far, capped at 2. Counted forward from each corrected vertex, which are few, rather than
+/// gathered at every vertex coded.
+class CorrectedNeighbourCounts
 {
-  const std::uint32_t* Offsets;
-  const std::uint32_t* Neighbours;
-
-  explicit BlockNeighbourContext(const SequenceState& state)
+public:
+  /// Clears the counts of block [begin, end).
+  CorrectedNeighbourCounts(const SequenceState& state,
+    std::uint8_t* counts,
+    std::size_t begin,
+    std::size_t end)
     : Offsets(state.BlockNeighbourOffsets.data())
     , Neighbours(state.BlockNeighbours.data())
+    , Counts(counts)
   {
+    std::fill(counts + begin, counts + end, std::uint8_t{ 0 });
   }
 
-  int Of(const std::uint8_t* coded, std::uint32_t vertex) const
+  int Of(std::uint32_t vertex) const { return this->Counts[vertex]; }
+
+  void AddCorrected(std::uint32_t vertex)
   {
-    int correctedNeighbours = 0;
     for (std::uint32_t k = this->Offsets[vertex]; k < this->Offsets[vertex + 1]; ++k)
     {
-      correctedNeighbours += coded[this->Neighbours[k]];
+      std::uint8_t& count = this->Counts[this->Neighbours[k]];
+      count = static_cast<std::uint8_t>(count + (count < 2 ? 1 : 0));
     }
-    return std::min(correctedNeighbours, 2);
   }
+
+private:
+  const std::uint32_t* Offsets;
+  const std::uint32_t* Neighbours;
+  std::uint8_t* Counts;
 };
 
 /// The vertices of one group: members [First, Last) of GroupMembers.
@@ -762,6 +800,7 @@ struct FitSums
 };
 
 constexpr double Infinity = std::numeric_limits<double>::infinity();
+constexpr float FloatInfinity = std::numeric_limits<float>::infinity();
 
 /// Bounding boxes and per-cluster position sums of a reconstruction, per vertex block. A frame
 /// accumulates its own while it reconstructs (each block in vertex order) and the next frame adds
@@ -800,10 +839,10 @@ public:
   {
     for (int axis = 0; axis < 3; ++axis)
     {
-      const double value = vertex[axis];
-      this->BoxLo[axis] = std::min(this->BoxLo[axis], value);
-      this->BoxHi[axis] = std::max(this->BoxHi[axis], value);
-      groupSum[axis] += value;
+      // The box of the floats themselves: exact, and without a conversion on its dependency chain.
+      this->BoxLo[axis] = std::min(this->BoxLo[axis], vertex[axis]);
+      this->BoxHi[axis] = std::max(this->BoxHi[axis], vertex[axis]);
+      groupSum[axis] += vertex[axis];
     }
   }
 
@@ -839,8 +878,8 @@ private:
   double* Lo;
   double* Hi;
   double* Sums;
-  double BoxLo[3] = { Infinity, Infinity, Infinity };
-  double BoxHi[3] = { -Infinity, -Infinity, -Infinity };
+  float BoxLo[3] = { FloatInfinity, FloatInfinity, FloatInfinity };
+  float BoxHi[3] = { -FloatInfinity, -FloatInfinity, -FloatInfinity };
 };
 
 /// The root cube edge and cluster centroids of the reconstruction `geometry` was accumulated
@@ -940,9 +979,8 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<MotionUpdate> Updates;
   /// The new reconstruction, and the copy of it the state keeps as the next reference.
   std::vector<float> Current, Reference;
-  /// Per vertex: corrected this frame; the encoder's copy of the flags coded so far, which the
-  /// neighbour context reads as the decoder will.
-  std::vector<std::uint8_t> Corrected, Coded;
+  /// Per vertex: corrected this frame, and the neighbour context's counts.
+  std::vector<std::uint8_t> Corrected, NeighbourCounts;
   std::vector<std::uint8_t> GroupCorrected;
   std::vector<std::vector<Correction>> BlockCorrections;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
@@ -1258,22 +1296,23 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       const IntegerBitsTable& estimatedBits = work.EstimatedBits;
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
-        const std::array<Motion, 3> candidates = work.CandidateMotion[c];
-        const Point centroid = centroids[c];
+        const std::array<Motion, 3>& candidates = work.CandidateMotion[c];
+        const VertexMap kept(candidates[0], centroids[c]);
+        const VertexMap full(candidates[2], centroids[c]);
         double bits[3] = { 0.0, 0.0, 0.0 };
         const GroupRange group = GroupOf(state, b * clusters + c);
         for (const std::uint32_t* i = group.First; i != group.Last; ++i)
         {
           const float* p = previous + 3 * *i;
           const float* x = positions + 3 * *i;
-          const Point shared = PredictVertex(p, centroid, candidates[0]);
-          const Point full = PredictVertex(p, centroid, candidates[2]);
+          const Point shared = kept(p);
+          const Point fitted = full(p);
           double d[3][3];
           for (int axis = 0; axis < 3; ++axis)
           {
             d[0][axis] = shared[axis] - x[axis];
             d[1][axis] = (shared[axis] - candidates[0][axis] + candidates[1][axis]) - x[axis];
-            d[2][axis] = full[axis] - x[axis];
+            d[2][axis] = fitted[axis] - x[axis];
           }
           for (int update = 0; update < 3; ++update)
           {
@@ -1329,7 +1368,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   work.Current.resize(3 * numberOfPoints);
   work.Reference.resize(3 * numberOfPoints);
   work.Corrected.resize(numberOfPoints);
-  work.Coded.resize(numberOfPoints);
+  work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
   work.BlockBytes.resize(blocks);
   work.CorrectedPerBlock.assign(blocks, 0);
@@ -1352,8 +1391,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
         const BoundTest withinBound(bound);
         for (std::uint32_t c = 0; c < clusters; ++c)
         {
-          const Motion motion = work.ChosenMotion[c];
-          const Point centroid = centroids[c];
+          const VertexMap map(work.ChosenMotion[c], centroids[c]);
           const std::size_t correctionsBefore = corrections.size();
           Point sum{ 0.0, 0.0, 0.0 };
           const GroupRange group = GroupOf(state, b * clusters + c);
@@ -1361,10 +1399,10 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
           {
             const std::uint32_t i = *vertex;
             const float* x = positions + 3 * i;
-            const Point prediction = PredictVertex(previous + 3 * i, centroid, motion);
+            const Point prediction = map(previous + 3 * i);
             float out[3];
             Correction correction{ { 0, 0, 0 }, false };
-            CorrectedPosition(prediction, correction.Code, step, out);
+            PredictedPosition(prediction, out);
             corrected[i] = withinBound.Holds(out, x) ? 0 : 1;
             if (corrected[i])
             {
@@ -1402,11 +1440,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
 
       RangeEncoder coder = b == 0 ? std::move(motionCoder) : RangeEncoder();
       VertexModels& models = state.VertexContexts[b];
-      const BlockNeighbourContext neighbours(state);
+      CorrectedNeighbourCounts neighbours(state, work.NeighbourCounts.data(), begin, end);
       const std::uint8_t* correctedLast = state.CorrectedLastFrame.data();
       const std::uint8_t* groupCorrectedLast = state.GroupCorrectedLastFrame.data();
-      std::uint8_t* coded = work.Coded.data();
-      std::fill(coded + begin, coded + end, std::uint8_t{ 0 });
       const Correction* correction = corrections.data();
       for (std::size_t g = b * clusters; g < (b + 1) * clusters; ++g)
       {
@@ -1425,12 +1461,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
         for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
         {
           const std::uint32_t i = *vertex;
-          coder.Encode(models.Corrected[correctedLast[i]][neighbours.Of(coded, i)], corrected[i]);
-          coded[i] = corrected[i];
+          coder.Encode(models.Corrected[correctedLast[i]][neighbours.Of(i)], corrected[i]);
           if (!corrected[i])
           {
             continue;
           }
+          neighbours.AddCorrected(i);
           coder.Encode(models.Escape, correction->Escaped ? 1 : 0);
           for (int axis = 0; axis < 3; ++axis)
           {
@@ -1554,6 +1590,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   work.Current.resize(3 * numberOfPoints);
   work.Reference.resize(3 * numberOfPoints);
   work.Corrected.resize(numberOfPoints);
+  work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
   work.DecodedModels.resize(blocks);
   work.BlockCorrections.resize(blocks);
@@ -1577,7 +1614,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       RangeDecoder coder = b == 0 ? motionCoder : RangeDecoder(spans[b].Data, spans[b].Size);
       VertexModels& models = work.DecodedModels[b];
       models = state.VertexContexts[b];
-      const BlockNeighbourContext neighbours(state);
+      CorrectedNeighbourCounts neighbours(state, work.NeighbourCounts.data(), begin, end);
       const std::uint8_t* correctedLast = state.CorrectedLastFrame.data();
       const std::uint8_t* groupCorrectedLast = state.GroupCorrectedLastFrame.data();
       std::uint8_t* corrected = work.Corrected.data();
@@ -1599,11 +1636,12 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
         {
           const std::uint32_t i = *vertex;
           corrected[i] = static_cast<std::uint8_t>(
-            coder.Decode(models.Corrected[correctedLast[i]][neighbours.Of(corrected, i)]));
+            coder.Decode(models.Corrected[correctedLast[i]][neighbours.Of(i)]));
           if (!corrected[i])
           {
             continue;
           }
+          neighbours.AddCorrected(i);
           Correction correction{ { 0, 0, 0 }, coder.Decode(models.Escape) == 1 };
           for (int axis = 0; axis < 3; ++axis)
           {
@@ -1628,30 +1666,32 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       const Correction* correction = corrections.data();
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
-        const Motion motion = work.ChosenMotion[c];
-        const Point centroid = centroids[c];
+        const VertexMap map(work.ChosenMotion[c], centroids[c]);
         Point sum{ 0.0, 0.0, 0.0 };
         const GroupRange group = GroupOf(state, b * clusters + c);
         for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
         {
           const std::uint32_t i = *vertex;
           float out[3];
-          if (corrected[i] && correction->Escaped)
+          if (!corrected[i])
           {
-            for (int axis = 0; axis < 3; ++axis)
-            {
-              out[axis] = BitsFloat(static_cast<std::uint32_t>(correction->Code[axis]));
-            }
+            PredictedPosition(map(previous + 3 * i), out);
           }
           else
           {
-            static constexpr std::int64_t Uncorrected[3] = { 0, 0, 0 };
-            CorrectedPosition(PredictVertex(previous + 3 * i, centroid, motion),
-              corrected[i] ? correction->Code : Uncorrected,
-              step,
-              out);
+            if (correction->Escaped)
+            {
+              for (int axis = 0; axis < 3; ++axis)
+              {
+                out[axis] = BitsFloat(static_cast<std::uint32_t>(correction->Code[axis]));
+              }
+            }
+            else
+            {
+              CorrectedPosition(map(previous + 3 * i), correction->Code, step, out);
+            }
+            ++correction;
           }
-          correction += corrected[i];
           for (int axis = 0; axis < 3; ++axis)
           {
             current[3 * i + axis] = out[axis];
