@@ -928,6 +928,10 @@ void ForEachRange(WorkerPool& pool,
   pool.ForEach(ranges, [&](std::size_t r) { task(r * count / ranges, (r + 1) * count / ranges); });
 }
 
+/// The smallest ratio of a cluster fit's spatial Cholesky pivots (square roots of its spread along
+/// each axis, roughly) that is still solved by Cholesky.
+constexpr double CholeskyPivotRatio = 1e-4;
+
 /// Least-squares motion (x' = x + t + D (x - centroid)) from a cluster's summed normal equations.
 Motion SolveMotion(const FitSums& sums)
 {
@@ -943,8 +947,17 @@ Motion SolveMotion(const FitSums& sums)
       moment(row, column) = sums.Moment[row][column];
     }
   }
-  const Eigen::Matrix<double, 4, 3> solution =
-    normal.completeOrthogonalDecomposition().solve(moment);
+  // A Cholesky solve where the cluster spans all three axes, which is nearly always and several
+  // times cheaper; the minimum-norm solution of a complete orthogonal decomposition where it is
+  // flat or thin (the spatial pivots compared with each other, so the test does not depend on
+  // the units of the coordinates).
+  const Eigen::LLT<Eigen::Matrix4d> cholesky(normal);
+  const Eigen::Vector4d pivots = cholesky.matrixLLT().diagonal();
+  const bool wellConditioned = cholesky.info() == Eigen::Success && pivots(3) > 0.0 &&
+    pivots.head<3>().minCoeff() > CholeskyPivotRatio * pivots.head<3>().maxCoeff();
+  const Eigen::Matrix<double, 4, 3> solution = wellConditioned
+    ? Eigen::Matrix<double, 4, 3>(cholesky.solve(moment))
+    : Eigen::Matrix<double, 4, 3>(normal.completeOrthogonalDecomposition().solve(moment));
   Motion full;
   for (int row = 0; row < 3; ++row)
   {
