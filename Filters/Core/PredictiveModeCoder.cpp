@@ -293,33 +293,38 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
         buckets[fill[b]++] = static_cast<std::uint32_t>(a);
       }
     });
-  // Sort and deduplicate each bucket, compacting the lists to the front as they shrink.
+  // Deduplicate each bucket (every interior edge of a surface comes twice) by marking what it
+  // has kept, then sort what is left, compacting the lists to the front as they shrink.
   state.NeighbourOffsets.assign(numberOfPoints + 1, 0);
   std::uint32_t* neighbours = buckets.data();
+  std::vector<std::uint32_t> keptBy(numberOfPoints, std::numeric_limits<std::uint32_t>::max());
   std::uint32_t kept = 0;
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {
-    std::uint32_t* begin = neighbours + start[i];
-    std::uint32_t* end = neighbours + start[i + 1];
-    // From begin, not begin + 1: an empty bucket (a point on no edge) may sit at the end of the
+    std::uint32_t* list = neighbours + kept;
+    std::uint32_t size = 0;
+    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k)
+    {
+      const std::uint32_t value = neighbours[k];
+      if (keptBy[value] != i)
+      {
+        keptBy[value] = static_cast<std::uint32_t>(i);
+        list[size++] = value;
+      }
+    }
+    // Insertion from the first entry, not the second: an empty list may sit at the end of the
     // buffer, or the buffer be empty (null), and stepping past it is undefined.
-    for (std::uint32_t* item = begin; item < end; ++item)
+    for (std::uint32_t* item = list; item < list + size; ++item)
     {
       const std::uint32_t value = *item;
       std::uint32_t* slot = item;
-      for (; slot > begin && slot[-1] > value; --slot)
+      for (; slot > list && slot[-1] > value; --slot)
       {
         *slot = slot[-1];
       }
       *slot = value;
     }
-    for (std::uint32_t* item = begin; item < end; ++item)
-    {
-      if (item == begin || *item != item[-1])
-      {
-        neighbours[kept++] = *item;
-      }
-    }
+    kept += size;
     state.NeighbourOffsets[i + 1] = kept;
   }
   buckets.resize(kept);
@@ -373,23 +378,26 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
   std::vector<std::uint32_t> seeds;
   std::vector<std::uint32_t> hops(numberOfPoints, Unreached);
   // A breadth-first search queues each vertex at most once, so one buffer of numberOfPoints
-  // entries serves every search below without reallocating.
-  std::vector<std::uint32_t> queue;
-  queue.reserve(numberOfPoints);
+  // entries, filled by index, serves every search below.
+  std::vector<std::uint32_t> queue(numberOfPoints);
   auto relaxFrom = [&](std::uint32_t seed)
   {
-    queue.assign(1, seed);
-    hops[seed] = 0;
-    for (std::size_t next = 0; next < queue.size(); ++next)
+    std::uint32_t* const waiting = queue.data();
+    std::uint32_t* const distance = hops.data();
+    std::size_t queued = 0;
+    waiting[queued++] = seed;
+    distance[seed] = 0;
+    for (std::size_t next = 0; next < queued; ++next)
     {
-      const std::uint32_t v = queue[next];
+      const std::uint32_t v = waiting[next];
+      const std::uint32_t further = distance[v] + 1;
       auto [begin, end] = neighboursOf(v);
       for (const std::uint32_t* n = begin; n != end; ++n)
       {
-        if (hops[*n] > hops[v] + 1)
+        if (distance[*n] > further)
         {
-          hops[*n] = hops[v] + 1;
-          queue.push_back(*n);
+          distance[*n] = further;
+          waiting[queued++] = *n;
         }
       }
     }
@@ -399,21 +407,19 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
     const std::size_t share = (count * part.size() + numberOfPoints / 2) / numberOfPoints;
     for (std::size_t s = 0; s < share; ++s)
     {
-      std::uint32_t farthest = part.front();
-      std::uint32_t farthestHops = hops[farthest];
+      // The first member farthest from the seeds so far: the largest distance in a pass without
+      // branches, then the first member at it.
+      std::uint32_t farthestHops = 0;
       for (std::uint32_t v : part)
       {
-        const std::uint32_t h = hops[v];
-        if (h != 0 && (h > farthestHops || farthestHops == 0))
-        {
-          farthest = v;
-          farthestHops = h;
-        }
+        farthestHops = std::max(farthestHops, hops[v]);
       }
       if (farthestHops == 0)
       {
         break; // every vertex of the component is a seed already
       }
+      const std::uint32_t farthest = *std::find_if(
+        part.begin(), part.end(), [&](std::uint32_t v) { return hops[v] == farthestHops; });
       seeds.push_back(farthest);
       relaxFrom(farthest);
     }
@@ -427,13 +433,13 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
   }
 
   state.ClusterOfVertex.assign(numberOfPoints, Unreached);
-  queue.clear();
+  std::size_t queued = 0;
   for (std::size_t s = 0; s < seeds.size(); ++s)
   {
     state.ClusterOfVertex[seeds[s]] = static_cast<std::uint32_t>(s);
-    queue.push_back(seeds[s]);
+    queue[queued++] = seeds[s];
   }
-  for (std::size_t next = 0; next < queue.size(); ++next)
+  for (std::size_t next = 0; next < queued; ++next)
   {
     const std::uint32_t v = queue[next];
     auto [begin, end] = neighboursOf(v);
@@ -442,7 +448,7 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
       if (state.ClusterOfVertex[*n] == Unreached)
       {
         state.ClusterOfVertex[*n] = state.ClusterOfVertex[v];
-        queue.push_back(*n);
+        queue[queued++] = *n;
       }
     }
   }

@@ -70,7 +70,8 @@ public:
   /// Adaptive models of one vertex block's substream, learning over the intra period too.
   struct VertexModels
   {
-    /// Whether a group has any correction; context: it had one in the previous frame.
+    /// Whether a group has any correction; context: it had one in the previous frame x its
+    /// cluster's update in this frame (keep, translation, full).
     BitModel GroupCorrected[2][3];
     /// Context: corrected in the previous frame x neighbours in the block already coded as
     /// corrected in this frame (0, 1, 2+).
@@ -88,13 +89,13 @@ public:
     std::vector<double> ClusterRadius;
     std::vector<Motion> ClusterMotion;
     std::vector<MotionUpdate> LastUpdate;
-    /// Mesh neighbours (CSR), for the intra predictor and the correction flag's context.
+    /// Mesh neighbours (CSR), for the intra predictor and the clusters.
     std::vector<std::uint32_t> NeighbourOffsets, Neighbours;
     std::vector<std::uint8_t> CorrectedLastFrame;
     /// The frame this state belongs to: a predicted packet must be decoded against it.
     std::vector<float> LastReconstruction;
-    /// Root cube edge and cluster centroids of LastReconstruction (its positions summed per vertex
-    /// block, the blocks added in order), which the next predicted frame's bound and motion use.
+    /// Root cube edge and cluster centroids of LastReconstruction (its positions summed group by
+    /// group, the blocks added in order), which the next predicted frame's bound and motion use.
     double LastRootCubeEdge = 0.0;
     std::vector<std::array<double, 3>> LastCentroids;
     /// Group b x clusters + c holds cluster c's vertices in vertex block b, in index order (CSR).
