@@ -34,6 +34,8 @@ constexpr int MaximumScan = 64;
 /// How many of the ids before it in its cell an id is assumed to differ from (bounds the work
 /// per id on huge cells).
 constexpr int ExcludedPrevious = 8;
+/// How many bitset words a rank query near a given index scans before it takes the tree instead.
+constexpr std::uint32_t NearWords = 4;
 /// Triangle gate contexts: after no gate, after gate rank 0, 1, ..., the last for all higher.
 constexpr int GateContexts = 4;
 
@@ -173,21 +175,78 @@ void DecodeDeltaCells(RangeDecoder& coder,
 // attaches to (by recency) and code only its third id; the encoder picks the cheaper coding and
 // rotation, as costs its models predict.
 
+/// Per byte, the bits set in each byte of `word` (portably: the build targets no particular
+/// instruction set).
+std::uint64_t ByteCounts(std::uint64_t word)
+{
+  word -= (word >> 1) & 0x5555555555555555ull;
+  word = (word & 0x3333333333333333ull) + ((word >> 2) & 0x3333333333333333ull);
+  return (word + (word >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+}
+
+/// Bits set in `word`.
+int PopCount(std::uint64_t word)
+{
+  return static_cast<int>((ByteCounts(word) * 0x0101010101010101ull) >> 56);
+}
+
+/// For byte b and rank r < PopCount(b), entry 8 b + r: the position of the set bit of b with r
+/// set bits below it.
+constexpr std::array<std::uint8_t, 256 * 8> MakeByteSelect()
+{
+  std::array<std::uint8_t, 256 * 8> table{};
+  for (int byte = 0; byte < 256; ++byte)
+  {
+    for (int bit = 0, rank = 0; bit < 8; ++bit)
+    {
+      if (((byte >> bit) & 1) != 0)
+      {
+        table[8 * byte + rank++] = static_cast<std::uint8_t>(bit);
+      }
+    }
+  }
+  return table;
+}
+constexpr std::array<std::uint8_t, 256 * 8> ByteSelect = MakeByteSelect();
+
+/// The position of the set bit of `word` with `rank` set bits below it (rank < PopCount(word)).
+int SelectBit(std::uint64_t word, int rank)
+{
+  // Byte i of `sums`: the bits set in bytes 0..i; the bit is in the first byte whose sum exceeds
+  // `rank` (counted without branches: which byte it is is unpredictable).
+  const std::uint64_t sums = ByteCounts(word) * 0x0101010101010101ull;
+  int byte = 0;
+  for (int i = 0; i < 7; ++i)
+  {
+    byte += static_cast<int>((sums >> (8 * i)) & 0xFF) <= rank ? 1 : 0;
+  }
+  const int before = byte == 0 ? 0 : static_cast<int>((sums >> (8 * byte - 8)) & 0xFF);
+  return 8 * byte + ByteSelect[8 * ((word >> (8 * byte)) & 0xFF) + (rank - before)];
+}
+
 /// A set of indices 0..Size()-1 (each present or not) with rank <-> index in O(log n): the
-/// points not yet referred to, the open edges.
+/// points not yet referred to, the open edges. A bitset, and a Fenwick tree counting the present
+/// indices of its 64-bit words: a 64th of the nodes of a tree over the indices, so that lookups
+/// stay in cache.
 class CountingTree
 {
 public:
   /// `size` indices, all present or all absent.
   CountingTree(std::uint32_t size, bool present)
     : Count(present ? size : 0)
-    , Tree(std::size_t{ size } + 1, 0)
+    , Length(size)
+    , Words((std::size_t{ size } + 63) / 64, present ? ~std::uint64_t{ 0 } : 0)
+    , Tree(this->Words.size() + 1, 0)
   {
-    for (std::uint32_t i = 1; present && i <= size; ++i)
+    if (present && size % 64 != 0)
     {
-      this->Tree[i] += 1;
-      const std::uint32_t parent = i + (i & (0u - i));
-      if (parent <= size)
+      this->Words.back() = (std::uint64_t{ 1 } << (size % 64)) - 1;
+    }
+    for (std::size_t i = 1; i < this->Tree.size(); ++i)
+    {
+      this->Tree[i] += PopCount(this->Words[i - 1]);
+      const std::size_t parent = i + (i & (0 - i));
+      if (parent < this->Tree.size())
       {
         this->Tree[parent] += this->Tree[i];
       }
@@ -195,69 +254,182 @@ public:
     this->FitTopBit();
   }
 
-  std::uint32_t Size() const { return static_cast<std::uint32_t>(this->Tree.size() - 1); }
+  std::uint32_t Size() const { return this->Length; }
 
   /// Makes room for Append() up to `size` indices.
-  void Reserve(std::uint32_t size) { this->Tree.reserve(std::size_t{ size } + 1); }
+  void Reserve(std::uint32_t size)
+  {
+    this->Words.reserve((std::size_t{ size } + 63) / 64);
+    this->Tree.reserve((std::size_t{ size } + 63) / 64 + 1);
+  }
 
   /// Adds index Size(), present or not.
   void Append(bool present)
   {
-    const auto i = static_cast<std::uint32_t>(this->Tree.size());
-    // Node i sums the indices (i - lowbit(i), i]: the new one plus nodes i - 1, i - 2, i - 4, ...
-    // (amortized O(1)).
-    std::uint32_t sum = present ? 1 : 0;
-    for (std::uint32_t j = i - 1; j > i - (i & (0u - i)); j &= j - 1)
+    const std::uint32_t index = this->Length++;
+    if (index % 64 == 0)
     {
-      sum += this->Tree[j];
+      // Node i sums words (i - lowbit(i), i]: the new one (still empty) plus nodes i - 1, i - 2,
+      // i - 4, ... (amortized O(1)).
+      const auto i = static_cast<std::uint32_t>(this->Tree.size());
+      std::uint32_t sum = 0;
+      for (std::uint32_t j = i - 1; j > i - (i & (0u - i)); j &= j - 1)
+      {
+        sum += this->Tree[j];
+      }
+      this->Words.push_back(0);
+      this->Tree.push_back(sum);
+      this->FitTopBit();
     }
-    this->Tree.push_back(sum);
-    this->Count += present ? 1 : 0;
-    this->FitTopBit();
+    if (present)
+    {
+      this->Words.back() |= std::uint64_t{ 1 } << (index % 64);
+      // No node above the last word's covers it yet.
+      ++this->Tree.back();
+      ++this->Count;
+    }
+  }
+
+  bool Contains(std::uint32_t index) const
+  {
+    return ((this->Words[index / 64] >> (index % 64)) & 1) != 0;
   }
 
   /// Indices that are present (or, with `present` false, absent).
   std::uint32_t Members(bool present = true) const
   {
-    return present ? this->Count : this->Size() - this->Count;
+    return present ? this->Count : this->Length - this->Count;
   }
 
   /// Present (or absent) indices below `index`.
   std::uint32_t Below(std::int64_t index, bool present = true) const
   {
-    const auto end = static_cast<std::uint32_t>(std::clamp<std::int64_t>(index, 0, this->Size()));
+    const auto end = static_cast<std::uint32_t>(std::clamp<std::int64_t>(index, 0, this->Length));
+    const std::uint32_t word = end / 64;
     std::uint32_t count = 0;
-    for (std::uint32_t i = end; i > 0; i &= i - 1)
+    for (std::uint32_t i = word; i > 0; i &= i - 1)
     {
       count += this->Tree[i];
     }
+    if (end % 64 != 0)
+    {
+      count += PopCount(this->Words[word] & ((std::uint64_t{ 1 } << (end % 64)) - 1));
+    }
     return present ? count : end - count;
+  }
+
+  /// Present (or absent) indices in [begin, end) (begin, end <= Size()).
+  std::uint32_t Between(std::uint32_t begin, std::uint32_t end, bool present = true) const
+  {
+    if (begin >= end)
+    {
+      return 0;
+    }
+    const std::uint32_t first = begin / 64;
+    const std::uint32_t last = (end - 1) / 64;
+    if (last - first >= NearWords)
+    {
+      return this->Below(end, present) - this->Below(begin, present);
+    }
+    std::uint32_t count = 0;
+    for (std::uint32_t word = first; word <= last; ++word)
+    {
+      std::uint64_t bits = this->WordBits(word, present);
+      bits &= word == first ? ~std::uint64_t{ 0 } << (begin % 64) : ~std::uint64_t{ 0 };
+      bits &= word == last ? ~std::uint64_t{ 0 } >> (63 - (end - 1) % 64) : ~std::uint64_t{ 0 };
+      count += PopCount(bits);
+    }
+    return count;
+  }
+
+  /// The present (or absent) index at or above `begin` with `rank` such indices from `begin` up
+  /// to it, -1 if none.
+  std::int64_t SelectFrom(std::uint32_t begin, std::uint64_t rank, bool present = true) const
+  {
+    const auto words = static_cast<std::uint32_t>(this->Words.size());
+    if (rank >= this->Members(present) || begin >= this->Length)
+    {
+      return -1;
+    }
+    std::uint32_t word = begin / 64;
+    std::uint64_t bits = this->WordBits(word, present) & (~std::uint64_t{ 0 } << (begin % 64));
+    for (std::uint32_t scanned = 0; scanned < NearWords; ++scanned)
+    {
+      const auto count = static_cast<std::uint32_t>(PopCount(bits));
+      if (rank < count)
+      {
+        return 64 * std::int64_t{ word } + SelectBit(bits, static_cast<int>(rank));
+      }
+      rank -= count;
+      if (++word == words)
+      {
+        return -1;
+      }
+      bits = this->WordBits(word, present);
+    }
+    const std::uint64_t total = this->Below(std::int64_t{ 64 } * word, present) + rank;
+    return total < this->Members(present) ? this->Select(static_cast<std::uint32_t>(total), present)
+                                          : -1;
+  }
+
+  /// The present (or absent) index below `end` with `rank` such indices between it and `end`,
+  /// -1 if none.
+  std::int64_t SelectBelow(std::uint32_t end, std::uint64_t rank, bool present = true) const
+  {
+    end = std::min(end, this->Length);
+    if (rank >= this->Members(present) || end == 0)
+    {
+      return -1;
+    }
+    std::uint32_t word = (end - 1) / 64;
+    std::uint64_t bits =
+      this->WordBits(word, present) & (~std::uint64_t{ 0 } >> (63 - (end - 1) % 64));
+    for (std::uint32_t scanned = 0; scanned < NearWords; ++scanned)
+    {
+      const auto count = static_cast<std::uint32_t>(PopCount(bits));
+      if (rank < count)
+      {
+        return 64 * std::int64_t{ word } + SelectBit(bits, static_cast<int>(count - 1 - rank));
+      }
+      rank -= count;
+      if (word-- == 0)
+      {
+        return -1;
+      }
+      bits = this->WordBits(word, present);
+    }
+    const std::uint32_t below = this->Below(std::int64_t{ 64 } * (word + 1), present);
+    return rank < below ? this->Select(static_cast<std::uint32_t>(below - 1 - rank), present) : -1;
   }
 
   /// The present (or absent) index with `rank` such indices below it (rank < Members(present)).
   std::uint32_t Select(std::uint32_t rank, bool present = true) const
   {
-    const std::uint32_t size = this->Size();
-    std::uint32_t position = 0;
+    const auto words = static_cast<std::uint32_t>(this->Words.size());
+    std::uint32_t word = 0;
     for (std::uint32_t bit = this->TopBit; bit != 0; bit >>= 1)
     {
-      const std::uint32_t next = position + bit;
-      if (next <= size)
+      const std::uint32_t next = word + bit;
+      if (next <= words)
       {
-        const std::uint32_t count = present ? this->Tree[next] : bit - this->Tree[next];
+        // Counting absent indices takes those past Size() in the last word for absent ones; a
+        // rank below Members(false) is reached before them.
+        const std::uint32_t count = present ? this->Tree[next] : 64 * bit - this->Tree[next];
         // Selects rather than branches: which way the descent turns is unpredictable.
         const bool below = count <= rank;
-        position = below ? next : position;
+        word = below ? next : word;
         rank -= below ? count : 0;
       }
     }
-    return position;
+    const std::uint64_t bits = present ? this->Words[word] : ~this->Words[word];
+    return 64 * word + static_cast<std::uint32_t>(SelectBit(bits, static_cast<int>(rank)));
   }
 
   /// Makes a present `index` absent.
   void Remove(std::uint32_t index)
   {
-    for (std::uint32_t i = index + 1; i < this->Tree.size(); i += i & (0u - i))
+    this->Words[index / 64] &= ~(std::uint64_t{ 1 } << (index % 64));
+    for (std::uint32_t i = index / 64 + 1; i < this->Tree.size(); i += i & (0u - i))
     {
       this->Tree[i] -= 1;
     }
@@ -268,17 +440,32 @@ public:
   std::uint32_t Count;
 
 private:
+  std::uint32_t Length;
+  std::vector<std::uint64_t> Words;
+  /// Node i (from 1) counts the present indices of words (i - lowbit(i), i].
   std::vector<std::uint32_t> Tree;
-  /// The largest power of two not above Size() (0 if empty): where Select's descent starts.
+  /// The largest power of two not above the number of words (0 if none): where Select's descent
+  /// starts.
   std::uint32_t TopBit = 0;
+
+  /// The present (or absent) indices of a word, as bits.
+  std::uint64_t WordBits(std::uint32_t word, bool present) const
+  {
+    if (present)
+    {
+      return this->Words[word];
+    }
+    const std::uint32_t valid = std::min<std::uint32_t>(this->Length - 64 * word, 64);
+    return ~this->Words[word] & (~std::uint64_t{ 0 } >> (64 - valid));
+  }
 
   void FitTopBit()
   {
-    const std::uint32_t size = this->Size();
-    if (size > 0)
+    const auto words = static_cast<std::uint32_t>(this->Words.size());
+    if (words > 0)
     {
       this->TopBit = std::max<std::uint32_t>(this->TopBit, 1);
-      while (this->TopBit <= size / 2)
+      while (this->TopBit <= words / 2)
       {
         this->TopBit <<= 1;
       }
@@ -297,10 +484,10 @@ std::int64_t RankOffset(const CountingTree& unseen,
   const bool present = !seen;
   if (id > reference)
   {
-    return static_cast<std::int64_t>(unseen.Below(id, present)) -
-      unseen.Below(reference + 1, present) + 1;
+    return std::int64_t{ unseen.Between(static_cast<std::uint32_t>(reference + 1), id, present) } +
+      1;
   }
-  return static_cast<std::int64_t>(unseen.Below(id, present)) - unseen.Below(reference, present);
+  return -std::int64_t{ unseen.Between(id, static_cast<std::uint32_t>(reference), present) };
 }
 
 /// The inverse of RankOffset; -1 if no such point has that offset.
@@ -314,13 +501,15 @@ std::int64_t PointAtRankOffset(const CountingTree& unseen,
     return reference;
   }
   const bool present = !seen;
-  const std::int64_t rank = offset > 0 ? unseen.Below(reference + 1, present) + offset - 1
-                                       : unseen.Below(reference, present) + offset;
-  if (rank < 0 || rank >= unseen.Members(present))
+  if (offset > 0)
   {
-    return -1;
+    return unseen.SelectFrom(
+      static_cast<std::uint32_t>(reference + 1), static_cast<std::uint64_t>(offset) - 1, present);
   }
-  return unseen.Select(static_cast<std::uint32_t>(rank), present);
+  return reference <= 0
+    ? -1
+    : unseen.SelectBelow(
+        static_cast<std::uint32_t>(reference), static_cast<std::uint64_t>(-(offset + 1)), present);
 }
 
 /// The directed edges of the cells coded so far, as most-recent-first lists per point.
@@ -336,11 +525,13 @@ public:
     , OpenEdges(numberOfPoints, 0)
     , OpenTree(0, false)
   {
-    this->OutLinks.reserve(numberOfIds);
-    this->InLinks.reserve(numberOfIds);
-    this->Apexes.reserve(numberOfIds);
-    this->IsOpen.reserve(numberOfIds);
+    this->Edges.reserve(numberOfIds);
     this->OpenTree.Reserve(numberOfIds);
+    // As many chunks as the edges can fill: within a small multiple of the per-point tables.
+    const std::uint32_t chunks =
+      std::min(numberOfPoints + numberOfIds / Chunk::Capacity, numberOfIds);
+    this->OutChunks.reserve(chunks);
+    this->InChunks.reserve(chunks);
   }
 
   /// Whether an edge at `point` has been traversed one way only (the point is on the border of
@@ -350,16 +541,20 @@ public:
   /// The index of edge from -> to, or -1.
   std::int32_t FindEdge(std::uint32_t from, std::uint32_t to) const
   {
-    int scanned = 0;
-    for (std::int32_t e = this->OutHead[from]; e >= 0 && scanned < MaximumScan;
-         e = this->OutLinks[e].Next, ++scanned)
+    std::int32_t found = -1;
+    // Points new to a cell have no edges yet.
+    if (this->InHead[to] < 0)
     {
-      if (this->OutLinks[e].End == to)
-      {
-        return e;
-      }
+      return found;
     }
-    return -1;
+    Walk(this->OutChunks,
+      this->OutHead[from],
+      [to, &found](const Chunk& chunk, int i)
+      {
+        found = chunk.End[i] == to ? chunk.Edge[i] : -1;
+        return found >= 0;
+      });
+    return found;
   }
 
   bool HasEdge(std::uint32_t from, std::uint32_t to) const { return this->FindEdge(from, to) >= 0; }
@@ -375,17 +570,17 @@ public:
     const std::int32_t change = reverse >= 0 ? -1 : 1;
     this->OpenEdges[from] += change;
     this->OpenEdges[to] += change;
-    const auto index = static_cast<std::int32_t>(this->OutLinks.size());
-    this->OutLinks.emplace_back(to, this->OutHead[from]);
-    this->InLinks.emplace_back(from, this->InHead[to]);
-    this->Apexes.push_back(static_cast<std::int32_t>(apex));
-    this->IsOpen.push_back(reverse < 0);
-    this->OutHead[from] = index;
-    this->InHead[to] = index;
+    const auto index = static_cast<std::int32_t>(this->Edges.size());
+    this->Edges.emplace_back(from, to, static_cast<std::int32_t>(apex));
+    Chunk& out = this->Push(this->OutChunks, this->OutHead[from]);
+    out.End[out.Fill] = to;
+    out.Edge[out.Fill++] = index;
+    Chunk& in = this->Push(this->InChunks, this->InHead[to]);
+    in.End[in.Fill] = from;
+    in.Edge[in.Fill++] = index;
     this->OpenTree.Append(reverse < 0);
-    if (reverse >= 0 && this->IsOpen[reverse])
+    if (reverse >= 0 && this->OpenTree.Contains(static_cast<std::uint32_t>(reverse)))
     {
-      this->IsOpen[reverse] = 0;
       this->OpenTree.Remove(static_cast<std::uint32_t>(reverse));
     }
   }
@@ -399,69 +594,135 @@ public:
   std::int64_t OpenEdgeRank(std::uint32_t from, std::uint32_t to) const
   {
     const std::int32_t e = this->FindEdge(from, to);
-    if (e < 0 || !this->IsOpen[e])
+    if (e < 0 || !this->OpenTree.Contains(static_cast<std::uint32_t>(e)))
     {
       return -1;
     }
-    return std::int64_t{ this->OpenTree.Count } - 1 - this->OpenTree.Below(e);
+    return this->OpenTree.Between(static_cast<std::uint32_t>(e) + 1, this->OpenTree.Size());
   }
 
   /// The open edge of recency `rank` (< OpenEdgeCount()): its ends and apex.
   std::array<std::int64_t, 3> OpenEdgeAt(std::uint32_t rank) const
   {
-    const std::uint32_t e = this->OpenTree.Select(this->OpenTree.Count - 1 - rank);
-    return { this->InLinks[e].End, this->OutLinks[e].End, this->Apexes[e] };
+    const Edge& edge = this->Edges[this->OpenTree.SelectBelow(this->OpenTree.Size(), rank)];
+    return { edge.From, edge.To, edge.Apex };
   }
 
   /// The apex of edge from -> to, -1 if none or no such edge.
   std::int64_t ApexOf(std::uint32_t from, std::uint32_t to) const
   {
     const std::int32_t e = this->FindEdge(from, to);
-    return e < 0 ? -1 : this->Apexes[e];
+    return e < 0 ? -1 : this->Edges[e].Apex;
   }
+
+  /// Whether a list may have grown past MaximumScan entries (else every walk sees a whole list).
+  bool IsWide() const { return this->Wide; }
 
   /// Calls visit(point) for up to MaximumScan edge ends out of (outgoing) or into `point`, until
   /// it returns true; returns whether it did.
   template<typename Visit>
   bool AnyNeighbour(std::uint32_t point, bool outgoing, Visit&& visit) const
   {
-    const std::vector<Link>& links = outgoing ? this->OutLinks : this->InLinks;
-    int scanned = 0;
-    for (std::int32_t e = outgoing ? this->OutHead[point] : this->InHead[point];
-         e >= 0 && scanned < MaximumScan;
-         e = links[e].Next, ++scanned)
+    return this->AnyEdge(
+      point, outgoing, [&visit](std::uint32_t end, std::int32_t) { return visit(end); });
+  }
+
+  /// AnyNeighbour() with visit(point, edge index).
+  template<typename Visit>
+  bool AnyEdge(std::uint32_t point, bool outgoing, Visit&& visit) const
+  {
+    return Walk(outgoing ? this->OutChunks : this->InChunks,
+      outgoing ? this->OutHead[point] : this->InHead[point],
+      [&visit](const Chunk& chunk, int i) { return visit(chunk.End[i], chunk.Edge[i]); });
+  }
+
+  /// Whether edge `index` is open; while the adjacency is not wide, whether its reverse is absent.
+  bool IsOpen(std::int32_t index) const
+  {
+    return this->OpenTree.Contains(static_cast<std::uint32_t>(index));
+  }
+
+private:
+  struct Edge
+  {
+    // For emplace_back: a braced temporary, stored field by field and copied as wider words,
+    // stalls store forwarding.
+    Edge(std::uint32_t from, std::uint32_t to, std::int32_t apex)
+      : From(from)
+      , To(to)
+      , Apex(apex)
     {
-      if (visit(links[e].End))
+    }
+    std::uint32_t From;
+    std::uint32_t To;
+    /// -1: none.
+    std::int32_t Apex;
+  };
+  /// A point's edges one way, in cache-line chunks (a list walk reads a line or two, where links
+  /// scattered over the edges would miss on each): the far ends and the edges' indices, oldest
+  /// first, and the next older chunk (-1: none).
+  struct alignas(64) Chunk
+  {
+    static constexpr int Capacity = 7;
+    std::uint32_t End[Capacity];
+    std::int32_t Next;
+    std::int32_t Edge[Capacity];
+    std::int32_t Fill;
+  };
+
+  /// Calls visit(chunk, i) for up to MaximumScan entries of the list from chunk `head`, newest
+  /// first, until it returns true; returns whether it did.
+  template<typename Visit>
+  static bool Walk(const std::vector<Chunk>& chunks, std::int32_t head, Visit&& visit)
+  {
+    int remaining = MaximumScan;
+    for (std::int32_t c = head; c >= 0 && remaining > 0; c = chunks[c].Next)
+    {
+      const Chunk& chunk = chunks[c];
+      const int last = std::max(chunk.Fill - remaining, 0);
+      remaining -= chunk.Fill - last;
+      for (int i = chunk.Fill - 1; i >= last; --i)
       {
-        return true;
+        if (visit(chunk, i))
+        {
+          return true;
+        }
       }
     }
     return false;
   }
 
-private:
-  /// An edge as one of its ends lists it: the other end, and the next edge (older, -1: none)
-  /// that end lists the same way.
-  struct Link
+  /// The chunk of the list headed by `head` with room for one more entry.
+  Chunk& Push(std::vector<Chunk>& chunks, std::int32_t& head)
   {
-    // For emplace_back: a braced temporary, stored as two 4-byte fields and copied as one 8-byte
-    // word, stalls store forwarding.
-    Link(std::uint32_t end, std::int32_t next)
-      : End(end)
-      , Next(next)
+    if (head < 0 || chunks[head].Fill == Chunk::Capacity)
     {
+      // The new chunk may take the list past MaximumScan entries.
+      int entries = Chunk::Capacity;
+      for (std::int32_t c = head; c >= 0 && !this->Wide && entries <= MaximumScan;
+           c = chunks[c].Next)
+      {
+        entries += chunks[c].Fill;
+      }
+      this->Wide = this->Wide || entries > MaximumScan;
+      Chunk& chunk = chunks.emplace_back();
+      chunk.Next = head;
+      chunk.Fill = 0;
+      head = static_cast<std::int32_t>(chunks.size() - 1);
+      return chunk;
     }
-    std::uint32_t End;
-    std::int32_t Next;
-  };
+    return chunks[head];
+  }
+
+  /// Per point: the newest chunk of the edges out of it and into it (-1: none), how many of its
+  /// edges are open.
   std::vector<std::int32_t> OutHead, InHead, OpenEdges;
-  /// Per edge (by index, in the order added; kept apart so that list walks read only links):
-  /// how its start and its end list it, its apex (-1: none), whether it is open.
-  std::vector<Link> OutLinks, InLinks;
-  std::vector<std::int32_t> Apexes;
-  std::vector<std::uint8_t> IsOpen;
+  std::vector<Chunk> OutChunks, InChunks;
+  /// By index, in the order added.
+  std::vector<Edge> Edges;
   /// Which edges are open.
   CountingTree OpenTree;
+  bool Wide = false;
 };
 
 /// Models of ids coded one by one.
@@ -500,17 +761,6 @@ struct AdjacencyModels
   int LastRotation = 0;
 };
 
-/// How much of a candidate list to build.
-struct ListingGoal
-{
-  /// Just enough to tell whether a shared-edge candidate leads it.
-  bool SharedEdgeOnly = false;
-  /// Up to this point (then last in the list, or not listed).
-  std::int64_t Sought = -1;
-  /// Up to this many candidates (lists never exceed MaximumCandidates).
-  std::size_t Count = MaximumCandidates;
-};
-
 /// Everything both sides learn from the cells coded so far.
 class AdjacencyState
 {
@@ -519,128 +769,105 @@ public:
     : Unseen(numberOfPoints, true)
     , Seen(numberOfPoints, 0)
     , Edges(numberOfPoints, numberOfIds)
-    , Stamp(numberOfPoints, 0)
-    , OutOfPrevious(numberOfPoints, 0)
-    , OutOfFirst(numberOfPoints, 0)
+    , Stamps(numberOfPoints)
     , CacheSlot(numberOfPoints, -1)
   {
     this->Candidates.reserve(MaximumCandidates);
   }
 
-  /// Lists in Candidates, in order, the candidates for the id at `position` of a cell of `size`
-  /// ids whose first `position` ids are `cell`, and returns whether a shared-edge candidate leads
-  /// the list. Only as much of the list is built as `goal` needs.
-  bool ListCandidates(int kind,
+  /// Starts listing in Candidates, in order, the candidates for the id at `position` of a cell of
+  /// `size` ids whose first `position` ids are `cell`: lists those at the far end of a shared
+  /// edge (up to `count` of them, or up to `sought` if it is one) and returns whether there are
+  /// any.
+  bool ListSharedEdgeCandidates(int kind,
     const std::int64_t* cell,
     std::int64_t position,
     std::int64_t size,
-    std::int64_t pattern,
-    const ListingGoal& goal)
+    std::int64_t sought,
+    std::size_t count)
   {
     this->Candidates.clear();
     // The encoder also lists candidates to price alternatives, so the two sides count
     // generations differently: on wrap-around no stale stamp may survive.
     if (++this->Generation == 0)
     {
-      for (std::vector<std::uint32_t>* stamps :
-        { &this->Stamp, &this->OutOfPrevious, &this->OutOfFirst })
-      {
-        std::fill(stamps->begin(), stamps->end(), 0);
-      }
+      std::fill(this->Stamps.begin(), this->Stamps.end(), PointStamps{});
       this->Generation = 1;
     }
     for (std::int64_t k = std::max<std::int64_t>(position - ExcludedPrevious, 0); k < position; ++k)
     {
-      this->Stamp[cell[k]] = this->Generation;
+      this->Stamps[cell[k]].Listed = this->Generation;
     }
-    if (position > 0)
+    this->SharedEdgesListed = position == 0;
+    if (position == 0)
     {
-      this->Stamp[cell[0]] = this->Generation;
+      return false;
     }
-    auto isListed = [this](std::uint32_t point) { return this->Stamp[point] == this->Generation; };
-    // Lists `point` if new to the list; true when listing should stop.
-    auto add = [this, &isListed, &goal](std::uint32_t point)
+    this->Stamps[cell[0]].Listed = this->Generation;
+    // Stamps the ends of the edges out of `point` (the open ones only, with `openOnly`).
+    auto stamp = [this](std::uint32_t point, bool openOnly, std::uint32_t PointStamps::*stamp)
     {
-      if (isListed(point))
-      {
-        return false;
-      }
-      this->Stamp[point] = this->Generation;
-      this->Candidates.push_back(point);
-      return this->Candidates.size() == MaximumCandidates ||
-        this->Candidates.size() >= goal.Count || point == goal.Sought;
+      this->Edges.AnyEdge(point,
+        true,
+        [this, openOnly, stamp](std::uint32_t w, std::int32_t e)
+        {
+          if (!openOnly || this->Edges.IsOpen(e))
+          {
+            this->Stamps[w].*stamp = this->Generation;
+          }
+          return false;
+        });
     };
-    bool sharedEdge = false;
+    const bool wide = this->Edges.IsWide();
+    if (wide)
+    {
+      stamp(static_cast<std::uint32_t>(cell[position - 1]), false, &PointStamps::OutOfPrevious);
+    }
+    if (IsClosing(kind, position, size))
+    {
+      stamp(static_cast<std::uint32_t>(cell[0]), !wide, &PointStamps::OutOfFirst);
+    }
+    this->SharedEdgesListed = !this->ListSharedEdges(kind, cell, position, size, sought, count);
+    return !this->Candidates.empty();
+  }
+
+  /// Lists on after ListSharedEdgeCandidates() (same cell, position and size), which did not list
+  /// `sought` (-1: none), until `count` (at most MaximumCandidates) candidates or `sought` are
+  /// listed.
+  void ListMoreCandidates(int kind,
+    const std::int64_t* cell,
+    std::int64_t position,
+    std::int64_t size,
+    std::int64_t pattern,
+    std::int64_t sought,
+    std::size_t count)
+  {
+    if (this->Candidates.size() >= count ||
+      (!this->SharedEdgesListed &&
+        this->ListSharedEdges(kind, cell, position, size, sought, count)))
+    {
+      return;
+    }
+    auto add = [this, sought, count](std::uint32_t point)
+    { return this->Add(point, count, sought); };
     if (position > 0)
     {
       const auto previous = static_cast<std::uint32_t>(cell[position - 1]);
       const auto first = static_cast<std::uint32_t>(cell[0]);
-      const bool closing = kind == PolysKind && position == size - 1 && position >= 2;
-      // A consistently oriented surface traverses a shared edge once each way, so the open
-      // edges w -> previous (and first -> w, for the id that closes a polygon) name the likely
-      // next ids; both at once is a gap being filled. Listing that stops in this step has just
-      // listed a point, so the flag is set. HasEdge(previous, w) is whether w is stamped in
-      // OutOfPrevious (AnyNeighbour scans as far as FindEdge), HasEdge(first, w) likewise.
-      const std::uint32_t generation = this->Generation;
-      auto stampOutOf = [this, generation](std::uint32_t point, std::vector<std::uint32_t>& stamps)
-      {
-        this->Edges.AnyNeighbour(point,
-          true,
-          [generation, &stamps](std::uint32_t w)
-          {
-            stamps[w] = generation;
-            return false;
-          });
-      };
-      stampOutOf(previous, this->OutOfPrevious);
-      if (closing)
-      {
-        stampOutOf(first, this->OutOfFirst);
-      }
-      auto opensInto = [this, generation](std::uint32_t w)
-      { return this->OutOfPrevious[w] != generation; };
-      auto opensOutOfFirst = [this, first](std::uint32_t w)
-      { return !this->Edges.HasEdge(w, first); };
-      if (closing &&
-        this->Edges.AnyNeighbour(previous,
-          false,
-          [&](std::uint32_t w)
-          {
-            return !isListed(w) && opensInto(w) && this->OutOfFirst[w] == generation &&
-              opensOutOfFirst(w) && add(w);
-          }))
-      {
-        return true;
-      }
-      if (this->Edges.AnyNeighbour(previous,
-            false,
-            [&](std::uint32_t w) { return !isListed(w) && opensInto(w) && add(w); }))
-      {
-        return true;
-      }
-      if (closing &&
-        this->Edges.AnyNeighbour(first,
-          true,
-          [&](std::uint32_t w) { return !isListed(w) && opensOutOfFirst(w) && add(w); }))
-      {
-        return true;
-      }
-      sharedEdge = !this->Candidates.empty();
-      if (goal.SharedEdgeOnly ||
-        (pattern >= 0 && static_cast<std::size_t>(pattern) < this->Seen.size() &&
-          this->Seen[pattern] && add(static_cast<std::uint32_t>(pattern))) ||
+      if ((pattern >= 0 && static_cast<std::size_t>(pattern) < this->Seen.size() &&
+            this->Seen[pattern] && add(static_cast<std::uint32_t>(pattern))) ||
         this->Edges.AnyNeighbour(previous, true, add) ||
         this->Edges.AnyNeighbour(previous, false, add) ||
         (position >= 2 &&
           (this->Edges.AnyNeighbour(first, true, add) ||
             this->Edges.AnyNeighbour(first, false, add))))
       {
-        return sharedEdge;
+        return;
       }
     }
-    if (goal.SharedEdgeOnly || (goal.Sought >= 0 && this->CacheSlot[goal.Sought] < 0))
+    if (sought >= 0 && this->CacheSlot[sought] < 0)
     {
-      return sharedEdge;
+      return;
     }
     for (int border = 1; border >= 0; --border)
     {
@@ -649,11 +876,39 @@ public:
         const std::uint32_t point = this->CachedPoint[slot];
         if (this->Edges.IsOnBorder(point) == (border == 1) && add(point))
         {
-          return sharedEdge;
+          return;
         }
       }
     }
-    return sharedEdge;
+  }
+
+  /// The rank of `point` among the candidates for the id that starts a cell (the recent points,
+  /// those on the border first), -1 if it is not one.
+  std::int64_t StartRank(std::uint32_t point) const
+  {
+    if (this->CacheSlot[point] < 0)
+    {
+      return -1;
+    }
+    const bool onBorder = this->Edges.IsOnBorder(point);
+    std::int64_t borderAbove = 0;
+    std::int64_t sameAbove = 0;
+    int slot = this->Newest;
+    for (; this->CachedPoint[slot] != point; slot = this->Older[slot])
+    {
+      const bool border = this->Edges.IsOnBorder(this->CachedPoint[slot]);
+      borderAbove += border ? 1 : 0;
+      sameAbove += border == onBorder ? 1 : 0;
+    }
+    if (onBorder)
+    {
+      return sameAbove;
+    }
+    for (; slot >= 0; slot = this->Older[slot])
+    {
+      borderAbove += this->Edges.IsOnBorder(this->CachedPoint[slot]) ? 1 : 0;
+    }
+    return borderAbove + sameAbove;
   }
 
   void MarkSeen(std::uint32_t point)
@@ -702,12 +957,23 @@ public:
   Adjacency Edges;
 
 private:
-  std::vector<std::uint32_t> Stamp;
+  /// Per point, generations of candidate lists (kept together: a candidate's tests read one
+  /// cache line).
+  struct PointStamps
+  {
+    /// The list lists the point, or excludes it.
+    std::uint32_t Listed = 0;
+    /// ListSharedEdgeCandidates found the point at the end of an edge out of the previous id of
+    /// the cell (only while the adjacency is wide), of an open edge out of the first id (of any,
+    /// while wide): one walk of that id's list answers what would otherwise take a walk per
+    /// neighbour tested.
+    std::uint32_t OutOfPrevious = 0;
+    std::uint32_t OutOfFirst = 0;
+  };
+  std::vector<PointStamps> Stamps;
   std::uint32_t Generation = 0;
-  /// Per point, the generation in which ListCandidates found it at the end of an edge out of the
-  /// previous id (or the first id) of the cell: one walk of that point's list answers what would
-  /// otherwise take a walk per neighbour tested.
-  std::vector<std::uint32_t> OutOfPrevious, OutOfFirst;
+  /// Whether the list holds all its shared-edge candidates.
+  bool SharedEdgesListed = true;
   /// The recent-point cache, most recently touched first: a list threaded through slots, so that
   /// touching a point (three times per triangle, mostly points deep in the cache) moves no data.
   std::uint32_t CachedPoint[CacheSize] = {};
@@ -720,6 +986,78 @@ private:
   /// is skipped).
   std::vector<std::int8_t> CacheSlot;
   static_assert(CacheSize <= 127, "cache slots are stored as std::int8_t");
+
+  /// Whether the id at `position` of a polygon of `size` ids closes it.
+  static bool IsClosing(int kind, std::int64_t position, std::int64_t size)
+  {
+    return kind == PolysKind && position == size - 1 && position >= 2;
+  }
+
+  /// Lists the shared-edge candidates (skipping those listed: listing that stopped resumes) until
+  /// `count` are listed or `sought` is; returns whether it stopped so.
+  bool ListSharedEdges(int kind,
+    const std::int64_t* cell,
+    std::int64_t position,
+    std::int64_t size,
+    std::int64_t sought,
+    std::size_t count)
+  {
+    const auto previous = static_cast<std::uint32_t>(cell[position - 1]);
+    const auto first = static_cast<std::uint32_t>(cell[0]);
+    const bool closing = IsClosing(kind, position, size);
+    const std::uint32_t generation = this->Generation;
+    // While no walk stops short of a list's end, an edge is open exactly when its reverse is
+    // absent; else HasEdge(previous, w) is whether w is stamped OutOfPrevious (AnyNeighbour scans
+    // as far as FindEdge), HasEdge(first, w) likewise.
+    const bool wide = this->Edges.IsWide();
+    auto add = [this, sought, count](std::uint32_t point)
+    { return this->Add(point, count, sought); };
+    // Edge e is w -> previous.
+    auto opensInto = [this, generation, wide](std::uint32_t w, std::int32_t e)
+    { return wide ? this->Stamps[w].OutOfPrevious != generation : this->Edges.IsOpen(e); };
+    // Edge e is first -> w.
+    auto opensOutOfFirst = [this, first, wide](std::uint32_t w, std::int32_t e)
+    { return wide ? !this->Edges.HasEdge(w, first) : this->Edges.IsOpen(e); };
+    // Whether edge first -> w is open (OutOfFirst stamps the open ones only unless wide).
+    auto openOutOfFirst = [this, first, generation, wide](std::uint32_t w) {
+      return this->Stamps[w].OutOfFirst == generation && (!wide || !this->Edges.HasEdge(w, first));
+    };
+    // A consistently oriented surface traverses a shared edge once each way, so the open edges
+    // w -> previous (and first -> w, for the id that closes a polygon) name the likely next ids;
+    // both at once is a gap being filled.
+    return (closing &&
+             this->Edges.AnyEdge(previous,
+               false,
+               [&](std::uint32_t w, std::int32_t e)
+               { return !this->IsListed(w) && opensInto(w, e) && openOutOfFirst(w) && add(w); })) ||
+      this->Edges.AnyEdge(previous,
+        false,
+        [&](std::uint32_t w, std::int32_t e)
+        { return !this->IsListed(w) && opensInto(w, e) && add(w); }) ||
+      (closing &&
+        this->Edges.AnyEdge(first,
+          true,
+          [&](std::uint32_t w, std::int32_t e)
+          { return !this->IsListed(w) && opensOutOfFirst(w, e) && add(w); }));
+  }
+
+  bool IsListed(std::uint32_t point) const
+  {
+    return this->Stamps[point].Listed == this->Generation;
+  }
+
+  /// Lists `point` if new to the list; returns whether listing should stop (it holds `count`
+  /// candidates, or `point` is `sought`).
+  bool Add(std::uint32_t point, std::size_t count, std::int64_t sought)
+  {
+    if (this->IsListed(point))
+    {
+      return false;
+    }
+    this->Stamps[point].Listed = this->Generation;
+    this->Candidates.push_back(point);
+    return this->Candidates.size() >= count || point == sought;
+  }
 
   /// Moves `point` to the front of the recent-point cache.
   void Touch(std::uint32_t point)
@@ -832,18 +1170,30 @@ std::int64_t Reference(const AdjacencyState& state,
 /// meshes repeat across an edge, so cell[0] + cell[1] - apex predicts the id opposite it.
 std::pair<std::int64_t, int> NewIdReference(const IdModels& models,
   const AdjacencyState& state,
-  int kind,
   const std::int64_t* cell,
   std::int64_t position,
-  std::int64_t size)
+  std::int64_t apex)
 {
-  const std::int64_t apex = ApexAt(state, kind, cell, position, size);
   if (apex >= 0 && models.ParallelogramLead > 0)
   {
     return { ParallelogramPoint(state, cell, apex), 2 };
   }
   return { Reference(state, cell, position, true), position > 0 };
 }
+
+/// The symbols that code an id (the models' contexts aside).
+struct IdCoding
+{
+  int Context = 0;
+  bool SharedEdge = false;
+  bool IsNew = false;
+  bool IsCandidate = false;
+  /// For a new id: the apex NewIdReference() was given, the NewOffset model it chose.
+  std::int64_t Apex = -1;
+  int NewModel = 0;
+  /// The new id's offset, the candidate's rank or the escaped id's offset.
+  std::int64_t Value = 0;
+};
 
 /// For an id after the first of its cell, the point that repeats the last step coded with
 /// `models` at this position; else -1.
@@ -852,24 +1202,26 @@ std::int64_t PatternPoint(const IdModels& models, const std::int64_t* cell, std:
   return position > 0 ? cell[position - 1] + models.LastStep[PositionContext(position) - 1] : -1;
 }
 
-/// Updates what the coding learns from `id`, coded at `position` of `cell`.
+/// Updates what the coding learns from `id`, coded as `coding` at `position` of `cell`.
 void AcceptId(IdModels& models,
   AdjacencyState& state,
-  int kind,
   const std::int64_t* cell,
   std::int64_t position,
-  std::int64_t size,
+  const IdCoding& coding,
   std::int64_t id)
 {
-  // Only new ids need the apex (a list walk).
-  const std::int64_t apex = state.Seen[id] ? -1 : ApexAt(state, kind, cell, position, size);
-  if (apex >= 0)
+  if (coding.IsNew && coding.Apex >= 0)
   {
+    // The offset from the reference the coding chose is the one coded.
     const auto point = static_cast<std::uint32_t>(id);
-    const std::int64_t offsets[2] = {
-      RankOffset(state.Unseen, false, Reference(state, cell, position, true), point),
-      RankOffset(state.Unseen, false, ParallelogramPoint(state, cell, apex), point),
-    };
+    const bool fromParallelogram = coding.NewModel == 2;
+    std::int64_t offsets[2];
+    offsets[fromParallelogram] = coding.Value;
+    offsets[!fromParallelogram] = RankOffset(state.Unseen,
+      false,
+      fromParallelogram ? Reference(state, cell, position, true)
+                        : ParallelogramPoint(state, cell, coding.Apex),
+      point);
     // An adaptive model codes a repeated offset almost for free, so a reference is judged by how
     // far each offset is from its last one; a decaying sum, so the choice follows the mesh part
     // being coded.
@@ -945,9 +1297,22 @@ struct CostMeter
   std::uint64_t Cost = 0;
   const std::array<std::uint32_t, (1u << ProbabilityBits) + 1>& Costs = SymbolCosts();
 
-  void Bit(const BitModel& model, int bit)
+  std::uint64_t BitCost(const BitModel& model, int bit) const
   {
-    this->Cost += this->Costs[bit ? (1u << ProbabilityBits) - model.P0 : model.P0];
+    return this->Costs[bit ? (1u << ProbabilityBits) - model.P0 : model.P0];
+  }
+
+  void Bit(const BitModel& model, int bit) { this->Cost += this->BitCost(model, bit); }
+
+  /// A lower bound on what coding `cell[position]` adds (its first flag, in either context).
+  std::uint64_t LeastIdCost(const IdModels& models,
+    const AdjacencyState& state,
+    const std::int64_t* cell,
+    std::int64_t position) const
+  {
+    const int isNew = state.Seen[cell[position]] ? 0 : 1;
+    const BitModel* flags = models.IsNew[PositionContext(position)];
+    return std::min(this->BitCost(flags[0], isNew), this->BitCost(flags[1], isNew));
   }
 
   void Unsigned(const AdaptiveGolombModel& model, std::uint64_t value)
@@ -990,10 +1355,8 @@ struct CostMeter
   }
 };
 
-/// Codes `cell[position]` given the ids before it (the id's point is not marked seen).
-template<typename Sink>
-void CodeId(Sink& sink,
-  IdModels& models,
+/// How `cell[position]` is coded now, given the ids before it (the id's point not marked seen).
+IdCoding AnalyzeId(const IdModels& models,
   AdjacencyState& state,
   int kind,
   const std::int64_t* cell,
@@ -1001,34 +1364,62 @@ void CodeId(Sink& sink,
   std::int64_t size)
 {
   const auto id = static_cast<std::uint32_t>(cell[position]);
-  const int context = PositionContext(position);
-  const bool isNew = !state.Seen[id];
-  // Only seen points are listed, so a new id needs just the shared-edge flag.
-  ListingGoal goal;
-  goal.SharedEdgeOnly = isNew;
-  goal.Sought = id;
-  const bool sharedEdge =
-    state.ListCandidates(kind, cell, position, size, PatternPoint(models, cell, position), goal);
-  sink.Bit(models.IsNew[context][sharedEdge], isNew);
-  if (isNew)
+  IdCoding coding;
+  coding.Context = PositionContext(position);
+  coding.IsNew = !state.Seen[id];
+  if (position == 0 && !coding.IsNew)
   {
-    const auto reference = NewIdReference(models, state, kind, cell, position, size);
-    sink.Signed(
-      models.NewOffset[reference.second], RankOffset(state.Unseen, false, reference.first, id));
+    // Ranked without building the list (the encoder prices each triangle's starts).
+    const std::int64_t rank = state.StartRank(id);
+    coding.IsCandidate = rank >= 0;
+    coding.Value = coding.IsCandidate
+      ? rank
+      : RankOffset(state.Unseen, true, Reference(state, cell, position, false), id);
+    return coding;
+  }
+  // Only seen points are listed, so a new id needs just the shared-edge flag.
+  coding.SharedEdge = state.ListSharedEdgeCandidates(
+    kind, cell, position, size, id, coding.IsNew ? 1 : MaximumCandidates);
+  if (coding.IsNew)
+  {
+    coding.Apex = ApexAt(state, kind, cell, position, size);
+    const auto reference = NewIdReference(models, state, cell, position, coding.Apex);
+    coding.NewModel = reference.second;
+    coding.Value = RankOffset(state.Unseen, false, reference.first, id);
+    return coding;
+  }
+  const auto& candidates = state.Candidates;
+  if (candidates.empty() || candidates.back() != id)
+  {
+    state.ListMoreCandidates(
+      kind, cell, position, size, PatternPoint(models, cell, position), id, MaximumCandidates);
+  }
+  coding.IsCandidate = !candidates.empty() && candidates.back() == id;
+  coding.Value = coding.IsCandidate
+    ? static_cast<std::int64_t>(candidates.size()) - 1
+    : RankOffset(state.Unseen, true, Reference(state, cell, position, false), id);
+  return coding;
+}
+
+template<typename Sink>
+void EmitId(Sink& sink, IdModels& models, const IdCoding& coding)
+{
+  const int context = coding.Context;
+  sink.Bit(models.IsNew[context][coding.SharedEdge], coding.IsNew);
+  if (coding.IsNew)
+  {
+    sink.Signed(models.NewOffset[coding.NewModel], coding.Value);
   }
   else
   {
-    const auto& candidates = state.Candidates;
-    const bool isCandidate = !candidates.empty() && candidates.back() == id;
-    sink.Bit(models.IsCandidate[context][sharedEdge], isCandidate);
-    if (isCandidate)
+    sink.Bit(models.IsCandidate[context][coding.SharedEdge], coding.IsCandidate);
+    if (coding.IsCandidate)
     {
-      sink.Unsigned(models.Rank[context][sharedEdge], candidates.size() - 1);
+      sink.Unsigned(models.Rank[context][coding.SharedEdge], coding.Value);
     }
     else
     {
-      sink.Signed(models.Escape[context],
-        RankOffset(state.Unseen, true, Reference(state, cell, position, false), id));
+      sink.Signed(models.Escape[context], coding.Value);
     }
   }
 }
@@ -1041,9 +1432,10 @@ void EncodeId(RangeEncoder& coder,
   std::int64_t position,
   std::int64_t size)
 {
+  const IdCoding coding = AnalyzeId(models, state, kind, cell, position, size);
   StreamSink sink{ coder };
-  CodeId(sink, models, state, kind, cell, position, size);
-  AcceptId(models, state, kind, cell, position, size, cell[position]);
+  EmitId(sink, models, coding);
+  AcceptId(models, state, cell, position, coding, cell[position]);
 }
 
 /// A triangle's ids from `start` on: (c[start], c[start + 1], c[start + 2]) (mod 3).
@@ -1078,18 +1470,21 @@ std::int64_t DecodeId(RangeDecoder& coder,
   std::uint64_t numberOfPoints,
   std::uint64_t c)
 {
-  const int context = PositionContext(position);
-  const std::int64_t pattern = PatternPoint(models, cell, position);
-  ListingGoal goal;
-  goal.SharedEdgeOnly = true;
-  goal.Count = 1;
-  const bool sharedEdge = state.ListCandidates(kind, cell, position, size, pattern, goal);
+  IdCoding coding;
+  coding.Context = PositionContext(position);
+  const int context = coding.Context;
+  // Just the flag, unless a candidate is named.
+  coding.SharedEdge = state.ListSharedEdgeCandidates(kind, cell, position, size, -1, 1);
+  const bool sharedEdge = coding.SharedEdge;
+  coding.IsNew = coder.Decode(models.IsNew[context][sharedEdge]);
   std::int64_t id = -1;
-  if (coder.Decode(models.IsNew[context][sharedEdge]))
+  if (coding.IsNew)
   {
-    const auto reference = NewIdReference(models, state, kind, cell, position, size);
-    id = PointAtRankOffset(
-      state.Unseen, false, reference.first, models.NewOffset[reference.second].Decode(coder));
+    coding.Apex = ApexAt(state, kind, cell, position, size);
+    const auto reference = NewIdReference(models, state, cell, position, coding.Apex);
+    coding.NewModel = reference.second;
+    coding.Value = models.NewOffset[reference.second].Decode(coder);
+    id = PointAtRankOffset(state.Unseen, false, reference.first, coding.Value);
     if (id >= 0 && static_cast<std::uint64_t>(id) < numberOfPoints && state.Seen[id])
     {
       throw CodecError(std::string("topology stream is corrupt: ") + KindNames[kind] + " cell " +
@@ -1103,12 +1498,15 @@ std::int64_t DecodeId(RangeDecoder& coder,
     {
       const std::uint64_t i = models.Rank[context][sharedEdge].Decode(coder);
       const auto& candidates = state.Candidates;
-      // Listing for the flag stopped early; list on up to candidate i.
       if (i >= candidates.size())
       {
-        goal.SharedEdgeOnly = false;
-        goal.Count = static_cast<std::size_t>(std::min<std::uint64_t>(i + 1, MaximumCandidates));
-        state.ListCandidates(kind, cell, position, size, pattern, goal);
+        state.ListMoreCandidates(kind,
+          cell,
+          position,
+          size,
+          PatternPoint(models, cell, position),
+          -1,
+          static_cast<std::size_t>(std::min<std::uint64_t>(i + 1, MaximumCandidates)));
       }
       if (i >= candidates.size())
       {
@@ -1133,7 +1531,7 @@ std::int64_t DecodeId(RangeDecoder& coder,
     }
   }
   RequirePoint(id, numberOfPoints, kind, c);
-  AcceptId(models, state, kind, cell, position, size, id);
+  AcceptId(models, state, cell, position, coding, id);
   return id;
 }
 
@@ -1144,6 +1542,8 @@ struct TriangleCoding
 {
   std::int64_t GateRank = -1;
   int Rotation = 0;
+  /// How the ids (the third alone, with a gate) were priced, with the state before the triangle.
+  std::array<IdCoding, 3> Ids;
 };
 
 /// The gate model context after a triangle with gate rank `rank` (-1: none).
@@ -1171,29 +1571,41 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
       meter.Unsigned(models.Gate[gateContext], static_cast<std::uint64_t>(rank) + 1);
       CodeRotation(meter, models.Rotation[models.LastRotation], r);
       const auto rotated = Rotated(cell, r);
-      CodeId(meter, models.ThirdId, state, PolysKind, rotated.data(), 2, 3);
+      if (meter.Cost + meter.LeastIdCost(models.ThirdId, state, rotated.data(), 2) >= cheapestCost)
+      {
+        continue;
+      }
+      const IdCoding third = AnalyzeId(models.ThirdId, state, PolysKind, rotated.data(), 2, 3);
+      EmitId(meter, models.ThirdId, third);
       if (meter.Cost < cheapestCost)
       {
-        cheapest = { rank, r };
+        cheapest = { rank, r, { IdCoding{}, IdCoding{}, third } };
         cheapestCost = meter.Cost;
       }
     }
   }
-  // Costs only grow symbol by symbol, so a start is given up once it costs as much as the
-  // cheapest coding so far (the gates, priced first, are cheap to price and often cheap).
+  // Costs only grow symbol by symbol, so a coding is given up once it costs (or its next id is
+  // bound to make it cost) as much as the cheapest so far (the gates, priced first, are cheap to
+  // price and often cheap).
   for (int r = 0; r < 3; ++r)
   {
     CostMeter meter;
     meter.Unsigned(models.Gate[gateContext], 0);
     CodeRotation(meter, models.StartRotation[models.LastRotation], r);
     const auto rotated = Rotated(cell, r);
-    for (int k = 0; k < 3 && meter.Cost < cheapestCost; ++k)
+    // The later ids are priced with the state before the first: an estimate.
+    std::array<IdCoding, 3> ids;
+    int k = 0;
+    for (; k < 3 &&
+         meter.Cost + meter.LeastIdCost(models.Ids, state, rotated.data(), k) < cheapestCost;
+         ++k)
     {
-      CodeId(meter, models.Ids, state, PolysKind, rotated.data(), k, 3);
+      ids[k] = AnalyzeId(models.Ids, state, PolysKind, rotated.data(), k, 3);
+      EmitId(meter, models.Ids, ids[k]);
     }
-    if (meter.Cost < cheapestCost)
+    if (k == 3 && meter.Cost < cheapestCost)
     {
-      cheapest = { -1, r };
+      cheapest = { -1, r, ids };
       cheapestCost = meter.Cost;
     }
   }
@@ -1229,14 +1641,26 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
       if (coding.GateRank >= 0)
       {
         CodeRotation(sink, models.Rotation[rotationContext], coding.Rotation);
-        EncodeId(coder, models.ThirdId, state, kind, rotated.data(), 2, 3);
+        // Neither the state nor the id's models changed since the pricing.
+        EmitId(sink, models.ThirdId, coding.Ids[2]);
+        AcceptId(models.ThirdId, state, rotated.data(), 2, coding.Ids[2], rotated[2]);
       }
       else
       {
         CodeRotation(sink, models.StartRotation[rotationContext], coding.Rotation);
+        // An id is coded as priced unless accepting the ids before it changed what its coding
+        // depends on: the second id's ranks are counted away from the first, which they never
+        // span; the third's may span either, so it is priced anew if one of them was new.
+        const bool priced[3] = { true,
+          rotated[1] != rotated[0],
+          rotated[2] != rotated[0] && rotated[2] != rotated[1] && state.Seen[rotated[0]] &&
+            state.Seen[rotated[1]] };
         for (int k = 0; k < 3; ++k)
         {
-          EncodeId(coder, models.Ids, state, kind, rotated.data(), k, 3);
+          const IdCoding id =
+            priced[k] ? coding.Ids[k] : AnalyzeId(models.Ids, state, kind, rotated.data(), k, 3);
+          EmitId(sink, models.Ids, id);
+          AcceptId(models.Ids, state, rotated.data(), k, id, rotated[k]);
         }
       }
     }
@@ -1262,6 +1686,9 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
   const std::uint64_t numberOfCells = DecodeCellCount(coder, models.CellCount, totalIds, kind);
   cells.Offsets.assign(1, 0);
   cells.Connectivity.clear();
+  // Room for as many triangles (a vertex each for verts), within the ids left.
+  cells.Offsets.reserve(numberOfCells + 1);
+  cells.Connectivity.reserve(std::min(numberOfCells * (kind == VertsKind ? 1 : 3), totalIds));
   std::int64_t previousSize = 3;
   int gateContext = 1;
   for (std::uint64_t c = 0; c < numberOfCells; ++c)
