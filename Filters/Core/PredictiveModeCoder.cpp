@@ -1306,49 +1306,80 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     });
 
   // Estimated correction bits of every candidate, per block and cluster. Keep and translation
-  // share D, so their predictions differ by a translation only.
+  // share D, so their predictions differ by a translation only. A cluster that keeps its motion
+  // without a single correction needs no other estimate: keep then costs the fewest motion bits
+  // and no correction bits, so nothing else can win. Clusters go to the threads (not blocks), so
+  // that this test sees the whole cluster.
   work.BlockBits.resize(3 * blocks * clusters);
   const double squaredBound = bound * bound;
-  work.Pool.ForEach(blocks,
-    [&](std::size_t b)
+  ForEachRange(work.Pool,
+    clusters,
+    [&](std::size_t firstCluster, std::size_t lastCluster)
     {
       const IntegerBitsTable& estimatedBits = work.EstimatedBits;
-      for (std::uint32_t c = 0; c < clusters; ++c)
+      for (std::size_t c = firstCluster; c < lastCluster; ++c)
       {
         const std::array<Motion, 3>& candidates = work.CandidateMotion[c];
         const VertexMap kept(candidates[0], centroids[c]);
-        const VertexMap full(candidates[2], centroids[c]);
-        double bits[3] = { 0.0, 0.0, 0.0 };
-        const GroupRange group = GroupOf(state, b * clusters + c);
-        for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+        bool keptHolds = true;
+        for (std::size_t b = 0; b < blocks && keptHolds; ++b)
         {
-          const float* p = previous + 3 * *i;
-          const float* x = positions + 3 * *i;
-          const Point shared = kept(p);
-          const Point fitted = full(p);
-          double d[3][3];
-          for (int axis = 0; axis < 3; ++axis)
+          const GroupRange group = GroupOf(state, b * clusters + c);
+          for (const std::uint32_t* i = group.First; i != group.Last && keptHolds; ++i)
           {
-            d[0][axis] = shared[axis] - x[axis];
-            d[1][axis] = (shared[axis] - candidates[0][axis] + candidates[1][axis]) - x[axis];
-            d[2][axis] = fitted[axis] - x[axis];
-          }
-          for (int update = 0; update < 3; ++update)
-          {
-            const double* e = d[update];
-            if (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] > squaredBound)
+            const Point shared = kept(previous + 3 * *i);
+            const float* x = positions + 3 * *i;
+            double squared = 0.0;
+            for (int axis = 0; axis < 3; ++axis)
             {
-              double residual = EstimatedCorrectionFlagBits;
-              for (int axis = 0; axis < 3; ++axis)
-              {
-                residual +=
-                  step > 0.0 ? estimatedBits.OfRounded(std::fabs(e[axis]) * inverseStep) : 32.0;
-              }
-              bits[update] += residual;
+              squared += (shared[axis] - x[axis]) * (shared[axis] - x[axis]);
             }
+            keptHolds = !(squared > squaredBound);
           }
         }
-        std::copy(bits, bits + 3, work.BlockBits.data() + 3 * (clusters * b + c));
+        if (keptHolds)
+        {
+          for (std::size_t b = 0; b < blocks; ++b)
+          {
+            std::fill_n(work.BlockBits.data() + 3 * (clusters * b + c), 3, 0.0);
+          }
+          continue;
+        }
+        const VertexMap full(candidates[2], centroids[c]);
+        for (std::size_t b = 0; b < blocks; ++b)
+        {
+          double bits[3] = { 0.0, 0.0, 0.0 };
+          const GroupRange group = GroupOf(state, b * clusters + c);
+          for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+          {
+            const float* p = previous + 3 * *i;
+            const float* x = positions + 3 * *i;
+            const Point shared = kept(p);
+            const Point fitted = full(p);
+            double d[3][3];
+            for (int axis = 0; axis < 3; ++axis)
+            {
+              d[0][axis] = shared[axis] - x[axis];
+              d[1][axis] = (shared[axis] - candidates[0][axis] + candidates[1][axis]) - x[axis];
+              d[2][axis] = fitted[axis] - x[axis];
+            }
+            for (int update = 0; update < 3; ++update)
+            {
+              const double* e = d[update];
+              if (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] > squaredBound)
+              {
+                double residual = EstimatedCorrectionFlagBits;
+                for (int axis = 0; axis < 3; ++axis)
+                {
+                  residual +=
+                    step > 0.0 ? estimatedBits.OfRounded(std::fabs(e[axis]) * inverseStep) : 32.0;
+                }
+                bits[update] += residual;
+              }
+            }
+          }
+          std::copy(bits, bits + 3, work.BlockBits.data() + 3 * (clusters * b + c));
+        }
       }
     });
 
