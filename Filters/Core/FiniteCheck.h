@@ -4,9 +4,13 @@
 #ifndef AffineOctreeFiniteCheck_h
 #define AffineOctreeFiniteCheck_h
 
+#include "AffineOctreeCodec.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <string>
+#include <vector>
 
 namespace aoc
 {
@@ -33,6 +37,18 @@ inline std::size_t FirstNonFinite(const float* values, std::size_t count)
     ++i;
   }
   return i;
+}
+
+/// Throws CodecError naming the first vertex of a decoded frame with a non-finite coordinate;
+/// `what` names the payload ("paper", "predictive intra", ...).
+inline void RequireFiniteDecoded(const std::vector<float>& positions, const std::string& what)
+{
+  if (!AllFinite(positions.data(), positions.size()))
+  {
+    throw CodecError(what + " payload decodes vertex " +
+      std::to_string(FirstNonFinite(positions.data(), positions.size()) / 3) +
+      " to a non-finite coordinate (corrupt data)");
+  }
 }
 
 } // namespace aoc

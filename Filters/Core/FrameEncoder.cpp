@@ -18,7 +18,6 @@ struct FrameEncoder::Internals
   Topology CurrentTopology;
   std::vector<float> Reconstruction;
   std::vector<float> Error;
-  std::vector<double> SquaredError;
   bool HasReference = false;
 };
 
@@ -84,30 +83,22 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
   }
   state.HasReference = true;
 
-  // The per-vertex square roots in a loop of their own, without the running maximum, which
-  // compilers then vectorize; the square root is monotonic, so the largest error is the root of
-  // the largest square.
   const std::size_t numberOfPoints = topology.NumberOfPoints;
-  state.SquaredError.resize(numberOfPoints);
   state.Error.resize(numberOfPoints);
-  const float* reconstruction = state.Reconstruction.data();
-  double maximumSquared = 0.0;
+  double maximum = 0.0;
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {
     double squared = 0.0;
     for (int axis = 0; axis < 3; ++axis)
     {
-      const double d = static_cast<double>(reconstruction[3 * i + axis]) - positions[3 * i + axis];
+      const double d =
+        static_cast<double>(state.Reconstruction[3 * i + axis]) - positions[3 * i + axis];
       squared += d * d;
     }
-    state.SquaredError[i] = squared;
-    maximumSquared = std::max(maximumSquared, squared);
+    const double distance = std::sqrt(squared);
+    state.Error[i] = static_cast<float>(distance);
+    maximum = std::max(maximum, distance);
   }
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
-  {
-    state.Error[i] = static_cast<float>(std::sqrt(state.SquaredError[i]));
-  }
-  const double maximum = std::sqrt(maximumSquared);
   frame.MaxError =
     frame.RootCubeEdge > 0.0 ? maximum / frame.RootCubeEdge : (maximum > 0.0 ? INFINITY : 0.0);
   frame.Bytes = packet.size();

@@ -30,6 +30,8 @@ public:
     const Topology& topology,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics) = 0;
+  /// Decoders (intra and predicted) throw CodecError on a payload they cannot decode whole or that
+  /// decodes to a non-finite coordinate, and leave `reconstruction` as it was when they throw.
   virtual void DecodeIntra(ByteSpan payload,
     const Topology& topology,
     std::vector<float>& reconstruction) = 0;
@@ -38,8 +40,6 @@ public:
   virtual std::vector<std::uint8_t> EncodePredicted(const float* positions,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics) = 0;
-  /// Decoders throw CodecError on a payload they cannot decode whole or that decodes to a
-  /// non-finite coordinate, and leave `reconstruction` as it was when they throw.
   virtual void DecodePredicted(ByteSpan payload, std::vector<float>& reconstruction) = 0;
   /// What the last successful decode found in its payload: Matrices and DirectVertices, counted
   /// as the encoder counts them for FrameStatistics.

@@ -406,12 +406,7 @@ void PaperModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& recon
 
 void PaperModeCoder::Commit(std::vector<float>& reconstruction)
 {
-  if (!AllFinite(this->Decoding.data(), this->Decoding.size()))
-  {
-    throw CodecError("paper payload decodes vertex " +
-      std::to_string(FirstNonFinite(this->Decoding.data(), this->Decoding.size()) / 3) +
-      " to a non-finite coordinate (corrupt data)");
-  }
+  RequireFiniteDecoded(this->Decoding, "paper");
   reconstruction.swap(this->Decoding);
 }
 

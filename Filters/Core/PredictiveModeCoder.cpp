@@ -595,16 +595,6 @@ void RequireIntactStream(const RangeDecoder& decoder, const char* what)
   }
 }
 
-void RequireFinite(const std::vector<float>& positions, const char* what)
-{
-  if (!AllFinite(positions.data(), positions.size()))
-  {
-    throw CodecError(std::string("predictive ") + what + " payload decodes vertex " +
-      std::to_string(FirstNonFinite(positions.data(), positions.size()) / 3) +
-      " to a non-finite coordinate (corrupt data)");
-  }
-}
-
 } // namespace
 
 namespace
@@ -809,7 +799,7 @@ constexpr double Infinity = std::numeric_limits<double>::infinity();
 constexpr float FloatInfinity = std::numeric_limits<float>::infinity();
 
 /// Bounding boxes and per-cluster position sums of a reconstruction, per vertex block. A frame
-/// accumulates its own while it reconstructs (each block in vertex order) and the next frame adds
+/// accumulates its own while it reconstructs (each block group by group) and the next frame adds
 /// the blocks in order, so the result does not depend on how threads share the blocks.
 struct BlockGeometry
 {
@@ -1186,7 +1176,7 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
     }
   }
   RequireIntactStream(coder, "intra");
-  RequireFinite(decoded, "intra");
+  RequireFiniteDecoded(decoded, "predictive intra");
 
   BuildClusters(decoded.data(), ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
@@ -1770,7 +1760,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     }
     if (work.BlockNonFinite[b])
     {
-      RequireFinite(work.Current, "predicted");
+      RequireFiniteDecoded(work.Current, "predictive predicted");
     }
   }
 
