@@ -2,13 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace aoctree
 {
@@ -33,28 +29,6 @@ void Warn(const std::string& message)
   std::fprintf(stderr, "aoctree: warning: %s\n", message.c_str());
 }
 
-std::string TemporaryPathFor(const std::string& path, bool directory)
-{
-  std::string name = path + ".part-XXXXXX";
-  if (directory)
-  {
-    if (!mkdtemp(&name[0]))
-    {
-      throw std::runtime_error(
-        path + ": cannot create a temporary folder beside it: " + std::strerror(errno));
-    }
-    return name;
-  }
-  const int descriptor = mkstemp(&name[0]);
-  if (descriptor < 0)
-  {
-    throw std::runtime_error(
-      path + ": cannot create a temporary file beside it: " + std::strerror(errno));
-  }
-  close(descriptor);
-  return name;
-}
-
 std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input)
 {
   if (ExtensionOf(input) == ".npz")
@@ -64,16 +38,18 @@ std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input)
   return OpenVtkSource(input);
 }
 
-std::unique_ptr<FrameSink> CreateFrameSink(const std::string& output, std::size_t numberOfFrames)
+std::unique_ptr<FrameSink> CreateFrameSink(const std::string& output,
+  std::size_t numberOfFrames,
+  const SinkOptions& options)
 {
   const std::string extension = ExtensionOf(output);
   if (extension == ".npz")
   {
-    return CreateNpzSink(output, numberOfFrames);
+    return CreateNpzSink(output, numberOfFrames, options);
   }
   if (extension == ".pvd")
   {
-    return CreatePvdSink(output, numberOfFrames);
+    return CreatePvdSink(output, numberOfFrames, options);
   }
   throw std::runtime_error(
     output + ": unsupported output extension '" + extension + "' (use .pvd or .npz)");

@@ -38,8 +38,8 @@ public:
 /// INPUT cannot be read.
 std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input);
 
-/// Writes a sequence to a temporary name and moves it onto the target only in Commit(); a sink
-/// destroyed without Commit() removes everything it wrote.
+/// Writes a sequence to temporaries (OutputFiles.h) and moves them onto the target only in
+/// Commit(); a sink destroyed without Commit() removes everything it wrote.
 class FrameSink
 {
 public:
@@ -50,10 +50,20 @@ public:
   virtual void Commit() = 0;
 };
 
-/// OUTPUT ending in .npz (positions [F,V,3] and faces [T,3], or VTK-style cell arrays when the
-/// cells are not all triangles, plus times [F]) or .pvd (a sibling folder of .vtp files).
-/// `numberOfFrames` is the number of frames that will be written.
-std::unique_ptr<FrameSink> CreateFrameSink(const std::string& output, std::size_t numberOfFrames);
+struct SinkOptions
+{
+  /// Threads writing .vtp files, 0 = all hardware threads (CodecParameters::Threads' meaning).
+  int Threads = 0;
+  /// Deflated .npz members (numpy.savez_compressed) instead of stored ones (numpy.savez).
+  bool Compress = false;
+};
+
+/// OUTPUT ending in .npz (positions [F,V,3], faces [T,3] (empty [0,3] when the mesh has no
+/// triangles), VTK-style arrays for the other cells, times [F]) or .pvd (a sibling folder of .vtp
+/// files). `numberOfFrames` is the number of frames that will be written.
+std::unique_ptr<FrameSink> CreateFrameSink(const std::string& output,
+  std::size_t numberOfFrames,
+  const SinkOptions& options);
 
 /// The paths that writing OUTPUT creates or replaces (the .pvd's folder too).
 std::vector<std::string> OutputPaths(const std::string& output);
@@ -64,14 +74,15 @@ std::string ExtensionOf(const std::string& path);
 /// Prints "aoctree: warning: <message>" on stderr.
 void Warn(const std::string& message);
 
-/// A name beside `path` for a temporary file or folder: "<path>.part-XXXXXX" made unique.
-std::string TemporaryPathFor(const std::string& path, bool directory);
-
 // The formats behind the two factories.
 std::unique_ptr<FrameSource> OpenNpzSource(const std::string& path);
 std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input);
-std::unique_ptr<FrameSink> CreateNpzSink(const std::string& path, std::size_t numberOfFrames);
-std::unique_ptr<FrameSink> CreatePvdSink(const std::string& path, std::size_t numberOfFrames);
+std::unique_ptr<FrameSink> CreateNpzSink(const std::string& path,
+  std::size_t numberOfFrames,
+  const SinkOptions& options);
+std::unique_ptr<FrameSink> CreatePvdSink(const std::string& path,
+  std::size_t numberOfFrames,
+  const SinkOptions& options);
 
 } // namespace aoctree
 

@@ -1,32 +1,23 @@
-// Streaming access to NumPy .npz archives (zip files of .npy arrays), so that a sequence of any
-// length is read or written one frame at a time.
+// Streaming access to NumPy .npz archives (zip files of .npy arrays) through libarchive, so that
+// a sequence of any length is read or written one frame at a time. libarchive reads stored and
+// deflated members, ZIP64 and data descriptors, and checks every member's CRC; it writes ZIP64
+// records exactly when the archive needs them.
 #ifndef NpzArchive_h
 #define NpzArchive_h
 
+#include "NpyArray.h"
+
 #include <cstdint>
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
+struct archive;
+
 namespace aoctree
 {
 
-/// The header of one .npy array: element type (NumPy descr, e.g. "<f4") and C-order shape.
-struct NpyHeader
-{
-  std::string Descr;
-  std::vector<std::uint64_t> Shape;
-  std::uint64_t ElementCount() const;
-  std::size_t ElementSize() const;
-};
-
-/// Parses the NumPy header text "{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3), }".
-/// Throws std::runtime_error (prefixed by `where`) for anything else, including Fortran order.
-NpyHeader ParseNpyHeaderText(const std::string& text, const std::string& where);
-
-/// Reads the members of a .npz sequentially. Members may be stored or deflated; ZIP64 sizes are
-/// understood. Only one member is open at a time and memory use is one inflate buffer.
+/// Reads the arrays of a .npz one at a time. Memory use is libarchive's read and inflate buffers.
 class NpzReader
 {
 public:
@@ -39,37 +30,43 @@ public:
   std::vector<std::string> ArrayNames() const;
   bool HasArray(const std::string& name) const;
 
-  /// Positions the reader at the start of the named array's data and returns its header.
+  /// Positions the reader at the start of the named array's data (again, if it was open before)
+  /// and returns its header.
   NpyHeader OpenArray(const std::string& name);
   /// Reads exactly `size` bytes of the open array's data; throws if the member ends early or is
-  /// corrupt (CRC checked when the member has been read to its end).
+  /// corrupt. The member's CRC is checked when the last byte has been read.
   void Read(void* buffer, std::size_t size);
 
-  /// Reads a whole (small) array converted to the requested element type; accepts the integer
-  /// and float types that convert without surprise.
+  /// Reads a whole (small) array converted to the requested element type, in C order.
   std::vector<std::int64_t> ReadIntegerArray(const std::string& name, NpyHeader* header = nullptr);
   std::vector<double> ReadFloatArray(const std::string& name, NpyHeader* header = nullptr);
 
   const std::string& Path() const { return this->FilePath; }
 
 private:
-  struct Member;
-  struct Stream;
+  struct ArchiveCloser
+  {
+    void operator()(archive* handle) const;
+  };
   std::string FilePath;
-  std::FILE* File = nullptr;
-  std::vector<Member> Members;
-  std::unique_ptr<Stream> Current;
-  const Member& Find(const std::string& name) const;
+  std::vector<std::string> Members;
+  std::unique_ptr<archive, ArchiveCloser> Current;
+  std::string CurrentMember;
+  std::uint64_t Remaining = 0;
+
+  std::unique_ptr<archive, ArchiveCloser> OpenHandle() const;
+  void ReadMember(void* buffer, std::size_t size, const char* what);
+  template<typename Target>
+  std::vector<Target> ReadArray(const std::string& name, NpyHeader* header);
 };
 
-/// Writes a .npz of stored (uncompressed) members, streaming each array's data. Sizes are known
-/// from the header; the CRC is patched in when the member is closed. Archives beyond 4 GiB (which
-/// need ZIP64) are refused up front.
+/// Writes a .npz to an open file descriptor, streaming each array's data; members are stored
+/// (numpy.savez) or deflated (numpy.savez_compressed).
 class NpzWriter
 {
 public:
-  /// Writes to `path` directly; the caller handles temporary names and renaming.
-  explicit NpzWriter(const std::string& path);
+  /// `path` names the file in messages; the caller owns `descriptor` and its name.
+  NpzWriter(int descriptor, const std::string& path, bool compress);
   ~NpzWriter();
   NpzWriter(const NpzWriter&) = delete;
   NpzWriter& operator=(const NpzWriter&) = delete;
@@ -79,31 +76,17 @@ public:
   void EndArray();
   /// Convenience for small arrays written in one go.
   void WriteArray(const std::string& name, const NpyHeader& header, const void* data);
-  /// Writes the central directory and closes the file; throws on any I/O failure.
+  /// Writes the central directory; throws on any I/O failure with its reason.
   void Close();
 
 private:
-  struct Entry
-  {
-    std::string Name;
-    std::uint32_t Crc = 0;
-    std::uint32_t Size = 0;
-    std::uint32_t HeaderOffset = 0;
-  };
   std::string FilePath;
-  std::FILE* File = nullptr;
-  std::vector<Entry> Entries;
-  bool InArray = false;
-  std::uint64_t Position = 0;
+  archive* Handle = nullptr;
+  std::string CurrentMember;
   std::uint64_t Remaining = 0;
-  void Put(const void* data, std::size_t size);
+  bool InArray = false;
+  [[noreturn]] void Fail(const std::string& what) const;
 };
-
-/// The NumPy descr of the native types the tool writes.
-constexpr const char* NpyFloat32 = "<f4";
-constexpr const char* NpyFloat64 = "<f8";
-constexpr const char* NpyInt32 = "<i4";
-constexpr const char* NpyInt64 = "<i8";
 
 } // namespace aoctree
 

@@ -1,10 +1,16 @@
-// The .npz layout of the shared data: positions float32 [F,V,3] and faces int32 [T,3]. Meshes
-// whose cells are not all triangles use VTK-style <kind>_offsets/<kind>_connectivity int64 arrays.
+// The .npz layout of the shared data: positions float32 [F,V,3] and faces int32 [T,3]. Cells
+// other than triangles use VTK-style <kind>_offsets/<kind>_connectivity int64 arrays; 'faces' is
+// always there, empty [0,3] when no polygon is a triangle.
+//
+// Input arrays may have any byte order, integer or float type and C or Fortran order. Positions
+// in C order are read one frame at a time; in Fortran order a frame is spread over the whole
+// array, so frames are gathered in blocks of up to FortranBlockBytes, one pass per block.
 #include "MeshSequence.h"
 #include "NpzArchive.h"
+#include "OutputFiles.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <climits>
 #include <filesystem>
 #include <stdexcept>
 
@@ -15,6 +21,9 @@ namespace
 const char* const PositionsArray = "positions";
 const char* const FacesArray = "faces";
 const char* const TimesArray = "times";
+constexpr std::uint64_t FortranBlockBytes = std::uint64_t(256) << 20;
+constexpr std::size_t FortranChunkElements = std::size_t(1) << 18;
+constexpr std::size_t ListedNamesLimit = 10;
 
 struct CellKind
 {
@@ -35,14 +44,8 @@ std::string ConnectivityName(const CellKind& kind)
   return std::string(kind.Name) + "_connectivity";
 }
 
-bool AllTriangles(const aoc::Topology& topology)
+bool AllTriangles(const aoc::CellArray& polys)
 {
-  const aoc::CellArray& polys = topology.Polys;
-  if (topology.Verts.NumberOfCells() || topology.Lines.NumberOfCells() ||
-    topology.Strips.NumberOfCells() || polys.NumberOfCells() == 0)
-  {
-    return false;
-  }
   for (std::size_t cell = 0; cell < polys.NumberOfCells(); ++cell)
   {
     if (polys.Offsets[cell + 1] - polys.Offsets[cell] != 3)
@@ -74,9 +77,13 @@ public:
     if (!ignored.empty())
     {
       std::string list;
-      for (const std::string& name : ignored)
+      for (std::size_t i = 0; i < std::min(ignored.size(), ListedNamesLimit); ++i)
       {
-        list += (list.empty() ? "" : ", ") + name;
+        list += (list.empty() ? "" : ", ") + ignored[i];
+      }
+      if (ignored.size() > ListedNamesLimit)
+      {
+        list += " and " + std::to_string(ignored.size() - ListedNamesLimit) + " more";
       }
       Warn(path + ": arrays not encoded (only positions and connectivity are): " + list);
     }
@@ -92,11 +99,12 @@ public:
     {
       throw std::runtime_error(path + ": 'positions' must have shape [frames, vertices, 3]");
     }
-    if (positions.Descr != NpyFloat32 && positions.Descr != NpyFloat64)
+    if (!positions.IsFloat())
     {
       throw std::runtime_error(
-        path + ": 'positions' has type '" + positions.Descr + "' (expected float32 or float64)");
+        path + ": 'positions' has type '" + positions.Descr() + "' (expected float32 or float64)");
     }
+    this->Positions = positions;
     this->Frames = static_cast<std::size_t>(positions.Shape[0]);
     this->Vertices = positions.Shape[1];
     if (this->Frames == 0 || this->Vertices == 0)
@@ -118,7 +126,6 @@ public:
       throw std::runtime_error(path + ": 'times' has " + std::to_string(this->Times.size()) +
         " values for " + std::to_string(this->Frames) + " frames");
     }
-    this->DoublePrecision = positions.Descr == NpyFloat64;
   }
 
   std::size_t NumberOfFrames() const override { return this->Frames; }
@@ -135,15 +142,19 @@ public:
     }
     frame.Time = this->Times.empty() ? static_cast<double>(this->Next) : this->Times[this->Next];
     frame.Positions.resize(this->Vertices * 3);
-    if (this->DoublePrecision)
+    if (this->Positions.FortranOrder)
     {
-      std::vector<double> values(frame.Positions.size());
-      this->Reader.Read(values.data(), values.size() * sizeof(double));
-      std::copy(values.begin(), values.end(), frame.Positions.begin());
+      this->ReadFortranFrame(this->Next, frame.Positions);
     }
     else
     {
-      this->Reader.Read(frame.Positions.data(), frame.Positions.size() * sizeof(float));
+      this->Raw.resize(frame.Positions.size() * this->Positions.ElementSize);
+      this->Reader.Read(this->Raw.data(), this->Raw.size());
+      ConvertNpyElements(this->Positions,
+        this->Raw.data(),
+        frame.Positions.size(),
+        frame.Positions.data(),
+        this->Reader.Path() + ": 'positions'");
     }
     ++this->Next;
   }
@@ -155,7 +166,66 @@ private:
   std::size_t Frames = 0;
   std::uint64_t Vertices = 0;
   std::size_t Next = 0;
-  bool DoublePrecision = false;
+  NpyHeader Positions;
+  std::vector<unsigned char> Raw;
+  std::vector<float> Block; // Fortran order: frames [BlockStart, BlockStart + BlockFrames)
+  std::size_t BlockStart = 0, BlockFrames = 0;
+
+  void ReadFortranFrame(std::size_t f, std::vector<float>& positions)
+  {
+    if (f < this->BlockStart || f >= this->BlockStart + this->BlockFrames)
+    {
+      this->GatherFortranBlock(f);
+    }
+    const std::size_t values = static_cast<std::size_t>(this->Vertices) * 3;
+    const auto first =
+      this->Block.begin() + static_cast<std::ptrdiff_t>((f - this->BlockStart) * values);
+    std::copy(first, first + static_cast<std::ptrdiff_t>(values), positions.begin());
+  }
+
+  // Element (f, v, c) of a Fortran-ordered [F,V,3] array sits at f + F * (v + V * c).
+  void GatherFortranBlock(std::size_t start)
+  {
+    const std::uint64_t frameBytes = this->Vertices * 3 * sizeof(float);
+    this->BlockStart = start;
+    this->BlockFrames = static_cast<std::size_t>(std::min<std::uint64_t>(
+      this->Frames - start, std::max<std::uint64_t>(1, FortranBlockBytes / frameBytes)));
+    this->Block.assign(this->BlockFrames * this->Vertices * 3, 0.0f);
+    this->Reader.OpenArray(PositionsArray);
+    const std::uint64_t total = this->Positions.ElementCount();
+    std::vector<float> values;
+    std::uint64_t f = 0, v = 0, c = 0;
+    for (std::uint64_t at = 0; at < total;)
+    {
+      const std::size_t count =
+        static_cast<std::size_t>(std::min<std::uint64_t>(FortranChunkElements, total - at));
+      this->Raw.resize(count * this->Positions.ElementSize);
+      values.resize(count);
+      this->Reader.Read(this->Raw.data(), this->Raw.size());
+      ConvertNpyElements(this->Positions,
+        this->Raw.data(),
+        count,
+        values.data(),
+        this->Reader.Path() + ": 'positions'");
+      for (std::size_t i = 0; i < count; ++i)
+      {
+        if (f >= start && f < start + this->BlockFrames)
+        {
+          this->Block[((f - start) * this->Vertices + v) * 3 + c] = values[i];
+        }
+        if (++f == this->Frames)
+        {
+          f = 0;
+          if (++v == this->Vertices)
+          {
+            v = 0;
+            ++c;
+          }
+        }
+      }
+      at += count;
+    }
+  }
 
   // Reads connectivity and times before positions, since the stream then stays on positions.
   // Sets Topology.NumberOfPoints to one past the largest referenced point id.
@@ -179,7 +249,7 @@ private:
     {
       NpyHeader header;
       const std::vector<std::int64_t> faces = this->Reader.ReadIntegerArray(FacesArray, &header);
-      if (header.Shape.size() != 2 || header.Shape[1] < 3)
+      if (header.Shape.size() != 2 || (header.Shape[1] < 3 && header.Shape[0] > 0))
       {
         throw std::runtime_error(
           path + ": 'faces' must have shape [triangles, 3] (or [polygons, n])");
@@ -206,9 +276,10 @@ private:
       {
         continue;
       }
-      if (kind.Cells == &aoc::Topology::Polys && this->Reader.HasArray(FacesArray))
+      if (kind.Cells == &aoc::Topology::Polys && this->Topology.Polys.NumberOfCells() > 0)
       {
-        throw std::runtime_error(path + ": both 'faces' and 'polys_offsets' are present");
+        throw std::runtime_error(
+          path + ": both 'faces' and 'polys_offsets' hold polygons (one of them must be empty)");
       }
       aoc::CellArray& cells = this->Topology.*kind.Cells;
       cells.Offsets = this->Reader.ReadIntegerArray(OffsetsName(kind));
@@ -233,20 +304,12 @@ private:
 class NpzFrameSink : public FrameSink
 {
 public:
-  NpzFrameSink(const std::string& path, std::size_t numberOfFrames)
+  NpzFrameSink(const std::string& path, std::size_t numberOfFrames, const SinkOptions& options)
     : TargetPath(path)
-    , TemporaryPath(TemporaryPathFor(path, false))
     , Frames(numberOfFrames)
-    , Writer(TemporaryPath)
+    , Temporary(path, TemporaryOutput::Kind::File)
+    , Writer(Temporary.Descriptor(), path, options.Compress)
   {
-  }
-
-  ~NpzFrameSink() override
-  {
-    if (!this->Committed)
-    {
-      std::remove(this->TemporaryPath.c_str());
-    }
   }
 
   void WriteFrame(double time,
@@ -256,8 +319,8 @@ public:
     if (this->Written == 0)
     {
       this->Topology = topology;
-      NpyHeader header{ NpyFloat32, { this->Frames, topology.NumberOfPoints, 3 } };
-      this->Writer.BeginArray(PositionsArray, header);
+      this->Writer.BeginArray(
+        PositionsArray, NpyFloat32Header({ this->Frames, topology.NumberOfPoints, 3 }));
     }
     else if (topology != this->Topology)
     {
@@ -286,50 +349,54 @@ public:
         std::to_string(this->Frames) + " frames written");
     }
     this->Writer.EndArray();
-    if (AllTriangles(this->Topology))
-    {
-      const std::vector<std::int64_t>& ids = this->Topology.Polys.Connectivity;
-      std::vector<std::int32_t> faces(ids.begin(), ids.end());
-      this->Writer.WriteArray(
-        FacesArray, NpyHeader{ NpyInt32, { faces.size() / 3, 3 } }, faces.data());
-    }
-    else
-    {
-      for (const CellKind& kind : CellKinds)
-      {
-        const aoc::CellArray& cells = this->Topology.*kind.Cells;
-        if (cells.NumberOfCells() == 0)
-        {
-          continue;
-        }
-        this->Writer.WriteArray(
-          OffsetsName(kind), NpyHeader{ NpyInt64, { cells.Offsets.size() } }, cells.Offsets.data());
-        this->Writer.WriteArray(ConnectivityName(kind),
-          NpyHeader{ NpyInt64, { cells.Connectivity.size() } },
-          cells.Connectivity.data());
-      }
-    }
+    this->WriteConnectivity();
     this->Writer.WriteArray(
-      TimesArray, NpyHeader{ NpyFloat64, { this->Times.size() } }, this->Times.data());
+      TimesArray, NpyFloat64Header({ this->Times.size() }), this->Times.data());
     this->Writer.Close();
-    std::error_code error;
-    std::filesystem::rename(this->TemporaryPath, this->TargetPath, error);
-    if (error)
-    {
-      throw std::runtime_error(
-        this->TargetPath + ": cannot move the finished file into place: " + error.message());
-    }
-    this->Committed = true;
+    this->Temporary.MoveOnto(this->TargetPath);
   }
 
 private:
-  std::string TargetPath, TemporaryPath;
+  std::string TargetPath;
   std::uint64_t Frames;
+  TemporaryOutput Temporary;
   NpzWriter Writer;
   aoc::Topology Topology;
   std::vector<double> Times;
   std::uint64_t Written = 0;
-  bool Committed = false;
+
+  // 'faces' holds the polygons when they are all triangles, and is empty [0,3] otherwise, so
+  // that readers of the documented layout always find it; everything else goes to VTK-style
+  // arrays.
+  void WriteConnectivity()
+  {
+    const aoc::CellArray& polys = this->Topology.Polys;
+    const bool triangles = AllTriangles(polys);
+    const std::vector<std::int64_t> none;
+    const std::vector<std::int64_t>& ids = triangles ? polys.Connectivity : none;
+    if (this->Topology.NumberOfPoints <= static_cast<std::uint64_t>(INT32_MAX))
+    {
+      const std::vector<std::int32_t> faces(ids.begin(), ids.end());
+      this->Writer.WriteArray(FacesArray, NpyInt32Header({ faces.size() / 3, 3 }), faces.data());
+    }
+    else
+    {
+      this->Writer.WriteArray(FacesArray, NpyInt64Header({ ids.size() / 3, 3 }), ids.data());
+    }
+    for (const CellKind& kind : CellKinds)
+    {
+      const aoc::CellArray& cells = this->Topology.*kind.Cells;
+      if (cells.NumberOfCells() == 0 || (kind.Cells == &aoc::Topology::Polys && triangles))
+      {
+        continue;
+      }
+      this->Writer.WriteArray(
+        OffsetsName(kind), NpyInt64Header({ cells.Offsets.size() }), cells.Offsets.data());
+      this->Writer.WriteArray(ConnectivityName(kind),
+        NpyInt64Header({ cells.Connectivity.size() }),
+        cells.Connectivity.data());
+    }
+  }
 };
 } // namespace
 
@@ -338,9 +405,12 @@ std::unique_ptr<FrameSource> OpenNpzSource(const std::string& path)
   return std::make_unique<NpzFrameSource>(path);
 }
 
-std::unique_ptr<FrameSink> CreateNpzSink(const std::string& path, std::size_t numberOfFrames)
+std::unique_ptr<FrameSink> CreateNpzSink(const std::string& path,
+  std::size_t numberOfFrames,
+  const SinkOptions& options)
 {
-  return std::make_unique<NpzFrameSink>(path, numberOfFrames);
+  RemoveStaleTemporaries(path);
+  return std::make_unique<NpzFrameSink>(path, numberOfFrames, options);
 }
 
 } // namespace aoctree

@@ -1,38 +1,29 @@
-// Mesh sequences through VTK IO: .pvd collections and numbered series of .vtp/.vtk/.obj/.ply in,
-// .pvd plus a folder of .vtp files out.
+// Mesh sequences read through VTK IO: .pvd collections and numbered series of .vtp/.vtk/.obj/.ply.
 #include "MeshSequence.h"
+#include "VtkMessages.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
-#include <vtkFloatArray.h>
-#include <vtkIdTypeArray.h>
-#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
-#include <vtkObjectFactory.h>
-#include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <glob.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 namespace fs = std::filesystem;
@@ -41,72 +32,6 @@ namespace aoctree
 {
 namespace
 {
-/// Keeps VTK's multi-line error reports off the terminal so the tool can throw one clear line.
-class CapturingOutputWindow : public vtkOutputWindow
-{
-public:
-  static CapturingOutputWindow* New();
-  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow);
-  void DisplayText(const char* text) override { this->Remember(text); }
-  void DisplayErrorText(const char* text) override { this->Remember(text); }
-  void DisplayWarningText(const char*) override {}
-  void DisplayGenericWarningText(const char*) override {}
-  void DisplayDebugText(const char*) override {}
-
-  /// The last line of the first error since the previous call ("" if none), then forgets it.
-  std::string TakeError()
-  {
-    std::string error;
-    error.swap(this->FirstError);
-    return error;
-  }
-
-protected:
-  CapturingOutputWindow() = default;
-  ~CapturingOutputWindow() override = default;
-
-private:
-  std::string FirstError;
-  void Remember(const char* text)
-  {
-    if (!this->FirstError.empty() || !text)
-    {
-      return;
-    }
-    std::istringstream lines(text);
-    for (std::string line; std::getline(lines, line);)
-    {
-      if (line.find_first_not_of(" \t\r") != std::string::npos)
-      {
-        this->FirstError = line;
-      }
-    }
-  }
-};
-vtkStandardNewMacro(CapturingOutputWindow);
-
-CapturingOutputWindow& OutputWindow()
-{
-  static vtkSmartPointer<CapturingOutputWindow> window = []
-  {
-    auto created = vtkSmartPointer<CapturingOutputWindow>::New();
-    vtkOutputWindow::SetInstance(created);
-    // VTK also logs every error to stderr through vtkLogger; the captured copy is enough.
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-    return created;
-  }();
-  return *window;
-}
-
-void ThrowIfVtkFailed(const std::string& path, bool succeeded, const char* what)
-{
-  const std::string error = OutputWindow().TakeError();
-  if (!succeeded || !error.empty())
-  {
-    throw std::runtime_error(path + ": " + what + (error.empty() ? "" : ": " + error));
-  }
-}
-
 bool IsMeshExtension(const std::string& extension)
 {
   return extension == ".vtp" || extension == ".vtk" || extension == ".obj" || extension == ".ply";
@@ -114,7 +39,7 @@ bool IsMeshExtension(const std::string& extension)
 
 vtkSmartPointer<vtkPolyData> ReadPolyDataFile(const std::string& path)
 {
-  OutputWindow().TakeError();
+  TakeVtkError();
   std::error_code error;
   if (!fs::is_regular_file(path, error))
   {
@@ -183,19 +108,6 @@ void CopyCells(vtkCellArray* source, aoc::CellArray& target)
     target.Connectivity.insert(target.Connectivity.end(), ids, ids + size);
     target.Offsets.push_back(static_cast<std::int64_t>(target.Connectivity.size()));
   }
-}
-
-vtkNew<vtkCellArray> MakeCells(const aoc::CellArray& cells)
-{
-  vtkNew<vtkIdTypeArray> offsets;
-  vtkNew<vtkIdTypeArray> connectivity;
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(cells.Offsets.size()));
-  std::copy(cells.Offsets.begin(), cells.Offsets.end(), offsets->GetPointer(0));
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(cells.Connectivity.size()));
-  std::copy(cells.Connectivity.begin(), cells.Connectivity.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> array;
-  array->SetData(offsets, connectivity);
-  return array;
 }
 
 std::vector<std::string> ArrayNames(vtkPolyData* mesh)
@@ -276,7 +188,7 @@ std::unique_ptr<FrameSource> OpenPvd(const std::string& path)
   {
     throw std::runtime_error(path + ": cannot open: no such file");
   }
-  OutputWindow().TakeError();
+  TakeVtkError();
   vtkNew<vtkXMLDataParser> parser;
   parser->SetFileName(path.c_str());
   const int parsed = parser->Parse();
@@ -461,116 +373,6 @@ std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input)
       "' (use .npz, .pvd, a numbered series of .vtp/.vtk/.obj/.ply, or a folder of them)");
   }
   return std::make_unique<FileSeriesSource>(std::move(files), std::vector<double>{});
-}
-
-namespace
-{
-class PvdFrameSink : public FrameSink
-{
-public:
-  PvdFrameSink(const std::string& path, std::size_t numberOfFrames)
-    : TargetPath(path)
-    , Folder(fs::path(path).replace_extension())
-    , Stem(fs::path(path).stem().string())
-    , TemporaryFolder(TemporaryPathFor(Folder.string(), true))
-  {
-    this->Entries.reserve(numberOfFrames);
-  }
-
-  ~PvdFrameSink() override
-  {
-    if (!this->Committed)
-    {
-      std::error_code error;
-      fs::remove_all(this->TemporaryFolder, error);
-      if (!this->TemporaryCollection.empty())
-      {
-        fs::remove(this->TemporaryCollection, error);
-      }
-    }
-  }
-
-  void WriteFrame(double time,
-    const std::vector<float>& positions,
-    const aoc::Topology& topology) override
-  {
-    vtkNew<vtkPolyData> mesh;
-    vtkNew<vtkFloatArray> coordinates;
-    coordinates->SetNumberOfComponents(3);
-    coordinates->SetNumberOfTuples(static_cast<vtkIdType>(topology.NumberOfPoints));
-    std::copy(positions.begin(), positions.end(), coordinates->GetPointer(0));
-    vtkNew<vtkPoints> points;
-    points->SetData(coordinates);
-    mesh->SetPoints(points);
-    mesh->SetVerts(MakeCells(topology.Verts));
-    mesh->SetLines(MakeCells(topology.Lines));
-    mesh->SetPolys(MakeCells(topology.Polys));
-    mesh->SetStrips(MakeCells(topology.Strips));
-
-    char name[64];
-    std::snprintf(name, sizeof(name), "_%06zu.vtp", this->Entries.size());
-    const std::string file = this->Stem + name;
-    const std::string path = (fs::path(this->TemporaryFolder) / file).string();
-    OutputWindow().TakeError();
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(mesh);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    ThrowIfVtkFailed(path, writer->Write() == 1, "cannot write");
-    this->Entries.emplace_back(time, file);
-  }
-
-  void Commit() override
-  {
-    this->TemporaryCollection = TemporaryPathFor(this->TargetPath, false);
-    {
-      std::ofstream collection(this->TemporaryCollection);
-      collection << "<?xml version=\"1.0\"?>\n"
-                 << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                 << "  <Collection>\n";
-      char time[64];
-      for (const auto& entry : this->Entries)
-      {
-        std::snprintf(time, sizeof(time), "%.17g", entry.first);
-        collection << "    <DataSet timestep=\"" << time << "\" part=\"0\" file=\""
-                   << this->Folder.filename().string() << "/" << entry.second << "\"/>\n";
-      }
-      collection << "  </Collection>\n</VTKFile>\n";
-      if (!collection.flush())
-      {
-        throw std::runtime_error(this->TemporaryCollection + ": write failed");
-      }
-    }
-    std::error_code error;
-    fs::remove_all(this->Folder, error);
-    fs::rename(this->TemporaryFolder, this->Folder, error);
-    if (!error)
-    {
-      fs::rename(this->TemporaryCollection, this->TargetPath, error);
-    }
-    if (error)
-    {
-      throw std::runtime_error(
-        this->TargetPath + ": cannot move the finished output into place: " + error.message());
-    }
-    this->Committed = true;
-  }
-
-private:
-  std::string TargetPath;
-  fs::path Folder;
-  std::string Stem;
-  std::string TemporaryFolder;
-  std::string TemporaryCollection;
-  std::vector<std::pair<double, std::string>> Entries;
-  bool Committed = false;
-};
-} // namespace
-
-std::unique_ptr<FrameSink> CreatePvdSink(const std::string& path, std::size_t numberOfFrames)
-{
-  return std::make_unique<PvdFrameSink>(path, numberOfFrames);
 }
 
 } // namespace aoctree

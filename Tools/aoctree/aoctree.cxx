@@ -3,6 +3,7 @@
 #include "AffineOctreeContainer.h"
 #include "JsonWriter.h"
 #include "MeshSequence.h"
+#include "ProgressMeter.h"
 
 #include <sys/resource.h>
 
@@ -29,17 +30,24 @@ const char* const Usage =
   "usage:\n"
   "  aoctree encode INPUT OUTPUT.aoc [--max-error ME] [--bits K] [--keyframe-interval N]\n"
   "                 [--frames N] [--mode predictive|paper] [--threads N] [--force]\n"
-  "                 [--stats-json FILE] [--repeat R]\n"
+  "                 [--stats-json FILE] [--repeat R] [--quiet]\n"
   "      INPUT: .npz (positions [F,V,3], faces [T,3]), .pvd, a series pattern (mesh_%04d.vtp),\n"
   "             a folder or a quoted glob of numbered .vtp/.vtk/.obj/.ply files\n"
   "      --mode predictive (default): position-space quantization tied to ME, predicted\n"
   "             per-cluster affine motion, lossy intra frames (within ME of their own cube);\n"
   "             paper: Wang & DeSouza as published (--bits applies), lossless intra frames\n"
+  "             any dtype and byte order, C or Fortran order, stored or compressed, ZIP64\n"
   "  aoctree decode INPUT.aoc OUTPUT.(pvd|npz) [--threads N] [--force] [--stats-json FILE]\n"
-  "                 [--repeat R]\n"
-  "  aoctree info INPUT.aoc\n"
+  "                 [--repeat R] [--compress] [--quiet]\n"
+  "      .pvd: a folder of .vtp files beside it (raw appended binary), written in parallel\n"
+  "      --compress: deflated .npz members (numpy.savez_compressed); default stored (savez)\n"
+  "  aoctree info INPUT.aoc [--quiet]\n"
   "  --threads N: threads per frame, 0 = all hardware threads (default), 1 = single thread;\n"
-  "             the output is the same whatever N\n";
+  "             the output is the same whatever N\n"
+  "  --quiet: no progress line (it is shown only when stderr is a terminal)\n"
+  "  Outputs get the permissions of an ordinary file write under the umask. They are written\n"
+  "  to OUTPUT.part-PID.HOST-XXXXXX temporaries, removed on failure, SIGINT, SIGTERM and SIGHUP;\n"
+  "  the next run to the same OUTPUT removes those of processes of this machine that are gone.\n";
 
 /// Bad command lines: reported with the usage text and exit status 2.
 class UsageError : public std::runtime_error
@@ -54,6 +62,8 @@ struct Options
   aoc::CodecParameters Parameters;
   std::size_t Frames = 0; // 0 = all
   bool Force = false;
+  bool Quiet = false;
+  bool Compress = false;
   std::string StatsJson;
   int Repeat = 1;
 };
@@ -113,9 +123,10 @@ Options ParseOptions(int argc, char** argv, const std::vector<std::string>& allo
     {
       throw UsageError("unknown option " + argument + " for '" + argv[1] + "'");
     }
-    if (argument == "--force")
+    if (argument == "--force" || argument == "--quiet" || argument == "--compress")
     {
-      options.Force = true;
+      (argument == "--force" ? options.Force
+                             : (argument == "--quiet" ? options.Quiet : options.Compress)) = true;
       continue;
     }
     if (i + 1 >= argc)
@@ -269,6 +280,22 @@ void SaveJson(const std::string& path, const JsonWriter& json)
   }
 }
 
+/// "1 frame x 3030 vertices", "15 frames x 2904-3030 vertices (the count changes)".
+std::string FramesAndVertices(std::size_t frames, std::uint64_t fewest, std::uint64_t most)
+{
+  std::string text =
+    std::to_string(frames) + (frames == 1 ? " frame x " : " frames x ") + std::to_string(fewest);
+  if (most != fewest)
+  {
+    text += "-" + std::to_string(most) + " vertices (the count changes)";
+  }
+  else
+  {
+    text += most == 1 ? " vertex" : " vertices";
+  }
+  return text;
+}
+
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point start)
 {
@@ -287,7 +314,8 @@ int Encode(int argc, char** argv)
       "--threads",
       "--force",
       "--stats-json",
-      "--repeat" });
+      "--repeat",
+      "--quiet" });
   if (options.Positional.size() != 2)
   {
     throw UsageError("encode takes INPUT and OUTPUT.aoc");
@@ -320,6 +348,7 @@ int Encode(int argc, char** argv)
     }
     aoctree::MeshFrame frame;
     double codecSeconds = 0.0;
+    aoctree::ProgressMeter progress("encoding", frames, options.Quiet);
     for (std::size_t f = 0; f < frames; ++f)
     {
       source->ReadFrame(frame);
@@ -357,6 +386,7 @@ int Encode(int argc, char** argv)
         rows.push_back({ statistics, frame.Topology.NumberOfPoints });
         cells = std::max(cells, CellCount(frame.Topology));
       }
+      progress.FrameDone(frame.Topology.NumberOfPoints);
     }
     if (first)
     {
@@ -369,9 +399,12 @@ int Encode(int argc, char** argv)
   double vertexFrames = 0.0, maxError = 0.0;
   std::size_t matrices = 0, direct = 0;
   std::vector<std::size_t> keyframes;
+  std::uint64_t fewestVertices = rows.front().Vertices, mostVertices = fewestVertices;
   for (std::size_t f = 0; f < rows.size(); ++f)
   {
     vertexFrames += static_cast<double>(rows[f].Vertices);
+    fewestVertices = std::min(fewestVertices, rows[f].Vertices);
+    mostVertices = std::max(mostVertices, rows[f].Vertices);
     maxError = std::max(maxError, rows[f].Statistics.MaxError);
     matrices += rows[f].Statistics.Matrices;
     direct += rows[f].Statistics.DirectVertices;
@@ -383,11 +416,10 @@ int Encode(int argc, char** argv)
   const double rawBytes = vertexFrames * 12.0;
   const double bitsPerVertexFrame = 8.0 * static_cast<double>(bytes) / vertexFrames;
   const double ratio = rawBytes / static_cast<double>(bytes);
-  std::printf("encoded %zu frames x %llu vertices: %llu bytes, ratio %.2f vs raw float32, "
+  std::printf("encoded %s: %llu bytes, ratio %.2f vs raw float32, "
               "%.3f bits/vertex/frame, max error %.6f of the root cube (ME %g), %zu matrices, "
               "%zu direct vertices, %zu keyframes\n",
-    rows.size(),
-    static_cast<unsigned long long>(rows.front().Vertices),
+    FramesAndVertices(rows.size(), fewestVertices, mostVertices).c_str(),
     static_cast<unsigned long long>(bytes),
     ratio,
     bitsPerVertexFrame,
@@ -465,16 +497,17 @@ void OpenContainer(aoc::FileReader& reader, const std::string& path)
   }
 }
 
-/// Decodes every frame in order with `threads` threads (CodecParameters::Threads), timing only
-/// the decoder; `visit` sees each reconstruction.
+/// Decodes every frame in order with `options.Parameters.Threads` threads, timing only the
+/// decoder; `visit` sees each reconstruction.
 double DecodeAll(aoc::FileReader& reader,
   const std::string& path,
-  int threads,
+  const Options& options,
   const std::function<void(std::size_t, const aoc::FrameDecoder&)>& visit)
 {
   aoc::CodecParameters parameters = reader.Parameters();
-  parameters.Threads = threads;
+  parameters.Threads = options.Parameters.Threads;
   aoc::FrameDecoder decoder(parameters);
+  aoctree::ProgressMeter progress("decoding", reader.NumberOfFrames(), options.Quiet);
   double seconds = 0.0;
   for (std::size_t f = 0; f < reader.NumberOfFrames(); ++f)
   {
@@ -491,14 +524,15 @@ double DecodeAll(aoc::FileReader& reader,
     }
     seconds += SecondsSince(start);
     visit(f, decoder);
+    progress.FrameDone(decoder.CurrentTopology().NumberOfPoints);
   }
   return seconds;
 }
 
 int Decode(int argc, char** argv)
 {
-  const Options options =
-    ParseOptions(argc, argv, { "--threads", "--force", "--stats-json", "--repeat" });
+  const Options options = ParseOptions(
+    argc, argv, { "--threads", "--force", "--stats-json", "--repeat", "--compress", "--quiet" });
   if (options.Positional.size() != 2)
   {
     throw UsageError("decode takes INPUT.aoc and OUTPUT");
@@ -507,31 +541,41 @@ int Decode(int argc, char** argv)
   const std::string& output = options.Positional[1];
   RequireExtension(input, { ".aoc" }, "INPUT");
   RequireExtension(output, { ".pvd", ".npz" }, "OUTPUT");
+  if (options.Compress && aoctree::ExtensionOf(output) != ".npz")
+  {
+    throw UsageError("--compress applies to .npz output only");
+  }
   RefuseExistingOutput(output, options.Force);
+  aoctree::SinkOptions sinkOptions;
+  sinkOptions.Threads = options.Parameters.Threads;
+  sinkOptions.Compress = options.Compress;
 
   aoc::FileReader reader;
   OpenContainer(reader, input);
   const std::vector<double> times = reader.TimeValues();
   std::vector<double> seconds;
   double vertexFrames = 0.0;
-  std::uint64_t vertices = 0;
+  std::uint64_t vertices = 0, fewestVertices = 0, mostVertices = 0;
   for (int repeat = 0; repeat < options.Repeat; ++repeat)
   {
     std::unique_ptr<aoctree::FrameSink> sink;
     if (repeat == 0)
     {
-      sink = aoctree::CreateFrameSink(output, reader.NumberOfFrames());
+      sink = aoctree::CreateFrameSink(output, reader.NumberOfFrames(), sinkOptions);
     }
     seconds.push_back(DecodeAll(reader,
       input,
-      options.Parameters.Threads,
+      options,
       [&](std::size_t f, const aoc::FrameDecoder& decoder)
       {
         if (sink)
         {
           sink->WriteFrame(times[f], decoder.Reconstruction(), decoder.CurrentTopology());
-          vertexFrames += static_cast<double>(decoder.CurrentTopology().NumberOfPoints);
-          vertices = f == 0 ? decoder.CurrentTopology().NumberOfPoints : vertices;
+          const std::uint64_t points = decoder.CurrentTopology().NumberOfPoints;
+          vertexFrames += static_cast<double>(points);
+          vertices = f == 0 ? points : vertices;
+          fewestVertices = f == 0 ? points : std::min(fewestVertices, points);
+          mostVertices = std::max(mostVertices, points);
         }
       }));
     if (sink)
@@ -539,9 +583,8 @@ int Decode(int argc, char** argv)
       sink->Commit();
     }
   }
-  std::printf("decoded %zu frames x %llu vertices from %s (%llu bytes) to %s\n",
-    reader.NumberOfFrames(),
-    static_cast<unsigned long long>(vertices),
+  std::printf("decoded %s from %s (%llu bytes) to %s\n",
+    FramesAndVertices(reader.NumberOfFrames(), fewestVertices, mostVertices).c_str(),
     input.c_str(),
     static_cast<unsigned long long>(reader.FileSize()),
     output.c_str());
@@ -568,7 +611,7 @@ int Decode(int argc, char** argv)
 
 int Info(int argc, char** argv)
 {
-  const Options options = ParseOptions(argc, argv, {});
+  const Options options = ParseOptions(argc, argv, { "--quiet" });
   if (options.Positional.size() != 1)
   {
     throw UsageError("info takes INPUT.aoc");
@@ -585,7 +628,7 @@ int Info(int argc, char** argv)
   std::size_t matrices = 0, direct = 0;
   DecodeAll(reader,
     input,
-    options.Parameters.Threads,
+    options,
     [&](std::size_t f, const aoc::FrameDecoder& decoder)
     {
       matrices += decoder.LastStatistics().Matrices;

@@ -21,15 +21,9 @@ add_aoc_core_test(TestFuzzCorpus Fuzz/ReplayFuzzInputs.cpp "${CMAKE_CURRENT_SOUR
 target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
-# Reads the shared .npz sequences with the command-line tool's reader, which needs only zlib.
-find_package(ZLIB REQUIRED)
-set(aoc_npz_reader_dir "${CMAKE_CURRENT_SOURCE_DIR}/../../../Tools/aoctree")
-target_sources(TestPredictiveMode PRIVATE "${aoc_npz_reader_dir}/NpzArchive.cxx")
-target_include_directories(TestPredictiveMode PRIVATE "${aoc_npz_reader_dir}")
-target_link_libraries(TestPredictiveMode PRIVATE ZLIB::ZLIB)
-target_sources(TestTopologyCoder PRIVATE "${aoc_npz_reader_dir}/NpzArchive.cxx")
-target_include_directories(TestTopologyCoder PRIVATE "${aoc_npz_reader_dir}")
-target_link_libraries(TestTopologyCoder PRIVATE ZLIB::ZLIB)
+# Read the shared .npz sequences with the command-line tool's reader (AffineOctreeNpz).
+target_link_libraries(TestPredictiveMode PRIVATE AffineOctreeNpz)
+target_link_libraries(TestTopologyCoder PRIVATE AffineOctreeNpz)
 
 option(AOC_BUILD_FUZZERS "Build the libFuzzer target (needs clang and -fsanitize=fuzzer)" OFF)
 if(AOC_BUILD_FUZZERS)
