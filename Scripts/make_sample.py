@@ -3,8 +3,10 @@
 bulge (smooth non-rigid motion, fixed connectivity). Deterministic: the same bytes on every run.
 
 usage: make_sample.py [--output Data/sample_wave.npz] [--frames 60] [--pvd FOLDER]
+                      [--rings 60] [--ring-vertices 40]
 The .npz follows the shared-data layout: positions float32 [F,V,3], faces int32 [T,3], times [F].
---pvd also writes FOLDER/sample_wave.pvd with one ASCII .vtp per frame (for series-input tests)."""
+--pvd also writes FOLDER/sample_wave.pvd with one ASCII .vtp per frame (for series-input tests).
+--rings and --ring-vertices make larger meshes (1000 x 1000: a 1M-vertex sequence for timings)."""
 import argparse
 import os
 import sys
@@ -83,14 +85,18 @@ def write_vtp(path, points, faces):
 
 
 def main():
+    global RINGS, RING_VERTICES
     here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--output", default=os.path.join(here, "..", "Data", "sample_wave.npz"))
     parser.add_argument("--frames", type=int, default=60)
     parser.add_argument("--pvd", metavar="FOLDER")
+    parser.add_argument("--rings", type=int, default=RINGS)
+    parser.add_argument("--ring-vertices", type=int, default=RING_VERTICES)
     args = parser.parse_args()
-    if args.frames < 1:
-        sys.exit("make_sample.py: --frames must be at least 1")
+    if args.frames < 1 or args.rings < 2 or args.ring_vertices < 3:
+        sys.exit("make_sample.py: needs --frames >= 1, --rings >= 2, --ring-vertices >= 3")
+    RINGS, RING_VERTICES = args.rings, args.ring_vertices
 
     rest, theta, height = rest_tube()
     faces = tube_faces()

@@ -137,3 +137,40 @@ aoctree_cli_test(shared_chicken_crossing
 set_tests_properties(cli.shared_chicken_crossing PROPERTIES SKIP_RETURN_CODE 77)
 aoctree_cli_test(varying_vertex_count
   COMMAND ${cli_check} varying-vertex-count ${cli_tool} "${cli_work}")
+
+# Files in and out: every .npz layout numpy writes, compressed .npz output, the .vtp writer's
+# settings, the faces key, the counts' wording, progress on terminals, permissions under the
+# umask, cleanup after signals and of stale temporaries, full disks.
+foreach(layout fortran fortran-compressed big-endian int64-faces zip64)
+  aoctree_cli_test(npz_layout_${layout} REQUIRES CliSample
+    COMMAND ${cli_check} npz-layout ${cli_tool} "${cli_sample}" "${cli_work}" ${cli_me} ${layout})
+endforeach()
+aoctree_cli_test(npz_compressed_output REQUIRES CliEncoded
+  COMMAND ${cli_check} compressed-npz-output ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}")
+aoctree_cli_test(pvd_raw_appended_parallel REQUIRES CliEncoded
+  COMMAND ${cli_check} pvd-output ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}")
+aoctree_cli_test(npz_faces_key_without_faces
+  COMMAND ${cli_check} no-faces ${cli_tool} "${cli_work}")
+aoctree_cli_test(counts_wording REQUIRES CliSample
+  COMMAND ${cli_check} counts-wording ${cli_tool} "${cli_sample}" "${cli_work}")
+aoctree_cli_test(progress_on_terminal REQUIRES CliSample CliEncoded
+  COMMAND ${cli_check} progress ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}")
+foreach(umask 022 027)
+  aoctree_cli_test(permissions_umask_${umask} REQUIRES CliEncoded
+    COMMAND ${cli_check} permissions ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}" ${umask})
+endforeach()
+foreach(signal SIGTERM SIGINT)
+  foreach(kind npz pvd)
+    aoctree_cli_test(killed_${signal}_${kind} REQUIRES CliEncoded
+      COMMAND ${cli_check} killed ${cli_tool} "${cli_work}" ${signal} ${kind})
+    # They share the generated killable.aoc.
+    set_tests_properties(cli.killed_${signal}_${kind} PROPERTIES RESOURCE_LOCK CliKillable)
+  endforeach()
+endforeach()
+aoctree_cli_test(stale_temporaries REQUIRES CliEncoded
+  COMMAND ${cli_check} stale-temporaries ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}")
+foreach(kind npz pvd)
+  aoctree_cli_test(disk_full_${kind} REQUIRES CliEncoded
+    COMMAND ${cli_check} disk-full ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}" ${kind})
+  set_tests_properties(cli.disk_full_${kind} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()

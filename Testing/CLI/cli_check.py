@@ -12,13 +12,28 @@
   cli_check.py varying-vertex-count AOCTREE WORK_DIR
   cli_check.py unordered-times AOCTREE SAMPLE.npz WORK_DIR ME
   cli_check.py shared-data AOCTREE NAME ME WORK_DIR   (exit 77 = skipped: no shared data)
+  cli_check.py npz-layout AOCTREE SAMPLE.npz WORK_DIR ME LAYOUT
+  cli_check.py compressed-npz-output AOCTREE FILE.aoc WORK_DIR
+  cli_check.py pvd-output AOCTREE FILE.aoc WORK_DIR
+  cli_check.py no-faces AOCTREE WORK_DIR
+  cli_check.py counts-wording AOCTREE SAMPLE.npz WORK_DIR
+  cli_check.py progress AOCTREE FILE.aoc WORK_DIR
+  cli_check.py permissions AOCTREE FILE.aoc WORK_DIR UMASK
+  cli_check.py killed AOCTREE WORK_DIR (SIGTERM|SIGINT) (npz|pvd)
+  cli_check.py stale-temporaries AOCTREE FILE.aoc WORK_DIR
+  cli_check.py disk-full AOCTREE FILE.aoc WORK_DIR (npz|pvd)   (exit 77 = skipped: no tmpfs)
 
 Each check prints what it measured and exits 1 with the reason when it fails."""
 import hashlib
 import json
 import os
+import shutil
+import signal
+import socket
 import subprocess
 import sys
+import time
+import zipfile
 
 import numpy as np
 
@@ -290,6 +305,359 @@ def shared_data(aoctree, name, me, work):
         print(f"note: {evaluate} absent, independent check not run")
 
 
+def run_tool(command, **kwargs):
+    run = subprocess.run(command, capture_output=True, text=True, **kwargs)
+    if run.returncode != 0:
+        fail(f"{' '.join(command)} exited {run.returncode}: {run.stderr.strip()}")
+    return run
+
+
+def write_npz_layout(sample, path, layout):
+    """The sample re-saved the way numpy writes other arrays: the values are the same, so the
+    encoded file must be the same bytes."""
+    with np.load(sample) as archive:
+        positions, faces, times = archive["positions"], archive["faces"], archive["times"]
+    if layout == "fortran":
+        # Transposed arrays: numpy writes them Fortran-ordered (fortran_order: True).
+        arrays = dict(positions=np.asfortranarray(positions), faces=np.asfortranarray(faces), times=times)
+        np.savez(path, **arrays)
+    elif layout == "fortran-compressed":
+        arrays = dict(positions=positions.transpose(2, 1, 0).copy().transpose(2, 1, 0),
+                      faces=faces.T.copy().T, times=times)
+        np.savez_compressed(path, **arrays)
+    elif layout == "big-endian":
+        arrays = dict(positions=positions.astype(">f8"), faces=faces.astype(">u4"), times=times.astype(">f8"))
+        np.savez(path, **arrays)
+    elif layout == "int64-faces":
+        arrays = dict(positions=positions, faces=faces.astype(np.int64), times=times)
+        np.savez_compressed(path, **arrays)
+    elif layout == "zip64":
+        # Python's zipfile writes the ZIP64 records of a > 4 GiB archive (sizes and offsets in
+        # ZIP64 extra fields, 0xffffffff in the classic ones, the ZIP64 end of directory) when
+        # its limits are lowered: the same structures on a small file.
+        limits = zipfile.ZIP64_LIMIT, zipfile.ZIP_FILECOUNT_LIMIT
+        zipfile.ZIP64_LIMIT, zipfile.ZIP_FILECOUNT_LIMIT = 1 << 10, 0
+        try:
+            np.savez(path, positions=positions, faces=faces, times=times)
+        finally:
+            zipfile.ZIP64_LIMIT, zipfile.ZIP_FILECOUNT_LIMIT = limits
+        with open(path, "rb") as data:
+            content = data.read()
+        if b"PK\x06\x06" not in content or b"\xff\xff\xff\xff" not in content:
+            fail("the ZIP64 test archive has no ZIP64 end record or saturated fields")
+        arrays = None
+    else:
+        fail(f"unknown layout {layout}")
+    with np.load(path) as archive:
+        if arrays and layout.startswith("fortran") and not archive["positions"].flags["F_CONTIGUOUS"]:
+            fail("numpy did not write a Fortran-ordered array")
+        if not np.array_equal(archive["positions"].astype(np.float32), positions):
+            fail("the re-saved positions differ")
+
+
+def npz_layout(aoctree, sample, work, me, layout):
+    reference = os.path.join(work, "layout_reference.aoc")
+    run_tool([aoctree, "encode", sample, reference, "--max-error", str(me), "--force", "--quiet"])
+    variant = os.path.join(work, f"layout_{layout}.npz")
+    write_npz_layout(sample, variant, layout)
+    encoded = os.path.join(work, f"layout_{layout}.aoc")
+    run_tool([aoctree, "encode", variant, encoded, "--max-error", str(me), "--force", "--quiet"])
+    if digest(encoded) != digest(reference):
+        fail(f"the {layout} .npz encodes to other bytes than the C-ordered sample")
+    print(f"{layout} .npz input: the same {os.path.getsize(encoded)} bytes as the plain sample")
+
+
+def compressed_npz_output(aoctree, compressed, work):
+    stored, deflated = os.path.join(work, "out_stored.npz"), os.path.join(work, "out_deflated.npz")
+    run_tool([aoctree, "decode", compressed, stored, "--force", "--quiet"])
+    run_tool([aoctree, "decode", compressed, deflated, "--force", "--quiet", "--compress"])
+    for path, method in ((stored, zipfile.ZIP_STORED), (deflated, zipfile.ZIP_DEFLATED)):
+        with zipfile.ZipFile(path) as archive:
+            if archive.testzip() is not None:
+                fail(f"{path}: a member fails its CRC")
+            methods = {info.filename: info.compress_type for info in archive.infolist()}
+        if set(methods.values()) != {method}:
+            fail(f"{path}: members {methods}, expected method {method} for all")
+    with np.load(stored) as a, np.load(deflated) as b:
+        for key in ("positions", "faces", "times"):
+            if a[key].dtype != b[key].dtype or not np.array_equal(a[key], b[key]):
+                fail(f"'{key}' differs between the stored and the deflated .npz")
+    if os.path.getsize(deflated) >= os.path.getsize(stored):
+        fail("the deflated .npz is not smaller than the stored one")
+    print(f"stored {os.path.getsize(stored)} bytes, deflated {os.path.getsize(deflated)} bytes, same arrays")
+
+
+def pvd_output(aoctree, compressed, work):
+    """The .vtp files are raw appended binary with no compressor and 32-bit cells, and the same
+    bytes whatever the number of writer threads."""
+    outputs = []
+    for threads in (1, 2):
+        target = os.path.join(work, f"pvd_threads{threads}.pvd")
+        run_tool([aoctree, "decode", compressed, target, "--force", "--quiet", "--threads", str(threads)])
+        outputs.append(target)
+    folders = [os.path.splitext(target)[0] for target in outputs]
+    names = sorted(os.listdir(folders[0]))
+    renamed = [name.replace("threads1", "threads2") for name in names]
+    if renamed != sorted(os.listdir(folders[1])) or not names:
+        fail(f"the two decodes wrote different files: {names} and {sorted(os.listdir(folders[1]))}")
+    for name, other in zip(names, renamed):
+        if digest(os.path.join(folders[0], name)) != digest(os.path.join(folders[1], other)):
+            fail(f"{name} differs between 1 and 2 writer threads")
+    with open(os.path.join(folders[0], names[0]), "rb") as data:
+        content = data.read()
+    head = content.split(b"<AppendedData")[0].decode()
+    if "compressor=" in head:
+        fail(f"{names[0]} is compressed: {head[:300]}")
+    if b'<AppendedData encoding="raw">' not in content or 'format="appended"' not in head:
+        fail(f"{names[0]} is not raw appended binary")
+    if '<DataArray type="Int32" Name="connectivity"' not in head:
+        fail(f"{names[0]} does not store its cells as Int32: {head}")
+    a = open(outputs[0]).read().replace("pvd_threads1", "X")
+    b = open(outputs[1]).read().replace("pvd_threads2", "X")
+    if a != b:
+        fail("the two .pvd collections differ")
+    print(f"{len(names)} .vtp files, raw appended, Int32 cells, identical with 1 and 2 writer threads")
+
+
+def no_faces(aoctree, work):
+    """A mesh without triangles: the decoded .npz still has 'faces', empty [0, 3] int32."""
+    positions = np.random.default_rng(3).random((4, 50, 3)).astype(np.float32)
+    source = os.path.join(work, "points_only.npz")
+    np.savez(source, positions=positions)
+    compressed, decoded = os.path.join(work, "points_only.aoc"), os.path.join(work, "points_only_decoded.npz")
+    run_tool([aoctree, "encode", source, compressed, "--force", "--quiet"])
+    run_tool([aoctree, "decode", compressed, decoded, "--force", "--quiet"])
+    with np.load(decoded) as archive:
+        if "faces" not in archive.files:
+            fail(f"no 'faces' key in {decoded}: {archive.files}")
+        faces = archive["faces"]
+    if faces.shape != (0, 3) or faces.dtype != np.int32:
+        fail(f"'faces' is {faces.dtype} {faces.shape}, expected int32 (0, 3)")
+    # And the file reads back in (an empty 'faces' is valid input).
+    run_tool([aoctree, "encode", decoded, os.path.join(work, "points_only_again.aoc"), "--force", "--quiet"])
+    print("'faces' present, int32 (0, 3), and the file encodes again")
+
+
+def counts_wording(aoctree, sample, work):
+    run = run_tool([aoctree, "encode", sample, os.path.join(work, "one_frame.aoc"), "--force", "--frames", "1"])
+    if "encoded 1 frame x 2402 vertices:" not in run.stdout:
+        fail(f"expected 'encoded 1 frame x 2402 vertices:', got {run.stdout.strip()!r}")
+    run = run_tool([aoctree, "decode", os.path.join(work, "one_frame.aoc"), os.path.join(work, "one_frame.npz"),
+                    "--force"])
+    if not run.stdout.startswith("decoded 1 frame x 2402 vertices from"):
+        fail(f"expected 'decoded 1 frame x 2402 vertices from', got {run.stdout.strip()!r}")
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Scripts"))
+    from make_sample import write_vtp
+    folder = os.path.join(work, "changing_count")
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    grid = np.array([[x, y, 0.0] for y in range(4) for x in range(4)], dtype=np.float32)
+    faces = np.array([[a, a + 1, a + 5] for a in (0, 1, 2, 4, 5, 6, 8, 9, 10)], dtype=np.int32)
+    extra = np.vstack([grid, [[1.5, 1.5, 1.0]]]).astype(np.float32)
+    extra_faces = np.vstack([faces, [[5, 6, 16]]]).astype(np.int32)
+    for index, (points, cells) in enumerate([(grid, faces), (extra, extra_faces), (grid * 1.01, faces)]):
+        write_vtp(os.path.join(folder, f"step_{index}.vtp"), points, cells)
+    compressed = os.path.join(work, "changing_count.aoc")
+    run = run_tool([aoctree, "encode", folder, compressed, "--force"])
+    expected = "encoded 3 frames x 16-17 vertices (the count changes):"
+    if expected not in run.stdout:
+        fail(f"expected {expected!r}, got {run.stdout.strip()!r}")
+    shutil.rmtree(os.path.join(work, "changing_count_decoded"), ignore_errors=True)
+    run = run_tool([aoctree, "decode", compressed, os.path.join(work, "changing_count_decoded.pvd"), "--force"])
+    if not run.stdout.startswith("decoded 3 frames x 16-17 vertices (the count changes) from"):
+        fail(f"decode says {run.stdout.strip()!r}")
+    print("'1 frame', '3 frames x 16-17 vertices (the count changes)' as expected")
+
+
+def run_on_terminal(command):
+    """Runs `command` with stderr on a pseudo-terminal (stdout a pipe); returns (status, stderr)."""
+    import pty
+    controller, terminal = pty.openpty()
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=terminal, stdin=subprocess.DEVNULL)
+    os.close(terminal)
+    captured = b""
+    while True:
+        try:
+            chunk = os.read(controller, 65536)
+        except OSError:  # EIO: the terminal's last writer is gone
+            break
+        if not chunk:
+            break
+        captured += chunk
+    os.close(controller)
+    process.stdout.read()
+    return process.wait(), captured.decode(errors="replace")
+
+
+def progress(aoctree, compressed, work):
+    target = os.path.join(work, "progress.npz")
+    frames = json.loads(run_tool([aoctree, "info", compressed]).stdout)["frames"]
+    status, terminal = run_on_terminal([aoctree, "decode", compressed, target, "--force"])
+    print(f"on a terminal: exit {status}, stderr {terminal[-160:]!r}")
+    if status != 0:
+        fail("decode on a terminal failed")
+    if f"decoding: {frames}/{frames} frames (100%)" not in terminal or " left" not in terminal \
+            or "M vertex-frames/s" not in terminal or "decoding: 1/" not in terminal:
+        fail("no progress line (frames done, throughput, time left) on the terminal")
+    if not terminal.endswith("\r\033[K"):
+        fail("the progress line is not erased at the end")
+    status, terminal = run_on_terminal([aoctree, "encode", os.path.join(work, "sample_wave.npz"),
+                                        os.path.join(work, "progress.aoc"), "--force"])
+    if status != 0 or f"encoding: {frames}/{frames} frames (100%)" not in terminal:
+        fail(f"no progress line while encoding: {terminal[-160:]!r}")
+    status, terminal = run_on_terminal([aoctree, "decode", compressed, target, "--force", "--quiet"])
+    if status != 0 or terminal:
+        fail(f"--quiet still wrote {terminal!r} on the terminal")
+    run = run_tool([aoctree, "decode", compressed, target, "--force"])
+    if run.stderr:
+        fail(f"stderr is not a terminal, yet the tool wrote {run.stderr!r}")
+    print("progress shown on a terminal, erased at the end; nothing with --quiet or without a terminal")
+
+
+def permissions(aoctree, compressed, work, umask_text):
+    umask = int(umask_text, 8)
+    folder = os.path.join(work, f"umask_{umask_text}")
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    previous = os.umask(umask)
+    try:
+        for name in ("decoded.npz", "decoded.pvd", "decoded_again.npz"):
+            run_tool([aoctree, "decode", compressed, os.path.join(folder, name), "--force", "--quiet",
+                      *(["--compress"] if name == "decoded_again.npz" else [])])
+    finally:
+        os.umask(previous)
+    expected_file, expected_folder = 0o666 & ~umask, 0o777 & ~umask
+    paths = [os.path.join(folder, n) for n in ("decoded.npz", "decoded.pvd", "decoded_again.npz")]
+    vtp_folder = os.path.join(folder, "decoded")
+    paths += [os.path.join(vtp_folder, n) for n in sorted(os.listdir(vtp_folder))]
+    for path in paths:
+        mode = os.stat(path).st_mode & 0o777
+        if mode != expected_file:
+            fail(f"{path} has mode {mode:04o}, expected {expected_file:04o} under umask {umask_text}")
+    mode = os.stat(vtp_folder).st_mode & 0o777
+    if mode != expected_folder:
+        fail(f"{vtp_folder} has mode {mode:04o}, expected {expected_folder:04o} under umask {umask_text}")
+    print(f"umask {umask_text}: {len(paths)} files {expected_file:04o}, the .vtp folder {expected_folder:04o}")
+
+
+def temporaries_in(folder):
+    return sorted(name for name in os.listdir(folder) if ".part-" in name)
+
+
+def tree_digest(path):
+    if os.path.isdir(path):
+        return {name: digest(os.path.join(path, name)) for name in sorted(os.listdir(path))}
+    return digest(path)
+
+
+def killed(aoctree, work, signal_name, kind):
+    """A decode killed by SIGTERM/SIGINT while writing leaves no temporaries and the previous
+    output as it was."""
+    number = getattr(signal, signal_name)
+    folder = os.path.join(work, f"killed_{signal_name}_{kind}")
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    big = os.path.join(work, "killable.aoc")
+    if not os.path.exists(big):
+        source = os.path.join(work, "killable.npz")
+        subprocess.run([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                                     "Scripts", "make_sample.py"), "--output", source,
+                        "--frames", "40", "--rings", "300", "--ring-vertices", "200"], check=True,
+                       capture_output=True)
+        run_tool([aoctree, "encode", source, big + ".tmp.aoc", "--force", "--quiet"])
+        os.replace(big + ".tmp.aoc", big)
+    target = os.path.join(folder, "decoded." + kind)
+    previous = os.path.join(work, "sample.aoc")
+    run_tool([aoctree, "decode", previous, target, "--quiet"])
+    before = {path: tree_digest(path) for path in (target, os.path.splitext(target)[0]) if os.path.exists(path)}
+    process = subprocess.Popen([aoctree, "decode", big, target, "--force", "--quiet"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    # Wait until the decode is writing: its temporary exists (and holds a frame, for .pvd).
+    deadline = time.monotonic() + 300
+    while process.poll() is None and time.monotonic() < deadline:
+        parts = temporaries_in(folder)
+        writing = [p for p in parts if os.path.isdir(os.path.join(folder, p)) and os.listdir(os.path.join(folder, p))] \
+            if kind == "pvd" else [p for p in parts if os.path.getsize(os.path.join(folder, p)) > 1 << 20]
+        if writing:
+            break
+        time.sleep(0.005)
+    if process.poll() is not None:
+        fail(f"the decode ended (exit {process.returncode}) before it could be signalled")
+    process.send_signal(number)
+    _, stderr = process.communicate(timeout=120)
+    print(f"after {signal_name}: exit {process.returncode}, stderr {stderr.decode().strip()!r}")
+    if process.returncode != -number:
+        fail(f"expected death by {signal_name} (exit {-number}), got {process.returncode}")
+    left = temporaries_in(folder)
+    if left:
+        fail(f"temporaries left behind: {left}")
+    after = {path: tree_digest(path) for path in before}
+    if after != before:
+        fail("the previous output was modified")
+    print(f"{signal_name} during a .{kind} decode: no temporaries, previous output untouched")
+
+
+def stale_temporaries(aoctree, compressed, work):
+    """Temporaries of a process that no longer runs on this machine are removed by the next run to
+    the same output; those of live processes and of other machines stay."""
+    folder = os.path.join(work, "stale")
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    gone = subprocess.Popen(["true"])
+    gone.wait()
+    host = socket.gethostname()
+    stale_file = os.path.join(folder, f"decoded.npz.part-{gone.pid}.{host}-aB3dE9")
+    stale_folder = os.path.join(folder, f"decoded.part-{gone.pid}.{host}-Zz0099")
+    stale_collection = os.path.join(folder, f"decoded.pvd.part-{gone.pid}.{host}-q1w2e3")
+    live = os.path.join(folder, f"decoded.npz.part-{os.getpid()}.{host}-live00")
+    elsewhere = os.path.join(folder, f"decoded.npz.part-{gone.pid}.another-host-xyz123")
+    unrelated = os.path.join(folder, f"other.npz.part-{gone.pid}.{host}-abcdef")
+    for path in (stale_file, stale_collection, live, elsewhere, unrelated):
+        with open(path, "wb") as data:
+            data.write(b"partial")
+    os.makedirs(stale_folder)
+    with open(os.path.join(stale_folder, "decoded_000000.vtp"), "wb") as data:
+        data.write(b"partial")
+    npz = run_tool([aoctree, "decode", compressed, os.path.join(folder, "decoded.npz"), "--quiet"])
+    pvd = run_tool([aoctree, "decode", compressed, os.path.join(folder, "decoded.pvd"), "--quiet"])
+    print(npz.stderr.strip(), pvd.stderr.strip())
+    for path in (stale_file, stale_folder, stale_collection):
+        if os.path.exists(path):
+            fail(f"stale temporary {path} was not removed")
+        if os.path.basename(path) not in npz.stderr + pvd.stderr:
+            fail(f"the removal of {path} was not reported")
+    for path in (live, elsewhere, unrelated):
+        if not os.path.exists(path):
+            fail(f"{path} was removed: it is not a stale temporary of this output")
+    print("stale temporaries removed and reported; live, other-machine and other-output ones kept")
+
+
+def disk_full(aoctree, compressed, work, kind):
+    """Decoding onto a full file system fails with the system's reason and leaves nothing."""
+    mount = os.path.join(work, f"tiny_tmpfs_{kind}")
+    os.makedirs(mount, exist_ok=True)
+    subprocess.run(["umount", mount], capture_output=True)
+    mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", mount], capture_output=True, text=True)
+    if mounted.returncode != 0:
+        print(f"SKIP: cannot mount a 1 MiB tmpfs ({mounted.stderr.strip() or 'mount failed'}); "
+              "needs root or CAP_SYS_ADMIN")
+        sys.exit(SKIPPED)
+    try:
+        target = os.path.join(mount, "decoded." + kind)
+        run = subprocess.run([aoctree, "decode", compressed, target, "--quiet"], capture_output=True, text=True)
+        print(f"exit {run.returncode}, stderr {run.stderr.strip()!r}")
+        lines = [line for line in run.stderr.splitlines() if "warning:" not in line]
+        if run.returncode != 1 or len(lines) != 1:
+            fail("expected exit status 1 and one line of reason")
+        if "No space left on device" not in lines[0]:
+            fail("the reason does not say 'No space left on device'")
+        if os.listdir(mount):
+            fail(f"left behind on the full file system: {os.listdir(mount)}")
+    finally:
+        subprocess.run(["umount", mount], capture_output=True)
+    print(f".{kind} onto a full disk: 'No space left on device', nothing left behind")
+
+
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
@@ -322,6 +690,26 @@ def main():
         unordered_times(arguments[0], arguments[1], arguments[2], float(arguments[3]))
     elif command == "shared-data":
         shared_data(arguments[0], arguments[1], float(arguments[2]), arguments[3])
+    elif command == "npz-layout":
+        npz_layout(arguments[0], arguments[1], arguments[2], float(arguments[3]), arguments[4])
+    elif command == "compressed-npz-output":
+        compressed_npz_output(*arguments[:3])
+    elif command == "pvd-output":
+        pvd_output(*arguments[:3])
+    elif command == "no-faces":
+        no_faces(*arguments[:2])
+    elif command == "counts-wording":
+        counts_wording(*arguments[:3])
+    elif command == "progress":
+        progress(*arguments[:3])
+    elif command == "permissions":
+        permissions(*arguments[:4])
+    elif command == "killed":
+        killed(*arguments[:4])
+    elif command == "stale-temporaries":
+        stale_temporaries(*arguments[:3])
+    elif command == "disk-full":
+        disk_full(*arguments[:4])
     else:
         sys.exit(f"unknown check {command!r}\n{__doc__}")
 

@@ -217,6 +217,24 @@ long StaleOwner(const std::string& name, const std::string& targetName)
   }
   return (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) ? pid : 0;
 }
+/// 0 once all bytes are written, else the errno of the failed write.
+int WriteAllOrError(int descriptor, const char* bytes, std::size_t size)
+{
+  for (std::size_t done = 0; done < size;)
+  {
+    const ssize_t written = ::write(descriptor, bytes + done, size - done);
+    if (written < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (written <= 0)
+    {
+      return written < 0 ? errno : EIO;
+    }
+    done += static_cast<std::size_t>(written);
+  }
+  return 0;
+}
 } // namespace
 
 TemporaryOutput::TemporaryOutput(const std::string& target, Kind kind)
@@ -307,20 +325,10 @@ void RemoveStaleTemporaries(const std::string& target)
 
 void WriteAll(int descriptor, const void* data, std::size_t size, const std::string& path)
 {
-  const char* bytes = static_cast<const char*>(data);
-  for (std::size_t done = 0; done < size;)
+  const int error = WriteAllOrError(descriptor, static_cast<const char*>(data), size);
+  if (error)
   {
-    const ssize_t written = ::write(descriptor, bytes + done, size - done);
-    if (written < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (written <= 0)
-    {
-      throw std::runtime_error(
-        path + ": cannot write: " + (written < 0 ? SystemReason() : "nothing written"));
-    }
-    done += static_cast<std::size_t>(written);
+    throw std::runtime_error(path + ": cannot write: " + std::strerror(error));
   }
 }
 
@@ -343,6 +351,114 @@ void WriteNewFile(const std::string& path, const void* data, std::size_t size)
   if (::close(descriptor) != 0)
   {
     throw std::runtime_error(path + ": cannot write: " + SystemReason());
+  }
+}
+
+NewFileBuffer::NewFileBuffer(const std::string& path)
+  : Path(path)
+  , Buffer(std::size_t(4) << 20)
+{
+  this->Descriptor = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (this->Descriptor < 0)
+  {
+    throw std::runtime_error(path + ": cannot create: " + SystemReason());
+  }
+  this->setp(this->Buffer.data(), this->Buffer.data() + this->Buffer.size());
+}
+
+NewFileBuffer::~NewFileBuffer()
+{
+  if (this->Descriptor >= 0)
+  {
+    ::close(this->Descriptor);
+  }
+}
+
+bool NewFileBuffer::Put(const char* data, std::size_t size)
+{
+  if (!this->Error)
+  {
+    this->Error = WriteAllOrError(this->Descriptor, data, size);
+  }
+  return !this->Error;
+}
+
+bool NewFileBuffer::Flush()
+{
+  const std::size_t pending = static_cast<std::size_t>(this->pptr() - this->pbase());
+  this->setp(this->Buffer.data(), this->Buffer.data() + this->Buffer.size());
+  return this->Put(this->Buffer.data(), pending);
+}
+
+NewFileBuffer::int_type NewFileBuffer::overflow(int_type c)
+{
+  if (!this->Flush())
+  {
+    return traits_type::eof();
+  }
+  if (!traits_type::eq_int_type(c, traits_type::eof()))
+  {
+    *this->pptr() = traits_type::to_char_type(c);
+    this->pbump(1);
+  }
+  return traits_type::not_eof(c);
+}
+
+std::streamsize NewFileBuffer::xsputn(const char* data, std::streamsize size)
+{
+  const std::size_t count = static_cast<std::size_t>(size);
+  if (count <= static_cast<std::size_t>(this->epptr() - this->pptr()))
+  {
+    std::memcpy(this->pptr(), data, count);
+    this->pbump(static_cast<int>(count));
+    return size;
+  }
+  // Large blocks (the appended arrays) go straight to the file, without a copy.
+  return this->Flush() && this->Put(data, count) ? size : 0;
+}
+
+int NewFileBuffer::sync()
+{
+  return this->Flush() ? 0 : -1;
+}
+
+NewFileBuffer::pos_type NewFileBuffer::seekoff(off_type offset,
+  std::ios_base::seekdir direction,
+  std::ios_base::openmode)
+{
+  if (!this->Flush())
+  {
+    return pos_type(off_type(-1));
+  }
+  const int whence = direction == std::ios_base::beg
+    ? SEEK_SET
+    : (direction == std::ios_base::cur ? SEEK_CUR : SEEK_END);
+  const off_t position = ::lseek(this->Descriptor, static_cast<off_t>(offset), whence);
+  if (position < 0)
+  {
+    this->Error = errno;
+    return pos_type(off_type(-1));
+  }
+  return pos_type(off_type(position));
+}
+
+NewFileBuffer::pos_type NewFileBuffer::seekpos(pos_type position, std::ios_base::openmode mode)
+{
+  return this->seekoff(off_type(position), std::ios_base::beg, mode);
+}
+
+void NewFileBuffer::Finish()
+{
+  this->Flush();
+  const int descriptor = this->Descriptor;
+  this->Descriptor = -1;
+  if (::close(descriptor) != 0 && !this->Error)
+  {
+    this->Error = errno;
+  }
+  if (this->Error)
+  {
+    throw std::runtime_error(this->Path + ": cannot write: " + std::strerror(this->Error));
   }
 }
 

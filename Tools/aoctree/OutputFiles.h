@@ -10,7 +10,9 @@
 #define OutputFiles_h
 
 #include <cstddef>
+#include <streambuf>
 #include <string>
+#include <vector>
 
 namespace aoctree
 {
@@ -55,6 +57,40 @@ void WriteAll(int descriptor, const void* data, std::size_t size, const std::str
 
 /// Writes a new file `path` (permissions from the umask) holding `size` bytes; throws as WriteAll.
 void WriteNewFile(const std::string& path, const void* data, std::size_t size);
+
+/// A seekable std::streambuf onto a new file (permissions from the umask) that keeps the system's
+/// reason for the first failed write, for libraries that write through a std::ostream.
+class NewFileBuffer : public std::streambuf
+{
+public:
+  /// Creates `path`; throws with the system's reason if it cannot.
+  explicit NewFileBuffer(const std::string& path);
+  ~NewFileBuffer() override;
+  NewFileBuffer(const NewFileBuffer&) = delete;
+  NewFileBuffer& operator=(const NewFileBuffer&) = delete;
+
+  /// Flushes and closes; throws "<path>: cannot write: <reason>" if anything failed.
+  void Finish();
+  /// The errno of the first failure, 0 if none.
+  int Failure() const { return this->Error; }
+
+protected:
+  int_type overflow(int_type c) override;
+  std::streamsize xsputn(const char* data, std::streamsize size) override;
+  int sync() override;
+  pos_type seekoff(off_type offset,
+    std::ios_base::seekdir direction,
+    std::ios_base::openmode) override;
+  pos_type seekpos(pos_type position, std::ios_base::openmode) override;
+
+private:
+  std::string Path;
+  int Descriptor = -1;
+  int Error = 0;
+  std::vector<char> Buffer;
+  bool Flush();
+  bool Put(const char* data, std::size_t size);
+};
 
 /// True once a termination signal is being handled: stop creating files.
 bool OutputAbandoned();

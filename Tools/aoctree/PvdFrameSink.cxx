@@ -10,8 +10,13 @@
 #include "VtkMessages.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellType.h>
+#include <vtkCellTypes.h>
 #include <vtkFloatArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationDoubleVectorKey.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -20,12 +25,14 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <ostream>
 #include <stdexcept>
 #include <thread>
 
@@ -49,14 +56,60 @@ vtkSmartPointer<vtkCellArray> MakeCellsAs(const aoc::CellArray& cells)
   return array;
 }
 
-/// The VTK cell arrays of one topology, kept by a writer thread while frames share it.
-struct CellArrays
+/// vtkPolyData that knows its cell types from the topology. VTK's XML writer asks for them at
+/// every frame, and the generic answer visits every cell: 60% of the writing time of a
+/// 2M-triangle frame.
+class KnownCellTypesPolyData : public vtkPolyData
+{
+public:
+  static KnownCellTypesPolyData* New();
+  vtkTypeMacro(KnownCellTypesPolyData, vtkPolyData);
+  void GetCellTypes(vtkCellTypes* types) override
+  {
+    types->Reset();
+    for (unsigned char type : this->CellTypes)
+    {
+      types->InsertNextType(type);
+    }
+  }
+  /// The distinct VTK cell types of the cells set, as vtkPolyData would classify them.
+  std::vector<unsigned char> CellTypes;
+
+protected:
+  KnownCellTypesPolyData() = default;
+  ~KnownCellTypesPolyData() override = default;
+};
+vtkStandardNewMacro(KnownCellTypesPolyData);
+
+/// Adds the types vtkPolyData gives cells of `cells`' sizes: `single` for size `singleSize` (and
+/// `quad` for size 4, polygons only), `general` for the others.
+void AddCellTypes(const aoc::CellArray& cells,
+  std::int64_t singleSize,
+  unsigned char single,
+  unsigned char quad,
+  unsigned char general,
+  std::vector<unsigned char>& types)
+{
+  for (std::size_t cell = 0; cell < cells.NumberOfCells(); ++cell)
+  {
+    const std::int64_t size = cells.Offsets[cell + 1] - cells.Offsets[cell];
+    const unsigned char type = size == singleSize ? single : (size == 4 ? quad : general);
+    if (std::find(types.begin(), types.end(), type) == types.end())
+    {
+      types.push_back(type);
+    }
+  }
+}
+
+/// A writer thread's mesh: the cells of one topology, kept while frames share it (VTK then builds
+/// its cell lookup once, not per frame), and the points of the frame being written.
+struct FrameMesh
 {
   // Held, so that its address cannot be reused by the next topology while it is cached.
   std::shared_ptr<const aoc::Topology> Source;
-  vtkSmartPointer<vtkCellArray> Verts, Lines, Polys, Strips;
+  vtkNew<KnownCellTypesPolyData> Mesh;
 
-  void Update(const std::shared_ptr<const aoc::Topology>& source)
+  void SetTopology(const std::shared_ptr<const aoc::Topology>& source)
   {
     if (this->Source == source)
     {
@@ -71,10 +124,18 @@ struct CellArrays
     // Ids and offsets that fit in 32 bits halve the size of the connectivity on disk.
     const bool narrow = largest <= static_cast<std::uint64_t>(std::numeric_limits<int>::max());
     auto make = narrow ? MakeCellsAs<vtkTypeInt32Array> : MakeCellsAs<vtkTypeInt64Array>;
-    this->Verts = make(topology.Verts);
-    this->Lines = make(topology.Lines);
-    this->Polys = make(topology.Polys);
-    this->Strips = make(topology.Strips);
+    this->Mesh->Initialize();
+    this->Mesh->SetVerts(make(topology.Verts));
+    this->Mesh->SetLines(make(topology.Lines));
+    this->Mesh->SetPolys(make(topology.Polys));
+    this->Mesh->SetStrips(make(topology.Strips));
+    std::vector<unsigned char>& types = this->Mesh->CellTypes;
+    types.clear();
+    AddCellTypes(topology.Verts, 1, VTK_VERTEX, VTK_POLY_VERTEX, VTK_POLY_VERTEX, types);
+    AddCellTypes(topology.Lines, 2, VTK_LINE, VTK_POLY_LINE, VTK_POLY_LINE, types);
+    AddCellTypes(topology.Polys, 3, VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON, types);
+    AddCellTypes(
+      topology.Strips, -1, VTK_TRIANGLE_STRIP, VTK_TRIANGLE_STRIP, VTK_TRIANGLE_STRIP, types);
     this->Source = source;
   }
 };
@@ -88,7 +149,43 @@ struct FrameJob
   std::shared_ptr<const aoc::Topology> Topology;
 };
 
-void WriteVtp(FrameJob& job, CellArrays& cells)
+/// VTK's XML writer onto a stream of this tool's, so that a failed write reports the system's
+/// reason (errno) rather than a fragment of VTK's message.
+class StreamingPolyDataWriter : public vtkXMLPolyDataWriter
+{
+public:
+  static StreamingPolyDataWriter* New();
+  vtkTypeMacro(StreamingPolyDataWriter, vtkXMLPolyDataWriter);
+  /// For the next Write() only: VTK forgets the stream when it is done.
+  void SetOutputStream(std::ostream* stream) { this->Stream = stream; }
+
+protected:
+  StreamingPolyDataWriter() = default;
+  ~StreamingPolyDataWriter() override = default;
+};
+vtkStandardNewMacro(StreamingPolyDataWriter);
+
+/// Stores the range of the points' lengths where VTK's writer looks for it (its RangeMin and
+/// RangeMax attributes): VTK's own computation took 25% of the writing time. The writer also
+/// records the key in the file (an InformationKey element readers restore): same values.
+void CacheNormRange(vtkFloatArray* coordinates)
+{
+  const float* values = coordinates->GetPointer(0);
+  double range[2] = { std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity() };
+  for (vtkIdType tuple = 0; tuple < coordinates->GetNumberOfTuples(); ++tuple)
+  {
+    const double x = values[3 * tuple], y = values[3 * tuple + 1], z = values[3 * tuple + 2];
+    const double squared = x * x + y * y + z * z;
+    range[0] = std::min(range[0], squared);
+    range[1] = std::max(range[1], squared);
+  }
+  range[0] = std::sqrt(range[0]);
+  range[1] = std::sqrt(range[1]);
+  coordinates->GetInformation()->Set(vtkDataArray::L2_NORM_RANGE(), range, 2);
+}
+
+void WriteVtp(FrameJob& job, FrameMesh& mesh)
 {
   vtkNew<vtkFloatArray> coordinates;
   coordinates->SetNumberOfComponents(3);
@@ -96,26 +193,28 @@ void WriteVtp(FrameJob& job, CellArrays& cells)
   coordinates->SetArray(job.Positions.data(), static_cast<vtkIdType>(job.Positions.size()), 1);
   vtkNew<vtkPoints> points;
   points->SetData(coordinates);
-  cells.Update(job.Topology);
-  vtkNew<vtkPolyData> mesh;
-  mesh->SetPoints(points);
-  mesh->SetVerts(cells.Verts);
-  mesh->SetLines(cells.Lines);
-  mesh->SetPolys(cells.Polys);
-  mesh->SetStrips(cells.Strips);
+  mesh.SetTopology(job.Topology);
+  mesh.Mesh->SetPoints(points);
+  CacheNormRange(coordinates);
 
-  // VTK writes into memory and this tool writes the file, so that a failed write reports the
-  // system's reason rather than a fragment of VTK's message.
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(mesh);
-  writer->WriteToOutputStringOn();
+  NewFileBuffer file(job.Path);
+  std::ostream stream(&file);
+  vtkNew<StreamingPolyDataWriter> writer;
+  writer->SetInputData(mesh.Mesh);
+  writer->SetOutputStream(&stream);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToNone();
   writer->SetHeaderTypeToUInt64();
-  ThrowIfVtkFailed(job.Path, writer->Write() == 1, "cannot convert the frame to .vtp");
-  const std::string bytes = writer->GetOutputString();
-  WriteNewFile(job.Path, bytes.data(), bytes.size());
+  const bool written = writer->Write() == 1;
+  if (file.Failure())
+  {
+    TakeVtkError(); // VTK's account of the same failure
+    file.Finish();  // throws with the system's reason
+  }
+  mesh.Mesh->SetPoints(nullptr); // the points die with the job
+  ThrowIfVtkFailed(job.Path, written, "cannot write");
+  file.Finish();
 }
 
 class PvdFrameSink : public FrameSink
@@ -164,7 +263,7 @@ public:
     this->Entries.emplace_back(time, file);
     if (this->Writers.empty())
     {
-      WriteVtp(job, this->InlineCells);
+      WriteVtp(job, this->InlineMesh);
       return;
     }
     std::unique_lock<std::mutex> lock(this->Guard);
@@ -215,7 +314,7 @@ private:
   std::unique_ptr<TemporaryOutput> TemporaryFolder;
   std::vector<std::pair<double, std::string>> Entries;
   std::shared_ptr<const aoc::Topology> Topology;
-  CellArrays InlineCells;
+  FrameMesh InlineMesh;
 
   std::mutex Guard;
   std::condition_variable Changed;
@@ -227,7 +326,7 @@ private:
 
   void WriteJobs()
   {
-    CellArrays cells;
+    FrameMesh mesh;
     std::unique_lock<std::mutex> lock(this->Guard);
     for (;;)
     {
@@ -247,7 +346,7 @@ private:
       std::string error;
       try
       {
-        WriteVtp(job, cells);
+        WriteVtp(job, mesh);
       }
       catch (const std::exception& failure)
       {
