@@ -89,6 +89,8 @@ aoctree_cli_test(make_nan_npz SETUP CliBadNpz
   COMMAND ${cli_check} make-bad-npz "${cli_work}/nan.npz" nan)
 aoctree_cli_test(make_empty_npz SETUP CliBadNpz
   COMMAND ${cli_check} make-bad-npz "${cli_work}/empty.npz" empty)
+aoctree_cli_test(make_crc_npz SETUP CliBadNpz
+  COMMAND ${cli_check} make-bad-npz "${cli_work}/bad_crc.npz" crc)
 aoctree_cli_test(make_garbage_npz SETUP CliBadNpz REQUIRES CliSample
   COMMAND ${cli_check} damage "${cli_sample}" "${cli_work}/garbage.npz" garbage)
 aoctree_cli_test(make_existing SETUP CliExisting
@@ -124,6 +126,8 @@ aoctree_cli_failure(empty_input "empty input" REQUIRES CliBadNpz
   ARGS --absent "${cli_work}/empty.aoc" -- encode "${cli_work}/empty.npz" "${cli_work}/empty.aoc")
 aoctree_cli_failure(garbage_npz "not a zip" REQUIRES CliBadNpz
   ARGS --absent "${cli_work}/garbage_npz.aoc" -- encode "${cli_work}/garbage.npz" "${cli_work}/garbage_npz.aoc")
+aoctree_cli_failure(npz_crc_mismatch "CRC" REQUIRES CliBadNpz
+  ARGS --absent "${cli_work}/bad_crc.aoc" -- encode "${cli_work}/bad_crc.npz" "${cli_work}/bad_crc.aoc")
 aoctree_cli_failure(unsupported_input "unsupported input extension"
   ARGS -- encode "${CMAKE_CURRENT_SOURCE_DIR}/cli_check.py" "${cli_work}/unsupported.aoc")
 aoctree_cli_failure(garbage_vtp "cannot read" REQUIRES CliGarbageVtp

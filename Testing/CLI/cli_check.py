@@ -7,7 +7,7 @@
   cli_check.py info AOCTREE FILE.aoc ORIG.npz ME [ENCODE_STATS.json]
   cli_check.py fails AOCTREE SUBSTRING [--unchanged PATH] [--absent PATH] [--clean DIR] -- ARGS...
   cli_check.py roundtrip AOCTREE INPUT ORIG.npz ME OUTPUT_PREFIX [ENCODE_OPTION...]
-  cli_check.py make-bad-npz OUT.npz (vertices|nan|empty)
+  cli_check.py make-bad-npz OUT.npz (vertices|nan|empty|crc)
   cli_check.py damage IN.aoc OUT.aoc (truncate|garbage)
   cli_check.py varying-vertex-count AOCTREE WORK_DIR
   cli_check.py unordered-times AOCTREE SAMPLE.npz WORK_DIR ME
@@ -182,7 +182,7 @@ def check_fails(aoctree, substring, options, arguments):
 
 def make_bad_npz(path, kind):
     """kind 'vertices': faces reference a vertex past the positions; 'nan': a NaN in frame 2;
-    'empty': no frames."""
+    'empty': no frames; 'crc': a stored archive with one byte of the positions changed."""
     vertices = 10
     positions = np.zeros((3, vertices, 3), dtype=np.float32)
     positions[:, :, 0] = np.arange(vertices)
@@ -192,9 +192,15 @@ def make_bad_npz(path, kind):
         faces[1, 2] = vertices
     elif kind == "nan":
         positions[2, 5, 1] = np.nan
-    else:
+    elif kind == "empty":
         positions = positions[:0]
     np.savez(path, positions=positions, faces=faces)
+    if kind == "crc":
+        with open(path, "r+b") as data:
+            content = data.read()
+            at = content.index(b"\x93NUMPY") + 128 + 40  # inside the first member's data
+            data.seek(at)
+            data.write(bytes([content[at] ^ 0x5A]))
 
 
 def unordered_times(aoctree, sample, work, me):
@@ -305,6 +311,13 @@ def shared_data(aoctree, name, me, work):
         print(f"note: {evaluate} absent, independent check not run")
 
 
+def own_folder(work, name):
+    """A folder of the check's own: the failure checks look for temporaries in WORK itself."""
+    folder = os.path.join(work, name)
+    os.makedirs(folder, exist_ok=True)
+    return folder
+
+
 def run_tool(command, **kwargs):
     run = subprocess.run(command, capture_output=True, text=True, **kwargs)
     if run.returncode != 0:
@@ -356,18 +369,20 @@ def write_npz_layout(sample, path, layout):
 
 
 def npz_layout(aoctree, sample, work, me, layout):
+    work = own_folder(work, f"layout_{layout}")
     reference = os.path.join(work, "layout_reference.aoc")
-    run_tool([aoctree, "encode", sample, reference, "--max-error", str(me), "--force", "--quiet"])
+    run_tool([aoctree, "encode", sample, reference, "--max-error", me, "--force", "--quiet"])
     variant = os.path.join(work, f"layout_{layout}.npz")
     write_npz_layout(sample, variant, layout)
     encoded = os.path.join(work, f"layout_{layout}.aoc")
-    run_tool([aoctree, "encode", variant, encoded, "--max-error", str(me), "--force", "--quiet"])
+    run_tool([aoctree, "encode", variant, encoded, "--max-error", me, "--force", "--quiet"])
     if digest(encoded) != digest(reference):
         fail(f"the {layout} .npz encodes to other bytes than the C-ordered sample")
     print(f"{layout} .npz input: the same {os.path.getsize(encoded)} bytes as the plain sample")
 
 
 def compressed_npz_output(aoctree, compressed, work):
+    work = own_folder(work, "compressed_output")
     stored, deflated = os.path.join(work, "out_stored.npz"), os.path.join(work, "out_deflated.npz")
     run_tool([aoctree, "decode", compressed, stored, "--force", "--quiet"])
     run_tool([aoctree, "decode", compressed, deflated, "--force", "--quiet", "--compress"])
@@ -390,6 +405,7 @@ def compressed_npz_output(aoctree, compressed, work):
 def pvd_output(aoctree, compressed, work):
     """The .vtp files are raw appended binary with no compressor and 32-bit cells, and the same
     bytes whatever the number of writer threads."""
+    work = own_folder(work, "pvd_output")
     outputs = []
     for threads in (1, 2):
         target = os.path.join(work, f"pvd_threads{threads}.pvd")
@@ -421,6 +437,7 @@ def pvd_output(aoctree, compressed, work):
 
 def no_faces(aoctree, work):
     """A mesh without triangles: the decoded .npz still has 'faces', empty [0, 3] int32."""
+    work = own_folder(work, "no_faces")
     positions = np.random.default_rng(3).random((4, 50, 3)).astype(np.float32)
     source = os.path.join(work, "points_only.npz")
     np.savez(source, positions=positions)
@@ -439,6 +456,7 @@ def no_faces(aoctree, work):
 
 
 def counts_wording(aoctree, sample, work):
+    work = own_folder(work, "counts_wording")
     run = run_tool([aoctree, "encode", sample, os.path.join(work, "one_frame.aoc"), "--force", "--frames", "1"])
     if "encoded 1 frame x 2402 vertices:" not in run.stdout:
         fail(f"expected 'encoded 1 frame x 2402 vertices:', got {run.stdout.strip()!r}")
@@ -490,6 +508,8 @@ def run_on_terminal(command):
 
 
 def progress(aoctree, compressed, work):
+    sample = os.path.join(work, "sample_wave.npz")
+    work = own_folder(work, "progress")
     target = os.path.join(work, "progress.npz")
     frames = json.loads(run_tool([aoctree, "info", compressed]).stdout)["frames"]
     status, terminal = run_on_terminal([aoctree, "decode", compressed, target, "--force"])
@@ -501,7 +521,7 @@ def progress(aoctree, compressed, work):
         fail("no progress line (frames done, throughput, time left) on the terminal")
     if not terminal.endswith("\r\033[K"):
         fail("the progress line is not erased at the end")
-    status, terminal = run_on_terminal([aoctree, "encode", os.path.join(work, "sample_wave.npz"),
+    status, terminal = run_on_terminal([aoctree, "encode", sample,
                                         os.path.join(work, "progress.aoc"), "--force"])
     if status != 0 or f"encoding: {frames}/{frames} frames (100%)" not in terminal:
         fail(f"no progress line while encoding: {terminal[-160:]!r}")
@@ -658,6 +678,21 @@ def disk_full(aoctree, compressed, work, kind):
     print(f".{kind} onto a full disk: 'No space left on device', nothing left behind")
 
 
+# The checks of files in and out, called with their command-line arguments as they are.
+FILE_CHECKS = {
+    "npz-layout": npz_layout,
+    "compressed-npz-output": compressed_npz_output,
+    "pvd-output": pvd_output,
+    "no-faces": no_faces,
+    "counts-wording": counts_wording,
+    "progress": progress,
+    "permissions": permissions,
+    "killed": killed,
+    "stale-temporaries": stale_temporaries,
+    "disk-full": disk_full,
+}
+
+
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
@@ -690,26 +725,8 @@ def main():
         unordered_times(arguments[0], arguments[1], arguments[2], float(arguments[3]))
     elif command == "shared-data":
         shared_data(arguments[0], arguments[1], float(arguments[2]), arguments[3])
-    elif command == "npz-layout":
-        npz_layout(arguments[0], arguments[1], arguments[2], float(arguments[3]), arguments[4])
-    elif command == "compressed-npz-output":
-        compressed_npz_output(*arguments[:3])
-    elif command == "pvd-output":
-        pvd_output(*arguments[:3])
-    elif command == "no-faces":
-        no_faces(*arguments[:2])
-    elif command == "counts-wording":
-        counts_wording(*arguments[:3])
-    elif command == "progress":
-        progress(*arguments[:3])
-    elif command == "permissions":
-        permissions(*arguments[:4])
-    elif command == "killed":
-        killed(*arguments[:4])
-    elif command == "stale-temporaries":
-        stale_temporaries(*arguments[:3])
-    elif command == "disk-full":
-        disk_full(*arguments[:4])
+    elif command in FILE_CHECKS:
+        FILE_CHECKS[command](*arguments)
     else:
         sys.exit(f"unknown check {command!r}\n{__doc__}")
 

@@ -46,8 +46,10 @@ void ConvertAs(const unsigned char* raw, std::size_t count, bool swap, Target* o
   }
 }
 
+} // namespace
+
 template<typename Target>
-void Convert(const NpyHeader& header,
+void ConvertNpyElements(const NpyHeader& header,
   const void* data,
   std::size_t count,
   Target* out,
@@ -92,8 +94,6 @@ void Convert(const NpyHeader& header,
       throw std::runtime_error(where + ": unsupported element type '" + header.Descr() + "'");
   }
 }
-} // namespace
-
 std::uint64_t NpyHeader::ElementCount() const
 {
   std::uint64_t count = 1;
@@ -291,31 +291,20 @@ std::string NpyHeaderBytes(const NpyHeader& header)
   return bytes + text;
 }
 
-void ConvertNpyElements(const NpyHeader& header,
-  const void* raw,
-  std::size_t count,
-  std::int64_t* out,
-  const std::string& where)
-{
-  Convert(header, raw, count, out, where);
-}
-
-void ConvertNpyElements(const NpyHeader& header,
-  const void* raw,
-  std::size_t count,
-  double* out,
-  const std::string& where)
-{
-  Convert(header, raw, count, out, where);
-}
-
-void ConvertNpyElements(const NpyHeader& header,
-  const void* raw,
-  std::size_t count,
-  float* out,
-  const std::string& where)
-{
-  Convert(header, raw, count, out, where);
-}
+template void ConvertNpyElements(const NpyHeader&,
+  const void*,
+  std::size_t,
+  std::int64_t*,
+  const std::string&);
+template void ConvertNpyElements(const NpyHeader&,
+  const void*,
+  std::size_t,
+  double*,
+  const std::string&);
+template void ConvertNpyElements(const NpyHeader&,
+  const void*,
+  std::size_t,
+  float*,
+  const std::string&);
 
 } // namespace aoctree

@@ -49,22 +49,14 @@ std::size_t NpyHeaderTextLength(const unsigned char* prefix, unsigned char major
 /// The whole header of a C-ordered array as NumPy writes it (version 1.0, padded to 64 bytes).
 std::string NpyHeaderBytes(const NpyHeader& header);
 
-/// Converts `count` elements stored as `header` describes into `out`. Floats are refused for
-/// integer targets (ids must not be rounded); throws std::runtime_error naming `where`.
+/// Converts `count` elements stored as `header` describes into `out` (std::int64_t, float or
+/// double). Floats are refused for integer targets (ids must not be rounded); throws
+/// std::runtime_error naming `where`.
+template<typename Target>
 void ConvertNpyElements(const NpyHeader& header,
   const void* raw,
   std::size_t count,
-  std::int64_t* out,
-  const std::string& where);
-void ConvertNpyElements(const NpyHeader& header,
-  const void* raw,
-  std::size_t count,
-  double* out,
-  const std::string& where);
-void ConvertNpyElements(const NpyHeader& header,
-  const void* raw,
-  std::size_t count,
-  float* out,
+  Target* out,
   const std::string& where);
 
 /// The C-order (row-major) copy of a Fortran-ordered array's elements.
