@@ -82,6 +82,34 @@ def write_vtp(path, points, faces):
         out.write("\n</DataArray>\n</Polys>\n</Piece></PolyData>\n</VTKFile>\n")
 
 
+def write_sample(output, frames, pvd=None):
+    """Writes the sample to the .npz `output` and, given a folder `pvd`, as pvd/sample_wave.pvd too;
+    returns the .pvd path (or None)."""
+    rest, theta, height = rest_tube()
+    faces = tube_faces()
+    times = np.arange(frames, dtype=np.float64) / 24.0  # 24 frames per second
+    positions = np.stack([frame(rest, theta, height, f / frames) for f in range(frames)])
+
+    os.makedirs(os.path.dirname(os.path.abspath(output)), exist_ok=True)
+    np.savez_compressed(output, positions=positions, faces=faces, times=times)
+    print(f"wrote {output}: {frames} frames, {positions.shape[1]} vertices, {len(faces)} triangles")
+
+    if not pvd:
+        return None
+    os.makedirs(pvd, exist_ok=True)
+    entries = []
+    for f in range(frames):
+        name = f"sample_wave_{f:04d}.vtp"
+        write_vtp(os.path.join(pvd, name), positions[f], faces)
+        entries.append(f'    <DataSet timestep="{times[f]!r}" part="0" file="{name}"/>')
+    series = os.path.join(pvd, "sample_wave.pvd")
+    with open(series, "w") as out:
+        out.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n')
+        out.write("\n".join(entries) + "\n  </Collection>\n</VTKFile>\n")
+    print(f"wrote {series}")
+    return series
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -91,27 +119,7 @@ def main():
     args = parser.parse_args()
     if args.frames < 1:
         sys.exit("make_sample.py: --frames must be at least 1")
-
-    rest, theta, height = rest_tube()
-    faces = tube_faces()
-    times = np.arange(args.frames, dtype=np.float64) / 24.0  # 24 frames per second
-    positions = np.stack([frame(rest, theta, height, f / args.frames) for f in range(args.frames)])
-
-    os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
-    np.savez_compressed(args.output, positions=positions, faces=faces, times=times)
-    print(f"wrote {args.output}: {args.frames} frames, {positions.shape[1]} vertices, {len(faces)} triangles")
-
-    if args.pvd:
-        os.makedirs(args.pvd, exist_ok=True)
-        entries = []
-        for f in range(args.frames):
-            name = f"sample_wave_{f:04d}.vtp"
-            write_vtp(os.path.join(args.pvd, name), positions[f], faces)
-            entries.append(f'    <DataSet timestep="{times[f]!r}" part="0" file="{name}"/>')
-        with open(os.path.join(args.pvd, "sample_wave.pvd"), "w") as out:
-            out.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n')
-            out.write("\n".join(entries) + "\n  </Collection>\n</VTKFile>\n")
-        print(f"wrote {os.path.join(args.pvd, 'sample_wave.pvd')}")
+    write_sample(args.output, args.frames, args.pvd)
 
 
 if __name__ == "__main__":

@@ -38,11 +38,12 @@ if(AFFINEOCTREE_XVFB_RUN AND AFFINEOCTREE_PARAVIEW_GUI)
     COMMAND "${CMAKE_COMMAND}"
       "-DXVFB_RUN=${AFFINEOCTREE_XVFB_RUN}"
       "-DPARAVIEW=${AFFINEOCTREE_PARAVIEW_GUI}"
+      "-DPARAVIEW_VERSION=${ParaView_VERSION}"
       "-DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreeGUI.py"
       "-DRESULT=${affineoctree_python_test_output}/gui/result.txt"
       "-DOUTPUT=${affineoctree_python_test_output}/gui"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGUITest.cmake")
   set_tests_properties(AffineOctree.ParaView.GUISmoke PROPERTIES
-    ENVIRONMENT "${affineoctree_python_environment};AOC_GUI_RESULT=${affineoctree_python_test_output}/gui/result.txt;AOC_GUI_OUTPUT=${affineoctree_python_test_output}/gui;AOC_PLUGIN=${AFFINEOCTREE_PLUGIN_FILE}"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/Scripts;AOC_GUI_RESULT=${affineoctree_python_test_output}/gui/result.txt;AOC_GUI_OUTPUT=${affineoctree_python_test_output}/gui;AOC_PLUGIN=${AFFINEOCTREE_PLUGIN_FILE}"
     TIMEOUT 400)
 endif()

@@ -1,10 +1,12 @@
 """ParaView GUI smoke test (run with `paraview --script=THIS --exit` under xvfb-run): the plugin
-loads in the real GUI, the encoder renders colored by ReconstructionError, File > Save Data writes
-.aoc and the reader shows it. The GUI's exit status does not reflect script errors, so the outcome
-is written to the file named by AOC_GUI_RESULT: "OK" or the failure.
+loads in the real GUI, the encoder runs over an original (not yet compressed) series, the sample
+animation of Scripts/make_sample.py, as the README's GUI walk does, and renders colored by
+ReconstructionError while the animation scene steps through the time steps; File > Save Data
+writes .aoc and the reader shows it. The GUI's exit status does not reflect script errors, so the
+outcome is written to the file named by AOC_GUI_RESULT: "OK" or the failure.
 
-Environment: AOC_GUI_RESULT, AOC_GUI_OUTPUT (a folder), AOC_PLUGIN (the plugin file), PYTHONPATH
-(Examples/Python)."""
+Environment: AOC_GUI_RESULT, AOC_GUI_OUTPUT (a folder), AOC_PLUGIN (the plugin file; unset for an
+installed package, whose plugin ParaView must have loaded at start-up), PYTHONPATH (Scripts)."""
 import os
 import traceback
 
@@ -14,16 +16,25 @@ output = os.environ["AOC_GUI_OUTPUT"]
 
 def run():
     from paraview import simple
-    from animated_sheet import write_pvd_series
+    from make_sample import write_sample
 
-    simple.LoadPlugin(os.environ["AOC_PLUGIN"], remote=False, ns=globals())
-    series = simple.OpenDataFile(write_pvd_series(os.path.join(output, "series"), frames=6))
+    if "AOC_PLUGIN" in os.environ:
+        simple.LoadPlugin(os.environ["AOC_PLUGIN"], remote=False, ns=globals())
+    else:
+        assert "AffineOctreeEncoder" in dir(simple), "ParaView did not load the plugin at start-up"
+        simple.LoadDistributedPlugin("AffineOctree", remote=False, ns=globals())
+    original = write_sample(os.path.join(output, "sample_wave.npz"), 12, os.path.join(output, "original"))
+    series = simple.OpenDataFile(original)
     encoder = AffineOctreeEncoder(Input=series, MaximumError=0.02)  # noqa: F821
     view = simple.GetActiveViewOrCreate("RenderView")
     display = simple.Show(encoder, view)
     simple.ColorBy(display, ("POINTS", "ReconstructionError"))
-    # The animation scene's "snap to time steps" blocks a --script run; the view time is enough.
-    view.ViewTime = series.TimestepValues[3]
+    # Stepping the animation scene, snapped to the data's time steps, as a user plays the series.
+    scene = simple.GetAnimationScene()
+    scene.UpdateAnimationUsingDataTimeSteps()
+    for step in range(4):
+        scene.AnimationTime = series.TimestepValues[step]
+    assert view.ViewTime == series.TimestepValues[3], view.ViewTime
     simple.ResetCamera(view)
     simple.Render(view)
     display.RescaleTransferFunctionToDataRange(False, True)
@@ -39,7 +50,7 @@ def run():
     assert list(reader.TimestepValues) == list(series.TimestepValues), list(reader.TimestepValues)
     simple.Hide(encoder, view)
     simple.Show(reader, view)
-    view.ViewTime = series.TimestepValues[-1]
+    scene.AnimationTime = series.TimestepValues[-1]
     simple.Render(view)
     reader.UpdatePipeline(series.TimestepValues[-1])
     points = reader.GetDataInformation().GetNumberOfPoints()
