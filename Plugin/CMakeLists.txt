@@ -8,5 +8,4 @@ paraview_add_plugin(AffineOctree
     AffineOctreeEncoder.xml
     AffineOctreeDecoder.xml
     AffineOctreeReader.xml
-    AffineOctreeWriter.xml
-  XML_DOCUMENTATION OFF)
+    AffineOctreeWriter.xml)

@@ -18,6 +18,12 @@ add_test(NAME AffineOctree.ParaView.PluginRoundTrip
 set_tests_properties(AffineOctree.ParaView.PluginRoundTrip PROPERTIES
   ENVIRONMENT "${affineoctree_python_environment}")
 
+# The properties' documentation, as the plugin's help pages (built by paraview_add_plugin).
+add_test(NAME AffineOctree.ParaView.PluginHelp
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreePluginHelp.py"
+    "${PROJECT_SOURCE_DIR}/Plugin" "${PROJECT_BINARY_DIR}/Plugin/paraview_help"
+    "${AFFINEOCTREE_PLUGIN_FILE}")
+
 # The same round trip on two MPI ranks (the writer walks time collectively; rank 0 writes).
 find_program(AFFINEOCTREE_MPIEXEC NAMES mpiexec)
 if(AFFINEOCTREE_MPIEXEC)
