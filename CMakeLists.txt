@@ -1,9 +1,11 @@
 # AffineOctree: an Affine-Octree animated-mesh codec as a VTK module, a ParaView plugin and a
-# command-line tool. Build folders hold predictable paths (printed at the end of configuration):
+# command-line tool. Build folders hold predictable paths (printed at the end of configuration),
+# and `cmake --install` puts the same layout under its prefix:
 #   bin/                                      executables (aoctree, examples, tests)
 #   lib/                                      libraries
 #   lib/paraview-5.11/plugins/AffineOctree/   the ParaView plugin
-#   lib/python3/site-packages/affineoctree/   the Python package
+#   lib/python3.11/dist-packages/affineoctree/  the Python package (site-packages off Debian)
+#   lib/cmake/AffineOctree/                   find_package(AffineOctree) (install tree only)
 cmake_minimum_required(VERSION 3.16)
 project(AffineOctree VERSION 1.0.0 LANGUAGES C CXX)
 
@@ -40,16 +42,31 @@ vtk_module_scan(
   REQUEST_MODULES AffineOctree::Filters
   PROVIDES_MODULES affineoctree_modules
   ENABLE_TESTS OFF)
+set(AFFINEOCTREE_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/AffineOctree")
 vtk_module_build(
   MODULES ${affineoctree_modules}
   INSTALL_EXPORT AffineOctree
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
-  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/AffineOctree"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/AffineOctree"
+  CMAKE_DESTINATION "${AFFINEOCTREE_CMAKE_DESTINATION}"
   TEST_DIRECTORY_NAME NONE)
 
-set(AFFINEOCTREE_PYTHON_DESTINATION "lib/python3/site-packages")
+# ---- Python package `affineoctree` (build tree and install rules: keep them in this block) ----
+# lib/pythonX.Y/<site folder> is on the interpreter's path under both /usr and /usr/local, so an
+# install into either prefix imports without PYTHONPATH; Debian names the folder dist-packages.
+execute_process(
+  COMMAND "${Python3_EXECUTABLE}" -c
+    "import os, site, sys; print('lib/python%d.%d/%s' % (sys.version_info[:2] + (os.path.basename(site.getsitepackages()[0]),)))"
+  OUTPUT_VARIABLE affineoctree_python_site
+  OUTPUT_STRIP_TRAILING_WHITESPACE
+  RESULT_VARIABLE affineoctree_python_status)
+if(NOT affineoctree_python_status EQUAL 0)
+  message(FATAL_ERROR "${Python3_EXECUTABLE} could not name its site-packages folder")
+endif()
+set(AFFINEOCTREE_PYTHON_DESTINATION "${affineoctree_python_site}" CACHE STRING
+  "Folder under the prefix (and the build folder) that holds the Python package affineoctree")
 set(AFFINEOCTREE_PYTHONPATH "${CMAKE_BINARY_DIR}/${AFFINEOCTREE_PYTHON_DESTINATION}")
 vtk_module_wrap_python(
   MODULES ${affineoctree_modules}
@@ -65,6 +82,7 @@ file(GENERATE
   CONTENT "\"\"\"AffineOctree: VTK classes of the Affine-Octree animated-mesh codec.\"\"\"\nfrom .AffineOctreeFilters import *\n")
 install(FILES "${AFFINEOCTREE_PYTHONPATH}/affineoctree/__init__.py"
   DESTINATION "${AFFINEOCTREE_PYTHON_DESTINATION}/affineoctree")
+# ---- end of the Python package block ----
 
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
@@ -76,7 +94,8 @@ paraview_plugin_build(
   LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
   PLUGINS_FILE_NAME "affineoctree.plugins.xml"
   PLUGINS ${affineoctree_plugins})
-set(AFFINEOCTREE_PLUGIN_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/AffineOctree")
+set(AFFINEOCTREE_PLUGIN_DESTINATION "${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/AffineOctree")
+set(AFFINEOCTREE_PLUGIN_DIRECTORY "${CMAKE_BINARY_DIR}/${AFFINEOCTREE_PLUGIN_DESTINATION}")
 set(AFFINEOCTREE_PLUGIN_FILE "${AFFINEOCTREE_PLUGIN_DIRECTORY}/AffineOctree.so")
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Tools/aoctree/CMakeLists.txt")
@@ -85,9 +104,12 @@ endif()
 
 add_subdirectory(Examples)
 
+include(CMake/AffineOctreePackageConfig.cmake)
+
 if(BUILD_TESTING)
   add_subdirectory(Filters/Testing/Cxx)
   add_subdirectory(Testing/Python)
+  add_subdirectory(Testing/Install)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Testing/CLI/CMakeLists.txt")
     add_subdirectory(Testing/CLI)
   endif()

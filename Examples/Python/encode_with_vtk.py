@@ -1,6 +1,6 @@
 """Compress an animated mesh with plain VTK Python (/usr/bin/python3), save and reread it.
 
-    PYTHONPATH=<build>/lib/python3/site-packages:Examples/Python python3 encode_with_vtk.py [OUT.aoc]
+    PYTHONPATH=<build>/lib/python3.11/dist-packages:Examples/Python python3 encode_with_vtk.py [OUT.aoc]
 """
 import os
 import sys
