@@ -93,10 +93,12 @@ paraview_plugin_build(
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
   PLUGINS_FILE_NAME "affineoctree.plugins.xml"
+  AUTOLOAD AffineOctree
   PLUGINS ${affineoctree_plugins})
 set(AFFINEOCTREE_PLUGIN_DESTINATION "${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/AffineOctree")
 set(AFFINEOCTREE_PLUGIN_DIRECTORY "${CMAKE_BINARY_DIR}/${AFFINEOCTREE_PLUGIN_DESTINATION}")
 set(AFFINEOCTREE_PLUGIN_FILE "${AFFINEOCTREE_PLUGIN_DIRECTORY}/AffineOctree.so")
+include(CMake/AffineOctreePluginAutoLoad.cmake)
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Tools/aoctree/CMakeLists.txt")
   add_subdirectory(Tools/aoctree)
@@ -105,6 +107,7 @@ endif()
 add_subdirectory(Examples)
 
 include(CMake/AffineOctreePackageConfig.cmake)
+include(CMake/AffineOctreeDebianPackage.cmake)
 
 if(BUILD_TESTING)
   add_subdirectory(Filters/Testing/Cxx)

@@ -20,7 +20,8 @@ foreach(installed IN ITEMS
     lib/cmake/AffineOctree/AffineOctreeConfig.cmake
     lib/cmake/AffineOctree/AffineOctreeConfigVersion.cmake
     lib/cmake/AffineOctree/AffineOctree-targets.cmake
-    include/AffineOctree/vtkAffineOctreeEncoder.h)
+    include/AffineOctree/vtkAffineOctreeEncoder.h
+    bin/plugins/AffineOctree/AffineOctree.so)
   if(NOT EXISTS "${prefix}/${installed}")
     message(FATAL_ERROR "the install has no ${installed}")
   endif()

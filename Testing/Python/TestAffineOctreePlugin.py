@@ -4,8 +4,13 @@ encoder's output (bit for bit), the error bound against the input, and the decod
 coding modes (Paper and the default Predictive).
 
 Usage: pvpython TestAffineOctreePlugin.py PLUGIN.so OUTPUT_DIRECTORY (PYTHONPATH: the build's
-site-packages and Examples/Python). Also runs as `mpiexec -np 2 pvbatch ...`: the serial .pvd
-reader gives the whole mesh to the first rank, which writes the file."""
+Python package folder and Examples/Python). Also runs as `mpiexec -np 2 pvbatch ...`: the serial
+.pvd reader gives the whole mesh to the first rank, which writes the file.
+
+With `--installed=PREFIX` in place of PLUGIN.so it tests an install into ParaView's prefix (the
+Debian package, Scripts/test-deb.sh): ParaView must have loaded the plugin at start-up from PREFIX,
+the plugin is then loaded by name, and `affineoctree` must come from PREFIX with no PYTHONPATH
+to it (PYTHONPATH: Examples/Python only)."""
 import os
 import sys
 
@@ -13,10 +18,10 @@ import numpy as np
 
 plugin, directory = sys.argv[1], sys.argv[2]
 
-from paraview import simple  # noqa: E402
+from paraview import servermanager, simple  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
-import affineoctree  # noqa: E402,F401  (client-side objects get their real class)
+import affineoctree  # noqa: E402  (client-side objects get their real class)
 from animated_sheet import write_pvd_series  # noqa: E402
 
 failures = []
@@ -26,6 +31,15 @@ def check(condition, message):
     if not condition:
         failures.append(message)
         print("FAILED:", message)
+
+
+def plugin_loaded_at_start_up():
+    """The file ParaView loaded the AffineOctree plugin from before this script asked, or None."""
+    plugins = servermanager.vtkSMProxyManager.GetProxyManager().GetPluginManager().GetLocalInformation()
+    for index in range(plugins.GetNumberOfPlugins()):
+        if plugins.GetPluginName(index) == "AffineOctree" and plugins.GetPluginLoaded(index):
+            return plugins.GetPluginFileName(index)
+    return None
 
 
 def output_at(proxy, time):
@@ -41,7 +55,16 @@ def packet_at(proxy, time):
     return vtk_to_numpy(output_at(proxy, time).GetFieldData().GetArray("AffineOctreePacket")).copy()
 
 
-simple.LoadPlugin(plugin, remote=False, ns=globals())
+if plugin.startswith("--installed="):
+    prefix = os.path.join(plugin[len("--installed="):], "")
+    loaded = plugin_loaded_at_start_up()
+    check(loaded is not None and os.path.realpath(loaded).startswith(prefix),
+          "ParaView loaded the plugin at start-up from %s (%s)" % (prefix, loaded))
+    check(os.path.realpath(affineoctree.__file__).startswith(prefix),
+          "affineoctree is imported from %s (%s)" % (prefix, affineoctree.__file__))
+    simple.LoadDistributedPlugin("AffineOctree", remote=False, ns=globals())
+else:
+    simple.LoadPlugin(plugin, remote=False, ns=globals())
 os.makedirs(directory, exist_ok=True)
 pvd = write_pvd_series(os.path.join(directory, "series"), frames=9)
 
