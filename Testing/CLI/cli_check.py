@@ -247,7 +247,8 @@ def damage(source, target, how):
 
 def varying_vertex_count(aoctree, work):
     """A series whose frame 1 has one more vertex: encode warns naming the frame and intra-codes
-    it; .pvd output keeps both meshes; .npz output (one mesh for all frames) is refused."""
+    it, and both commands say "16-17 vertices (the count changes)"; .pvd output keeps both
+    meshes; .npz output (one mesh for all frames) is refused."""
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Scripts"))
     from make_sample import write_vtp
 
@@ -266,10 +267,14 @@ def varying_vertex_count(aoctree, work):
         fail(f"encode exited {run.returncode}: {run.stderr.strip()}")
     if "frame 1" not in run.stderr or "vertex count changes from 16 to 17" not in run.stderr:
         fail("encode did not warn about the vertex count change at frame 1")
+    if "encoded 3 frames x 16-17 vertices (the count changes):" not in run.stdout:
+        fail("encode did not say that the vertex count changes")
     decoded = os.path.join(work, "varying_decoded.pvd")
     run = subprocess.run([aoctree, "decode", compressed, decoded, "--force"], capture_output=True, text=True)
     if run.returncode != 0:
         fail(f"decode to .pvd exited {run.returncode}: {run.stderr.strip()}")
+    if not run.stdout.startswith("decoded 3 frames x 16-17 vertices (the count changes) from"):
+        fail(f"decode did not say that the vertex count changes: {run.stdout.strip()!r}")
     import xml.etree.ElementTree as ElementTree
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
     counts = []
@@ -464,27 +469,7 @@ def counts_wording(aoctree, sample, work):
                     "--force"])
     if not run.stdout.startswith("decoded 1 frame x 2402 vertices from"):
         fail(f"expected 'decoded 1 frame x 2402 vertices from', got {run.stdout.strip()!r}")
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Scripts"))
-    from make_sample import write_vtp
-    folder = os.path.join(work, "changing_count")
-    shutil.rmtree(folder, ignore_errors=True)
-    os.makedirs(folder)
-    grid = np.array([[x, y, 0.0] for y in range(4) for x in range(4)], dtype=np.float32)
-    faces = np.array([[a, a + 1, a + 5] for a in (0, 1, 2, 4, 5, 6, 8, 9, 10)], dtype=np.int32)
-    extra = np.vstack([grid, [[1.5, 1.5, 1.0]]]).astype(np.float32)
-    extra_faces = np.vstack([faces, [[5, 6, 16]]]).astype(np.int32)
-    for index, (points, cells) in enumerate([(grid, faces), (extra, extra_faces), (grid * 1.01, faces)]):
-        write_vtp(os.path.join(folder, f"step_{index}.vtp"), points, cells)
-    compressed = os.path.join(work, "changing_count.aoc")
-    run = run_tool([aoctree, "encode", folder, compressed, "--force"])
-    expected = "encoded 3 frames x 16-17 vertices (the count changes):"
-    if expected not in run.stdout:
-        fail(f"expected {expected!r}, got {run.stdout.strip()!r}")
-    shutil.rmtree(os.path.join(work, "changing_count_decoded"), ignore_errors=True)
-    run = run_tool([aoctree, "decode", compressed, os.path.join(work, "changing_count_decoded.pvd"), "--force"])
-    if not run.stdout.startswith("decoded 3 frames x 16-17 vertices (the count changes) from"):
-        fail(f"decode says {run.stdout.strip()!r}")
-    print("'1 frame', '3 frames x 16-17 vertices (the count changes)' as expected")
+    print("'1 frame' as expected (varying-vertex-count checks the wording of a changing count)")
 
 
 def run_on_terminal(command):
