@@ -139,6 +139,10 @@ aoctree_cli_failure(nan_coordinate "frame 2" REQUIRES CliBadNpz
 aoctree_cli_test(shared_chicken_crossing
   COMMAND ${cli_check} shared-data ${cli_tool} chicken_crossing ${cli_me} "${cli_work}/shared")
 set_tests_properties(cli.shared_chicken_crossing PROPERTIES SKIP_RETURN_CODE 77)
+# Its 'faces' array is Fortran-ordered, as numpy writes transposed arrays.
+aoctree_cli_test(shared_skfem_plate_impact
+  COMMAND ${cli_check} shared-data ${cli_tool} skfem_plate_impact ${cli_me} "${cli_work}/shared")
+set_tests_properties(cli.shared_skfem_plate_impact PROPERTIES SKIP_RETURN_CODE 77)
 aoctree_cli_test(varying_vertex_count
   COMMAND ${cli_check} varying-vertex-count ${cli_tool} "${cli_work}")
 
