@@ -89,6 +89,8 @@ aoctree_cli_test(make_nan_npz SETUP CliBadNpz
   COMMAND ${cli_check} make-bad-npz "${cli_work}/nan.npz" nan)
 aoctree_cli_test(make_empty_npz SETUP CliBadNpz
   COMMAND ${cli_check} make-bad-npz "${cli_work}/empty.npz" empty)
+aoctree_cli_test(make_crc_npz SETUP CliBadNpz
+  COMMAND ${cli_check} make-bad-npz "${cli_work}/bad_crc.npz" crc)
 aoctree_cli_test(make_garbage_npz SETUP CliBadNpz REQUIRES CliSample
   COMMAND ${cli_check} damage "${cli_sample}" "${cli_work}/garbage.npz" garbage)
 aoctree_cli_test(make_existing SETUP CliExisting
@@ -124,6 +126,8 @@ aoctree_cli_failure(empty_input "empty input" REQUIRES CliBadNpz
   ARGS --absent "${cli_work}/empty.aoc" -- encode "${cli_work}/empty.npz" "${cli_work}/empty.aoc")
 aoctree_cli_failure(garbage_npz "not a zip" REQUIRES CliBadNpz
   ARGS --absent "${cli_work}/garbage_npz.aoc" -- encode "${cli_work}/garbage.npz" "${cli_work}/garbage_npz.aoc")
+aoctree_cli_failure(npz_crc_mismatch "CRC" REQUIRES CliBadNpz
+  ARGS --absent "${cli_work}/bad_crc.aoc" -- encode "${cli_work}/bad_crc.npz" "${cli_work}/bad_crc.aoc")
 aoctree_cli_failure(unsupported_input "unsupported input extension"
   ARGS -- encode "${CMAKE_CURRENT_SOURCE_DIR}/cli_check.py" "${cli_work}/unsupported.aoc")
 aoctree_cli_failure(garbage_vtp "cannot read" REQUIRES CliGarbageVtp
@@ -135,5 +139,46 @@ aoctree_cli_failure(nan_coordinate "frame 2" REQUIRES CliBadNpz
 aoctree_cli_test(shared_chicken_crossing
   COMMAND ${cli_check} shared-data ${cli_tool} chicken_crossing ${cli_me} "${cli_work}/shared")
 set_tests_properties(cli.shared_chicken_crossing PROPERTIES SKIP_RETURN_CODE 77)
+# Its 'faces' array is Fortran-ordered, as numpy writes transposed arrays.
+aoctree_cli_test(shared_skfem_plate_impact
+  COMMAND ${cli_check} shared-data ${cli_tool} skfem_plate_impact ${cli_me} "${cli_work}/shared")
+set_tests_properties(cli.shared_skfem_plate_impact PROPERTIES SKIP_RETURN_CODE 77)
 aoctree_cli_test(varying_vertex_count
   COMMAND ${cli_check} varying-vertex-count ${cli_tool} "${cli_work}")
+
+# Files in and out: every .npz layout numpy writes, compressed .npz output, the .vtp writer's
+# settings, the faces key, the counts' wording, progress on terminals, permissions under the
+# umask, cleanup after signals and of stale temporaries, full disks.
+foreach(layout fortran fortran-compressed big-endian int64-faces zip64)
+  aoctree_cli_test(npz_layout_${layout} REQUIRES CliSample
+    COMMAND ${cli_check} npz-layout ${cli_tool} "${cli_sample}" "${cli_work}" ${cli_me} ${layout})
+endforeach()
+aoctree_cli_test(npz_compressed_output REQUIRES CliEncoded
+  COMMAND ${cli_check} compressed-npz-output ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}")
+aoctree_cli_test(pvd_raw_appended_parallel REQUIRES CliEncoded
+  COMMAND ${cli_check} pvd-output ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}")
+aoctree_cli_test(npz_faces_key_without_faces
+  COMMAND ${cli_check} no-faces ${cli_tool} "${cli_work}")
+aoctree_cli_test(counts_wording REQUIRES CliSample
+  COMMAND ${cli_check} counts-wording ${cli_tool} "${cli_sample}" "${cli_work}")
+aoctree_cli_test(progress_on_terminal REQUIRES CliSample CliEncoded
+  COMMAND ${cli_check} progress ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}")
+foreach(umask 022 027)
+  aoctree_cli_test(permissions_umask_${umask} REQUIRES CliEncoded
+    COMMAND ${cli_check} permissions ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}" ${umask})
+endforeach()
+foreach(signal SIGTERM SIGINT)
+  foreach(kind npz pvd)
+    aoctree_cli_test(killed_${signal}_${kind} REQUIRES CliEncoded
+      COMMAND ${cli_check} killed ${cli_tool} "${cli_work}" ${signal} ${kind})
+    # They share the generated killable.aoc.
+    set_tests_properties(cli.killed_${signal}_${kind} PROPERTIES RESOURCE_LOCK CliKillable)
+  endforeach()
+endforeach()
+aoctree_cli_test(stale_temporaries REQUIRES CliEncoded
+  COMMAND ${cli_check} stale-temporaries ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}")
+foreach(kind npz pvd)
+  aoctree_cli_test(disk_full_${kind} REQUIRES CliEncoded
+    COMMAND ${cli_check} disk-full ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}" ${kind})
+  set_tests_properties(cli.disk_full_${kind} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
