@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,18 @@ class CodecError : public std::runtime_error
 public:
   using std::runtime_error::runtime_error;
 };
+
+/// Thrown by FrameEncoder::Encode when its cancel check asked it to stop. The encoder is left on
+/// its previous frame, as if Encode had not been called.
+class CodecCancelled : public CodecError
+{
+public:
+  using CodecError::CodecError;
+};
+
+/// Polled by the encoder between the stages of a frame (so a long frame can be given up); true
+/// means stop. Called from the thread that called Encode.
+using CancelCheck = std::function<bool()>;
 
 enum class CodingMode : std::uint8_t
 {
@@ -101,13 +114,20 @@ struct FrameStatistics
 
 /// Closed-loop encoder of one sequence: each call codes one frame against the reconstruction
 /// of the previous one. Holds one frame of state, whatever the sequence length.
+///
+/// A copy is a checkpoint: it carries on from the same frame exactly as the original would (the
+/// same packets, the same reconstructions). Copies share the topology (it only changes at intra
+/// frames) and neither scratch buffers, threads nor the cancel check, so a copy kept aside costs
+/// StateBytes(); assigning one back keeps the target's cancel check.
 class FrameEncoder
 {
 public:
   explicit FrameEncoder(const CodecParameters& parameters);
   ~FrameEncoder();
-  FrameEncoder(const FrameEncoder&) = delete;
-  FrameEncoder& operator=(const FrameEncoder&) = delete;
+  FrameEncoder(const FrameEncoder& other);
+  FrameEncoder& operator=(const FrameEncoder& other);
+  FrameEncoder(FrameEncoder&&) noexcept;
+  FrameEncoder& operator=(FrameEncoder&&) noexcept;
 
   /// Codes one frame. `positions` holds topology.NumberOfPoints x,y,z triples. The frame is intra
   /// coded (carrying its topology) when `intra` is set, when there is no reference yet, or when
@@ -127,18 +147,27 @@ public:
   void Reset();
   const CodecParameters& Parameters() const;
 
+  /// Bytes a copy of this encoder holds, the shared topology not counted.
+  std::size_t StateBytes() const;
+  /// Encode polls `check` between its stages and throws CodecCancelled when it returns true.
+  void SetCancelCheck(CancelCheck check);
+
 private:
   struct Internals;
   std::unique_ptr<Internals> State;
 };
 
+/// Decoder of one sequence. Copies are checkpoints, as FrameEncoder's are: a copy decodes the
+/// next packets exactly as the original would, and shares only the topology with it.
 class FrameDecoder
 {
 public:
   explicit FrameDecoder(const CodecParameters& parameters);
   ~FrameDecoder();
-  FrameDecoder(const FrameDecoder&) = delete;
-  FrameDecoder& operator=(const FrameDecoder&) = delete;
+  FrameDecoder(const FrameDecoder& other);
+  FrameDecoder& operator=(const FrameDecoder& other);
+  FrameDecoder(FrameDecoder&&) noexcept;
+  FrameDecoder& operator=(FrameDecoder&&) noexcept;
 
   /// Decodes one packet against the previous reconstruction. Throws CodecError on a malformed
   /// packet or a predicted packet with no reference; never reads outside [packet, packet+size).
@@ -151,6 +180,8 @@ public:
   const FrameStatistics& LastStatistics() const;
   bool HasReference() const;
   void Reset();
+  /// Bytes a copy of this decoder holds, the shared topology not counted.
+  std::size_t StateBytes() const;
 
   /// True if the packet is intra coded (decodable without a reference). Throws on an empty packet.
   static bool IsIntraPacket(const std::uint8_t* packet, std::size_t size);

@@ -14,7 +14,8 @@ struct FrameDecoder::Internals
 {
   CodecParameters Parameters;
   std::unique_ptr<ModeCoder> Coder;
-  Topology CurrentTopology;
+  /// Shared by copies: it only changes at intra frames, and is the largest part of the state.
+  std::shared_ptr<const Topology> CurrentTopology = std::make_shared<const Topology>();
   std::vector<float> Reconstruction;
   bool HasReference = false;
   FrameStatistics Statistics;
@@ -28,6 +29,36 @@ FrameDecoder::FrameDecoder(const CodecParameters& parameters)
 }
 
 FrameDecoder::~FrameDecoder() = default;
+FrameDecoder::FrameDecoder(FrameDecoder&&) noexcept = default;
+FrameDecoder& FrameDecoder::operator=(FrameDecoder&&) noexcept = default;
+
+FrameDecoder::FrameDecoder(const FrameDecoder& other)
+  : State(new Internals)
+{
+  *this = other;
+}
+
+FrameDecoder& FrameDecoder::operator=(const FrameDecoder& other)
+{
+  if (this != &other)
+  {
+    const Internals& from = *other.State;
+    Internals& to = *this->State;
+    to.Parameters = from.Parameters;
+    to.Coder = from.Coder->Clone();
+    to.CurrentTopology = from.CurrentTopology;
+    to.Reconstruction = from.Reconstruction;
+    to.HasReference = from.HasReference;
+    to.Statistics = from.Statistics;
+  }
+  return *this;
+}
+
+std::size_t FrameDecoder::StateBytes() const
+{
+  return sizeof(Internals) + ElementBytes(this->State->Reconstruction) +
+    this->State->Coder->StateBytes();
+}
 
 bool FrameDecoder::IsIntraPacket(const std::uint8_t* packet, std::size_t size)
 {
@@ -87,7 +118,7 @@ const std::vector<float>& FrameDecoder::Decode(const std::uint8_t* packet, std::
   }
   if (intra)
   {
-    state.CurrentTopology = std::move(topology);
+    state.CurrentTopology = std::make_shared<const Topology>(std::move(topology));
   }
   state.HasReference = true;
   state.Statistics = state.Coder->DecodedCounts();
@@ -108,7 +139,7 @@ const std::vector<float>& FrameDecoder::Reconstruction() const
 
 const Topology& FrameDecoder::CurrentTopology() const
 {
-  return this->State->CurrentTopology;
+  return *this->State->CurrentTopology;
 }
 
 bool FrameDecoder::HasReference() const
@@ -120,7 +151,7 @@ void FrameDecoder::Reset()
 {
   this->State->HasReference = false;
   this->State->Reconstruction.clear();
-  this->State->CurrentTopology = Topology();
+  this->State->CurrentTopology = std::make_shared<const Topology>();
   this->State->Statistics = FrameStatistics();
   this->State->Coder = ModeCoder::Create(this->State->Parameters);
 }

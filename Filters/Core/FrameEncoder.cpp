@@ -15,10 +15,12 @@ struct FrameEncoder::Internals
 {
   CodecParameters Parameters;
   std::unique_ptr<ModeCoder> Coder;
-  Topology CurrentTopology;
+  /// Shared by copies: it only changes at intra frames, and is the largest part of the state.
+  std::shared_ptr<const Topology> CurrentTopology = std::make_shared<const Topology>();
   std::vector<float> Reconstruction;
   std::vector<float> Error;
   bool HasReference = false;
+  CancelCheck Cancel;
 };
 
 FrameEncoder::FrameEncoder(const CodecParameters& parameters)
@@ -29,6 +31,43 @@ FrameEncoder::FrameEncoder(const CodecParameters& parameters)
 }
 
 FrameEncoder::~FrameEncoder() = default;
+FrameEncoder::FrameEncoder(FrameEncoder&&) noexcept = default;
+FrameEncoder& FrameEncoder::operator=(FrameEncoder&&) noexcept = default;
+
+FrameEncoder::FrameEncoder(const FrameEncoder& other)
+  : State(new Internals)
+{
+  *this = other;
+}
+
+FrameEncoder& FrameEncoder::operator=(const FrameEncoder& other)
+{
+  if (this != &other)
+  {
+    const Internals& from = *other.State;
+    Internals& to = *this->State;
+    to.Parameters = from.Parameters;
+    to.Coder = from.Coder->Clone();
+    to.Coder->SetCancelCheck(to.Cancel);
+    to.CurrentTopology = from.CurrentTopology;
+    to.Reconstruction = from.Reconstruction;
+    to.Error = from.Error;
+    to.HasReference = from.HasReference;
+  }
+  return *this;
+}
+
+std::size_t FrameEncoder::StateBytes() const
+{
+  return sizeof(Internals) + ElementBytes(this->State->Reconstruction) +
+    ElementBytes(this->State->Error) + this->State->Coder->StateBytes();
+}
+
+void FrameEncoder::SetCancelCheck(CancelCheck check)
+{
+  this->State->Cancel = check;
+  this->State->Coder->SetCancelCheck(std::move(check));
+}
 
 namespace
 {
@@ -52,7 +91,7 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
 {
   Internals& state = *this->State;
   RequireFinite(positions, topology.NumberOfPoints);
-  const bool topologyChanged = !state.HasReference || topology != state.CurrentTopology;
+  const bool topologyChanged = !state.HasReference || topology != *state.CurrentTopology;
   if (topologyChanged)
   {
     topology.Validate();
@@ -66,12 +105,14 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
     const std::vector<std::uint8_t> topologyBytes = EncodeTopology(topology);
     AppendVarint(packet, topologyBytes.size());
     packet.insert(packet.end(), topologyBytes.begin(), topologyBytes.end());
+    // Coding the connectivity is the long part of an intra frame, and changed no state.
+    StopIfCancelled(state.Cancel);
     const std::vector<std::uint8_t> payload =
       state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);
     packet.insert(packet.end(), payload.begin(), payload.end());
     if (topologyChanged)
     {
-      state.CurrentTopology = topology;
+      state.CurrentTopology = std::make_shared<const Topology>(topology);
     }
   }
   else
@@ -116,7 +157,7 @@ const std::vector<float>& FrameEncoder::Reconstruction() const
 
 const Topology& FrameEncoder::CurrentTopology() const
 {
-  return this->State->CurrentTopology;
+  return *this->State->CurrentTopology;
 }
 
 const std::vector<float>& FrameEncoder::ReconstructionError() const
@@ -134,8 +175,9 @@ void FrameEncoder::Reset()
   this->State->HasReference = false;
   this->State->Reconstruction.clear();
   this->State->Error.clear();
-  this->State->CurrentTopology = Topology();
+  this->State->CurrentTopology = std::make_shared<const Topology>();
   this->State->Coder = ModeCoder::Create(this->State->Parameters);
+  this->State->Coder->SetCancelCheck(this->State->Cancel);
 }
 
 const CodecParameters& FrameEncoder::Parameters() const

@@ -8,6 +8,14 @@
 namespace aoc
 {
 
+void StopIfCancelled(const CancelCheck& check)
+{
+  if (check && check())
+  {
+    throw CodecCancelled("cancelled before the frame was coded");
+  }
+}
+
 std::unique_ptr<ModeCoder> ModeCoder::Create(const CodecParameters& parameters)
 {
   parameters.Validate();

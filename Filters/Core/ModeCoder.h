@@ -19,6 +19,9 @@ struct ByteSpan
   std::size_t Size = 0;
 };
 
+/// Throws CodecCancelled if `check` is set and asks to stop.
+void StopIfCancelled(const CancelCheck& check);
+
 class ModeCoder
 {
 public:
@@ -45,11 +48,32 @@ public:
   /// as the encoder counts them for FrameStatistics.
   const FrameStatistics& DecodedCounts() const { return this->Decoded; }
 
+  /// A coder that carries on from this one's sequence state (the same next packets and
+  /// reconstructions), without its scratch buffers, threads or cancel check.
+  virtual std::unique_ptr<ModeCoder> Clone() const = 0;
+  /// Bytes of the sequence state a Clone() holds.
+  virtual std::size_t StateBytes() const = 0;
+
+  /// Encoders poll `check` where giving up leaves their sequence state untouched.
+  void SetCancelCheck(CancelCheck check) { this->Cancel = std::move(check); }
+
   static std::unique_ptr<ModeCoder> Create(const CodecParameters& parameters);
 
 protected:
+  void StopIfCancelled() const { aoc::StopIfCancelled(this->Cancel); }
+
   FrameStatistics Decoded;
+
+private:
+  CancelCheck Cancel;
 };
+
+/// The bytes a vector's elements occupy, for StateBytes().
+template<class Vector>
+std::size_t ElementBytes(const Vector& vector)
+{
+  return vector.size() * sizeof(typename Vector::value_type);
+}
 
 } // namespace aoc
 

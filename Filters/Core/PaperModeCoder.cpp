@@ -357,6 +357,13 @@ PaperModeCoder::PaperModeCoder(const CodecParameters& parameters)
 {
 }
 
+std::unique_ptr<ModeCoder> PaperModeCoder::Clone() const
+{
+  auto copy = std::make_unique<PaperModeCoder>(this->Parameters);
+  copy->Decoded = this->Decoded;
+  return copy;
+}
+
 std::vector<std::uint8_t> PaperModeCoder::EncodeIntra(const float* positions,
   const Topology& topology,
   std::vector<float>& reconstruction,

@@ -25,6 +25,10 @@ public:
     std::vector<float>& reconstruction,
     FrameStatistics& statistics) override;
   void DecodePredicted(ByteSpan payload, std::vector<float>& reconstruction) override;
+  /// A paper-mode sequence carries nothing from frame to frame but the reconstruction, which
+  /// FrameEncoder and FrameDecoder hold.
+  std::unique_ptr<ModeCoder> Clone() const override;
+  std::size_t StateBytes() const override { return 0; }
 
   /// Cells with at most this many vertices store them directly rather than an affine.
   static constexpr std::size_t DirectVertexLimit = 4;

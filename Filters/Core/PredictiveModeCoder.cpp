@@ -1002,11 +1002,41 @@ struct PredictiveModeCoder::PredictedWorkspace
 
 PredictiveModeCoder::PredictiveModeCoder(const CodecParameters& parameters)
   : Parameters(parameters)
-  , Workspace(std::make_unique<PredictedWorkspace>(parameters.Threads))
 {
 }
 
 PredictiveModeCoder::~PredictiveModeCoder() = default;
+
+PredictiveModeCoder::PredictedWorkspace& PredictiveModeCoder::Work()
+{
+  if (!this->Workspace)
+  {
+    this->Workspace = std::make_unique<PredictedWorkspace>(this->Parameters.Threads);
+  }
+  return *this->Workspace;
+}
+
+std::unique_ptr<ModeCoder> PredictiveModeCoder::Clone() const
+{
+  auto copy = std::make_unique<PredictiveModeCoder>(this->Parameters);
+  copy->State = this->State;
+  copy->Decoded = this->Decoded;
+  return copy;
+}
+
+std::size_t PredictiveModeCoder::StateBytes() const
+{
+  const SequenceState& state = this->State;
+  return ElementBytes(state.ClusterOfVertex) + ElementBytes(state.ClusterSize) +
+    ElementBytes(state.ClusterRadius) + ElementBytes(state.ClusterMotion) +
+    ElementBytes(state.LastUpdate) + ElementBytes(state.NeighbourOffsets) +
+    ElementBytes(state.Neighbours) + ElementBytes(state.CorrectedLastFrame) +
+    ElementBytes(state.LastReconstruction) + ElementBytes(state.LastCentroids) +
+    ElementBytes(state.GroupOffsets) + ElementBytes(state.GroupMembers) +
+    ElementBytes(state.GroupCorrectedLastFrame) + ElementBytes(state.BlockNeighbourOffsets) +
+    ElementBytes(state.BlockNeighbours) + sizeof(state.MotionContexts) +
+    ElementBytes(state.VertexContexts);
+}
 
 namespace
 {
@@ -1129,7 +1159,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
   state.LastReconstruction = reconstruction;
-  MeasureReference(this->Workspace->Pool, this->Workspace->Geometry, state);
+  MeasureReference(this->Work().Pool, this->Work().Geometry, state);
   this->State = std::move(state);
   statistics.DirectVertices = numberOfPoints;
   statistics.Matrices = 0;
@@ -1181,7 +1211,7 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   BuildClusters(decoded.data(), ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
   state.LastReconstruction = decoded;
-  MeasureReference(this->Workspace->Pool, this->Workspace->Geometry, state);
+  MeasureReference(this->Work().Pool, this->Work().Geometry, state);
   reconstruction = std::move(decoded);
   this->State = std::move(state);
   this->Decoded = FrameStatistics();
@@ -1193,7 +1223,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   FrameStatistics& statistics)
 {
   SequenceState& state = this->State;
-  PredictedWorkspace& work = *this->Workspace;
+  PredictedWorkspace& work = this->Work();
   const std::size_t numberOfPoints = state.ClusterOfVertex.size();
   const std::size_t clusters = state.ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
@@ -1239,6 +1269,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   {
     throw CodecError(wrongReference);
   }
+  // Until the motion is chosen nothing of the sequence state has changed: the places to give up.
+  this->StopIfCancelled();
 
   // Candidate codes per cluster and update kind (keep, translation, full), and their bits. With
   // D kept, the best translation is the mean displacement (the relative positions average to 0).
@@ -1294,6 +1326,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
         }
       }
     });
+
+  this->StopIfCancelled();
 
   // Estimated correction bits of every candidate, per block and cluster. Keep and translation
   // share D, so their predictions differ by a translation only. A cluster that keeps its motion
@@ -1372,6 +1406,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
         }
       }
     });
+  this->StopIfCancelled();
 
   // The motion stream opens block 0's substream: block 0's coder goes on where it ends.
   MotionModels& motionModels = state.MotionContexts;
@@ -1562,7 +1597,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
 void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& reconstruction)
 {
   SequenceState& state = this->State;
-  PredictedWorkspace& work = *this->Workspace;
+  PredictedWorkspace& work = this->Work();
   const std::size_t numberOfPoints = state.ClusterOfVertex.size();
   const std::size_t clusters = state.ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);

@@ -49,6 +49,8 @@ public:
     std::vector<float>& reconstruction,
     FrameStatistics& statistics) override;
   void DecodePredicted(ByteSpan payload, std::vector<float>& reconstruction) override;
+  std::unique_ptr<ModeCoder> Clone() const override;
+  std::size_t StateBytes() const override;
 
   /// Motion entries of one cluster: translation (3) then the row-major 3x3 D of x' = x + t + D x.
   using Motion = std::array<double, 12>;
@@ -110,6 +112,8 @@ public:
 
 private:
   struct PredictedWorkspace;
+  /// Made on first use, so that clones kept as checkpoints hold neither buffers nor threads.
+  PredictedWorkspace& Work();
 
   CodecParameters Parameters;
   SequenceState State;
