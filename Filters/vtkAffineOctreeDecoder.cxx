@@ -14,6 +14,19 @@ struct vtkAffineOctreeDecoder::Internals
   aoc::CodecParameters Parameters;
   /// From the parameters of the last packet seen; until then only frame 0 is known to be intra.
   int KeyframeInterval = 0;
+
+  struct Checkpoint : CodecCheckpoint
+  {
+    Checkpoint(const Internals& from)
+      : Decoder(*from.Decoder)
+      , Parameters(from.Parameters)
+      , KeyframeInterval(from.KeyframeInterval)
+    {
+    }
+    aoc::FrameDecoder Decoder;
+    aoc::CodecParameters Parameters;
+    int KeyframeInterval;
+  };
 };
 
 vtkStandardNewMacro(vtkAffineOctreeDecoder);
@@ -104,6 +117,35 @@ bool vtkAffineOctreeDecoder::BuildOutput(vtkDataObject* input, int frame, vtkPol
   vtkAffineOctreeData::AssignPoints(decoder->Reconstruction(), output);
   output->GetFieldData()->PassData(input->GetFieldData());
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::size_t vtkAffineOctreeDecoder::CodecStateBytes() const
+{
+  return this->Internal->Decoder ? this->Internal->Decoder->StateBytes() : 0;
+}
+
+//------------------------------------------------------------------------------
+auto vtkAffineOctreeDecoder::SaveCheckpoint() const -> std::unique_ptr<CodecCheckpoint>
+{
+  return std::unique_ptr<CodecCheckpoint>(new Internals::Checkpoint(*this->Internal));
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeDecoder::RestoreCheckpoint(const CodecCheckpoint& saved)
+{
+  Internals& internal = *this->Internal;
+  const auto& checkpoint = static_cast<const Internals::Checkpoint&>(saved);
+  if (internal.Decoder)
+  {
+    *internal.Decoder = checkpoint.Decoder;
+  }
+  else
+  {
+    internal.Decoder.reset(new aoc::FrameDecoder(checkpoint.Decoder));
+  }
+  internal.Parameters = checkpoint.Parameters;
+  internal.KeyframeInterval = checkpoint.KeyframeInterval;
 }
 
 //------------------------------------------------------------------------------

@@ -39,6 +39,9 @@ protected:
   void ResetCodec(bool inputChanged) override;
   bool ProcessFrame(vtkDataObject* input, int frame, bool& intra) override;
   bool BuildOutput(vtkDataObject* input, int frame, vtkPolyData* output) override;
+  std::size_t CodecStateBytes() const override;
+  std::unique_ptr<CodecCheckpoint> SaveCheckpoint() const override;
+  void RestoreCheckpoint(const CodecCheckpoint& checkpoint) override;
 
 private:
   vtkAffineOctreeDecoder(const vtkAffineOctreeDecoder&) = delete;

@@ -21,6 +21,20 @@ struct vtkAffineOctreeEncoder::Internals
   aoc::FrameStatistics Statistics;
   std::vector<float> Scratch;
   std::set<std::string> WarnedArrays;
+
+  /// The encoder after a frame, with that frame's packet and statistics for BuildOutput.
+  struct Checkpoint : CodecCheckpoint
+  {
+    Checkpoint(const Internals& from)
+      : Encoder(*from.Encoder)
+      , Packet(from.Packet)
+      , Statistics(from.Statistics)
+    {
+    }
+    aoc::FrameEncoder Encoder;
+    std::vector<std::uint8_t> Packet;
+    aoc::FrameStatistics Statistics;
+  };
 };
 
 vtkStandardNewMacro(vtkAffineOctreeEncoder);
@@ -94,6 +108,7 @@ bool vtkAffineOctreeEncoder::ProcessFrame(vtkDataObject* inputObject, int frame,
         this->KeyframeInterval,
         this->Mode,
         this->NumberOfThreads)));
+    internal.Encoder->SetCancelCheck([this] { return this->CheckAbort(); });
   }
   const bool scheduledIntra = this->ScheduledKeyframeAtOrBefore(frame) == frame;
   const std::uint64_t previousPoints =
@@ -106,6 +121,10 @@ bool vtkAffineOctreeEncoder::ProcessFrame(vtkDataObject* inputObject, int frame,
         topology,
         scheduledIntra || firstOfWalk,
         &internal.Statistics);
+  }
+  catch (const aoc::CodecCancelled&)
+  {
+    return false;
   }
   catch (const aoc::CodecError& error)
   {
@@ -152,6 +171,37 @@ bool vtkAffineOctreeEncoder::BuildOutput(vtkDataObject* inputObject, int frame, 
   vtkAffineOctreeData::AddParameters(internal.Encoder->Parameters(), fieldData);
   vtkAffineOctreeData::AddStatistics(frame, internal.Statistics, fieldData);
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::size_t vtkAffineOctreeEncoder::CodecStateBytes() const
+{
+  const Internals& internal = *this->Internal;
+  return internal.Encoder ? internal.Encoder->StateBytes() + internal.Packet.size() : 0;
+}
+
+//------------------------------------------------------------------------------
+auto vtkAffineOctreeEncoder::SaveCheckpoint() const -> std::unique_ptr<CodecCheckpoint>
+{
+  return std::unique_ptr<CodecCheckpoint>(new Internals::Checkpoint(*this->Internal));
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeEncoder::RestoreCheckpoint(const CodecCheckpoint& saved)
+{
+  Internals& internal = *this->Internal;
+  const auto& checkpoint = static_cast<const Internals::Checkpoint&>(saved);
+  if (internal.Encoder)
+  {
+    *internal.Encoder = checkpoint.Encoder;
+  }
+  else
+  {
+    internal.Encoder.reset(new aoc::FrameEncoder(checkpoint.Encoder));
+    internal.Encoder->SetCancelCheck([this] { return this->CheckAbort(); });
+  }
+  internal.Packet = checkpoint.Packet;
+  internal.Statistics = checkpoint.Statistics;
 }
 
 //------------------------------------------------------------------------------

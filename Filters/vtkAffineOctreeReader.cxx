@@ -2,7 +2,9 @@
 
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
+#include "CheckpointCache.h"
 #include "vtkAffineOctreeData.h"
+#include "vtkAffineOctreeWalkExecutive.h"
 
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -11,16 +13,38 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <filesystem>
+#include <system_error>
 #include <vector>
 
 struct vtkAffineOctreeReader::Internals
 {
   std::unique_ptr<aoc::FileReader> File;
+  /// What was opened: a request after any property change keeps the decoder state and the
+  /// checkpoints unless the file is another one or was rewritten.
+  std::string OpenedName;
+  std::filesystem::file_time_type OpenedWriteTime;
+  std::uintmax_t OpenedSize = 0;
   vtkAffineOctreeData::TimeSteps FileTimeSteps;
   std::unique_ptr<aoc::FrameDecoder> Decoder;
   /// The frame the decoder state belongs to; -1 when there is none.
   int LastFrame = -1;
   std::vector<std::uint8_t> LastPacket;
+  /// The frame LastPacket belongs to.
+  int LastPacketFrame = -1;
+  aoc::CheckpointCache<aoc::FrameDecoder> Checkpoints;
+  int CheckpointBudget = -1;
+
+  void Close()
+  {
+    this->File.reset();
+    this->OpenedName.clear();
+    this->Decoder.reset();
+    this->LastFrame = -1;
+    this->LastPacketFrame = -1;
+    this->Checkpoints.Clear();
+    this->CheckpointBudget = -1;
+  }
 };
 
 vtkStandardNewMacro(vtkAffineOctreeReader);
@@ -36,6 +60,12 @@ vtkAffineOctreeReader::vtkAffineOctreeReader()
 vtkAffineOctreeReader::~vtkAffineOctreeReader()
 {
   this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkExecutive* vtkAffineOctreeReader::CreateDefaultExecutive()
+{
+  return vtkAffineOctreeWalkExecutive::New();
 }
 
 //------------------------------------------------------------------------------
@@ -64,19 +94,25 @@ bool vtkAffineOctreeReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
-int vtkAffineOctreeReader::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkAffineOctreeReader::OpenFile()
 {
   Internals& internal = *this->Internal;
-  internal.File.reset();
-  internal.Decoder.reset();
-  internal.LastFrame = -1;
   if (!this->FileName || !*this->FileName)
   {
+    internal.Close();
     vtkErrorMacro("No FileName to read");
     return 0;
   }
+  std::error_code sizeError, timeError;
+  const std::uintmax_t size = std::filesystem::file_size(this->FileName, sizeError);
+  const auto writeTime = std::filesystem::last_write_time(this->FileName, timeError);
+  const bool unchanged = internal.File && internal.OpenedName == this->FileName && !sizeError &&
+    !timeError && size == internal.OpenedSize && writeTime == internal.OpenedWriteTime;
+  if (unchanged)
+  {
+    return 1;
+  }
+  internal.Close();
   try
   {
     internal.File.reset(new aoc::FileReader);
@@ -85,7 +121,7 @@ int vtkAffineOctreeReader::RequestInformation(vtkInformation*,
   catch (const aoc::CodecError& error)
   {
     vtkErrorMacro("Cannot read " << this->FileName << ": " << error.what());
-    internal.File.reset();
+    internal.Close();
     return 0;
   }
   if (!internal.File->Damage().empty())
@@ -97,8 +133,30 @@ int vtkAffineOctreeReader::RequestInformation(vtkInformation*,
   if (internal.File->NumberOfFrames() == 0)
   {
     vtkErrorMacro(<< this->FileName << " holds no frame");
-    internal.File.reset();
+    internal.Close();
     return 0;
+  }
+  internal.OpenedName = this->FileName;
+  internal.OpenedSize = sizeError ? 0 : size;
+  internal.OpenedWriteTime = writeTime;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeReader::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
+{
+  Internals& internal = *this->Internal;
+  if (!this->OpenFile())
+  {
+    return 0;
+  }
+  if (internal.CheckpointBudget != this->CheckpointMemoryBudget)
+  {
+    internal.CheckpointBudget = this->CheckpointMemoryBudget;
+    internal.Checkpoints.Configure(static_cast<std::size_t>(this->CheckpointMemoryBudget) << 20,
+      static_cast<int>(internal.File->NumberOfFrames()));
   }
 
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -126,8 +184,23 @@ int vtkAffineOctreeReader::RequestData(vtkInformation*,
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
   const int target = internal.FileTimeSteps.RequestedFrame(outInfo);
   const int keyframe = static_cast<int>(internal.File->KeyframeAtOrBefore(target));
-  const auto plan = vtkAffineOctreeData::PlanWalk(target, keyframe, internal.LastFrame);
-  if (plan.Reset)
+  auto plan = vtkAffineOctreeData::PlanWalk(target, keyframe, internal.LastFrame);
+  int checkpointFrame = -1;
+  const aoc::FrameDecoder* checkpoint = internal.Checkpoints.AtOrBefore(target, checkpointFrame);
+  if (checkpoint && checkpointFrame >= keyframe && checkpointFrame + 1 > plan.FirstFrame)
+  {
+    if (internal.Decoder)
+    {
+      *internal.Decoder = *checkpoint;
+    }
+    else
+    {
+      internal.Decoder.reset(new aoc::FrameDecoder(*checkpoint));
+    }
+    internal.LastFrame = checkpointFrame;
+    plan = vtkAffineOctreeData::WalkPlan{ checkpointFrame + 1, false };
+  }
+  else if (plan.Reset)
   {
     internal.Decoder.reset(new aoc::FrameDecoder(internal.File->Parameters()));
     internal.LastFrame = -1;
@@ -135,9 +208,16 @@ int vtkAffineOctreeReader::RequestData(vtkInformation*,
 
   for (int frame = plan.FirstFrame; frame <= target; ++frame)
   {
+    // Between packets: an aborted request leaves the decoder on the last frame it decoded.
+    if (this->CheckAbort())
+    {
+      output->Initialize();
+      return 1;
+    }
     try
     {
       internal.LastPacket = internal.File->ReadPacket(frame);
+      internal.LastPacketFrame = frame;
       internal.Decoder->Decode(internal.LastPacket.data(), internal.LastPacket.size());
     }
     catch (const aoc::CodecError& error)
@@ -151,10 +231,30 @@ int vtkAffineOctreeReader::RequestData(vtkInformation*,
     }
     internal.LastFrame = frame;
     ++this->NumberOfDecodedFrames;
+    const std::size_t stateBytes = internal.Decoder->StateBytes();
+    if (internal.Checkpoints.Wants(frame, stateBytes))
+    {
+      internal.Checkpoints.Store(frame, *internal.Decoder, stateBytes);
+    }
     this->UpdateProgress(
       static_cast<double>(frame - plan.FirstFrame + 1) / (target - plan.FirstFrame + 1));
   }
 
+  if (internal.LastPacketFrame != target)
+  {
+    try
+    {
+      internal.LastPacket = internal.File->ReadPacket(target);
+      internal.LastPacketFrame = target;
+    }
+    catch (const aoc::CodecError& error)
+    {
+      vtkErrorMacro("Cannot read frame "
+        << target << " of " << this->FileName << " (packet at byte offset "
+        << internal.File->Frame(target).Offset << "): " << error.what());
+      return 0;
+    }
+  }
   vtkAffineOctreeData::AssignTopology(internal.Decoder->CurrentTopology(), output);
   vtkAffineOctreeData::AssignPoints(internal.Decoder->Reconstruction(), output);
   vtkFieldData* fieldData = output->GetFieldData();
@@ -168,10 +268,24 @@ int vtkAffineOctreeReader::RequestData(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
+int vtkAffineOctreeReader::GetCheckpointSpacing() const
+{
+  return this->Internal->Checkpoints.GetSpacing();
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeReader::SetAbortExecute(vtkTypeBool abort)
+{
+  this->AbortExecute = abort;
+}
+
+//------------------------------------------------------------------------------
 void vtkAffineOctreeReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "NumberOfFrames: " << this->GetNumberOfFrames() << "\n";
   os << indent << "NumberOfDecodedFrames: " << this->NumberOfDecodedFrames << "\n";
+  os << indent << "CheckpointMemoryBudget: " << this->CheckpointMemoryBudget << " MiB\n";
+  os << indent << "CheckpointSpacing: " << this->GetCheckpointSpacing() << "\n";
 }

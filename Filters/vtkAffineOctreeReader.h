@@ -3,8 +3,12 @@
  * @brief   reads an Affine-Octree (.aoc) file as a temporal vtkPolyData
  *
  * Reports the time values stored in the file as TIME_STEPS. A request for time t is snapped to the
- * last frame at or before t and decoded from the nearest keyframe at or before it; the decoder
- * state is kept, so playing forward decodes one packet per time step. The output carries the
+ * last frame at or before t and decoded from the nearest keyframe or checkpoint at or before it;
+ * the decoder state is kept, so playing forward decodes one packet per time step. Checkpoints
+ * (copies of the decoder state, every CheckpointSpacing frames within CheckpointMemoryBudget)
+ * are kept while decoding, so going back to a frame already passed decodes fewer than
+ * CheckpointSpacing packets. Abort is honoured between packets: the output is then empty and the
+ * decoder state kept, so the next request continues. The output carries the
  * frame's packet and codec parameters in field data (as vtkAffineOctreeEncoder's output does), so
  * it can be decoded again or re-written without re-encoding.
  *
@@ -47,6 +51,22 @@ public:
    */
   vtkGetMacro(NumberOfDecodedFrames, vtkIdType);
 
+  ///@{
+  /**
+   * Memory, in MiB, the decoder checkpoints may take (0: keep none); the spacing is chosen from
+   * it, the decoder state's size and the number of frames, so one pass fills it at most.
+   * Default 1024 (a 1M-point mesh's decoder state is about 100 MiB).
+   */
+  vtkSetClampMacro(CheckpointMemoryBudget, int, 0, VTK_INT_MAX);
+  vtkGetMacro(CheckpointMemoryBudget, int);
+  ///@}
+
+  /// Frames between two checkpoints (0 before the first decode or without a budget).
+  int GetCheckpointSpacing() const;
+
+  /// Sets the abort flag without marking the reader modified (which would drop its state).
+  void SetAbortExecute(vtkTypeBool abort) override;
+
   /**
    * True if the file looks like an .aoc file (checks its header).
    */
@@ -56,6 +76,7 @@ protected:
   vtkAffineOctreeReader();
   ~vtkAffineOctreeReader() override;
 
+  vtkExecutive* CreateDefaultExecutive() override;
   int RequestInformation(vtkInformation* request,
     vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
@@ -65,10 +86,14 @@ protected:
 
   char* FileName = nullptr;
   vtkIdType NumberOfDecodedFrames = 0;
+  int CheckpointMemoryBudget = 1024;
 
 private:
   vtkAffineOctreeReader(const vtkAffineOctreeReader&) = delete;
   void operator=(const vtkAffineOctreeReader&) = delete;
+
+  /// Opens FileName unless it is the file already open, unchanged on disk; 0 on failure.
+  int OpenFile();
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

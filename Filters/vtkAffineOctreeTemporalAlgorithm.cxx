@@ -1,5 +1,6 @@
 #include "vtkAffineOctreeTemporalAlgorithm.h"
 
+#include "CheckpointCache.h"
 #include "vtkAffineOctreeData.h"
 #include "vtkAffineOctreeWalkExecutive.h"
 
@@ -20,6 +21,7 @@ struct vtkAffineOctreeTemporalAlgorithm::Internals
   vtkAffineOctreeData::FrameCheck InputCheck;
   /// Frames seen to be intra besides the scheduled ones (e.g. a topology change).
   std::set<int> KnownIntraFrames;
+  aoc::CheckpointCache<std::unique_ptr<CodecCheckpoint>> Checkpoints;
   /// The frame the codec state belongs to; -1 when there is none.
   int LastFrame = -1;
   int TargetFrame = 0;
@@ -75,9 +77,92 @@ int vtkAffineOctreeTemporalAlgorithm::FillInputPortInformation(int, vtkInformati
 //------------------------------------------------------------------------------
 void vtkAffineOctreeTemporalAlgorithm::Invalidate()
 {
-  this->Internal->LastFrame = -1;
-  this->Internal->KnownIntraFrames.clear();
+  Internals& internal = *this->Internal;
+  internal.LastFrame = -1;
+  internal.KnownIntraFrames.clear();
+  internal.Checkpoints.Configure(static_cast<std::size_t>(this->CheckpointMemoryBudget) << 20,
+    internal.InputTimeSteps.NumberOfFrames());
   this->ResetCodec(true);
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeTemporalAlgorithm::SetAbortExecute(vtkTypeBool abort)
+{
+  this->AbortExecute = abort;
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeTemporalAlgorithm::SetAbortOutput(bool abort)
+{
+  // vtkAlgorithm's setter marks the algorithm modified, and the executive sets and clears the flag
+  // around an aborted walk: that must not count as a change that discards the walk.
+  const bool current = this->Internal->PipelineMTime == this->CurrentPipelineMTime();
+  this->Superclass::SetAbortOutput(abort);
+  if (current)
+  {
+    this->Internal->PipelineMTime = this->CurrentPipelineMTime();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkAffineOctreeTemporalAlgorithm::CurrentPipelineMTime()
+{
+  auto* executive = vtkDemandDrivenPipeline::SafeDownCast(this->GetExecutive());
+  return std::max(this->GetMTime(), executive ? executive->GetPipelineMTime() : 0);
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeTemporalAlgorithm::GetCheckpointSpacing() const
+{
+  return this->Internal->Checkpoints.GetSpacing();
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeTemporalAlgorithm::GetNumberOfCheckpoints() const
+{
+  return static_cast<int>(this->Internal->Checkpoints.GetNumberOfCheckpoints());
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkAffineOctreeTemporalAlgorithm::GetCheckpointBytes() const
+{
+  return static_cast<vtkIdType>(this->Internal->Checkpoints.GetStoredBytes());
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeTemporalAlgorithm::KeepCheckpoint(int frame)
+{
+  const std::size_t bytes = this->CodecStateBytes();
+  if (this->Internal->Checkpoints.Wants(frame, bytes))
+  {
+    this->Internal->Checkpoints.Store(frame, this->SaveCheckpoint(), bytes);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkAffineOctreeTemporalAlgorithm::RestoreNearestCheckpoint(int target,
+  int restart,
+  int firstFrameOfPlan)
+{
+  Internals& internal = *this->Internal;
+  int checkpointFrame = -1;
+  const auto* checkpoint = internal.Checkpoints.AtOrBefore(target, checkpointFrame);
+  if (!checkpoint || checkpointFrame < restart || checkpointFrame + 1 <= firstFrameOfPlan)
+  {
+    return false;
+  }
+  this->RestoreCheckpoint(**checkpoint);
+  internal.LastFrame = checkpointFrame;
+  internal.FirstFrame = checkpointFrame + 1;
+  internal.NextFrame = checkpointFrame + 1;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeTemporalAlgorithm::StopAbortedWalk(vtkInformation* request, vtkPolyData* output)
+{
+  this->StopWalk(request);
+  output->Initialize();
 }
 
 //------------------------------------------------------------------------------
@@ -112,9 +197,7 @@ int vtkAffineOctreeTemporalAlgorithm::RequestUpdateExtent(vtkInformation*,
   Internals& internal = *this->Internal;
   // Store the time at once: storing it after the walk would see the walk's own re-executions
   // as changes and restart forever.
-  auto* executive = vtkDemandDrivenPipeline::SafeDownCast(this->GetExecutive());
-  const vtkMTimeType pipelineMTime =
-    std::max(this->GetMTime(), executive ? executive->GetPipelineMTime() : 0);
+  const vtkMTimeType pipelineMTime = this->CurrentPipelineMTime();
   if (pipelineMTime != internal.PipelineMTime)
   {
     internal.PipelineMTime = pipelineMTime;
@@ -134,13 +217,16 @@ int vtkAffineOctreeTemporalAlgorithm::RequestUpdateExtent(vtkInformation*,
       restart = std::max(restart, *std::prev(known));
     }
     const auto plan = vtkAffineOctreeData::PlanWalk(target, restart, internal.LastFrame);
-    if (plan.Reset)
+    if (!this->RestoreNearestCheckpoint(target, restart, plan.FirstFrame))
     {
-      this->ResetCodec(false);
-      internal.LastFrame = -1;
+      if (plan.Reset)
+      {
+        this->ResetCodec(false);
+        internal.LastFrame = -1;
+      }
+      internal.FirstFrame = plan.FirstFrame;
+      internal.NextFrame = plan.FirstFrame;
     }
-    internal.FirstFrame = plan.FirstFrame;
-    internal.NextFrame = plan.FirstFrame;
     internal.Walking = true;
   }
   // With the state already at the target, the input is still needed at the target's time.
@@ -190,9 +276,20 @@ int vtkAffineOctreeTemporalAlgorithm::RequestData(vtkInformation* request,
 
   if (internal.NextFrame <= internal.TargetFrame)
   {
+    // An abort asked for while the last pass reported its progress ends the walk here.
+    if (this->CheckAbort())
+    {
+      this->StopAbortedWalk(request, output);
+      return 1;
+    }
     bool intra = false;
     if (!this->ProcessFrame(input, internal.NextFrame, intra))
     {
+      if (this->GetAbortOutput())
+      {
+        this->StopAbortedWalk(request, output);
+        return 1;
+      }
       this->StopWalk(request);
       this->Invalidate();
       return 0;
@@ -203,8 +300,14 @@ int vtkAffineOctreeTemporalAlgorithm::RequestData(vtkInformation* request,
       internal.KnownIntraFrames.insert(internal.NextFrame);
     }
     internal.LastFrame = internal.NextFrame++;
+    this->KeepCheckpoint(internal.LastFrame);
     const int span = internal.TargetFrame - internal.FirstFrame + 1;
     this->UpdateProgress(static_cast<double>(internal.NextFrame - internal.FirstFrame) / span);
+    if (internal.LastFrame < internal.TargetFrame && this->CheckAbort())
+    {
+      this->StopAbortedWalk(request, output);
+      return 1;
+    }
   }
 
   if (internal.LastFrame < internal.TargetFrame)
@@ -234,4 +337,8 @@ void vtkAffineOctreeTemporalAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfInputFrames: " << this->Internal->InputTimeSteps.NumberOfFrames()
      << "\n";
   os << indent << "CachedFrame: " << this->Internal->LastFrame << "\n";
+  os << indent << "CheckpointMemoryBudget: " << this->CheckpointMemoryBudget << " MiB\n";
+  os << indent << "CheckpointSpacing: " << this->GetCheckpointSpacing() << "\n";
+  os << indent << "Checkpoints: " << this->GetNumberOfCheckpoints() << " ("
+     << this->GetCheckpointBytes() << " bytes)\n";
 }

@@ -6,9 +6,18 @@
  * time t means running the codec over every frame from an intra frame up to t. This class plans
  * and drives that walk: it keeps the codec state of the last frame it processed, continues from it
  * when the request lies after it (sequential playback costs one frame per request), and otherwise
- * restarts from the nearest intra frame at or before the target. Each step asks the input for one
- * time step (UPDATE_TIME_STEP) and re-executes with CONTINUE_EXECUTING, as vtkTemporalStatistics
- * does. Any change upstream or of a property discards the cached state.
+ * restarts from the nearest intra frame or checkpoint at or before the target. Checkpoints are
+ * copies of the codec state kept while walking, every CheckpointSpacing frames, within
+ * CheckpointMemoryBudget: once a frame has been passed, stepping back to it costs fewer than
+ * CheckpointSpacing frames (scrubbing the time slider). Each step asks the input for one time step
+ * (UPDATE_TIME_STEP) and re-executes with CONTINUE_EXECUTING, as vtkTemporalStatistics does. Any
+ * change upstream or of a property discards the cached state and the checkpoints.
+ *
+ * Abort (SetAbortExecute, CheckAbort) is honoured between frames and between the stages of a long
+ * frame. An aborted walk produces an empty output marked ABORTED and keeps the frames walked so
+ * far: the next request (once the caller cleared the flag with SetAbortExecute(0), as VTK 9.2
+ * wants) continues from them, even for the same time. Setting AbortExecute does not mark the
+ * filter modified (vtkAlgorithm's setter does, which would discard the walk).
  *
  * A request without UPDATE_TIME_STEP is a request for the first frame; an input without
  * TIME_STEPS is a one-frame sequence. In a parallel run, a rank whose piece of the input is empty
@@ -21,7 +30,8 @@
 #include "AffineOctreeFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <memory> // for std::unique_ptr
+#include <cstddef> // for std::size_t
+#include <memory>  // for std::unique_ptr
 
 class AFFINEOCTREEFILTERS_EXPORT vtkAffineOctreeTemporalAlgorithm : public vtkPolyDataAlgorithm
 {
@@ -34,6 +44,33 @@ public:
    * caching saves (sequential playback adds one per requested frame).
    */
   vtkGetMacro(NumberOfProcessedFrames, vtkIdType);
+
+  ///@{
+  /**
+   * Memory, in MiB, the checkpoints may take (0: keep none). The checkpoint spacing is chosen from
+   * it, the size of the codec state and the number of input frames, so that one pass over the
+   * whole series fills it at most. Default 1024 (a 1M-point mesh's encoder state is about 100 MiB).
+   */
+  vtkSetClampMacro(CheckpointMemoryBudget, int, 0, VTK_INT_MAX);
+  vtkGetMacro(CheckpointMemoryBudget, int);
+  ///@}
+
+  /**
+   * Frames between two checkpoints, chosen at the first frame of a walk; 0 before it (or without
+   * a budget). Any frame already passed is reached by processing fewer frames than this.
+   */
+  int GetCheckpointSpacing() const;
+  /// Checkpoints held now, and the bytes they take.
+  int GetNumberOfCheckpoints() const;
+  vtkIdType GetCheckpointBytes() const;
+
+  /**
+   * Sets the abort flag without marking the filter modified, so that aborting (and clearing the
+   * flag afterwards) keeps the frames already walked.
+   */
+  void SetAbortExecute(vtkTypeBool abort) override;
+  /** The executive's flag for an aborted output; setting it keeps the walk too. */
+  void SetAbortOutput(bool abort) override;
 
 protected:
   vtkAffineOctreeTemporalAlgorithm();
@@ -61,11 +98,25 @@ protected:
   virtual void ResetCodec(bool inputChanged) = 0;
   /**
    * Runs the codec over `frame` of `input`; sets `intra` if that frame turned out to be intra.
-   * On failure reports the error (naming the frame) and returns false.
+   * On failure reports the error (naming the frame) and returns false. A codec that polls
+   * CheckAbort() within the frame returns false without an error when it gave the frame up, its
+   * state left on the previous frame.
    */
   virtual bool ProcessFrame(vtkDataObject* input, int frame, bool& intra) = 0;
   /** Fills `output` from the codec state after `frame`; `input` is that frame's input. */
   virtual bool BuildOutput(vtkDataObject* input, int frame, vtkPolyData* output) = 0;
+
+  /// A copy of a subclass's codec state after a frame, and what BuildOutput needs of it.
+  struct CodecCheckpoint
+  {
+    virtual ~CodecCheckpoint() = default;
+  };
+  /** Bytes a checkpoint of the current codec state takes (0 if there is no state). */
+  virtual std::size_t CodecStateBytes() const = 0;
+  virtual std::unique_ptr<CodecCheckpoint> SaveCheckpoint() const = 0;
+  /** Puts the codec in the state `checkpoint` was saved from (the caller keeps `checkpoint`). */
+  virtual void RestoreCheckpoint(const CodecCheckpoint& checkpoint) = 0;
+  int CheckpointMemoryBudget = 1024;
 
 private:
   vtkAffineOctreeTemporalAlgorithm(const vtkAffineOctreeTemporalAlgorithm&) = delete;
@@ -73,6 +124,13 @@ private:
 
   void Invalidate();
   void StopWalk(vtkInformation* request);
+  /// Ends an aborted walk keeping its state; the output is left empty.
+  void StopAbortedWalk(vtkInformation* request, vtkPolyData* output);
+  void KeepCheckpoint(int frame);
+  /// This algorithm's and its inputs' latest modification.
+  vtkMTimeType CurrentPipelineMTime();
+  /// Continues from the checkpoint nearest before `target` if it beats `plan`.
+  bool RestoreNearestCheckpoint(int target, int restart, int firstFrameOfPlan);
   /// Called by the executive when the input failed during a walk.
   void AbortWalk();
   friend class vtkAffineOctreeWalkExecutive;

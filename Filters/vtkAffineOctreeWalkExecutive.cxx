@@ -2,6 +2,8 @@
 
 #include "vtkAffineOctreeTemporalAlgorithm.h"
 
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkAffineOctreeWalkExecutive);
@@ -19,4 +21,18 @@ int vtkAffineOctreeWalkExecutive::UpdateData(int outputPort)
     }
   }
   return result;
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeWalkExecutive::NeedToExecuteData(int outputPort,
+  vtkInformationVector** inInfoVec,
+  vtkInformationVector* outInfoVec)
+{
+  vtkInformation* outInfo =
+    outputPort >= 0 ? outInfoVec->GetInformationObject(outputPort) : nullptr;
+  if (outInfo && outInfo->Get(vtkAlgorithm::ABORTED()))
+  {
+    return 1;
+  }
+  return this->Superclass::NeedToExecuteData(outputPort, inInfoVec, outInfoVec);
 }

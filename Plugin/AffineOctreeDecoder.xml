@@ -20,6 +20,18 @@
           Temporal data whose field data holds AffineOctreePacket and AffineOctreeParameters.
         </Documentation>
       </InputProperty>
+      <IntVectorProperty name="CheckpointMemoryBudget" label="Checkpoint Memory Budget (MiB)"
+                         command="SetCheckpointMemoryBudget" number_of_elements="1"
+                         default_values="1024" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="65536"/>
+        <Documentation>
+          Memory, in MiB, for copies of the decoder state kept while walking through time
+          (0: none). Stepping back to a time step already passed then decodes at most one
+          checkpoint spacing, chosen from this budget, the state's size and the number of time
+          steps, instead of everything since the last keyframe. A 1M-point mesh's state is about
+          100 MiB.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper/>
         <Documentation>

@@ -67,6 +67,18 @@
           the first frame as intra, as in the paper.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CheckpointMemoryBudget" label="Checkpoint Memory Budget (MiB)"
+                         command="SetCheckpointMemoryBudget" number_of_elements="1"
+                         default_values="1024" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="65536"/>
+        <Documentation>
+          Memory, in MiB, for copies of the encoder state kept while walking through time
+          (0: none). Stepping back to a time step already passed then encodes at most one
+          checkpoint spacing, chosen from this budget, the state's size and the number of time
+          steps, instead of everything since the last keyframe. A 1M-point mesh's state is about
+          100 MiB.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>

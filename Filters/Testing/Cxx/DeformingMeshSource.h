@@ -41,6 +41,9 @@ public:
   /// Adds a point-data array the codec does not carry.
   vtkSetMacro(WithPointArray, bool);
   vtkGetMacro(ExecutionCount, int);
+  /// The sheet's size in points (default 12 x 15); tests of memory budgets want larger ones.
+  vtkSetMacro(Rows, int);
+  vtkSetMacro(Columns, int);
   double TimeOf(int frame) const { return this->TimeOffset + frame * this->TimeSpacing; }
 
   /// The mesh of one frame, as the pipeline produces it.
@@ -157,8 +160,8 @@ private:
   int TopologyChangeFrame = -1;
   bool WithPointArray = false;
   int ExecutionCount = 0;
-  const int Rows = 12;
-  const int Columns = 15;
+  int Rows = 12;
+  int Columns = 15;
 };
 vtkStandardNewMacro(DeformingMeshSource);
 

@@ -4,6 +4,7 @@
 // many upstream executions the caching costs, and the messages for bad input and bad files, in
 // both coding modes.
 #include "DeformingMeshSource.h"
+#include "PipelineTestSupport.h"
 
 #include "vtkAffineOctreeDecoder.h"
 #include "vtkAffineOctreeEncoder.h"
@@ -30,19 +31,6 @@
 
 namespace
 {
-int Failures = 0;
-
-#define CHECK(condition, message)                                                                  \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(condition))                                                                              \
-    {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": FAILED: " << #condition << " -- " << message  \
-                << std::endl;                                                                      \
-      ++Failures;                                                                                  \
-    }                                                                                              \
-  } while (false)
-
 /// Collects the error and warning messages an object emits (and keeps them off the console).
 class MessageObserver : public vtkCommand
 {
@@ -76,36 +64,6 @@ private:
   }
 };
 
-/// One frame as the encoder gave it: what every other path must reproduce exactly.
-struct Frame
-{
-  std::vector<float> Points;
-  std::vector<unsigned char> Packet;
-};
-
-std::vector<float> PointsOf(vtkPolyData* mesh)
-{
-  auto* data =
-    vtkFloatArray::SafeDownCast(mesh->GetPoints() ? mesh->GetPoints()->GetData() : nullptr);
-  if (!data)
-  {
-    return {};
-  }
-  return std::vector<float>(data->GetPointer(0), data->GetPointer(0) + data->GetNumberOfValues());
-}
-
-std::vector<unsigned char> PacketOf(vtkPolyData* mesh)
-{
-  auto* packet = vtkUnsignedCharArray::SafeDownCast(
-    mesh->GetFieldData()->GetAbstractArray("AffineOctreePacket"));
-  if (!packet)
-  {
-    return {};
-  }
-  return std::vector<unsigned char>(
-    packet->GetPointer(0), packet->GetPointer(0) + packet->GetNumberOfValues());
-}
-
 double FieldValue(vtkPolyData* mesh, const char* name)
 {
   vtkDataArray* array = mesh->GetFieldData()->GetArray(name);
@@ -134,11 +92,6 @@ bool SameCells(vtkPolyData* a, vtkPolyData* b)
     CellValues(a->GetStrips()) == CellValues(b->GetStrips());
 }
 
-bool SameBits(const std::vector<float>& a, const std::vector<float>& b)
-{
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
-
 /// Edge of the tight bounding cube of a frame: the unit ME is measured in.
 double CubeEdge(const std::vector<float>& points)
 {
@@ -163,12 +116,6 @@ int ModeOf(vtkPolyData* mesh)
   return parameters && parameters->GetNumberOfComponents() == 4
     ? static_cast<int>(parameters->GetComponent(0, 3))
     : -1;
-}
-
-vtkPolyData* UpdateAt(vtkAlgorithm* algorithm, double time)
-{
-  algorithm->UpdateTimeStep(time);
-  return vtkPolyData::SafeDownCast(algorithm->GetOutputDataObject(0));
 }
 
 /// Frames the encoder must run for `requests`, by the documented rule: continue from the cached
@@ -272,6 +219,7 @@ void TestRandomAccess(DeformingMeshSource* source, int mode, int keyframeInterva
 {
   const std::vector<Frame> sequential = EncodeSequentially(source, mode, 0.01, keyframeInterval);
   vtkNew<vtkAffineOctreeEncoder> encoder;
+  encoder->SetCheckpointMemoryBudget(0); // checkpoints: TestAffineOctreeScrubbing
   encoder->SetInputConnection(source->GetOutputPort());
   encoder->SetMode(mode);
   encoder->SetKeyframeInterval(keyframeInterval);
@@ -351,6 +299,7 @@ void TestFileRoundTrip(DeformingMeshSource* source,
     "writing walks the source once, executed " << source->GetExecutionCount() - executionsBefore);
 
   vtkNew<vtkAffineOctreeReader> reader;
+  reader->SetCheckpointMemoryBudget(0); // checkpoints: TestAffineOctreeScrubbing
   reader->SetFileName(path.c_str());
   reader->UpdateInformation();
   vtkInformation* info = reader->GetOutputInformation(0);
@@ -362,6 +311,7 @@ void TestFileRoundTrip(DeformingMeshSource* source,
       "time value of frame " << f);
   }
   vtkNew<vtkAffineOctreeDecoder> decoder;
+  decoder->SetCheckpointMemoryBudget(0); // checkpoints: TestAffineOctreeScrubbing
   decoder->SetInputConnection(encoder->GetOutputPort());
   vtkNew<vtkAffineOctreeDecoder> fileDecoder;
   fileDecoder->SetInputConnection(reader->GetOutputPort());
@@ -551,6 +501,7 @@ void TestBadInput()
   changing->SetTopologyChangeFrame(6);
   changing->SetWithPointArray(true);
   vtkNew<vtkAffineOctreeEncoder> changeEncoder;
+  changeEncoder->SetCheckpointMemoryBudget(0); // checkpoints: TestAffineOctreeScrubbing
   messages->Watch(changeEncoder);
   changeEncoder->SetInputConnection(changing->GetOutputPort());
   vtkPolyData* output = UpdateAt(changeEncoder, changing->TimeOf(8));
