@@ -20,7 +20,7 @@
           Temporal data whose field data holds AffineOctreePacket and AffineOctreeParameters.
         </Documentation>
       </InputProperty>
-      <IntVectorProperty name="CheckpointMemoryBudget" label="Checkpoint Memory Budget (MiB)"
+      <IntVectorProperty name="CheckpointMemoryBudget" label="Checkpoint Memory Budget"
                          command="SetCheckpointMemoryBudget" number_of_elements="1"
                          default_values="1024" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="65536"/>

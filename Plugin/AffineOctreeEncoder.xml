@@ -67,7 +67,7 @@
           the first frame as intra, as in the paper.
         </Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="CheckpointMemoryBudget" label="Checkpoint Memory Budget (MiB)"
+      <IntVectorProperty name="CheckpointMemoryBudget" label="Checkpoint Memory Budget"
                          command="SetCheckpointMemoryBudget" number_of_elements="1"
                          default_values="1024" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="65536"/>

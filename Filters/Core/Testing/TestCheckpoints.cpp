@@ -21,23 +21,33 @@ aoc::CodecParameters ParametersFor(aoc::CodingMode mode)
   return parameters;
 }
 
-std::vector<std::vector<float>> SphereFrames(const aoctest::SphereMesh& sphere)
+/// A deforming sphere and its uninterrupted encoding: what every restored coder must reproduce.
+struct Sequence
 {
-  std::vector<std::vector<float>> frames;
-  for (int f = 0; f < Frames; ++f)
+  explicit Sequence(aoc::CodingMode mode)
+    : Sphere(40, 60)
+    , Parameters(ParametersFor(mode))
   {
-    frames.push_back(sphere.Frame(f));
+    for (int f = 0; f < Frames; ++f)
+    {
+      this->Positions.push_back(this->Sphere.Frame(f));
+    }
+    this->Reference =
+      aoctest::EncodeSequence(this->Parameters, this->Positions, { this->Sphere.Mesh });
   }
-  return frames;
-}
+  aoctest::SphereMesh Sphere;
+  aoc::CodecParameters Parameters;
+  std::vector<std::vector<float>> Positions;
+  aoctest::EncodedSequence Reference;
+};
 
 void TestEncoderCopies(aoc::CodingMode mode)
 {
-  const aoctest::SphereMesh sphere(40, 60);
-  const auto frames = SphereFrames(sphere);
-  const aoc::CodecParameters parameters = ParametersFor(mode);
-  const aoctest::EncodedSequence reference =
-    aoctest::EncodeSequence(parameters, frames, { sphere.Mesh });
+  const Sequence sequence(mode);
+  const aoctest::SphereMesh& sphere = sequence.Sphere;
+  const auto& frames = sequence.Positions;
+  const aoc::CodecParameters& parameters = sequence.Parameters;
+  const aoctest::EncodedSequence& reference = sequence.Reference;
 
   aoc::FrameEncoder encoder(parameters);
   std::vector<aoc::FrameEncoder> checkpoints;
@@ -69,10 +79,10 @@ void TestEncoderCopies(aoc::CodingMode mode)
 
 void TestDecoderCopies(aoc::CodingMode mode)
 {
-  const aoctest::SphereMesh sphere(40, 60);
-  const aoc::CodecParameters parameters = ParametersFor(mode);
-  const aoctest::EncodedSequence reference =
-    aoctest::EncodeSequence(parameters, SphereFrames(sphere), { sphere.Mesh });
+  const Sequence sequence(mode);
+  const aoctest::SphereMesh& sphere = sequence.Sphere;
+  const aoc::CodecParameters& parameters = sequence.Parameters;
+  const aoctest::EncodedSequence& reference = sequence.Reference;
   aoc::FrameDecoder decoder(parameters);
   std::vector<aoc::FrameDecoder> checkpoints;
   for (int f = 0; f < Frames; ++f)
@@ -100,11 +110,11 @@ void TestDecoderCopies(aoc::CodingMode mode)
 
 void TestCancelledEncode(aoc::CodingMode mode)
 {
-  const aoctest::SphereMesh sphere(40, 60);
-  const auto frames = SphereFrames(sphere);
-  const aoc::CodecParameters parameters = ParametersFor(mode);
-  const aoctest::EncodedSequence reference =
-    aoctest::EncodeSequence(parameters, frames, { sphere.Mesh });
+  const Sequence sequence(mode);
+  const aoctest::SphereMesh& sphere = sequence.Sphere;
+  const auto& frames = sequence.Positions;
+  const aoc::CodecParameters& parameters = sequence.Parameters;
+  const aoctest::EncodedSequence& reference = sequence.Reference;
   aoc::FrameEncoder encoder(parameters);
   int polls = 0;
   int cancelAtPoll = -1;

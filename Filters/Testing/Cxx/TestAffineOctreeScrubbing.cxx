@@ -51,6 +51,15 @@ std::vector<int> ShuffledFrames(int count)
   return order;
 }
 
+std::string WriteFile(DeformingMeshSource* source, const std::string& path)
+{
+  vtkNew<vtkAffineOctreeWriter> writer;
+  writer->SetInputConnection(source->GetOutputPort());
+  writer->SetFileName(path.c_str());
+  CHECK(writer->Write() == 1, "write " << path);
+  return path;
+}
+
 /// A budget, in MiB, that holds about a quarter of the series' states (at least 1 MiB).
 int QuarterBudget(vtkIdType stateBytes, int frames)
 {
@@ -123,11 +132,7 @@ void TestEncoderScrubbing(DeformingMeshSource* source, int mode)
 
 void TestReaderAndDecoderScrubbing(DeformingMeshSource* source, const std::string& directory)
 {
-  const std::string path = directory + "/scrubbing.aoc";
-  vtkNew<vtkAffineOctreeWriter> writer;
-  writer->SetInputConnection(source->GetOutputPort());
-  writer->SetFileName(path.c_str());
-  CHECK(writer->Write() == 1, "write " << path);
+  const std::string path = WriteFile(source, directory + "/scrubbing.aoc");
 
   vtkNew<vtkAffineOctreeReader> freshReader;
   freshReader->SetFileName(path.c_str());
@@ -250,11 +255,7 @@ void TestAbort(DeformingMeshSource* source, const std::string& directory)
   CheckAbortMidWalk(
     encoder, source, reference, [&] { return encoder->GetNumberOfProcessedFrames(); }, "encoder");
 
-  const std::string path = directory + "/abort.aoc";
-  vtkNew<vtkAffineOctreeWriter> writer;
-  writer->SetInputConnection(source->GetOutputPort());
-  writer->SetFileName(path.c_str());
-  CHECK(writer->Write() == 1, "write " << path);
+  const std::string path = WriteFile(source, directory + "/abort.aoc");
   vtkNew<vtkAffineOctreeReader> reader;
   reader->SetFileName(path.c_str());
   CheckAbortMidWalk(
