@@ -108,7 +108,7 @@ bool vtkAffineOctreeEncoder::ProcessFrame(vtkDataObject* inputObject, int frame,
         this->KeyframeInterval,
         this->Mode,
         this->NumberOfThreads)));
-    internal.Encoder->SetCancelCheck([this] { return this->CheckAbort(); });
+    internal.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
   }
   const bool scheduledIntra = this->ScheduledKeyframeAtOrBefore(frame) == frame;
   const std::uint64_t previousPoints =
@@ -198,7 +198,7 @@ void vtkAffineOctreeEncoder::RestoreCheckpoint(const CodecCheckpoint& saved)
   else
   {
     internal.Encoder.reset(new aoc::FrameEncoder(checkpoint.Encoder));
-    internal.Encoder->SetCancelCheck([this] { return this->CheckAbort(); });
+    internal.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
   }
   internal.Packet = checkpoint.Packet;
   internal.Statistics = checkpoint.Statistics;

@@ -112,6 +112,13 @@ vtkMTimeType vtkAffineOctreeTemporalAlgorithm::CurrentPipelineMTime()
 }
 
 //------------------------------------------------------------------------------
+bool vtkAffineOctreeTemporalAlgorithm::AbortedWithinFrame()
+{
+  this->UpdateProgress(this->GetProgress());
+  return this->CheckAbort();
+}
+
+//------------------------------------------------------------------------------
 int vtkAffineOctreeTemporalAlgorithm::GetCheckpointSpacing() const
 {
   return this->Internal->Checkpoints.GetSpacing();

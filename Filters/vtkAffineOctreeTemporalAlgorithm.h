@@ -116,6 +116,12 @@ protected:
   virtual std::unique_ptr<CodecCheckpoint> SaveCheckpoint() const = 0;
   /** Puts the codec in the state `checkpoint` was saved from (the caller keeps `checkpoint`). */
   virtual void RestoreCheckpoint(const CodecCheckpoint& checkpoint) = 0;
+  /**
+   * For the codec's cancel check, between the stages of a long frame: reports the progress again
+   * (ParaView handles its abort button while it shows progress), then CheckAbort().
+   */
+  bool AbortedWithinFrame();
+
   int CheckpointMemoryBudget = 1024;
 
 private:

@@ -203,10 +203,10 @@ int CodedEntries(MotionUpdate update)
 
 std::vector<Point> ClusterCentroids(const SequenceState& state, const float* positions)
 {
-  std::vector<Point> centroids(state.ClusterSize.size(), Point{ 0.0, 0.0, 0.0 });
-  for (std::size_t i = 0; i < state.ClusterOfVertex.size(); ++i)
+  std::vector<Point> centroids(state.Tables->ClusterSize.size(), Point{ 0.0, 0.0, 0.0 });
+  for (std::size_t i = 0; i < state.Tables->ClusterOfVertex.size(); ++i)
   {
-    Point& sum = centroids[state.ClusterOfVertex[i]];
+    Point& sum = centroids[state.Tables->ClusterOfVertex[i]];
     for (int axis = 0; axis < 3; ++axis)
     {
       sum[axis] += positions[3 * i + axis];
@@ -216,7 +216,7 @@ std::vector<Point> ClusterCentroids(const SequenceState& state, const float* pos
   {
     for (int axis = 0; axis < 3; ++axis)
     {
-      centroids[c][axis] /= static_cast<double>(state.ClusterSize[c]);
+      centroids[c][axis] /= static_cast<double>(state.Tables->ClusterSize[c]);
     }
   }
   return centroids;
@@ -295,7 +295,7 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
     });
   // Deduplicate each bucket (every interior edge of a surface comes twice) by marking what it
   // has kept, then sort what is left, compacting the lists to the front as they shrink.
-  state.NeighbourOffsets.assign(numberOfPoints + 1, 0);
+  state.Tables->NeighbourOffsets.assign(numberOfPoints + 1, 0);
   std::uint32_t* neighbours = buckets.data();
   std::vector<std::uint32_t> keptBy(numberOfPoints, std::numeric_limits<std::uint32_t>::max());
   std::uint32_t kept = 0;
@@ -325,10 +325,10 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
       *slot = value;
     }
     kept += size;
-    state.NeighbourOffsets[i + 1] = kept;
+    state.Tables->NeighbourOffsets[i + 1] = kept;
   }
   buckets.resize(kept);
-  state.Neighbours = std::move(buckets);
+  state.Tables->Neighbours = std::move(buckets);
 }
 
 /// Splits the mesh into about `count` clusters of nearby vertices, from the topology and the
@@ -338,7 +338,7 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
 /// components (and isolated points) join the spatially nearest seed.
 void BuildClusters(const float* positions, std::size_t count, SequenceState& state)
 {
-  const std::size_t numberOfPoints = state.NeighbourOffsets.size() - 1;
+  const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
   state.CorrectedLastFrame.assign(numberOfPoints, 0);
   if (numberOfPoints == 0)
   {
@@ -347,8 +347,8 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
   constexpr std::uint32_t Unreached = std::numeric_limits<std::uint32_t>::max();
   auto neighboursOf = [&state](std::uint32_t v)
   {
-    return std::make_pair(state.Neighbours.data() + state.NeighbourOffsets[v],
-      state.Neighbours.data() + state.NeighbourOffsets[v + 1]);
+    return std::make_pair(state.Tables->Neighbours.data() + state.Tables->NeighbourOffsets[v],
+      state.Tables->Neighbours.data() + state.Tables->NeighbourOffsets[v + 1]);
   };
 
   std::vector<std::uint32_t> component(numberOfPoints, Unreached);
@@ -432,11 +432,11 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
     }
   }
 
-  state.ClusterOfVertex.assign(numberOfPoints, Unreached);
+  state.Tables->ClusterOfVertex.assign(numberOfPoints, Unreached);
   std::size_t queued = 0;
   for (std::size_t s = 0; s < seeds.size(); ++s)
   {
-    state.ClusterOfVertex[seeds[s]] = static_cast<std::uint32_t>(s);
+    state.Tables->ClusterOfVertex[seeds[s]] = static_cast<std::uint32_t>(s);
     queue[queued++] = seeds[s];
   }
   for (std::size_t next = 0; next < queued; ++next)
@@ -445,16 +445,16 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
     auto [begin, end] = neighboursOf(v);
     for (const std::uint32_t* n = begin; n != end; ++n)
     {
-      if (state.ClusterOfVertex[*n] == Unreached)
+      if (state.Tables->ClusterOfVertex[*n] == Unreached)
       {
-        state.ClusterOfVertex[*n] = state.ClusterOfVertex[v];
+        state.Tables->ClusterOfVertex[*n] = state.Tables->ClusterOfVertex[v];
         queue[queued++] = *n;
       }
     }
   }
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {
-    if (state.ClusterOfVertex[i] != Unreached)
+    if (state.Tables->ClusterOfVertex[i] != Unreached)
     {
       continue;
     }
@@ -465,22 +465,22 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
       if (d < nearest)
       {
         nearest = d;
-        state.ClusterOfVertex[i] = static_cast<std::uint32_t>(s);
+        state.Tables->ClusterOfVertex[i] = static_cast<std::uint32_t>(s);
       }
     }
   }
 
   const std::size_t clusters = seeds.size();
-  state.ClusterSize.assign(clusters, 0);
-  for (std::uint32_t c : state.ClusterOfVertex)
+  state.Tables->ClusterSize.assign(clusters, 0);
+  for (std::uint32_t c : state.Tables->ClusterOfVertex)
   {
-    ++state.ClusterSize[c];
+    ++state.Tables->ClusterSize[c];
   }
   const std::vector<Point> centroids = ClusterCentroids(state, positions);
   std::vector<double> squaredRadius(clusters, 0.0);
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {
-    const std::uint32_t c = state.ClusterOfVertex[i];
+    const std::uint32_t c = state.Tables->ClusterOfVertex[i];
     for (int axis = 0; axis < 3; ++axis)
     {
       const double d = positions[3 * i + axis] - centroids[c][axis];
@@ -489,11 +489,12 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
   }
   // A point-like cluster's D moves nothing; any positive radius keeps its steps finite.
   const double fallbackRadius = std::max(RootCubeEdge(positions, numberOfPoints), 1.0);
-  state.ClusterRadius.resize(clusters);
+  state.Tables->ClusterRadius.resize(clusters);
   for (std::size_t c = 0; c < clusters; ++c)
   {
-    const double radius = std::sqrt(squaredRadius[c] / static_cast<double>(state.ClusterSize[c]));
-    state.ClusterRadius[c] = radius > 0.0 ? radius : fallbackRadius;
+    const double radius =
+      std::sqrt(squaredRadius[c] / static_cast<double>(state.Tables->ClusterSize[c]));
+    state.Tables->ClusterRadius[c] = radius > 0.0 ? radius : fallbackRadius;
   }
   state.ClusterMotion.assign(clusters, Motion{});
   state.LastUpdate.assign(clusters, MotionUpdate::Keep);
@@ -561,10 +562,11 @@ void PredictGridCode(const SequenceState& state,
 {
   std::int64_t sum[3] = { 0, 0, 0 };
   std::int64_t count = 0;
-  for (std::uint32_t k = state.NeighbourOffsets[vertex]; k < state.NeighbourOffsets[vertex + 1];
+  for (std::uint32_t k = state.Tables->NeighbourOffsets[vertex];
+       k < state.Tables->NeighbourOffsets[vertex + 1];
        ++k)
   {
-    const std::uint32_t n = state.Neighbours[k];
+    const std::uint32_t n = state.Tables->Neighbours[k];
     if (n < vertex)
     {
       for (int axis = 0; axis < 3; ++axis)
@@ -621,9 +623,9 @@ std::size_t BlockStart(std::size_t block, std::size_t blocks, std::size_t number
 /// each block, and fresh models.
 void BuildGroups(SequenceState& state, std::size_t blocks)
 {
-  const std::size_t numberOfPoints = state.ClusterOfVertex.size();
-  const std::size_t clusters = state.ClusterSize.size();
-  std::vector<std::uint32_t>& offsets = state.GroupOffsets;
+  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t clusters = state.Tables->ClusterSize.size();
+  std::vector<std::uint32_t>& offsets = state.Tables->GroupOffsets;
   offsets.assign(blocks * clusters + 1, 0);
   std::vector<std::size_t> blockOfVertex(numberOfPoints);
   for (std::size_t b = 0; b < blocks; ++b)
@@ -633,7 +635,7 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
          ++i)
     {
       blockOfVertex[i] = b;
-      ++offsets[b * clusters + state.ClusterOfVertex[i] + 1];
+      ++offsets[b * clusters + state.Tables->ClusterOfVertex[i] + 1];
     }
   }
   for (std::size_t g = 0; g < blocks * clusters; ++g)
@@ -641,24 +643,28 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
     offsets[g + 1] += offsets[g];
   }
   std::vector<std::uint32_t> next(offsets.begin(), offsets.end() - 1);
-  state.GroupMembers.resize(numberOfPoints);
+  state.Tables->GroupMembers.resize(numberOfPoints);
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {
-    state.GroupMembers[next[blockOfVertex[i] * clusters + state.ClusterOfVertex[i]]++] =
+    state.Tables
+      ->GroupMembers[next[blockOfVertex[i] * clusters + state.Tables->ClusterOfVertex[i]]++] =
       static_cast<std::uint32_t>(i);
   }
-  state.BlockNeighbourOffsets.assign(numberOfPoints + 1, 0);
-  state.BlockNeighbours.clear();
+  state.Tables->BlockNeighbourOffsets.assign(numberOfPoints + 1, 0);
+  state.Tables->BlockNeighbours.clear();
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {
-    for (std::uint32_t k = state.NeighbourOffsets[i]; k < state.NeighbourOffsets[i + 1]; ++k)
+    for (std::uint32_t k = state.Tables->NeighbourOffsets[i];
+         k < state.Tables->NeighbourOffsets[i + 1];
+         ++k)
     {
-      if (blockOfVertex[state.Neighbours[k]] == blockOfVertex[i])
+      if (blockOfVertex[state.Tables->Neighbours[k]] == blockOfVertex[i])
       {
-        state.BlockNeighbours.push_back(state.Neighbours[k]);
+        state.Tables->BlockNeighbours.push_back(state.Tables->Neighbours[k]);
       }
     }
-    state.BlockNeighbourOffsets[i + 1] = static_cast<std::uint32_t>(state.BlockNeighbours.size());
+    state.Tables->BlockNeighbourOffsets[i + 1] =
+      static_cast<std::uint32_t>(state.Tables->BlockNeighbours.size());
   }
   state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
@@ -676,8 +682,8 @@ public:
     std::uint8_t* counts,
     std::size_t begin,
     std::size_t end)
-    : Offsets(state.BlockNeighbourOffsets.data())
-    , Neighbours(state.BlockNeighbours.data())
+    : Offsets(state.Tables->BlockNeighbourOffsets.data())
+    , Neighbours(state.Tables->BlockNeighbours.data())
     , Counts(counts)
   {
     std::fill(counts + begin, counts + end, std::uint8_t{ 0 });
@@ -709,8 +715,9 @@ struct GroupRange
 
 GroupRange GroupOf(const SequenceState& state, std::size_t group)
 {
-  const std::uint32_t* members = state.GroupMembers.data();
-  return { members + state.GroupOffsets[group], members + state.GroupOffsets[group + 1] };
+  const std::uint32_t* members = state.Tables->GroupMembers.data();
+  return { members + state.Tables->GroupOffsets[group],
+    members + state.Tables->GroupOffsets[group + 1] };
 }
 
 double EstimatedIntegerBits(std::int64_t value)
@@ -1026,16 +1033,12 @@ std::unique_ptr<ModeCoder> PredictiveModeCoder::Clone() const
 
 std::size_t PredictiveModeCoder::StateBytes() const
 {
+  // The cluster tables are shared with the copies, and not counted.
   const SequenceState& state = this->State;
-  return ElementBytes(state.ClusterOfVertex) + ElementBytes(state.ClusterSize) +
-    ElementBytes(state.ClusterRadius) + ElementBytes(state.ClusterMotion) +
-    ElementBytes(state.LastUpdate) + ElementBytes(state.NeighbourOffsets) +
-    ElementBytes(state.Neighbours) + ElementBytes(state.CorrectedLastFrame) +
-    ElementBytes(state.LastReconstruction) + ElementBytes(state.LastCentroids) +
-    ElementBytes(state.GroupOffsets) + ElementBytes(state.GroupMembers) +
-    ElementBytes(state.GroupCorrectedLastFrame) + ElementBytes(state.BlockNeighbourOffsets) +
-    ElementBytes(state.BlockNeighbours) + sizeof(state.MotionContexts) +
-    ElementBytes(state.VertexContexts);
+  return ElementBytes(state.ClusterMotion) + ElementBytes(state.LastUpdate) +
+    ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.LastReconstruction) +
+    ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
+    sizeof(state.MotionContexts) + ElementBytes(state.VertexContexts);
 }
 
 namespace
@@ -1045,8 +1048,8 @@ namespace
 /// intra frame; predicted frames accumulate theirs while they reconstruct).
 void MeasureReference(WorkerPool& pool, BlockGeometry& geometry, SequenceState& state)
 {
-  const std::size_t numberOfPoints = state.ClusterOfVertex.size();
-  const std::size_t clusters = state.ClusterSize.size();
+  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t clusters = state.Tables->ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
   const float* positions = state.LastReconstruction.data();
   geometry.Reset(blocks, clusters);
@@ -1067,7 +1070,7 @@ void MeasureReference(WorkerPool& pool, BlockGeometry& geometry, SequenceState& 
       accumulator.Finish();
     });
   state.LastRootCubeEdge =
-    CombineBlockGeometry(geometry, state.ClusterSize, numberOfPoints, state.LastCentroids);
+    CombineBlockGeometry(geometry, state.Tables->ClusterSize, numberOfPoints, state.LastCentroids);
 }
 
 /// Whether floats [begin, end) of two frames are bit for bit the same.
@@ -1163,7 +1166,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   this->State = std::move(state);
   statistics.DirectVertices = numberOfPoints;
   statistics.Matrices = 0;
-  statistics.OctreeNodes = this->State.ClusterSize.size();
+  statistics.OctreeNodes = this->State.Tables->ClusterSize.size();
   statistics.RootCubeEdge = this->State.LastRootCubeEdge;
   return coder.Finish();
 }
@@ -1224,8 +1227,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
 {
   SequenceState& state = this->State;
   PredictedWorkspace& work = this->Work();
-  const std::size_t numberOfPoints = state.ClusterOfVertex.size();
-  const std::size_t clusters = state.ClusterSize.size();
+  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t clusters = state.Tables->ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
   const char* const wrongReference =
     "predictive mode: the reference is not the frame this encoder coded last";
@@ -1300,11 +1303,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
           }
         }
         const Motion& kept = state.ClusterMotion[c];
-        const Motion steps = MotionSteps(bound, state.ClusterRadius[c]);
+        const Motion steps = MotionSteps(bound, state.Tables->ClusterRadius[c]);
         Motion translated = kept;
         for (int axis = 0; axis < 3; ++axis)
         {
-          translated[axis] = sums.Moment[3][axis] / static_cast<double>(state.ClusterSize[c]);
+          translated[axis] =
+            sums.Moment[3][axis] / static_cast<double>(state.Tables->ClusterSize[c]);
         }
         const Motion full = SolveMotion(sums);
         for (int update = 0; update < 3; ++update)
@@ -1579,8 +1583,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     correctedVertices += work.CorrectedPerBlock[b];
   }
 
-  state.LastRootCubeEdge =
-    CombineBlockGeometry(work.Geometry, state.ClusterSize, numberOfPoints, state.LastCentroids);
+  state.LastRootCubeEdge = CombineBlockGeometry(
+    work.Geometry, state.Tables->ClusterSize, numberOfPoints, state.LastCentroids);
   state.ClusterMotion.swap(work.ChosenMotion);
   state.LastUpdate.swap(work.Updates);
   state.CorrectedLastFrame.swap(work.Corrected);
@@ -1598,8 +1602,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
 {
   SequenceState& state = this->State;
   PredictedWorkspace& work = this->Work();
-  const std::size_t numberOfPoints = state.ClusterOfVertex.size();
-  const std::size_t clusters = state.ClusterSize.size();
+  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t clusters = state.Tables->ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
   const char* const wrongReference = "predictive mode: a predicted packet must follow the frame "
                                      "this decoder decoded last (decode from the previous "
@@ -1658,8 +1662,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       codes[entry] = motionModels.Entry[entry].Decode(motionCoder);
     }
     work.Updates[c] = update;
-    work.ChosenMotion[c] =
-      ApplyMotionCodes(state.ClusterMotion[c], codes, MotionSteps(bound, state.ClusterRadius[c]));
+    work.ChosenMotion[c] = ApplyMotionCodes(
+      state.ClusterMotion[c], codes, MotionSteps(bound, state.Tables->ClusterRadius[c]));
   }
 
   work.Current.resize(3 * numberOfPoints);
@@ -1799,8 +1803,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     }
   }
 
-  state.LastRootCubeEdge =
-    CombineBlockGeometry(work.Geometry, state.ClusterSize, numberOfPoints, state.LastCentroids);
+  state.LastRootCubeEdge = CombineBlockGeometry(
+    work.Geometry, state.Tables->ClusterSize, numberOfPoints, state.LastCentroids);
   state.MotionContexts = motionModels;
   state.VertexContexts.swap(work.DecodedModels);
   state.ClusterMotion.swap(work.ChosenMotion);

@@ -82,17 +82,30 @@ public:
     SignedIntegerModel Residual[3];
   };
 
-  /// What a decoder carries from one frame to the next; rebuilt by every intra frame.
-  struct SequenceState
+  /// What an intra frame derives from its topology and reconstruction, and the predicted frames of
+  /// its period only read: shared by copies of the coder (it is most of the state).
+  struct ClusterTables
   {
     std::vector<std::uint32_t> ClusterOfVertex;
     std::vector<std::uint32_t> ClusterSize;
     /// RMS radius of each cluster in the intra frame: turns D steps into position steps.
     std::vector<double> ClusterRadius;
-    std::vector<Motion> ClusterMotion;
-    std::vector<MotionUpdate> LastUpdate;
     /// Mesh neighbours (CSR), for the intra predictor and the clusters.
     std::vector<std::uint32_t> NeighbourOffsets, Neighbours;
+    /// Group b x clusters + c holds cluster c's vertices in vertex block b, in index order (CSR).
+    /// Predicted frames visit the vertices group by group: a group's motion stays in registers.
+    std::vector<std::uint32_t> GroupOffsets, GroupMembers;
+    /// Per vertex, its mesh neighbours in the same vertex block (CSR).
+    std::vector<std::uint32_t> BlockNeighbourOffsets, BlockNeighbours;
+  };
+
+  /// What a decoder carries from one frame to the next; rebuilt by every intra frame.
+  struct SequenceState
+  {
+    /// Filled while an intra frame builds its state, never changed after.
+    std::shared_ptr<ClusterTables> Tables = std::make_shared<ClusterTables>();
+    std::vector<Motion> ClusterMotion;
+    std::vector<MotionUpdate> LastUpdate;
     std::vector<std::uint8_t> CorrectedLastFrame;
     /// The frame this state belongs to: a predicted packet must be decoded against it.
     std::vector<float> LastReconstruction;
@@ -100,12 +113,7 @@ public:
     /// group, the blocks added in order), which the next predicted frame's bound and motion use.
     double LastRootCubeEdge = 0.0;
     std::vector<std::array<double, 3>> LastCentroids;
-    /// Group b x clusters + c holds cluster c's vertices in vertex block b, in index order (CSR).
-    /// Predicted frames visit the vertices group by group: a group's motion stays in registers.
-    std::vector<std::uint32_t> GroupOffsets, GroupMembers;
     std::vector<std::uint8_t> GroupCorrectedLastFrame;
-    /// Per vertex, its mesh neighbours in the same vertex block (CSR).
-    std::vector<std::uint32_t> BlockNeighbourOffsets, BlockNeighbours;
     MotionModels MotionContexts;
     std::vector<VertexModels> VertexContexts;
   };

@@ -44,50 +44,45 @@ struct Sequence
 void TestEncoderCopies(aoc::CodingMode mode)
 {
   const Sequence sequence(mode);
-  const aoctest::SphereMesh& sphere = sequence.Sphere;
-  const auto& frames = sequence.Positions;
-  const aoc::CodecParameters& parameters = sequence.Parameters;
-  const aoctest::EncodedSequence& reference = sequence.Reference;
 
-  aoc::FrameEncoder encoder(parameters);
+  aoc::FrameEncoder encoder(sequence.Parameters);
   std::vector<aoc::FrameEncoder> checkpoints;
   for (int f = 0; f < Frames; ++f)
   {
-    encoder.Encode(frames[f].data(), sphere.Mesh, false);
+    encoder.Encode(sequence.Positions[f].data(), sequence.Sphere.Mesh, false);
     checkpoints.push_back(encoder);
   }
-  AOC_CHECK(checkpoints[3].StateBytes() >= 4 * frames[3].size());
+  AOC_CHECK(checkpoints[3].StateBytes() >= 4 * sequence.Positions[3].size());
   // Restored into an encoder that has gone on to the last frame, the copy of frame 3 carries on
   // with frame 4's bytes; a second copy of it (copy construction) does too.
   encoder = checkpoints[3];
   aoc::FrameEncoder constructed(checkpoints[6]);
   for (int f = 4; f < Frames; ++f)
   {
-    AOC_CHECK_MSG(encoder.Encode(frames[f].data(), sphere.Mesh, false) == reference.Packets[f],
+    AOC_CHECK_MSG(encoder.Encode(sequence.Positions[f].data(), sequence.Sphere.Mesh, false) ==
+        sequence.Reference.Packets[f],
       "restored encoder, frame " + std::to_string(f));
-    AOC_CHECK_MSG(aoctest::SameBits(encoder.Reconstruction(), reference.Reconstructions[f]),
+    AOC_CHECK_MSG(
+      aoctest::SameBits(encoder.Reconstruction(), sequence.Reference.Reconstructions[f]),
       "restored encoder reconstruction, frame " + std::to_string(f));
     if (f > 6)
     {
-      AOC_CHECK_MSG(
-        constructed.Encode(frames[f].data(), sphere.Mesh, false) == reference.Packets[f],
+      AOC_CHECK_MSG(constructed.Encode(sequence.Positions[f].data(), sequence.Sphere.Mesh, false) ==
+          sequence.Reference.Packets[f],
         "copy-constructed encoder, frame " + std::to_string(f));
     }
   }
-  AOC_CHECK(encoder.CurrentTopology() == sphere.Mesh);
+  AOC_CHECK(encoder.CurrentTopology() == sequence.Sphere.Mesh);
 }
 
 void TestDecoderCopies(aoc::CodingMode mode)
 {
   const Sequence sequence(mode);
-  const aoctest::SphereMesh& sphere = sequence.Sphere;
-  const aoc::CodecParameters& parameters = sequence.Parameters;
-  const aoctest::EncodedSequence& reference = sequence.Reference;
-  aoc::FrameDecoder decoder(parameters);
+  aoc::FrameDecoder decoder(sequence.Parameters);
   std::vector<aoc::FrameDecoder> checkpoints;
   for (int f = 0; f < Frames; ++f)
   {
-    decoder.Decode(reference.Packets[f].data(), reference.Packets[f].size());
+    decoder.Decode(sequence.Reference.Packets[f].data(), sequence.Reference.Packets[f].size());
     checkpoints.push_back(decoder);
   }
   // Back and forth: each restored copy decodes the following packets to the encoder's frames.
@@ -96,39 +91,36 @@ void TestDecoderCopies(aoc::CodingMode mode)
     decoder = checkpoints[from];
     for (int f = from + 1; f < Frames; ++f)
     {
-      decoder.Decode(reference.Packets[f].data(), reference.Packets[f].size());
-      AOC_CHECK_MSG(aoctest::SameBits(decoder.Reconstruction(), reference.Reconstructions[f]),
+      decoder.Decode(sequence.Reference.Packets[f].data(), sequence.Reference.Packets[f].size());
+      AOC_CHECK_MSG(
+        aoctest::SameBits(decoder.Reconstruction(), sequence.Reference.Reconstructions[f]),
         "decoder restored at " + std::to_string(from) + ", frame " + std::to_string(f));
     }
-    AOC_CHECK(decoder.CurrentTopology() == sphere.Mesh);
+    AOC_CHECK(decoder.CurrentTopology() == sequence.Sphere.Mesh);
   }
   // The checkpoints themselves were not changed by the decoders restored from them.
   aoc::FrameDecoder again(checkpoints[7]);
-  again.Decode(reference.Packets[8].data(), reference.Packets[8].size());
-  AOC_CHECK(aoctest::SameBits(again.Reconstruction(), reference.Reconstructions[8]));
+  again.Decode(sequence.Reference.Packets[8].data(), sequence.Reference.Packets[8].size());
+  AOC_CHECK(aoctest::SameBits(again.Reconstruction(), sequence.Reference.Reconstructions[8]));
 }
 
 void TestCancelledEncode(aoc::CodingMode mode)
 {
   const Sequence sequence(mode);
-  const aoctest::SphereMesh& sphere = sequence.Sphere;
-  const auto& frames = sequence.Positions;
-  const aoc::CodecParameters& parameters = sequence.Parameters;
-  const aoctest::EncodedSequence& reference = sequence.Reference;
-  aoc::FrameEncoder encoder(parameters);
+  aoc::FrameEncoder encoder(sequence.Parameters);
   int polls = 0;
   int cancelAtPoll = -1;
   encoder.SetCancelCheck([&] { return ++polls == cancelAtPoll; });
   for (int f = 0; f < 4; ++f)
   {
-    encoder.Encode(frames[f].data(), sphere.Mesh, false);
+    encoder.Encode(sequence.Positions[f].data(), sequence.Sphere.Mesh, false);
   }
   const int pollsPerFrame = [&]
   {
     const int before = polls;
     aoc::FrameEncoder probe(encoder);
     probe.SetCancelCheck([&] { return ++polls == -1; });
-    probe.Encode(frames[4].data(), sphere.Mesh, false);
+    probe.Encode(sequence.Positions[4].data(), sequence.Sphere.Mesh, false);
     return polls - before;
   }();
   // Predictive predicted frames poll between their stages; paper frames have none to poll.
@@ -136,24 +128,28 @@ void TestCancelledEncode(aoc::CodingMode mode)
   for (int stage = 1; stage <= pollsPerFrame; ++stage)
   {
     cancelAtPoll = polls + stage;
-    aoctest::ExpectCodecError([&] { encoder.Encode(frames[4].data(), sphere.Mesh, false); },
+    aoctest::ExpectCodecError([&]
+      { encoder.Encode(sequence.Positions[4].data(), sequence.Sphere.Mesh, false); },
       { "cancelled" },
       __FILE__,
       __LINE__);
-    AOC_CHECK_MSG(aoctest::SameBits(encoder.Reconstruction(), reference.Reconstructions[3]),
+    AOC_CHECK_MSG(
+      aoctest::SameBits(encoder.Reconstruction(), sequence.Reference.Reconstructions[3]),
       "a cancelled frame leaves the reconstruction of the frame before, stage " +
         std::to_string(stage));
   }
   cancelAtPoll = -1;
   for (int f = 4; f < Frames; ++f)
   {
-    AOC_CHECK_MSG(encoder.Encode(frames[f].data(), sphere.Mesh, false) == reference.Packets[f],
+    AOC_CHECK_MSG(encoder.Encode(sequence.Positions[f].data(), sequence.Sphere.Mesh, false) ==
+        sequence.Reference.Packets[f],
       "after cancelled attempts, frame " + std::to_string(f) + " has the uninterrupted bytes");
   }
   // An intra frame polls once its connectivity is coded, before the encoder's state changes.
-  aoc::FrameEncoder intra(parameters);
+  aoc::FrameEncoder intra(sequence.Parameters);
   intra.SetCancelCheck([] { return true; });
-  aoctest::ExpectCodecError([&] { intra.Encode(frames[0].data(), sphere.Mesh, true); },
+  aoctest::ExpectCodecError([&]
+    { intra.Encode(sequence.Positions[0].data(), sequence.Sphere.Mesh, true); },
     { "cancelled" },
     __FILE__,
     __LINE__);

@@ -111,6 +111,8 @@ void TestEncoderScrubbing(DeformingMeshSource* source, int mode)
   probe->SetCheckpointMemoryBudget(1024);
   UpdateAt(probe, source->TimeOf(0));
   const vtkIdType stateBytes = probe->GetCheckpointBytes();
+  std::cout << name << ": checkpoint of " << stateBytes << " bytes ("
+            << stateBytes / (SheetSide * SheetSide) << " per point)\n";
 
   vtkNew<vtkAffineOctreeEncoder> encoder;
   encoder->SetInputConnection(source->GetOutputPort());
