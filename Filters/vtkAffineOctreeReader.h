@@ -55,7 +55,7 @@ public:
   /**
    * Memory, in MiB, the decoder checkpoints may take (0: keep none); the spacing is chosen from
    * it, the decoder state's size and the number of frames, so one pass fills it at most.
-   * Default 1024 (a 1M-point mesh's decoder state is about 100 MiB).
+   * Default 1024 (a 1M-point mesh's decoder state is about 30 MB, its topology shared by all).
    */
   vtkSetClampMacro(CheckpointMemoryBudget, int, 0, VTK_INT_MAX);
   vtkGetMacro(CheckpointMemoryBudget, int);

@@ -49,7 +49,7 @@ public:
   /**
    * Memory, in MiB, the checkpoints may take (0: keep none). The checkpoint spacing is chosen from
    * it, the size of the codec state and the number of input frames, so that one pass over the
-   * whole series fills it at most. Default 1024 (a 1M-point mesh's encoder state is about 100 MiB).
+   * whole series fills it at most. Default 1024 (a 1M-point mesh's codec state is about 30 MB).
    */
   vtkSetClampMacro(CheckpointMemoryBudget, int, 0, VTK_INT_MAX);
   vtkGetMacro(CheckpointMemoryBudget, int);

@@ -23,7 +23,7 @@
           (0: none). Stepping back to a time step already passed then decodes at most one
           checkpoint spacing, chosen from this budget, the state's size and the number of time
           steps, instead of everything since the last keyframe. A 1M-point mesh's state is about
-          100 MiB.
+          30 MB.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
