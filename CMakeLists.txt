@@ -59,12 +59,9 @@ vtk_module_wrap_python(
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   INSTALL_HEADERS OFF
   BUILD_STATIC OFF)
-# The wrapping makes one extension module per VTK module; the package re-exports its classes.
-file(GENERATE
-  OUTPUT "${AFFINEOCTREE_PYTHONPATH}/affineoctree/__init__.py"
-  CONTENT "\"\"\"AffineOctree: VTK classes of the Affine-Octree animated-mesh codec.\"\"\"\nfrom .AffineOctreeFilters import *\n")
-install(FILES "${AFFINEOCTREE_PYTHONPATH}/affineoctree/__init__.py"
-  DESTINATION "${AFFINEOCTREE_PYTHON_DESTINATION}/affineoctree")
+# The wrapping makes one extension module per VTK module; the package (Python/affineoctree) adds
+# the numpy functions of its _core module and re-exports the VTK classes.
+add_subdirectory(Python)
 
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"

@@ -86,6 +86,19 @@ struct Topology
   void Validate() const;
 };
 
+/// `connectivity` cut into cells of `corners` ids each (a faces [cells, corners] array).
+CellArray UniformCells(std::vector<std::int64_t> connectivity, std::size_t corners);
+
+/// The largest point id in `ids` (-1 if empty). Throws CodecError "'<array>' holds a negative
+/// vertex id <id>" on the first negative id.
+std::int64_t LargestPointId(const std::vector<std::int64_t>& ids, const std::string& array);
+
+/// Throws CodecError "inconsistent vertex count: ..." if the connectivity's `largestPointId`
+/// is not a vertex of a `positionsArray` with `numberOfPoints` vertices a frame.
+void RequirePointIdsBelow(std::int64_t largestPointId,
+  std::uint64_t numberOfPoints,
+  const std::string& positionsArray);
+
 struct FrameStatistics
 {
   bool Intra = false;

@@ -1,8 +1,10 @@
 // Validation of the user-facing inputs the codec accepts: parameters and topologies.
 #include "AffineOctreeCodec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace aoc
 {
@@ -83,6 +85,44 @@ void Topology::Validate() const
   ValidateCellArray(this->Lines, this->NumberOfPoints, "lines");
   ValidateCellArray(this->Polys, this->NumberOfPoints, "polys");
   ValidateCellArray(this->Strips, this->NumberOfPoints, "strips");
+}
+
+CellArray UniformCells(std::vector<std::int64_t> connectivity, std::size_t corners)
+{
+  CellArray cells;
+  cells.Offsets.resize(connectivity.size() / corners + 1);
+  for (std::size_t cell = 0; cell < cells.Offsets.size(); ++cell)
+  {
+    cells.Offsets[cell] = static_cast<std::int64_t>(cell * corners);
+  }
+  cells.Connectivity = std::move(connectivity);
+  return cells;
+}
+
+std::int64_t LargestPointId(const std::vector<std::int64_t>& ids, const std::string& array)
+{
+  std::int64_t largest = -1;
+  for (std::int64_t id : ids)
+  {
+    if (id < 0)
+    {
+      throw CodecError("'" + array + "' holds a negative vertex id " + std::to_string(id));
+    }
+    largest = std::max(largest, id);
+  }
+  return largest;
+}
+
+void RequirePointIdsBelow(std::int64_t largestPointId,
+  std::uint64_t numberOfPoints,
+  const std::string& positionsArray)
+{
+  if (largestPointId >= 0 && static_cast<std::uint64_t>(largestPointId) >= numberOfPoints)
+  {
+    throw CodecError("inconsistent vertex count: the connectivity references vertex " +
+      std::to_string(largestPointId) + " but '" + positionsArray + "' has " +
+      std::to_string(numberOfPoints) + " vertices per frame");
+  }
 }
 
 } // namespace aoc

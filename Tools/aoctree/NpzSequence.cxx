@@ -53,6 +53,20 @@ bool AllTriangles(const aoc::Topology& topology)
   return true;
 }
 
+/// Runs a check of the codec core, naming the file in its message as this reader's own errors do.
+template<typename Check>
+auto InFile(const std::string& path, Check check)
+{
+  try
+  {
+    return check();
+  }
+  catch (const aoc::CodecError& error)
+  {
+    throw std::runtime_error(path + ": " + error.what());
+  }
+}
+
 class NpzFrameSource : public FrameSource
 {
 public:
@@ -105,13 +119,13 @@ public:
         std::to_string(this->Frames) + " frames of " + std::to_string(this->Vertices) +
         " vertices)");
     }
-    if (this->Topology.NumberOfPoints > this->Vertices)
-    {
-      throw std::runtime_error(path +
-        ": inconsistent vertex count: the connectivity references vertex " +
-        std::to_string(this->Topology.NumberOfPoints - 1) + " but 'positions' has " +
-        std::to_string(this->Vertices) + " vertices per frame");
-    }
+    InFile(path,
+      [&]()
+      {
+        aoc::RequirePointIdsBelow(static_cast<std::int64_t>(this->Topology.NumberOfPoints) - 1,
+          this->Vertices,
+          PositionsArray);
+      });
     this->Topology.NumberOfPoints = this->Vertices;
     if (!this->Times.empty() && this->Times.size() != this->Frames)
     {
@@ -163,17 +177,8 @@ private:
   {
     const std::string& path = this->Reader.Path();
     std::int64_t largest = -1;
-    auto check = [&](const std::vector<std::int64_t>& ids, const std::string& array)
-    {
-      for (std::int64_t id : ids)
-      {
-        if (id < 0)
-        {
-          throw std::runtime_error(
-            path + ": '" + array + "' holds a negative vertex id " + std::to_string(id));
-        }
-        largest = std::max(largest, id);
-      }
+    auto check = [&](const std::vector<std::int64_t>& ids, const std::string& array) {
+      largest = std::max(largest, InFile(path, [&]() { return aoc::LargestPointId(ids, array); }));
     };
     if (this->Reader.HasArray(FacesArray))
     {
@@ -185,14 +190,7 @@ private:
           path + ": 'faces' must have shape [triangles, 3] (or [polygons, n])");
       }
       check(faces, FacesArray);
-      const std::int64_t corners = static_cast<std::int64_t>(header.Shape[1]);
-      aoc::CellArray& polys = this->Topology.Polys;
-      polys.Connectivity = faces;
-      polys.Offsets.resize(header.Shape[0] + 1);
-      for (std::size_t cell = 0; cell < polys.Offsets.size(); ++cell)
-      {
-        polys.Offsets[cell] = static_cast<std::int64_t>(cell) * corners;
-      }
+      this->Topology.Polys = aoc::UniformCells(faces, static_cast<std::size_t>(header.Shape[1]));
     }
     for (const CellKind& kind : CellKinds)
     {

@@ -1,8 +1,10 @@
 // aoctree: encode animated meshes to .aoc files, decode them back, and describe them.
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
+#include "FileInfo.h"
 #include "JsonWriter.h"
 #include "MeshSequence.h"
+#include "SequenceFile.h"
 
 #include <sys/resource.h>
 
@@ -21,7 +23,7 @@
 #include <vector>
 
 namespace fs = std::filesystem;
-using aoctree::JsonWriter;
+using aoc::JsonWriter;
 
 namespace
 {
@@ -208,34 +210,11 @@ void RefuseExistingOutput(const std::string& output, bool force)
   }
 }
 
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
-}
-
 long PeakResidentKiB()
 {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss; // KiB on Linux
-}
-
-std::size_t CellCount(const aoc::Topology& topology)
-{
-  return topology.Verts.NumberOfCells() + topology.Lines.NumberOfCells() +
-    topology.Polys.NumberOfCells() + topology.Strips.NumberOfCells();
-}
-
-void WriteCellCounts(JsonWriter& json, const aoc::Topology& topology)
-{
-  json.Key("cell_kinds").BeginObject();
-  json.Key("verts").Value(topology.Verts.NumberOfCells());
-  json.Key("lines").Value(topology.Lines.NumberOfCells());
-  json.Key("polys").Value(topology.Polys.NumberOfCells());
-  json.Key("strips").Value(topology.Strips.NumberOfCells());
-  json.EndObject();
 }
 
 void WriteTimings(JsonWriter& json,
@@ -244,7 +223,7 @@ void WriteTimings(JsonWriter& json,
   double vertexFrames)
 {
   json.Key(std::string(name) + "_seconds").Value(seconds);
-  const double median = Median(seconds);
+  const double median = aoc::Median(seconds);
   json.Key(std::string(name) + "_seconds_median").Value(median);
   json.Key(std::string(name) + "_million_vertex_frames_per_second")
     .Value(median > 0 ? vertexFrames / median / 1e6 : 0.0);
@@ -336,9 +315,7 @@ int Encode(int argc, char** argv)
                                                    : std::string("connectivity changes")) +
           "; coded as an intra frame");
       }
-      const bool intra = f == 0 ||
-        (parameters.KeyframeInterval > 0 &&
-          f % static_cast<std::size_t>(parameters.KeyframeInterval) == 0);
+      const bool intra = aoc::IsScheduledKeyframe(parameters, f);
       aoc::FrameStatistics statistics;
       std::vector<std::uint8_t> packet;
       const Clock::time_point start = Clock::now();
@@ -355,7 +332,7 @@ int Encode(int argc, char** argv)
       {
         writer.WriteFrame(frame.Time, packet, statistics.Intra);
         rows.push_back({ statistics, frame.Topology.NumberOfPoints });
-        cells = std::max(cells, CellCount(frame.Topology));
+        cells = std::max(cells, aoc::CellCount(frame.Topology));
       }
     }
     if (first)
@@ -446,55 +423,6 @@ int Encode(int argc, char** argv)
   return 0;
 }
 
-/// Opens an .aoc and refuses damaged files: decoding half a sequence would silently lose frames.
-void OpenContainer(aoc::FileReader& reader, const std::string& path)
-{
-  std::error_code error;
-  if (!fs::is_regular_file(path, error))
-  {
-    throw std::runtime_error(path + ": cannot open: no such file");
-  }
-  reader.Open(path);
-  if (!reader.Damage().empty())
-  {
-    throw std::runtime_error(path + ": damaged file: " + reader.Damage());
-  }
-  if (reader.NumberOfFrames() == 0)
-  {
-    throw std::runtime_error(path + ": the file holds no frames");
-  }
-}
-
-/// Decodes every frame in order with `threads` threads (CodecParameters::Threads), timing only
-/// the decoder; `visit` sees each reconstruction.
-double DecodeAll(aoc::FileReader& reader,
-  const std::string& path,
-  int threads,
-  const std::function<void(std::size_t, const aoc::FrameDecoder&)>& visit)
-{
-  aoc::CodecParameters parameters = reader.Parameters();
-  parameters.Threads = threads;
-  aoc::FrameDecoder decoder(parameters);
-  double seconds = 0.0;
-  for (std::size_t f = 0; f < reader.NumberOfFrames(); ++f)
-  {
-    const std::vector<std::uint8_t> packet = reader.ReadPacket(f);
-    const Clock::time_point start = Clock::now();
-    try
-    {
-      decoder.Decode(packet.data(), packet.size());
-    }
-    catch (const aoc::CodecError& error)
-    {
-      throw std::runtime_error(path + ": frame " + std::to_string(f) + " (byte " +
-        std::to_string(reader.Frame(f).Offset) + "): " + error.what());
-    }
-    seconds += SecondsSince(start);
-    visit(f, decoder);
-  }
-  return seconds;
-}
-
 int Decode(int argc, char** argv)
 {
   const Options options =
@@ -510,7 +438,7 @@ int Decode(int argc, char** argv)
   RefuseExistingOutput(output, options.Force);
 
   aoc::FileReader reader;
-  OpenContainer(reader, input);
+  aoc::OpenIntactFile(reader, input);
   const std::vector<double> times = reader.TimeValues();
   std::vector<double> seconds;
   double vertexFrames = 0.0;
@@ -522,7 +450,7 @@ int Decode(int argc, char** argv)
     {
       sink = aoctree::CreateFrameSink(output, reader.NumberOfFrames());
     }
-    seconds.push_back(DecodeAll(reader,
+    seconds.push_back(aoc::DecodeFile(reader,
       input,
       options.Parameters.Threads,
       [&](std::size_t f, const aoc::FrameDecoder& decoder)
@@ -575,80 +503,7 @@ int Info(int argc, char** argv)
   }
   const std::string& input = options.Positional[0];
   RequireExtension(input, { ".aoc" }, "INPUT");
-  aoc::FileReader reader;
-  OpenContainer(reader, input);
-
-  aoc::Topology firstTopology;
-  std::vector<std::size_t> keyframes, topologyChanges;
-  std::vector<double> packetBytes;
-  double vertexFrames = 0.0;
-  std::size_t matrices = 0, direct = 0;
-  DecodeAll(reader,
-    input,
-    options.Parameters.Threads,
-    [&](std::size_t f, const aoc::FrameDecoder& decoder)
-    {
-      matrices += decoder.LastStatistics().Matrices;
-      direct += decoder.LastStatistics().DirectVertices;
-      const aoc::Topology& topology = decoder.CurrentTopology();
-      if (f == 0)
-      {
-        firstTopology = topology;
-      }
-      else if (topology.NumberOfPoints != firstTopology.NumberOfPoints)
-      {
-        topologyChanges.push_back(f);
-      }
-      vertexFrames += static_cast<double>(topology.NumberOfPoints);
-      packetBytes.push_back(static_cast<double>(decoder.LastStatistics().Bytes));
-      if (reader.Frame(f).Intra)
-      {
-        keyframes.push_back(f);
-      }
-    });
-  const aoc::CodecParameters& parameters = reader.Parameters();
-  const std::vector<double> times = reader.TimeValues();
-  const double bytes = static_cast<double>(reader.FileSize());
-
-  JsonWriter json;
-  json.BeginObject();
-  json.Key("file").Value(input);
-  json.Key("format_version")
-    .Value(std::to_string(reader.MajorVersion()) + "." + std::to_string(reader.MinorVersion()));
-  json.Key("bytes").Value(static_cast<std::size_t>(reader.FileSize()));
-  json.Key("frames").Value(reader.NumberOfFrames());
-  json.Key("vertices").Value(static_cast<std::size_t>(firstTopology.NumberOfPoints));
-  json.Key("frames_with_other_vertex_counts").Value(topologyChanges);
-  json.Key("cells").Value(CellCount(firstTopology));
-  WriteCellCounts(json, firstTopology);
-  json.Key("max_error_bound").Value(parameters.MaximumError);
-  json.Key("quantization_bits").Value(parameters.QuantizationBits);
-  json.Key("keyframe_interval").Value(parameters.KeyframeInterval);
-  json.Key("coding_mode").Value(aoc::CodingModeName(parameters.Mode));
-  json.Key("keyframes").Value(keyframes);
-  json.Key("time_range").Value(std::vector<double>{ times.front(), times.back() });
-  json.Key("ratio").Value(vertexFrames * 12.0 / bytes);
-  json.Key("bits_per_vertex_per_frame").Value(8.0 * bytes / vertexFrames);
-  // Counted while decoding every frame, as the encoder counts them.
-  json.Key("matrices").Value(matrices);
-  json.Key("direct_vertices").Value(direct);
-  std::vector<double> sorted = packetBytes;
-  std::sort(sorted.begin(), sorted.end());
-  double total = 0.0;
-  for (double size : sorted)
-  {
-    total += size;
-  }
-  json.Key("packet_bytes").BeginObject();
-  json.Key("total").Value(total);
-  json.Key("first_frame").Value(packetBytes.front());
-  json.Key("min").Value(sorted.front());
-  json.Key("median").Value(Median(sorted));
-  json.Key("mean").Value(total / static_cast<double>(sorted.size()));
-  json.Key("max").Value(sorted.back());
-  json.EndObject();
-  json.EndObject();
-  std::printf("%s\n", json.Text().c_str());
+  std::printf("%s\n", aoc::DescribeFile(input, options.Parameters.Threads).c_str());
   return 0;
 }
 

@@ -1,4 +1,5 @@
-// A minimal JSON emitter for the tool's reports: objects, arrays of numbers, strings, null.
+// A minimal JSON emitter for the reports of the CLI and the Python binding: objects, arrays of
+// numbers, strings, null.
 #ifndef JsonWriter_h
 #define JsonWriter_h
 
@@ -8,7 +9,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace aoctree
+namespace aoc
 {
 
 class JsonWriter
@@ -149,6 +150,6 @@ private:
   }
 };
 
-} // namespace aoctree
+} // namespace aoc
 
 #endif
