@@ -47,8 +47,10 @@ run_tests()
   ASAN_OPTIONS="$2" ctest --test-dir "$build" --output-on-failure "${@:3}" || status=1
 }
 
+# The pip tests build the package anew with pip's own flags, not these: nothing of ours there is
+# instrumented, so they run in test.sh only.
 run_tests "pass 1, our programs (leak detection on)" \
-  "$common_asan:strict_string_checks=1:detect_leaks=1" -j "$jobs" -E "$interpreted|^cli\." "$@"
+  "$common_asan:strict_string_checks=1:detect_leaks=1" -j "$jobs" -E "$interpreted|^cli\.|^pip\." "$@"
 # One at a time: the cli tests share a work folder, and the failure tests check that it holds no
 # temporary file, which a concurrent encode or decode may have there.
 run_tests "pass 1, the command-line tool's tests (leak detection on)" \
