@@ -20,6 +20,10 @@ import numpy as np
 
 import affineoctree
 
+# The bound as the CLI tests measure it (shared/checks/evaluate.py's definition, keyframes too).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "CLI"))
+from cli_check import guarantee_ratio  # noqa: E402
+
 SKIPPED = 77
 
 
@@ -38,17 +42,6 @@ def wave(frames=24, rows=20, columns=30):
     a, b, c, d = ids[:-1, :-1], ids[:-1, 1:], ids[1:, :-1], ids[1:, 1:]
     faces = np.concatenate([np.stack([a, b, d], -1).reshape(-1, 3), np.stack([a, d, c], -1).reshape(-1, 3)])
     return positions.reshape(frames, rows * columns, 3).astype(np.float32), faces.astype(np.int32)
-
-
-def guarantee_ratio(original, decoded, intra_frames=(0,)):
-    """max |x - x'| / root cube over frames and vertices, / ME to be <= 1, as
-    shared/checks/evaluate.py defines it: the root cube of frame f is the largest bounding-box edge
-    of decoded frame f-1; intra frames (frame 0, keyframes) are bounded by their own box."""
-    distance = np.linalg.norm(original.astype(np.float64) - decoded.astype(np.float64), axis=2)
-    reference = np.concatenate([decoded[:1], decoded[:-1]]).astype(np.float64)
-    reference[list(intra_frames)] = decoded[list(intra_frames)]
-    cube = (reference.max(axis=1) - reference.min(axis=1)).max(axis=1)
-    return (distance.max(axis=1) / cube).max()
 
 
 def check_roundtrip(label, positions, faces, me, **options):
@@ -272,8 +265,13 @@ def shared(aoctree, name, me, work):
     arrays = np.load(original)
     positions, faces = arrays["positions"], arrays["faces"]
     data = check_roundtrip(name, positions, faces, me)
+    # The CLI reads the same two arrays from a file of their own: its .npz reader does not take
+    # every layout numpy writes (skfem_plate_impact's faces are Fortran-ordered).
+    arrays_only = os.path.join(work, name + "_arrays.npz")
+    np.savez(arrays_only, positions=np.ascontiguousarray(positions), faces=np.ascontiguousarray(faces))
     compressed = os.path.join(work, name + ".aoc")
-    run = run_cli(aoctree, "encode", original, compressed, "--force", "--max-error", str(me))
+    run = run_cli(aoctree, "encode", arrays_only, compressed, "--force", "--max-error", str(me))
+    os.remove(arrays_only)
     if run.returncode != 0:
         fail(f"aoctree encode failed: {run.stderr.strip()}")
     with open(compressed, "rb") as file:
