@@ -68,7 +68,10 @@ else:
     cells = np.hstack([np.full((len(faces), 1), 3), decoded["faces"]]).ravel()
     mesh = pyvista.PolyData(decoded["positions"][-1], cells)
     mesh["error"] = error[-1]
-    plotter = pyvista.Plotter(off_screen=pyvista.OFF_SCREEN)
+    # Off screen, so the script also runs without a display; in Jupyter, mesh.plot(scalars="error")
+    # shows it interactively.
+    plotter = pyvista.Plotter(off_screen=True)
     plotter.add_mesh(mesh, scalars="error", cmap="viridis")
-    plotter.show(screenshot=os.path.join(folder, "ripple_error.png"))
-    print(f"plot saved to {os.path.join(folder, 'ripple_error.png')}")
+    picture = os.path.join(folder, "ripple_error.png")
+    plotter.screenshot(picture)
+    print(f"plot of the last frame's error saved to {picture}")
