@@ -18,6 +18,12 @@ add_test(NAME AffineOctree.ParaView.PluginRoundTrip
 set_tests_properties(AffineOctree.ParaView.PluginRoundTrip PROPERTIES
   ENVIRONMENT "${affineoctree_python_environment}")
 
+# The properties' documentation, as the plugin's help pages (built by paraview_add_plugin).
+add_test(NAME AffineOctree.ParaView.PluginHelp
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreePluginHelp.py"
+    "${PROJECT_SOURCE_DIR}/Plugin" "${PROJECT_BINARY_DIR}/Plugin/paraview_help"
+    "${AFFINEOCTREE_PLUGIN_FILE}")
+
 # The same round trip on two MPI ranks (the writer walks time collectively; rank 0 writes).
 find_program(AFFINEOCTREE_MPIEXEC NAMES mpiexec)
 if(AFFINEOCTREE_MPIEXEC)
@@ -38,11 +44,12 @@ if(AFFINEOCTREE_XVFB_RUN AND AFFINEOCTREE_PARAVIEW_GUI)
     COMMAND "${CMAKE_COMMAND}"
       "-DXVFB_RUN=${AFFINEOCTREE_XVFB_RUN}"
       "-DPARAVIEW=${AFFINEOCTREE_PARAVIEW_GUI}"
+      "-DPARAVIEW_VERSION=${ParaView_VERSION}"
       "-DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreeGUI.py"
       "-DRESULT=${affineoctree_python_test_output}/gui/result.txt"
       "-DOUTPUT=${affineoctree_python_test_output}/gui"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGUITest.cmake")
   set_tests_properties(AffineOctree.ParaView.GUISmoke PROPERTIES
-    ENVIRONMENT "${affineoctree_python_environment};AOC_GUI_RESULT=${affineoctree_python_test_output}/gui/result.txt;AOC_GUI_OUTPUT=${affineoctree_python_test_output}/gui;AOC_PLUGIN=${AFFINEOCTREE_PLUGIN_FILE}"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/Scripts;AOC_GUI_RESULT=${affineoctree_python_test_output}/gui/result.txt;AOC_GUI_OUTPUT=${affineoctree_python_test_output}/gui;AOC_PLUGIN=${AFFINEOCTREE_PLUGIN_FILE}"
     TIMEOUT 400)
 endif()
