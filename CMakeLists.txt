@@ -76,12 +76,10 @@ vtk_module_wrap_python(
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   INSTALL_HEADERS OFF
   BUILD_STATIC OFF)
-# The wrapping makes one extension module per VTK module; the package re-exports its classes.
-file(GENERATE
-  OUTPUT "${AFFINEOCTREE_PYTHONPATH}/affineoctree/__init__.py"
-  CONTENT "\"\"\"AffineOctree: VTK classes of the Affine-Octree animated-mesh codec.\"\"\"\nfrom .AffineOctreeFilters import *\n")
-install(FILES "${AFFINEOCTREE_PYTHONPATH}/affineoctree/__init__.py"
-  DESTINATION "${AFFINEOCTREE_PYTHON_DESTINATION}/affineoctree")
+# The wrapping makes one extension module per VTK module; the package (Python/affineoctree) adds
+# the numpy functions of its _core module and re-exports the VTK classes. Python/CMakeLists.txt
+# installs it to AFFINEOCTREE_PYTHON_DESTINATION.
+add_subdirectory(Python)
 # ---- end of the Python package block ----
 
 paraview_plugin_scan(
@@ -116,6 +114,7 @@ if(BUILD_TESTING)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Testing/CLI/CMakeLists.txt")
     add_subdirectory(Testing/CLI)
   endif()
+  add_subdirectory(Testing/Pip)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Benchmark/CMakeLists.txt")
     add_subdirectory(Testing/Benchmark)
   endif()
