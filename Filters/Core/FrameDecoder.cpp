@@ -83,14 +83,18 @@ const std::vector<float>& FrameDecoder::Decode(const std::uint8_t* packet, std::
     {
       throw CodecError("predicted packet with no previous frame to predict from");
     }
-    state.Coder->DecodePredicted({ packet + 1, size - 1 }, state.Reconstruction);
+    if (size > 1)
+    {
+      state.Coder->DecodePredicted({ packet + 1, size - 1 }, state.Reconstruction);
+    }
   }
   if (intra)
   {
     state.CurrentTopology = std::move(topology);
   }
   state.HasReference = true;
-  state.Statistics = state.Coder->DecodedCounts();
+  // A still frame (a predicted packet without payload) keeps the reconstruction and codes nothing.
+  state.Statistics = intra || size > 1 ? state.Coder->DecodedCounts() : FrameStatistics();
   state.Statistics.Intra = intra;
   state.Statistics.Bytes = size;
   return state.Reconstruction;

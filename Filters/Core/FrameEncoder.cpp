@@ -3,6 +3,7 @@
 #include "FiniteCheck.h"
 #include "ModeCoder.h"
 #include "PacketLayout.h"
+#include "StillFrame.h"
 #include "TopologyCoder.h"
 
 #include <cmath>
@@ -77,9 +78,23 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
   else
   {
     packet.push_back(PacketKindByte(false));
-    const std::vector<std::uint8_t> payload =
-      state.Coder->EncodePredicted(positions, state.Reconstruction, frame);
-    packet.insert(packet.end(), payload.begin(), payload.end());
+    // A frame the previous reconstruction already holds (a still frame) is the kind byte alone;
+    // the mode coder does not see it, so its state stays that of the frame it repeats.
+    const StillFrameCheck still =
+      CheckStillFrame(positions, state.Reconstruction, state.Parameters.MaximumError);
+    frame.RootCubeEdge = still.RootCubeEdge;
+    if (!still.PreviousHolds)
+    {
+      std::vector<std::uint8_t> payload =
+        state.Coder->EncodePredicted(positions, state.Reconstruction, frame);
+      // Every mode's predicted payload ends in a range-coded stream, whose decoder reads zeros
+      // past its end: a zero byte keeps a coded frame from reading as a still one.
+      if (payload.empty())
+      {
+        payload.push_back(0);
+      }
+      packet.insert(packet.end(), payload.begin(), payload.end());
+    }
   }
   state.HasReference = true;
 

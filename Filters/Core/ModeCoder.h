@@ -37,6 +37,8 @@ public:
     std::vector<float>& reconstruction) = 0;
 
   /// Codes a frame against `reconstruction` (the previous frame's), replacing it with this one's.
+  /// FrameEncoder never calls it for a still frame (StillFrame.h), which FrameDecoder keeps
+  /// without calling DecodePredicted: a mode's state carries over such frames unchanged.
   virtual std::vector<std::uint8_t> EncodePredicted(const float* positions,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics) = 0;

@@ -196,9 +196,22 @@ Motion ApplyMotionCodes(const Motion& previous, const std::int64_t codes[12], co
   return motion;
 }
 
+constexpr int MotionUpdateKinds = PredictiveModeCoder::MotionUpdateKinds;
+constexpr auto KeepIndex = static_cast<int>(MotionUpdate::Keep);
+constexpr auto TranslationIndex = static_cast<int>(MotionUpdate::Translation);
+constexpr auto FullIndex = static_cast<int>(MotionUpdate::Full);
+constexpr auto StillIndex = static_cast<int>(MotionUpdate::Still);
+
+/// Still is coded as a translation by zero steps (IsZeroTranslation).
 int CodedEntries(MotionUpdate update)
 {
-  return update == MotionUpdate::Full ? 12 : (update == MotionUpdate::Translation ? 3 : 0);
+  return update == MotionUpdate::Full ? 12 : (update == MotionUpdate::Keep ? 0 : 3);
+}
+
+/// Whether a translation update's codes are all zero: the code of still.
+bool IsZeroTranslation(const std::int64_t codes[12])
+{
+  return codes[0] == 0 && codes[1] == 0 && codes[2] == 0;
 }
 
 std::vector<Point> ClusterCentroids(const SequenceState& state, const float* positions)
@@ -979,11 +992,11 @@ struct PredictiveModeCoder::PredictedWorkspace
   /// The reconstruction being coded, per block, for the next frame's centroids and bound.
   BlockGeometry Geometry;
   std::vector<FitSums> Fits;
-  /// blocks x clusters x 3: estimated correction bits of each candidate update.
+  /// blocks x clusters x update kinds: estimated correction bits of each candidate update.
   std::vector<double> BlockBits;
-  std::vector<std::array<double, 3>> CandidateBits;
-  std::vector<std::array<std::array<std::int64_t, 12>, 3>> CandidateCodes;
-  std::vector<std::array<Motion, 3>> CandidateMotion;
+  std::vector<std::array<double, MotionUpdateKinds>> CandidateBits;
+  std::vector<std::array<std::array<std::int64_t, 12>, MotionUpdateKinds>> CandidateCodes;
+  std::vector<std::array<Motion, MotionUpdateKinds>> CandidateMotion;
   std::vector<Motion> ChosenMotion;
   std::vector<MotionUpdate> Updates;
   /// The new reconstruction, and the copy of it the state keeps as the next reference.
@@ -1240,8 +1253,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     throw CodecError(wrongReference);
   }
 
-  // Candidate codes per cluster and update kind (keep, translation, full), and their bits. With
-  // D kept, the best translation is the mean displacement (the relative positions average to 0).
+  // Candidate codes per cluster and update kind (keep, translation, full, still), and their bits.
+  // With D kept, the best translation is the mean displacement (the relative positions average
+  // to zero).
   work.CandidateCodes.resize(clusters);
   work.CandidateMotion.resize(clusters);
   work.CandidateBits.resize(clusters);
@@ -1275,11 +1289,11 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
           translated[axis] = sums.Moment[3][axis] / static_cast<double>(state.ClusterSize[c]);
         }
         const Motion full = SolveMotion(sums);
-        for (int update = 0; update < 3; ++update)
+        for (int update = KeepIndex; update <= FullIndex; ++update)
         {
           std::array<std::int64_t, 12>& codes = work.CandidateCodes[c][update];
           codes.fill(0);
-          const Motion& target = update == 2 ? full : translated;
+          const Motion& target = update == FullIndex ? full : translated;
           double bits = 2.0;
           for (int entry = 0; entry < CodedEntries(static_cast<MotionUpdate>(update)); ++entry)
           {
@@ -1292,15 +1306,24 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
           work.CandidateMotion[c][update] = ApplyMotionCodes(kept, codes.data(), steps);
           work.CandidateBits[c][update] = bits;
         }
+        // A translation by zero steps would equal keep: its code means still instead.
+        if (IsZeroTranslation(work.CandidateCodes[c][TranslationIndex].data()))
+        {
+          work.CandidateBits[c][TranslationIndex] = Infinity;
+        }
+        work.CandidateCodes[c][StillIndex].fill(0);
+        work.CandidateMotion[c][StillIndex] = Motion{};
+        work.CandidateBits[c][StillIndex] = 2.0 + 3.0 * work.EstimatedBits.OfInteger(0);
       }
     });
 
   // Estimated correction bits of every candidate, per block and cluster. Keep and translation
-  // share D, so their predictions differ by a translation only. A cluster that keeps its motion
-  // without a single correction needs no other estimate: keep then costs the fewest motion bits
-  // and no correction bits, so nothing else can win. Clusters go to the threads (not blocks), so
-  // that this test sees the whole cluster.
-  work.BlockBits.resize(3 * blocks * clusters);
+  // share D, so their predictions differ by a translation only; still predicts the previous
+  // positions. A cluster that keeps its motion without a single correction needs no other
+  // estimate: keep then costs the fewest motion bits and no correction bits, so nothing else can
+  // win (but still, below). Clusters go to the threads (not blocks), so that this test sees the
+  // whole cluster.
+  work.BlockBits.resize(MotionUpdateKinds * blocks * clusters);
   const double squaredBound = bound * bound;
   ForEachRange(work.Pool,
     clusters,
@@ -1309,36 +1332,51 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       const IntegerBitsTable& estimatedBits = work.EstimatedBits;
       for (std::size_t c = firstCluster; c < lastCluster; ++c)
       {
-        const std::array<Motion, 3>& candidates = work.CandidateMotion[c];
-        const VertexMap kept(candidates[0], centroids[c]);
-        bool keptHolds = true;
+        const std::array<Motion, MotionUpdateKinds>& candidates = work.CandidateMotion[c];
+        const VertexMap kept(candidates[KeepIndex], centroids[c]);
+        bool keptHolds = true, stillHolds = true;
+        double keptSquares = 0.0, stillSquares = 0.0;
         for (std::size_t b = 0; b < blocks && keptHolds; ++b)
         {
           const GroupRange group = GroupOf(state, b * clusters + c);
           for (const std::uint32_t* i = group.First; i != group.Last && keptHolds; ++i)
           {
-            const Point shared = kept(previous + 3 * *i);
+            const float* p = previous + 3 * *i;
+            const Point shared = kept(p);
             const float* x = positions + 3 * *i;
-            double squared = 0.0;
+            double squared = 0.0, stillSquared = 0.0;
             for (int axis = 0; axis < 3; ++axis)
             {
               squared += (shared[axis] - x[axis]) * (shared[axis] - x[axis]);
+              const double d = static_cast<double>(p[axis]) - x[axis];
+              stillSquared += d * d;
             }
             keptHolds = !(squared > squaredBound);
+            stillHolds = stillHolds && !(stillSquared > squaredBound);
+            keptSquares += squared;
+            stillSquares += stillSquared;
           }
         }
         if (keptHolds)
         {
           for (std::size_t b = 0; b < blocks; ++b)
           {
-            std::fill_n(work.BlockBits.data() + 3 * (clusters * b + c), 3, 0.0);
+            std::fill_n(work.BlockBits.data() + MotionUpdateKinds * (clusters * b + c),
+              MotionUpdateKinds,
+              0.0);
+          }
+          // Nothing needs fewer bits than keep then, but a cluster that has stopped would drift on
+          // with its motion as far as the bound allows: it stands still where that fits closer.
+          if (stillHolds && stillSquares < keptSquares)
+          {
+            work.BlockBits[MotionUpdateKinds * c + KeepIndex] = Infinity;
           }
           continue;
         }
-        const VertexMap full(candidates[2], centroids[c]);
+        const VertexMap full(candidates[FullIndex], centroids[c]);
         for (std::size_t b = 0; b < blocks; ++b)
         {
-          double bits[3] = { 0.0, 0.0, 0.0 };
+          double bits[MotionUpdateKinds] = {};
           const GroupRange group = GroupOf(state, b * clusters + c);
           for (const std::uint32_t* i = group.First; i != group.Last; ++i)
           {
@@ -1346,14 +1384,17 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
             const float* x = positions + 3 * *i;
             const Point shared = kept(p);
             const Point fitted = full(p);
-            double d[3][3];
+            double d[MotionUpdateKinds][3];
             for (int axis = 0; axis < 3; ++axis)
             {
-              d[0][axis] = shared[axis] - x[axis];
-              d[1][axis] = (shared[axis] - candidates[0][axis] + candidates[1][axis]) - x[axis];
-              d[2][axis] = fitted[axis] - x[axis];
+              d[KeepIndex][axis] = shared[axis] - x[axis];
+              d[TranslationIndex][axis] =
+                (shared[axis] - candidates[KeepIndex][axis] + candidates[TranslationIndex][axis]) -
+                x[axis];
+              d[FullIndex][axis] = fitted[axis] - x[axis];
+              d[StillIndex][axis] = static_cast<double>(p[axis]) - x[axis];
             }
-            for (int update = 0; update < 3; ++update)
+            for (int update = 0; update < MotionUpdateKinds; ++update)
             {
               const double* e = d[update];
               if (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] > squaredBound)
@@ -1364,11 +1405,15 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
                   residual +=
                     step > 0.0 ? estimatedBits.OfRounded(std::fabs(e[axis]) * inverseStep) : 32.0;
                 }
-                bits[update] += residual;
+                // Still drops the motion the next frame would go on from: it is for clusters
+                // at rest, which the previous positions hold without a correction.
+                bits[update] += update == StillIndex ? Infinity : residual;
               }
             }
           }
-          std::copy(bits, bits + 3, work.BlockBits.data() + 3 * (clusters * b + c));
+          std::copy(bits,
+            bits + MotionUpdateKinds,
+            work.BlockBits.data() + MotionUpdateKinds * (clusters * b + c));
         }
       }
     });
@@ -1381,23 +1426,23 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   std::size_t updatedClusters = 0;
   for (std::size_t c = 0; c < clusters; ++c)
   {
-    std::array<double, 3> bits = work.CandidateBits[c];
+    std::array<double, MotionUpdateKinds> bits = work.CandidateBits[c];
     for (std::size_t b = 0; b < blocks; ++b)
     {
-      for (int update = 0; update < 3; ++update)
+      for (int update = 0; update < MotionUpdateKinds; ++update)
       {
-        bits[update] += work.BlockBits[3 * (clusters * b + c) + update];
+        bits[update] += work.BlockBits[MotionUpdateKinds * (clusters * b + c) + update];
       }
     }
     const int best = static_cast<int>(std::min_element(bits.begin(), bits.end()) - bits.begin());
     const auto last = static_cast<int>(state.LastUpdate[c]);
     work.Updates[c] = static_cast<MotionUpdate>(best);
     work.ChosenMotion[c] = work.CandidateMotion[c][best];
-    motionCoder.Encode(motionModels.Updated[last], best == 0 ? 0 : 1);
-    if (best != 0)
+    motionCoder.Encode(motionModels.Updated[last], best == KeepIndex ? 0 : 1);
+    if (best != KeepIndex)
     {
       ++updatedClusters;
-      motionCoder.Encode(motionModels.FullUpdate[last], best == 2 ? 1 : 0);
+      motionCoder.Encode(motionModels.FullUpdate[last], best == FullIndex ? 1 : 0);
     }
     for (int entry = 0; entry < CodedEntries(work.Updates[c]); ++entry)
     {
@@ -1622,9 +1667,14 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     {
       codes[entry] = motionModels.Entry[entry].Decode(motionCoder);
     }
+    if (update == MotionUpdate::Translation && IsZeroTranslation(codes))
+    {
+      update = MotionUpdate::Still;
+    }
     work.Updates[c] = update;
-    work.ChosenMotion[c] =
-      ApplyMotionCodes(state.ClusterMotion[c], codes, MotionSteps(bound, state.ClusterRadius[c]));
+    work.ChosenMotion[c] = update == MotionUpdate::Still
+      ? Motion{}
+      : ApplyMotionCodes(state.ClusterMotion[c], codes, MotionSteps(bound, state.ClusterRadius[c]));
   }
 
   work.Current.resize(3 * numberOfPoints);

@@ -8,8 +8,9 @@
 // both sides derive from the topology and the intra reconstruction alone.
 //
 // Predicted frame: every cluster either keeps its previous frame's motion (t, D), updates only the
-// translation t, or updates all 12 entries; entries are coded as integer steps from the previous
-// frame's values (motion is smooth in time). A vertex is predicted as
+// translation t, updates all 12 entries, or stands still (its motion becomes zero, which keeps
+// its previous positions); entries are coded as integer steps from the previous frame's values
+// (motion is smooth in time). A vertex is predicted as
 // r + t + D (r - centroid), r its previous reconstruction; where the prediction is already within
 // the bound nothing more is coded, elsewhere a residual on a grid of step 2 ME E / sqrt(3) (or, if
 // float rounding still misses the bound, the exact float32 coordinates). The encoder checks every
@@ -57,22 +58,26 @@ public:
     Keep = 0,
     Translation = 1,
     Full = 2,
+    /// The motion becomes zero: the cluster keeps its previous positions. Coded as a translation
+    /// by zero steps, which would otherwise change nothing (keep says that in one flag).
+    Still = 3,
   };
+  static constexpr int MotionUpdateKinds = 4;
 
   /// Adaptive models of the per-cluster motion updates; they learn over the frames of one intra
   /// period (each intra frame starts them afresh).
   struct MotionModels
   {
-    BitModel Updated[3];
-    BitModel FullUpdate[3];
+    BitModel Updated[MotionUpdateKinds];
+    BitModel FullUpdate[MotionUpdateKinds];
     SignedIntegerModel Entry[12];
   };
   /// Adaptive models of one vertex block's substream, learning over the intra period too.
   struct VertexModels
   {
     /// Whether a group has any correction; context: it had one in the previous frame x its
-    /// cluster's update in this frame (keep, translation, full).
-    BitModel GroupCorrected[2][3];
+    /// cluster's update in this frame (keep, translation, full, still).
+    BitModel GroupCorrected[2][MotionUpdateKinds];
     /// Context: corrected in the previous frame x neighbours in the block already coded as
     /// corrected in this frame (0, 1, 2+).
     BitModel Corrected[2][3];

@@ -163,6 +163,17 @@ inline DecodedFile DecodeAll(aoc::FileReader& reader)
   return decoded;
 }
 
+/// Writes `encoded` to an .aoc file at `path` and decodes it back as a reader does.
+inline DecodedFile WriteAndDecodeAll(const std::string& path,
+  const aoc::CodecParameters& parameters,
+  const EncodedSequence& encoded)
+{
+  WriteSequence(path, parameters, encoded);
+  aoc::FileReader reader;
+  reader.Open(path);
+  return DecodeAll(reader);
+}
+
 } // namespace aoctest
 
 #endif

@@ -21,6 +21,7 @@ add_aoc_core_test(TestFuzzCorpus Fuzz/ReplayFuzzInputs.cpp "${CMAKE_CURRENT_SOUR
 target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
+add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
 # Reads the shared .npz sequences with the command-line tool's reader, which needs only zlib.
 find_package(ZLIB REQUIRED)
 set(aoc_npz_reader_dir "${CMAKE_CURRENT_SOURCE_DIR}/../../../Tools/aoctree")

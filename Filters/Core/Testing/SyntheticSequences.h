@@ -1,4 +1,5 @@
-// Deterministic test sequences for the codec tests: a deforming tessellated sphere.
+// Deterministic test sequences for the codec tests: a deforming tessellated sphere, and a sheet
+// that rests, is struck, rings down and rests again.
 #ifndef AocSyntheticSequences_h
 #define AocSyntheticSequences_h
 
@@ -70,6 +71,89 @@ struct SphereMesh
   }
 
   std::vector<double> Rest;
+  aoc::Topology Mesh;
+};
+
+/// A square sheet of side x side vertices in the xy plane, [-scale, scale]^2, triangulated, that
+/// holds still, is struck at its centre, rings down and holds still again: frames
+/// [0, RestFrames) are the flat sheet, the next RingingFrames carry a dent and a ripple that
+/// spreads from the centre and decays (vertices the ripple has not reached stay exactly flat),
+/// every fourth of them repeating the one before (a restart dump), and the last RestFrames repeat
+/// the last ringing frame. A repeated frame is bit for bit the frame before it.
+struct StruckSheet
+{
+  static constexpr int RestFrames = 6;
+  static constexpr int RingingFrames = 14;
+
+  explicit StruckSheet(int side, double scale = 10.0)
+    : Side(side)
+    , Scale(scale)
+  {
+    this->Mesh.NumberOfPoints = static_cast<std::uint64_t>(side) * side;
+    for (int row = 0; row + 1 < side; ++row)
+    {
+      for (int column = 0; column + 1 < side; ++column)
+      {
+        const std::int64_t a = row * side + column, b = a + 1, c = a + side, d = c + 1;
+        for (std::int64_t id : { a, b, d, a, d, c })
+        {
+          this->Mesh.Polys.Connectivity.push_back(id);
+          if (this->Mesh.Polys.Connectivity.size() % 3 == 0)
+          {
+            this->Mesh.Polys.Offsets.push_back(
+              static_cast<std::int64_t>(this->Mesh.Polys.Connectivity.size()));
+          }
+        }
+      }
+    }
+  }
+
+  static int NumberOfFrames() { return 2 * RestFrames + RingingFrames; }
+
+  /// The simulated time of frame f, in frames since the strike: 0 before it, one step a ringing
+  /// frame but for the repeats, frozen once the sheet rests again.
+  static int TimeOf(int f)
+  {
+    if (f < RestFrames)
+    {
+      return 0;
+    }
+    const int ringing = std::min(f - RestFrames, RingingFrames - 1) + 1;
+    return ringing - ringing / 4;
+  }
+
+  /// Whether frame f is bit for bit frame f - 1.
+  static bool RepeatsPrevious(int f) { return f > 0 && TimeOf(f) == TimeOf(f - 1); }
+
+  std::vector<float> Frame(int f) const
+  {
+    const double t = TimeOf(f);
+    const double front = 0.12 * t;
+    std::vector<float> positions;
+    for (int row = 0; row < this->Side; ++row)
+    {
+      for (int column = 0; column < this->Side; ++column)
+      {
+        const double x = 2.0 * column / (this->Side - 1) - 1.0;
+        const double y = 2.0 * row / (this->Side - 1) - 1.0;
+        const double r = std::sqrt(x * x + y * y);
+        double z = 0.0;
+        if (r < front)
+        {
+          const double dent = r < 0.4 ? -0.05 * (1.0 - r * r / 0.16) * (1.0 - r * r / 0.16) : 0.0;
+          const double ripple = 0.08 * std::exp(-t / 4.0) * std::sin(9.0 * (front - r));
+          z = dent * (1.0 - std::exp(-t / 2.0)) + ripple;
+        }
+        positions.push_back(static_cast<float>(this->Scale * x));
+        positions.push_back(static_cast<float>(this->Scale * y));
+        positions.push_back(static_cast<float>(this->Scale * z));
+      }
+    }
+    return positions;
+  }
+
+  int Side;
+  double Scale;
   aoc::Topology Mesh;
 };
 

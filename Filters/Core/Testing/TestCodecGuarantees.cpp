@@ -2,7 +2,8 @@
 // frame is within ME x the edge of the previous decoded frame's root cube, every intra frame within
 // ME x its own root cube, and FrameDecoder rebuilds the FrameEncoder's reconstruction bit for bit.
 // Random meshes (point clouds, surfaces, planes, lines, clusters, tiny ones), smooth and
-// non-smooth motions, ME in [1e-4, 0.2], k in [8, 24], random keyframe intervals, every mode.
+// non-smooth motions, repeated frames, ME in [1e-4, 0.2], k in [8, 24], random keyframe intervals,
+// every mode.
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
 
@@ -139,6 +140,13 @@ RandomSequence MakeSequence(Random& random, int index)
   std::vector<double> current = rest;
   for (int f = 0; f < frames; ++f)
   {
+    // Now and then a frame repeats the one before (a still frame, kept only where the previous
+    // reconstruction holds it within its own root cube's bound).
+    if (f > 0 && UniformInt(random, 0, 4) == 0)
+    {
+      sequence.Frames.push_back(sequence.Frames.back());
+      continue;
+    }
     if (smooth)
     {
       // Rotation about z, drift and a travelling wave: smooth in time.

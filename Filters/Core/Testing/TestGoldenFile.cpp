@@ -217,11 +217,14 @@ aoc::Topology GoldenTopology(bool withExtraTriangle)
   return topology;
 }
 
+constexpr int GoldenFrames = 12, LastMovingFrame = 9;
+
 /// Frame f: everything drifts and turns (rational rotation) faster than the error bound, the grid
 /// waves, the ribbon shears, the tail swings, and one loose point jumps far away at frame 5
-/// (forcing corrections and escapes).
-std::vector<float> GoldenFrame(int f, const aoc::Topology& topology)
+/// (forcing corrections and escapes); the frames after LastMovingFrame repeat it (still frames).
+std::vector<float> GoldenFrame(int frame, const aoc::Topology& topology)
 {
+  const int f = std::min(frame, LastMovingFrame);
   const double t = f / 8.0;
   const double u = 0.3 * t;
   const double cosine = (1 - u * u) / (1 + u * u), sine = 2 * u / (1 + u * u);
@@ -263,8 +266,6 @@ double GoldenTime(int f)
 {
   return 0.25 * f + (f >= 5 ? 1.0 : 0.0);
 }
-
-constexpr int GoldenFrames = 10;
 
 struct GoldenVariant
 {

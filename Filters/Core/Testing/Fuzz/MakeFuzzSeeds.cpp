@@ -68,14 +68,18 @@ aoc::CodecParameters Parameters(double maximumError, int bits, int keyframeInter
   return parameters;
 }
 
-Sequence Sphere(const std::string& name, const aoc::CodecParameters& parameters, int frames)
+/// Frames 3 f of the deforming sphere, each repeated `repeats` times (repeats are still frames).
+Sequence Sphere(const std::string& name,
+  const aoc::CodecParameters& parameters,
+  int frames,
+  int repeats = 1)
 {
   const aoctest::SphereMesh sphere(4, 6);
   Sequence sequence{ name, parameters, {}, {} };
-  for (int f = 0; f < frames; ++f)
+  for (int f = 0; f < frames * repeats; ++f)
   {
     sequence.Topologies.push_back(sphere.Mesh);
-    sequence.Frames.push_back(sphere.Frame(3 * f));
+    sequence.Frames.push_back(sphere.Frame(3 * (f / repeats)));
   }
   return sequence;
 }
@@ -155,6 +159,7 @@ int main(int argc, char* argv[])
     const std::vector<Sequence> sequences = { Sphere("sphere", Parameters(0.01, 16, 0), 4),
       Sphere("sphere-keyframes", Parameters(0.05, 8, 2), 5),
       Sphere("sphere-fine", Parameters(0.0005, 24, 0), 3),
+      Sphere("sphere-still", Parameters(0.01, 16, 0), 3, 2),
       MixedCells(),
       TopologyChange(),
       single,
