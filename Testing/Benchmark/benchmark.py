@@ -39,9 +39,10 @@ DATASETS = [
     ("horse_gallop", "horse_gallop", None, [1, 5]),
     ("horse_collapse", "horse_collapse", None, [1, 5]),
     ("elephant_gallop", "elephant_gallop", None, [1, 5]),
+    ("struck_sheet", "struck_sheet (generated)", None, [1, 5]),
 ]
 ALIASES = {"chicken": "chicken_crossing", "cow": "cow_elastic", "horse": "horse_gallop",
-           "elephant": "elephant_gallop", "collapse": "horse_collapse"}
+           "elephant": "elephant_gallop", "collapse": "horse_collapse", "sheet": "struck_sheet"}
 
 # Wang & DeSouza, Tables II-IV: compression ratio (and KG error where the table gives it), by ME in
 # percent. Only the entries we could confirm are listed; the others print "n/a".
@@ -75,8 +76,53 @@ def shared_data_dir():
         os.path.join(PROJECT_ROOT, "..", "shared", "data"))
 
 
-def load_sequence(folder, frames):
-    with np.load(os.path.join(shared_data_dir(), folder, folder + ".npz")) as archive:
+def struck_sheet(side=64, rest_frames=20, ringing_frames=40, scale=10.0):
+    """Stillness, as simulations write it: a flat sheet of side x side vertices at rest, struck at its
+    centre, ringing down while a dent forms and a ripple spreads (the vertices it has not reached stay
+    exactly flat), every fourth ringing frame a repeat of the one before (a restart dump), then at
+    rest again. A repeated frame is bit for bit the frame before it (the core tests' StruckSheet,
+    larger, longer and struck harder)."""
+    u = np.linspace(-1.0, 1.0, side)
+    x, y = np.meshgrid(u, u)
+    r = np.sqrt(x * x + y * y)
+    dent_shape = np.where(r < 0.5, -0.1 * (1.0 - r * r / 0.25) ** 2, 0.0)
+    frames = []
+    for f in range(2 * rest_frames + ringing_frames):
+        ringing = min(f - rest_frames, ringing_frames - 1) + 1 if f >= rest_frames else 0
+        t = float(ringing - ringing // 4)
+        front = 0.05 * t
+        ripple = 0.3 * math.exp(-t / 12.0) * np.sin(7.0 * (front - r))
+        z = np.where(r < front, dent_shape * (1.0 - math.exp(-t / 4.0)) + ripple, 0.0)
+        frames.append(np.stack([scale * x, scale * y, scale * z], axis=-1).reshape(-1, 3))
+    positions = np.ascontiguousarray(np.stack(frames), dtype=np.float32)
+    a = (np.arange(side - 1)[:, None] * side + np.arange(side - 1)[None, :]).ravel()
+    faces = np.concatenate([np.stack([a, a + 1, a + side + 1], axis=1),
+                            np.stack([a, a + side + 1, a + side], axis=1)]).astype(np.int32)
+    return positions, faces
+
+
+# Sequences the benchmark makes itself (deterministically), written to the scratch folder.
+GENERATED = {"struck_sheet": struck_sheet}
+
+
+def sequence_path(folder, scratch):
+    """The .npz of a row: a shared sequence, or a generated one (written afresh by every run)."""
+    if folder not in GENERATED:
+        return os.path.join(shared_data_dir(), folder, folder + ".npz")
+    path = os.path.join(scratch, "generated", folder + ".npz")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    positions, faces = GENERATED[folder]()
+    np.savez(path, positions=positions, faces=faces)
+    return path
+
+
+def still_frames(positions):
+    """Frames that repeat the frame before them bit for bit."""
+    return np.concatenate([[False], (positions[1:] == positions[:-1]).all(axis=(1, 2))])
+
+
+def load_sequence(path, frames):
+    with np.load(path) as archive:
         positions = archive["positions"]
         faces = archive["faces"]
     if frames is not None:
@@ -348,7 +394,7 @@ def peak_memory_mib():
 def run_peer_job(job, queue):
     """One peer on one row, in a fresh process so that its peak memory is its own."""
     try:
-        positions, faces = load_sequence(job["folder"], job["frames"])
+        positions, faces = load_sequence(job["path"], job["frames"])
         frames, vertices, _ = positions.shape
         parameters, compress, decompress = PEER_FUNCTIONS[job["peer"]](
             positions, faces, job["me"], job["tuning_steps"])
@@ -472,7 +518,7 @@ def read_stats(path):
 
 def run_aoctree(codec, row, positions, scratch):
     frames, vertices, _ = positions.shape
-    source = os.path.join(shared_data_dir(), row["folder"], row["folder"] + ".npz")
+    source = row["path"]
     stem = os.path.join(scratch, f"{row['folder']}_me{row['me_percent']:g}")
     container, decoded_path = stem + ".aoc", stem + ".decoded.npz"
     result = {"codec": "aoctree", "arguments": codec.extra}
@@ -492,6 +538,9 @@ def run_aoctree(codec, row, positions, scratch):
             result[f"{kind}_peak_rss_mib_{tag}"] = stats["peak_rss_kib"] / 1024.0
         if threads == 1:
             result["encoder_statistics"] = {key: value for key, value in encode.items() if key != "per_frame"}
+            packet_bytes = np.asarray(encode["per_frame"]["packet_bytes"], dtype=np.float64)
+            predicted = np.ones(frames, dtype=bool)
+            predicted[encode["keyframes"]] = False
     result["threads_all"] = codec.threads
     result["peak_rss_mib"] = max(result["encode_peak_rss_mib_1t"], result["decode_peak_rss_mib_1t"])
     size = os.path.getsize(container)
@@ -506,6 +555,12 @@ def run_aoctree(codec, row, positions, scratch):
         raise RuntimeError(f"aoctree info counts {info.get('matrices')} matrices in the file, the encoder "
                            f"reported {encode.get('matrices')}")
     result["matrices"] = info["matrices"]
+    still = still_frames(positions) & predicted
+    if still.any():
+        # The codec's packets (kind byte included); the container adds each record's header and CRC.
+        result["still_frames"] = int(still.sum())
+        result["packet_bytes_per_still_frame"] = float(packet_bytes[still].mean())
+        result["packet_bytes_per_other_predicted_frame"] = float(packet_bytes[predicted & ~still].mean())
     with np.load(decoded_path) as archive:
         decoded = np.asarray(archive["positions"], dtype=np.float32)
     if decoded.shape != positions.shape:
@@ -608,6 +663,10 @@ def markdown(report):
         if summary:
             lines.append(f"| {row['label']} | | {row['me_percent']:g}% | *aoctree vs best peer* | "
                          f"{summary} |" + " |" * 13)
+        mine = next((r for r in row["results"] if r["codec"] == "aoctree" and "still_frames" in r), None)
+        if mine:
+            lines.append(f"| {row['label']} | | {row['me_percent']:g}% | *aoctree still frames* | "
+                         f"{still_summary(mine)} |" + " |" * 13)
     lines += ["", "Notes:",
               "- ratio = F x V x 12 / bytes (raw float32 positions); bytes = the whole .aoc file for aoctree. "
               "Positions-only peers also pay for the connectivity (faces through zstd-19); Draco codes the "
@@ -634,6 +693,10 @@ def markdown(report):
               "peers, the peak RSS of a fresh Python process (interpreter, numpy, the input) during the "
               "timed compress and decompress runs, after the tuning.",
               "- KG = 100 ||A - A'||_F / ||A - E(A)||_F, E(A) the per-frame centroid.",
+              "- aoctree still frames (sequences with frames that repeat the one before bit for bit): the mean "
+              "packet bytes of those frames (keyframes aside) and of the other predicted frames, from the "
+              "encoder's statistics "
+              "(the packets' kind byte included; the container adds each record's descriptor and checksum).",
               f"- {PSNR_NOTE}", f"- {PAPER_NOTE}"]
     return "\n".join(lines) + "\n"
 
@@ -696,7 +759,7 @@ def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="Chicken at ME 1%% with all peers only")
     parser.add_argument("--datasets", help="comma-separated folders or short names (chicken, cow, dance, "
-                        "horse_gallop, horse_collapse, elephant_gallop)")
+                        "horse_gallop, horse_collapse, elephant_gallop, sheet: the generated struck_sheet)")
     parser.add_argument("--me", help="comma-separated ME values in percent, kept where a sequence lists them "
                         "(or all given values for a sequence with --any-me)")
     parser.add_argument("--any-me", action="store_true", help="run the --me values on every sequence")
@@ -770,9 +833,11 @@ def main():
     peer_workers = min(2, os.cpu_count() or 1) if arguments.quick else 1
     report["peer_processes_at_once"] = peer_workers
     for (folder, label, frames, _), mes in select_rows(arguments):
-        positions, _ = load_sequence(folder, frames)
+        path = sequence_path(folder, arguments.scratch)
+        positions, _ = load_sequence(path, frames)
         for me_percent in mes:
-            row = {"folder": folder, "label": label, "frames": positions.shape[0], "vertices": positions.shape[1],
+            row = {"folder": folder, "label": label, "path": path,
+                   "frames": positions.shape[0], "vertices": positions.shape[1],
                    "me_percent": me_percent, "me": me_percent / 100.0, "results": [],
                    "paper": PAPER.get(folder, {}).get(me_percent)}
             print(f"== {label} ({row['frames']} frames) ME {me_percent:g}%", flush=True)
@@ -790,7 +855,7 @@ def main():
                     result = dict(lossless_results[(folder, peer)], reused_from_first_me_of_sequence=True)
                     result["held"] = result["max_error_over_cube"] <= row["me"] * (1 + GUARANTEE_TOLERANCE)
                     return result
-                return run_peer({"peer": peer, "folder": folder, "frames": row["frames"], "me": row["me"],
+                return run_peer({"peer": peer, "path": path, "frames": row["frames"], "me": row["me"],
                                  "repeat": arguments.repeat, "tuning_steps": arguments.tuning_steps},
                                 arguments.peer_timeout)
 
@@ -823,11 +888,19 @@ def main():
     return 0
 
 
+def still_summary(result):
+    return (f"{result['still_frames']} frames repeat the one before: {result['packet_bytes_per_still_frame']:.2f} "
+            f"packet bytes per still frame (other predicted frames: "
+            f"{result['packet_bytes_per_other_predicted_frame']:.1f})")
+
+
 def short(result):
     if "error" in result:
         return "FAILED " + result["error"]
+    still = f"; {still_summary(result)}" if "still_frames" in result else ""
     return (f"ratio {result['ratio']:.2f} KG {result['kg']:.3f}% max/cube {100 * result['max_error_over_cube']:.3f}% "
-            f"held {result['held']} enc {fmt(result.get('encode_mvfs_1t'))} dec {fmt(result.get('decode_mvfs_1t'))} MVF/s")
+            f"held {result['held']} enc {fmt(result.get('encode_mvfs_1t'))} dec {fmt(result.get('decode_mvfs_1t'))} MVF/s"
+            + still)
 
 
 if __name__ == "__main__":
