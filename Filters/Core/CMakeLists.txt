@@ -23,6 +23,7 @@ add_library(AffineOctreeCore STATIC
   PositionCoder.cpp
   PredictiveModeCoder.cpp
   SequenceFile.cpp
+  StillFrame.cpp
   TopologyCoder.cpp)
 target_compile_features(AffineOctreeCore PUBLIC cxx_std_17)
 set_target_properties(AffineOctreeCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -22,6 +22,7 @@ add_aoc_core_test(TestFuzzCorpus Fuzz/ReplayFuzzInputs.cpp "${CMAKE_CURRENT_SOUR
 target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
+add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
 # Read the shared .npz sequences with the command-line tool's reader (AffineOctreeNpz).
 target_link_libraries(TestPredictiveMode PRIVATE AffineOctreeNpz)
 target_link_libraries(TestTopologyCoder PRIVATE AffineOctreeNpz)
