@@ -7,6 +7,6 @@ set(classes
 
 vtk_module_add_module(AffineOctree::Filters
   CLASSES ${classes}
-  SOURCES vtkAffineOctreeData.cxx vtkAffineOctreeWalkExecutive.cxx
-  PRIVATE_HEADERS vtkAffineOctreeData.h vtkAffineOctreeWalkExecutive.h)
+  SOURCES vtkAffineOctreeBoundary.cxx vtkAffineOctreeData.cxx vtkAffineOctreeWalkExecutive.cxx
+  PRIVATE_HEADERS vtkAffineOctreeBoundary.h vtkAffineOctreeData.h vtkAffineOctreeWalkExecutive.h)
 vtk_module_link(AffineOctree::Filters PRIVATE AffineOctreeCore)

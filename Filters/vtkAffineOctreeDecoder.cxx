@@ -1,6 +1,7 @@
 #include "vtkAffineOctreeDecoder.h"
 
 #include "AffineOctreeCodec.h"
+#include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
 
 #include "vtkFieldData.h"
@@ -53,6 +54,7 @@ void vtkAffineOctreeDecoder::ResetCodec(bool inputChanged)
 
 //------------------------------------------------------------------------------
 bool vtkAffineOctreeDecoder::ProcessFrame(vtkDataObject* input, int frame, bool& intra)
+try
 {
   Internals& internal = *this->Internal;
   vtkFieldData* fieldData = input ? input->GetFieldData() : nullptr;
@@ -90,9 +92,15 @@ bool vtkAffineOctreeDecoder::ProcessFrame(vtkDataObject* input, int frame, bool&
   }
   return true;
 }
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(this, "Frame " + std::to_string(frame));
+  return false;
+}
 
 //------------------------------------------------------------------------------
 bool vtkAffineOctreeDecoder::BuildOutput(vtkDataObject* input, int frame, vtkPolyData* output)
+try
 {
   const aoc::FrameDecoder* decoder = this->Internal->Decoder.get();
   if (!decoder || !decoder->HasReference())
@@ -104,6 +112,11 @@ bool vtkAffineOctreeDecoder::BuildOutput(vtkDataObject* input, int frame, vtkPol
   vtkAffineOctreeData::AssignPoints(decoder->Reconstruction(), output);
   output->GetFieldData()->PassData(input->GetFieldData());
   return true;
+}
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(this, "Frame " + std::to_string(frame));
+  return false;
 }
 
 //------------------------------------------------------------------------------

@@ -1,6 +1,7 @@
 #include "vtkAffineOctreeEncoder.h"
 
 #include "AffineOctreeCodec.h"
+#include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
 
 #include "vtkFieldData.h"
@@ -40,6 +41,36 @@ vtkAffineOctreeEncoder::vtkAffineOctreeEncoder()
 vtkAffineOctreeEncoder::~vtkAffineOctreeEncoder() = default;
 
 //------------------------------------------------------------------------------
+void vtkAffineOctreeEncoder::SetMaximumError(double value)
+{
+  vtkAffineOctreeBoundary::SetMaximumError(this, value, this->MaximumError);
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeEncoder::SetQuantizationBits(int value)
+{
+  vtkAffineOctreeBoundary::SetQuantizationBits(this, value, this->QuantizationBits);
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeEncoder::SetKeyframeInterval(int value)
+{
+  vtkAffineOctreeBoundary::SetKeyframeInterval(this, value, this->KeyframeInterval);
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeEncoder::SetMode(int value)
+{
+  vtkAffineOctreeBoundary::SetMode(this, value, this->Mode);
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeEncoder::SetNumberOfThreads(int value)
+{
+  vtkAffineOctreeBoundary::SetNumberOfThreads(this, value, this->NumberOfThreads);
+}
+
+//------------------------------------------------------------------------------
 int vtkAffineOctreeEncoder::ScheduledKeyframeAtOrBefore(int frame) const
 {
   return vtkAffineOctreeData::ScheduledKeyframeAtOrBefore(frame, this->KeyframeInterval);
@@ -55,6 +86,7 @@ void vtkAffineOctreeEncoder::ResetCodec(bool)
 
 //------------------------------------------------------------------------------
 bool vtkAffineOctreeEncoder::ProcessFrame(vtkDataObject* inputObject, int frame, bool& intra)
+try
 {
   Internals& internal = *this->Internal;
   auto* input = vtkPolyData::SafeDownCast(inputObject);
@@ -121,9 +153,15 @@ bool vtkAffineOctreeEncoder::ProcessFrame(vtkDataObject* inputObject, int frame,
   }
   return true;
 }
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(this, "Frame " + std::to_string(frame));
+  return false;
+}
 
 //------------------------------------------------------------------------------
 bool vtkAffineOctreeEncoder::BuildOutput(vtkDataObject* inputObject, int frame, vtkPolyData* output)
+try
 {
   Internals& internal = *this->Internal;
   auto* input = vtkPolyData::SafeDownCast(inputObject);
@@ -152,6 +190,11 @@ bool vtkAffineOctreeEncoder::BuildOutput(vtkDataObject* inputObject, int frame, 
   vtkAffineOctreeData::AddParameters(internal.Encoder->Parameters(), fieldData);
   vtkAffineOctreeData::AddStatistics(frame, internal.Statistics, fieldData);
   return true;
+}
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(this, "Frame " + std::to_string(frame));
+  return false;
 }
 
 //------------------------------------------------------------------------------

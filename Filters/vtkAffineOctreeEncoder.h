@@ -43,9 +43,10 @@ public:
   /**
    * ME: the largest allowed distance of a reconstructed vertex from its input position, as a
    * fraction of the edge of the root cube (the bounding cube of the previous reconstruction).
-   * Default 0.01 (1%).
+   * Default 0.01 (1%), range [1e-6, 1]. Like every property here, a value outside the range is
+   * clamped with a warning naming the value used, and NaN is refused with an error.
    */
-  vtkSetClampMacro(MaximumError, double, 1e-6, 1.0);
+  virtual void SetMaximumError(double value);
   vtkGetMacro(MaximumError, double);
   ///@}
 
@@ -54,7 +55,7 @@ public:
    * k, paper mode only: bits per quantized affine-matrix entry and per directly stored
    * coordinate. More bits give fewer cube splits but larger matrices. Default 16, range [4, 24].
    */
-  vtkSetClampMacro(QuantizationBits, int, 4, 24);
+  virtual void SetQuantizationBits(int value);
   vtkGetMacro(QuantizationBits, int);
   ///@}
 
@@ -64,7 +65,7 @@ public:
    * work of random access and stops error propagation. 0 (default, the paper's setting): only the
    * first frame.
    */
-  vtkSetClampMacro(KeyframeInterval, int, 0, VTK_INT_MAX);
+  virtual void SetKeyframeInterval(int value);
   vtkGetMacro(KeyframeInterval, int);
   ///@}
 
@@ -87,7 +88,7 @@ public:
    *   only.
    * Decoders and readers follow the mode stored in the packets, whatever this setting.
    */
-  vtkSetClampMacro(Mode, int, PAPER, PREDICTIVE);
+  virtual void SetMode(int value);
   vtkGetMacro(Mode, int);
   void SetModeToPaper() { this->SetMode(PAPER); }
   void SetModeToPredictive() { this->SetMode(PREDICTIVE); }
@@ -98,7 +99,7 @@ public:
    * Threads used to code one frame: 0 (default) = one per hardware thread, 1 = the calling
    * thread only. The output (packets, reconstruction) is identical whatever the value.
    */
-  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  virtual void SetNumberOfThreads(int value);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 

@@ -2,6 +2,7 @@
 
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
+#include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
 
 #include "vtkFieldData.h"
@@ -57,7 +58,7 @@ bool vtkAffineOctreeReader::CanReadFile(const char* fileName)
     file.Open(fileName);
     return true;
   }
-  catch (const aoc::CodecError&)
+  catch (...)
   {
     return false;
   }
@@ -67,6 +68,7 @@ bool vtkAffineOctreeReader::CanReadFile(const char* fileName)
 int vtkAffineOctreeReader::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
+try
 {
   Internals& internal = *this->Internal;
   internal.File.reset();
@@ -109,11 +111,19 @@ int vtkAffineOctreeReader::RequestInformation(vtkInformation*,
   internal.FileTimeSteps.Write(outInfo);
   return 1;
 }
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(
+    this, std::string("Cannot read ") + (this->FileName ? this->FileName : "the file"));
+  this->Internal->File.reset();
+  return 0;
+}
 
 //------------------------------------------------------------------------------
 int vtkAffineOctreeReader::RequestData(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
+try
 {
   Internals& internal = *this->Internal;
   if (!internal.File)
@@ -165,6 +175,14 @@ int vtkAffineOctreeReader::RequestData(vtkInformation*,
   output->GetInformation()->Set(
     vtkDataObject::DATA_TIME_STEP(), internal.FileTimeSteps.TimeOf(target));
   return 1;
+}
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(
+    this, std::string("Cannot decode ") + (this->FileName ? this->FileName : "the file"));
+  this->Internal->Decoder.reset();
+  this->Internal->LastFrame = -1;
+  return 0;
 }
 
 //------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
+#include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -28,6 +29,8 @@ struct vtkAffineOctreeWriter::Internals
   std::unique_ptr<aoc::FrameEncoder> Encoder;
   aoc::CodecParameters Parameters;
   std::vector<float> Scratch;
+  /// Set when a WriteData() walked every frame (and, on the writing rank, committed the file).
+  bool Completed = false;
 };
 
 vtkStandardNewMacro(vtkAffineOctreeWriter);
@@ -42,6 +45,53 @@ vtkAffineOctreeWriter::vtkAffineOctreeWriter()
 vtkAffineOctreeWriter::~vtkAffineOctreeWriter()
 {
   this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeWriter::SetMaximumError(double value)
+{
+  vtkAffineOctreeBoundary::SetMaximumError(this, value, this->MaximumError);
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeWriter::SetQuantizationBits(int value)
+{
+  vtkAffineOctreeBoundary::SetQuantizationBits(this, value, this->QuantizationBits);
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeWriter::SetKeyframeInterval(int value)
+{
+  vtkAffineOctreeBoundary::SetKeyframeInterval(this, value, this->KeyframeInterval);
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeWriter::SetMode(int value)
+{
+  vtkAffineOctreeBoundary::SetMode(this, value, this->Mode);
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeWriter::SetNumberOfThreads(int value)
+{
+  vtkAffineOctreeBoundary::SetNumberOfThreads(this, value, this->NumberOfThreads);
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeWriter::Write()
+{
+  this->Internal->Completed = false;
+  const int written = this->Superclass::Write();
+  // The executive updates the input for the first frame before WriteData() runs; when that
+  // fails WriteData() never runs, and vtkWriter::Write() would report success.
+  if (written && !this->Internal->Completed)
+  {
+    vtkErrorMacro("Frame 0: the input failed; " << (this->FileName ? this->FileName : "the file")
+                                                << " is not written");
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return 0;
+  }
+  return written;
 }
 
 //------------------------------------------------------------------------------
@@ -84,6 +134,7 @@ bool vtkAffineOctreeWriter::AgreeAcrossRanks(int frame, bool success, vtkDataObj
 
 //------------------------------------------------------------------------------
 void vtkAffineOctreeWriter::WriteData()
+try
 {
   Internals& internal = *this->Internal;
   this->BytesWritten = 0;
@@ -161,12 +212,14 @@ void vtkAffineOctreeWriter::WriteData()
 
   if (!writes)
   {
+    internal.Completed = true;
     return;
   }
   try
   {
     internal.File->Commit();
     this->BytesWritten = internal.File->BytesWritten();
+    internal.Completed = true;
   }
   catch (const aoc::CodecError& error)
   {
@@ -175,6 +228,15 @@ void vtkAffineOctreeWriter::WriteData()
   }
   internal.File.reset();
   internal.Encoder.reset();
+}
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(
+    this, std::string("Cannot write ") + (this->FileName ? this->FileName : "the file"));
+  // An uncommitted file writer removes its temporary file: the target stays untouched.
+  this->Internal->File.reset();
+  this->Internal->Encoder.reset();
+  this->SetErrorCode(vtkErrorCode::UserError);
 }
 
 //------------------------------------------------------------------------------

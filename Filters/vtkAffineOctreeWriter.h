@@ -47,9 +47,11 @@ public:
   ///@{
   /**
    * ME used when the input is not encoded yet: largest vertex error as a fraction of the root
-   * cube edge. Default 0.01. See vtkAffineOctreeEncoder.
+   * cube edge. Default 0.01, range [1e-6, 1]. Like every property here, a value outside the
+   * range is clamped with a warning naming the value used, and NaN is refused with an error. See
+   * vtkAffineOctreeEncoder.
    */
-  vtkSetClampMacro(MaximumError, double, 1e-6, 1.0);
+  virtual void SetMaximumError(double value);
   vtkGetMacro(MaximumError, double);
   ///@}
 
@@ -58,7 +60,7 @@ public:
    * Bits per quantized affine entry used when the input is not encoded yet, in paper mode.
    * Default 16, range [4, 24].
    */
-  vtkSetClampMacro(QuantizationBits, int, 4, 24);
+  virtual void SetQuantizationBits(int value);
   vtkGetMacro(QuantizationBits, int);
   ///@}
 
@@ -66,7 +68,7 @@ public:
   /**
    * Intra-frame interval used when the input is not encoded yet; 0 (default): first frame only.
    */
-  vtkSetClampMacro(KeyframeInterval, int, 0, VTK_INT_MAX);
+  virtual void SetKeyframeInterval(int value);
   vtkGetMacro(KeyframeInterval, int);
   ///@}
 
@@ -78,7 +80,7 @@ public:
    * frames). Same guarantee in both; see vtkAffineOctreeEncoder::SetMode(). Packets already in
    * the input keep the mode they were coded with, which is the one the file records.
    */
-  vtkSetClampMacro(Mode, int, vtkAffineOctreeEncoder::PAPER, vtkAffineOctreeEncoder::PREDICTIVE);
+  virtual void SetMode(int value);
   vtkGetMacro(Mode, int);
   void SetModeToPaper() { this->SetMode(vtkAffineOctreeEncoder::PAPER); }
   void SetModeToPredictive() { this->SetMode(vtkAffineOctreeEncoder::PREDICTIVE); }
@@ -89,7 +91,7 @@ public:
    * Threads used to code one frame when the input is not encoded yet: 0 (default) = one per
    * hardware thread, 1 = the calling thread only. The file is identical whatever the value.
    */
-  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  virtual void SetNumberOfThreads(int value);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
@@ -97,6 +99,12 @@ public:
    * Size of the last file written, in bytes (0 before a successful write).
    */
   vtkGetMacro(BytesWritten, vtkTypeUInt64);
+
+  /**
+   * Writes the file; 0 on any failure (reported with an error), including an input that fails on
+   * its first frame.
+   */
+  int Write() override;
 
 protected:
   vtkAffineOctreeWriter();

@@ -13,7 +13,7 @@
 namespace aoc
 {
 
-constexpr std::uint16_t FormatMajorVersion = 4;
+constexpr std::uint16_t FormatMajorVersion = 5;
 constexpr std::uint16_t FormatMinorVersion = 0;
 
 struct FrameRecord
@@ -48,6 +48,12 @@ private:
   std::FILE* File = nullptr;
   std::uint64_t Position = 0;
   std::vector<FrameRecord> Frames;
+  /// The header until the first record (whose CRC it holds) or Commit() writes it.
+  std::vector<std::uint8_t> PendingHeader;
+  /// The header's CRC, which every check value covers, and the check value written last, which
+  /// the next one is chained over.
+  std::uint32_t FileCheck = 0, LastCheck = 0;
+  void WriteHeader(std::uint32_t firstRecordCrc);
   void Write(const void* data, std::size_t size);
 };
 
@@ -87,6 +93,8 @@ private:
   std::uint64_t Size = 0;
   std::uint16_t Major = 0, Minor = 0;
   CodecParameters Params;
+  /// The header's CRC, which every check value covers.
+  std::uint32_t FileCheck = 0;
   std::vector<FrameRecord> Frames;
   std::string DamageDescription;
 };

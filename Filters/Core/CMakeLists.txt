@@ -21,6 +21,7 @@ add_library(AffineOctreeCore STATIC
   PaperModeCoder.cpp
   PositionCoder.cpp
   PredictiveModeCoder.cpp
+  RecordChain.cpp
   TopologyCoder.cpp)
 target_compile_features(AffineOctreeCore PUBLIC cxx_std_17)
 set_target_properties(AffineOctreeCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

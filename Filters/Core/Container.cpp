@@ -3,6 +3,7 @@
 // byte order.
 #include "AffineOctreeContainer.h"
 #include "PacketLayout.h"
+#include "RecordChain.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -28,18 +29,24 @@ constexpr char FileMagic[8] = { 'A', 'O', 'C', 'T', 'R', 'E', 'E', '\0' };
 constexpr char TrailerMagic[8] = { 'A', 'O', 'C', 'T', 'E', 'N', 'D', '\0' };
 
 // Header: magic[8] major:u16 minor:u16 headerSize:u32 ME:f64 bits:u32 keyframeInterval:u32
-// mode:u8 reserved[3] crc:u32. A later minor version may grow it; the CRC is always its last field.
-constexpr std::size_t HeaderSize = 40;
+// mode:u8 reserved[3] firstRecordCrc:u32 crc:u32. A later minor version may grow it; the CRC is
+// always its last field. firstRecordCrc (the CRC-32 of record 0's bytes before its check value)
+// makes the header, and so the chain of checks that starts from it, differ between files of the
+// same parameters, which binds every record to its file without a random identifier.
+constexpr std::size_t HeaderSize = 44;
+constexpr std::size_t FirstRecordCrcOffset = 36;
 constexpr std::size_t MaximumHeaderSize = 1 << 16;
 constexpr std::size_t VersionPrefixSize = 16; // magic, major, minor, header size
 // Record: varint descriptor (payload size << 2 | explicit time << 1 | intra), the time as f64 when
-// it is explicit, the payload, crc:u32 over everything before it. No tag: the checksum is what
-// tells a record from damage, and every byte saved here is paid once per frame.
+// it is explicit, the payload, check:u32, the CRC-32 of everything before it chained over the
+// check value before the record (RecordChain.h). No tag: the check is what tells a record from
+// damage, and every byte saved here is paid once per frame.
 constexpr std::size_t MaximumRecordHeaderSize = 10 + 8;
-constexpr std::size_t ChecksumSize = 4;
+constexpr std::size_t ChecksumSize = CheckValueSize;
 // Keyframe index, right after the records: varint count, then per keyframe the varint frame and
 // byte-offset differences from the previous keyframe (the first from frame 0 and offset H),
-// crc:u32.
+// check:u32 (tagged, chained over the last record's check value, so that the index vouches for
+// the last record too).
 constexpr std::size_t KeyframeIndexMinimumSize = 1 + ChecksumSize;
 // Trailer: keyframeIndexOffset:u64 frameCount:u32 magic[8] crc:u32, the last bytes of the file.
 constexpr std::size_t TrailerSize = 24;
@@ -299,7 +306,12 @@ struct Keyframe
   std::uint64_t Offset = 0;
 };
 
-std::vector<std::uint8_t> KeyframeIndex(const std::vector<FrameRecord>& frames, std::uint64_t first)
+/// `lastCheck` is the check value stored just before the index (the last record's, or the
+/// header's in a file without records), `file` the header's CRC.
+std::vector<std::uint8_t> KeyframeIndex(const std::vector<FrameRecord>& frames,
+  std::uint64_t first,
+  std::uint32_t lastCheck,
+  std::uint32_t file)
 {
   std::vector<std::uint8_t> index;
   std::vector<Keyframe> keyframes;
@@ -318,26 +330,36 @@ std::vector<std::uint8_t> KeyframeIndex(const std::vector<FrameRecord>& frames, 
     AppendVarint(index, keyframe.Offset - previous.Offset);
     previous = keyframe;
   }
-  PutTaggedCrc(KeyframeIndexCrcTag, index);
+  PutU32(index,
+    ChainedCheck(
+      TaggedCrc(KeyframeIndexCrcTag, index.data(), index.size()), lastCheck, frames.size(), file));
   return index;
 }
 
-/// Parses a whole keyframe index; false unless its checksum matches and no byte is left over.
-bool ParseKeyframeIndex(const std::vector<std::uint8_t>& index,
+/// Parses a whole keyframe index of a file of `frames` frames whose header's CRC is `file`, read
+/// with the check value before it (which its own is chained over) first; false unless its check
+/// value matches and no byte is left over.
+bool ParseKeyframeIndex(const std::vector<std::uint8_t>& chainedIndex,
   std::uint64_t first,
+  std::uint64_t frames,
+  std::uint32_t file,
   std::vector<Keyframe>& keyframes)
 {
   keyframes.clear();
-  if (index.size() < KeyframeIndexMinimumSize)
+  if (chainedIndex.size() < CheckValueSize + KeyframeIndexMinimumSize)
   {
     return false;
   }
-  const std::size_t checked = index.size() - ChecksumSize;
+  const std::uint8_t* index = chainedIndex.data() + CheckValueSize;
+  const std::size_t checked = chainedIndex.size() - CheckValueSize - ChecksumSize;
   std::size_t position = 0;
   std::uint64_t count = 0;
   // Every keyframe takes at least two bytes, which bounds the allocation below.
-  if (TaggedCrc(KeyframeIndexCrcTag, index.data(), checked) != GetU32(index.data() + checked) ||
-    !GetVarint(index.data(), checked, position, count) || count > (checked - position) / 2)
+  if (ChainedCheck(TaggedCrc(KeyframeIndexCrcTag, index, checked),
+        GetU32(chainedIndex.data()),
+        frames,
+        file) != GetU32(index + checked) ||
+    !GetVarint(index, checked, position, count) || count > (checked - position) / 2)
   {
     return false;
   }
@@ -345,8 +367,8 @@ bool ParseKeyframeIndex(const std::vector<std::uint8_t>& index,
   for (std::uint64_t k = 0; k < count; ++k)
   {
     std::uint64_t frameStep = 0, offsetStep = 0;
-    if (!GetVarint(index.data(), checked, position, frameStep) ||
-      !GetVarint(index.data(), checked, position, offsetStep) || (k > 0 && frameStep == 0) ||
+    if (!GetVarint(index, checked, position, frameStep) ||
+      !GetVarint(index, checked, position, offsetStep) || (k > 0 && frameStep == 0) ||
       (k > 0 && offsetStep == 0))
     {
       return false;
@@ -447,7 +469,9 @@ void FileWriter::Open(const std::string& path, const CodecParameters& parameters
   this->Position = 0;
   this->Frames.clear();
 
-  std::vector<std::uint8_t> header;
+  // Written with the first record, whose CRC it holds.
+  std::vector<std::uint8_t>& header = this->PendingHeader;
+  header.clear();
   header.reserve(HeaderSize);
   PutBytes(header, FileMagic, sizeof(FileMagic));
   PutU16(header, FormatMajorVersion);
@@ -459,8 +483,17 @@ void FileWriter::Open(const std::string& path, const CodecParameters& parameters
   PutU8(header, static_cast<std::uint8_t>(parameters.Mode));
   PutU8(header, 0);
   PutU16(header, 0);
+}
+
+void FileWriter::WriteHeader(std::uint32_t firstRecordCrc)
+{
+  std::vector<std::uint8_t> header = std::move(this->PendingHeader);
+  this->PendingHeader.clear();
+  PutU32(header, firstRecordCrc);
   PutCrc(header);
   this->Write(header.data(), header.size());
+  this->FileCheck = GetU32(header.data() + header.size() - ChecksumSize);
+  this->LastCheck = this->FileCheck;
 }
 
 void FileWriter::WriteFrame(double time, const std::vector<std::uint8_t>& packet, bool intra)
@@ -495,16 +528,23 @@ void FileWriter::WriteFrame(double time, const std::vector<std::uint8_t>& packet
   }
   FrameRecord record;
   record.Time = time;
-  record.Offset = this->Position;
   record.Size = static_cast<std::uint32_t>(payloadSize);
   record.Intra = intra;
   const bool explicitTime = !SameBits(time, PredictedTime(this->Frames, this->Frames.size()));
   const std::vector<std::uint8_t> header = RecordHeader(record, explicitTime);
-  std::vector<std::uint8_t> checksum;
-  PutU32(checksum, Crc32(packet.data() + 1, payloadSize, Crc32(header.data(), header.size())));
+  const std::uint32_t ownCrc =
+    Crc32(packet.data() + 1, payloadSize, Crc32(header.data(), header.size()));
+  if (frame == 0)
+  {
+    this->WriteHeader(ownCrc);
+  }
+  record.Offset = this->Position;
+  std::vector<std::uint8_t> check;
+  PutU32(check, ChainedCheck(ownCrc, this->LastCheck, frame, this->FileCheck));
   this->Write(header.data(), header.size());
   this->Write(packet.data() + 1, payloadSize);
-  this->Write(checksum.data(), checksum.size());
+  this->Write(check.data(), check.size());
+  this->LastCheck = GetU32(check.data());
   this->Frames.push_back(record);
 }
 
@@ -514,8 +554,13 @@ void FileWriter::Commit()
   {
     throw CodecError("FileWriter: Commit called with no open file");
   }
+  if (this->Frames.empty())
+  {
+    this->WriteHeader(0);
+  }
   const std::uint64_t keyframeIndexOffset = this->Position;
-  const std::vector<std::uint8_t> keyframeIndex = KeyframeIndex(this->Frames, HeaderSize);
+  const std::vector<std::uint8_t> keyframeIndex =
+    KeyframeIndex(this->Frames, HeaderSize, this->LastCheck, this->FileCheck);
   this->Write(keyframeIndex.data(), keyframeIndex.size());
   std::vector<std::uint8_t> trailer;
   trailer.reserve(TrailerSize);
@@ -595,6 +640,7 @@ void FileWriter::Abort()
   }
   this->TargetPath.clear();
   this->Frames.clear();
+  this->PendingHeader.clear();
   this->Position = 0;
 }
 
@@ -682,6 +728,19 @@ private:
   Action Run;
   int Exceptions = std::uncaught_exceptions();
 };
+
+std::string FramesText(std::size_t count)
+{
+  return std::to_string(count) + (count == 1 ? " frame" : " frames");
+}
+
+/// What a damage message says of the frames before the damaged one.
+std::string IntactBefore(std::size_t count)
+{
+  return count == 0 ? std::string("no frame precedes it")
+    : count == 1    ? std::string("the frame before it is intact")
+                    : "the " + std::to_string(count) + " frames before it are intact";
+}
 
 std::string VersionText(std::uint16_t major, std::uint16_t minor)
 {
@@ -800,6 +859,7 @@ void FileReader::Open(const std::string& path)
       " bytes expected, the file has " + std::to_string(this->Size) + ")");
   }
   const std::uint32_t storedCrc = GetU32(header.data() + headerSize - 4);
+  this->FileCheck = storedCrc;
   if (Crc32(header.data(), headerSize - 4) != storedCrc)
   {
     throw CodecError(where + ": corrupt header (checksum mismatch at byte " +
@@ -861,10 +921,13 @@ void FileReader::Open(const std::string& path)
     trailerRecordsEnd = recordsEnd;
     std::vector<std::uint8_t> index;
     std::vector<Keyframe> keyframes;
-    if (!file.Read(recordsEnd, static_cast<std::size_t>(trailerOffset - recordsEnd), index) ||
-      !ParseKeyframeIndex(index, headerSize, keyframes))
+    if (!file.Read(recordsEnd - CheckValueSize,
+          static_cast<std::size_t>(trailerOffset - recordsEnd + CheckValueSize),
+          index) ||
+      !ParseKeyframeIndex(index, headerSize, count, this->FileCheck, keyframes))
     {
-      return "the keyframe index at byte " + std::to_string(recordsEnd) + " is damaged";
+      return "the keyframe index at byte " + std::to_string(recordsEnd) +
+        " does not check (damaged, or the records before it changed)";
     }
     // Every record takes at least 5 bytes, which bounds the allocation below.
     if (count > (recordsEnd - headerSize) / (1 + ChecksumSize))
@@ -908,23 +971,17 @@ void FileReader::Open(const std::string& path)
     return;
   }
 
-  // Forward scan: keep every intact (checksummed) record, in order, up to the first one that is
-  // not.
+  // Forward scan: keep every intact record (its check value matches at its place), in order, up
+  // to the first one that is not.
   std::uint64_t position = headerSize;
+  std::vector<RecordPlace> places;
   std::vector<std::uint8_t> record;
-  std::string stop;
   for (;;)
   {
     const std::size_t frame = this->Frames.size();
     const std::uint64_t left = this->Size - position;
-    if (position == trailerRecordsEnd)
-    {
-      this->DamageDescription = where + ": the keyframe index at byte " + std::to_string(position) +
-        " or the trailer disagrees with the records (" + walkProblem +
-        "); a forward scan recovered all " + std::to_string(frame) + " frames";
-      return;
-    }
     RecordFields fields;
+    std::string stop;
     if (left == 0)
     {
       stop = "the file ends here, with no trailer";
@@ -939,41 +996,66 @@ void FileReader::Open(const std::string& path)
       stop = "truncated record (" + std::to_string(fields.PayloadSize) +
         " payload bytes announced, " + std::to_string(left - fields.HeaderSize) + " left)";
     }
-    else if (!file.Read(position, static_cast<std::size_t>(fields.TotalSize()), record))
+    else if (!file.Read(position - CheckValueSize,
+               static_cast<std::size_t>(fields.TotalSize() + CheckValueSize),
+               record))
     {
       stop = "read error";
     }
-    else if (Crc32(record.data(), record.size() - ChecksumSize) !=
-      GetU32(record.data() + record.size() - ChecksumSize))
-    {
-      stop = "checksum mismatch";
-    }
-    else if (!std::isfinite(fields.Time) || (frame == 0 && !fields.Intra))
-    {
-      stop = "inconsistent record header";
-    }
     else
     {
-      this->Frames.push_back(RecordAt(fields, position));
-      position += fields.TotalSize();
-      continue;
+      const ChainedRecord chained(record.data(), record.size(), frame, this->FileCheck);
+      const RecordPlace* home = chained.Checks() ? nullptr : chained.PlaceWhereItChecks(places);
+      if (home)
+      {
+        // Put here by a copy or a move: that, not the trailer or the index it displaced, is the
+        // damage to report.
+        this->DamageDescription = where + ": frame " + std::to_string(frame) + " at byte " +
+          std::to_string(position) + " holds " + chained.Failure(home) + "; " +
+          IntactBefore(frame) + ", any later frames are lost";
+        return;
+      }
+      if (!chained.Checks())
+      {
+        stop = chained.Failure(nullptr);
+      }
+      else if (!std::isfinite(fields.Time) || (frame == 0 && !fields.Intra))
+      {
+        stop = "inconsistent record header";
+      }
+      else
+      {
+        places.push_back({ frame, position, chained.Preceding() });
+        this->Frames.push_back(RecordAt(fields, position));
+        position += fields.TotalSize();
+        continue;
+      }
+    }
+    if (position == trailerRecordsEnd)
+    {
+      this->DamageDescription = where + ": the keyframe index at byte " + std::to_string(position) +
+        " or the trailer disagrees with the records (" + walkProblem +
+        "); a forward scan recovered all " + FramesText(frame);
+      return;
     }
     std::vector<std::uint8_t> rest;
     std::vector<Keyframe> keyframes;
     // The index holds at most two 10-byte varints a frame, which bounds what is read here.
     if (left > TrailerSize && left - TrailerSize <= KeyframeIndexMinimumSize + 10 + 20 * frame &&
-      file.Read(position, static_cast<std::size_t>(left - TrailerSize), rest) &&
-      ParseKeyframeIndex(rest, headerSize, keyframes))
+      file.Read(position - CheckValueSize,
+        static_cast<std::size_t>(left - TrailerSize + CheckValueSize),
+        rest) &&
+      ParseKeyframeIndex(rest, headerSize, frame, this->FileCheck, keyframes))
     {
       // An intact keyframe index follows the last record: only the trailer is damaged.
       this->DamageDescription = where + ": the records end at byte " + std::to_string(position) +
         " with an intact keyframe index, but the trailer is damaged (" + walkProblem +
-        "); a forward scan recovered all " + std::to_string(frame) + " frames";
+        "); a forward scan recovered all " + FramesText(frame);
       return;
     }
     this->DamageDescription = where + ": frame " + std::to_string(frame) + " at byte " +
-      std::to_string(position) + ": " + stop + "; " + std::to_string(frame) +
-      " frames before it are intact, any later frames are lost (" + walkProblem + ")";
+      std::to_string(position) + ": " + stop + "; " + IntactBefore(frame) +
+      ", any later frames are lost (" + walkProblem + ")";
     return;
   }
 }
@@ -1024,34 +1106,41 @@ std::vector<std::uint8_t> FileReader::ReadPacket(std::size_t frame)
   const BoundedFile file(this->File, this->Size);
   const RecordFields expectedFields = ExpectedFields(this->Frames, frame);
   const std::size_t recordSize = static_cast<std::size_t>(expectedFields.TotalSize());
-  std::vector<std::uint8_t> record;
-  if (!file.Read(expected.Offset, recordSize, record))
+  // With the check value before it, which its own is chained over.
+  std::vector<std::uint8_t> chainedRecord;
+  if (!file.Read(expected.Offset - CheckValueSize, recordSize + CheckValueSize, chainedRecord))
   {
     throw fail("cannot read its " + std::to_string(recordSize) + " bytes (the file has " +
       std::to_string(this->Size) + ")");
   }
+  const std::uint8_t* record = chainedRecord.data() + CheckValueSize;
   RecordFields fields;
-  if (!ParseRecordHeader(
-        record.data(), record.size(), PredictedTime(this->Frames, frame), fields) ||
+  if (!ParseRecordHeader(record, recordSize, PredictedTime(this->Frames, frame), fields) ||
     fields.HeaderSize != expectedFields.HeaderSize || fields.PayloadSize != expected.Size ||
     fields.Intra != expected.Intra || !SameBits(fields.Time, expected.Time))
   {
     throw fail("the record header disagrees with the one read when the file was opened");
   }
-  const std::uint32_t stored = GetU32(record.data() + record.size() - ChecksumSize);
-  const std::uint32_t computed = Crc32(record.data(), record.size() - ChecksumSize);
-  if (stored != computed)
+  const ChainedRecord chained(chainedRecord.data(), chainedRecord.size(), frame, this->FileCheck);
+  if (!chained.Checks())
   {
-    std::ostringstream message;
-    message << "checksum mismatch (stored 0x" << std::hex << stored << ", computed 0x" << computed
-            << ")";
-    throw fail(message.str());
+    // Only now, on the error path, every other place is read, to tell a record that belongs
+    // elsewhere in this file from a damaged one.
+    std::vector<RecordPlace> places;
+    for (std::size_t other = 0; other < this->Frames.size(); ++other)
+    {
+      std::uint8_t preceding[CheckValueSize];
+      const std::uint64_t offset = this->Frames[other].Offset;
+      if (other != frame && file.Read(offset - CheckValueSize, CheckValueSize, preceding))
+      {
+        places.push_back({ other, offset, GetU32(preceding) });
+      }
+    }
+    throw fail(chained.Failure(chained.PlaceWhereItChecks(places)));
   }
   std::vector<std::uint8_t> packet(1 + fields.PayloadSize);
   packet[0] = PacketKindByte(expected.Intra);
-  std::copy_n(record.begin() + static_cast<std::ptrdiff_t>(fields.HeaderSize),
-    fields.PayloadSize,
-    packet.begin() + 1);
+  std::copy_n(record + fields.HeaderSize, fields.PayloadSize, packet.begin() + 1);
   return packet;
 }
 

@@ -64,18 +64,14 @@ const std::vector<float>& FrameDecoder::Decode(const std::uint8_t* packet, std::
       throw CodecError("intra packet declares " + std::to_string(topologySize) +
         " topology bytes but only " + std::to_string(size - position) + " follow");
     }
-    topology = DecodeTopology({ packet + position, static_cast<std::size_t>(topologySize) });
-    position += topologySize;
-    // Both modes code every point as at least three symbols (one per coordinate); a point count
-    // the payload cannot hold would otherwise be allocated and looped over before the coder
-    // noticed the payload is short.
-    const std::size_t payloadSize = size - position;
-    if (topology.NumberOfPoints > MaximumSymbolsPerByte * (payloadSize + 8) / 3)
-    {
-      throw CodecError("intra packet declares " + std::to_string(topology.NumberOfPoints) +
-        " points, more than its " + std::to_string(payloadSize) + " position bytes can hold");
-    }
-    state.Coder->DecodeIntra({ packet + position, payloadSize }, topology, state.Reconstruction);
+    // Both modes code every point as at least three symbols (one per coordinate), so the
+    // positions that follow the topology bound the points before the topology decoder and the
+    // mode allocate and loop for them.
+    const ByteSpan payload{ packet + position + topologySize,
+      static_cast<std::size_t>(size - position - topologySize) };
+    topology = DecodeTopology({ packet + position, static_cast<std::size_t>(topologySize) },
+      MaximumSymbols(payload.Size) / 3);
+    state.Coder->DecodeIntra(payload, topology, state.Reconstruction);
   }
   else
   {

@@ -1143,12 +1143,20 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   std::vector<float>& reconstruction)
 {
   const std::size_t numberOfPoints = topology.NumberOfPoints;
-  SequenceState state;
-  BuildNeighbours(topology, state);
   RangeDecoder coder(payload.Data, payload.Size);
   IntraModels models;
+  const bool lossless = coder.Decode(models.Lossless) == 1;
+  // Stored floats cost 96 direct bits a vertex, far more than the three symbols FrameDecoder
+  // bounds the points by: checked before anything is allocated for them.
+  if (lossless && numberOfPoints > MaximumDirectBits(payload.Size) / 96)
+  {
+    throw CodecError("predictive intra payload of " + std::to_string(payload.Size) +
+      " bytes cannot hold the 32-bit floats of " + std::to_string(numberOfPoints) + " points");
+  }
+  SequenceState state;
+  BuildNeighbours(topology, state);
   std::vector<float> decoded(3 * numberOfPoints);
-  if (coder.Decode(models.Lossless) == 0)
+  if (!lossless)
   {
     IntraGrid grid;
     for (int axis = 0; axis < 3; ++axis)

@@ -21,10 +21,23 @@ constexpr int AdaptationShift = 5;
 constexpr std::uint32_t TopValue = 1u << 24;
 /// The most zero bytes a decoder of a well-formed stream reads past its end.
 constexpr std::size_t MaximumOverrun = 4;
-/// A coded symbol costs at least ~0.011 bit (probabilities saturate at 4065/4096), so no honest
-/// stream holds more than this many symbols per byte: decoders reject a larger declared count
-/// before allocating for it.
-constexpr std::uint64_t MaximumSymbolsPerByte = 800;
+
+/// How much a stream of `size` bytes can hold, so that decoders refuse a declared count before
+/// allocating or looping for it. A decoder starts with a range below 2^32, keeps it at least 2^24,
+/// and multiplies it by 256 for each byte it reads past the 4 that fill its code register; one
+/// that ends within MaximumOverrun bytes of the end has read at most `size` such bytes, so its
+/// symbols narrowed the range by at most 2^(8 size + 8) in all. A modelled bit narrows it by at
+/// least 4065/4096 + 31/2^24 (probabilities saturate at 4065/4096, and the bound's rounding adds
+/// less than 31 to a range of at least 2^24): 0.010958 bit, 730.08 symbols a byte. A direct bit
+/// halves it.
+constexpr std::uint64_t MaximumSymbols(std::uint64_t size)
+{
+  return 731 * (size + 1);
+}
+constexpr std::uint64_t MaximumDirectBits(std::uint64_t size)
+{
+  return 8 * (size + 1);
+}
 
 class RangeEncoder
 {

@@ -14,8 +14,6 @@ namespace aoc
 namespace
 {
 
-constexpr std::uint64_t MaximumPoints = 0xFFFFFFFFull;
-
 /// The adjacency coder keeps per-point tables, so it is used only when the points are not far
 /// more numerous than the ids that refer to them (else a corrupt header could demand huge tables);
 /// sparser topologies (e.g. a few cells over a point cloud) use plain id deltas.
@@ -1799,7 +1797,7 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology)
   return coder.Finish();
 }
 
-Topology DecodeTopology(ByteSpan bytes)
+Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints)
 {
   RangeDecoder coder(bytes.Data, bytes.Size);
   Topology topology;
@@ -1810,9 +1808,15 @@ Topology DecodeTopology(ByteSpan bytes)
     throw CodecError("topology stream declares " + std::to_string(topology.NumberOfPoints) +
       " points, more than the 2^32-1 supported");
   }
+  if (topology.NumberOfPoints > maximumPoints)
+  {
+    throw CodecError("topology stream declares " + std::to_string(topology.NumberOfPoints) +
+      " points, more than the " + std::to_string(maximumPoints) +
+      " that the position bytes after it can hold");
+  }
   const std::uint64_t totalIds = header.Decode(coder);
   // Every id costs at least one symbol.
-  if (totalIds > MaximumSymbolsPerByte * (bytes.Size + 8) || coder.IsOverrun())
+  if (totalIds > MaximumSymbols(bytes.Size) || coder.IsOverrun())
   {
     throw CodecError("topology stream declares " + std::to_string(totalIds) +
       " point ids, more than its size can hold");

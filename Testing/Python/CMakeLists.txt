@@ -11,6 +11,13 @@ add_test(NAME AffineOctree.Python.Package
 set_tests_properties(AffineOctree.Python.Package PROPERTIES
   ENVIRONMENT "${affineoctree_python_environment}")
 
+# Setters that clamp or refuse a value, and writes whose first frame fails.
+add_test(NAME AffineOctree.Python.Boundary
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreeBoundary.py"
+    "${affineoctree_python_test_output}/boundary")
+set_tests_properties(AffineOctree.Python.Boundary PROPERTIES
+  ENVIRONMENT "${affineoctree_python_environment}")
+
 add_test(NAME AffineOctree.ParaView.PluginRoundTrip
   COMMAND "$<TARGET_FILE:ParaView::pvpython>"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreePlugin.py"

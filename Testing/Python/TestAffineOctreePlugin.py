@@ -1,7 +1,9 @@
 """pvpython test of the ParaView plugin: loads it, applies the encoder to a .pvd time series,
 saves .aoc with SaveData, reopens it with OpenDataFile and checks every time step against the
 encoder's output (bit for bit), the error bound against the input, and the decoder filter, in both
-coding modes (Paper and the default Predictive).
+coding modes (Paper and the default Predictive); and that MaximumError = NaN followed by an update
+is refused with an error and leaves the session running (it used to abort it), out-of-range values
+being clamped with a warning that says so.
 
 Usage: pvpython TestAffineOctreePlugin.py PLUGIN.so OUTPUT_DIRECTORY (PYTHONPATH: the build's
 site-packages and Examples/Python). Also runs as `mpiexec -np 2 pvbatch ...`: the serial .pvd
@@ -18,6 +20,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 import affineoctree  # noqa: E402,F401  (client-side objects get their real class)
 from animated_sheet import write_pvd_series  # noqa: E402
+from vtk_messages import Messages  # noqa: E402
 
 failures = []
 
@@ -110,6 +113,23 @@ def round_trip(mode):
     return os.path.getsize(aoc)
 
 
+def nan_maximum_error():
+    encoder = AffineOctreeEncoder(Input=series)  # noqa: F821
+    messages = Messages(encoder.GetClientSideObject())
+    encoder.MaximumError = float("nan")
+    encoder.UpdatePipeline(times[1])
+    check(any(text.endswith("MaximumError cannot be NaN; it stays 0.01") for text in messages.errors),
+          "MaximumError NaN is refused with an error (got %r)" % messages.errors)
+    check(output_at(encoder, times[1]).GetNumberOfPoints() == 140, "the encoder still encodes after NaN")
+    encoder.MaximumError = 0.0
+    encoder.QuantizationBits = 33
+    check(any(text.endswith("MaximumError 0 is outside [1e-06, 1]; using 1e-06") for text in messages.warnings) and
+          any(text.endswith("QuantizationBits 33 is outside [4, 24]; using 24") for text in messages.warnings),
+          "clamped values are warned about (got %r)" % messages.warnings)
+    simple.Delete(encoder)
+
+
+nan_maximum_error()
 sizes = {mode: round_trip(mode) for mode in MODE_VALUES}
 check(sizes["Predictive"] < sizes["Paper"], "Predictive files are smaller than Paper ones (%s)" % sizes)
 # Ending normally (not through sys.exit(0)) lets pvbatch shut its MPI ranks down cleanly.

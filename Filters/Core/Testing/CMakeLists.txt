@@ -12,6 +12,8 @@ add_aoc_core_test(TestPaperCodec TestPaperCodec.cpp)
 add_aoc_core_test(TestCorruptionSweep TestCorruptionSweep.cpp)
 add_aoc_core_test(TestCodecGuarantees TestCodecGuarantees.cpp)
 add_aoc_core_test(TestEdgeCases TestEdgeCases.cpp)
+# Crafted packets declaring 1e8 and 1e9 points, decoded in capped child processes.
+add_aoc_core_test(TestDecodeMemoryBounds TestDecodeMemoryBounds.cpp)
 # Decodes the golden files in Data/ (Scripts/regenerate-golden.sh rewrites them).
 add_aoc_core_test(TestGoldenFile TestGoldenFile.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
 # The fuzz seed corpus and the reproducers of fixed fuzzer findings, replayed through the fuzz

@@ -14,6 +14,9 @@
 namespace
 {
 
+/// The header's size in this format version (FORMAT.md), where record 0 starts.
+constexpr std::uint64_t HeaderBytes = 44;
+
 struct SyntheticFrame
 {
   double Time;
@@ -68,7 +71,7 @@ void WriteFile(const std::string& path, const std::vector<SyntheticFrame>& frame
 /// Where each record starts, and last where the keyframe index starts, by FORMAT.md's rules alone.
 std::vector<std::uint64_t> RecordOffsets(const std::vector<SyntheticFrame>& frames)
 {
-  std::vector<std::uint64_t> offsets{ 40 };
+  std::vector<std::uint64_t> offsets{ HeaderBytes };
   for (std::size_t i = 0; i < frames.size(); ++i)
   {
     const double predicted = i == 0 ? -1.0
@@ -111,6 +114,25 @@ void StoreU32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_
   }
 }
 
+/// FORMAT.md's chained check of the block bytes[begin, end): its CRC-32 continued over the check
+/// value stored before it, `ordinal` (the frame number, or for the index the frame count) and the
+/// header's CRC.
+std::uint32_t ChainedCheck(const std::vector<std::uint8_t>& bytes,
+  std::size_t begin,
+  std::size_t end,
+  std::uint32_t ordinal,
+  std::uint32_t crc = 0)
+{
+  std::vector<std::uint8_t> suffix(bytes.begin() + begin - 4, bytes.begin() + begin);
+  for (int i = 0; i < 4; ++i)
+  {
+    suffix.push_back(static_cast<std::uint8_t>(ordinal >> (8 * i)));
+  }
+  suffix.insert(suffix.end(), bytes.begin() + HeaderBytes - 4, bytes.begin() + HeaderBytes);
+  return aoc::Crc32(
+    suffix.data(), suffix.size(), aoc::Crc32(bytes.data() + begin, end - begin, crc));
+}
+
 /// Rewrites the header's version and its checksum, as a writer of that version would.
 void SetVersion(std::vector<std::uint8_t>& bytes, std::uint16_t major, std::uint16_t minor)
 {
@@ -120,6 +142,21 @@ void SetVersion(std::vector<std::uint8_t>& bytes, std::uint16_t major, std::uint
   bytes[11] = static_cast<std::uint8_t>(minor >> 8);
   const std::uint32_t headerSize = LoadU32(bytes, 12);
   StoreU32(bytes, headerSize - 4, aoc::Crc32(bytes.data(), headerSize - 4));
+}
+
+/// Rewrites every check value after the header, as a writer of that header would have: they all
+/// cover the header's CRC.
+void Rechain(std::vector<std::uint8_t>& bytes, const std::vector<SyntheticFrame>& frames)
+{
+  const std::vector<std::uint64_t> offsets = RecordOffsets(frames);
+  for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
+  {
+    StoreU32(bytes, offsets[i + 1] - 4, ChainedCheck(bytes, offsets[i], offsets[i + 1] - 4, i));
+  }
+  const std::size_t indexCheck = bytes.size() - 24 - 4;
+  StoreU32(bytes,
+    indexCheck,
+    ChainedCheck(bytes, offsets.back(), indexCheck, frames.size(), aoc::Crc32("AOCK", 4)));
 }
 
 // Bit-at-a-time reference, independent of the table-driven implementation.
@@ -176,20 +213,30 @@ void TestRoundTrip()
   }
   const std::vector<std::uint8_t> bytes = aoctest::ReadBytes(path);
   AOC_CHECK(bytes.size() == bytesWritten);
-  // The layout of FORMAT.md: magic, little-endian version 4.0, 40-byte header, then frame 0:
-  // descriptor 37 << 2 | explicit time | intra as a two-byte varint, the time, payload, CRC; the
-  // keyframe index right after the last record (count, then frame and offset steps, CRC), the
-  // trailer pointing to it.
+  // The layout of FORMAT.md: magic, little-endian version 5.0, 44-byte header holding the CRC of
+  // record 0's bytes before its check value, then frame 0: descriptor 37 << 2 | explicit time |
+  // intra as a two-byte varint, the time, payload, check value (its CRC continued over the 4
+  // bytes before the record, the header's CRC, and its frame number 0); every later record
+  // chained the same way over the check value of the one before it; the keyframe index right
+  // after the last record (count, then frame and offset steps, tagged CRC chained over the last
+  // record's check value and the frame count), the trailer pointing to it.
   const std::vector<std::uint64_t> offsets = RecordOffsets(frames);
   AOC_CHECK(std::memcmp(bytes.data(), "AOCTREE\0", 8) == 0);
-  AOC_CHECK(bytes[8] == 4 && bytes[9] == 0 && bytes[10] == 0 && bytes[11] == 0);
-  AOC_CHECK(LoadU32(bytes, 12) == 40);
-  AOC_CHECK(LoadU32(bytes, 36) == aoc::Crc32(bytes.data(), 36));
-  AOC_CHECK(bytes[40] == (0x80 | ((37 << 2 | 3) & 0x7F)) && bytes[41] == 1);
-  AOC_CHECK(std::memcmp(bytes.data() + 50, frames[0].Packet.data() + 1, 37) == 0);
-  AOC_CHECK(LoadU32(bytes, 87) == aoc::Crc32(bytes.data() + 40, 47));
+  AOC_CHECK(bytes[8] == 5 && bytes[9] == 0 && bytes[10] == 0 && bytes[11] == 0);
+  AOC_CHECK(LoadU32(bytes, 12) == HeaderBytes);
+  AOC_CHECK(LoadU32(bytes, 36) == aoc::Crc32(bytes.data() + 44, 47));
+  AOC_CHECK(LoadU32(bytes, 40) == aoc::Crc32(bytes.data(), 40));
+  AOC_CHECK(bytes[44] == (0x80 | ((37 << 2 | 3) & 0x7F)) && bytes[45] == 1);
+  AOC_CHECK(std::memcmp(bytes.data() + 54, frames[0].Packet.data() + 1, 37) == 0);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+  {
+    const std::uint64_t end = offsets[i + 1] - 4;
+    AOC_CHECK_MSG(LoadU32(bytes, end) == ChainedCheck(bytes, offsets[i], end, i),
+      "the check value of frame " + std::to_string(i) +
+        " is chained over the one before it and its frame number");
+  }
   std::vector<std::uint8_t> keyframeSteps;
-  std::uint64_t keyframes = 0, previousFrame = 0, previousOffset = 40;
+  std::uint64_t keyframes = 0, previousFrame = 0, previousOffset = HeaderBytes;
   for (std::size_t i = 0; i < frames.size(); ++i)
   {
     if (frames[i].Intra)
@@ -208,7 +255,7 @@ void TestRoundTrip()
   AOC_CHECK(std::equal(keyframeIndex.begin(), keyframeIndex.end(), bytes.begin() + offsets.back()));
   const std::size_t trailer = offsets.back() + keyframeIndex.size() + 4;
   AOC_CHECK(LoadU32(bytes, trailer - 4) ==
-    aoc::Crc32(keyframeIndex.data(), keyframeIndex.size(), aoc::Crc32("AOCK", 4)));
+    ChainedCheck(bytes, offsets.back(), trailer - 4, frames.size(), aoc::Crc32("AOCK", 4)));
   AOC_CHECK(trailer + 24 == bytes.size() && LoadU32(bytes, trailer) == offsets.back() &&
     LoadU32(bytes, trailer + 8) == frames.size());
   AOC_CHECK(
@@ -313,7 +360,7 @@ void TestTruncation()
       AOC_CHECK_THROWS(reader.Open(cut), "not an AffineOctree file");
       continue;
     }
-    if (length < 40)
+    if (length < HeaderBytes)
     {
       AOC_CHECK_THROWS(reader.Open(cut), "truncated header");
       continue;
@@ -341,7 +388,7 @@ void TestTruncation()
     const std::string& damage = reader.Damage();
     if (intact < frames.size())
     {
-      const std::uint64_t badOffset = intact == 0 ? 40 : recordEnds[intact - 1];
+      const std::uint64_t badOffset = intact == 0 ? HeaderBytes : recordEnds[intact - 1];
       const std::string named =
         "frame " + std::to_string(intact) + " at byte " + std::to_string(badOffset);
       AOC_CHECK_MSG(damage.find(named) != std::string::npos, at + ": " + damage);
@@ -383,7 +430,9 @@ void TestCorruption()
   }
   // Every single byte of every record: that frame is refused, naming it and its offset, either
   // when its packet is read (payload, checksum) or at Open(), by the scan that a damaged record
-  // header leads to (then the frames after it are lost); every frame before it is intact.
+  // header leads to (then the frames after it are lost); every frame before it is intact. The
+  // next record's check is chained over this one's check value, so damage there refuses the next
+  // frame too, and damage anywhere else does not.
   for (std::size_t frame = 0; frame < frames.size(); ++frame)
   {
     const std::uint64_t recordSize = offsets[frame + 1] - offsets[frame];
@@ -401,8 +450,16 @@ void TestCorruption()
       {
         AOC_CHECK_MSG(reader.NumberOfFrames() == frames.size(), at);
         AOC_CHECK_THROWS(reader.ReadPacket(frame), named);
-        const std::size_t neighbour = frame == 0 ? 1 : frame - 1;
-        AOC_CHECK(reader.ReadPacket(neighbour) == frames[neighbour].Packet);
+        if (frame + 1 < frames.size() && byte >= recordSize - 4)
+        {
+          AOC_CHECK_THROWS(reader.ReadPacket(frame + 1),
+            "frame " + std::to_string(frame + 1) + " at byte " + std::to_string(offsets[frame + 1]),
+            "checksum mismatch");
+        }
+        else if (frame + 1 < frames.size())
+        {
+          AOC_CHECK_MSG(reader.ReadPacket(frame + 1) == frames[frame + 1].Packet, at);
+        }
       }
       else
       {
@@ -434,7 +491,7 @@ void TestCorruption()
     }
   }
   // Every byte of the header is refused at Open().
-  for (std::size_t byte = 0; byte < 40; ++byte)
+  for (std::size_t byte = 0; byte < HeaderBytes; ++byte)
   {
     std::vector<std::uint8_t> copy = bytes;
     copy[byte] ^= 0x40;
@@ -459,6 +516,91 @@ void TestCorruption()
   }
 }
 
+/// The file of `frames` with its records rearranged: `order` lists which original record goes
+/// at each place; the keyframe index and the trailer stay as they were.
+std::vector<std::uint8_t> Rearranged(const std::vector<std::uint8_t>& bytes,
+  const std::vector<SyntheticFrame>& frames,
+  const std::vector<std::size_t>& order)
+{
+  const std::vector<std::uint64_t> offsets = RecordOffsets(frames);
+  std::vector<std::uint8_t> result(bytes.begin(), bytes.begin() + HeaderBytes);
+  for (std::size_t record : order)
+  {
+    result.insert(
+      result.end(), bytes.begin() + offsets[record], bytes.begin() + offsets[record + 1]);
+  }
+  result.insert(result.end(), bytes.begin() + offsets.back(), bytes.end());
+  return result;
+}
+
+/// Records in the wrong place are named as such, with the frame and the byte offset where each
+/// was found and the frame it belongs to, not blamed on the keyframe index they displace.
+void TestRecordsOutOfPlace()
+{
+  aoctest::ScratchFolder folder("misplaced");
+  const std::string original = folder / "original.aoc";
+  const std::vector<SyntheticFrame> frames = MakeFrames();
+  WriteFile(original, frames);
+  const std::vector<std::uint8_t> bytes = aoctest::ReadBytes(original);
+  const std::vector<std::uint64_t> offsets = RecordOffsets(frames);
+  const std::string damaged = folder / "damaged.aoc";
+  aoc::FileReader reader;
+
+  // Frames 1 and 2 (both predicted) swapped: the headers still walk to the index, so Open()
+  // sees nothing; each packet is refused when read, and so is frame 3's, which follows another
+  // record than the one it was written after. Frame 1's record, found as frame 2, checks at the
+  // place of frame 1 (after frame 0), which the message names.
+  aoctest::WriteBytes(damaged, Rearranged(bytes, frames, { 0, 2, 1, 3, 4, 5, 6 }));
+  reader.Open(damaged);
+  AOC_CHECK(reader.NumberOfFrames() == frames.size() && reader.Damage().empty());
+  const std::uint64_t secondPlace = offsets[1] + (offsets[3] - offsets[2]);
+  AOC_CHECK_THROWS(reader.ReadPacket(1),
+    "frame 1 at byte " + std::to_string(offsets[1]),
+    "checksum mismatch",
+    "a record out of place");
+  AOC_CHECK_THROWS(reader.ReadPacket(2),
+    "frame 2 at byte " + std::to_string(secondPlace),
+    "a record out of place: it checks only as frame 1 (at byte " + std::to_string(offsets[1]));
+  AOC_CHECK_THROWS(reader.ReadPacket(3), "frame 3 at byte " + std::to_string(offsets[3]));
+  AOC_CHECK(reader.ReadPacket(0) == frames[0].Packet && reader.ReadPacket(4) == frames[4].Packet);
+
+  // Frame 4's record twice: the scan stops at the copy and says what it is.
+  aoctest::WriteBytes(damaged, Rearranged(bytes, frames, { 0, 1, 2, 3, 4, 4, 5, 6 }));
+  reader.Open(damaged);
+  AOC_CHECK(reader.NumberOfFrames() == 5);
+  const std::string& duplicate = reader.Damage();
+  AOC_CHECK_MSG(duplicate.find("frame 5 at byte " + std::to_string(offsets[5]) +
+                  " holds a record out of place: it checks only as frame 4 (at byte " +
+                  std::to_string(offsets[4])) != std::string::npos,
+    duplicate);
+  AOC_CHECK_MSG(duplicate.find("keyframe index") == std::string::npos, duplicate);
+
+  // The last record twice, where the trailer says the keyframe index starts: a record out of
+  // place, not a damaged index; every frame is intact.
+  aoctest::WriteBytes(damaged, Rearranged(bytes, frames, { 0, 1, 2, 3, 4, 5, 6, 6 }));
+  reader.Open(damaged);
+  AOC_CHECK(reader.NumberOfFrames() == frames.size());
+  const std::string& last = reader.Damage();
+  AOC_CHECK_MSG(last.find("frame 7 at byte " + std::to_string(offsets[7]) +
+                  " holds a record out of place: it checks only as frame 6") != std::string::npos,
+    last);
+  AOC_CHECK_MSG(last.find("keyframe index") == std::string::npos, last);
+  AOC_CHECK_MSG(last.find("the 7 frames before it are intact") != std::string::npos, last);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+  {
+    AOC_CHECK(reader.ReadPacket(i) == frames[i].Packet);
+  }
+
+  // Frame 2 dropped: frame 3's record checks only as frame 3 after frame 2's, so nothing after
+  // the gap passes for an earlier frame.
+  aoctest::WriteBytes(damaged, Rearranged(bytes, frames, { 0, 1, 3, 4, 5, 6 }));
+  reader.Open(damaged);
+  AOC_CHECK(reader.NumberOfFrames() == 2);
+  AOC_CHECK_MSG(reader.Damage().find("frame 2 at byte " + std::to_string(offsets[2]) +
+                  ": checksum mismatch") != std::string::npos,
+    reader.Damage());
+}
+
 void TestVersions()
 {
   aoctest::ScratchFolder folder("versions");
@@ -481,8 +623,26 @@ void TestVersions()
   aoctest::WriteBytes(patched, newerMajor);
   AOC_CHECK_THROWS(reader.Open(patched), newer, current);
 
+  // The previous major version (4.0: records checked on their own, a 40-byte header) is refused
+  // the same way, naming both versions and what to do.
+  std::vector<std::uint8_t> olderMajor = bytes;
+  SetVersion(olderMajor, major - 1, 0);
+  aoctest::WriteBytes(patched, olderMajor);
+  AOC_CHECK_THROWS(reader.Open(patched),
+    "version " + std::to_string(major - 1) + ".0",
+    current,
+    "re-encode it from the original data");
+
+  // Every check value covers the header's CRC: a header changed on its own disowns the records.
   std::vector<std::uint8_t> newerMinor = bytes;
   SetVersion(newerMinor, major, 7);
+  aoctest::WriteBytes(patched, newerMinor);
+  reader.Open(patched);
+  AOC_CHECK(reader.NumberOfFrames() == 0);
+  AOC_CHECK_MSG(
+    reader.Damage().find("frame 0 at byte " + std::to_string(HeaderBytes)) != std::string::npos,
+    reader.Damage());
+  Rechain(newerMinor, frames);
   aoctest::WriteBytes(patched, newerMinor);
   reader.Open(patched);
   AOC_CHECK(reader.MajorVersion() == major && reader.MinorVersion() == 7);
@@ -589,6 +749,7 @@ int main()
   TestTruncation();
   TestCorruption();
   TestVersions();
+  TestRecordsOutOfPlace();
   TestWriterNeverHarmsTarget();
   return aoctest::Finish("TestContainer");
 }

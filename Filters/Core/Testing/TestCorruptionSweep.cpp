@@ -1,6 +1,9 @@
-// Damaged .aoc files and damaged packets: every truncation length and thousands of random
-// corruptions (fixed seed) must give a clean CodecError or frames that are exactly right, and
-// packets corrupted past the checksum must decode to a clean error or finite coordinates.
+// Damaged .aoc files and damaged packets: every truncation length, thousands of random
+// corruptions (fixed seed) and every rearrangement of whole records (swaps, duplications,
+// deletions, records spliced in from a second file of the same parameters, with the original
+// keyframe index and trailer or with ones rebuilt to match) must give a clean CodecError or
+// frames that are exactly right -- a rearrangement always reported --, and packets corrupted
+// past the checksum must decode to a clean error or finite coordinates.
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
 
@@ -25,13 +28,14 @@ aoc::CodecParameters SweepParameters(aoc::CodingMode mode)
   return parameters;
 }
 
-aoctest::EncodedSequence EncodeSphere(const aoc::CodecParameters& parameters)
+/// `phase` shifts the motion: another phase gives a second file of the same parameters.
+aoctest::EncodedSequence EncodeSphere(const aoc::CodecParameters& parameters, int phase = 0)
 {
   const aoctest::SphereMesh sphere(8, 12);
   std::vector<std::vector<float>> frames;
   for (int f = 0; f < NumberOfFrames; ++f)
   {
-    frames.push_back(sphere.Frame(f));
+    frames.push_back(sphere.Frame(f + phase));
   }
   return aoctest::EncodeSequence(parameters, frames, { sphere.Mesh });
 }
@@ -178,6 +182,229 @@ void SweepRandomFileCorruptions(const std::vector<std::uint8_t>& bytes,
     outcomes.RefusedAtOpen > 0 && outcomes.DamageReported > 0 && outcomes.PacketsRefused > 0);
 }
 
+/// An .aoc file cut at its record boundaries, to be put back together in another order.
+struct FileParts
+{
+  std::vector<std::uint8_t> Header;
+  std::vector<std::vector<std::uint8_t>> Records;
+  std::vector<std::uint8_t> Tail; // the keyframe index and the trailer
+};
+
+std::uint64_t LoadU64(const std::uint8_t* bytes)
+{
+  std::uint64_t value = 0;
+  for (int i = 7; i >= 0; --i)
+  {
+    value = (value << 8) | bytes[i];
+  }
+  return value;
+}
+
+void PutU32(std::vector<std::uint8_t>& out, std::uint32_t value)
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    out.push_back(static_cast<std::uint8_t>(value >> (8 * i)));
+  }
+}
+
+void PutVarint(std::vector<std::uint8_t>& out, std::uint64_t value)
+{
+  for (; value >= 0x80; value >>= 7)
+  {
+    out.push_back(static_cast<std::uint8_t>(value | 0x80));
+  }
+  out.push_back(static_cast<std::uint8_t>(value));
+}
+
+FileParts SplitFile(const std::string& path)
+{
+  const std::vector<std::uint8_t> bytes = aoctest::ReadBytes(path);
+  aoc::FileReader reader;
+  reader.Open(path);
+  FileParts parts;
+  const std::uint64_t recordsEnd = LoadU64(bytes.data() + bytes.size() - 24);
+  parts.Header.assign(bytes.begin(), bytes.begin() + reader.Frame(0).Offset);
+  for (std::size_t f = 0; f < reader.NumberOfFrames(); ++f)
+  {
+    const std::uint64_t end =
+      f + 1 < reader.NumberOfFrames() ? reader.Frame(f + 1).Offset : recordsEnd;
+    parts.Records.emplace_back(bytes.begin() + reader.Frame(f).Offset, bytes.begin() + end);
+  }
+  parts.Tail.assign(bytes.begin() + recordsEnd, bytes.end());
+  return parts;
+}
+
+/// A keyframe index and a trailer that agree with `records` (FORMAT.md), as a tool that
+/// rearranged the records and rewrote them would write: only the records' own checks can tell.
+std::vector<std::uint8_t> RebuiltTail(const std::vector<std::uint8_t>& header,
+  const std::vector<std::vector<std::uint8_t>>& records)
+{
+  std::vector<std::uint8_t> index;
+  std::vector<std::uint8_t> steps;
+  std::uint64_t keyframes = 0, offset = header.size(), previousFrame = 0;
+  std::uint64_t previousOffset = header.size();
+  for (std::size_t f = 0; f < records.size(); ++f)
+  {
+    if (records[f][0] & 1) // the descriptor's intra bit
+    {
+      ++keyframes;
+      PutVarint(steps, f - previousFrame);
+      PutVarint(steps, offset - previousOffset);
+      previousFrame = f;
+      previousOffset = offset;
+    }
+    offset += records[f].size();
+  }
+  PutVarint(index, keyframes);
+  index.insert(index.end(), steps.begin(), steps.end());
+  const std::vector<std::uint8_t>& last = records.empty() ? header : records.back();
+  std::vector<std::uint8_t> suffix(last.end() - 4, last.end());
+  PutU32(suffix, static_cast<std::uint32_t>(records.size()));
+  suffix.insert(suffix.end(), header.end() - 4, header.end());
+  PutU32(index,
+    aoc::Crc32(
+      suffix.data(), suffix.size(), aoc::Crc32(index.data(), index.size(), aoc::Crc32("AOCK", 4))));
+  std::vector<std::uint8_t> trailer;
+  for (int i = 0; i < 8; ++i)
+  {
+    trailer.push_back(static_cast<std::uint8_t>(offset >> (8 * i)));
+  }
+  PutU32(trailer, static_cast<std::uint32_t>(records.size()));
+  trailer.insert(trailer.end(), { 'A', 'O', 'C', 'T', 'E', 'N', 'D', '\0' });
+  PutU32(trailer, aoc::Crc32(trailer.data(), trailer.size(), aoc::Crc32("AOCE", 4)));
+  index.insert(index.end(), trailer.begin(), trailer.end());
+  return index;
+}
+
+/// The records of `parts` rearranged, with the original keyframe index and trailer or (`rebuilt`)
+/// ones that match the new order.
+std::vector<std::uint8_t> Assemble(const std::vector<std::uint8_t>& header,
+  const std::vector<std::vector<std::uint8_t>>& records,
+  const std::vector<std::uint8_t>& originalTail,
+  bool rebuilt)
+{
+  std::vector<std::uint8_t> bytes = header;
+  for (const std::vector<std::uint8_t>& record : records)
+  {
+    bytes.insert(bytes.end(), record.begin(), record.end());
+  }
+  const std::vector<std::uint8_t> tail = rebuilt ? RebuiltTail(header, records) : originalTail;
+  bytes.insert(bytes.end(), tail.begin(), tail.end());
+  return bytes;
+}
+
+/// A file whose records were rearranged must say so (refused at open, damage noted or a packet
+/// refused), and every frame it still yields must be exactly the original file's frame of that
+/// number: never another frame's, never the other file's. Only a file cut after a record and given
+/// a matching index and trailer (`wellFormed`) is a shorter file with nothing to report.
+void CheckRearrangedFile(const std::string& path,
+  const aoctest::EncodedSequence& encoded,
+  Outcomes& outcomes,
+  const std::string& what,
+  bool wellFormed)
+{
+  aoc::FileReader reader;
+  try
+  {
+    reader.Open(path);
+  }
+  catch (const aoc::CodecError&)
+  {
+    ++outcomes.RefusedAtOpen;
+    return;
+  }
+  const aoctest::DecodedFile decoded = aoctest::DecodeAll(reader);
+  const bool reported = !reader.Damage().empty() || decoded.RefusedPackets > 0;
+  AOC_CHECK_MSG(reported != wellFormed,
+    what +
+      (wellFormed ? ": a well-formed file was reported damaged: " + reader.Damage()
+                  : ": a rearrangement of records went unreported"));
+  for (std::size_t f = 0; f < decoded.Frames.size(); ++f)
+  {
+    if (decoded.Frames[f])
+    {
+      AOC_CHECK_MSG(f < encoded.Packets.size() && *decoded.Frames[f] == encoded.Reconstructions[f],
+        what + ": frame " + std::to_string(f) + " decoded to another frame's positions");
+    }
+  }
+  outcomes.DamageReported += reader.Damage().empty() ? 0 : 1;
+  outcomes.PacketsRefused += decoded.RefusedPackets > 0 ? 1 : 0;
+}
+
+/// Every swap of two records, every duplication of a record to every position, every deletion,
+/// and records of `other` (same parameters, other motion) spliced in: in place of one record,
+/// inserted before it, or as the rest of the file.
+void SweepRecordRearrangements(const std::string& original,
+  const std::string& other,
+  const aoctest::EncodedSequence& encoded,
+  const aoctest::ScratchFolder& folder)
+{
+  const FileParts parts = SplitFile(original);
+  const FileParts foreign = SplitFile(other);
+  const std::size_t count = parts.Records.size();
+  const std::string path = folder / "rearranged.aoc";
+  Outcomes outcomes;
+  std::size_t cases = 0;
+  const auto check = [&](const std::vector<std::uint8_t>& header,
+                       const std::vector<std::vector<std::uint8_t>>& records,
+                       const std::string& what)
+  {
+    const bool prefix = header == parts.Header && records.size() < count &&
+      std::equal(records.begin(), records.end(), parts.Records.begin());
+    for (bool rebuilt : { false, true })
+    {
+      aoctest::WriteBytes(path, Assemble(header, records, parts.Tail, rebuilt));
+      CheckRearrangedFile(path,
+        encoded,
+        outcomes,
+        what + (rebuilt ? " (index and trailer rebuilt)" : " (original index and trailer)"),
+        prefix && rebuilt);
+      ++cases;
+    }
+  };
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    for (std::size_t j = i + 1; j < count; ++j)
+    {
+      std::vector<std::vector<std::uint8_t>> records = parts.Records;
+      std::swap(records[i], records[j]);
+      check(parts.Header,
+        records,
+        "records " + std::to_string(i) + " and " + std::to_string(j) + " swapped");
+    }
+    for (std::size_t j = 0; j <= count; ++j)
+    {
+      std::vector<std::vector<std::uint8_t>> records = parts.Records;
+      records.insert(records.begin() + static_cast<std::ptrdiff_t>(j), parts.Records[i]);
+      check(parts.Header,
+        records,
+        "record " + std::to_string(i) + " duplicated at " + std::to_string(j));
+    }
+    std::vector<std::vector<std::uint8_t>> shorter = parts.Records;
+    shorter.erase(shorter.begin() + static_cast<std::ptrdiff_t>(i));
+    check(parts.Header, shorter, "record " + std::to_string(i) + " deleted");
+
+    std::vector<std::vector<std::uint8_t>> replaced = parts.Records;
+    replaced[i] = foreign.Records[i];
+    check(parts.Header, replaced, "record " + std::to_string(i) + " from the other file");
+    std::vector<std::vector<std::uint8_t>> inserted = parts.Records;
+    inserted.insert(inserted.begin() + static_cast<std::ptrdiff_t>(i), foreign.Records[i]);
+    check(parts.Header, inserted, "the other file's record " + std::to_string(i) + " inserted");
+    std::vector<std::vector<std::uint8_t>> joined(
+      parts.Records.begin(), parts.Records.begin() + static_cast<std::ptrdiff_t>(i));
+    joined.insert(joined.end(),
+      foreign.Records.begin() + static_cast<std::ptrdiff_t>(i),
+      foreign.Records.end());
+    check(parts.Header, joined, "the other file's records from " + std::to_string(i));
+  }
+  // The other file's header: its records are its own, so only the original's may not follow it.
+  check(foreign.Header, parts.Records, "the other file's header");
+  std::cout << "record rearrangements: " << cases << " files, " << outcomes.RefusedAtOpen
+            << " refused at open, " << outcomes.DamageReported << " with damage noted at open, "
+            << outcomes.PacketsRefused << " with packets refused\n";
+}
+
 /// Corrupts packets themselves, as if the checksum had missed it, and feeds them to the decoder.
 void SweepRandomPacketCorruptions(const aoc::CodecParameters& parameters,
   const aoctest::EncodedSequence& encoded)
@@ -281,6 +508,9 @@ int main()
     }
     SweepTruncations(bytes, encoded, folder);
     SweepRandomFileCorruptions(bytes, encoded, folder);
+    const std::string other = folder / "other.aoc";
+    aoctest::WriteSequence(other, parameters, EncodeSphere(parameters, 5));
+    SweepRecordRearrangements(original, other, encoded, folder);
     SweepRandomPacketCorruptions(parameters, encoded);
   }
   return aoctest::Finish("TestCorruptionSweep");

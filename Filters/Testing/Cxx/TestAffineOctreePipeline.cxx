@@ -10,12 +10,14 @@
 #include "vtkAffineOctreeReader.h"
 #include "vtkAffineOctreeWriter.h"
 
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -26,6 +28,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -510,6 +513,57 @@ void TestBadFiles(DeformingMeshSource* source, const std::string& directory)
   CHECK(ReadBytes(good) == bytes, "a failed write leaves the existing file untouched");
 }
 
+/// Write() returns 0 whenever frame 0 cannot be encoded, by the writer or by an encoder upstream
+/// (whose failure stops the pipeline before the writer's own code runs), and writes nothing.
+void TestWriterFirstFrameFailures(const std::string& directory)
+{
+  vtkNew<DeformingMeshSource> nanSource;
+  nanSource->SetNaNFrame(0);
+  // A frame of the same mesh with one more triangle, whose last id is `id`.
+  const auto withTriangleTo = [&](vtkIdType id)
+  {
+    vtkNew<vtkPolyData> mesh;
+    nanSource->Generate(1, mesh);
+    vtkNew<vtkCellArray> cells;
+    cells->DeepCopy(mesh->GetPolys());
+    const vtkIdType triangle[3] = { 0, 1, id };
+    cells->InsertNextCell(3, triangle);
+    mesh->SetPolys(cells);
+    vtkNew<vtkTrivialProducer> producer;
+    producer->SetOutput(mesh);
+    return vtkSmartPointer<vtkTrivialProducer>(producer.Get());
+  };
+  const auto badIdsSource = withTriangleTo(100000);
+  const auto negativeIdsSource = withTriangleTo(-1);
+
+  const std::pair<const char*, vtkAlgorithm*> inputs[] = { { "NaN", nanSource },
+    { "an id out of range", badIdsSource },
+    { "a negative id", negativeIdsSource } };
+  for (const auto& input : inputs)
+  {
+    for (bool upstreamEncoder : { false, true })
+    {
+      const std::string what = std::string("frame 0 with ") + input.first +
+        (upstreamEncoder ? ", encoded upstream" : ", encoded by the writer");
+      vtkNew<vtkAffineOctreeEncoder> encoder;
+      vtkNew<MessageObserver> encoderMessages;
+      encoderMessages->Watch(encoder);
+      encoder->SetInputConnection(input.second->GetOutputPort());
+      vtkNew<vtkAffineOctreeWriter> writer;
+      vtkNew<MessageObserver> messages;
+      messages->Watch(writer);
+      writer->SetInputConnection(
+        upstreamEncoder ? encoder->GetOutputPort() : input.second->GetOutputPort());
+      const std::string path = directory + "/first_frame_fails.aoc";
+      std::remove(path.c_str());
+      writer->SetFileName(path.c_str());
+      CHECK(writer->Write() == 0, what << ": Write() returns 0");
+      CHECK(messages->HasError("Frame 0"), what << ": the writer reports frame 0");
+      CHECK(!std::ifstream(path).good(), what << ": no file is written");
+    }
+  }
+}
+
 void TestBadInput()
 {
   vtkNew<MessageObserver> messages;
@@ -647,6 +701,7 @@ int main(int argc, char* argv[])
   }
   TestBadFiles(source, directory);
   TestBadInput();
+  TestWriterFirstFrameFailures(directory);
   if (Failures)
   {
     std::cerr << Failures << " check(s) failed\n";

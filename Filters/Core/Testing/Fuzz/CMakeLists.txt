@@ -1,7 +1,8 @@
 # libFuzzer target for the reader and decoder. Configure the core with clang++,
 # -DAOC_BUILD_FUZZERS=ON and CMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined"
 # (Scripts/fuzz.sh does all of it).
-add_executable(FuzzAocFile FuzzAocFile.cpp)
+# RecordMutator.cpp: record-level mutations and splices of .aoc inputs (libFuzzer only).
+add_executable(FuzzAocFile FuzzAocFile.cpp RecordMutator.cpp)
 target_link_libraries(FuzzAocFile PRIVATE AffineOctreeCore)
 target_link_options(FuzzAocFile PRIVATE -fsanitize=fuzzer)
 

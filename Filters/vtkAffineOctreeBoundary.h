@@ -1,0 +1,30 @@
+// Guards where VTK callers meet the codec core, shared by every AffineOctree class: the codec
+// properties' setters (a value out of range is clamped with a warning naming the property, the
+// value given and the value used; NaN is refused with an error and changes nothing), and the
+// report of any exception at a pipeline entry point, so that none leaves a VTK class. Not
+// wrapped: an implementation detail of the module.
+#ifndef vtkAffineOctreeBoundary_h
+#define vtkAffineOctreeBoundary_h
+
+#include <string>
+
+class vtkObject;
+
+namespace vtkAffineOctreeBoundary
+{
+///@{
+/// The setters of the properties the encoder and the writer share: `member` of `self` becomes
+/// `value` clamped to the property's range (Modified() when it changes).
+void SetMaximumError(vtkObject* self, double value, double& member);
+void SetQuantizationBits(vtkObject* self, int value, int& member);
+void SetKeyframeInterval(vtkObject* self, int value, int& member);
+void SetMode(vtkObject* self, int value, int& member);
+void SetNumberOfThreads(vtkObject* self, int value, int& member);
+///@}
+
+/// Reports the exception being handled (call it from a catch block) on `self` with
+/// vtkErrorMacro: `context` (where: the frame, the file), then what went wrong.
+void ReportCurrentException(vtkObject* self, const std::string& context);
+}
+
+#endif
