@@ -10,6 +10,10 @@ if(BUILD_TESTING)
   file(MAKE_DIRECTORY "${affineoctree_example_output}")
   add_test(NAME AffineOctree.Example.Cxx
     COMMAND AffineOctreeExample "${affineoctree_example_output}/example_cxx.aoc")
+  add_test(NAME AffineOctree.Example.CxxArguments
+    COMMAND "${CMAKE_COMMAND}" "-DEXAMPLE=$<TARGET_FILE:AffineOctreeExample>"
+      "-DWORK=${affineoctree_example_output}/arguments"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunExampleArgumentsTest.cmake")
   add_test(NAME AffineOctree.Example.VTKPython
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/encode_with_vtk.py"
       "${affineoctree_example_output}/example_vtk.aoc")

@@ -1,6 +1,8 @@
 // Compress an animated mesh in a VTK C++ pipeline, save it as .aoc, and play it back.
 //
-//   AffineOctreeExample [OUTPUT.aoc]
+//   AffineOctreeExample [OUTPUT.aoc]     (default animation.aoc; --help: usage)
+//
+// Exit codes: 0 success, 1 the file could not be written or read back whole, 2 bad arguments.
 //
 // Any temporal vtkPolyData source works in place of DeformingMeshSource (a synthetic animation),
 // e.g. a reader of a file series.
@@ -14,10 +16,40 @@
 #include "vtkFieldData.h"
 
 #include <algorithm>
+#include <cstring>
 #include <iostream>
+
+namespace
+{
+constexpr int BadArguments = 2;
+
+void PrintUsage(std::ostream& stream)
+{
+  stream
+    << "usage: AffineOctreeExample [OUTPUT.aoc]\n"
+       "Encodes a synthetic animation of 20 frames with the Affine-Octree codec, writes it to\n"
+       "OUTPUT.aoc (default animation.aoc), reads it back and prints its size and ratio.\n"
+       "Exit codes: 0 success, 1 the file could not be written or read back whole, 2 bad\n"
+       "arguments.\n";
+}
+}
 
 int main(int argc, char* argv[])
 {
+  if (argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0))
+  {
+    PrintUsage(std::cout);
+    return EXIT_SUCCESS;
+  }
+  // An option is never taken for a file name, so a mistyped one writes nothing.
+  if (argc > 2 || (argc > 1 && argv[1][0] == '-'))
+  {
+    std::cerr << "AffineOctreeExample: "
+              << (argc > 2 ? "too many arguments" : std::string("unknown option ") + argv[1])
+              << "\n";
+    PrintUsage(std::cerr);
+    return BadArguments;
+  }
   const char* fileName = argc > 1 ? argv[1] : "animation.aoc";
 
   vtkNew<DeformingMeshSource> animation;

@@ -7,7 +7,8 @@ function(add_aoc_core_test name source)
   add_test(NAME AffineOctreeCore.${name} COMMAND ${name} ${ARGN})
 endfunction()
 
-add_aoc_core_test(TestContainer TestContainer.cpp)
+# Also checks the order of the blocks Docs/FORMAT.md describes.
+add_aoc_core_test(TestContainer TestContainer.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Docs/FORMAT.md")
 add_aoc_core_test(TestPaperCodec TestPaperCodec.cpp)
 add_aoc_core_test(TestCorruptionSweep TestCorruptionSweep.cpp)
 add_aoc_core_test(TestCodecGuarantees TestCodecGuarantees.cpp)

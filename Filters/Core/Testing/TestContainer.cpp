@@ -741,8 +741,32 @@ void TestWriterNeverHarmsTarget()
 
 } // namespace
 
-int main()
+/// FORMAT.md's prose must tell the order TestRoundTrip checks in the bytes: the keyframe index
+/// right after the last record, the trailer last (it once said the trailer came first).
+void TestFormatDocumentOrder(const std::string& formatDocument)
 {
+  const std::vector<std::uint8_t> bytes = aoctest::ReadBytes(formatDocument);
+  AOC_CHECK_MSG(!bytes.empty(), "cannot read " + formatDocument);
+  std::string text;
+  for (std::uint8_t byte : bytes)
+  {
+    const bool space = byte == ' ' || byte == '\n';
+    if (!space || (!text.empty() && text.back() != ' '))
+    {
+      text.push_back(space ? ' ' : static_cast<char>(byte));
+    }
+  }
+  AOC_CHECK(text.find("the keyframe index starts right after the last record, and the trailer "
+                      "follows the index as the file's last 24 bytes") != std::string::npos);
+  AOC_CHECK(text.find("the trailer starts right after the last record") == std::string::npos);
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc > 1)
+  {
+    TestFormatDocumentOrder(argv[1]);
+  }
   TestCrc32();
   TestRoundTrip();
   TestWriterRejectsBadFrames();
