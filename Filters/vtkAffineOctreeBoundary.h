@@ -22,6 +22,31 @@ void SetMode(vtkObject* self, int value, int& member);
 void SetNumberOfThreads(vtkObject* self, int value, int& member);
 ///@}
 
+/// Defines the five setters above for `Class` (which declares them and has members of the
+/// properties' names): one definition for the encoder and the writer.
+#define vtkAffineOctreeDefineCodecSetters(Class)                                                   \
+  void Class::SetMaximumError(double value)                                                        \
+  {                                                                                                \
+    vtkAffineOctreeBoundary::SetMaximumError(this, value, this->MaximumError);                     \
+  }                                                                                                \
+  void Class::SetQuantizationBits(int value)                                                       \
+  {                                                                                                \
+    vtkAffineOctreeBoundary::SetQuantizationBits(this, value, this->QuantizationBits);             \
+  }                                                                                                \
+  void Class::SetKeyframeInterval(int value)                                                       \
+  {                                                                                                \
+    vtkAffineOctreeBoundary::SetKeyframeInterval(this, value, this->KeyframeInterval);             \
+  }                                                                                                \
+  void Class::SetMode(int value)                                                                   \
+  {                                                                                                \
+    vtkAffineOctreeBoundary::SetMode(this, value, this->Mode);                                     \
+  }                                                                                                \
+  void Class::SetNumberOfThreads(int value)                                                        \
+  {                                                                                                \
+    vtkAffineOctreeBoundary::SetNumberOfThreads(this, value, this->NumberOfThreads);               \
+  }                                                                                                \
+  static_assert(true, "a semicolon follows the macro")
+
 /// Reports the exception being handled (call it from a catch block) on `self` with
 /// vtkErrorMacro: `context` (where: the frame, the file), then what went wrong.
 void ReportCurrentException(vtkObject* self, const std::string& context);

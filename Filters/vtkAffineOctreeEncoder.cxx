@@ -41,34 +41,7 @@ vtkAffineOctreeEncoder::vtkAffineOctreeEncoder()
 vtkAffineOctreeEncoder::~vtkAffineOctreeEncoder() = default;
 
 //------------------------------------------------------------------------------
-void vtkAffineOctreeEncoder::SetMaximumError(double value)
-{
-  vtkAffineOctreeBoundary::SetMaximumError(this, value, this->MaximumError);
-}
-
-//------------------------------------------------------------------------------
-void vtkAffineOctreeEncoder::SetQuantizationBits(int value)
-{
-  vtkAffineOctreeBoundary::SetQuantizationBits(this, value, this->QuantizationBits);
-}
-
-//------------------------------------------------------------------------------
-void vtkAffineOctreeEncoder::SetKeyframeInterval(int value)
-{
-  vtkAffineOctreeBoundary::SetKeyframeInterval(this, value, this->KeyframeInterval);
-}
-
-//------------------------------------------------------------------------------
-void vtkAffineOctreeEncoder::SetMode(int value)
-{
-  vtkAffineOctreeBoundary::SetMode(this, value, this->Mode);
-}
-
-//------------------------------------------------------------------------------
-void vtkAffineOctreeEncoder::SetNumberOfThreads(int value)
-{
-  vtkAffineOctreeBoundary::SetNumberOfThreads(this, value, this->NumberOfThreads);
-}
+vtkAffineOctreeDefineCodecSetters(vtkAffineOctreeEncoder);
 
 //------------------------------------------------------------------------------
 int vtkAffineOctreeEncoder::ScheduledKeyframeAtOrBefore(int frame) const

@@ -48,34 +48,7 @@ vtkAffineOctreeWriter::~vtkAffineOctreeWriter()
 }
 
 //------------------------------------------------------------------------------
-void vtkAffineOctreeWriter::SetMaximumError(double value)
-{
-  vtkAffineOctreeBoundary::SetMaximumError(this, value, this->MaximumError);
-}
-
-//------------------------------------------------------------------------------
-void vtkAffineOctreeWriter::SetQuantizationBits(int value)
-{
-  vtkAffineOctreeBoundary::SetQuantizationBits(this, value, this->QuantizationBits);
-}
-
-//------------------------------------------------------------------------------
-void vtkAffineOctreeWriter::SetKeyframeInterval(int value)
-{
-  vtkAffineOctreeBoundary::SetKeyframeInterval(this, value, this->KeyframeInterval);
-}
-
-//------------------------------------------------------------------------------
-void vtkAffineOctreeWriter::SetMode(int value)
-{
-  vtkAffineOctreeBoundary::SetMode(this, value, this->Mode);
-}
-
-//------------------------------------------------------------------------------
-void vtkAffineOctreeWriter::SetNumberOfThreads(int value)
-{
-  vtkAffineOctreeBoundary::SetNumberOfThreads(this, value, this->NumberOfThreads);
-}
+vtkAffineOctreeDefineCodecSetters(vtkAffineOctreeWriter);
 
 //------------------------------------------------------------------------------
 int vtkAffineOctreeWriter::Write()
