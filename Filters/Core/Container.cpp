@@ -29,12 +29,11 @@ constexpr char FileMagic[8] = { 'A', 'O', 'C', 'T', 'R', 'E', 'E', '\0' };
 constexpr char TrailerMagic[8] = { 'A', 'O', 'C', 'T', 'E', 'N', 'D', '\0' };
 
 // Header: magic[8] major:u16 minor:u16 headerSize:u32 ME:f64 bits:u32 keyframeInterval:u32
-// mode:u8 reserved[3] firstRecordCrc:u32 crc:u32. A later minor version may grow it; the CRC is
-// always its last field. firstRecordCrc (the CRC-32 of record 0's bytes before its check value)
-// makes the header, and so the chain of checks that starts from it, differ between files of the
-// same parameters, which binds every record to its file without a random identifier.
+// mode:u8 reserved[3] firstRecordCrc:u32 (at byte 36) crc:u32. A later minor version may grow
+// it; the CRC is always its last field. firstRecordCrc (the CRC-32 of record 0's bytes before its
+// check value) makes the header, and so the chain of checks that starts from it, differ between
+// files of the same parameters, which binds every record to its file without a random identifier.
 constexpr std::size_t HeaderSize = 44;
-constexpr std::size_t FirstRecordCrcOffset = 36;
 constexpr std::size_t MaximumHeaderSize = 1 << 16;
 constexpr std::size_t VersionPrefixSize = 16; // magic, major, minor, header size
 // Record: varint descriptor (payload size << 2 | explicit time << 1 | intra), the time as f64 when
