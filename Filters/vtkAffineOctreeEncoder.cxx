@@ -1,6 +1,7 @@
 #include "vtkAffineOctreeEncoder.h"
 
 #include "AffineOctreeCodec.h"
+#include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
 
 #include "vtkFieldData.h"
@@ -54,6 +55,9 @@ vtkAffineOctreeEncoder::vtkAffineOctreeEncoder()
 vtkAffineOctreeEncoder::~vtkAffineOctreeEncoder() = default;
 
 //------------------------------------------------------------------------------
+vtkAffineOctreeDefineCodecSetters(vtkAffineOctreeEncoder);
+
+//------------------------------------------------------------------------------
 int vtkAffineOctreeEncoder::ScheduledKeyframeAtOrBefore(int frame) const
 {
   return vtkAffineOctreeData::ScheduledKeyframeAtOrBefore(frame, this->KeyframeInterval);
@@ -69,6 +73,7 @@ void vtkAffineOctreeEncoder::ResetCodec(bool)
 
 //------------------------------------------------------------------------------
 bool vtkAffineOctreeEncoder::ProcessFrame(vtkDataObject* inputObject, int frame, bool& intra)
+try
 {
   Internals& internal = *this->Internal;
   auto* input = vtkPolyData::SafeDownCast(inputObject);
@@ -140,9 +145,15 @@ bool vtkAffineOctreeEncoder::ProcessFrame(vtkDataObject* inputObject, int frame,
   }
   return true;
 }
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(this, "Frame " + std::to_string(frame));
+  return false;
+}
 
 //------------------------------------------------------------------------------
 bool vtkAffineOctreeEncoder::BuildOutput(vtkDataObject* inputObject, int frame, vtkPolyData* output)
+try
 {
   Internals& internal = *this->Internal;
   auto* input = vtkPolyData::SafeDownCast(inputObject);
@@ -171,6 +182,11 @@ bool vtkAffineOctreeEncoder::BuildOutput(vtkDataObject* inputObject, int frame, 
   vtkAffineOctreeData::AddParameters(internal.Encoder->Parameters(), fieldData);
   vtkAffineOctreeData::AddStatistics(frame, internal.Statistics, fieldData);
   return true;
+}
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(this, "Frame " + std::to_string(frame));
+  return false;
 }
 
 //------------------------------------------------------------------------------

@@ -3,6 +3,7 @@
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
 #include "CheckpointCache.h"
+#include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
 #include "vtkAffineOctreeWalkExecutive.h"
 
@@ -87,7 +88,7 @@ bool vtkAffineOctreeReader::CanReadFile(const char* fileName)
     file.Open(fileName);
     return true;
   }
-  catch (const aoc::CodecError&)
+  catch (...)
   {
     return false;
   }
@@ -146,6 +147,7 @@ int vtkAffineOctreeReader::OpenFile()
 int vtkAffineOctreeReader::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
+try
 {
   Internals& internal = *this->Internal;
   if (!this->OpenFile())
@@ -167,11 +169,19 @@ int vtkAffineOctreeReader::RequestInformation(vtkInformation*,
   internal.FileTimeSteps.Write(outInfo);
   return 1;
 }
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(
+    this, std::string("Cannot read ") + (this->FileName ? this->FileName : "the file"));
+  this->Internal->Close();
+  return 0;
+}
 
 //------------------------------------------------------------------------------
 int vtkAffineOctreeReader::RequestData(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
+try
 {
   Internals& internal = *this->Internal;
   if (!internal.File)
@@ -265,6 +275,14 @@ int vtkAffineOctreeReader::RequestData(vtkInformation*,
   output->GetInformation()->Set(
     vtkDataObject::DATA_TIME_STEP(), internal.FileTimeSteps.TimeOf(target));
   return 1;
+}
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(
+    this, std::string("Cannot decode ") + (this->FileName ? this->FileName : "the file"));
+  this->Internal->Decoder.reset();
+  this->Internal->LastFrame = -1;
+  return 0;
 }
 
 //------------------------------------------------------------------------------

@@ -22,6 +22,7 @@ add_library(AffineOctreeCore STATIC
   PaperModeCoder.cpp
   PositionCoder.cpp
   PredictiveModeCoder.cpp
+  RecordChain.cpp
   SequenceFile.cpp
   StillFrame.cpp
   TopologyCoder.cpp)
