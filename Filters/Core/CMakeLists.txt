@@ -14,6 +14,7 @@ add_library(AffineOctreeCore STATIC
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp
+  DeviationPredictor.cpp
   FrameDecoder.cpp
   FrameEncoder.cpp
   OctreePartition.cpp
@@ -21,6 +22,7 @@ add_library(AffineOctreeCore STATIC
   PaperModeCoder.cpp
   PositionCoder.cpp
   PredictiveModeCoder.cpp
+  ResidualCoder.cpp
   TopologyCoder.cpp)
 target_compile_features(AffineOctreeCore PUBLIC cxx_std_17)
 set_target_properties(AffineOctreeCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -36,10 +36,15 @@ constexpr double EstimatedCorrectionFlagBits = 10.0;
 constexpr double MaximumResidualCode = 2147483647.0;
 
 /// Fewer, larger clusters pay off at larger bounds (their motion costs the same, and coarse
-/// corrections are cheap); the constants fit the shared sequences at ME 1% and 5%.
+/// corrections are cheap); the constants fit the shared sequences at ME 1% and 5%. Below 1% the
+/// count stays at its 1% value rather than following the fit outside the range it was fitted on:
+/// there nearly every vertex is corrected anyway, its correction is predicted from its neighbours
+/// and its past (DeviationPredictor.h), and finer clusters would only add motion to code.
 std::size_t ClusterCount(std::size_t numberOfPoints, double maximumError)
 {
-  const double wanted = 48.0 * std::pow(0.01 / maximumError, 0.43);
+  constexpr double FittedMinimum = 0.01;
+  const double wanted =
+    48.0 * std::pow(FittedMinimum / std::max(maximumError, FittedMinimum), 0.43);
   const auto count = static_cast<std::size_t>(std::lround(std::clamp(wanted, 1.0, 1024.0)));
   return std::min(std::max<std::size_t>(count, 1), numberOfPoints);
 }
@@ -661,6 +666,14 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
     state.BlockNeighbourOffsets[i + 1] = static_cast<std::uint32_t>(state.BlockNeighbours.size());
   }
   state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
+  state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
+  state.CodingRank.resize(numberOfPoints);
+  for (std::size_t k = 0; k < numberOfPoints; ++k)
+  {
+    state.CodingRank[state.GroupMembers[k]] = static_cast<std::uint32_t>(k);
+  }
+  state.LastCodes.assign(3 * numberOfPoints, 0);
+  state.LastDeviation.assign(3 * numberOfPoints, 0.0);
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
 }
 
@@ -757,6 +770,79 @@ struct Correction
   std::int64_t Code[3];
   bool Escaped;
 };
+
+/// The evidence on the size of a vertex's correction code along `axis`: the codes along that axis
+/// of its block neighbours coded before it this frame (0 where uncorrected), and its own in the
+/// previous frame.
+ResidualEvidence CorrectionEvidence(const SequenceState& state,
+  const std::int64_t* codes,
+  std::uint32_t vertex,
+  int axis)
+{
+  ResidualEvidence evidence;
+  const std::uint32_t rank = state.CodingRank[vertex];
+  const std::uint32_t* neighbours = state.BlockNeighbours.data();
+  for (std::uint32_t k = state.BlockNeighbourOffsets[vertex];
+       k < state.BlockNeighbourOffsets[vertex + 1];
+       ++k)
+  {
+    if (state.CodingRank[neighbours[k]] < rank)
+    {
+      evidence.Add(codes[3 * neighbours[k] + axis]);
+    }
+  }
+  evidence.Add(state.LastCodes[3 * vertex + axis]);
+  return evidence;
+}
+
+/// The deviation predictor as two binary decisions, in the context of the group's last one.
+void EncodeDeviationPredictor(RangeEncoder& coder,
+  BitModel (&models)[NumberOfDeviationPredictors - 1],
+  DeviationPredictor predictor)
+{
+  const int value = static_cast<int>(predictor);
+  coder.Encode(models[0], value >> 1);
+  coder.Encode(models[1 + (value >> 1)], value & 1);
+}
+
+DeviationPredictor DecodeDeviationPredictor(RangeDecoder& coder,
+  BitModel (&models)[NumberOfDeviationPredictors - 1])
+{
+  const int high = coder.Decode(models[0]);
+  return static_cast<DeviationPredictor>(2 * high + coder.Decode(models[1 + high]));
+}
+
+/// Whether two positions are the same bit for bit (a lossless frame's test: -0.0 is not +0.0).
+bool SameBits(const float* a, const float* b)
+{
+  return std::memcmp(a, b, 3 * sizeof(float)) == 0;
+}
+
+/// Lossless corrections: the prediction's float and the differences of the floats' ordered
+/// integers, which rebuild the original exactly.
+void LosslessCode(const Point& prediction, const float* x, std::int64_t code[3])
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    code[axis] = OrderedFromFloat(x[axis]) - OrderedFromFloat(static_cast<float>(prediction[axis]));
+  }
+}
+
+void LosslessPosition(const Point& prediction, const std::int64_t code[3], float* out)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    out[axis] =
+      FloatFromOrdered(OrderedFromFloat(static_cast<float>(prediction[axis])) + code[axis]);
+  }
+}
+
+/// The size of one correction code in world units: the grid step, or for lossless codes (counts of
+/// floats) the spacing of floats at the root cube's scale.
+double CorrectionUnit(double step, double edge)
+{
+  return step > 0.0 ? step : edge * std::numeric_limits<float>::epsilon();
+}
 
 /// Per block and cluster sums of one least-squares motion fit: the upper triangle of
 /// sum [r 1]^T [r 1] (r relative to the centroid) and sum [r 1]^T displacement.
@@ -991,6 +1077,10 @@ struct PredictiveModeCoder::PredictedWorkspace
   /// Per vertex: corrected this frame, and the neighbour context's counts.
   std::vector<std::uint8_t> Corrected, NeighbourCounts;
   std::vector<std::uint8_t> GroupCorrected;
+  std::vector<DeviationPredictor> GroupPredictor;
+  /// Per vertex and axis: this frame's correction codes and deviations (SequenceState::LastCodes).
+  std::vector<std::int64_t> Codes;
+  std::vector<double> Deviation;
   std::vector<std::vector<Correction>> BlockCorrections;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
@@ -1209,7 +1299,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   const double edge = state.LastRootCubeEdge;
   const double bound = this->Parameters.MaximumError * edge;
   const double step = CorrectionStep(bound);
-  const double inverseStep = step > 0.0 ? 1.0 / step : 0.0;
+  const double unit = CorrectionUnit(step, edge);
+  const double inverseUnit = unit > 0.0 ? 1.0 / unit : 0.0;
+
   const Point* centroids = state.LastCentroids.data();
 
   // Least-squares motion of each cluster from the previous reconstruction to this frame; the
@@ -1284,7 +1376,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
           for (int entry = 0; entry < CodedEntries(static_cast<MotionUpdate>(update)); ++entry)
           {
             const double code =
-              step > 0.0 ? std::round((target[entry] - kept[entry]) / steps[entry]) : 0.0;
+              steps[entry] > 0.0 ? std::round((target[entry] - kept[entry]) / steps[entry]) : 0.0;
             codes[entry] =
               std::fabs(code) < MaximumResidualCode ? static_cast<std::int64_t>(code) : 0;
             bits += work.EstimatedBits.OfInteger(codes[entry]);
@@ -1361,8 +1453,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
                 double residual = EstimatedCorrectionFlagBits;
                 for (int axis = 0; axis < 3; ++axis)
                 {
-                  residual +=
-                    step > 0.0 ? estimatedBits.OfRounded(std::fabs(e[axis]) * inverseStep) : 32.0;
+                  residual += estimatedBits.OfRounded(std::fabs(e[axis]) * inverseUnit);
                 }
                 bits[update] += residual;
               }
@@ -1410,10 +1501,14 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   work.Corrected.resize(numberOfPoints);
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
+  work.GroupPredictor = state.GroupPredictorLastFrame;
+  work.Codes.resize(3 * numberOfPoints);
+  work.Deviation.resize(3 * numberOfPoints);
   work.BlockBytes.resize(blocks);
   work.CorrectedPerBlock.assign(blocks, 0);
   work.Geometry.Reset(blocks, clusters);
   work.BlockCorrections.resize(blocks);
+  const bool lossless = this->Parameters.MaximumError == 0.0;
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
@@ -1422,58 +1517,137 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       // First the reconstruction, then the entropy coding: apart, the arithmetic of one loop and
       // the coder's serial dependencies in the other both run at full speed.
       std::uint8_t* corrected = work.Corrected.data();
+      std::int64_t* codes = work.Codes.data();
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       {
         float* current = work.Current.data();
         float* nextReference = work.Reference.data();
+        double* deviation = work.Deviation.data();
+        const DeviationField field{ state.BlockNeighbourOffsets.data(),
+          state.BlockNeighbours.data(),
+          state.CodingRank.data(),
+          deviation,
+          state.LastDeviation.data() };
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         const BoundTest withinBound(bound);
+        const IntegerBitsTable& estimatedBits = work.EstimatedBits;
         for (std::uint32_t c = 0; c < clusters; ++c)
         {
           const VertexMap map(work.ChosenMotion[c], centroids[c]);
-          const std::size_t correctionsBefore = corrections.size();
-          Point sum{ 0.0, 0.0, 0.0 };
-          const GroupRange group = GroupOf(state, b * clusters + c);
+          const std::size_t g = b * clusters + c;
+          const GroupRange group = GroupOf(state, g);
+          // Which vertices the motion alone leaves outside the bound.
+          bool anyCorrected = false;
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
             const std::uint32_t i = *vertex;
+            float out[3];
+            PredictedPosition(map(previous + 3 * i), out);
+            const float* x = positions + 3 * i;
+            corrected[i] = (lossless ? SameBits(out, x) : withinBound.Holds(out, x)) ? 0 : 1;
+            anyCorrected |= corrected[i] != 0;
+          }
+          // One vertex as the decoder rebuilds it with `predictor`: its position, correction and
+          // deviation (which later vertices of the group predict from).
+          auto reconstruct = [&](std::uint32_t i, DeviationPredictor predictor, float* out)
+          {
             const float* x = positions + 3 * i;
             const Point prediction = map(previous + 3 * i);
-            float out[3];
             Correction correction{ { 0, 0, 0 }, false };
             PredictedPosition(prediction, out);
-            corrected[i] = withinBound.Holds(out, x) ? 0 : 1;
             if (corrected[i])
             {
-              bool representable = step > 0.0;
-              for (int axis = 0; axis < 3 && representable; ++axis)
+              const Point predicted = PredictDeviation(predictor, field, i);
+              Point refined;
+              for (int axis = 0; axis < 3; ++axis)
               {
-                const double scaled = std::round((x[axis] - prediction[axis]) / step);
-                representable = std::fabs(scaled) < MaximumResidualCode;
-                correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
+                refined[axis] = prediction[axis] + predicted[axis];
               }
-              if (representable)
+              if (lossless)
               {
-                CorrectedPosition(prediction, correction.Code, step, out);
-                representable = withinBound.Holds(out, x);
+                LosslessCode(refined, x, correction.Code);
+                LosslessPosition(refined, correction.Code, out);
               }
-              if (!representable)
+              else
               {
-                std::copy(x, x + 3, out);
+                bool representable = step > 0.0;
+                for (int axis = 0; axis < 3 && representable; ++axis)
+                {
+                  const double scaled = std::round((x[axis] - refined[axis]) / step);
+                  representable = std::fabs(scaled) < MaximumResidualCode;
+                  correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
+                }
+                if (representable)
+                {
+                  CorrectedPosition(refined, correction.Code, step, out);
+                  representable = withinBound.Holds(out, x);
+                }
+                if (!representable)
+                {
+                  std::copy(x, x + 3, out);
+                }
+                correction.Escaped = !representable;
               }
-              correction.Escaped = !representable;
+            }
+            for (int axis = 0; axis < 3; ++axis)
+            {
+              deviation[3 * i + axis] = out[axis] - prediction[axis];
+            }
+            return correction;
+          };
+          // The deviation predictor whose corrections cost the fewest estimated bits, each tried
+          // on the group as the decoder will rebuild it.
+          DeviationPredictor predictor = DeviationPredictor::Motion;
+          if (anyCorrected)
+          {
+            double fewestBits = Infinity;
+            for (int k = 0; k < NumberOfDeviationPredictors; ++k)
+            {
+              double bits = 0.0;
+              for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
+              {
+                float out[3];
+                const Correction correction =
+                  reconstruct(*vertex, static_cast<DeviationPredictor>(k), out);
+                if (corrected[*vertex])
+                {
+                  bits += correction.Escaped ? 96.0
+                                             : estimatedBits.OfInteger(correction.Code[0]) +
+                      estimatedBits.OfInteger(correction.Code[1]) +
+                      estimatedBits.OfInteger(correction.Code[2]);
+                }
+              }
+              if (bits < fewestBits)
+              {
+                fewestBits = bits;
+                predictor = static_cast<DeviationPredictor>(k);
+              }
+            }
+            work.GroupPredictor[g] = predictor;
+          }
+
+          const std::size_t correctionsBefore = corrections.size();
+          Point sum{ 0.0, 0.0, 0.0 };
+          for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
+          {
+            const std::uint32_t i = *vertex;
+            float out[3];
+            const Correction correction = reconstruct(i, predictor, out);
+            if (corrected[i])
+            {
               corrections.push_back(correction);
             }
             for (int axis = 0; axis < 3; ++axis)
             {
+              codes[3 * i + axis] = correction.Escaped ? 0 : correction.Code[axis];
               current[3 * i + axis] = out[axis];
               nextReference[3 * i + axis] = out[axis];
             }
             geometry.Add(out, sum);
           }
           geometry.FinishGroup(c, sum);
-          work.GroupCorrected[b * clusters + c] = corrections.size() > correctionsBefore ? 1 : 0;
+          work.GroupCorrected[g] = corrections.size() > correctionsBefore ? 1 : 0;
         }
         geometry.Finish();
       }
@@ -1498,6 +1672,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
         {
           continue;
         }
+        EncodeDeviationPredictor(coder,
+          models.Predictor[static_cast<int>(state.GroupPredictorLastFrame[g])],
+          work.GroupPredictor[g]);
         for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
         {
           const std::uint32_t i = *vertex;
@@ -1516,7 +1693,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
             }
             else
             {
-              models.Residual[axis].Encode(coder, correction->Code[axis]);
+              models.Residual[axis].Encode(
+                coder, correction->Code[axis], CorrectionEvidence(state, codes, i, axis));
             }
           }
           ++correction;
@@ -1551,6 +1729,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   state.CorrectedLastFrame.swap(work.Corrected);
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
   state.LastReconstruction.swap(work.Reference);
+  state.GroupPredictorLastFrame.swap(work.GroupPredictor);
+  state.LastCodes.swap(work.Codes);
+  state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
   statistics.Matrices = updatedClusters;
   statistics.DirectVertices = correctedVertices;
@@ -1632,6 +1813,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   work.Corrected.resize(numberOfPoints);
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
+  work.GroupPredictor = state.GroupPredictorLastFrame;
+  work.Codes.resize(3 * numberOfPoints);
+  work.Deviation.resize(3 * numberOfPoints);
   work.DecodedModels.resize(blocks);
   work.BlockCorrections.resize(blocks);
   work.CorrectedPerBlock.assign(blocks, 0);
@@ -1639,6 +1823,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   work.BlockTruncated.assign(blocks, 0);
   work.BlockNonFinite.assign(blocks, 0);
   work.Geometry.Reset(blocks, clusters);
+  const bool lossless = this->Parameters.MaximumError == 0.0;
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
@@ -1659,6 +1844,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       const std::uint8_t* groupCorrectedLast = state.GroupCorrectedLastFrame.data();
       std::uint8_t* corrected = work.Corrected.data();
       std::fill(corrected + begin, corrected + end, std::uint8_t{ 0 });
+      std::int64_t* codes = work.Codes.data();
+      std::fill(codes + 3 * begin, codes + 3 * end, std::int64_t{ 0 });
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       for (std::size_t g = b * clusters; g < (b + 1) * clusters; ++g)
@@ -1672,6 +1859,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           continue;
         }
         work.GroupCorrected[g] = 1;
+        work.GroupPredictor[g] = DecodeDeviationPredictor(
+          coder, models.Predictor[static_cast<int>(state.GroupPredictorLastFrame[g])]);
         for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
         {
           const std::uint32_t i = *vertex;
@@ -1691,7 +1880,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             }
             else
             {
-              correction.Code[axis] = models.Residual[axis].Decode(coder);
+              correction.Code[axis] =
+                models.Residual[axis].Decode(coder, CorrectionEvidence(state, codes, i, axis));
+              codes[3 * i + axis] = correction.Code[axis];
             }
           }
           corrections.push_back(correction);
@@ -1702,20 +1893,28 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
 
       float* current = work.Current.data();
       float* nextReference = work.Reference.data();
+      double* deviation = work.Deviation.data();
+      const DeviationField field{ state.BlockNeighbourOffsets.data(),
+        state.BlockNeighbours.data(),
+        state.CodingRank.data(),
+        deviation,
+        state.LastDeviation.data() };
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
         const VertexMap map(work.ChosenMotion[c], centroids[c]);
         Point sum{ 0.0, 0.0, 0.0 };
-        const GroupRange group = GroupOf(state, b * clusters + c);
+        const std::size_t g = b * clusters + c;
+        const GroupRange group = GroupOf(state, g);
         for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
         {
           const std::uint32_t i = *vertex;
+          const Point prediction = map(previous + 3 * i);
           float out[3];
           if (!corrected[i])
           {
-            PredictedPosition(map(previous + 3 * i), out);
+            PredictedPosition(prediction, out);
           }
           else
           {
@@ -1728,12 +1927,26 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             }
             else
             {
-              CorrectedPosition(map(previous + 3 * i), correction->Code, step, out);
+              const Point predicted = PredictDeviation(work.GroupPredictor[g], field, i);
+              Point refined;
+              for (int axis = 0; axis < 3; ++axis)
+              {
+                refined[axis] = prediction[axis] + predicted[axis];
+              }
+              if (lossless)
+              {
+                LosslessPosition(refined, correction->Code, out);
+              }
+              else
+              {
+                CorrectedPosition(refined, correction->Code, step, out);
+              }
             }
             ++correction;
           }
           for (int axis = 0; axis < 3; ++axis)
           {
+            deviation[3 * i + axis] = out[axis] - prediction[axis];
             current[3 * i + axis] = out[axis];
             nextReference[3 * i + axis] = out[axis];
           }
@@ -1773,6 +1986,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.CorrectedLastFrame.swap(work.Corrected);
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
   state.LastReconstruction.swap(work.Reference);
+  state.GroupPredictorLastFrame.swap(work.GroupPredictor);
+  state.LastCodes.swap(work.Codes);
+  state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
   this->Decoded = FrameStatistics();
   this->Decoded.Matrices = static_cast<std::size_t>(std::count_if(state.LastUpdate.begin(),

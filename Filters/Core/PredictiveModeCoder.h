@@ -21,8 +21,10 @@
 #ifndef AffineOctreePredictiveModeCoder_h
 #define AffineOctreePredictiveModeCoder_h
 
+#include "DeviationPredictor.h"
 #include "ModeCoder.h"
 #include "RangeCoder.h"
+#include "ResidualCoder.h"
 
 #include <array>
 #include <cstdint>
@@ -77,7 +79,9 @@ public:
     /// corrected in this frame (0, 1, 2+).
     BitModel Corrected[2][3];
     BitModel Escape;
-    SignedIntegerModel Residual[3];
+    /// The deviation predictor of a corrected group; context: the one its cluster used last.
+    BitModel Predictor[NumberOfDeviationPredictors][NumberOfDeviationPredictors - 1];
+    ResidualModels Residual[3];
   };
 
   /// What a decoder carries from one frame to the next; rebuilt by every intra frame.
@@ -92,6 +96,15 @@ public:
     /// Mesh neighbours (CSR), for the intra predictor and the clusters.
     std::vector<std::uint32_t> NeighbourOffsets, Neighbours;
     std::vector<std::uint8_t> CorrectedLastFrame;
+    /// Per vertex and axis, the previous frame's correction code (0 where none was coded) and
+    /// deviation (reconstruction minus the motion's prediction): the evidence and the temporal
+    /// predictors of this frame's corrections.
+    std::vector<std::int64_t> LastCodes;
+    std::vector<double> LastDeviation;
+    /// Per vertex, its place in the order the predicted frames visit their block's vertices.
+    std::vector<std::uint32_t> CodingRank;
+    /// Per group, the deviation predictor of its last corrected frame.
+    std::vector<DeviationPredictor> GroupPredictorLastFrame;
     /// The frame this state belongs to: a predicted packet must be decoded against it.
     std::vector<float> LastReconstruction;
     /// Root cube edge and cluster centroids of LastReconstruction (its positions summed group by

@@ -1,0 +1,49 @@
+// What the mesh and time tell about a vertex's deviation from its cluster's affine motion before
+// its correction is coded. At tight bounds nearly every vertex needs a correction, and the
+// corrections are the local deformation the per-cluster motion does not follow: smooth over the
+// surface (neighbours deviate alike) and in time (a vertex keeps deviating the way it did). The
+// predictors, chosen per group of vertices by the encoder:
+// - Motion: no deviation (the correction is coded from the motion's prediction, as at coarse
+// bounds);
+// - Spatial: the mean deviation of the mesh neighbours already reconstructed in this frame;
+// - Temporal: the vertex's own deviation in the previous frame;
+// - SpaceTime: the neighbours' mean deviation now plus how this vertex's deviation differed from
+//   theirs in the previous frame (Ibarria & Rossignac's space-time idea, on deviations).
+#ifndef AffineOctreeDeviationPredictor_h
+#define AffineOctreeDeviationPredictor_h
+
+#include <array>
+#include <cstdint>
+
+namespace aoc
+{
+
+enum class DeviationPredictor : std::uint8_t
+{
+  Motion = 0,
+  Spatial = 1,
+  Temporal = 2,
+  SpaceTime = 3,
+};
+constexpr int NumberOfDeviationPredictors = 4;
+
+/// Where the deviations live: 3 doubles per vertex, this frame's (valid for the vertices whose
+/// coding rank is below the current one's) and the previous frame's; Neighbours[Offsets[v],
+/// Offsets[v + 1]) are v's mesh neighbours in its vertex block.
+struct DeviationField
+{
+  const std::uint32_t* Offsets;
+  const std::uint32_t* Neighbours;
+  const std::uint32_t* CodingRank;
+  const double* Current;
+  const double* Previous;
+};
+
+/// The predicted deviation of `vertex`; the same arithmetic on both sides.
+std::array<double, 3> PredictDeviation(DeviationPredictor predictor,
+  const DeviationField& field,
+  std::uint32_t vertex);
+
+} // namespace aoc
+
+#endif

@@ -1,0 +1,49 @@
+#include "ResidualCoder.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace aoc
+{
+
+std::int64_t OrderedFromFloat(float value)
+{
+  std::uint32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  const auto magnitude = static_cast<std::int64_t>(bits & 0x7FFFFFFFu);
+  return (bits >> 31) != 0 ? -1 - magnitude : magnitude;
+}
+
+float FloatFromOrdered(std::int64_t ordered)
+{
+  const std::int64_t wrapped =
+    ((ordered + (std::int64_t{ 1 } << 31)) & 0xFFFFFFFF) - (std::int64_t{ 1 } << 31);
+  const std::uint32_t bits = wrapped < 0 ? (0x80000000u | static_cast<std::uint32_t>(-1 - wrapped))
+                                         : static_cast<std::uint32_t>(wrapped);
+  float value;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
+}
+
+int ResidualModels::ClassOf(const ResidualEvidence& evidence)
+{
+  if (evidence.Count == 0)
+  {
+    return Classes - 1;
+  }
+  // Four times the mean, so that means of a quarter and a half get classes of their own.
+  const std::uint64_t scaled = 4 * evidence.MagnitudeSum / evidence.Count;
+  if (scaled == 0)
+  {
+    return 0;
+  }
+  int octave = 63;
+  while ((scaled >> octave) == 0)
+  {
+    --octave;
+  }
+  const int half = octave > 0 ? static_cast<int>((scaled >> (octave - 1)) & 1u) : 0;
+  return std::min(1 + 2 * octave + half, Classes - 2);
+}
+
+} // namespace aoc
