@@ -42,10 +42,11 @@ public:
   ///@{
   /**
    * ME: the largest allowed distance of a reconstructed vertex from its input position, as a
-   * fraction of the edge of the root cube (the bounding cube of the previous reconstruction).
-   * Default 0.01 (1%).
+   * fraction of the edge of the root cube (the bounding cube of the previous reconstruction),
+   * from 1e-6 to 1. Default 0.01 (1%). 0 is lossless (predictive mode only): every coordinate
+   * decodes bit for bit; values between 0 and 1e-6 are refused when encoding.
    */
-  vtkSetClampMacro(MaximumError, double, 1e-6, 1.0);
+  vtkSetClampMacro(MaximumError, double, 0.0, 1.0);
   vtkGetMacro(MaximumError, double);
   ///@}
 

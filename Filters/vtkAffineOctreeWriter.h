@@ -47,9 +47,10 @@ public:
   ///@{
   /**
    * ME used when the input is not encoded yet: largest vertex error as a fraction of the root
-   * cube edge. Default 0.01. See vtkAffineOctreeEncoder.
+   * cube edge, 1e-6 to 1, or 0 for lossless (predictive mode). Default 0.01. See
+   * vtkAffineOctreeEncoder.
    */
-  vtkSetClampMacro(MaximumError, double, 1e-6, 1.0);
+  vtkSetClampMacro(MaximumError, double, 0.0, 1.0);
   vtkGetMacro(MaximumError, double);
   ///@}
 

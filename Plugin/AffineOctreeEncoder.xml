@@ -25,11 +25,12 @@
       </InputProperty>
       <DoubleVectorProperty name="MaximumError" label="Maximum Error" command="SetMaximumError"
                             number_of_elements="1" default_values="0.01">
-        <DoubleRangeDomain name="range" min="0.000001" max="1"/>
+        <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
           ME: the largest allowed distance of a reconstructed vertex from its input position, as a
           fraction of the edge of the root cube (the bounding cube of the previous reconstructed
-          frame). 0.01 is the paper's 1%.
+          frame), from 0.000001 to 1. 0.01 is the paper's 1%. 0 is lossless (Predictive mode only):
+          every coordinate decodes bit for bit.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Mode" label="Mode" command="SetMode"

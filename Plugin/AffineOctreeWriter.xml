@@ -23,10 +23,10 @@
       </StringVectorProperty>
       <DoubleVectorProperty name="MaximumError" label="Maximum Error" command="SetMaximumError"
                             number_of_elements="1" default_values="0.01">
-        <DoubleRangeDomain name="range" min="0.000001" max="1"/>
+        <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
           Used only when the input is not already encoded: the largest vertex error as a fraction
-          of the root cube edge.
+          of the root cube edge, from 0.000001 to 1, or 0 for lossless (Predictive mode only).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Mode" label="Mode" command="SetMode"

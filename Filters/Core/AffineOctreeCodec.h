@@ -46,6 +46,8 @@ struct CodecParameters
   /// thread, 1 = the calling thread only. The coded bytes are the same whatever the count.
   int Threads = 0;
 
+  /// MaximumError = Lossless (predictive mode only): every coordinate decodes bit for bit.
+  static constexpr double Lossless = 0.0;
   static constexpr double MinimumMaximumError = 1e-6;
   static constexpr double MaximumMaximumError = 1.0;
   static constexpr int MinimumQuantizationBits = 4;

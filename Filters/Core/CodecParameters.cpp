@@ -21,10 +21,20 @@ const char* CodingModeName(CodingMode mode)
 
 void CodecParameters::Validate() const
 {
-  if (!(this->MaximumError >= MinimumMaximumError && this->MaximumError <= MaximumMaximumError))
+  if (this->MaximumError == Lossless)
+  {
+    if (this->Mode == CodingMode::Paper)
+    {
+      throw CodecError("MaximumError 0 (lossless) needs the predictive mode; the paper mode "
+                       "quantizes its affine maps and is lossy by construction");
+    }
+  }
+  else if (!(this->MaximumError >= MinimumMaximumError &&
+             this->MaximumError <= MaximumMaximumError))
   {
     throw CodecError("MaximumError " + std::to_string(this->MaximumError) + " is outside [" +
-      std::to_string(MinimumMaximumError) + ", " + std::to_string(MaximumMaximumError) + "]");
+      std::to_string(MinimumMaximumError) + ", " + std::to_string(MaximumMaximumError) +
+      "] (or 0 for lossless)");
   }
   if (this->QuantizationBits < MinimumQuantizationBits ||
     this->QuantizationBits > MaximumQuantizationBits)

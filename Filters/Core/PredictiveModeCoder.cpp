@@ -586,10 +586,58 @@ void PredictGridCode(const SequenceState& state,
   }
 }
 
+/// The lossless intra predictor: the mean of the already coded neighbours' floats, else the
+/// previous vertex's.
+void PredictExactPosition(const SequenceState& state,
+  const float* positions,
+  std::size_t vertex,
+  float prediction[3])
+{
+  double sum[3] = { 0.0, 0.0, 0.0 };
+  int count = 0;
+  for (std::uint32_t k = state.NeighbourOffsets[vertex]; k < state.NeighbourOffsets[vertex + 1];
+       ++k)
+  {
+    const std::uint32_t n = state.Neighbours[k];
+    if (n < vertex)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        sum[axis] += positions[3 * n + axis];
+      }
+      ++count;
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    prediction[axis] = count > 0 ? static_cast<float>(sum[axis] / count)
+                                 : (vertex > 0 ? positions[3 * (vertex - 1) + axis] : 0.0f);
+  }
+}
+
+/// The evidence on a lossless intra residual: the already coded neighbours' residuals.
+ResidualEvidence ExactEvidence(const SequenceState& state,
+  const std::vector<std::int64_t>& codes,
+  std::size_t vertex,
+  int axis)
+{
+  ResidualEvidence evidence;
+  for (std::uint32_t k = state.NeighbourOffsets[vertex]; k < state.NeighbourOffsets[vertex + 1];
+       ++k)
+  {
+    if (state.Neighbours[k] < vertex)
+    {
+      evidence.Add(codes[3 * state.Neighbours[k] + axis]);
+    }
+  }
+  return evidence;
+}
+
 struct IntraModels
 {
   BitModel Lossless;
   SignedIntegerModel Residual[3];
+  ResidualModels ExactResidual[3];
 };
 
 void RequireIntactStream(const RangeDecoder& decoder, const char* what)
@@ -1210,9 +1258,17 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   else
   {
     reconstruction.assign(positions, positions + 3 * numberOfPoints);
-    for (std::size_t i = 0; i < 3 * numberOfPoints; ++i)
+    for (std::size_t i = 0; i < numberOfPoints; ++i)
     {
-      coder.EncodeDirect(FloatBits(positions[i]), 32);
+      float prediction[3];
+      PredictExactPosition(state, positions, i, prediction);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        codes[3 * i + axis] =
+          OrderedFromFloat(positions[3 * i + axis]) - OrderedFromFloat(prediction[axis]);
+        models.ExactResidual[axis].Encode(
+          coder, codes[3 * i + axis], ExactEvidence(state, codes, i, axis));
+      }
     }
   }
 
@@ -1260,9 +1316,18 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   }
   else
   {
-    for (std::size_t i = 0; i < 3 * numberOfPoints; ++i)
+    std::vector<std::int64_t> codes(3 * numberOfPoints);
+    for (std::size_t i = 0; i < numberOfPoints; ++i)
     {
-      decoded[i] = BitsFloat(coder.DecodeDirect(32));
+      float prediction[3];
+      PredictExactPosition(state, decoded.data(), i, prediction);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        codes[3 * i + axis] =
+          models.ExactResidual[axis].Decode(coder, ExactEvidence(state, codes, i, axis));
+        decoded[3 * i + axis] =
+          FloatFromOrdered(OrderedFromFloat(prediction[axis]) + codes[3 * i + axis]);
+      }
     }
   }
   RequireIntactStream(coder, "intra");

@@ -27,9 +27,11 @@ namespace
 {
 const char* const Usage =
   "usage:\n"
-  "  aoctree encode INPUT OUTPUT.aoc [--max-error ME] [--bits K] [--keyframe-interval N]\n"
-  "                 [--frames N] [--mode predictive|paper] [--threads N] [--force]\n"
-  "                 [--stats-json FILE] [--repeat R]\n"
+  "  aoctree encode INPUT OUTPUT.aoc [--max-error ME | --lossless] [--bits K]\n"
+  "                 [--keyframe-interval N] [--frames N] [--mode predictive|paper]\n"
+  "                 [--threads N] [--force] [--stats-json FILE] [--repeat R]\n"
+  "      --max-error ME: fraction of the root cube, 1e-6 to 1; 0 (or --lossless) keeps every\n"
+  "             float bit for bit (predictive mode)\n"
   "      INPUT: .npz (positions [F,V,3], faces [T,3]), .pvd, a series pattern (mesh_%04d.vtp),\n"
   "             a folder or a quoted glob of numbered .vtp/.vtk/.obj/.ply files\n"
   "      --mode predictive (default): position-space quantization tied to ME, predicted\n"
@@ -118,6 +120,11 @@ Options ParseOptions(int argc, char** argv, const std::vector<std::string>& allo
       options.Force = true;
       continue;
     }
+    if (argument == "--lossless")
+    {
+      options.Parameters.MaximumError = aoc::CodecParameters::Lossless;
+      continue;
+    }
     if (i + 1 >= argc)
     {
       throw UsageError(argument + " needs a value");
@@ -126,13 +133,14 @@ Options ParseOptions(int argc, char** argv, const std::vector<std::string>& allo
     if (argument == "--max-error")
     {
       const double me = ParseNumber(argument, value);
-      if (me < aoc::CodecParameters::MinimumMaximumError ||
-        me > aoc::CodecParameters::MaximumMaximumError)
+      if (me != aoc::CodecParameters::Lossless &&
+        (me < aoc::CodecParameters::MinimumMaximumError ||
+          me > aoc::CodecParameters::MaximumMaximumError))
       {
         throw UsageError(argument + ": " + value + " is out of range [" +
           std::to_string(aoc::CodecParameters::MinimumMaximumError) + ", " +
           std::to_string(aoc::CodecParameters::MaximumMaximumError) +
-          "] (a fraction of the root cube: 0.01 is 1%)");
+          "] (a fraction of the root cube: 0.01 is 1%), or 0 for lossless");
       }
       options.Parameters.MaximumError = me;
     }
@@ -280,6 +288,7 @@ int Encode(int argc, char** argv)
   const Options options = ParseOptions(argc,
     argv,
     { "--max-error",
+      "--lossless",
       "--bits",
       "--keyframe-interval",
       "--frames",

@@ -20,6 +20,7 @@ add_aoc_core_test(TestFuzzCorpus Fuzz/ReplayFuzzInputs.cpp "${CMAKE_CURRENT_SOUR
   "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/regressions")
 target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
+add_aoc_core_test(TestPrecision TestPrecision.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
 # Reads the shared .npz sequences with the command-line tool's reader, which needs only zlib.
 find_package(ZLIB REQUIRED)

@@ -1,0 +1,242 @@
+// Tests of the tight bounds and the lossless mode: round trips at ME 1e-5 and 1e-6 within the
+// bound in both coding modes, lossless sequences (odd floats included: denormals, -0.0, huge
+// values) decoded bit for bit, with and without keyframes, through a written and read file; the
+// paper mode refusing ME 0; and the residual coder's float map and contexts on their own.
+#include "AffineOctreeCodec.h"
+#include "AffineOctreeContainer.h"
+#include "AocCodecTestSupport.h"
+#include "AocTestSupport.h"
+#include "ResidualCoder.h"
+#include "SyntheticSequences.h"
+
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+aoc::CodecParameters Parameters(aoc::CodingMode mode, double maximumError, int keyframeInterval)
+{
+  aoc::CodecParameters parameters;
+  parameters.Mode = mode;
+  parameters.MaximumError = maximumError;
+  parameters.KeyframeInterval = keyframeInterval;
+  return parameters;
+}
+
+std::vector<std::vector<float>> SphereFrames(const aoctest::SphereMesh& sphere, int count)
+{
+  std::vector<std::vector<float>> frames;
+  for (int f = 0; f < count; ++f)
+  {
+    frames.push_back(sphere.Frame(f));
+  }
+  return frames;
+}
+
+void TestTightBounds()
+{
+  const aoctest::SphereMesh sphere(14, 20);
+  const std::vector<std::vector<float>> frames = SphereFrames(sphere, 12);
+  for (const aoc::CodingMode mode : { aoc::CodingMode::Predictive, aoc::CodingMode::Paper })
+  {
+    for (const double maximumError : { 1e-5, 1e-6 })
+    {
+      for (const int keyframeInterval : { 0, 5 })
+      {
+        const std::string label = std::string(aoc::CodingModeName(mode)) + " ME " +
+          std::to_string(maximumError) + " keyframes " + std::to_string(keyframeInterval);
+        double worst = 0.0;
+        const std::string broken = aoctest::VerifyRoundTrip(
+          Parameters(mode, maximumError, keyframeInterval), frames, { sphere.Mesh }, &worst);
+        AOC_CHECK_MSG(broken.empty(), label + ": " + broken);
+        AOC_CHECK_MSG(worst <= 1.0, label + ": worst error / bound " + std::to_string(worst));
+      }
+    }
+  }
+}
+
+/// The sphere frames with odd floats planted in them: a denormal, -0.0 and +0.0, the largest
+/// float, values near 1e30 and 1e-30, some of them moving, some constant.
+std::vector<std::vector<float>> OddFrames(const aoctest::SphereMesh& sphere, int count)
+{
+  std::vector<std::vector<float>> frames = SphereFrames(sphere, count);
+  const float denormal = std::numeric_limits<float>::denorm_min() * 37.0f;
+  for (int f = 0; f < count; ++f)
+  {
+    std::vector<float>& frame = frames[f];
+    frame[0] = -0.0f;
+    frame[1] = 0.0f;
+    frame[2] = f % 2 == 0 ? -0.0f : 0.0f;
+    frame[3] = denormal * static_cast<float>(f + 1);
+    frame[4] = -denormal;
+    frame[5] = std::numeric_limits<float>::max();
+    frame[6] = 1e30f * (1.0f + 0.125f * static_cast<float>(f));
+    frame[7] = -1e-30f * static_cast<float>(f);
+    frame[8] = std::numeric_limits<float>::lowest();
+  }
+  return frames;
+}
+
+bool SameBits(const std::vector<float>& a, const std::vector<float>& b)
+{
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+/// `compressible`: the frames are smooth enough that coding them must beat the raw floats.
+void CheckLossless(const std::vector<std::vector<float>>& frames,
+  const aoc::Topology& topology,
+  int keyframeInterval,
+  const std::string& label,
+  bool compressible = true)
+{
+  const aoc::CodecParameters parameters =
+    Parameters(aoc::CodingMode::Predictive, aoc::CodecParameters::Lossless, keyframeInterval);
+  const aoctest::EncodedSequence encoded =
+    aoctest::EncodeSequence(parameters, frames, { topology });
+  aoctest::ScratchFolder scratch("precision");
+  const std::string path = scratch / "lossless.aoc";
+  aoctest::WriteSequence(path, parameters, encoded);
+  aoc::FileReader reader;
+  reader.Open(path);
+  AOC_CHECK_MSG(reader.Parameters().MaximumError == 0.0, label + ": ME 0 read back");
+  const aoctest::DecodedFile decoded = aoctest::DecodeAll(reader);
+  AOC_CHECK_MSG(decoded.RefusedPackets == 0, label);
+  std::size_t raw = 0, coded = 0;
+  for (std::size_t f = 0; f < frames.size(); ++f)
+  {
+    AOC_CHECK_MSG(SameBits(encoded.Reconstructions[f], frames[f]),
+      label + ": encoder reconstruction of frame " + std::to_string(f) + " is not bit-exact");
+    AOC_CHECK_MSG(decoded.Frames[f] && SameBits(*decoded.Frames[f], frames[f]),
+      label + ": decoded frame " + std::to_string(f) + " is not bit-exact");
+    raw += frames[f].size() * sizeof(float);
+    coded += encoded.Packets[f].size();
+  }
+  AOC_CHECK_MSG(!compressible || coded < raw,
+    label + ": lossless packets (" + std::to_string(coded) +
+      " bytes) are not smaller than the raw floats (" + std::to_string(raw) + ")");
+}
+
+void TestLossless()
+{
+  const aoctest::SphereMesh sphere(14, 20);
+  for (const int keyframeInterval : { 0, 4 })
+  {
+    const std::string suffix = " keyframes " + std::to_string(keyframeInterval);
+    CheckLossless(SphereFrames(sphere, 10), sphere.Mesh, keyframeInterval, "sphere" + suffix);
+    CheckLossless(OddFrames(sphere, 10), sphere.Mesh, keyframeInterval, "odd floats" + suffix);
+  }
+  // Points with no connectivity: every prediction from the previous vertex and from time only.
+  aoc::Topology cloud;
+  cloud.NumberOfPoints = 40;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> jitter(-1.0f, 1.0f);
+  std::vector<std::vector<float>> frames(6, std::vector<float>(3 * cloud.NumberOfPoints));
+  for (std::size_t f = 0; f < frames.size(); ++f)
+  {
+    for (float& value : frames[f])
+    {
+      value = 1000.0f * jitter(random);
+    }
+  }
+  CheckLossless(frames, cloud, 0, "random point cloud", false);
+}
+
+void TestPaperRefusesLossless()
+{
+  AOC_CHECK_THROWS(Parameters(aoc::CodingMode::Paper, 0.0, 0).Validate(),
+    "MaximumError 0 (lossless) needs the predictive mode");
+  AOC_CHECK_THROWS(Parameters(aoc::CodingMode::Predictive, 5e-7, 0).Validate(),
+    "is outside [0.000001, 1.000000] (or 0 for lossless)");
+  // The encoder refuses it too, before coding anything.
+  AOC_CHECK_THROWS(
+    aoc::FrameEncoder(Parameters(aoc::CodingMode::Paper, 0.0, 0)), "needs the predictive mode");
+}
+
+void TestOrderedFloats()
+{
+  const float specials[] = { 0.0f,
+    -0.0f,
+    std::numeric_limits<float>::denorm_min(),
+    -std::numeric_limits<float>::denorm_min(),
+    std::numeric_limits<float>::min(),
+    std::numeric_limits<float>::max(),
+    std::numeric_limits<float>::lowest(),
+    std::numeric_limits<float>::infinity(),
+    -std::numeric_limits<float>::infinity(),
+    1.0f,
+    -1.0f };
+  for (const float value : specials)
+  {
+    const float back = aoc::FloatFromOrdered(aoc::OrderedFromFloat(value));
+    AOC_CHECK_MSG(std::memcmp(&back, &value, sizeof value) == 0,
+      "ordered map of " + std::to_string(value) + " is not bit-exact");
+  }
+  AOC_CHECK(aoc::OrderedFromFloat(-0.0f) == -1 && aoc::OrderedFromFloat(0.0f) == 0);
+  AOC_CHECK(aoc::OrderedFromFloat(std::numeric_limits<float>::denorm_min()) == 1);
+  AOC_CHECK(aoc::OrderedFromFloat(1.0f) < aoc::OrderedFromFloat(std::nextafter(1.0f, 2.0f)));
+  AOC_CHECK(aoc::OrderedFromFloat(-2.0f) < aoc::OrderedFromFloat(-1.0f));
+  AOC_CHECK(aoc::OrderedFromFloat(std::nextafter(1.0f, 2.0f)) - aoc::OrderedFromFloat(1.0f) == 1);
+}
+
+void TestResidualModels()
+{
+  // Residuals of every size class, each coded with evidence of its own size and decoded back.
+  std::mt19937_64 random(11);
+  std::vector<std::int64_t> values;
+  std::vector<aoc::ResidualEvidence> evidence;
+  for (int i = 0; i < 4000; ++i)
+  {
+    const int bits = static_cast<int>(random() % 34);
+    const auto magnitude = static_cast<std::int64_t>(random() & ((std::uint64_t{ 1 } << bits) - 1));
+    values.push_back(random() % 2 ? magnitude : -magnitude);
+    aoc::ResidualEvidence known;
+    for (unsigned k = 0; k < random() % 4; ++k)
+    {
+      known.Add(values.back() / 2 + static_cast<std::int64_t>(random() % 3));
+    }
+    evidence.push_back(known);
+  }
+  aoc::RangeEncoder encoder;
+  aoc::ResidualModels encoding;
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    encoding.Encode(encoder, values[i], evidence[i]);
+  }
+  const std::vector<std::uint8_t> bytes = encoder.Finish();
+  aoc::RangeDecoder decoder(bytes.data(), bytes.size());
+  aoc::ResidualModels decoding;
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    mismatches += decoding.Decode(decoder, evidence[i]) != values[i] ? 1 : 0;
+  }
+  AOC_CHECK_MSG(mismatches == 0, std::to_string(mismatches) + " residuals decoded wrong");
+  AOC_CHECK(!decoder.IsOverrun());
+
+  // Classes: none for no evidence, 0 for zeros, growing with the mean, capped below "none".
+  aoc::ResidualEvidence none, zeros, ones, huge;
+  zeros.Add(0);
+  zeros.Add(0);
+  ones.Add(1);
+  huge.Add(std::int64_t{ 1 } << 40);
+  AOC_CHECK(aoc::ResidualModels::ClassOf(none) == aoc::ResidualModels::Classes - 1);
+  AOC_CHECK(aoc::ResidualModels::ClassOf(zeros) == 0);
+  AOC_CHECK(aoc::ResidualModels::ClassOf(ones) == 5);
+  AOC_CHECK(aoc::ResidualModels::ClassOf(huge) == aoc::ResidualModels::Classes - 2);
+}
+
+} // namespace
+
+int main()
+{
+  TestTightBounds();
+  TestLossless();
+  TestPaperRefusesLossless();
+  TestOrderedFloats();
+  TestResidualModels();
+  return aoctest::Finish("TestPrecision");
+}
