@@ -558,14 +558,15 @@ std::int64_t RoundedQuotient(std::int64_t numerator, std::int64_t denominator)
   return (twice % (2 * denominator) < 0) ? quotient - 1 : quotient;
 }
 
-/// Rounded mean of the codes of the already coded neighbours, else the previous vertex's code.
-void PredictGridCode(const SequenceState& state,
-  const std::vector<std::int64_t>& codes,
+/// Adds up, per axis, the values of `vertex`'s mesh neighbours of lower index (the ones an intra
+/// frame codes before it); returns how many there are.
+template<typename Sum, typename Value>
+int SumEarlierNeighbours(const SequenceState& state,
+  const Value* values,
   std::size_t vertex,
-  std::int64_t prediction[3])
+  Sum sum[3])
 {
-  std::int64_t sum[3] = { 0, 0, 0 };
-  std::int64_t count = 0;
+  int count = 0;
   for (std::uint32_t k = state.NeighbourOffsets[vertex]; k < state.NeighbourOffsets[vertex + 1];
        ++k)
   {
@@ -574,11 +575,22 @@ void PredictGridCode(const SequenceState& state,
     {
       for (int axis = 0; axis < 3; ++axis)
       {
-        sum[axis] += codes[3 * n + axis];
+        sum[axis] += values[3 * n + axis];
       }
       ++count;
     }
   }
+  return count;
+}
+
+/// Rounded mean of the codes of the already coded neighbours, else the previous vertex's code.
+void PredictGridCode(const SequenceState& state,
+  const std::vector<std::int64_t>& codes,
+  std::size_t vertex,
+  std::int64_t prediction[3])
+{
+  std::int64_t sum[3] = { 0, 0, 0 };
+  const int count = SumEarlierNeighbours(state, codes.data(), vertex, sum);
   for (int axis = 0; axis < 3; ++axis)
   {
     prediction[axis] = count > 0 ? RoundedQuotient(sum[axis], count)
@@ -594,20 +606,7 @@ void PredictExactPosition(const SequenceState& state,
   float prediction[3])
 {
   double sum[3] = { 0.0, 0.0, 0.0 };
-  int count = 0;
-  for (std::uint32_t k = state.NeighbourOffsets[vertex]; k < state.NeighbourOffsets[vertex + 1];
-       ++k)
-  {
-    const std::uint32_t n = state.Neighbours[k];
-    if (n < vertex)
-    {
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        sum[axis] += positions[3 * n + axis];
-      }
-      ++count;
-    }
-  }
+  const int count = SumEarlierNeighbours(state, positions, vertex, sum);
   for (int axis = 0; axis < 3; ++axis)
   {
     prediction[axis] = count > 0 ? static_cast<float>(sum[axis] / count)
@@ -841,6 +840,17 @@ ResidualEvidence CorrectionEvidence(const SequenceState& state,
   }
   evidence.Add(state.LastCodes[3 * vertex + axis]);
   return evidence;
+}
+
+/// The deviations the predictors read: this frame's (`current`, filled as the vertices are
+/// rebuilt) and the previous frame's, over the neighbours within each vertex's block.
+DeviationField DeviationsOf(const SequenceState& state, const double* current)
+{
+  return { state.BlockNeighbourOffsets.data(),
+    state.BlockNeighbours.data(),
+    state.CodingRank.data(),
+    current,
+    state.LastDeviation.data() };
 }
 
 /// The deviation predictor as two binary decisions, in the context of the group's last one.
@@ -1589,11 +1599,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
         float* current = work.Current.data();
         float* nextReference = work.Reference.data();
         double* deviation = work.Deviation.data();
-        const DeviationField field{ state.BlockNeighbourOffsets.data(),
-          state.BlockNeighbours.data(),
-          state.CodingRank.data(),
-          deviation,
-          state.LastDeviation.data() };
+        const DeviationField field = DeviationsOf(state, deviation);
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         const BoundTest withinBound(bound);
         const IntegerBitsTable& estimatedBits = work.EstimatedBits;
@@ -1959,11 +1965,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       float* current = work.Current.data();
       float* nextReference = work.Reference.data();
       double* deviation = work.Deviation.data();
-      const DeviationField field{ state.BlockNeighbourOffsets.data(),
-        state.BlockNeighbours.data(),
-        state.CodingRank.data(),
-        deviation,
-        state.LastDeviation.data() };
+      const DeviationField field = DeviationsOf(state, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
       for (std::uint32_t c = 0; c < clusters; ++c)

@@ -39,7 +39,10 @@ DATASETS = [
     ("horse_gallop", "horse_gallop", None, [1, 5]),
     ("horse_collapse", "horse_collapse", None, [1, 5]),
     ("elephant_gallop", "elephant_gallop", None, [1, 5]),
+    ("skfem_plate_impact", "skfem_plate_impact", None, [1, 5]),
 ]
+# --sweep: from the paper's 1% down to 1e-6 of the root cube, and lossless (ME 0, compared bit for bit).
+SWEEP_ME_PERCENT = [1, 0.1, 0.01, 0.001, 0.0001, 0]
 ALIASES = {"chicken": "chicken_crossing", "cow": "cow_elastic", "horse": "horse_gallop",
            "elephant": "elephant_gallop", "collapse": "horse_collapse"}
 
@@ -59,12 +62,14 @@ PSNR_NOTE = ("PSNR(paper): the paper's exact PSNR formula could not be found wit
              "decoded exactly are left out of that mean). PSNR(diag) is 20 log10(d / RMSE), d the largest diagonal of the sequence, RMSE over all "
              "vertex-frames.")
 
-PEERS = ["sz3", "zfp", "zstd19", "qdelta_zstd19", "draco"]
-LOSSLESS_PEERS = {"zstd19"}
+PEERS = ["sz3", "zfp", "zstd19", "qdelta_zstd19", "draco", "fpzip"]
+LOSSLESS_PEERS = {"zstd19", "fpzip"}
+# Run on lossless rows only: fpzip's lossy mode bounds relative precision, not a distance.
+LOSSLESS_ONLY_PEERS = {"fpzip"}
 PEER_LABELS = {"aoctree": "aoctree", "sz3": "SZ3", "zfp": "ZFP", "zstd19": "zstd-19 lossless",
-               "qdelta_zstd19": "quant+delta+zstd-19", "draco": "Draco/frame"}
+               "qdelta_zstd19": "quant+delta+zstd-19", "draco": "Draco/frame", "fpzip": "fpzip lossless"}
 PEER_MODULES = {"sz3": "pysz", "zfp": "zfpy", "zstd19": "zstandard", "qdelta_zstd19": "zstandard",
-                "draco": "DracoPy"}
+                "draco": "DracoPy", "fpzip": "fpzip"}
 GUARANTEE_TOLERANCE = 1e-5  # relative slack on the bound, the same as /work/shared/checks/evaluate.py
 ZSTD_LEVEL = 19
 DRACO_COMPRESSION_LEVEL = 7
@@ -114,8 +119,17 @@ def holds(original, decoded, me):
     return worst_error_over_cube(original, decoded) <= me * (1 + GUARANTEE_TOLERANCE)
 
 
+def bit_exact(original, decoded):
+    return original.shape == decoded.shape and np.array_equal(original.view(np.uint32), decoded.view(np.uint32))
+
+
+def me_label(me_percent):
+    return "lossless" if me_percent == 0 else f"{me_percent:g}%"
+
+
 def quality(original, decoded, me):
-    """Every distortion figure of one decoded sequence against its original."""
+    """Every distortion figure of one decoded sequence against its original; at ME 0 (lossless)
+    the bound holds only if every float comes back bit for bit."""
     x = original.astype(np.float64)
     y = decoded.astype(np.float64)
     distance2 = ((x - y) ** 2).sum(axis=2)
@@ -127,7 +141,9 @@ def quality(original, decoded, me):
     psnr_diag = 20 * math.log10(diagonals.max() / rmse) if rmse > 0 else math.inf
     lossy = mse_frames > 0
     psnr_paper = float(np.mean(10 * np.log10(diagonals[lossy] ** 2 / mse_frames[lossy]))) if lossy.any() else math.inf
-    return {"max_error_over_cube": worst, "held": worst <= me * (1 + GUARANTEE_TOLERANCE), "kg": kg,
+    exact = bit_exact(original, decoded)
+    held = exact if me == 0 else worst <= me * (1 + GUARANTEE_TOLERANCE)
+    return {"max_error_over_cube": worst, "held": held, "bit_exact": exact, "kg": kg,
             "psnr_paper_form": psnr_paper, "psnr_diag": psnr_diag, "rmse": rmse,
             "frames_decoded_exactly": int((~lossy).sum())}
 
@@ -319,8 +335,18 @@ def peer_draco(positions, faces, me, tuning_steps):
             lambda blobs: np.stack([decode(blob) for blob in blobs]))
 
 
+def peer_fpzip(positions, faces, me, tuning_steps):
+    """fpzip at precision 0: lossless, the positions as one [F, V, 3] array."""
+    import fpzip
+
+    def decompress(blob):
+        return fpzip.decompress(blob, order="C").reshape(positions.shape)
+
+    return ({"precision": 0}, lambda: fpzip.compress(positions, precision=0, order="C"), decompress)
+
+
 PEER_FUNCTIONS = {"sz3": peer_sz3, "zfp": peer_zfp, "zstd19": peer_zstd19,
-                  "qdelta_zstd19": peer_qdelta_zstd19, "draco": peer_draco}
+                  "qdelta_zstd19": peer_qdelta_zstd19, "draco": peer_draco, "fpzip": peer_fpzip}
 
 
 def blob_size(blob):
@@ -412,7 +438,7 @@ def peer_availability():
 def package_version(module):
     try:
         from importlib import metadata
-        return metadata.version({"pysz": "pysz", "zfpy": "zfpy", "DracoPy": "DracoPy"}.get(module, module))
+        return metadata.version({"pysz": "pysz", "zfpy": "zfpy", "DracoPy": "DracoPy", "fpzip": "fpzip"}.get(module, module))
     except Exception:
         return "unknown"
 
@@ -470,9 +496,25 @@ def read_stats(path):
         return json.load(handle)
 
 
+def aoctree_source(folder, scratch):
+    """The sequence's .npz, or a C-ordered copy of its positions and faces in the scratch folder
+    where the file stores an array Fortran-ordered (the CLI's reader takes C order only)."""
+    source = os.path.join(shared_data_dir(), folder, folder + ".npz")
+    with np.load(source) as archive:
+        fortran = any(archive[name].flags.f_contiguous and not archive[name].flags.c_contiguous
+                      for name in ("positions", "faces"))
+        if not fortran:
+            return source
+        copy = os.path.join(scratch, folder + ".c-order.npz")
+        if not os.path.exists(copy):
+            np.savez(copy, positions=np.ascontiguousarray(archive["positions"]),
+                     faces=np.ascontiguousarray(archive["faces"]))
+    return copy
+
+
 def run_aoctree(codec, row, positions, scratch):
     frames, vertices, _ = positions.shape
-    source = os.path.join(shared_data_dir(), row["folder"], row["folder"] + ".npz")
+    source = aoctree_source(row["folder"], scratch)
     stem = os.path.join(scratch, f"{row['folder']}_me{row['me_percent']:g}")
     container, decoded_path = stem + ".aoc", stem + ".decoded.npz"
     result = {"codec": "aoctree", "arguments": codec.extra}
@@ -593,7 +635,7 @@ def markdown(report):
         paper = PAPER.get(row["folder"], {}).get(row["me_percent"], {})
         for result in row["results"]:
             label = PEER_LABELS[result["codec"]]
-            prefix = f"| {row['label']} | {row['frames']} x {row['vertices']} | {row['me_percent']:g}% | {label} |"
+            prefix = f"| {row['label']} | {row['frames']} x {row['vertices']} | {me_label(row['me_percent'])} | {label} |"
             if "error" in result:
                 lines.append(prefix + f" failed: {result['error'].replace('|', '/')} |" + " |" * 13)
                 continue
@@ -606,14 +648,17 @@ def markdown(report):
                 speed_cell(result, "encode"), speed_cell(result, "decode"), fmt(result.get("peak_rss_mib"), 1)]) + " |")
         summary = row.get("summary")
         if summary:
-            lines.append(f"| {row['label']} | | {row['me_percent']:g}% | *aoctree vs best peer* | "
+            lines.append(f"| {row['label']} | | {me_label(row['me_percent'])} | *aoctree vs best peer* | "
                          f"{summary} |" + " |" * 13)
     lines += ["", "Notes:",
               "- ratio = F x V x 12 / bytes (raw float32 positions); bytes = the whole .aoc file for aoctree. "
               "Positions-only peers also pay for the connectivity (faces through zstd-19); Draco codes the "
               "faces in every frame.",
               "- max err / cube: the largest vertex distance of frame f over the longest box edge of decoded "
-              "frame f-1 (frame 0: its own), checked on the decoded data; held = within ME.",
+              "frame f-1 (frame 0: its own), checked on the decoded data; held = within ME (lossless rows: "
+              "every float32 bit for bit).",
+              "- Lossless rows (ME 0, `--max-error 0`) run the lossless peers only (zstd-19, fpzip at "
+              "precision 0); fpzip runs on lossless rows only.",
               "- Peers at the same bound: each peer's parameter is tuned (bisection) to the largest value "
               "that still holds the bound on its decoded output. SZ3, ZFP and quant+delta take one bound for "
               "the whole sequence, so the smallest frame cube limits them; Draco is tuned per frame.",
@@ -647,17 +692,26 @@ def plot(report, path):
         if row["folder"] not in folders:
             folders.append(row["folder"])
     figure, axes = plt.subplots(2, len(folders), figsize=(4.6 * len(folders), 8.5), squeeze=False)
-    markers = {"aoctree": "o", "sz3": "s", "zfp": "^", "zstd19": "x", "qdelta_zstd19": "D", "draco": "v"}
+    markers = {"aoctree": "o", "sz3": "s", "zfp": "^", "zstd19": "x", "qdelta_zstd19": "D", "draco": "v",
+               "fpzip": "P"}
     for column, folder in enumerate(folders):
         rows = [r for r in report["rows"] if r["folder"] == folder]
+        # Over decades of ME (the sweep) the ME axis is logarithmic; lossless rows (ME 0) cannot sit
+        # on it and are drawn as dotted horizontal lines instead.
+        log_me = min((r["me_percent"] for r in rows if r["me_percent"] > 0), default=1) < 0.1
         for codec in ["aoctree"] + PEERS:
-            points = [(r["me_percent"], res["kg"], res["ratio"]) for r in rows for res in r["results"]
-                      if res["codec"] == codec and "error" not in res]
-            if not points:
-                continue
-            me, kg, ratio = zip(*sorted(points))
-            axes[0][column].plot(kg, ratio, marker=markers[codec], label=PEER_LABELS[codec])
-            axes[1][column].plot(me, ratio, marker=markers[codec], label=PEER_LABELS[codec])
+            results = [(r["me_percent"], res) for r in rows for res in r["results"]
+                       if res["codec"] == codec and "error" not in res]
+            points = sorted((me, res["kg"], res["ratio"]) for me, res in results if me > 0)
+            lossless = [res["ratio"] for me, res in results if me == 0]
+            line = None
+            if points:
+                me, kg, ratio = zip(*points)
+                axes[0][column].plot(kg, ratio, marker=markers[codec], label=PEER_LABELS[codec])
+                line, = axes[1][column].plot(me, ratio, marker=markers[codec], label=PEER_LABELS[codec])
+            for value in lossless:
+                axes[1][column].axhline(value, linestyle=":", color=line.get_color() if line else None,
+                                        label=f"{PEER_LABELS[codec]} (lossless)")
         paper = PAPER.get(folder, {})
         paper_me = sorted(m for m in paper if any(r["me_percent"] == m for r in rows))
         if paper_me:
@@ -671,7 +725,8 @@ def plot(report, path):
         axes[0][column].set(title=f"{label}: ratio vs KG error", xlabel="KG error (%)", ylabel="ratio",
                             yscale="log")
         axes[1][column].set(title=f"{label}: ratio vs ME" + ("" if paper_me else " (no paper figures)"),
-                            xlabel="ME (% of root cube)", ylabel="ratio", yscale="log")
+                            xlabel="ME (% of root cube)", ylabel="ratio", yscale="log",
+                            xscale="log" if log_me else "linear")
         for axis in (axes[0][column], axes[1][column]):
             axis.grid(True, which="both", alpha=0.3)
             axis.legend(fontsize=7)
@@ -700,6 +755,8 @@ def parse_arguments():
     parser.add_argument("--me", help="comma-separated ME values in percent, kept where a sequence lists them "
                         "(or all given values for a sequence with --any-me)")
     parser.add_argument("--any-me", action="store_true", help="run the --me values on every sequence")
+    parser.add_argument("--sweep", action="store_true", help="the bound sweep on every selected sequence: ME "
+                        + ", ".join(me_label(m) for m in SWEEP_ME_PERCENT))
     parser.add_argument("--aoctree", default=os.path.join(PROJECT_ROOT, "build", "bin", "aoctree"),
                         help="the aoctree executable (default: build/bin/aoctree)")
     parser.add_argument("--codec-args", default="", help="extra arguments for `aoctree encode`, e.g. '--mode paper'")
@@ -733,7 +790,10 @@ def select_rows(arguments):
         for dataset in DATASETS:
             if wanted is not None and dataset[0] not in wanted:
                 continue
-            values = dataset[3] if mes is None else (mes if arguments.any_me else [m for m in dataset[3] if m in mes])
+            if arguments.sweep:
+                values = SWEEP_ME_PERCENT
+            else:
+                values = dataset[3] if mes is None else (mes if arguments.any_me else [m for m in dataset[3] if m in mes])
             if values:
                 chosen.append((dataset, values))
     return chosen
@@ -775,7 +835,8 @@ def main():
             row = {"folder": folder, "label": label, "frames": positions.shape[0], "vertices": positions.shape[1],
                    "me_percent": me_percent, "me": me_percent / 100.0, "results": [],
                    "paper": PAPER.get(folder, {}).get(me_percent)}
-            print(f"== {label} ({row['frames']} frames) ME {me_percent:g}%", flush=True)
+            print(f"== {label} ({row['frames']} frames) ME {me_label(me_percent)}", flush=True)
+            row_peers = [p for p in requested if (p in LOSSLESS_PEERS if me_percent == 0 else p not in LOSSLESS_ONLY_PEERS)]
             if codec:
                 try:
                     result = run_aoctree(codec, row, positions, arguments.scratch)
@@ -788,7 +849,8 @@ def main():
                     return {"codec": peer, "error": "missing: " + availability[peer]["reason"]}
                 if peer in LOSSLESS_PEERS and (folder, peer) in lossless_results:
                     result = dict(lossless_results[(folder, peer)], reused_from_first_me_of_sequence=True)
-                    result["held"] = result["max_error_over_cube"] <= row["me"] * (1 + GUARANTEE_TOLERANCE)
+                    result["held"] = (result["bit_exact"] if row["me"] == 0 else
+                                      result["max_error_over_cube"] <= row["me"] * (1 + GUARANTEE_TOLERANCE))
                     return result
                 return run_peer({"peer": peer, "folder": folder, "frames": row["frames"], "me": row["me"],
                                  "repeat": arguments.repeat, "tuning_steps": arguments.tuning_steps},
@@ -797,7 +859,7 @@ def main():
             # A full run times each peer alone; --quick runs them side by side, one per core, to
             # stay within a minute (its peer timings are then indicative only, as the table says).
             with concurrent.futures.ThreadPoolExecutor(max_workers=peer_workers) as pool:
-                for peer, result in zip(requested, pool.map(peer_result, requested)):
+                for peer, result in zip(row_peers, pool.map(peer_result, row_peers)):
                     if peer in LOSSLESS_PEERS and "error" not in result:
                         lossless_results.setdefault((folder, peer), result)
                     row["results"].append(result)
@@ -815,7 +877,7 @@ def main():
     print()
     print(table)
     print(f"written: {arguments.output}/latest.md, latest.json, rd.png")
-    broken = [f"{r['label']} {r['me_percent']:g}% {res['codec']}" for r in report["rows"] for res in r["results"]
+    broken = [f"{r['label']} {me_label(r['me_percent'])} {res['codec']}" for r in report["rows"] for res in r["results"]
               if res["codec"] == "aoctree" and ("error" in res or not res["held"])]
     if broken:
         print("aoctree failed or broke the guarantee on: " + "; ".join(broken))

@@ -23,6 +23,7 @@ peers=(
   "zfpy zfpy==1.0.1"
   "zstandard zstandard"
   "DracoPy DracoPy"
+  "fpzip fpzip"
 )
 for peer in "${peers[@]}"; do
   read -r module requirement <<<"$peer"

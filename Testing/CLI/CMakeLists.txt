@@ -96,6 +96,17 @@ aoctree_cli_test(make_existing SETUP CliExisting
 aoctree_cli_test(make_garbage_vtp SETUP CliGarbageVtp
   COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_CURRENT_SOURCE_DIR}/cli_check.py" "${cli_work}/garbage.vtp")
 
+# Lossless: --lossless (ME 0) gives back the sample's floats exactly; the paper mode refuses ME 0.
+aoctree_cli_test(encode_lossless SETUP CliEncodedLossless REQUIRES CliSample
+  COMMAND ${cli_tool} encode "${cli_sample}" "${cli_work}/sample_lossless.aoc" --lossless --force)
+aoctree_cli_test(decode_lossless SETUP CliDecodedLossless REQUIRES CliEncodedLossless
+  COMMAND ${cli_tool} decode "${cli_work}/sample_lossless.aoc" "${cli_work}/decoded_lossless.npz"
+    --force)
+aoctree_cli_test(lossless_exact REQUIRES CliSample CliDecodedLossless
+  COMMAND ${cli_check} same-positions "${cli_sample}" "${cli_work}/decoded_lossless.npz")
+aoctree_cli_failure(lossless_paper "needs the predictive mode" REQUIRES CliSample
+  ARGS --absent "${cli_work}/lossless_paper.aoc"
+    -- encode "${cli_sample}" "${cli_work}/lossless_paper.aoc" --max-error 0 --mode paper)
 aoctree_cli_failure(missing_input "no such file"
   ARGS --absent "${cli_work}/missing.aoc" -- encode "${cli_work}/missing.npz" "${cli_work}/missing.aoc")
 aoctree_cli_failure(missing_aoc "no such file"

@@ -131,11 +131,14 @@ struct DecodedFile
   std::vector<std::optional<std::vector<float>>> Frames;
   std::vector<aoc::Topology> Topologies;
   std::size_t RefusedPackets = 0;
+  /// The codec parameters the file's header declares.
+  aoc::CodecParameters Parameters;
 };
 
 inline DecodedFile DecodeAll(aoc::FileReader& reader)
 {
   DecodedFile decoded;
+  decoded.Parameters = reader.Parameters();
   aoc::FrameDecoder decoder(reader.Parameters());
   bool usable = false;
   for (std::size_t f = 0; f < reader.NumberOfFrames(); ++f)
@@ -161,6 +164,17 @@ inline DecodedFile DecodeAll(aoc::FileReader& reader)
     }
   }
   return decoded;
+}
+
+/// Writes `encoded` to `path` and decodes the file back as a reader does.
+inline DecodedFile WriteAndDecode(const std::string& path,
+  const aoc::CodecParameters& parameters,
+  const EncodedSequence& encoded)
+{
+  WriteSequence(path, parameters, encoded);
+  aoc::FileReader reader;
+  reader.Open(path);
+  return DecodeAll(reader);
 }
 
 } // namespace aoctest

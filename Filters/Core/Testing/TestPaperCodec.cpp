@@ -245,7 +245,7 @@ void TestErrors(aoc::CodingMode mode)
   bad.QuantizationBits = 40;
   AOC_CHECK_THROWS(aoc::FrameEncoder{ bad }, "QuantizationBits");
   bad = aoc::CodecParameters();
-  bad.MaximumError = 0.0;
+  bad.MaximumError = 5e-7; // below 1e-6 and not 0 (lossless)
   AOC_CHECK_THROWS(aoc::FrameEncoder{ bad }, "MaximumError");
 }
 

@@ -99,11 +99,8 @@ void CheckLossless(const std::vector<std::vector<float>>& frames,
     aoctest::EncodeSequence(parameters, frames, { topology });
   aoctest::ScratchFolder scratch("precision");
   const std::string path = scratch / "lossless.aoc";
-  aoctest::WriteSequence(path, parameters, encoded);
-  aoc::FileReader reader;
-  reader.Open(path);
-  AOC_CHECK_MSG(reader.Parameters().MaximumError == 0.0, label + ": ME 0 read back");
-  const aoctest::DecodedFile decoded = aoctest::DecodeAll(reader);
+  const aoctest::DecodedFile decoded = aoctest::WriteAndDecode(path, parameters, encoded);
+  AOC_CHECK_MSG(decoded.Parameters.MaximumError == 0.0, label + ": ME 0 read back");
   AOC_CHECK_MSG(decoded.RefusedPackets == 0, label);
   std::size_t raw = 0, coded = 0;
   for (std::size_t f = 0; f < frames.size(); ++f)

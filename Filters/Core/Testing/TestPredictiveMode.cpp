@@ -38,10 +38,7 @@ std::uintmax_t CheckRoundTrip(const aoc::CodecParameters& parameters,
     aoctest::EncodeSequence(parameters, frames, { topology });
   aoctest::ScratchFolder scratch("predictive");
   const std::string path = scratch / "sequence.aoc";
-  aoctest::WriteSequence(path, parameters, encoded);
-  aoc::FileReader reader;
-  reader.Open(path);
-  const aoctest::DecodedFile decoded = aoctest::DecodeAll(reader);
+  const aoctest::DecodedFile decoded = aoctest::WriteAndDecode(path, parameters, encoded);
   AOC_CHECK_MSG(decoded.RefusedPackets == 0, label);
 
   double worstRatio = 0.0;

@@ -168,6 +168,11 @@ int main(int argc, char* argv[])
         WriteSeeds(folder, sequence);
       }
     }
+    // Lossless (ME 0) exists in the predictive mode only.
+    Sequence lossless = Sphere("sphere-lossless", Parameters(0.0, 16, 2), 4);
+    lossless.Parameters.Mode = aoc::CodingMode::Predictive;
+    lossless.Name += "-mode1";
+    WriteSeeds(folder, lossless);
   }
   catch (const aoc::CodecError& error)
   {
