@@ -699,19 +699,18 @@ def plot(report, path):
         # Over decades of ME (the sweep) the ME axis is logarithmic; lossless rows (ME 0) cannot sit
         # on it and are drawn as dotted horizontal lines instead.
         log_me = min((r["me_percent"] for r in rows if r["me_percent"] > 0), default=1) < 0.1
-        for codec in ["aoctree"] + PEERS:
+        for index, codec in enumerate(["aoctree"] + PEERS):
+            color = f"C{index}"
             results = [(r["me_percent"], res) for r in rows for res in r["results"]
                        if res["codec"] == codec and "error" not in res]
             points = sorted((me, res["kg"], res["ratio"]) for me, res in results if me > 0)
             lossless = [res["ratio"] for me, res in results if me == 0]
-            line = None
             if points:
                 me, kg, ratio = zip(*points)
-                axes[0][column].plot(kg, ratio, marker=markers[codec], label=PEER_LABELS[codec])
-                line, = axes[1][column].plot(me, ratio, marker=markers[codec], label=PEER_LABELS[codec])
+                axes[0][column].plot(kg, ratio, marker=markers[codec], color=color, label=PEER_LABELS[codec])
+                axes[1][column].plot(me, ratio, marker=markers[codec], color=color, label=PEER_LABELS[codec])
             for value in lossless:
-                axes[1][column].axhline(value, linestyle=":", color=line.get_color() if line else None,
-                                        label=f"{PEER_LABELS[codec]} (lossless)")
+                axes[1][column].axhline(value, linestyle=":", color=color, label=f"{PEER_LABELS[codec]} (lossless)")
         paper = PAPER.get(folder, {})
         paper_me = sorted(m for m in paper if any(r["me_percent"] == m for r in rows))
         if paper_me:
