@@ -47,6 +47,15 @@ void SetClamped(vtkObject* self,
 
 void SetMaximumError(vtkObject* self, double value, double& member)
 {
+  if (value == aoc::CodecParameters::Lossless)
+  {
+    if (member != value)
+    {
+      member = value;
+      self->Modified();
+    }
+    return;
+  }
   SetClamped(self,
     "MaximumError",
     value,

@@ -43,8 +43,9 @@ public:
   /**
    * ME: the largest allowed distance of a reconstructed vertex from its input position, as a
    * fraction of the edge of the root cube (the bounding cube of the previous reconstruction).
-   * Default 0.01 (1%), range [1e-6, 1]. Like every property here, a value outside the range is
-   * clamped with a warning naming the value used, and NaN is refused with an error.
+   * Default 0.01 (1%), range [1e-6, 1], or 0 for lossless (predictive mode only: every coordinate
+   * decodes bit for bit). Like every property here, a value outside the range is clamped with a
+   * warning naming the value used, and NaN is refused with an error.
    */
   virtual void SetMaximumError(double value);
   vtkGetMacro(MaximumError, double);

@@ -47,9 +47,9 @@ public:
   ///@{
   /**
    * ME used when the input is not encoded yet: largest vertex error as a fraction of the root
-   * cube edge. Default 0.01, range [1e-6, 1]. Like every property here, a value outside the
-   * range is clamped with a warning naming the value used, and NaN is refused with an error. See
-   * vtkAffineOctreeEncoder.
+   * cube edge. Default 0.01, range [1e-6, 1], or 0 for lossless (predictive mode). Like every
+   * property here, a value outside the range is clamped with a warning naming the value used, and
+   * NaN is refused with an error. See vtkAffineOctreeEncoder.
    */
   virtual void SetMaximumError(double value);
   vtkGetMacro(MaximumError, double);

@@ -14,6 +14,7 @@ add_library(AffineOctreeCore STATIC
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp
+  DeviationPredictor.cpp
   FileInfo.cpp
   FrameDecoder.cpp
   FrameEncoder.cpp
@@ -23,6 +24,7 @@ add_library(AffineOctreeCore STATIC
   PositionCoder.cpp
   PredictiveModeCoder.cpp
   RecordChain.cpp
+  ResidualCoder.cpp
   SequenceFile.cpp
   StillFrame.cpp
   TopologyCoder.cpp)

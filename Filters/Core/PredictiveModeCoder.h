@@ -22,8 +22,10 @@
 #ifndef AffineOctreePredictiveModeCoder_h
 #define AffineOctreePredictiveModeCoder_h
 
+#include "DeviationPredictor.h"
 #include "ModeCoder.h"
 #include "RangeCoder.h"
+#include "ResidualCoder.h"
 
 #include <array>
 #include <cstdint>
@@ -84,7 +86,9 @@ public:
     /// corrected in this frame (0, 1, 2+).
     BitModel Corrected[2][3];
     BitModel Escape;
-    SignedIntegerModel Residual[3];
+    /// The deviation predictor of a corrected group; context: the one its cluster used last.
+    BitModel Predictor[NumberOfDeviationPredictors][NumberOfDeviationPredictors - 1];
+    ResidualModels Residual[3];
   };
 
   /// What an intra frame derives from its topology and reconstruction, and the predicted frames of
@@ -112,6 +116,15 @@ public:
     std::vector<Motion> ClusterMotion;
     std::vector<MotionUpdate> LastUpdate;
     std::vector<std::uint8_t> CorrectedLastFrame;
+    /// Per vertex and axis, the previous frame's correction code (0 where none was coded) and
+    /// deviation (reconstruction minus the motion's prediction): the evidence and the temporal
+    /// predictors of this frame's corrections.
+    std::vector<std::int64_t> LastCodes;
+    std::vector<double> LastDeviation;
+    /// Per vertex, its place in the order the predicted frames visit their block's vertices.
+    std::vector<std::uint32_t> CodingRank;
+    /// Per group, the deviation predictor of its last corrected frame.
+    std::vector<DeviationPredictor> GroupPredictorLastFrame;
     /// The frame this state belongs to: a predicted packet must be decoded against it.
     std::vector<float> LastReconstruction;
     /// Root cube edge and cluster centroids of LastReconstruction (its positions summed group by

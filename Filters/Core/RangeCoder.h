@@ -28,15 +28,10 @@ constexpr std::size_t MaximumOverrun = 4;
 /// that ends within MaximumOverrun bytes of the end has read at most `size` such bytes, so its
 /// symbols narrowed the range by at most 2^(8 size + 8) in all. A modelled bit narrows it by at
 /// least 4065/4096 + 31/2^24 (probabilities saturate at 4065/4096, and the bound's rounding adds
-/// less than 31 to a range of at least 2^24): 0.010958 bit, 730.08 symbols a byte. A direct bit
-/// halves it.
+/// less than 31 to a range of at least 2^24): 0.010958 bit, 730.08 symbols a byte.
 constexpr std::uint64_t MaximumSymbols(std::uint64_t size)
 {
   return 731 * (size + 1);
-}
-constexpr std::uint64_t MaximumDirectBits(std::uint64_t size)
-{
-  return 8 * (size + 1);
 }
 
 class RangeEncoder

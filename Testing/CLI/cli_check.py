@@ -563,7 +563,8 @@ def killed(aoctree, work, signal_name, kind):
     shutil.rmtree(folder, ignore_errors=True)
     os.makedirs(folder)
     big = os.path.join(work, "killable.aoc")
-    if not os.path.exists(big):
+    # Made again whenever the tool is newer than it, so that a format change cannot leave a stale one.
+    if not os.path.exists(big) or os.path.getmtime(big) < os.path.getmtime(aoctree):
         source = os.path.join(work, "killable.npz")
         subprocess.run([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                                      "Scripts", "make_sample.py"), "--output", source,

@@ -89,6 +89,10 @@ def roundtrip(work):
     check_roundtrip("paper", positions, faces, 0.005, mode="paper")
     check_roundtrip("keyframes every 7, one thread", positions, faces, 0.01, keyframe_interval=7, threads=1)
     check_roundtrip("point cloud", positions, None, 0.01)
+    lossless = affineoctree.decompress(affineoctree.compress(positions, faces, max_error=0.0))
+    if lossless["positions"].tobytes() != positions.tobytes():
+        fail("lossless (max_error 0): the positions do not come back bit for bit")
+    print("lossless: bit for bit")
     check_roundtrip("times", positions, faces, 0.01, times=0.25 * np.arange(len(positions)) + 3.0)
     path = os.path.join(work, "roundtrip.aoc")
     affineoctree.save(path, positions, faces, max_error=0.02)
@@ -217,8 +221,10 @@ def errors(aoctree, work):
     expect_error("faces [T, 2]", ValueError, None, lambda: affineoctree.compress(positions, faces[:, :2]))
     expect_error("unknown mode", ValueError, "mode: 'fast' is not a coding mode (paper or predictive)",
                  lambda: affineoctree.compress(positions, faces, mode="fast"))
-    expect_error("max_error 0", affineoctree.CodecError, None,
-                 lambda: affineoctree.compress(positions, faces, max_error=0.0))
+    expect_error("max_error between 0 (lossless) and 1e-6", affineoctree.CodecError, None,
+                 lambda: affineoctree.compress(positions, faces, max_error=5e-7))
+    expect_error("lossless paper mode", affineoctree.CodecError, None,
+                 lambda: affineoctree.compress(positions, faces, max_error=0.0, mode="paper"))
     expect_error("times of the wrong length", ValueError, f"'times' has 3 values for {len(positions)} frames",
                  lambda: affineoctree.compress(positions, faces, times=[0, 1, 2]))
     expect_error("NaN time", affineoctree.CodecError, None,

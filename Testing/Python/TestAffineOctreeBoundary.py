@@ -30,7 +30,7 @@ def check(condition, message):
 # (setter, value given, value used, the warning's text), "" where nothing is to be said.
 CLAMPS = [
     ("MaximumError", 0.05, 0.05, ""),
-    ("MaximumError", 0.0, 1e-6, "MaximumError 0 is outside [1e-06, 1]; using 1e-06"),
+    ("MaximumError", 0.0, 0.0, ""),  # 0 is the lossless mode
     ("MaximumError", 1e-9, 1e-6, "MaximumError 1e-09 is outside [1e-06, 1]; using 1e-06"),
     ("MaximumError", 10.0, 1.0, "MaximumError 10 is outside [1e-06, 1]; using 1"),
     ("MaximumError", math.inf, 1.0, "MaximumError inf is outside [1e-06, 1]; using 1"),

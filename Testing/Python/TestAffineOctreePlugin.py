@@ -144,9 +144,9 @@ def nan_maximum_error():
     check(any(text.endswith("MaximumError cannot be NaN; it stays 0.01") for text in messages.errors),
           "MaximumError NaN is refused with an error (got %r)" % messages.errors)
     check(output_at(encoder, times[1]).GetNumberOfPoints() == 140, "the encoder still encodes after NaN")
-    encoder.MaximumError = 0.0
+    encoder.MaximumError = 1e-9
     encoder.QuantizationBits = 33
-    check(any(text.endswith("MaximumError 0 is outside [1e-06, 1]; using 1e-06") for text in messages.warnings) and
+    check(any(text.endswith("MaximumError 1e-09 is outside [1e-06, 1]; using 1e-06") for text in messages.warnings) and
           any(text.endswith("QuantizationBits 33 is outside [4, 24]; using 24") for text in messages.warnings),
           "clamped values are warned about (got %r)" % messages.warnings)
     simple.Delete(encoder)

@@ -30,15 +30,17 @@ namespace
 {
 const char* const Usage =
   "usage:\n"
-  "  aoctree encode INPUT OUTPUT.aoc [--max-error ME] [--bits K] [--keyframe-interval N]\n"
-  "                 [--frames N] [--mode predictive|paper] [--threads N] [--force]\n"
-  "                 [--stats-json FILE] [--repeat R] [--quiet]\n"
+  "  aoctree encode INPUT OUTPUT.aoc [--max-error ME | --lossless] [--bits K]\n"
+  "                 [--keyframe-interval N] [--frames N] [--mode predictive|paper]\n"
+  "                 [--threads N] [--force] [--stats-json FILE] [--repeat R] [--quiet]\n"
+  "      --max-error ME: fraction of the root cube, 1e-6 to 1; 0 (or --lossless) keeps every\n"
+  "             float bit for bit (predictive mode)\n"
   "      INPUT: .npz (positions [F,V,3], faces [T,3]), .pvd, a series pattern (mesh_%04d.vtp),\n"
-  "             a folder or a quoted glob of numbered .vtp/.vtk/.obj/.ply files\n"
+  "             a folder or a quoted glob of numbered .vtp/.vtk/.obj/.ply files; .npz arrays of\n"
+  "             any dtype and byte order, C or Fortran order, stored or compressed, ZIP64\n"
   "      --mode predictive (default): position-space quantization tied to ME, predicted\n"
   "             per-cluster affine motion, lossy intra frames (within ME of their own cube);\n"
   "             paper: Wang & DeSouza as published (--bits applies), lossless intra frames\n"
-  "             any dtype and byte order, C or Fortran order, stored or compressed, ZIP64\n"
   "  aoctree decode INPUT.aoc OUTPUT.(pvd|npz) [--threads N] [--force] [--stats-json FILE]\n"
   "                 [--repeat R] [--compress] [--quiet]\n"
   "      .pvd: a folder of .vtp files beside it (raw appended binary), written in parallel\n"
@@ -131,6 +133,11 @@ Options ParseOptions(int argc, char** argv, const std::vector<std::string>& allo
                              : (argument == "--quiet" ? options.Quiet : options.Compress)) = true;
       continue;
     }
+    if (argument == "--lossless")
+    {
+      options.Parameters.MaximumError = aoc::CodecParameters::Lossless;
+      continue;
+    }
     if (i + 1 >= argc)
     {
       throw UsageError(argument + " needs a value");
@@ -139,13 +146,14 @@ Options ParseOptions(int argc, char** argv, const std::vector<std::string>& allo
     if (argument == "--max-error")
     {
       const double me = ParseNumber(argument, value);
-      if (me < aoc::CodecParameters::MinimumMaximumError ||
-        me > aoc::CodecParameters::MaximumMaximumError)
+      if (me != aoc::CodecParameters::Lossless &&
+        (me < aoc::CodecParameters::MinimumMaximumError ||
+          me > aoc::CodecParameters::MaximumMaximumError))
       {
         throw UsageError(argument + ": " + value + " is out of range [" +
           std::to_string(aoc::CodecParameters::MinimumMaximumError) + ", " +
           std::to_string(aoc::CodecParameters::MaximumMaximumError) +
-          "] (a fraction of the root cube: 0.01 is 1%)");
+          "] (a fraction of the root cube: 0.01 is 1%), or 0 for lossless");
       }
       options.Parameters.MaximumError = me;
     }
@@ -286,6 +294,7 @@ int Encode(int argc, char** argv)
   const Options options = ParseOptions(argc,
     argv,
     { "--max-error",
+      "--lossless",
       "--bits",
       "--keyframe-interval",
       "--frames",
