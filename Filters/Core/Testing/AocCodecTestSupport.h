@@ -19,6 +19,18 @@
 namespace aoctest
 {
 
+/// Parameters of `mode` at `maximumError`, the other settings at their defaults.
+inline aoc::CodecParameters CodecSettings(aoc::CodingMode mode,
+  double maximumError,
+  int keyframeInterval = 0)
+{
+  aoc::CodecParameters parameters;
+  parameters.Mode = mode;
+  parameters.MaximumError = maximumError;
+  parameters.KeyframeInterval = keyframeInterval;
+  return parameters;
+}
+
 struct EncodedSequence
 {
   std::vector<std::vector<std::uint8_t>> Packets;

@@ -18,15 +18,6 @@
 namespace
 {
 
-aoc::CodecParameters Parameters(aoc::CodingMode mode, double maximumError, int keyframeInterval)
-{
-  aoc::CodecParameters parameters;
-  parameters.Mode = mode;
-  parameters.MaximumError = maximumError;
-  parameters.KeyframeInterval = keyframeInterval;
-  return parameters;
-}
-
 std::vector<std::vector<float>> SphereFrames(const aoctest::SphereMesh& sphere, int count)
 {
   std::vector<std::vector<float>> frames;
@@ -50,8 +41,11 @@ void TestTightBounds()
         const std::string label = std::string(aoc::CodingModeName(mode)) + " ME " +
           std::to_string(maximumError) + " keyframes " + std::to_string(keyframeInterval);
         double worst = 0.0;
-        const std::string broken = aoctest::VerifyRoundTrip(
-          Parameters(mode, maximumError, keyframeInterval), frames, { sphere.Mesh }, &worst);
+        const std::string broken =
+          aoctest::VerifyRoundTrip(aoctest::CodecSettings(mode, maximumError, keyframeInterval),
+            frames,
+            { sphere.Mesh },
+            &worst);
         AOC_CHECK_MSG(broken.empty(), label + ": " + broken);
         AOC_CHECK_MSG(worst <= 1.0, label + ": worst error / bound " + std::to_string(worst));
       }
@@ -93,8 +87,8 @@ void CheckLossless(const std::vector<std::vector<float>>& frames,
   const std::string& label,
   bool compressible = true)
 {
-  const aoc::CodecParameters parameters =
-    Parameters(aoc::CodingMode::Predictive, aoc::CodecParameters::Lossless, keyframeInterval);
+  const aoc::CodecParameters parameters = aoctest::CodecSettings(
+    aoc::CodingMode::Predictive, aoc::CodecParameters::Lossless, keyframeInterval);
   const aoctest::EncodedSequence encoded =
     aoctest::EncodeSequence(parameters, frames, { topology });
   aoctest::ScratchFolder scratch("precision");
@@ -144,13 +138,13 @@ void TestLossless()
 
 void TestPaperRefusesLossless()
 {
-  AOC_CHECK_THROWS(Parameters(aoc::CodingMode::Paper, 0.0, 0).Validate(),
+  AOC_CHECK_THROWS(aoctest::CodecSettings(aoc::CodingMode::Paper, 0.0, 0).Validate(),
     "MaximumError 0 (lossless) needs the predictive mode");
-  AOC_CHECK_THROWS(Parameters(aoc::CodingMode::Predictive, 5e-7, 0).Validate(),
+  AOC_CHECK_THROWS(aoctest::CodecSettings(aoc::CodingMode::Predictive, 5e-7, 0).Validate(),
     "is outside [0.000001, 1.000000] (or 0 for lossless)");
   // The encoder refuses it too, before coding anything.
-  AOC_CHECK_THROWS(
-    aoc::FrameEncoder(Parameters(aoc::CodingMode::Paper, 0.0, 0)), "needs the predictive mode");
+  AOC_CHECK_THROWS(aoc::FrameEncoder(aoctest::CodecSettings(aoc::CodingMode::Paper, 0.0, 0)),
+    "needs the predictive mode");
 }
 
 void TestOrderedFloats()

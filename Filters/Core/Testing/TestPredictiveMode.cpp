@@ -17,15 +17,6 @@
 namespace
 {
 
-aoc::CodecParameters PredictiveParameters(double maximumError, int keyframeInterval = 0)
-{
-  aoc::CodecParameters parameters;
-  parameters.Mode = aoc::CodingMode::Predictive;
-  parameters.MaximumError = maximumError;
-  parameters.KeyframeInterval = keyframeInterval;
-  return parameters;
-}
-
 /// Encodes, writes, reads back and decodes `frames`; checks that the decoder rebuilds the
 /// encoder's reconstruction bit for bit and that every vertex is within the bound (against the
 /// decoded previous frame's root cube, an intra frame against its own). Returns the file size.
@@ -78,8 +69,12 @@ void TestSyntheticSequence()
       const std::string label = "sphere ME " + std::to_string(maximumError) + " keyframes every " +
         std::to_string(keyframeInterval);
       const std::uintmax_t predictive = CheckRoundTrip(
-        PredictiveParameters(maximumError, keyframeInterval), frames, sphere.Mesh, label);
-      aoc::CodecParameters paper = PredictiveParameters(maximumError, keyframeInterval);
+        aoctest::CodecSettings(aoc::CodingMode::Predictive, maximumError, keyframeInterval),
+        frames,
+        sphere.Mesh,
+        label);
+      aoc::CodecParameters paper =
+        aoctest::CodecSettings(aoc::CodingMode::Predictive, maximumError, keyframeInterval);
       paper.Mode = aoc::CodingMode::Paper;
       const std::uintmax_t paperBytes =
         CheckRoundTrip(paper, frames, sphere.Mesh, label + " (paper)");
@@ -95,7 +90,8 @@ void TestDegenerateInputs()
   aoc::Topology cloud;
   cloud.NumberOfPoints = 50;
   std::vector<std::vector<float>> still(5, std::vector<float>(150, 3.25f));
-  CheckRoundTrip(PredictiveParameters(0.01), still, cloud, "coincident points");
+  CheckRoundTrip(
+    aoctest::CodecSettings(aoc::CodingMode::Predictive, 0.01), still, cloud, "coincident points");
 
   std::vector<std::vector<float>> drifting;
   for (int f = 0; f < 8; ++f)
@@ -108,13 +104,16 @@ void TestDegenerateInputs()
     }
     drifting.push_back(positions);
   }
-  CheckRoundTrip(PredictiveParameters(1e-6), drifting, cloud, "point cloud far from the origin");
+  CheckRoundTrip(aoctest::CodecSettings(aoc::CodingMode::Predictive, 1e-6),
+    drifting,
+    cloud,
+    "point cloud far from the origin");
 }
 
 void TestRefusesWrongReferenceAndTruncation()
 {
   const aoctest::SphereMesh sphere(12, 16);
-  const aoc::CodecParameters parameters = PredictiveParameters(0.01);
+  const aoc::CodecParameters parameters = aoctest::CodecSettings(aoc::CodingMode::Predictive, 0.01);
   const std::unique_ptr<aoc::ModeCoder> encoder = aoc::ModeCoder::Create(parameters);
   std::vector<float> reconstruction;
   aoc::FrameStatistics statistics;
@@ -152,7 +151,8 @@ void TestThreadCountDoesNotChangeBytes()
   {
     const std::string label = "sphere of " + std::to_string(sphere.Mesh.NumberOfPoints) +
       " points, ME " + std::to_string(maximumError);
-    aoc::CodecParameters single = PredictiveParameters(maximumError, 10);
+    aoc::CodecParameters single =
+      aoctest::CodecSettings(aoc::CodingMode::Predictive, maximumError, 10);
     single.Threads = 1;
     const aoctest::EncodedSequence reference =
       aoctest::EncodeSequence(single, frames, { sphere.Mesh });
@@ -215,7 +215,8 @@ void TestChickenAtOnePercent()
   {
     archive.Read(frame.data(), frame.size() * sizeof(float));
   }
-  CheckRoundTrip(PredictiveParameters(0.01), frames, topology, "Chicken ME 1%");
+  CheckRoundTrip(
+    aoctest::CodecSettings(aoc::CodingMode::Predictive, 0.01), frames, topology, "Chicken ME 1%");
 }
 
 } // namespace

@@ -23,15 +23,6 @@ namespace
 /// descriptor and checksum).
 constexpr std::size_t StillFramePacketBytes = 1;
 
-aoc::CodecParameters Parameters(aoc::CodingMode mode, double maximumError, int keyframeInterval)
-{
-  aoc::CodecParameters parameters;
-  parameters.Mode = mode;
-  parameters.MaximumError = maximumError;
-  parameters.KeyframeInterval = keyframeInterval;
-  return parameters;
-}
-
 std::string Describe(const aoc::CodecParameters& parameters)
 {
   return std::string(aoc::CodingModeName(parameters.Mode)) + " mode, ME " +
@@ -54,8 +45,8 @@ void TestRepeatedFramesOfAStruckSheet()
     {
       for (int keyframeInterval : { 0, 9 })
       {
-        const aoc::CodecParameters parameters =
-          Parameters(static_cast<aoc::CodingMode>(mode), maximumError, keyframeInterval);
+        const aoc::CodecParameters parameters = aoctest::CodecSettings(
+          static_cast<aoc::CodingMode>(mode), maximumError, keyframeInterval);
         const std::string label = "struck sheet, " + Describe(parameters);
         const std::string broken = aoctest::VerifyRoundTrip(parameters, frames, { sheet.Mesh });
         AOC_CHECK_MSG(broken.empty(), label + ": " + broken);
@@ -116,7 +107,7 @@ void TestRepeatHeldToAShrunkRootCubeIsCoded()
   for (int mode = 0; mode < aoc::NumberOfCodingModes; ++mode)
   {
     const aoc::CodecParameters parameters =
-      Parameters(static_cast<aoc::CodingMode>(mode), maximumError, 0);
+      aoctest::CodecSettings(static_cast<aoc::CodingMode>(mode), maximumError, 0);
     const std::string label = "shrinking sphere, " + Describe(parameters);
     const aoctest::EncodedSequence encoded =
       aoctest::EncodeSequence(parameters, frames, { sphere.Mesh });
@@ -171,7 +162,8 @@ void TestStoppedPartKeepsItsPositions()
     frames.push_back(positions);
   }
 
-  const aoc::CodecParameters parameters = Parameters(aoc::CodingMode::Predictive, 0.01, 0);
+  const aoc::CodecParameters parameters =
+    aoctest::CodecSettings(aoc::CodingMode::Predictive, 0.01, 0);
   const std::string broken = aoctest::VerifyRoundTrip(parameters, frames, { mesh });
   AOC_CHECK_MSG(broken.empty(), "stopping sheet: " + broken);
   const aoctest::EncodedSequence encoded = aoctest::EncodeSequence(parameters, frames, { mesh });
