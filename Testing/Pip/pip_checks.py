@@ -271,13 +271,8 @@ def shared(aoctree, name, me, work):
     arrays = np.load(original)
     positions, faces = arrays["positions"], arrays["faces"]
     data = check_roundtrip(name, positions, faces, me)
-    # The CLI reads the same two arrays from a file of their own: its .npz reader does not take
-    # every layout numpy writes (skfem_plate_impact's faces are Fortran-ordered).
-    arrays_only = os.path.join(work, name + "_arrays.npz")
-    np.savez(arrays_only, positions=np.ascontiguousarray(positions), faces=np.ascontiguousarray(faces))
     compressed = os.path.join(work, name + ".aoc")
-    run = run_cli(aoctree, "encode", arrays_only, compressed, "--force", "--max-error", str(me))
-    os.remove(arrays_only)
+    run = run_cli(aoctree, "encode", original, compressed, "--force", "--max-error", str(me))
     if run.returncode != 0:
         fail(f"aoctree encode failed: {run.stderr.strip()}")
     with open(compressed, "rb") as file:
