@@ -71,7 +71,7 @@ PEER_LABELS = {"aoctree": "aoctree", "sz3": "SZ3", "zfp": "ZFP", "zstd19": "zstd
                "qdelta_zstd19": "quant+delta+zstd-19", "draco": "Draco/frame", "fpzip": "fpzip lossless"}
 PEER_MODULES = {"sz3": "pysz", "zfp": "zfpy", "zstd19": "zstandard", "qdelta_zstd19": "zstandard",
                 "draco": "DracoPy", "fpzip": "fpzip"}
-GUARANTEE_TOLERANCE = 1e-5  # relative slack on the bound, the same as /work/shared/checks/evaluate.py
+GUARANTEE_TOLERANCE = 1e-5  # relative slack on the bound, the same as ../shared/checks/evaluate.py
 ZSTD_LEVEL = 19
 DRACO_COMPRESSION_LEVEL = 7
 

@@ -261,8 +261,7 @@ def gil():
 
 def shared(aoctree, name, me, work):
     here = os.path.dirname(os.path.abspath(__file__))
-    roots = [os.environ.get("AOC_SHARED_DATA"), os.path.join(here, "..", "..", "..", "shared", "data"),
-             "/work/shared/data"]
+    roots = [os.environ.get("AOC_SHARED_DATA"), os.path.join(here, "..", "..", "..", "shared", "data")]
     originals = [os.path.join(r, name, name + ".npz") for r in roots if r]
     original = next((path for path in originals if os.path.exists(path)), None)
     if original is None:
