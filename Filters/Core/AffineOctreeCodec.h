@@ -3,6 +3,8 @@
 #ifndef AffineOctreeCodec_h
 #define AffineOctreeCodec_h
 
+#include "DataArrays.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -58,6 +60,9 @@ struct CodecParameters
   /// Threads a predictive-mode coder may use within one frame: 0 (or less) = one per hardware
   /// thread, 1 = the calling thread only. The coded bytes are the same whatever the count.
   int Threads = 0;
+  /// How the encoder codes the point, cell and field arrays it is given (encoder only: the
+  /// stream stores the bound each array was coded under).
+  FieldSettings Fields;
 
   /// MaximumError = Lossless (predictive mode only): every coordinate decodes bit for bit.
   static constexpr double Lossless = 0.0;
@@ -86,15 +91,37 @@ struct CellArray
   bool operator!=(const CellArray& other) const { return !(*this == other); }
 };
 
-/// Connectivity of one mesh: the four vtkPolyData cell kinds over NumberOfPoints points.
+/// The kind of data set the points and cells form; a decoder gives back the same kind.
+enum class MeshKind : std::uint8_t
+{
+  /// vtkPolyData: Verts, Lines, Polys, Strips.
+  PolyData = 0,
+  /// vtkUnstructuredGrid: Cells with their CellTypes (and PolyhedronFaces).
+  UnstructuredGrid = 1,
+};
+
+/// Connectivity of one mesh over NumberOfPoints points: the four vtkPolyData cell kinds, or the
+/// cells of an unstructured grid.
 struct Topology
 {
   std::uint64_t NumberOfPoints = 0;
+  MeshKind Kind = MeshKind::PolyData;
+  /// PolyData only.
   CellArray Verts, Lines, Polys, Strips;
+  /// UnstructuredGrid only: every cell in order, its point ids as vtkCellArray holds them.
+  CellArray Cells;
+  /// UnstructuredGrid only: one VTK cell type (VTKCellType) a cell.
+  std::vector<std::uint8_t> CellTypes;
+  /// UnstructuredGrid only: one entry per VTK_POLYHEDRON cell, in cell order, holding that
+  /// cell's face stream as VTK 9.2 stores it (number of faces, then per face its number of point
+  /// ids and the ids).
+  CellArray PolyhedronFaces;
   bool operator==(const Topology& other) const
   {
-    return NumberOfPoints == other.NumberOfPoints && Verts == other.Verts && Lines == other.Lines &&
-      Polys == other.Polys && Strips == other.Strips;
+    return NumberOfPoints == other.NumberOfPoints && Kind == other.Kind && Verts == other.Verts &&
+      Lines == other.Lines && Polys == other.Polys && Strips == other.Strips &&
+      Cells == other.Cells && CellTypes == other.CellTypes &&
+      PolyhedronFaces == other.PolyhedronFaces;
   }
   bool operator!=(const Topology& other) const { return !(*this == other); }
   /// Throws CodecError if an offset or point id is out of range.
@@ -125,6 +152,11 @@ struct FrameStatistics
   double MaxError = 0.0;
   /// Edge of the root cube (world units) the error is measured against.
   double RootCubeEdge = 0.0;
+  /// The parts of Bytes: connectivity (intra frames), positions, and each array (in the
+  /// AttributeSet's order; empty when the frame carries no arrays).
+  std::size_t TopologyBytes = 0;
+  std::size_t PositionBytes = 0;
+  std::vector<ArrayStatistics> Arrays;
 };
 
 /// Closed-loop encoder of one sequence: each call codes one frame against the reconstruction
@@ -152,6 +184,16 @@ public:
     const Topology& topology,
     bool intra,
     FrameStatistics* statistics = nullptr);
+  /// Codes one frame with its arrays, each under Parameters().Fields. A frame whose arrays differ
+  /// in number, order or layout (DataArray::SameLayout) from the previous frame's is intra coded.
+  /// Throws CodecError naming the array that cannot be coded.
+  std::vector<std::uint8_t> Encode(const float* positions,
+    const Topology& topology,
+    const AttributeSet& attributes,
+    bool intra,
+    FrameStatistics* statistics = nullptr);
+  /// The arrays of the last coded frame, exactly as a decoder will produce them.
+  const AttributeSet& ReconstructedAttributes() const;
 
   /// The reconstruction of the last coded frame, exactly as a decoder will produce it.
   const std::vector<float>& Reconstruction() const;
@@ -190,6 +232,8 @@ public:
 
   const std::vector<float>& Reconstruction() const;
   const Topology& CurrentTopology() const;
+  /// The arrays of the last decoded frame (empty if the stream carries none).
+  const AttributeSet& Attributes() const;
   /// The last decoded frame's Intra, Bytes, Matrices and DirectVertices, equal to the encoder's
   /// FrameStatistics for that packet (the decoder cannot know MaxError; RootCubeEdge is 0 too).
   const FrameStatistics& LastStatistics() const;
