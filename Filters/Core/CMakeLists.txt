@@ -11,13 +11,18 @@ find_package(Threads REQUIRED)
 
 add_library(AffineOctreeCore STATIC
   AffineFit.cpp
+  AttributeCoder.cpp
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp
+  DataArrays.cpp
   DeviationPredictor.cpp
+  ExactArrayCoder.cpp
+  FieldCoder.cpp
   FileInfo.cpp
   FrameDecoder.cpp
   FrameEncoder.cpp
+  MeshNeighbours.cpp
   OctreePartition.cpp
   ModeCoder.cpp
   PaperModeCoder.cpp

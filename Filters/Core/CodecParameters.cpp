@@ -54,6 +54,7 @@ void CodecParameters::Validate() const
   {
     throw CodecError("unknown coding mode " + std::to_string(static_cast<int>(this->Mode)));
   }
+  this->Fields.Validate();
 }
 
 namespace

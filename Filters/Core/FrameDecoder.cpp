@@ -1,5 +1,6 @@
 #include "AffineOctreeCodec.h"
 
+#include "AttributeCoder.h"
 #include "ModeCoder.h"
 #include "PacketLayout.h"
 #include "RangeCoder.h"
@@ -17,6 +18,7 @@ struct FrameDecoder::Internals
   /// Shared by copies: it only changes at intra frames, and is the largest part of the state.
   std::shared_ptr<const Topology> CurrentTopology = std::make_shared<const Topology>();
   std::vector<float> Reconstruction;
+  AttributeCoder Attributes;
   bool HasReference = false;
   FrameStatistics Statistics;
 };
@@ -48,6 +50,7 @@ FrameDecoder& FrameDecoder::operator=(const FrameDecoder& other)
     to.Coder = from.Coder->Clone();
     to.CurrentTopology = from.CurrentTopology;
     to.Reconstruction = from.Reconstruction;
+    to.Attributes = from.Attributes;
     to.HasReference = from.HasReference;
     to.Statistics = from.Statistics;
   }
@@ -57,7 +60,7 @@ FrameDecoder& FrameDecoder::operator=(const FrameDecoder& other)
 std::size_t FrameDecoder::StateBytes() const
 {
   return sizeof(Internals) + ElementBytes(this->State->Reconstruction) +
-    this->State->Coder->StateBytes();
+    this->State->Coder->StateBytes() + this->State->Attributes.StateBytes();
 }
 
 bool FrameDecoder::IsIntraPacket(const std::uint8_t* packet, std::size_t size)
@@ -77,59 +80,108 @@ bool FrameDecoder::IsIntraPacket(const std::uint8_t* packet, std::size_t size)
   throw CodecError("unknown packet kind byte " + std::to_string(packet[0]));
 }
 
+namespace
+{
+/// The length-prefixed part at `position`, which it moves past.
+ByteSpan ReadSized(ByteSpan packet, std::size_t& position, const char* what)
+{
+  const std::uint64_t size = ReadVarint(packet, position);
+  if (size > packet.Size - position)
+  {
+    throw CodecError(std::string("packet declares ") + std::to_string(size) + " " + what +
+      " bytes at byte " + std::to_string(position) + " but only " +
+      std::to_string(packet.Size - position) + " follow");
+  }
+  const ByteSpan part{ packet.Data + position, static_cast<std::size_t>(size) };
+  position += part.Size;
+  return part;
+}
+}
+
 const std::vector<float>& FrameDecoder::Decode(const std::uint8_t* packet, std::size_t size)
 {
   Internals& state = *this->State;
   const bool intra = IsIntraPacket(packet, size);
-  // A mode leaves the reconstruction as it was when it refuses a packet, and the topology is only
-  // replaced once the whole packet has decoded, so a corrupt packet leaves the decoder on its last
-  // good frame.
+  if (!intra && !state.HasReference)
+  {
+    throw CodecError("predicted packet with no previous frame to predict from");
+  }
+  // A mode leaves the reconstruction as it was when it refuses a packet, and the topology and
+  // the arrays are only replaced once the whole packet has decoded, so a corrupt packet leaves the
+  // decoder on its last good frame. The arrays decode first, into a copy.
+  const ByteSpan bytes{ packet, size };
+  std::size_t position = 1;
+  std::size_t topologyBytes = 0, positionBytes = 0;
   Topology topology;
+  AttributeCoder attributes;
+  ByteSpan positions;
   if (intra)
   {
-    const ByteSpan bytes{ packet, size };
-    std::size_t position = 1;
-    const std::uint64_t topologySize = ReadVarint(bytes, position);
-    if (topologySize > size - position)
-    {
-      throw CodecError("intra packet declares " + std::to_string(topologySize) +
-        " topology bytes but only " + std::to_string(size - position) + " follow");
-    }
+    const ByteSpan topologyStream = ReadSized(bytes, position, "topology");
+    topologyBytes = position - 1;
+    positions = ReadSized(bytes, position, "position");
+    positionBytes = position - 1 - topologyBytes;
     // Both modes code every point as at least three symbols (one per coordinate), so the
-    // positions that follow the topology bound the points before the topology decoder and the
-    // mode allocate and loop for them.
-    const ByteSpan payload{ packet + position + topologySize,
-      static_cast<std::size_t>(size - position - topologySize) };
-    topology = DecodeTopology({ packet + position, static_cast<std::size_t>(topologySize) },
-      MaximumSymbols(payload.Size) / 3);
-    state.Coder->DecodeIntra(payload, topology, state.Reconstruction);
+    // positions bound the points before the topology decoder and the mode allocate and loop for
+    // them.
+    topology = DecodeTopology(topologyStream, MaximumSymbols(positions.Size) / 3);
+    attributes.DecodeIntra({ packet + position, size - position }, topology);
+    state.Coder->DecodeIntra(positions, topology, state.Reconstruction);
+  }
+  else if (!state.Attributes.HasArrays())
+  {
+    positions = { packet + 1, size - 1 };
+    positionBytes = positions.Size;
+  }
+  else if (size > 1)
+  {
+    positions = ReadSized(bytes, position, "position");
+    positionBytes = position - 1;
+    attributes = state.Attributes;
+    attributes.DecodePredicted({ packet + position, size - position });
   }
   else
   {
-    if (!state.HasReference)
-    {
-      throw CodecError("predicted packet with no previous frame to predict from");
-    }
-    if (size > 1)
-    {
-      state.Coder->DecodePredicted({ packet + 1, size - 1 }, state.Reconstruction);
-    }
+    attributes = state.Attributes;
+    attributes.Repeat();
+  }
+  if (!intra && positions.Size > 0)
+  {
+    state.Coder->DecodePredicted(positions, state.Reconstruction);
   }
   if (intra)
   {
     state.CurrentTopology = std::make_shared<const Topology>(std::move(topology));
   }
+  if (intra || state.Attributes.HasArrays())
+  {
+    state.Attributes = std::move(attributes);
+  }
   state.HasReference = true;
-  // A still frame (a predicted packet without payload) keeps the reconstruction and codes nothing.
-  state.Statistics = intra || size > 1 ? state.Coder->DecodedCounts() : FrameStatistics();
+  // Still positions (no position payload) keep the reconstruction and code nothing.
+  state.Statistics = intra || positions.Size > 0 ? state.Coder->DecodedCounts() : FrameStatistics();
   state.Statistics.Intra = intra;
   state.Statistics.Bytes = size;
+  state.Statistics.TopologyBytes = topologyBytes;
+  state.Statistics.PositionBytes = positionBytes;
+  state.Statistics.Arrays.clear();
+  for (const std::size_t arrayBytes : state.Attributes.DecodedBytes())
+  {
+    ArrayStatistics array;
+    array.Bytes = arrayBytes;
+    state.Statistics.Arrays.push_back(array);
+  }
   return state.Reconstruction;
 }
 
 const FrameStatistics& FrameDecoder::LastStatistics() const
 {
   return this->State->Statistics;
+}
+
+const AttributeSet& FrameDecoder::Attributes() const
+{
+  return this->State->Attributes.Reconstruction();
 }
 
 const std::vector<float>& FrameDecoder::Reconstruction() const
@@ -151,6 +203,7 @@ void FrameDecoder::Reset()
 {
   this->State->HasReference = false;
   this->State->Reconstruction.clear();
+  this->State->Attributes = AttributeCoder();
   this->State->CurrentTopology = std::make_shared<const Topology>();
   this->State->Statistics = FrameStatistics();
   this->State->Coder = ModeCoder::Create(this->State->Parameters);

@@ -1,5 +1,6 @@
 #include "AffineOctreeCodec.h"
 
+#include "AttributeCoder.h"
 #include "FiniteCheck.h"
 #include "ModeCoder.h"
 #include "PacketLayout.h"
@@ -20,6 +21,7 @@ struct FrameEncoder::Internals
   std::shared_ptr<const Topology> CurrentTopology = std::make_shared<const Topology>();
   std::vector<float> Reconstruction;
   std::vector<float> Error;
+  AttributeCoder Attributes;
   bool HasReference = false;
   CancelCheck Cancel;
 };
@@ -53,6 +55,7 @@ FrameEncoder& FrameEncoder::operator=(const FrameEncoder& other)
     to.CurrentTopology = from.CurrentTopology;
     to.Reconstruction = from.Reconstruction;
     to.Error = from.Error;
+    to.Attributes = from.Attributes;
     to.HasReference = from.HasReference;
   }
   return *this;
@@ -61,7 +64,8 @@ FrameEncoder& FrameEncoder::operator=(const FrameEncoder& other)
 std::size_t FrameEncoder::StateBytes() const
 {
   return sizeof(Internals) + ElementBytes(this->State->Reconstruction) +
-    ElementBytes(this->State->Error) + this->State->Coder->StateBytes();
+    ElementBytes(this->State->Error) + this->State->Coder->StateBytes() +
+    this->State->Attributes.StateBytes();
 }
 
 void FrameEncoder::SetCancelCheck(CancelCheck check)
@@ -90,6 +94,24 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
   bool intra,
   FrameStatistics* statistics)
 {
+  return this->Encode(positions, topology, AttributeSet(), intra, statistics);
+}
+
+namespace
+{
+void AppendSized(std::vector<std::uint8_t>& packet, const std::vector<std::uint8_t>& bytes)
+{
+  AppendVarint(packet, bytes.size());
+  packet.insert(packet.end(), bytes.begin(), bytes.end());
+}
+}
+
+std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
+  const Topology& topology,
+  const AttributeSet& attributes,
+  bool intra,
+  FrameStatistics* statistics)
+{
   Internals& state = *this->State;
   RequireFinite(positions, topology.NumberOfPoints);
   const bool topologyChanged = !state.HasReference || topology != *state.CurrentTopology;
@@ -97,20 +119,29 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
   {
     topology.Validate();
   }
+  attributes.Validate(topology.NumberOfPoints, NumberOfCells(topology));
   FrameStatistics frame;
-  frame.Intra = intra || topologyChanged;
+  frame.Intra = intra || topologyChanged || state.Attributes.SchemaDiffers(attributes);
+  // The arrays are coded into a copy, kept only once the positions are coded too, so that a
+  // cancelled frame leaves the encoder on its previous frame.
+  AttributeCoder nextAttributes = state.Attributes;
   std::vector<std::uint8_t> packet;
+  packet.push_back(PacketKindByte(frame.Intra));
   if (frame.Intra)
   {
-    packet.push_back(PacketKindByte(true));
     const std::vector<std::uint8_t> topologyBytes = EncodeTopology(topology);
-    AppendVarint(packet, topologyBytes.size());
-    packet.insert(packet.end(), topologyBytes.begin(), topologyBytes.end());
-    // Coding the connectivity is the long part of an intra frame, and changed no state.
+    AppendSized(packet, topologyBytes);
+    frame.TopologyBytes = packet.size() - 1;
+    const std::vector<std::uint8_t> section =
+      nextAttributes.EncodeIntra(attributes, topology, state.Parameters.Fields, frame.Arrays);
+    // Coding the connectivity and the arrays is the long part of an intra frame, and changed no
+    // state.
     StopIfCancelled(state.Cancel);
     const std::vector<std::uint8_t> payload =
       state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);
-    packet.insert(packet.end(), payload.begin(), payload.end());
+    AppendSized(packet, payload);
+    frame.PositionBytes = packet.size() - 1 - frame.TopologyBytes;
+    packet.insert(packet.end(), section.begin(), section.end());
     if (topologyChanged)
     {
       state.CurrentTopology = std::make_shared<const Topology>(topology);
@@ -118,25 +149,43 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
   }
   else
   {
-    packet.push_back(PacketKindByte(false));
     // A frame the previous reconstruction already holds (a still frame) is the kind byte alone;
     // the mode coder does not see it, so its state stays that of the frame it repeats.
     const StillFrameCheck still =
       CheckStillFrame(positions, state.Reconstruction, state.Parameters.MaximumError);
     frame.RootCubeEdge = still.RootCubeEdge;
+    bool arraysRepeat = true;
+    std::vector<std::uint8_t> section;
+    if (state.Attributes.HasArrays())
+    {
+      section = nextAttributes.EncodePredicted(
+        attributes, state.Parameters.Fields, frame.Arrays, arraysRepeat);
+      StopIfCancelled(state.Cancel);
+    }
+    std::vector<std::uint8_t> payload;
     if (!still.PreviousHolds)
     {
-      std::vector<std::uint8_t> payload =
-        state.Coder->EncodePredicted(positions, state.Reconstruction, frame);
+      payload = state.Coder->EncodePredicted(positions, state.Reconstruction, frame);
       // Every mode's predicted payload ends in a range-coded stream, whose decoder reads zeros
       // past its end: a zero byte keeps a coded frame from reading as a still one.
       if (payload.empty())
       {
         payload.push_back(0);
       }
+    }
+    if (!state.Attributes.HasArrays())
+    {
       packet.insert(packet.end(), payload.begin(), payload.end());
+      frame.PositionBytes = payload.size();
+    }
+    else if (!(still.PreviousHolds && arraysRepeat))
+    {
+      AppendSized(packet, payload);
+      frame.PositionBytes = packet.size() - 1;
+      packet.insert(packet.end(), section.begin(), section.end());
     }
   }
+  state.Attributes = std::move(nextAttributes);
   state.HasReference = true;
 
   const std::size_t numberOfPoints = topology.NumberOfPoints;
@@ -165,6 +214,11 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
   return packet;
 }
 
+const AttributeSet& FrameEncoder::ReconstructedAttributes() const
+{
+  return this->State->Attributes.Reconstruction();
+}
+
 const std::vector<float>& FrameEncoder::Reconstruction() const
 {
   return this->State->Reconstruction;
@@ -190,6 +244,7 @@ void FrameEncoder::Reset()
   this->State->HasReference = false;
   this->State->Reconstruction.clear();
   this->State->Error.clear();
+  this->State->Attributes = AttributeCoder();
   this->State->CurrentTopology = std::make_shared<const Topology>();
   this->State->Coder = ModeCoder::Create(this->State->Parameters);
   this->State->Coder->SetCancelCheck(this->State->Cancel);

@@ -25,6 +25,24 @@ float FloatFromOrdered(std::int64_t ordered)
   return value;
 }
 
+std::int64_t OrderedFromDouble(double value)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  const auto magnitude = static_cast<std::int64_t>(bits & 0x7FFFFFFFFFFFFFFFull);
+  return (bits >> 63) != 0 ? -1 - magnitude : magnitude;
+}
+
+double DoubleFromOrdered(std::int64_t ordered)
+{
+  const std::uint64_t bits = ordered < 0
+    ? (0x8000000000000000ull | static_cast<std::uint64_t>(-1 - ordered))
+    : static_cast<std::uint64_t>(ordered);
+  double value;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
+}
+
 int ResidualModels::ClassOf(const ResidualEvidence& evidence)
 {
   if (evidence.Count == 0)

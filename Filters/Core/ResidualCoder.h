@@ -28,6 +28,10 @@ std::int64_t OrderedFromFloat(float value);
 /// then decodes to some float rather than to undefined behaviour).
 float FloatFromOrdered(std::int64_t ordered);
 
+/// The same bijection for float64 bit patterns and the integers [-2^63, 2^63).
+std::int64_t OrderedFromDouble(double value);
+double DoubleFromOrdered(std::int64_t ordered);
+
 /// What both sides know about a residual before it is coded: the sum of the magnitudes of the
 /// related residuals already coded, and how many there were.
 struct ResidualEvidence
@@ -60,10 +64,37 @@ public:
     return this->Models[ClassOf(evidence)].Decode(coder);
   }
 
+  /// Any 64-bit residual: those beyond the models' 33-bit reach (lossless float64 and 64-bit
+  /// integer residuals) are an escape symbol followed by their 64 bits.
+  void EncodeWide(RangeEncoder& coder, std::int64_t residual, const ResidualEvidence& evidence)
+  {
+    if (residual >= -WideEscape && residual < WideEscape)
+    {
+      this->Encode(coder, residual, evidence);
+      return;
+    }
+    this->Encode(coder, WideEscape, evidence);
+    const auto bits = static_cast<std::uint64_t>(residual);
+    coder.EncodeDirect(static_cast<std::uint32_t>(bits >> 32), 32);
+    coder.EncodeDirect(static_cast<std::uint32_t>(bits), 32);
+  }
+
+  std::int64_t DecodeWide(RangeDecoder& coder, const ResidualEvidence& evidence)
+  {
+    const std::int64_t residual = this->Decode(coder, evidence);
+    if (residual != WideEscape)
+    {
+      return residual;
+    }
+    const std::uint64_t high = coder.DecodeDirect(32);
+    return static_cast<std::int64_t>((high << 32) | coder.DecodeDirect(32));
+  }
+
   /// The class of the evidence: integer arithmetic only, so every machine picks the same.
   static int ClassOf(const ResidualEvidence& evidence);
 
 private:
+  static constexpr std::int64_t WideEscape = std::int64_t{ 1 } << 32;
   SignedIntegerModel Models[Classes];
 };
 

@@ -40,12 +40,15 @@ struct EncodedSequence
   std::vector<aoc::FrameStatistics> Statistics;
 };
 
-/// Encodes frames[i] (with topologies[i], or topologies[0] if only one is given), marking
-/// every keyframeInterval-th frame intra as the VTK encoder does.
+/// Encodes frames[i] (with topologies[i], or topologies[0] if only one is given, and
+/// attributes[i] if any are given), marking every keyframeInterval-th frame intra as the VTK
+/// encoder does.
 inline EncodedSequence EncodeSequence(const aoc::CodecParameters& parameters,
   const std::vector<std::vector<float>>& frames,
-  const std::vector<aoc::Topology>& topologies)
+  const std::vector<aoc::Topology>& topologies,
+  const std::vector<aoc::AttributeSet>& attributes = {})
 {
+  const aoc::AttributeSet none;
   EncodedSequence encoded;
   aoc::FrameEncoder encoder(parameters);
   for (std::size_t f = 0; f < frames.size(); ++f)
@@ -54,7 +57,11 @@ inline EncodedSequence EncodeSequence(const aoc::CodecParameters& parameters,
     const bool keyframe = parameters.KeyframeInterval > 0 &&
       f % static_cast<std::size_t>(parameters.KeyframeInterval) == 0;
     aoc::FrameStatistics statistics;
-    encoded.Packets.push_back(encoder.Encode(frames[f].data(), topology, keyframe, &statistics));
+    encoded.Packets.push_back(encoder.Encode(frames[f].data(),
+      topology,
+      attributes.empty() ? none : attributes[f],
+      keyframe,
+      &statistics));
     encoded.Intra.push_back(statistics.Intra);
     encoded.Reconstructions.push_back(encoder.Reconstruction());
     encoded.Topologies.push_back(encoder.CurrentTopology());

@@ -6,8 +6,11 @@
 // past the checksum must decode to a clean error or finite coordinates.
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
+#include "FieldTestSupport.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <random>
 
@@ -28,16 +31,54 @@ aoc::CodecParameters SweepParameters(aoc::CodingMode mode)
   return parameters;
 }
 
+/// A float point array that follows the motion, an integer cell array that changes every third
+/// frame, and a string field array.
+aoc::AttributeSet SphereArrays(const aoctest::SphereMesh& sphere, int f)
+{
+  aoc::AttributeSet set;
+  const std::vector<float> positions = sphere.Frame(f);
+  aoc::DataArray height = aoctest::MakeArray("height",
+    aoc::ArrayLocation::Point,
+    aoc::ValueType::Float32,
+    1,
+    std::vector<float>(sphere.Mesh.NumberOfPoints));
+  for (std::size_t i = 0; i < sphere.Mesh.NumberOfPoints; ++i)
+  {
+    std::memcpy(height.Values.data() + 4 * i, &positions[3 * i + 2], 4);
+  }
+  set.Arrays.push_back(height);
+  set.Arrays.push_back(aoctest::MakeArray("material",
+    aoc::ArrayLocation::Cell,
+    aoc::ValueType::Int32,
+    1,
+    std::vector<std::int32_t>(sphere.Mesh.Polys.NumberOfCells(), 7 + f / 3)));
+  aoc::DataArray label;
+  label.Name = "label";
+  label.Location = aoc::ArrayLocation::Field;
+  label.Type = aoc::ValueType::String;
+  label.Strings = { "sphere " + std::to_string(f / 4) };
+  label.Tuples = 1;
+  set.Arrays.push_back(label);
+  return set;
+}
+
 /// `phase` shifts the motion: another phase gives a second file of the same parameters.
-aoctest::EncodedSequence EncodeSphere(const aoc::CodecParameters& parameters, int phase = 0)
+aoctest::EncodedSequence EncodeSphere(const aoc::CodecParameters& parameters,
+  bool withArrays,
+  int phase = 0)
 {
   const aoctest::SphereMesh sphere(8, 12);
   std::vector<std::vector<float>> frames;
+  std::vector<aoc::AttributeSet> attributes;
   for (int f = 0; f < NumberOfFrames; ++f)
   {
     frames.push_back(sphere.Frame(f + phase));
+    if (withArrays)
+    {
+      attributes.push_back(SphereArrays(sphere, f + phase));
+    }
   }
-  return aoctest::EncodeSequence(parameters, frames, { sphere.Mesh });
+  return aoctest::EncodeSequence(parameters, frames, { sphere.Mesh }, attributes);
 }
 
 struct Outcomes
@@ -489,16 +530,19 @@ void SweepRandomPacketCorruptions(const aoc::CodecParameters& parameters,
 
 int main()
 {
-  for (int mode = 0; mode < aoc::NumberOfCodingModes; ++mode)
+  // Both modes without arrays, and the predictive mode with point, cell and field arrays.
+  for (int run = 0; run <= aoc::NumberOfCodingModes; ++run)
   {
+    const int mode = std::min(run, aoc::NumberOfCodingModes - 1);
+    const bool withArrays = run == aoc::NumberOfCodingModes;
     const aoc::CodecParameters parameters = SweepParameters(static_cast<aoc::CodingMode>(mode));
-    const aoctest::EncodedSequence encoded = EncodeSphere(parameters);
+    const aoctest::EncodedSequence encoded = EncodeSphere(parameters, withArrays);
     aoctest::ScratchFolder folder("sweep");
     const std::string original = folder / "sphere.aoc";
     aoctest::WriteSequence(original, parameters, encoded);
     const std::vector<std::uint8_t> bytes = aoctest::ReadBytes(original);
-    std::cout << "mode " << mode << ": sample file of " << bytes.size() << " bytes, "
-              << NumberOfFrames << " frames\n";
+    std::cout << "mode " << mode << (withArrays ? " with arrays" : "") << ": sample file of "
+              << bytes.size() << " bytes, " << NumberOfFrames << " frames\n";
     aoc::FileReader reader;
     reader.Open(original);
     const aoctest::DecodedFile decoded = aoctest::DecodeAll(reader);
@@ -509,7 +553,7 @@ int main()
     SweepTruncations(bytes, encoded, folder);
     SweepRandomFileCorruptions(bytes, encoded, folder);
     const std::string other = folder / "other.aoc";
-    aoctest::WriteSequence(other, parameters, EncodeSphere(parameters, 5));
+    aoctest::WriteSequence(other, parameters, EncodeSphere(parameters, withArrays, 5));
     SweepRecordRearrangements(original, other, encoded, folder);
     SweepRandomPacketCorruptions(parameters, encoded);
   }

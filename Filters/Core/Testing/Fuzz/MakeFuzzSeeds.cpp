@@ -1,6 +1,7 @@
 // Writes the fuzzer's seed corpus: small .aoc files and raw packet streams (the two input shapes
-// FuzzAocFile.cpp understands) covering every cell kind, keyframes, direct vertices, escapes and a
-// topology change. Usage: MakeFuzzSeeds OUTPUT_FOLDER (Scripts/fuzz.sh --regenerate-seeds).
+// FuzzAocFile.cpp understands) covering every cell kind, keyframes, direct vertices, escapes, a
+// topology change and point, cell and field arrays of every coder. Usage: MakeFuzzSeeds
+// OUTPUT_FOLDER (Scripts/fuzz.sh --regenerate-seeds).
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
 
@@ -23,6 +24,8 @@ struct Sequence
   aoc::CodecParameters Parameters;
   std::vector<aoc::Topology> Topologies; // one per frame
   std::vector<std::vector<float>> Frames;
+  /// One per frame, or none.
+  std::vector<aoc::AttributeSet> Attributes;
 };
 
 void WriteSeeds(const std::string& folder, const Sequence& sequence)
@@ -40,12 +43,14 @@ void WriteSeeds(const std::string& folder, const Sequence& sequence)
   }
   stream.push_back(static_cast<std::uint8_t>(sequence.Parameters.QuantizationBits));
   stream.push_back(static_cast<std::uint8_t>(sequence.Parameters.Mode));
+  const aoc::AttributeSet none;
   for (std::size_t f = 0; f < sequence.Frames.size(); ++f)
   {
     const int interval = sequence.Parameters.KeyframeInterval;
     aoc::FrameStatistics statistics;
     const std::vector<std::uint8_t> packet = encoder.Encode(sequence.Frames[f].data(),
       sequence.Topologies[f],
+      sequence.Attributes.empty() ? none : sequence.Attributes[f],
       interval > 0 && f % interval == 0,
       &statistics);
     writer.WriteFrame(0.5 * f, packet, statistics.Intra);
@@ -75,11 +80,78 @@ Sequence Sphere(const std::string& name,
   int repeats = 1)
 {
   const aoctest::SphereMesh sphere(4, 6);
-  Sequence sequence{ name, parameters, {}, {} };
+  Sequence sequence{ name, parameters, {}, {}, {} };
   for (int f = 0; f < frames * repeats; ++f)
   {
     sequence.Topologies.push_back(sphere.Mesh);
     sequence.Frames.push_back(sphere.Frame(3 * (f / repeats)));
+  }
+  return sequence;
+}
+
+/// The sphere with arrays of every kind of coder: a float32 point vector (with a NaN), a lossless
+/// float64 cell array, an int32 cell array and a bit cell array that hold still for a frame, and
+/// a string field array.
+Sequence SphereWithArrays()
+{
+  aoc::CodecParameters parameters = Parameters(0.01, 16, 3);
+  parameters.Fields.Overrides["pressure"] = { aoc::ArrayBound::Kind::Lossless, 0.0 };
+  Sequence sequence = Sphere("sphere-arrays", parameters, 5);
+  const aoctest::SphereMesh sphere(4, 6);
+  const std::size_t points = sphere.Mesh.NumberOfPoints, cells = sphere.Mesh.Polys.NumberOfCells();
+  for (int f = 0; f < 5; ++f)
+  {
+    const int phase = f == 2 ? 1 : f;
+    aoc::AttributeSet set;
+    aoc::DataArray velocity;
+    velocity.Name = "velocity";
+    velocity.Components = 3;
+    velocity.ComponentNames = { "x", "y", "z" };
+    velocity.Roles = aoc::ArrayRole::Vectors;
+    velocity.Tuples = points;
+    std::vector<float> values(3 * points);
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      values[i] = i == 5 ? NAN : static_cast<float>(std::sin(0.3 * i + f));
+    }
+    velocity.Values.resize(4 * values.size());
+    std::memcpy(velocity.Values.data(), values.data(), velocity.Values.size());
+    set.Arrays.push_back(velocity);
+    aoc::DataArray pressure;
+    pressure.Name = "pressure";
+    pressure.Location = aoc::ArrayLocation::Cell;
+    pressure.Type = aoc::ValueType::Float64;
+    pressure.Tuples = cells;
+    for (std::size_t c = 0; c < cells; ++c)
+    {
+      const double value = 1e5 + 10.0 * c * phase;
+      pressure.Values.resize(8 * (c + 1));
+      std::memcpy(pressure.Values.data() + 8 * c, &value, 8);
+    }
+    set.Arrays.push_back(pressure);
+    aoc::DataArray material = pressure;
+    material.Name = "material";
+    material.Type = aoc::ValueType::Int32;
+    material.Values.assign(4 * cells, 0);
+    for (std::size_t c = 0; c < cells; ++c)
+    {
+      material.Values[4 * c] = static_cast<std::uint8_t>(c % 3 + phase);
+    }
+    set.Arrays.push_back(material);
+    aoc::DataArray ghost = material;
+    ghost.Name = "vtkGhostType";
+    ghost.Type = aoc::ValueType::Bit;
+    ghost.Values.assign(cells, 0);
+    ghost.Values[phase % cells] = 1;
+    set.Arrays.push_back(ghost);
+    aoc::DataArray label;
+    label.Name = "label";
+    label.Location = aoc::ArrayLocation::Field;
+    label.Type = aoc::ValueType::String;
+    label.Strings = { "sphere", "phase " + std::to_string(phase) };
+    label.Tuples = 2;
+    set.Arrays.push_back(label);
+    sequence.Attributes.push_back(set);
   }
   return sequence;
 }
@@ -97,7 +169,7 @@ Sequence MixedCells()
   topology.Polys.Offsets = { 0, 4, 7 };
   topology.Strips.Connectivity = { 4, 5, 6, 7 };
   topology.Strips.Offsets = { 0, 4 };
-  Sequence sequence{ "mixed-cells", Parameters(0.02, 8, 3), {}, {} };
+  Sequence sequence{ "mixed-cells", Parameters(0.02, 8, 3), {}, {}, {} };
   for (int f = 0; f < 5; ++f)
   {
     std::vector<float> positions;
@@ -117,7 +189,7 @@ Sequence MixedCells()
 /// The vertex count changes at frame 2, which makes it an intra frame.
 Sequence TopologyChange()
 {
-  Sequence sequence{ "topology-change", Parameters(0.01, 16, 0), {}, {} };
+  Sequence sequence{ "topology-change", Parameters(0.01, 16, 0), {}, {}, {} };
   for (int f = 0; f < 4; ++f)
   {
     const int points = f < 2 ? 6 : 3;
@@ -148,7 +220,7 @@ int main(int argc, char* argv[])
   const std::string folder = argv[1];
   try
   {
-    Sequence single{ "one-vertex", Parameters(0.01, 12, 0), {}, {} };
+    Sequence single{ "one-vertex", Parameters(0.01, 12, 0), {}, {}, {} };
     aoc::Topology point;
     point.NumberOfPoints = 1;
     for (int f = 0; f < 3; ++f)
@@ -163,7 +235,7 @@ int main(int argc, char* argv[])
       MixedCells(),
       TopologyChange(),
       single,
-      Sequence{ "no-frames", Parameters(0.01, 16, 0), {}, {} } };
+      Sequence{ "no-frames", Parameters(0.01, 16, 0), {}, {}, {} } };
     for (int mode = 0; mode < aoc::NumberOfCodingModes; ++mode)
     {
       for (Sequence sequence : sequences)
@@ -178,6 +250,10 @@ int main(int argc, char* argv[])
     lossless.Parameters.Mode = aoc::CodingMode::Predictive;
     lossless.Name += "-mode1";
     WriteSeeds(folder, lossless);
+    Sequence arrays = SphereWithArrays();
+    arrays.Parameters.Mode = aoc::CodingMode::Predictive;
+    arrays.Name += "-mode1";
+    WriteSeeds(folder, arrays);
   }
   catch (const aoc::CodecError& error)
   {
