@@ -2,6 +2,7 @@
 
 #include "ModeCoder.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
@@ -112,11 +113,12 @@ double Finite(double value)
   return std::isfinite(value) ? value : 0.0;
 }
 
-std::uint32_t Magnitude(std::int64_t residual)
+/// A residual as the evidence keeps it: saturated to 32 bits.
+std::int32_t Saturated(std::int64_t residual)
 {
-  const std::uint64_t magnitude =
-    residual < 0 ? 0 - static_cast<std::uint64_t>(residual) : static_cast<std::uint64_t>(residual);
-  return magnitude > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<std::uint32_t>(magnitude);
+  return static_cast<std::int32_t>(std::clamp<std::int64_t>(residual,
+    std::numeric_limits<std::int32_t>::min() + 1,
+    std::numeric_limits<std::int32_t>::max()));
 }
 
 /// The largest float32 not above `bound` (bounds are stored as float32, and may only shrink).
@@ -168,25 +170,44 @@ void PredictComponent(std::uint32_t component,
   }
 }
 
-ResidualEvidence EvidenceOf(std::size_t tuple,
+/// What is known about a residual before it is coded: the evidence that picks its models, and
+/// the sign its neighbours' residuals lean to.
+struct ResidualContext
+{
+  ResidualEvidence Evidence;
+  std::int64_t Lean = 0;
+
+  /// The residual with its sign turned so that leaning with the neighbours reads as positive
+  /// (an involution), so the sign models learn how often a residual follows its neighbours'.
+  std::int64_t Oriented(std::int64_t residual) const
+  {
+    return this->Lean < 0 ? static_cast<std::int64_t>(0 - static_cast<std::uint64_t>(residual))
+                          : residual;
+  }
+};
+
+ResidualContext ContextOf(std::size_t tuple,
   std::size_t index,
   std::uint32_t component,
   std::uint32_t components,
   const MeshNeighbours& neighbours,
-  const std::vector<std::uint32_t>& magnitudes,
-  const std::vector<std::uint32_t>& lastMagnitudes,
+  const std::vector<std::int32_t>& residuals,
+  const std::vector<std::int32_t>& lastResiduals,
   bool hasLast)
 {
-  ResidualEvidence evidence;
+  ResidualContext context;
   for (std::uint32_t k = neighbours.Offsets[tuple]; k < neighbours.Offsets[tuple + 1]; ++k)
   {
-    evidence.Add(magnitudes[std::size_t{ neighbours.Ids[k] } * components + component]);
+    const std::int32_t residual =
+      residuals[std::size_t{ neighbours.Ids[k] } * components + component];
+    context.Evidence.Add(residual);
+    context.Lean += residual;
   }
   if (hasLast)
   {
-    evidence.Add(lastMagnitudes[index]);
+    context.Evidence.Add(lastResiduals[index]);
   }
-  return evidence;
+  return context;
 }
 }
 
@@ -285,40 +306,113 @@ void FieldCoder::BeginFrame(const DataArray& layout)
     this->Frames = 0;
     this->Last.assign(values, 0.0);
     this->BeforeLast.clear();
-    this->LastMagnitude.assign(values, 0);
+    this->ThirdLast.clear();
+    this->LastResidual.assign(values, 0);
   }
   this->Bound.resize(layout.Components, -1.0f);
 }
 
-void FieldCoder::EndFrame(std::vector<double>&& current, std::vector<std::uint32_t>&& magnitudes)
+void FieldCoder::EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals)
 {
+  this->ThirdLast = std::move(this->BeforeLast);
   this->BeforeLast = std::move(this->Last);
   this->Last = std::move(current);
-  this->LastMagnitude = std::move(magnitudes);
+  this->LastResidual = std::move(residuals);
   ++this->Frames;
 }
 
 void FieldCoder::Repeat()
 {
+  this->ThirdLast = this->BeforeLast;
   this->BeforeLast = this->Last;
-  std::fill(this->LastMagnitude.begin(), this->LastMagnitude.end(), 0u);
+  std::fill(this->LastResidual.begin(), this->LastResidual.end(), 0);
   ++this->Frames;
 }
 
-double FieldCoder::Temporal(Predictor predictor, std::size_t value) const
+double FieldCoder::Temporal(const Prediction& prediction, std::size_t value) const
 {
   if (this->Frames == 0)
   {
     return 0.0;
   }
-  if ((predictor == Extrapolated || predictor == ExtrapolatedAndNeighbours) && this->Frames >= 2)
+  if (prediction.Temporal == History::Extrapolated && this->Frames >= 2)
   {
     return 2.0 * this->Last[value] - this->BeforeLast[value];
+  }
+  if (prediction.Temporal == History::Fitted && this->Frames >= 3)
+  {
+    return static_cast<double>(prediction.Weights[0]) * this->Last[value] +
+      static_cast<double>(prediction.Weights[1]) * this->BeforeLast[value] +
+      static_cast<double>(prediction.Weights[2]) * this->ThirdLast[value];
   }
   return this->Last[value];
 }
 
-FieldCoder::Predictor FieldCoder::Choose(const DataArray& input,
+FieldCoder::Prediction FieldCoder::Fit(const DataArray& input, std::uint32_t component) const
+{
+  // Normal equations of x ~ w0 L + w1 L' + w2 L'', solved by Gaussian elimination with partial
+  // pivoting; a small ridge keeps a history without variety (a field at rest) solvable.
+  double normal[3][4] = {};
+  const std::vector<double>* history[3] = { &this->Last, &this->BeforeLast, &this->ThirdLast };
+  for (std::size_t i = component; i < this->Last.size(); i += input.Components)
+  {
+    const double value = ValueAt(input, i);
+    if (!std::isfinite(value))
+    {
+      continue;
+    }
+    const double row[4] = { (*history[0])[i], (*history[1])[i], (*history[2])[i], value };
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        normal[r][k] += row[r] * row[k];
+      }
+    }
+  }
+  const double ridge = 1e-9 * (normal[0][0] + normal[1][1] + normal[2][2]) + 1e-300;
+  for (int r = 0; r < 3; ++r)
+  {
+    normal[r][r] += ridge;
+  }
+  for (int column = 0; column < 3; ++column)
+  {
+    int pivot = column;
+    for (int r = column + 1; r < 3; ++r)
+    {
+      if (std::fabs(normal[r][column]) > std::fabs(normal[pivot][column]))
+      {
+        pivot = r;
+      }
+    }
+    std::swap(normal[column], normal[pivot]);
+    for (int r = 0; r < 3; ++r)
+    {
+      if (r != column)
+      {
+        const double factor = normal[r][column] / normal[column][column];
+        for (int k = column; k < 4; ++k)
+        {
+          normal[r][k] -= factor * normal[column][k];
+        }
+      }
+    }
+  }
+  Prediction fitted;
+  fitted.Temporal = History::Fitted;
+  for (int r = 0; r < 3; ++r)
+  {
+    const double weight = normal[r][3] / normal[r][r];
+    if (!std::isfinite(weight) || std::fabs(weight) > 1e6)
+    {
+      return Prediction();
+    }
+    fitted.Weights[r] = static_cast<float>(weight);
+  }
+  return fitted;
+}
+
+FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   std::uint32_t component,
   double step,
   const MeshNeighbours& neighbours) const
@@ -330,23 +424,36 @@ FieldCoder::Predictor FieldCoder::Choose(const DataArray& input,
   {
     current[i] = Finite(ValueAt(input, i));
   }
-  Predictor best = Previous;
-  double bestCost = std::numeric_limits<double>::infinity();
-  for (const Predictor predictor :
-    { Previous, Extrapolated, PreviousAndNeighbours, ExtrapolatedAndNeighbours })
+  std::vector<Prediction> candidates;
+  Prediction previous, extrapolated;
+  extrapolated.Temporal = History::Extrapolated;
+  candidates.push_back(previous);
+  if (this->Frames >= 2)
   {
-    if (this->Frames < 2 && (predictor == Extrapolated || predictor == ExtrapolatedAndNeighbours))
-    {
-      continue;
-    }
+    candidates.push_back(extrapolated);
+  }
+  if (this->Frames >= 3)
+  {
+    candidates.push_back(this->Fit(input, component));
+  }
+  const std::size_t temporalOnly = candidates.size();
+  for (std::size_t k = 0; k < temporalOnly; ++k)
+  {
+    candidates.push_back(candidates[k]);
+    candidates.back().Neighbours = true;
+  }
+  Prediction best;
+  double bestCost = std::numeric_limits<double>::infinity();
+  for (const Prediction& candidate : candidates)
+  {
     double cost = 0.0;
     PredictComponent(
       component,
       input.Components,
-      predictor == PreviousAndNeighbours || predictor == ExtrapolatedAndNeighbours,
+      candidate.Neighbours,
       neighbours,
       current,
-      [&](std::size_t i) { return this->Temporal(predictor, i); },
+      [&](std::size_t i) { return this->Temporal(candidate, i); },
       [&](std::size_t i, double prediction)
       {
         const double residual = step > 0.0
@@ -359,7 +466,7 @@ FieldCoder::Predictor FieldCoder::Choose(const DataArray& input,
     if (cost < bestCost)
     {
       bestCost = cost;
-      best = predictor;
+      best = candidate;
     }
   }
   return best;
@@ -376,7 +483,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
   const std::size_t values = input.Tuples * components;
   reconstruction = input;
   std::vector<double> current(values, 0.0);
-  std::vector<std::uint32_t> magnitudes(values, 0);
+  std::vector<std::int32_t> coded(values, 0);
   // Per value of a component: the residual, or an exception (kept bit for bit).
   std::vector<std::int64_t> residuals(neighbours.Tuples());
   std::vector<std::uint8_t> exceptions(neighbours.Tuples());
@@ -397,13 +504,23 @@ void FieldCoder::Encode(RangeEncoder& coder,
     }
     const double bound = this->Bound[c];
     const double step = 2.0 * bound;
-    const Predictor predictor = this->Choose(input, c, step, neighbours);
-    this->PredictorModel.Encode(coder, predictor);
+    const Prediction predictor = this->Choose(input, c, step, neighbours);
+    this->HistoryModel.Encode(coder, static_cast<std::uint32_t>(predictor.Temporal));
+    if (predictor.Temporal == History::Fitted)
+    {
+      for (const float weight : predictor.Weights)
+      {
+        std::uint32_t bits;
+        std::memcpy(&bits, &weight, 4);
+        coder.EncodeDirect(bits, 32);
+      }
+    }
+    coder.Encode(this->NeighboursModel, predictor.Neighbours ? 1 : 0);
     bool anyException = false;
     PredictComponent(
       c,
       components,
-      predictor == PreviousAndNeighbours || predictor == ExtrapolatedAndNeighbours,
+      predictor.Neighbours,
       neighbours,
       current,
       [&](std::size_t i) { return this->Temporal(predictor, i); },
@@ -416,7 +533,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
         {
           residuals[tuple] =
             OrderedResidual(input, OrderedAt(input, i), OrderedOfPrediction(input, prediction));
-          magnitudes[i] = Magnitude(residuals[tuple]);
+          coded[i] = Saturated(residuals[tuple]);
           return Finite(value);
         }
         const double steps = std::nearbyint((value - prediction) / step);
@@ -426,7 +543,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
           if (std::fabs(rebuilt - value) <= bound)
           {
             residuals[tuple] = static_cast<std::int64_t>(steps);
-            magnitudes[i] = Magnitude(residuals[tuple]);
+            coded[i] = Saturated(residuals[tuple]);
             SetValue(reconstruction, i, rebuilt);
             return rebuilt;
           }
@@ -453,13 +570,12 @@ void FieldCoder::Encode(RangeEncoder& coder,
           continue;
         }
       }
-      this->Models.EncodeWide(coder,
-        residuals[tuple],
-        EvidenceOf(
-          tuple, i, c, components, neighbours, magnitudes, this->LastMagnitude, this->Frames > 0));
+      const ResidualContext context =
+        ContextOf(tuple, i, c, components, neighbours, coded, this->LastResidual, this->Frames > 0);
+      this->Models.EncodeWide(coder, context.Oriented(residuals[tuple]), context.Evidence);
     }
   }
-  this->EndFrame(std::move(current), std::move(magnitudes));
+  this->EndFrame(std::move(current), std::move(coded));
 }
 
 void FieldCoder::Decode(RangeDecoder& coder,
@@ -470,7 +586,7 @@ void FieldCoder::Decode(RangeDecoder& coder,
   const std::uint32_t components = reconstruction.Components;
   const std::size_t values = reconstruction.Tuples * components;
   std::vector<double> current(values, 0.0);
-  std::vector<std::uint32_t> magnitudes(values, 0);
+  std::vector<std::int32_t> coded(values, 0);
   for (std::uint32_t c = 0; c < components; ++c)
   {
     if (coder.Decode(this->BoundChanged) == 1)
@@ -492,12 +608,33 @@ void FieldCoder::Decode(RangeDecoder& coder,
     }
     const double bound = this->Bound[c];
     const double step = 2.0 * bound;
-    const auto predictor = static_cast<Predictor>(this->PredictorModel.Decode(coder));
+    Prediction predictor;
+    const std::uint32_t history = this->HistoryModel.Decode(coder);
+    if (history > static_cast<std::uint32_t>(History::Fitted))
+    {
+      throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +
+        " has an unknown predictor " + std::to_string(history));
+    }
+    predictor.Temporal = static_cast<History>(history);
+    if (predictor.Temporal == History::Fitted)
+    {
+      for (float& weight : predictor.Weights)
+      {
+        const std::uint32_t bits = coder.DecodeDirect(32);
+        std::memcpy(&weight, &bits, 4);
+        if (!std::isfinite(weight))
+        {
+          throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +
+            " has a non-finite predictor weight");
+        }
+      }
+    }
+    predictor.Neighbours = coder.Decode(this->NeighboursModel) == 1;
     const bool anyException = coder.Decode(this->HasExceptions) == 1;
     PredictComponent(
       c,
       components,
-      predictor == PreviousAndNeighbours || predictor == ExtrapolatedAndNeighbours,
+      predictor.Neighbours,
       neighbours,
       current,
       [&](std::size_t i) { return this->Temporal(predictor, i); },
@@ -515,16 +652,11 @@ void FieldCoder::Decode(RangeDecoder& coder,
           SetOrdered(reconstruction, i, static_cast<std::int64_t>(bits));
           return Finite(ValueAt(reconstruction, i));
         }
-        const std::int64_t residual = this->Models.DecodeWide(coder,
-          EvidenceOf(tuple,
-            i,
-            c,
-            components,
-            neighbours,
-            magnitudes,
-            this->LastMagnitude,
-            this->Frames > 0));
-        magnitudes[i] = Magnitude(residual);
+        const ResidualContext context = ContextOf(
+          tuple, i, c, components, neighbours, coded, this->LastResidual, this->Frames > 0);
+        const std::int64_t residual =
+          context.Oriented(this->Models.DecodeWide(coder, context.Evidence));
+        coded[i] = Saturated(residual);
         if (step == 0.0)
         {
           SetOrdered(reconstruction,
@@ -538,14 +670,14 @@ void FieldCoder::Decode(RangeDecoder& coder,
         return Finite(rebuilt);
       });
   }
-  this->EndFrame(std::move(current), std::move(magnitudes));
+  this->EndFrame(std::move(current), std::move(coded));
 }
 
 std::size_t FieldCoder::StateBytes() const
 {
   return sizeof(*this) + ElementBytes(this->Last) + ElementBytes(this->BeforeLast) +
-    ElementBytes(this->LastMagnitude) + ElementBytes(this->Minimum) + ElementBytes(this->Maximum) +
-    ElementBytes(this->Bound);
+    ElementBytes(this->ThirdLast) + ElementBytes(this->LastResidual) + ElementBytes(this->Minimum) +
+    ElementBytes(this->Maximum) + ElementBytes(this->Bound);
 }
 
 } // namespace aoc

@@ -58,21 +58,30 @@ public:
   std::size_t StateBytes() const;
 
 private:
-  enum Predictor : std::uint32_t
+  /// What the temporal prediction extrapolates from the last frames' reconstructions.
+  enum class History : std::uint32_t
   {
     Previous = 0,
     Extrapolated = 1,
-    PreviousAndNeighbours = 2,
-    ExtrapolatedAndNeighbours = 3,
+    /// Weights of the last three frames fitted to the frame by least squares (an order-3 linear
+    /// predictor, which follows vibrations: a single mode is exactly x_f = w x_f-1 - x_f-2).
+    Fitted = 2,
   };
-  static constexpr int PredictorBits = 2;
+  static constexpr int HistoryBits = 2;
+  struct Prediction
+  {
+    History Temporal = History::Previous;
+    /// Whether the neighbours' errors of the temporal prediction correct it.
+    bool Neighbours = false;
+    float Weights[3] = { 1.0f, 0.0f, 0.0f };
+  };
 
-  /// Reconstructions of the two frames before, as doubles with non-finite values as 0 (so they
+  /// Reconstructions of the three frames before, as doubles with non-finite values as 0 (so they
   /// can always serve a prediction), value after value in the array's order.
-  std::vector<double> Last, BeforeLast;
+  std::vector<double> Last, BeforeLast, ThirdLast;
   int Frames = 0;
-  /// |residual| of each value in the last frame, the evidence of the same value in the next.
-  std::vector<std::uint32_t> LastMagnitude;
+  /// Each value's residual in the last frame (saturated), evidence for the same value's next.
+  std::vector<std::int32_t> LastResidual;
   std::vector<double> Minimum, Maximum;
   /// Per component, the bound stored in the stream (negative: none yet).
   std::vector<float> Bound;
@@ -80,12 +89,15 @@ private:
   BitModel BoundChanged;
   BitModel HasExceptions;
   BitModel IsException;
-  BitTreeModel PredictorModel{ PredictorBits };
+  BitTreeModel HistoryModel{ HistoryBits };
+  BitModel NeighboursModel;
 
   void BeginFrame(const DataArray& layout);
-  void EndFrame(std::vector<double>&& current, std::vector<std::uint32_t>&& magnitudes);
-  double Temporal(Predictor predictor, std::size_t value) const;
-  Predictor Choose(const DataArray& input,
+  void EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals);
+  double Temporal(const Prediction& prediction, std::size_t value) const;
+  /// The least-squares weights of the last three frames for `component` of `input`.
+  Prediction Fit(const DataArray& input, std::uint32_t component) const;
+  Prediction Choose(const DataArray& input,
     std::uint32_t component,
     double step,
     const MeshNeighbours& neighbours) const;

@@ -28,9 +28,11 @@ add_aoc_core_test(TestPrecision TestPrecision.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
 add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
 add_aoc_core_test(TestFieldArrays TestFieldArrays.cpp)
+add_aoc_core_test(TestPlateFields TestPlateFields.cpp)
 # Read the shared .npz sequences with the command-line tool's reader (AffineOctreeNpz).
 target_link_libraries(TestPredictiveMode PRIVATE AffineOctreeNpz)
 target_link_libraries(TestTopologyCoder PRIVATE AffineOctreeNpz)
+target_link_libraries(TestPlateFields PRIVATE AffineOctreeNpz)
 
 option(AOC_BUILD_FUZZERS "Build the libFuzzer target (needs clang and -fsanitize=fuzzer)" OFF)
 if(AOC_BUILD_FUZZERS)

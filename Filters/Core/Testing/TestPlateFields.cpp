@@ -1,0 +1,147 @@
+// The fields of a real finite-element simulation (skfem_plate_impact: a plate struck at a corner,
+// vibrating) through the codec at relative bounds 1e-2 to 1e-5 and lossless: every value within
+// its bound in every frame and component (lossless: bit for bit), the decoder equal to the
+// encoder. Prints the bytes of each field, the figures compared with SZ3 in the benchmark notes.
+// Skips, saying why, when the shared data are absent.
+#include "AocTestSupport.h"
+#include "FieldTestSupport.h"
+#include "NpzArchive.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+std::filesystem::path SharedDataFolder()
+{
+  if (const char* configured = std::getenv("AOC_SHARED_DATA"))
+  {
+    return configured;
+  }
+  // This file is <root>/Filters/Core/Testing/TestPlateFields.cpp; the data sit beside <root>.
+  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path() /
+    ".." / "shared" / "data";
+}
+
+struct Plate
+{
+  aoc::Topology Mesh;
+  std::vector<std::vector<float>> Positions;
+  std::vector<aoc::AttributeSet> Fields;
+};
+
+Plate ReadPlate(const std::filesystem::path& path)
+{
+  aoctree::NpzReader archive(path.string());
+  Plate plate;
+  const std::vector<std::int64_t> faces = archive.ReadIntegerArray("faces");
+  plate.Mesh.Polys = aoc::UniformCells(faces, 3);
+  const aoctree::NpyHeader header = archive.OpenArray("positions");
+  const std::size_t frames = header.Shape[0], points = header.Shape[1];
+  plate.Mesh.NumberOfPoints = points;
+  plate.Positions.assign(frames, std::vector<float>(3 * points));
+  for (std::vector<float>& frame : plate.Positions)
+  {
+    archive.Read(frame.data(), frame.size() * sizeof(float));
+  }
+  plate.Fields.resize(frames);
+  for (const std::string name : { "displacement", "displacement_magnitude", "von_mises" })
+  {
+    const aoctree::NpyHeader field = archive.OpenArray("point_" + name);
+    const std::uint32_t components = field.Shape.size() == 3 ? field.Shape[2] : 1;
+    for (aoc::AttributeSet& set : plate.Fields)
+    {
+      std::vector<float> values(points * components);
+      archive.Read(values.data(), values.size() * sizeof(float));
+      set.Arrays.push_back(aoctest::MakeArray(
+        name, aoc::ArrayLocation::Point, aoc::ValueType::Float32, components, values));
+    }
+  }
+  return plate;
+}
+
+void CodePlate(const Plate& plate, const aoc::FieldSettings& fields, const std::string& label)
+{
+  aoc::CodecParameters parameters;
+  parameters.Fields = fields;
+  aoc::FrameEncoder encoder(parameters);
+  aoc::FrameDecoder decoder(parameters);
+  aoctest::FieldGuarantee guarantee(fields);
+  std::vector<std::size_t> bytes(plate.Fields[0].Arrays.size(), 0);
+  std::size_t positionBytes = 0, total = 0;
+  double encodeSeconds = 0.0, decodeSeconds = 0.0;
+  for (std::size_t f = 0; f < plate.Positions.size(); ++f)
+  {
+    aoc::FrameStatistics statistics;
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<std::uint8_t> packet =
+      encoder.Encode(plate.Positions[f].data(), plate.Mesh, plate.Fields[f], false, &statistics);
+    const auto encoded = std::chrono::steady_clock::now();
+    decoder.Decode(packet.data(), packet.size());
+    const auto decoded = std::chrono::steady_clock::now();
+    encodeSeconds += std::chrono::duration<double>(encoded - start).count();
+    decodeSeconds += std::chrono::duration<double>(decoded - encoded).count();
+    AOC_CHECK_MSG(decoder.Attributes() == encoder.ReconstructedAttributes(),
+      label + " frame " + std::to_string(f) + ": the decoder differs from the encoder");
+    const std::string broken =
+      guarantee.Check(plate.Fields[f], decoder.Attributes(), static_cast<int>(f));
+    AOC_CHECK_MSG(broken.empty(), label + " " + broken);
+    for (std::size_t a = 0; a < bytes.size(); ++a)
+    {
+      bytes[a] += statistics.Arrays[a].Bytes;
+    }
+    positionBytes += statistics.PositionBytes;
+    total += packet.size();
+  }
+  std::size_t fieldBytes = 0;
+  std::cout << std::setw(10) << label;
+  for (std::size_t a = 0; a < bytes.size(); ++a)
+  {
+    std::cout << "  " << plate.Fields[0].Arrays[a].Name << " " << bytes[a];
+    fieldBytes += bytes[a];
+  }
+  std::cout << "  fields " << fieldBytes << "  positions " << positionBytes << "  packets " << total
+            << "  worst error/bound " << std::setprecision(4) << guarantee.WorstRatio()
+            << "  field+position encode " << encodeSeconds << " s, decode " << decodeSeconds
+            << " s\n";
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const std::filesystem::path path =
+    SharedDataFolder() / "skfem_plate_impact" / "skfem_plate_impact.npz";
+  if (!std::filesystem::exists(path))
+  {
+    std::cout << "skipping the plate's fields: " << path << " is absent\n";
+    return 0;
+  }
+  const Plate plate = ReadPlate(path);
+  // The full sweep on request (a benchmark figure); the test itself codes two bounds.
+  const bool sweep = argc > 1 && std::string(argv[1]) == "--sweep";
+  const std::vector<double> bounds =
+    sweep ? std::vector<double>{ 1e-2, 1e-3, 1e-4, 1e-5 } : std::vector<double>{ 1e-3, 1e-5 };
+  for (const double bound : bounds)
+  {
+    aoc::FieldSettings fields;
+    fields.FieldError = bound;
+    std::ostringstream label;
+    label << "rel " << bound;
+    CodePlate(plate, fields, label.str());
+  }
+  aoc::FieldSettings lossless;
+  for (const std::string name : { "displacement", "displacement_magnitude", "von_mises" })
+  {
+    lossless.Overrides[name] = { aoc::ArrayBound::Kind::Lossless, 0.0 };
+  }
+  CodePlate(plate, lossless, "lossless");
+  return aoctest::Finish("TestPlateFields");
+}
