@@ -28,7 +28,8 @@ add_aoc_core_test(TestPrecision TestPrecision.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
 add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
 add_aoc_core_test(TestFieldArrays TestFieldArrays.cpp)
-add_aoc_core_test(TestPlateFields TestPlateFields.cpp)
+# skfem_plate_impact's fields, from the shared data beside the repository (skipped if absent).
+add_aoc_core_test(TestPlateFields TestPlateFields.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/data")
 # Read the shared .npz sequences with the command-line tool's reader (AffineOctreeNpz).
 target_link_libraries(TestPredictiveMode PRIVATE AffineOctreeNpz)
 target_link_libraries(TestTopologyCoder PRIVATE AffineOctreeNpz)

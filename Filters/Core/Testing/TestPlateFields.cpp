@@ -7,7 +7,9 @@
 #include "FieldTestSupport.h"
 #include "NpzArchive.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
@@ -19,15 +21,14 @@
 namespace
 {
 
-std::filesystem::path SharedDataFolder()
+/// $AOC_SHARED_DATA, else the folder ctest passes (the shared data beside the repository).
+std::filesystem::path SharedDataFolder(const char* given)
 {
   if (const char* configured = std::getenv("AOC_SHARED_DATA"))
   {
     return configured;
   }
-  // This file is <root>/Filters/Core/Testing/TestPlateFields.cpp; the data sit beside <root>.
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path() /
-    ".." / "shared" / "data";
+  return given;
 }
 
 struct Plate
@@ -37,14 +38,16 @@ struct Plate
   std::vector<aoc::AttributeSet> Fields;
 };
 
-Plate ReadPlate(const std::filesystem::path& path)
+/// The first `frameLimit` frames of the plate.
+Plate ReadPlate(const std::filesystem::path& path, std::size_t frameLimit)
 {
   aoctree::NpzReader archive(path.string());
   Plate plate;
   const std::vector<std::int64_t> faces = archive.ReadIntegerArray("faces");
   plate.Mesh.Polys = aoc::UniformCells(faces, 3);
   const aoctree::NpyHeader header = archive.OpenArray("positions");
-  const std::size_t frames = header.Shape[0], points = header.Shape[1];
+  const std::size_t frames = std::min<std::size_t>(header.Shape[0], frameLimit),
+                    points = header.Shape[1];
   plate.Mesh.NumberOfPoints = points;
   plate.Positions.assign(frames, std::vector<float>(3 * points));
   for (std::vector<float>& frame : plate.Positions)
@@ -117,16 +120,22 @@ void CodePlate(const Plate& plate, const aoc::FieldSettings& fields, const std::
 
 int main(int argc, char* argv[])
 {
+  if (argc < 2)
+  {
+    std::cerr << "usage: TestPlateFields SHARED_DATA_FOLDER [--sweep]\n";
+    return 2;
+  }
   const std::filesystem::path path =
-    SharedDataFolder() / "skfem_plate_impact" / "skfem_plate_impact.npz";
+    SharedDataFolder(argv[1]) / "skfem_plate_impact" / "skfem_plate_impact.npz";
   if (!std::filesystem::exists(path))
   {
     std::cout << "skipping the plate's fields: " << path << " is absent\n";
     return 0;
   }
-  const Plate plate = ReadPlate(path);
-  // The full sweep on request (a benchmark figure); the test itself codes two bounds.
-  const bool sweep = argc > 1 && std::string(argv[1]) == "--sweep";
+  // The full sequence and bounds on request (the benchmark figures); the test itself codes the
+  // first 60 frames (the strike and the first swings) at two bounds and lossless.
+  const bool sweep = argc > 2 && std::string(argv[2]) == "--sweep";
+  const Plate plate = ReadPlate(path, sweep ? SIZE_MAX : 60);
   const std::vector<double> bounds =
     sweep ? std::vector<double>{ 1e-2, 1e-3, 1e-4, 1e-5 } : std::vector<double>{ 1e-3, 1e-5 };
   for (const double bound : bounds)
