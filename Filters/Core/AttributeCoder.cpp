@@ -192,6 +192,21 @@ std::shared_ptr<const MeshNeighbours> AttributeCoder::NeighboursOf(const DataArr
   return std::make_shared<const MeshNeighbours>(MeshNeighbours::Chain(array.Tuples));
 }
 
+const DataArray* AttributeCoder::CompanionOf(std::size_t index) const
+{
+  const DataArray& array = this->Reconstructed.Arrays[index];
+  for (std::size_t before = index; before-- > 0;)
+  {
+    const DataArray& candidate = this->Reconstructed.Arrays[before];
+    if (IsFloatingPoint(candidate.Type) && candidate.Location == array.Location &&
+      candidate.Components > 1)
+    {
+      return &candidate;
+    }
+  }
+  return nullptr;
+}
+
 std::size_t AttributeCoder::EncodeArray(std::size_t index,
   const DataArray& input,
   const std::vector<double>& allowed,
@@ -206,7 +221,8 @@ std::size_t AttributeCoder::EncodeArray(std::size_t index,
   DataArray& reconstruction = this->Reconstructed.Arrays[index];
   if (auto* field = std::get_if<FieldCoder>(&this->Coders[index]))
   {
-    field->Encode(coder, input, allowed, *this->NeighboursOf(input), reconstruction);
+    field->Encode(
+      coder, input, allowed, *this->NeighboursOf(input), this->CompanionOf(index), reconstruction);
   }
   else
   {
@@ -343,7 +359,7 @@ void AttributeCoder::DecodeArray(std::size_t index, ByteSpan section, std::size_
   RangeDecoder coder(section.Data + position, size);
   if (auto* field = std::get_if<FieldCoder>(&this->Coders[index]))
   {
-    field->Decode(coder, *this->NeighboursOf(array), array);
+    field->Decode(coder, *this->NeighboursOf(array), this->CompanionOf(index), array);
   }
   else
   {

@@ -65,6 +65,9 @@ private:
 
   void Start(const AttributeSet& schema, const Topology& topology);
   std::shared_ptr<const MeshNeighbours> NeighboursOf(const DataArray& array) const;
+  /// The last float array before array `index` at its location with more than one component,
+  /// whose norms may predict it (FieldCoder), or null.
+  const DataArray* CompanionOf(std::size_t index) const;
   std::size_t EncodeArray(std::size_t index,
     const DataArray& input,
     const std::vector<double>& allowed,

@@ -19,6 +19,8 @@ namespace
 constexpr double BoundGrowth = 1.0 / 32.0;
 /// Quantized residuals beyond this are exceptions (they would not fit the models anyway).
 constexpr double LargestStep = 2147483647.0;
+/// The predictor choice estimates the bits of every this-many-th tuple only.
+constexpr std::size_t ChoiceStride = 4;
 
 bool IsFloat32(const DataArray& array)
 {
@@ -137,7 +139,8 @@ float StorableBound(double bound)
 }
 
 /// One pass over one component, shared by the encoder, the decoder and the predictor choice:
-/// `value` (index of the value, its prediction) returns the value's reconstruction.
+/// `visit` (index of the value, its prediction) returns the value's reconstruction. The choice
+/// samples every `stride`-th tuple.
 template<class Temporal, class Visit>
 void PredictComponent(std::uint32_t component,
   std::uint32_t components,
@@ -145,10 +148,11 @@ void PredictComponent(std::uint32_t component,
   const MeshNeighbours& neighbours,
   std::vector<double>& current,
   const Temporal& temporal,
-  const Visit& visit)
+  const Visit& visit,
+  std::size_t stride = 1)
 {
   const std::size_t tuples = neighbours.Tuples();
-  for (std::size_t tuple = 0; tuple < tuples; ++tuple)
+  for (std::size_t tuple = 0; tuple < tuples; tuple += stride)
   {
     const std::size_t index = tuple * components + component;
     double prediction = temporal(index);
@@ -297,8 +301,23 @@ std::vector<double> FieldCoder::LargestErrors(const DataArray& input,
   return largest;
 }
 
-void FieldCoder::BeginFrame(const DataArray& layout)
+void FieldCoder::BeginFrame(const DataArray& layout, const DataArray* companion)
 {
+  this->CompanionNorms.clear();
+  if (companion && layout.Components == 1 && companion->Tuples == layout.Tuples)
+  {
+    this->CompanionNorms.resize(companion->Tuples);
+    for (std::size_t tuple = 0; tuple < companion->Tuples; ++tuple)
+    {
+      double squares = 0.0;
+      for (std::uint32_t c = 0; c < companion->Components; ++c)
+      {
+        const double value = Finite(ValueAt(*companion, tuple * companion->Components + c));
+        squares += value * value;
+      }
+      this->CompanionNorms[tuple] = std::sqrt(squares);
+    }
+  }
   const std::size_t values = layout.Tuples * layout.Components;
   if (this->Last.size() != values)
   {
@@ -331,6 +350,10 @@ void FieldCoder::Repeat()
 
 double FieldCoder::Temporal(const Prediction& prediction, std::size_t value) const
 {
+  if (prediction.Temporal == History::Norm)
+  {
+    return this->CompanionNorms[value];
+  }
   if (this->Frames == 0)
   {
     return 0.0;
@@ -436,6 +459,12 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   {
     candidates.push_back(this->Fit(input, component));
   }
+  if (!this->CompanionNorms.empty())
+  {
+    Prediction norm;
+    norm.Temporal = History::Norm;
+    candidates.push_back(norm);
+  }
   const std::size_t temporalOnly = candidates.size();
   for (std::size_t k = 0; k < temporalOnly; ++k)
   {
@@ -462,7 +491,8 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
               OrderedResidual(input, OrderedAt(input, i), OrderedOfPrediction(input, prediction))));
         cost += std::log2(1.0 + residual);
         return current[i];
-      });
+      },
+      ChoiceStride);
     if (cost < bestCost)
     {
       bestCost = cost;
@@ -476,9 +506,10 @@ void FieldCoder::Encode(RangeEncoder& coder,
   const DataArray& input,
   const std::vector<double>& allowed,
   const MeshNeighbours& neighbours,
+  const DataArray* companion,
   DataArray& reconstruction)
 {
-  this->BeginFrame(input);
+  this->BeginFrame(input, companion);
   const std::uint32_t components = input.Components;
   const std::size_t values = input.Tuples * components;
   reconstruction = input;
@@ -580,9 +611,10 @@ void FieldCoder::Encode(RangeEncoder& coder,
 
 void FieldCoder::Decode(RangeDecoder& coder,
   const MeshNeighbours& neighbours,
+  const DataArray* companion,
   DataArray& reconstruction)
 {
-  this->BeginFrame(reconstruction);
+  this->BeginFrame(reconstruction, companion);
   const std::uint32_t components = reconstruction.Components;
   const std::size_t values = reconstruction.Tuples * components;
   std::vector<double> current(values, 0.0);
@@ -610,10 +642,10 @@ void FieldCoder::Decode(RangeDecoder& coder,
     const double step = 2.0 * bound;
     Prediction predictor;
     const std::uint32_t history = this->HistoryModel.Decode(coder);
-    if (history > static_cast<std::uint32_t>(History::Fitted))
+    if (history == static_cast<std::uint32_t>(History::Norm) && this->CompanionNorms.empty())
     {
       throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +
-        " has an unknown predictor " + std::to_string(history));
+        " is predicted from the norms of an array it has none of");
     }
     predictor.Temporal = static_cast<History>(history);
     if (predictor.Temporal == History::Fitted)
@@ -676,8 +708,9 @@ void FieldCoder::Decode(RangeDecoder& coder,
 std::size_t FieldCoder::StateBytes() const
 {
   return sizeof(*this) + ElementBytes(this->Last) + ElementBytes(this->BeforeLast) +
-    ElementBytes(this->ThirdLast) + ElementBytes(this->LastResidual) + ElementBytes(this->Minimum) +
-    ElementBytes(this->Maximum) + ElementBytes(this->Bound);
+    ElementBytes(this->ThirdLast) + ElementBytes(this->CompanionNorms) +
+    ElementBytes(this->LastResidual) + ElementBytes(this->Minimum) + ElementBytes(this->Maximum) +
+    ElementBytes(this->Bound);
 }
 
 } // namespace aoc

@@ -42,14 +42,21 @@ public:
 
   /// Codes `input` under `allowed`; `reconstruction` (of the same layout) receives what the
   /// decoder rebuilds. Returns the bound each component was coded under (at most `allowed`).
+  ///
+  /// `companion` (may be null) is this frame's reconstruction of an array with as many tuples,
+  /// whose norms may predict a one-component array.
   void Encode(RangeEncoder& coder,
     const DataArray& input,
     const std::vector<double>& allowed,
     const MeshNeighbours& neighbours,
+    const DataArray* companion,
     DataArray& reconstruction);
   /// Decodes into `reconstruction`, whose layout and tuple count are set; throws CodecError on an
   /// invalid bound.
-  void Decode(RangeDecoder& coder, const MeshNeighbours& neighbours, DataArray& reconstruction);
+  void Decode(RangeDecoder& coder,
+    const MeshNeighbours& neighbours,
+    const DataArray* companion,
+    DataArray& reconstruction);
   /// The frame repeated the previous reconstruction.
   void Repeat();
 
@@ -66,6 +73,9 @@ private:
     /// Weights of the last three frames fitted to the frame by least squares (an order-3 linear
     /// predictor, which follows vibrations: a single mode is exactly x_f = w x_f-1 - x_f-2).
     Fitted = 2,
+    /// Instead of a history, the norm of the tuple in the companion array (a magnitude array
+    /// after its vector array).
+    Norm = 3,
   };
   static constexpr int HistoryBits = 2;
   struct Prediction
@@ -92,7 +102,10 @@ private:
   BitTreeModel HistoryModel{ HistoryBits };
   BitModel NeighboursModel;
 
-  void BeginFrame(const DataArray& layout);
+  /// The norms of the companion's tuples in this frame (empty without a companion).
+  std::vector<double> CompanionNorms;
+
+  void BeginFrame(const DataArray& layout, const DataArray* companion);
   void EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals);
   double Temporal(const Prediction& prediction, std::size_t value) const;
   /// The least-squares weights of the last three frames for `component` of `input`.

@@ -54,6 +54,15 @@ aoc::AttributeSet ArraysOf(const aoctest::SphereMesh& sphere, int f)
   vectors.ComponentNames = { "vx", "vy", "vz" };
   vectors.Roles = aoc::ArrayRole::Vectors;
   set.Arrays.push_back(vectors);
+  // A magnitude array after its vector array (FieldCoder may predict it from the vectors' norms).
+  std::vector<float> speed(points);
+  for (std::size_t i = 0; i < points; ++i)
+  {
+    speed[i] = std::sqrt(velocity[3 * i] * velocity[3 * i] +
+      velocity[3 * i + 1] * velocity[3 * i + 1] + velocity[3 * i + 2] * velocity[3 * i + 2]);
+  }
+  set.Arrays.push_back(
+    aoctest::MakeArray("speed", ArrayLocation::Point, ValueType::Float32, 1, speed));
   aoc::DataArray pressure = aoctest::MakeArray(
     "pressure", ArrayLocation::Point, ValueType::Float64, 1, Ramp<double>(points, f, 1e5, 1e6));
   pressure.Roles = aoc::ArrayRole::Scalars;
