@@ -220,8 +220,8 @@ void TestEveryTypeRoundTrips()
   const Coded coded = CheckRoundTrip(overrides, frames, sphere.Mesh, arrays, "overrides");
   AOC_CHECK_MSG(
     coded.Statistics[3].Arrays[0].AbsoluteBound.empty(), "a lossless array has no bound");
-  AOC_CHECK(coded.Statistics[3].Arrays[1].AbsoluteBound == std::vector<double>{ 0.5 });
-  AOC_CHECK(coded.Statistics[3].Arrays[1].MaxError[0] <= 0.5);
+  AOC_CHECK(coded.Statistics[3].Arrays[2].AbsoluteBound == std::vector<double>{ 0.5 });
+  AOC_CHECK(coded.Statistics[3].Arrays[2].MaxError[0] <= 0.5);
 }
 
 void TestNonFiniteValuesComeBackExactly()
