@@ -144,19 +144,38 @@ float StorableBound(double bound)
 template<class Temporal, class Visit>
 void PredictComponent(std::uint32_t component,
   std::uint32_t components,
-  bool spatial,
+  FieldCoder::Correction spatial,
   const MeshNeighbours& neighbours,
   std::vector<double>& current,
   const Temporal& temporal,
   const Visit& visit,
   std::size_t stride = 1)
 {
+  const auto errorAt = [&](std::uint32_t tuple)
+  {
+    const std::size_t index = std::size_t{ tuple } * components + component;
+    return current[index] - temporal(index);
+  };
+  const bool parallelograms =
+    spatial == FieldCoder::Correction::Parallelogram && neighbours.HasParallelograms();
   const std::size_t tuples = neighbours.Tuples();
   for (std::size_t tuple = 0; tuple < tuples; tuple += stride)
   {
     const std::size_t index = tuple * components + component;
     double prediction = temporal(index);
-    if (spatial)
+    const std::uint32_t first = parallelograms ? neighbours.ParallelogramOffsets[tuple] : 0;
+    const std::uint32_t last = parallelograms ? neighbours.ParallelogramOffsets[tuple + 1] : 0;
+    if (last > first)
+    {
+      double correction = 0.0;
+      for (std::uint32_t k = first; k < last; ++k)
+      {
+        const std::uint32_t* corners = &neighbours.Parallelograms[3 * std::size_t{ k }];
+        correction += errorAt(corners[0]) + errorAt(corners[1]) - errorAt(corners[2]);
+      }
+      prediction += correction / static_cast<double>(last - first);
+    }
+    else if (spatial != FieldCoder::Correction::None)
     {
       const std::uint32_t begin = neighbours.Offsets[tuple], end = neighbours.Offsets[tuple + 1];
       if (end > begin)
@@ -164,8 +183,7 @@ void PredictComponent(std::uint32_t component,
         double correction = 0.0;
         for (std::uint32_t k = begin; k < end; ++k)
         {
-          const std::size_t neighbour = std::size_t{ neighbours.Ids[k] } * components + component;
-          correction += current[neighbour] - temporal(neighbour);
+          correction += errorAt(neighbours.Ids[k]);
         }
         prediction += correction / static_cast<double>(end - begin);
       }
@@ -466,10 +484,17 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     candidates.push_back(norm);
   }
   const std::size_t temporalOnly = candidates.size();
-  for (std::size_t k = 0; k < temporalOnly; ++k)
+  for (const Correction spatial : { Correction::Mean, Correction::Parallelogram })
   {
-    candidates.push_back(candidates[k]);
-    candidates.back().Neighbours = true;
+    if (spatial == Correction::Parallelogram && !neighbours.HasParallelograms())
+    {
+      continue;
+    }
+    for (std::size_t k = 0; k < temporalOnly; ++k)
+    {
+      candidates.push_back(candidates[k]);
+      candidates.back().Spatial = spatial;
+    }
   }
   Prediction best;
   double bestCost = std::numeric_limits<double>::infinity();
@@ -479,7 +504,7 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     PredictComponent(
       component,
       input.Components,
-      candidate.Neighbours,
+      candidate.Spatial,
       neighbours,
       current,
       [&](std::size_t i) { return this->Temporal(candidate, i); },
@@ -546,12 +571,17 @@ void FieldCoder::Encode(RangeEncoder& coder,
         coder.EncodeDirect(bits, 32);
       }
     }
-    coder.Encode(this->NeighboursModel, predictor.Neighbours ? 1 : 0);
+    coder.Encode(this->CorrectedModel, predictor.Spatial == Correction::None ? 0 : 1);
+    if (predictor.Spatial != Correction::None)
+    {
+      coder.Encode(
+        this->ParallelogramModel, predictor.Spatial == Correction::Parallelogram ? 1 : 0);
+    }
     bool anyException = false;
     PredictComponent(
       c,
       components,
-      predictor.Neighbours,
+      predictor.Spatial,
       neighbours,
       current,
       [&](std::size_t i) { return this->Temporal(predictor, i); },
@@ -661,12 +691,16 @@ void FieldCoder::Decode(RangeDecoder& coder,
         }
       }
     }
-    predictor.Neighbours = coder.Decode(this->NeighboursModel) == 1;
+    if (coder.Decode(this->CorrectedModel) == 1)
+    {
+      predictor.Spatial =
+        coder.Decode(this->ParallelogramModel) == 1 ? Correction::Parallelogram : Correction::Mean;
+    }
     const bool anyException = coder.Decode(this->HasExceptions) == 1;
     PredictComponent(
       c,
       components,
-      predictor.Neighbours,
+      predictor.Spatial,
       neighbours,
       current,
       [&](std::size_t i) { return this->Temporal(predictor, i); },

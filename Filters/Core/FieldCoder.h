@@ -24,6 +24,16 @@ namespace aoc
 class FieldCoder
 {
 public:
+  /// How the temporal prediction's errors at the value's decoded neighbours correct it.
+  enum class Correction : std::uint8_t
+  {
+    None = 0,
+    /// By their mean.
+    Mean = 1,
+    /// By the parallelogram rule over the point's triangles (MeshNeighbours), their mean where
+    /// a point has none.
+    Parallelogram = 2,
+  };
   /// The range (encoder) and bounds carried over from `previous` (the same array's coder before an
   /// intra frame), so a relative bound keeps measuring the range from frame 0.
   void CarryRangeFrom(const FieldCoder& previous);
@@ -81,8 +91,7 @@ private:
   struct Prediction
   {
     History Temporal = History::Previous;
-    /// Whether the neighbours' errors of the temporal prediction correct it.
-    bool Neighbours = false;
+    Correction Spatial = Correction::None;
     float Weights[3] = { 1.0f, 0.0f, 0.0f };
   };
 
@@ -100,7 +109,8 @@ private:
   BitModel HasExceptions;
   BitModel IsException;
   BitTreeModel HistoryModel{ HistoryBits };
-  BitModel NeighboursModel;
+  BitModel CorrectedModel;
+  BitModel ParallelogramModel;
 
   /// The norms of the companion's tuples in this frame (empty without a companion).
   std::vector<double> CompanionNorms;

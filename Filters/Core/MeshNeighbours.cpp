@@ -1,6 +1,7 @@
 #include "MeshNeighbours.h"
 
 #include <algorithm>
+#include <array>
 
 namespace aoc
 {
@@ -80,6 +81,64 @@ void AddVolumeCells(std::vector<Edge>& edges, const CellArray& cells)
   }
   AddRings(edges, large, true);
 }
+
+/// The parallelograms of the triangles among `polys`, in rows by point.
+void AddParallelograms(MeshNeighbours& neighbours, const CellArray& polys)
+{
+  // (edge low, edge high, opposite corner) of every triangle edge, grouped by edge.
+  std::vector<std::array<std::uint32_t, 3>> corners;
+  for (std::size_t cell = 0; cell < polys.NumberOfCells(); ++cell)
+  {
+    const std::int64_t begin = polys.Offsets[cell];
+    if (polys.Offsets[cell + 1] - begin != 3)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto u = static_cast<std::uint32_t>(polys.Connectivity[begin + k]);
+      const auto v = static_cast<std::uint32_t>(polys.Connectivity[begin + (k + 1) % 3]);
+      const auto w = static_cast<std::uint32_t>(polys.Connectivity[begin + (k + 2) % 3]);
+      corners.push_back({ std::min(u, v), std::max(u, v), w });
+    }
+  }
+  std::sort(corners.begin(), corners.end());
+  std::vector<std::array<std::uint32_t, 4>> rows; // point, a, b, c
+  for (std::size_t first = 0; first < corners.size();)
+  {
+    std::size_t last = first;
+    while (last < corners.size() && corners[last][0] == corners[first][0] &&
+      corners[last][1] == corners[first][1])
+    {
+      ++last;
+    }
+    const std::uint32_t a = corners[first][0], b = corners[first][1];
+    for (std::size_t i = first; i < last; ++i)
+    {
+      for (std::size_t j = first; j < last; ++j)
+      {
+        const std::uint32_t point = corners[i][2], c = corners[j][2];
+        if (i != j && c != point && b < point && c < point)
+        {
+          rows.push_back({ point, a, b, c });
+        }
+      }
+    }
+    first = last;
+  }
+  std::sort(rows.begin(), rows.end());
+  rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+  neighbours.ParallelogramOffsets.assign(neighbours.Offsets.size(), 0);
+  for (const auto& row : rows)
+  {
+    ++neighbours.ParallelogramOffsets[row[0] + 1];
+    neighbours.Parallelograms.insert(neighbours.Parallelograms.end(), row.begin() + 1, row.end());
+  }
+  for (std::size_t i = 1; i < neighbours.ParallelogramOffsets.size(); ++i)
+  {
+    neighbours.ParallelogramOffsets[i] += neighbours.ParallelogramOffsets[i - 1];
+  }
+}
 }
 
 MeshNeighbours MeshNeighbours::OfPoints(const Topology& topology)
@@ -109,6 +168,10 @@ MeshNeighbours MeshNeighbours::OfPoints(const Topology& topology)
   {
     neighbours.Offsets[i] += neighbours.Offsets[i - 1];
   }
+  if (topology.Kind == MeshKind::PolyData)
+  {
+    AddParallelograms(neighbours, topology.Polys);
+  }
   return neighbours;
 }
 
@@ -130,7 +193,9 @@ MeshNeighbours MeshNeighbours::Chain(std::uint64_t tuples)
 
 std::size_t MeshNeighbours::Bytes() const
 {
-  return (this->Offsets.size() + this->Ids.size()) * sizeof(std::uint32_t);
+  return (this->Offsets.size() + this->Ids.size() + this->ParallelogramOffsets.size() +
+           this->Parallelograms.size()) *
+    sizeof(std::uint32_t);
 }
 
 std::uint64_t NumberOfCells(const Topology& topology)

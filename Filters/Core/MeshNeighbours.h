@@ -17,6 +17,11 @@ struct MeshNeighbours
 {
   std::vector<std::uint32_t> Offsets{ 0 };
   std::vector<std::uint32_t> Ids;
+  /// The parallelograms of point i, as rows the same way: triples (a, b, c) of lower ids where
+  /// triangles (i, a, b) and (a, b, c) share the edge a-b, so i ~ a + b - c on a smooth surface
+  /// (Touma & Gotsman's parallelogram rule). Empty rows (all of them off triangle surfaces).
+  std::vector<std::uint32_t> ParallelogramOffsets{ 0 };
+  std::vector<std::uint32_t> Parallelograms;
 
   /// Points sharing an edge of a line, polygon or strip, or a cell of an unstructured grid (every
   /// pair of a cell of up to 8 points, the ring of a larger one).
@@ -25,6 +30,7 @@ struct MeshNeighbours
   static MeshNeighbours Chain(std::uint64_t tuples);
 
   std::size_t Tuples() const { return this->Offsets.size() - 1; }
+  bool HasParallelograms() const { return !this->Parallelograms.empty(); }
   std::size_t Bytes() const;
 };
 
