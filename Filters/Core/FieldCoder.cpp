@@ -21,6 +21,7 @@ constexpr double BoundGrowth = 1.0 / 32.0;
 constexpr double LargestStep = 2147483647.0;
 /// The predictor choice estimates the bits of every this-many-th tuple only.
 constexpr std::size_t ChoiceStride = 4;
+constexpr std::size_t SampleBlock = 256;
 
 bool IsFloat32(const DataArray& array)
 {
@@ -140,7 +141,8 @@ float StorableBound(double bound)
 
 /// One pass over one component, shared by the encoder, the decoder and the predictor choice:
 /// `visit` (index of the value, its prediction) returns the value's reconstruction. The choice
-/// samples every `stride`-th tuple.
+/// samples the first of every `stride` blocks of SampleBlock tuples (whole blocks, so that the
+/// samples' neighbours are mostly samples too).
 template<class Temporal, class Visit>
 void PredictComponent(std::uint32_t component,
   std::uint32_t components,
@@ -159,8 +161,12 @@ void PredictComponent(std::uint32_t component,
   const bool parallelograms =
     spatial == FieldCoder::Correction::Parallelogram && neighbours.HasParallelograms();
   const std::size_t tuples = neighbours.Tuples();
-  for (std::size_t tuple = 0; tuple < tuples; tuple += stride)
+  for (std::size_t tuple = 0; tuple < tuples; ++tuple)
   {
+    if ((tuple / SampleBlock) % stride != 0)
+    {
+      continue;
+    }
     const std::size_t index = tuple * components + component;
     double prediction = temporal(index);
     const std::uint32_t first = parallelograms ? neighbours.ParallelogramOffsets[tuple] : 0;
@@ -458,12 +464,12 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   double step,
   const MeshNeighbours& neighbours) const
 {
-  // Open loop (the inputs stand in for the neighbours' reconstructions): the estimate only has
-  // to rank the predictors.
-  std::vector<double> current(this->Last.size());
-  for (std::size_t i = component; i < current.size(); i += input.Components)
+  // The neighbours a sample does not reach keep their inputs: the estimate only has to rank the
+  // predictors.
+  std::vector<double> inputs(this->Last.size());
+  for (std::size_t i = component; i < inputs.size(); i += input.Components)
   {
-    current[i] = Finite(ValueAt(input, i));
+    inputs[i] = Finite(ValueAt(input, i));
   }
   std::vector<Prediction> candidates;
   Prediction previous, extrapolated;
@@ -500,6 +506,7 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   double bestCost = std::numeric_limits<double>::infinity();
   for (const Prediction& candidate : candidates)
   {
+    std::vector<double> current = inputs;
     double cost = 0.0;
     PredictComponent(
       component,
@@ -510,12 +517,19 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
       [&](std::size_t i) { return this->Temporal(candidate, i); },
       [&](std::size_t i, double prediction)
       {
-        const double residual = step > 0.0
-          ? std::fabs(current[i] - prediction) / step
-          : std::fabs(static_cast<double>(
-              OrderedResidual(input, OrderedAt(input, i), OrderedOfPrediction(input, prediction))));
-        cost += std::log2(1.0 + residual);
-        return current[i];
+        const double value = Finite(ValueAt(input, i));
+        if (step == 0.0)
+        {
+          cost += std::log2(1.0 +
+            std::fabs(static_cast<double>(OrderedResidual(
+              input, OrderedAt(input, i), OrderedOfPrediction(input, prediction)))));
+          return value;
+        }
+        // Closed loop, as the coder will quantize: the neighbours' quantization noise is what
+        // sets a correction's worth at coarse bounds.
+        const double steps = std::nearbyint((value - prediction) / step);
+        cost += steps == 0.0 ? 0.0 : 1.0 + 2.0 * std::log2(std::fabs(steps));
+        return prediction + steps * step;
       },
       ChoiceStride);
     if (cost < bestCost)
