@@ -395,6 +395,26 @@ double FieldCoder::Temporal(const Prediction& prediction, std::size_t value) con
   return this->Last[value];
 }
 
+template<class Visit>
+void FieldCoder::Pass(std::uint32_t component,
+  std::uint32_t components,
+  const Prediction& prediction,
+  const MeshNeighbours& neighbours,
+  std::vector<double>& current,
+  const Visit& visit,
+  std::size_t stride) const
+{
+  PredictComponent(
+    component,
+    components,
+    prediction.Spatial,
+    neighbours,
+    current,
+    [&](std::size_t i) { return this->Temporal(prediction, i); },
+    visit,
+    stride);
+}
+
 FieldCoder::Prediction FieldCoder::Fit(const DataArray& input, std::uint32_t component) const
 {
   // Normal equations of x ~ w0 L + w1 L' + w2 L'', solved by Gaussian elimination with partial
@@ -508,13 +528,12 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   {
     std::vector<double> current = inputs;
     double cost = 0.0;
-    PredictComponent(
+    this->Pass(
       component,
       input.Components,
-      candidate.Spatial,
+      candidate,
       neighbours,
       current,
-      [&](std::size_t i) { return this->Temporal(candidate, i); },
       [&](std::size_t i, double prediction)
       {
         const double value = Finite(ValueAt(input, i));
@@ -592,13 +611,11 @@ void FieldCoder::Encode(RangeEncoder& coder,
         this->ParallelogramModel, predictor.Spatial == Correction::Parallelogram ? 1 : 0);
     }
     bool anyException = false;
-    PredictComponent(
-      c,
+    this->Pass(c,
       components,
-      predictor.Spatial,
+      predictor,
       neighbours,
       current,
-      [&](std::size_t i) { return this->Temporal(predictor, i); },
       [&](std::size_t i, double prediction)
       {
         const std::size_t tuple = i / components;
@@ -614,10 +631,13 @@ void FieldCoder::Encode(RangeEncoder& coder,
         const double steps = std::nearbyint((value - prediction) / step);
         if (std::isfinite(value) && std::fabs(steps) <= LargestStep)
         {
-          const double rebuilt = Stored(input, prediction + steps * step);
+          // From the integer, as the decoder rebuilds it: a -0.0 from nearbyint would turn a
+          // -0.0 prediction into a -0.0 the decoder's +0.0 steps do not give.
+          residuals[tuple] = static_cast<std::int64_t>(steps);
+          const double rebuilt =
+            Stored(input, prediction + static_cast<double>(residuals[tuple]) * step);
           if (std::fabs(rebuilt - value) <= bound)
           {
-            residuals[tuple] = static_cast<std::int64_t>(steps);
             coded[i] = Saturated(residuals[tuple]);
             SetValue(reconstruction, i, rebuilt);
             return rebuilt;
@@ -711,13 +731,11 @@ void FieldCoder::Decode(RangeDecoder& coder,
         coder.Decode(this->ParallelogramModel) == 1 ? Correction::Parallelogram : Correction::Mean;
     }
     const bool anyException = coder.Decode(this->HasExceptions) == 1;
-    PredictComponent(
-      c,
+    this->Pass(c,
       components,
-      predictor.Spatial,
+      predictor,
       neighbours,
       current,
-      [&](std::size_t i) { return this->Temporal(predictor, i); },
       [&](std::size_t i, double prediction)
       {
         const std::size_t tuple = i / components;

@@ -118,6 +118,15 @@ private:
   void BeginFrame(const DataArray& layout, const DataArray* companion);
   void EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals);
   double Temporal(const Prediction& prediction, std::size_t value) const;
+  /// One pass of `prediction` over `component` (PredictComponent in FieldCoder.cpp).
+  template<class Visit>
+  void Pass(std::uint32_t component,
+    std::uint32_t components,
+    const Prediction& prediction,
+    const MeshNeighbours& neighbours,
+    std::vector<double>& current,
+    const Visit& visit,
+    std::size_t stride = 1) const;
   /// The least-squares weights of the last three frames for `component` of `input`.
   Prediction Fit(const DataArray& input, std::uint32_t component) const;
   Prediction Choose(const DataArray& input,

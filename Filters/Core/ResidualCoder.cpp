@@ -6,12 +6,24 @@
 namespace aoc
 {
 
+namespace
+{
+/// The ordered integer of a float whose bit pattern is the unsigned integer type Bits.
+template<class Bits, class Float>
+std::int64_t OrderedFrom(Float value)
+{
+  static_assert(sizeof(Bits) == sizeof(Float), "a float and its bits");
+  constexpr int signBit = 8 * sizeof(Bits) - 1;
+  Bits bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  const auto magnitude = static_cast<std::int64_t>(bits & ~(Bits{ 1 } << signBit));
+  return (bits >> signBit) != 0 ? -1 - magnitude : magnitude;
+}
+}
+
 std::int64_t OrderedFromFloat(float value)
 {
-  std::uint32_t bits;
-  std::memcpy(&bits, &value, sizeof bits);
-  const auto magnitude = static_cast<std::int64_t>(bits & 0x7FFFFFFFu);
-  return (bits >> 31) != 0 ? -1 - magnitude : magnitude;
+  return OrderedFrom<std::uint32_t>(value);
 }
 
 float FloatFromOrdered(std::int64_t ordered)
@@ -27,10 +39,7 @@ float FloatFromOrdered(std::int64_t ordered)
 
 std::int64_t OrderedFromDouble(double value)
 {
-  std::uint64_t bits;
-  std::memcpy(&bits, &value, sizeof bits);
-  const auto magnitude = static_cast<std::int64_t>(bits & 0x7FFFFFFFFFFFFFFFull);
-  return (bits >> 63) != 0 ? -1 - magnitude : magnitude;
+  return OrderedFrom<std::uint64_t>(value);
 }
 
 double DoubleFromOrdered(std::int64_t ordered)

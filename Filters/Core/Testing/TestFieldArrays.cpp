@@ -265,6 +265,33 @@ void TestNonFiniteValuesComeBackExactly()
   }
 }
 
+void TestSignedZeroPredictions()
+{
+  // Frame 0 has a zero range (coded lossless): point 0 keeps its -0.0, which predicts it in
+  // frame 1, where a tiny negative value quantizes to -0.0 steps: the encoder must rebuild +0.0
+  // as the decoder does.
+  const aoctest::SphereMesh sphere(Rings, Segments);
+  const std::size_t points = sphere.Mesh.NumberOfPoints;
+  std::vector<std::vector<float>> frames;
+  std::vector<aoc::AttributeSet> arrays;
+  for (int f = 0; f < 2; ++f)
+  {
+    frames.push_back(sphere.Frame(f));
+    std::vector<float> values(points, 0.0f);
+    values[0] = f == 0 ? -0.0f : -1e-30f;
+    values[1] = static_cast<float>(f);
+    aoc::AttributeSet set;
+    set.Arrays.push_back(
+      aoctest::MakeArray("zeros", ArrayLocation::Point, ValueType::Float32, 1, values));
+    arrays.push_back(set);
+  }
+  CheckRoundTrip(aoctest::CodecSettings(aoc::CodingMode::Predictive, 0.01),
+    frames,
+    sphere.Mesh,
+    arrays,
+    "signed zero");
+}
+
 void TestUnchangedArraysCostAlmostNothing()
 {
   const aoctest::SphereMesh sphere(Rings, Segments);
@@ -450,6 +477,7 @@ int main()
 {
   TestEveryTypeRoundTrips();
   TestNonFiniteValuesComeBackExactly();
+  TestSignedZeroPredictions();
   TestUnchangedArraysCostAlmostNothing();
   TestSchemaChangeIsIntra();
   TestInvalidInputsAreRefused();
