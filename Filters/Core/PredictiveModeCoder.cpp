@@ -35,17 +35,27 @@ constexpr double EstimatedCorrectionFlagBits = 10.0;
 /// Residual magnitudes beyond this escape to exact floats rather than risk integer overflow.
 constexpr double MaximumResidualCode = 2147483647.0;
 
-/// Fewer, larger clusters pay off at larger bounds (their motion costs the same, and coarse
-/// corrections are cheap); the constants fit the shared sequences at ME 1% and 5%. Below 1% the
-/// count stays at its 1% value rather than following the fit outside the range it was fitted on:
-/// there nearly every vertex is corrected anyway, its correction is predicted from its neighbours
-/// and its past (DeviationPredictor.h), and finer clusters would only add motion to code.
+/// The cluster count balances what the clusters' motion costs against the corrections it saves.
+/// A cluster's motion costs about the same whatever its size, so K clusters cost ~ K per frame;
+/// an affine map follows a smooth motion to within ~ its diameter squared, which on a surface
+/// falls as 1 / K whatever the vertex count, so the corrections left cost ~ N / K. The sum is
+/// least at K ~ sqrt(N): the count grows with the square root of the mesh size. Its scale is
+/// the count measured best on the shared sequences (3k to 8k vertices, where it was about the
+/// same for all of them) up to MeasuredPoints. Fewer, larger clusters pay off at larger bounds
+/// (their motion costs the same, and coarse corrections are cheap): the cost balance gives
+/// K ~ ME^-1/2, the shared sequences at ME 1% and 5% ME^-0.43. Below 1% the count stays at its
+/// 1% value rather than following the fit outside the range it was fitted on: there nearly every
+/// vertex is corrected anyway, its correction is predicted from its neighbours and its past
+/// (DeviationPredictor.h), and finer clusters would only add motion to code.
 std::size_t ClusterCount(std::size_t numberOfPoints, double maximumError)
 {
   constexpr double FittedMinimum = 0.01;
+  constexpr double MeasuredPoints = 10000.0;
+  const double sizeFactor =
+    std::sqrt(std::max(static_cast<double>(numberOfPoints), MeasuredPoints) / MeasuredPoints);
   const double wanted =
-    48.0 * std::pow(FittedMinimum / std::max(maximumError, FittedMinimum), 0.43);
-  const auto count = static_cast<std::size_t>(std::lround(std::clamp(wanted, 1.0, 1024.0)));
+    48.0 * sizeFactor * std::pow(FittedMinimum / std::max(maximumError, FittedMinimum), 0.43);
+  const auto count = static_cast<std::size_t>(std::lround(std::max(wanted, 1.0)));
   return std::min(std::max<std::size_t>(count, 1), numberOfPoints);
 }
 
@@ -398,6 +408,12 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
   // A breadth-first search queues each vertex at most once, so one buffer of numberOfPoints
   // entries, filled by index, serves every search below.
   std::vector<std::uint32_t> queue(numberOfPoints);
+  // Vertices by their distance in hops from the seeds so far, listed again (not moved) each time
+  // that distance falls: an entry is current while the vertex's distance equals its list's. The
+  // farthest vertices are then found in the last list rather than by a pass over the component
+  // per seed, which made the seeding quadratic in the mesh size.
+  std::vector<std::vector<std::uint32_t>> atHops;
+  std::vector<std::uint32_t> placeInComponent(numberOfPoints);
   auto relaxFrom = [&](std::uint32_t seed)
   {
     std::uint32_t* const waiting = queue.data();
@@ -416,28 +432,54 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
         {
           distance[*n] = further;
           waiting[queued++] = *n;
+          if (atHops.size() <= further)
+          {
+            atHops.resize(further + 1);
+          }
+          atHops[further].push_back(*n);
         }
       }
     }
   };
+  // The first member (in component order) of the largest distance from the seeds, or Unreached
+  // when every member is a seed.
+  auto farthestMember = [&]() -> std::uint32_t
+  {
+    while (atHops.size() > 1)
+    {
+      const auto farthestHops = static_cast<std::uint32_t>(atHops.size() - 1);
+      std::vector<std::uint32_t>& list = atHops.back();
+      list.erase(
+        std::remove_if(
+          list.begin(), list.end(), [&](std::uint32_t v) { return hops[v] != farthestHops; }),
+        list.end());
+      if (!list.empty())
+      {
+        return *std::min_element(list.begin(),
+          list.end(),
+          [&](std::uint32_t a, std::uint32_t b)
+          { return placeInComponent[a] < placeInComponent[b]; });
+      }
+      atHops.pop_back();
+    }
+    return Unreached;
+  };
   for (const std::vector<std::uint32_t>& part : members)
   {
     const std::size_t share = (count * part.size() + numberOfPoints / 2) / numberOfPoints;
+    for (std::size_t k = 0; k < part.size() && share > 0; ++k)
+    {
+      placeInComponent[part[k]] = static_cast<std::uint32_t>(k);
+    }
+    atHops.clear();
     for (std::size_t s = 0; s < share; ++s)
     {
-      // The first member farthest from the seeds so far: the largest distance in a pass without
-      // branches, then the first member at it.
-      std::uint32_t farthestHops = 0;
-      for (std::uint32_t v : part)
-      {
-        farthestHops = std::max(farthestHops, hops[v]);
-      }
-      if (farthestHops == 0)
+      // The first seed of a component is its first member, which no distance has reached yet.
+      const std::uint32_t farthest = s == 0 ? part.front() : farthestMember();
+      if (farthest == Unreached)
       {
         break; // every vertex of the component is a seed already
       }
-      const std::uint32_t farthest = *std::find_if(
-        part.begin(), part.end(), [&](std::uint32_t v) { return hops[v] == farthestHops; });
       seeds.push_back(farthest);
       relaxFrom(farthest);
     }
@@ -839,6 +881,20 @@ struct Correction
   bool Escaped;
 };
 
+/// A vertex the motion alone leaves outside the bound, and the motion's prediction of it.
+struct PendingVertex
+{
+  std::uint32_t Index;
+  Point Prediction;
+};
+
+/// A corrected vertex as one deviation predictor rebuilds it: what is coded, and the position.
+struct RebuiltVertex
+{
+  Correction Coded;
+  float Position[3];
+};
+
 /// The evidence on the size of a vertex's correction code along `axis`: the codes along that axis
 /// of its block neighbours coded before it this frame (0 where uncorrected), and its own in the
 /// previous frame.
@@ -1161,6 +1217,10 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::int64_t> Codes;
   std::vector<double> Deviation;
   std::vector<std::vector<Correction>> BlockCorrections;
+  /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
+  /// the best one so far rebuild of them.
+  std::vector<std::vector<PendingVertex>> BlockPending;
+  std::vector<std::vector<RebuiltVertex>> BlockTrial, BlockBestTrial;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
   std::vector<ByteSpan> Spans;
@@ -1670,6 +1730,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   work.CorrectedPerBlock.assign(blocks, 0);
   work.Geometry.Reset(blocks, clusters);
   work.BlockCorrections.resize(blocks);
+  work.BlockPending.resize(blocks);
+  work.BlockTrial.resize(blocks);
+  work.BlockBestTrial.resize(blocks);
   const bool lossless = this->Parameters.MaximumError == 0.0;
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
@@ -1695,117 +1758,131 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
           const VertexMap map(work.ChosenMotion[c], centroids[c]);
           const std::size_t g = b * clusters + c;
           const GroupRange group = GroupOf(state, g);
-          // Which vertices the motion alone leaves outside the bound.
-          bool anyCorrected = false;
+          // The motion's prediction of every vertex; the ones it leaves within the bound are
+          // final already, the others wait for their correction.
+          std::vector<PendingVertex>& pending = work.BlockPending[b];
+          pending.clear();
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
             const std::uint32_t i = *vertex;
+            const Point prediction = map(previous + 3 * i);
             float out[3];
-            PredictedPosition(map(previous + 3 * i), out);
+            PredictedPosition(prediction, out);
             const float* x = positions + 3 * i;
             corrected[i] = (lossless ? SameBits(out, x) : withinBound.Holds(out, x)) ? 0 : 1;
-            anyCorrected |= corrected[i] != 0;
-          }
-          // One vertex as the decoder rebuilds it with `predictor`: its position, correction and
-          // deviation (which later vertices of the group predict from).
-          auto reconstruct = [&](std::uint32_t i, DeviationPredictor predictor, float* out)
-          {
-            const float* x = positions + 3 * i;
-            const Point prediction = map(previous + 3 * i);
-            Correction correction{ { 0, 0, 0 }, false };
-            PredictedPosition(prediction, out);
             if (corrected[i])
             {
-              const Point predicted = PredictDeviation(predictor, field, i);
-              Point refined;
-              for (int axis = 0; axis < 3; ++axis)
+              pending.push_back({ i, prediction });
+              continue;
+            }
+            for (int axis = 0; axis < 3; ++axis)
+            {
+              codes[3 * i + axis] = 0;
+              deviation[3 * i + axis] = out[axis] - prediction[axis];
+              current[3 * i + axis] = out[axis];
+              nextReference[3 * i + axis] = out[axis];
+            }
+          }
+          // One corrected vertex as the decoder rebuilds it with `predictor`: its position,
+          // correction and deviation (which later vertices of the block predict from).
+          auto reconstruct = [&](const PendingVertex& vertex, DeviationPredictor predictor)
+          {
+            const std::uint32_t i = vertex.Index;
+            const float* x = positions + 3 * i;
+            const Point& prediction = vertex.Prediction;
+            RebuiltVertex rebuilt{ { { 0, 0, 0 }, false }, {} };
+            Correction& correction = rebuilt.Coded;
+            float* out = rebuilt.Position;
+            const Point predicted = PredictDeviation(predictor, field, i);
+            Point refined;
+            for (int axis = 0; axis < 3; ++axis)
+            {
+              refined[axis] = prediction[axis] + predicted[axis];
+            }
+            if (lossless)
+            {
+              LosslessCode(refined, x, correction.Code);
+              LosslessPosition(refined, correction.Code, out);
+            }
+            else
+            {
+              bool representable = step > 0.0;
+              for (int axis = 0; axis < 3 && representable; ++axis)
               {
-                refined[axis] = prediction[axis] + predicted[axis];
+                const double scaled = std::round((x[axis] - refined[axis]) / step);
+                representable = std::fabs(scaled) < MaximumResidualCode;
+                correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
               }
-              if (lossless)
+              if (representable)
               {
-                LosslessCode(refined, x, correction.Code);
-                LosslessPosition(refined, correction.Code, out);
+                CorrectedPosition(refined, correction.Code, step, out);
+                representable = withinBound.Holds(out, x);
               }
-              else
+              if (!representable)
               {
-                bool representable = step > 0.0;
-                for (int axis = 0; axis < 3 && representable; ++axis)
-                {
-                  const double scaled = std::round((x[axis] - refined[axis]) / step);
-                  representable = std::fabs(scaled) < MaximumResidualCode;
-                  correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
-                }
-                if (representable)
-                {
-                  CorrectedPosition(refined, correction.Code, step, out);
-                  representable = withinBound.Holds(out, x);
-                }
-                if (!representable)
-                {
-                  std::copy(x, x + 3, out);
-                }
-                correction.Escaped = !representable;
+                std::copy(x, x + 3, out);
               }
+              correction.Escaped = !representable;
             }
             for (int axis = 0; axis < 3; ++axis)
             {
               deviation[3 * i + axis] = out[axis] - prediction[axis];
             }
-            return correction;
+            return rebuilt;
           };
           // The deviation predictor whose corrections cost the fewest estimated bits, each tried
-          // on the group as the decoder will rebuild it.
+          // on the group's corrected vertices in coding order, as the decoder will rebuild them
+          // (an uncorrected vertex's deviation does not depend on the predictor). The best
+          // trial's vertices are kept rather than rebuilt.
           DeviationPredictor predictor = DeviationPredictor::Motion;
-          if (anyCorrected)
+          std::vector<RebuiltVertex>& best = work.BlockBestTrial[b];
+          std::vector<RebuiltVertex>& trial = work.BlockTrial[b];
+          if (!pending.empty())
           {
             double fewestBits = Infinity;
             for (int k = 0; k < NumberOfDeviationPredictors; ++k)
             {
+              trial.clear();
               double bits = 0.0;
-              for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
+              for (const PendingVertex& vertex : pending)
               {
-                float out[3];
-                const Correction correction =
-                  reconstruct(*vertex, static_cast<DeviationPredictor>(k), out);
-                if (corrected[*vertex])
-                {
-                  bits += correction.Escaped ? 96.0
-                                             : estimatedBits.OfInteger(correction.Code[0]) +
-                      estimatedBits.OfInteger(correction.Code[1]) +
-                      estimatedBits.OfInteger(correction.Code[2]);
-                }
+                trial.push_back(reconstruct(vertex, static_cast<DeviationPredictor>(k)));
+                const Correction& correction = trial.back().Coded;
+                bits += correction.Escaped ? 96.0
+                                           : estimatedBits.OfInteger(correction.Code[0]) +
+                    estimatedBits.OfInteger(correction.Code[1]) +
+                    estimatedBits.OfInteger(correction.Code[2]);
               }
               if (bits < fewestBits)
               {
                 fewestBits = bits;
                 predictor = static_cast<DeviationPredictor>(k);
+                best.swap(trial);
               }
             }
             work.GroupPredictor[g] = predictor;
           }
-
-          const std::size_t correctionsBefore = corrections.size();
+          for (std::size_t k = 0; k < pending.size(); ++k)
+          {
+            const std::uint32_t i = pending[k].Index;
+            const RebuiltVertex& rebuilt = best[k];
+            corrections.push_back(rebuilt.Coded);
+            for (int axis = 0; axis < 3; ++axis)
+            {
+              codes[3 * i + axis] = rebuilt.Coded.Escaped ? 0 : rebuilt.Coded.Code[axis];
+              deviation[3 * i + axis] = rebuilt.Position[axis] - pending[k].Prediction[axis];
+              current[3 * i + axis] = rebuilt.Position[axis];
+              nextReference[3 * i + axis] = rebuilt.Position[axis];
+            }
+          }
+          // Summed in group order, as the decoder sums them.
           Point sum{ 0.0, 0.0, 0.0 };
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
-            const std::uint32_t i = *vertex;
-            float out[3];
-            const Correction correction = reconstruct(i, predictor, out);
-            if (corrected[i])
-            {
-              corrections.push_back(correction);
-            }
-            for (int axis = 0; axis < 3; ++axis)
-            {
-              codes[3 * i + axis] = correction.Escaped ? 0 : correction.Code[axis];
-              current[3 * i + axis] = out[axis];
-              nextReference[3 * i + axis] = out[axis];
-            }
-            geometry.Add(out, sum);
+            geometry.Add(current + 3 * *vertex, sum);
           }
           geometry.FinishGroup(c, sum);
-          work.GroupCorrected[g] = corrections.size() > correctionsBefore ? 1 : 0;
+          work.GroupCorrected[g] = pending.empty() ? 0 : 1;
         }
         geometry.Finish();
       }

@@ -177,6 +177,37 @@ void TestThreadCountDoesNotChangeBytes()
   }
 }
 
+/// The clusters' motion costs ~ K per frame and the corrections it leaves ~ N / K, so the cluster
+/// count grows with the square root of the mesh size beyond the 10,000 vertices its scale was
+/// measured on (48 at ME 1%), and shrinks at larger bounds: a constant count gave a
+/// 1,000,000-vertex mesh clusters of 20,000 vertices.
+void TestClusterCountFollowsMeshSize()
+{
+  struct Expected
+  {
+    int Rings, Segments;
+    double MaximumError;
+    std::size_t Clusters;
+  };
+  for (const Expected& expected : { Expected{ 100, 100, 0.01, 48 },
+         Expected{ 200, 200, 0.01, 96 },
+         Expected{ 200, 200, 0.05, 48 },
+         Expected{ 400, 250, 0.01, 152 } })
+  {
+    const aoctest::SphereMesh sphere(expected.Rings, expected.Segments);
+    const std::unique_ptr<aoc::ModeCoder> encoder = aoc::ModeCoder::Create(
+      aoctest::CodecSettings(aoc::CodingMode::Predictive, expected.MaximumError));
+    std::vector<float> reconstruction;
+    aoc::FrameStatistics statistics;
+    const std::vector<float> first = sphere.Frame(0);
+    encoder->EncodeIntra(first.data(), sphere.Mesh, reconstruction, statistics);
+    AOC_CHECK_MSG(statistics.OctreeNodes == expected.Clusters,
+      "sphere of " + std::to_string(sphere.Mesh.NumberOfPoints) + " points at ME " +
+        std::to_string(expected.MaximumError) + ": " + std::to_string(statistics.OctreeNodes) +
+        " clusters, expected " + std::to_string(expected.Clusters));
+  }
+}
+
 std::filesystem::path SharedDataFolder()
 {
   if (const char* configured = std::getenv("AOC_SHARED_DATA"))
@@ -229,6 +260,7 @@ int main()
   TestDegenerateInputs();
   TestRefusesWrongReferenceAndTruncation();
   TestThreadCountDoesNotChangeBytes();
+  TestClusterCountFollowsMeshSize();
   TestChickenAtOnePercent();
   return aoctest::Finish("TestPredictiveMode");
 }
