@@ -7,7 +7,9 @@
 #include "TopologyCoder.h"
 
 #include <cmath>
+#include <future>
 #include <string>
+#include <thread>
 
 namespace aoc
 {
@@ -83,6 +85,12 @@ void RequireFinite(const float* positions, std::size_t numberOfPoints)
   throw CodecError("vertex " + std::to_string(i / 3) + " has a non-finite " + axes[i % 3] +
     " coordinate (" + std::to_string(positions[i]) + ")");
 }
+
+/// Whether `threads` (CodecParameters::Threads: 0 for every hardware thread) allows a second one.
+bool UsesSecondThread(int threads)
+{
+  return threads > 1 || (threads <= 0 && std::thread::hardware_concurrency() > 1);
+}
 }
 
 std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
@@ -103,13 +111,27 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
   if (frame.Intra)
   {
     packet.push_back(PacketKindByte(true));
-    const std::vector<std::uint8_t> topologyBytes = EncodeTopology(topology);
+    std::vector<std::uint8_t> topologyBytes, payload;
+    if (UsesSecondThread(state.Parameters.Threads))
+    {
+      // The connectivity and the positions are coded independently of each other: the
+      // connectivity (the long part) on a thread of its own, while the mode coder codes the
+      // positions and builds its state from the topology. Both start only if not cancelled.
+      StopIfCancelled(state.Cancel);
+      std::future<std::vector<std::uint8_t>> connectivity =
+        std::async(std::launch::async, [&topology] { return EncodeTopology(topology); });
+      payload = state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);
+      topologyBytes = connectivity.get();
+    }
+    else
+    {
+      topologyBytes = EncodeTopology(topology);
+      // Coding the connectivity is the long part of an intra frame, and changed no state.
+      StopIfCancelled(state.Cancel);
+      payload = state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);
+    }
     AppendVarint(packet, topologyBytes.size());
     packet.insert(packet.end(), topologyBytes.begin(), topologyBytes.end());
-    // Coding the connectivity is the long part of an intra frame, and changed no state.
-    StopIfCancelled(state.Cancel);
-    const std::vector<std::uint8_t> payload =
-      state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);
     packet.insert(packet.end(), payload.begin(), payload.end());
     if (topologyChanged)
     {
