@@ -24,7 +24,7 @@ std::array<double, 3> PredictDeviation(DeviationPredictor predictor,
   for (std::uint32_t k = field.Offsets[vertex]; k < field.Offsets[vertex + 1]; ++k)
   {
     const std::uint32_t n = field.Neighbours[k];
-    if (field.CodingRank[n] < rank)
+    if (BlockCodedBefore(field.CodingRank[n], rank, field.BlockBegin))
     {
       for (int axis = 0; axis < 3; ++axis)
       {

@@ -27,13 +27,24 @@ enum class DeviationPredictor : std::uint8_t
 };
 constexpr int NumberOfDeviationPredictors = 4;
 
-/// Where the deviations live: 3 doubles per vertex, this frame's (valid for the vertices whose
-/// coding rank is below the current one's) and the previous frame's; Neighbours[Offsets[v],
-/// Offsets[v + 1]) are v's mesh neighbours in its vertex block.
+/// Whether a vertex of coding rank `rank` is in the vertex block whose ranks start at
+/// `blockBegin` and is coded before the vertex of rank `current` (of that block): a block's
+/// vertices have the ranks [blockBegin, blockEnd), so one unsigned comparison tells both (ranks
+/// of earlier blocks wrap past every rank difference within the block).
+inline bool BlockCodedBefore(std::uint32_t rank, std::uint32_t current, std::uint32_t blockBegin)
+{
+  return rank - blockBegin < current - blockBegin;
+}
+
+/// Where the deviations live: 3 doubles per vertex, this frame's (valid for the vertices of the
+/// block coded before the current one) and the previous frame's; Neighbours[Offsets[v],
+/// Offsets[v + 1]) are v's mesh neighbours, of which those in its vertex block (coding ranks from
+/// BlockBegin on) count.
 struct DeviationField
 {
   const std::uint32_t* Offsets;
   const std::uint32_t* Neighbours;
+  std::uint32_t BlockBegin;
   const std::uint32_t* CodingRank;
   const double* Current;
   const double* Previous;

@@ -727,8 +727,10 @@ std::size_t BlockStart(std::size_t block, std::size_t blocks, std::size_t number
   return block * numberOfPoints / blocks;
 }
 
-/// The groups of every block (counting sort by cluster, vertex order kept), the neighbours within
-/// each block, and fresh models.
+/// The groups of every block (counting sort by cluster, vertex order kept) and fresh models. A
+/// block's groups list its vertices in coding order, so the coding ranks of block [begin, end)
+/// are [begin, end) too: a neighbour is in the block and coded before a vertex of rank r when
+/// begin <= rank < r (BlockCodedBefore).
 void BuildGroups(SequenceState& state, std::size_t blocks)
 {
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
@@ -758,22 +760,6 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
       ->GroupMembers[next[blockOfVertex[i] * clusters + state.Tables->ClusterOfVertex[i]]++] =
       static_cast<std::uint32_t>(i);
   }
-  state.Tables->BlockNeighbourOffsets.assign(numberOfPoints + 1, 0);
-  state.Tables->BlockNeighbours.clear();
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
-  {
-    for (std::uint32_t k = state.Tables->NeighbourOffsets[i];
-         k < state.Tables->NeighbourOffsets[i + 1];
-         ++k)
-    {
-      if (blockOfVertex[state.Tables->Neighbours[k]] == blockOfVertex[i])
-      {
-        state.Tables->BlockNeighbours.push_back(state.Tables->Neighbours[k]);
-      }
-    }
-    state.Tables->BlockNeighbourOffsets[i + 1] =
-      static_cast<std::uint32_t>(state.Tables->BlockNeighbours.size());
-  }
   state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
   state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
   state.CodingRank.resize(numberOfPoints);
@@ -781,7 +767,7 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
   {
     state.CodingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
   }
-  state.LastCodes.assign(3 * numberOfPoints, 0);
+  state.LastCodeMagnitudes.assign(3 * numberOfPoints, 0);
   state.LastDeviation.assign(3 * numberOfPoints, 0.0);
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
 }
@@ -798,9 +784,11 @@ public:
     std::uint8_t* counts,
     std::size_t begin,
     std::size_t end)
-    : Offsets(state.Tables->BlockNeighbourOffsets.data())
-    , Neighbours(state.Tables->BlockNeighbours.data())
+    : Offsets(state.Tables->NeighbourOffsets.data())
+    , Neighbours(state.Tables->Neighbours.data())
     , Counts(counts)
+    , Begin(static_cast<std::uint32_t>(begin))
+    , Size(static_cast<std::uint32_t>(end - begin))
   {
     std::fill(counts + begin, counts + end, std::uint8_t{ 0 });
   }
@@ -811,8 +799,13 @@ public:
   {
     for (std::uint32_t k = this->Offsets[vertex]; k < this->Offsets[vertex + 1]; ++k)
     {
-      std::uint8_t& count = this->Counts[this->Neighbours[k]];
-      count = static_cast<std::uint8_t>(count + (count < 2 ? 1 : 0));
+      const std::uint32_t n = this->Neighbours[k];
+      // Unsigned: vertices before the block wrap past its size.
+      if (n - this->Begin < this->Size)
+      {
+        std::uint8_t& count = this->Counts[n];
+        count = static_cast<std::uint8_t>(count + (count < 2 ? 1 : 0));
+      }
     }
   }
 
@@ -820,6 +813,7 @@ private:
   const std::uint32_t* Offsets;
   const std::uint32_t* Neighbours;
   std::uint8_t* Counts;
+  std::uint32_t Begin, Size;
 };
 
 /// The vertices of one group: members [First, Last) of GroupMembers.
@@ -895,36 +889,51 @@ struct RebuiltVertex
   float Position[3];
 };
 
-/// The evidence on the size of a vertex's correction code along `axis`: the codes along that axis
-/// of its block neighbours coded before it this frame (0 where uncorrected), and its own in the
-/// previous frame.
+/// What the evidence keeps of a correction code: its magnitude (saturated, which only a corrupt
+/// stream can reach: an encoder's codes are below 2^32).
+std::uint32_t CodeMagnitude(std::int64_t code)
+{
+  const std::uint64_t magnitude =
+    code < 0 ? 0 - static_cast<std::uint64_t>(code) : static_cast<std::uint64_t>(code);
+  return static_cast<std::uint32_t>(
+    std::min<std::uint64_t>(magnitude, std::numeric_limits<std::uint32_t>::max()));
+}
+
+/// The evidence on the size of a vertex's correction code along `axis`: the code magnitudes along
+/// that axis of its block neighbours coded before it this frame (0 where uncorrected), and its own
+/// in the previous frame.
 ResidualEvidence CorrectionEvidence(const SequenceState& state,
-  const std::int64_t* codes,
+  const std::uint32_t* codeMagnitudes,
+  std::size_t blockBegin,
   std::uint32_t vertex,
   int axis)
 {
   ResidualEvidence evidence;
   const std::uint32_t rank = state.CodingRank[vertex];
-  const std::uint32_t* neighbours = state.Tables->BlockNeighbours.data();
-  for (std::uint32_t k = state.Tables->BlockNeighbourOffsets[vertex];
-       k < state.Tables->BlockNeighbourOffsets[vertex + 1];
+  const std::uint32_t* neighbours = state.Tables->Neighbours.data();
+  for (std::uint32_t k = state.Tables->NeighbourOffsets[vertex];
+       k < state.Tables->NeighbourOffsets[vertex + 1];
        ++k)
   {
-    if (state.CodingRank[neighbours[k]] < rank)
+    if (BlockCodedBefore(
+          state.CodingRank[neighbours[k]], rank, static_cast<std::uint32_t>(blockBegin)))
     {
-      evidence.Add(codes[3 * neighbours[k] + axis]);
+      evidence.Add(codeMagnitudes[3 * neighbours[k] + axis]);
     }
   }
-  evidence.Add(state.LastCodes[3 * vertex + axis]);
+  evidence.Add(state.LastCodeMagnitudes[3 * vertex + axis]);
   return evidence;
 }
 
 /// The deviations the predictors read: this frame's (`current`, filled as the vertices are
 /// rebuilt) and the previous frame's, over the neighbours within each vertex's block.
-DeviationField DeviationsOf(const SequenceState& state, const double* current)
+DeviationField DeviationsOf(const SequenceState& state,
+  std::size_t blockBegin,
+  const double* current)
 {
-  return { state.Tables->BlockNeighbourOffsets.data(),
-    state.Tables->BlockNeighbours.data(),
+  return { state.Tables->NeighbourOffsets.data(),
+    state.Tables->Neighbours.data(),
+    static_cast<std::uint32_t>(blockBegin),
     state.CodingRank.data(),
     current,
     state.LastDeviation.data() };
@@ -1213,8 +1222,9 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::uint8_t> Corrected, NeighbourCounts;
   std::vector<std::uint8_t> GroupCorrected;
   std::vector<DeviationPredictor> GroupPredictor;
-  /// Per vertex and axis: this frame's correction codes and deviations (SequenceState::LastCodes).
-  std::vector<std::int64_t> Codes;
+  /// Per vertex and axis: this frame's correction code magnitudes and deviations
+  /// (SequenceState::LastCodeMagnitudes, LastDeviation).
+  std::vector<std::uint32_t> CodeMagnitudes;
   std::vector<double> Deviation;
   std::vector<std::vector<Correction>> BlockCorrections;
   /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
@@ -1260,6 +1270,8 @@ std::size_t PredictiveModeCoder::StateBytes() const
   return ElementBytes(state.ClusterMotion) + ElementBytes(state.LastUpdate) +
     ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.LastReconstruction) +
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
+    ElementBytes(state.LastCodeMagnitudes) + ElementBytes(state.LastDeviation) +
+    ElementBytes(state.CodingRank) + ElementBytes(state.GroupPredictorLastFrame) +
     sizeof(state.MotionContexts) + ElementBytes(state.VertexContexts);
 }
 
@@ -1389,6 +1401,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
     }
   }
 
+  // Released before the cluster tables are built, which is when an intra frame peaks.
+  std::vector<std::int64_t>().swap(codes);
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
   state.LastReconstruction = reconstruction;
@@ -1724,7 +1738,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
   work.GroupPredictor = state.GroupPredictorLastFrame;
-  work.Codes.resize(3 * numberOfPoints);
+  work.CodeMagnitudes.resize(3 * numberOfPoints);
   work.Deviation.resize(3 * numberOfPoints);
   work.BlockBytes.resize(blocks);
   work.CorrectedPerBlock.assign(blocks, 0);
@@ -1742,14 +1756,14 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       // First the reconstruction, then the entropy coding: apart, the arithmetic of one loop and
       // the coder's serial dependencies in the other both run at full speed.
       std::uint8_t* corrected = work.Corrected.data();
-      std::int64_t* codes = work.Codes.data();
+      std::uint32_t* codeMagnitudes = work.CodeMagnitudes.data();
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       {
         float* current = work.Current.data();
         float* nextReference = work.Reference.data();
         double* deviation = work.Deviation.data();
-        const DeviationField field = DeviationsOf(state, deviation);
+        const DeviationField field = DeviationsOf(state, begin, deviation);
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         const BoundTest withinBound(bound);
         const IntegerBitsTable& estimatedBits = work.EstimatedBits;
@@ -1777,7 +1791,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
             }
             for (int axis = 0; axis < 3; ++axis)
             {
-              codes[3 * i + axis] = 0;
+              codeMagnitudes[3 * i + axis] = 0;
               deviation[3 * i + axis] = out[axis] - prediction[axis];
               current[3 * i + axis] = out[axis];
               nextReference[3 * i + axis] = out[axis];
@@ -1869,7 +1883,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
             corrections.push_back(rebuilt.Coded);
             for (int axis = 0; axis < 3; ++axis)
             {
-              codes[3 * i + axis] = rebuilt.Coded.Escaped ? 0 : rebuilt.Coded.Code[axis];
+              codeMagnitudes[3 * i + axis] =
+                rebuilt.Coded.Escaped ? 0 : CodeMagnitude(rebuilt.Coded.Code[axis]);
               deviation[3 * i + axis] = rebuilt.Position[axis] - pending[k].Prediction[axis];
               current[3 * i + axis] = rebuilt.Position[axis];
               nextReference[3 * i + axis] = rebuilt.Position[axis];
@@ -1928,8 +1943,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
             }
             else
             {
-              models.Residual[axis].Encode(
-                coder, correction->Code[axis], CorrectionEvidence(state, codes, i, axis));
+              models.Residual[axis].Encode(coder,
+                correction->Code[axis],
+                CorrectionEvidence(state, codeMagnitudes, begin, i, axis));
             }
           }
           ++correction;
@@ -1965,7 +1981,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
   state.LastReconstruction.swap(work.Reference);
   state.GroupPredictorLastFrame.swap(work.GroupPredictor);
-  state.LastCodes.swap(work.Codes);
+  state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
   statistics.Matrices = updatedClusters;
@@ -2055,7 +2071,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
   work.GroupPredictor = state.GroupPredictorLastFrame;
-  work.Codes.resize(3 * numberOfPoints);
+  work.CodeMagnitudes.resize(3 * numberOfPoints);
   work.Deviation.resize(3 * numberOfPoints);
   work.DecodedModels.resize(blocks);
   work.BlockCorrections.resize(blocks);
@@ -2085,8 +2101,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       const std::uint8_t* groupCorrectedLast = state.GroupCorrectedLastFrame.data();
       std::uint8_t* corrected = work.Corrected.data();
       std::fill(corrected + begin, corrected + end, std::uint8_t{ 0 });
-      std::int64_t* codes = work.Codes.data();
-      std::fill(codes + 3 * begin, codes + 3 * end, std::int64_t{ 0 });
+      std::uint32_t* codeMagnitudes = work.CodeMagnitudes.data();
+      std::fill(codeMagnitudes + 3 * begin, codeMagnitudes + 3 * end, std::uint32_t{ 0 });
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       for (std::size_t g = b * clusters; g < (b + 1) * clusters; ++g)
@@ -2121,9 +2137,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             }
             else
             {
-              correction.Code[axis] =
-                models.Residual[axis].Decode(coder, CorrectionEvidence(state, codes, i, axis));
-              codes[3 * i + axis] = correction.Code[axis];
+              correction.Code[axis] = models.Residual[axis].Decode(
+                coder, CorrectionEvidence(state, codeMagnitudes, begin, i, axis));
+              codeMagnitudes[3 * i + axis] = CodeMagnitude(correction.Code[axis]);
             }
           }
           corrections.push_back(correction);
@@ -2135,7 +2151,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       float* current = work.Current.data();
       float* nextReference = work.Reference.data();
       double* deviation = work.Deviation.data();
-      const DeviationField field = DeviationsOf(state, deviation);
+      const DeviationField field = DeviationsOf(state, begin, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
       for (std::uint32_t c = 0; c < clusters; ++c)
@@ -2224,7 +2240,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
   state.LastReconstruction.swap(work.Reference);
   state.GroupPredictorLastFrame.swap(work.GroupPredictor);
-  state.LastCodes.swap(work.Codes);
+  state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
   this->Decoded = FrameStatistics();

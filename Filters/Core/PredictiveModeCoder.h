@@ -104,8 +104,6 @@ public:
     /// Group b x clusters + c holds cluster c's vertices in vertex block b, in index order (CSR).
     /// Predicted frames visit the vertices group by group: a group's motion stays in registers.
     std::vector<std::uint32_t> GroupOffsets, GroupMembers;
-    /// Per vertex, its mesh neighbours in the same vertex block (CSR).
-    std::vector<std::uint32_t> BlockNeighbourOffsets, BlockNeighbours;
   };
 
   /// What a decoder carries from one frame to the next; rebuilt by every intra frame.
@@ -116,10 +114,11 @@ public:
     std::vector<Motion> ClusterMotion;
     std::vector<MotionUpdate> LastUpdate;
     std::vector<std::uint8_t> CorrectedLastFrame;
-    /// Per vertex and axis, the previous frame's correction code (0 where none was coded) and
+    /// Per vertex and axis, the magnitude of the previous frame's correction code (0 where none
+    /// was coded; only magnitudes are evidence, and a lossless code's fits 32 bits) and its
     /// deviation (reconstruction minus the motion's prediction): the evidence and the temporal
     /// predictors of this frame's corrections.
-    std::vector<std::int64_t> LastCodes;
+    std::vector<std::uint32_t> LastCodeMagnitudes;
     std::vector<double> LastDeviation;
     /// Per vertex, its place in the order the predicted frames visit their block's vertices.
     std::vector<std::uint32_t> CodingRank;

@@ -13,6 +13,7 @@
 #include <climits>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 namespace aoctree
 {
@@ -152,7 +153,8 @@ public:
     }
     if (this->Next == 0)
     {
-      frame.Topology = this->Topology;
+      // Moved, not copied: one mesh serves every frame, and the source never reads it again.
+      frame.Topology = std::move(this->Topology);
     }
     frame.Time = this->Times.empty() ? static_cast<double>(this->Next) : this->Times[this->Next];
     frame.Positions.resize(this->Vertices * 3);
