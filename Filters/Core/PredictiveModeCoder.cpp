@@ -41,18 +41,22 @@ constexpr double MaximumResidualCode = 2147483647.0;
 /// falls as 1 / K whatever the vertex count, so the corrections left cost ~ N / K. The sum is
 /// least at K ~ sqrt(N): the count grows with the square root of the mesh size. Its scale is
 /// the count measured best on the shared sequences (3k to 8k vertices, where it was about the
-/// same for all of them) up to MeasuredPoints. Fewer, larger clusters pay off at larger bounds
-/// (their motion costs the same, and coarse corrections are cheap): the cost balance gives
-/// K ~ ME^-1/2, the shared sequences at ME 1% and 5% ME^-0.43. Below 1% the count stays at its
-/// 1% value rather than following the fit outside the range it was fitted on: there nearly every
-/// vertex is corrected anyway, its correction is predicted from its neighbours and its past
-/// (DeviationPredictor.h), and finer clusters would only add motion to code.
+/// same for all of them) up to MeasuredPoints. Lossless frames correct every vertex anyway, and
+/// keep that count (elephant_gallop lossless: 1.95 with it, 1.94 with the grown one). Fewer, larger
+/// clusters pay off at larger bounds (their motion costs the same, and coarse corrections are
+/// cheap): the cost balance gives K ~ ME^-1/2, the shared sequences at ME 1% and 5% ME^-0.43. Below
+/// 1% the count stays at its 1% value rather than following the fit outside the range it was fitted
+/// on: there nearly every vertex is corrected anyway, its correction is predicted from its
+/// neighbours and its past (DeviationPredictor.h), and finer clusters would only add motion to
+/// code.
 std::size_t ClusterCount(std::size_t numberOfPoints, double maximumError)
 {
   constexpr double FittedMinimum = 0.01;
   constexpr double MeasuredPoints = 10000.0;
-  const double sizeFactor =
-    std::sqrt(std::max(static_cast<double>(numberOfPoints), MeasuredPoints) / MeasuredPoints);
+  // Lossless (ME 0) corrects every vertex whatever the clusters: no corrections to save.
+  const double sizeFactor = maximumError > 0.0
+    ? std::sqrt(std::max(static_cast<double>(numberOfPoints), MeasuredPoints) / MeasuredPoints)
+    : 1.0;
   const double wanted =
     48.0 * sizeFactor * std::pow(FittedMinimum / std::max(maximumError, FittedMinimum), 0.43);
   const auto count = static_cast<std::size_t>(std::lround(std::max(wanted, 1.0)));

@@ -180,7 +180,8 @@ void TestThreadCountDoesNotChangeBytes()
 /// The clusters' motion costs ~ K per frame and the corrections it leaves ~ N / K, so the cluster
 /// count grows with the square root of the mesh size beyond the 10,000 vertices its scale was
 /// measured on (48 at ME 1%), and shrinks at larger bounds: a constant count gave a
-/// 1,000,000-vertex mesh clusters of 20,000 vertices.
+/// 1,000,000-vertex mesh clusters of 20,000 vertices. Lossless frames correct every vertex, and
+/// keep 48.
 void TestClusterCountFollowsMeshSize()
 {
   struct Expected
@@ -192,6 +193,7 @@ void TestClusterCountFollowsMeshSize()
   for (const Expected& expected : { Expected{ 100, 100, 0.01, 48 },
          Expected{ 200, 200, 0.01, 96 },
          Expected{ 200, 200, 0.05, 48 },
+         Expected{ 200, 200, 0.0, 48 },
          Expected{ 400, 250, 0.01, 152 } })
   {
     const aoctest::SphereMesh sphere(expected.Rings, expected.Segments);
