@@ -8,7 +8,9 @@
 #include "TopologyCoder.h"
 
 #include <cmath>
+#include <future>
 #include <string>
+#include <thread>
 
 namespace aoc
 {
@@ -87,6 +89,12 @@ void RequireFinite(const float* positions, std::size_t numberOfPoints)
   throw CodecError("vertex " + std::to_string(i / 3) + " has a non-finite " + axes[i % 3] +
     " coordinate (" + std::to_string(positions[i]) + ")");
 }
+
+/// Whether `threads` (CodecParameters::Threads: 0 for every hardware thread) allows a second one.
+bool UsesSecondThread(int threads)
+{
+  return threads > 1 || (threads <= 0 && std::thread::hardware_concurrency() > 1);
+}
 }
 
 std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
@@ -129,16 +137,32 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
   packet.push_back(PacketKindByte(frame.Intra));
   if (frame.Intra)
   {
-    const std::vector<std::uint8_t> topologyBytes = EncodeTopology(topology);
+    std::vector<std::uint8_t> topologyBytes, section, payload;
+    if (UsesSecondThread(state.Parameters.Threads))
+    {
+      // The connectivity is coded independently of the arrays and the positions: on a thread of
+      // its own (it is the long part), while the arrays and the positions are coded here. All
+      // start only if not cancelled.
+      StopIfCancelled(state.Cancel);
+      std::future<std::vector<std::uint8_t>> connectivity =
+        std::async(std::launch::async, [&topology] { return EncodeTopology(topology); });
+      section =
+        nextAttributes.EncodeIntra(attributes, topology, state.Parameters.Fields, frame.Arrays);
+      payload = state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);
+      topologyBytes = connectivity.get();
+    }
+    else
+    {
+      topologyBytes = EncodeTopology(topology);
+      section =
+        nextAttributes.EncodeIntra(attributes, topology, state.Parameters.Fields, frame.Arrays);
+      // Coding the connectivity and the arrays is the long part of an intra frame, and changed
+      // no state.
+      StopIfCancelled(state.Cancel);
+      payload = state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);
+    }
     AppendSized(packet, topologyBytes);
     frame.TopologyBytes = packet.size() - 1;
-    const std::vector<std::uint8_t> section =
-      nextAttributes.EncodeIntra(attributes, topology, state.Parameters.Fields, frame.Arrays);
-    // Coding the connectivity and the arrays is the long part of an intra frame, and changed no
-    // state.
-    StopIfCancelled(state.Cancel);
-    const std::vector<std::uint8_t> payload =
-      state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);
     AppendSized(packet, payload);
     frame.PositionBytes = packet.size() - 1 - frame.TopologyBytes;
     packet.insert(packet.end(), section.begin(), section.end());

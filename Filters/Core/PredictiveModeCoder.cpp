@@ -35,17 +35,31 @@ constexpr double EstimatedCorrectionFlagBits = 10.0;
 /// Residual magnitudes beyond this escape to exact floats rather than risk integer overflow.
 constexpr double MaximumResidualCode = 2147483647.0;
 
-/// Fewer, larger clusters pay off at larger bounds (their motion costs the same, and coarse
-/// corrections are cheap); the constants fit the shared sequences at ME 1% and 5%. Below 1% the
-/// count stays at its 1% value rather than following the fit outside the range it was fitted on:
-/// there nearly every vertex is corrected anyway, its correction is predicted from its neighbours
-/// and its past (DeviationPredictor.h), and finer clusters would only add motion to code.
+/// The cluster count balances what the clusters' motion costs against the corrections it saves.
+/// A cluster's motion costs about the same whatever its size, so K clusters cost ~ K per frame;
+/// an affine map follows a smooth motion to within ~ its diameter squared, which on a surface
+/// falls as 1 / K whatever the vertex count, so the corrections left cost ~ N / K. The sum is
+/// least at K ~ sqrt(N): the count grows with the square root of the mesh size. Its scale is
+/// the count measured best on the shared sequences (3k to 8k vertices, where it was about the
+/// same for all of them) up to MeasuredPoints. Lossless frames correct every vertex anyway, and
+/// keep that count (elephant_gallop lossless: 1.95 with it, 1.94 with the grown one). Fewer, larger
+/// clusters pay off at larger bounds (their motion costs the same, and coarse corrections are
+/// cheap): the cost balance gives K ~ ME^-1/2, the shared sequences at ME 1% and 5% ME^-0.43. Below
+/// 1% the count stays at its 1% value rather than following the fit outside the range it was fitted
+/// on: there nearly every vertex is corrected anyway, its correction is predicted from its
+/// neighbours and its past (DeviationPredictor.h), and finer clusters would only add motion to
+/// code.
 std::size_t ClusterCount(std::size_t numberOfPoints, double maximumError)
 {
   constexpr double FittedMinimum = 0.01;
+  constexpr double MeasuredPoints = 10000.0;
+  // Lossless (ME 0) corrects every vertex whatever the clusters: no corrections to save.
+  const double sizeFactor = maximumError > 0.0
+    ? std::sqrt(std::max(static_cast<double>(numberOfPoints), MeasuredPoints) / MeasuredPoints)
+    : 1.0;
   const double wanted =
-    48.0 * std::pow(FittedMinimum / std::max(maximumError, FittedMinimum), 0.43);
-  const auto count = static_cast<std::size_t>(std::lround(std::clamp(wanted, 1.0, 1024.0)));
+    48.0 * sizeFactor * std::pow(FittedMinimum / std::max(maximumError, FittedMinimum), 0.43);
+  const auto count = static_cast<std::size_t>(std::lround(std::max(wanted, 1.0)));
   return std::min(std::max<std::size_t>(count, 1), numberOfPoints);
 }
 
@@ -398,6 +412,12 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
   // A breadth-first search queues each vertex at most once, so one buffer of numberOfPoints
   // entries, filled by index, serves every search below.
   std::vector<std::uint32_t> queue(numberOfPoints);
+  // Vertices by their distance in hops from the seeds so far, listed again (not moved) each time
+  // that distance falls: an entry is current while the vertex's distance equals its list's. The
+  // farthest vertices are then found in the last list rather than by a pass over the component
+  // per seed, which made the seeding quadratic in the mesh size.
+  std::vector<std::vector<std::uint32_t>> atHops;
+  std::vector<std::uint32_t> placeInComponent(numberOfPoints);
   auto relaxFrom = [&](std::uint32_t seed)
   {
     std::uint32_t* const waiting = queue.data();
@@ -416,28 +436,54 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
         {
           distance[*n] = further;
           waiting[queued++] = *n;
+          if (atHops.size() <= further)
+          {
+            atHops.resize(further + 1);
+          }
+          atHops[further].push_back(*n);
         }
       }
     }
   };
+  // The first member (in component order) of the largest distance from the seeds, or Unreached
+  // when every member is a seed.
+  auto farthestMember = [&]() -> std::uint32_t
+  {
+    while (atHops.size() > 1)
+    {
+      const auto farthestHops = static_cast<std::uint32_t>(atHops.size() - 1);
+      std::vector<std::uint32_t>& list = atHops.back();
+      list.erase(
+        std::remove_if(
+          list.begin(), list.end(), [&](std::uint32_t v) { return hops[v] != farthestHops; }),
+        list.end());
+      if (!list.empty())
+      {
+        return *std::min_element(list.begin(),
+          list.end(),
+          [&](std::uint32_t a, std::uint32_t b)
+          { return placeInComponent[a] < placeInComponent[b]; });
+      }
+      atHops.pop_back();
+    }
+    return Unreached;
+  };
   for (const std::vector<std::uint32_t>& part : members)
   {
     const std::size_t share = (count * part.size() + numberOfPoints / 2) / numberOfPoints;
+    for (std::size_t k = 0; k < part.size() && share > 0; ++k)
+    {
+      placeInComponent[part[k]] = static_cast<std::uint32_t>(k);
+    }
+    atHops.clear();
     for (std::size_t s = 0; s < share; ++s)
     {
-      // The first member farthest from the seeds so far: the largest distance in a pass without
-      // branches, then the first member at it.
-      std::uint32_t farthestHops = 0;
-      for (std::uint32_t v : part)
-      {
-        farthestHops = std::max(farthestHops, hops[v]);
-      }
-      if (farthestHops == 0)
+      // The first seed of a component is its first member, which no distance has reached yet.
+      const std::uint32_t farthest = s == 0 ? part.front() : farthestMember();
+      if (farthest == Unreached)
       {
         break; // every vertex of the component is a seed already
       }
-      const std::uint32_t farthest = *std::find_if(
-        part.begin(), part.end(), [&](std::uint32_t v) { return hops[v] == farthestHops; });
       seeds.push_back(farthest);
       relaxFrom(farthest);
     }
@@ -685,8 +731,10 @@ std::size_t BlockStart(std::size_t block, std::size_t blocks, std::size_t number
   return block * numberOfPoints / blocks;
 }
 
-/// The groups of every block (counting sort by cluster, vertex order kept), the neighbours within
-/// each block, and fresh models.
+/// The groups of every block (counting sort by cluster, vertex order kept) and fresh models. A
+/// block's groups list its vertices in coding order, so the coding ranks of block [begin, end)
+/// are [begin, end) too: a neighbour is in the block and coded before a vertex of rank r when
+/// begin <= rank < r (BlockCodedBefore).
 void BuildGroups(SequenceState& state, std::size_t blocks)
 {
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
@@ -716,22 +764,6 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
       ->GroupMembers[next[blockOfVertex[i] * clusters + state.Tables->ClusterOfVertex[i]]++] =
       static_cast<std::uint32_t>(i);
   }
-  state.Tables->BlockNeighbourOffsets.assign(numberOfPoints + 1, 0);
-  state.Tables->BlockNeighbours.clear();
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
-  {
-    for (std::uint32_t k = state.Tables->NeighbourOffsets[i];
-         k < state.Tables->NeighbourOffsets[i + 1];
-         ++k)
-    {
-      if (blockOfVertex[state.Tables->Neighbours[k]] == blockOfVertex[i])
-      {
-        state.Tables->BlockNeighbours.push_back(state.Tables->Neighbours[k]);
-      }
-    }
-    state.Tables->BlockNeighbourOffsets[i + 1] =
-      static_cast<std::uint32_t>(state.Tables->BlockNeighbours.size());
-  }
   state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
   state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
   state.CodingRank.resize(numberOfPoints);
@@ -739,7 +771,7 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
   {
     state.CodingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
   }
-  state.LastCodes.assign(3 * numberOfPoints, 0);
+  state.LastCodeMagnitudes.assign(3 * numberOfPoints, 0);
   state.LastDeviation.assign(3 * numberOfPoints, 0.0);
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
 }
@@ -756,9 +788,11 @@ public:
     std::uint8_t* counts,
     std::size_t begin,
     std::size_t end)
-    : Offsets(state.Tables->BlockNeighbourOffsets.data())
-    , Neighbours(state.Tables->BlockNeighbours.data())
+    : Offsets(state.Tables->NeighbourOffsets.data())
+    , Neighbours(state.Tables->Neighbours.data())
     , Counts(counts)
+    , Begin(static_cast<std::uint32_t>(begin))
+    , Size(static_cast<std::uint32_t>(end - begin))
   {
     std::fill(counts + begin, counts + end, std::uint8_t{ 0 });
   }
@@ -769,8 +803,13 @@ public:
   {
     for (std::uint32_t k = this->Offsets[vertex]; k < this->Offsets[vertex + 1]; ++k)
     {
-      std::uint8_t& count = this->Counts[this->Neighbours[k]];
-      count = static_cast<std::uint8_t>(count + (count < 2 ? 1 : 0));
+      const std::uint32_t n = this->Neighbours[k];
+      // Unsigned: vertices before the block wrap past its size.
+      if (n - this->Begin < this->Size)
+      {
+        std::uint8_t& count = this->Counts[n];
+        count = static_cast<std::uint8_t>(count + (count < 2 ? 1 : 0));
+      }
     }
   }
 
@@ -778,6 +817,7 @@ private:
   const std::uint32_t* Offsets;
   const std::uint32_t* Neighbours;
   std::uint8_t* Counts;
+  std::uint32_t Begin, Size;
 };
 
 /// The vertices of one group: members [First, Last) of GroupMembers.
@@ -839,36 +879,65 @@ struct Correction
   bool Escaped;
 };
 
-/// The evidence on the size of a vertex's correction code along `axis`: the codes along that axis
-/// of its block neighbours coded before it this frame (0 where uncorrected), and its own in the
-/// previous frame.
+/// A vertex the motion alone leaves outside the bound, and the motion's prediction of it.
+struct PendingVertex
+{
+  std::uint32_t Index;
+  Point Prediction;
+};
+
+/// A corrected vertex as one deviation predictor rebuilds it: what is coded, and the position.
+struct RebuiltVertex
+{
+  Correction Coded;
+  float Position[3];
+};
+
+/// What the evidence keeps of a correction code: its magnitude (saturated, which only a corrupt
+/// stream can reach: an encoder's codes are below 2^32).
+std::uint32_t CodeMagnitude(std::int64_t code)
+{
+  const std::uint64_t magnitude =
+    code < 0 ? 0 - static_cast<std::uint64_t>(code) : static_cast<std::uint64_t>(code);
+  return static_cast<std::uint32_t>(
+    std::min<std::uint64_t>(magnitude, std::numeric_limits<std::uint32_t>::max()));
+}
+
+/// The evidence on the size of a vertex's correction code along `axis`: the code magnitudes along
+/// that axis of its block neighbours coded before it this frame (0 where uncorrected), and its own
+/// in the previous frame.
 ResidualEvidence CorrectionEvidence(const SequenceState& state,
-  const std::int64_t* codes,
+  const std::uint32_t* codeMagnitudes,
+  std::size_t blockBegin,
   std::uint32_t vertex,
   int axis)
 {
   ResidualEvidence evidence;
   const std::uint32_t rank = state.CodingRank[vertex];
-  const std::uint32_t* neighbours = state.Tables->BlockNeighbours.data();
-  for (std::uint32_t k = state.Tables->BlockNeighbourOffsets[vertex];
-       k < state.Tables->BlockNeighbourOffsets[vertex + 1];
+  const std::uint32_t* neighbours = state.Tables->Neighbours.data();
+  for (std::uint32_t k = state.Tables->NeighbourOffsets[vertex];
+       k < state.Tables->NeighbourOffsets[vertex + 1];
        ++k)
   {
-    if (state.CodingRank[neighbours[k]] < rank)
+    if (BlockCodedBefore(
+          state.CodingRank[neighbours[k]], rank, static_cast<std::uint32_t>(blockBegin)))
     {
-      evidence.Add(codes[3 * neighbours[k] + axis]);
+      evidence.Add(codeMagnitudes[3 * neighbours[k] + axis]);
     }
   }
-  evidence.Add(state.LastCodes[3 * vertex + axis]);
+  evidence.Add(state.LastCodeMagnitudes[3 * vertex + axis]);
   return evidence;
 }
 
 /// The deviations the predictors read: this frame's (`current`, filled as the vertices are
 /// rebuilt) and the previous frame's, over the neighbours within each vertex's block.
-DeviationField DeviationsOf(const SequenceState& state, const double* current)
+DeviationField DeviationsOf(const SequenceState& state,
+  std::size_t blockBegin,
+  const double* current)
 {
-  return { state.Tables->BlockNeighbourOffsets.data(),
-    state.Tables->BlockNeighbours.data(),
+  return { state.Tables->NeighbourOffsets.data(),
+    state.Tables->Neighbours.data(),
+    static_cast<std::uint32_t>(blockBegin),
     state.CodingRank.data(),
     current,
     state.LastDeviation.data() };
@@ -1157,10 +1226,15 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::uint8_t> Corrected, NeighbourCounts;
   std::vector<std::uint8_t> GroupCorrected;
   std::vector<DeviationPredictor> GroupPredictor;
-  /// Per vertex and axis: this frame's correction codes and deviations (SequenceState::LastCodes).
-  std::vector<std::int64_t> Codes;
+  /// Per vertex and axis: this frame's correction code magnitudes and deviations
+  /// (SequenceState::LastCodeMagnitudes, LastDeviation).
+  std::vector<std::uint32_t> CodeMagnitudes;
   std::vector<double> Deviation;
   std::vector<std::vector<Correction>> BlockCorrections;
+  /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
+  /// the best one so far rebuild of them.
+  std::vector<std::vector<PendingVertex>> BlockPending;
+  std::vector<std::vector<RebuiltVertex>> BlockTrial, BlockBestTrial;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
   std::vector<ByteSpan> Spans;
@@ -1200,6 +1274,8 @@ std::size_t PredictiveModeCoder::StateBytes() const
   return ElementBytes(state.ClusterMotion) + ElementBytes(state.LastUpdate) +
     ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.LastReconstruction) +
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
+    ElementBytes(state.LastCodeMagnitudes) + ElementBytes(state.LastDeviation) +
+    ElementBytes(state.CodingRank) + ElementBytes(state.GroupPredictorLastFrame) +
     sizeof(state.MotionContexts) + ElementBytes(state.VertexContexts);
 }
 
@@ -1329,6 +1405,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
     }
   }
 
+  // Released before the cluster tables are built, which is when an intra frame peaks.
+  std::vector<std::int64_t>().swap(codes);
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
   state.LastReconstruction = reconstruction;
@@ -1664,12 +1742,15 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
   work.GroupPredictor = state.GroupPredictorLastFrame;
-  work.Codes.resize(3 * numberOfPoints);
+  work.CodeMagnitudes.resize(3 * numberOfPoints);
   work.Deviation.resize(3 * numberOfPoints);
   work.BlockBytes.resize(blocks);
   work.CorrectedPerBlock.assign(blocks, 0);
   work.Geometry.Reset(blocks, clusters);
   work.BlockCorrections.resize(blocks);
+  work.BlockPending.resize(blocks);
+  work.BlockTrial.resize(blocks);
+  work.BlockBestTrial.resize(blocks);
   const bool lossless = this->Parameters.MaximumError == 0.0;
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
@@ -1679,14 +1760,14 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       // First the reconstruction, then the entropy coding: apart, the arithmetic of one loop and
       // the coder's serial dependencies in the other both run at full speed.
       std::uint8_t* corrected = work.Corrected.data();
-      std::int64_t* codes = work.Codes.data();
+      std::uint32_t* codeMagnitudes = work.CodeMagnitudes.data();
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       {
         float* current = work.Current.data();
         float* nextReference = work.Reference.data();
         double* deviation = work.Deviation.data();
-        const DeviationField field = DeviationsOf(state, deviation);
+        const DeviationField field = DeviationsOf(state, begin, deviation);
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         const BoundTest withinBound(bound);
         const IntegerBitsTable& estimatedBits = work.EstimatedBits;
@@ -1695,117 +1776,132 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
           const VertexMap map(work.ChosenMotion[c], centroids[c]);
           const std::size_t g = b * clusters + c;
           const GroupRange group = GroupOf(state, g);
-          // Which vertices the motion alone leaves outside the bound.
-          bool anyCorrected = false;
+          // The motion's prediction of every vertex; the ones it leaves within the bound are
+          // final already, the others wait for their correction.
+          std::vector<PendingVertex>& pending = work.BlockPending[b];
+          pending.clear();
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
             const std::uint32_t i = *vertex;
+            const Point prediction = map(previous + 3 * i);
             float out[3];
-            PredictedPosition(map(previous + 3 * i), out);
+            PredictedPosition(prediction, out);
             const float* x = positions + 3 * i;
             corrected[i] = (lossless ? SameBits(out, x) : withinBound.Holds(out, x)) ? 0 : 1;
-            anyCorrected |= corrected[i] != 0;
-          }
-          // One vertex as the decoder rebuilds it with `predictor`: its position, correction and
-          // deviation (which later vertices of the group predict from).
-          auto reconstruct = [&](std::uint32_t i, DeviationPredictor predictor, float* out)
-          {
-            const float* x = positions + 3 * i;
-            const Point prediction = map(previous + 3 * i);
-            Correction correction{ { 0, 0, 0 }, false };
-            PredictedPosition(prediction, out);
             if (corrected[i])
             {
-              const Point predicted = PredictDeviation(predictor, field, i);
-              Point refined;
-              for (int axis = 0; axis < 3; ++axis)
+              pending.push_back({ i, prediction });
+              continue;
+            }
+            for (int axis = 0; axis < 3; ++axis)
+            {
+              codeMagnitudes[3 * i + axis] = 0;
+              deviation[3 * i + axis] = out[axis] - prediction[axis];
+              current[3 * i + axis] = out[axis];
+              nextReference[3 * i + axis] = out[axis];
+            }
+          }
+          // One corrected vertex as the decoder rebuilds it with `predictor`: its position,
+          // correction and deviation (which later vertices of the block predict from).
+          auto reconstruct = [&](const PendingVertex& vertex, DeviationPredictor predictor)
+          {
+            const std::uint32_t i = vertex.Index;
+            const float* x = positions + 3 * i;
+            const Point& prediction = vertex.Prediction;
+            RebuiltVertex rebuilt{ { { 0, 0, 0 }, false }, {} };
+            Correction& correction = rebuilt.Coded;
+            float* out = rebuilt.Position;
+            const Point predicted = PredictDeviation(predictor, field, i);
+            Point refined;
+            for (int axis = 0; axis < 3; ++axis)
+            {
+              refined[axis] = prediction[axis] + predicted[axis];
+            }
+            if (lossless)
+            {
+              LosslessCode(refined, x, correction.Code);
+              LosslessPosition(refined, correction.Code, out);
+            }
+            else
+            {
+              bool representable = step > 0.0;
+              for (int axis = 0; axis < 3 && representable; ++axis)
               {
-                refined[axis] = prediction[axis] + predicted[axis];
+                const double scaled = std::round((x[axis] - refined[axis]) / step);
+                representable = std::fabs(scaled) < MaximumResidualCode;
+                correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
               }
-              if (lossless)
+              if (representable)
               {
-                LosslessCode(refined, x, correction.Code);
-                LosslessPosition(refined, correction.Code, out);
+                CorrectedPosition(refined, correction.Code, step, out);
+                representable = withinBound.Holds(out, x);
               }
-              else
+              if (!representable)
               {
-                bool representable = step > 0.0;
-                for (int axis = 0; axis < 3 && representable; ++axis)
-                {
-                  const double scaled = std::round((x[axis] - refined[axis]) / step);
-                  representable = std::fabs(scaled) < MaximumResidualCode;
-                  correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
-                }
-                if (representable)
-                {
-                  CorrectedPosition(refined, correction.Code, step, out);
-                  representable = withinBound.Holds(out, x);
-                }
-                if (!representable)
-                {
-                  std::copy(x, x + 3, out);
-                }
-                correction.Escaped = !representable;
+                std::copy(x, x + 3, out);
               }
+              correction.Escaped = !representable;
             }
             for (int axis = 0; axis < 3; ++axis)
             {
               deviation[3 * i + axis] = out[axis] - prediction[axis];
             }
-            return correction;
+            return rebuilt;
           };
           // The deviation predictor whose corrections cost the fewest estimated bits, each tried
-          // on the group as the decoder will rebuild it.
+          // on the group's corrected vertices in coding order, as the decoder will rebuild them
+          // (an uncorrected vertex's deviation does not depend on the predictor). The best
+          // trial's vertices are kept rather than rebuilt.
           DeviationPredictor predictor = DeviationPredictor::Motion;
-          if (anyCorrected)
+          std::vector<RebuiltVertex>& best = work.BlockBestTrial[b];
+          std::vector<RebuiltVertex>& trial = work.BlockTrial[b];
+          if (!pending.empty())
           {
             double fewestBits = Infinity;
             for (int k = 0; k < NumberOfDeviationPredictors; ++k)
             {
+              trial.clear();
               double bits = 0.0;
-              for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
+              for (const PendingVertex& vertex : pending)
               {
-                float out[3];
-                const Correction correction =
-                  reconstruct(*vertex, static_cast<DeviationPredictor>(k), out);
-                if (corrected[*vertex])
-                {
-                  bits += correction.Escaped ? 96.0
-                                             : estimatedBits.OfInteger(correction.Code[0]) +
-                      estimatedBits.OfInteger(correction.Code[1]) +
-                      estimatedBits.OfInteger(correction.Code[2]);
-                }
+                trial.push_back(reconstruct(vertex, static_cast<DeviationPredictor>(k)));
+                const Correction& correction = trial.back().Coded;
+                bits += correction.Escaped ? 96.0
+                                           : estimatedBits.OfInteger(correction.Code[0]) +
+                    estimatedBits.OfInteger(correction.Code[1]) +
+                    estimatedBits.OfInteger(correction.Code[2]);
               }
               if (bits < fewestBits)
               {
                 fewestBits = bits;
                 predictor = static_cast<DeviationPredictor>(k);
+                best.swap(trial);
               }
             }
             work.GroupPredictor[g] = predictor;
           }
-
-          const std::size_t correctionsBefore = corrections.size();
+          for (std::size_t k = 0; k < pending.size(); ++k)
+          {
+            const std::uint32_t i = pending[k].Index;
+            const RebuiltVertex& rebuilt = best[k];
+            corrections.push_back(rebuilt.Coded);
+            for (int axis = 0; axis < 3; ++axis)
+            {
+              codeMagnitudes[3 * i + axis] =
+                rebuilt.Coded.Escaped ? 0 : CodeMagnitude(rebuilt.Coded.Code[axis]);
+              deviation[3 * i + axis] = rebuilt.Position[axis] - pending[k].Prediction[axis];
+              current[3 * i + axis] = rebuilt.Position[axis];
+              nextReference[3 * i + axis] = rebuilt.Position[axis];
+            }
+          }
+          // Summed in group order, as the decoder sums them.
           Point sum{ 0.0, 0.0, 0.0 };
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
-            const std::uint32_t i = *vertex;
-            float out[3];
-            const Correction correction = reconstruct(i, predictor, out);
-            if (corrected[i])
-            {
-              corrections.push_back(correction);
-            }
-            for (int axis = 0; axis < 3; ++axis)
-            {
-              codes[3 * i + axis] = correction.Escaped ? 0 : correction.Code[axis];
-              current[3 * i + axis] = out[axis];
-              nextReference[3 * i + axis] = out[axis];
-            }
-            geometry.Add(out, sum);
+            geometry.Add(current + 3 * *vertex, sum);
           }
           geometry.FinishGroup(c, sum);
-          work.GroupCorrected[g] = corrections.size() > correctionsBefore ? 1 : 0;
+          work.GroupCorrected[g] = pending.empty() ? 0 : 1;
         }
         geometry.Finish();
       }
@@ -1851,8 +1947,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
             }
             else
             {
-              models.Residual[axis].Encode(
-                coder, correction->Code[axis], CorrectionEvidence(state, codes, i, axis));
+              models.Residual[axis].Encode(coder,
+                correction->Code[axis],
+                CorrectionEvidence(state, codeMagnitudes, begin, i, axis));
             }
           }
           ++correction;
@@ -1888,7 +1985,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
   state.LastReconstruction.swap(work.Reference);
   state.GroupPredictorLastFrame.swap(work.GroupPredictor);
-  state.LastCodes.swap(work.Codes);
+  state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
   statistics.Matrices = updatedClusters;
@@ -1978,7 +2075,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
   work.GroupPredictor = state.GroupPredictorLastFrame;
-  work.Codes.resize(3 * numberOfPoints);
+  work.CodeMagnitudes.resize(3 * numberOfPoints);
   work.Deviation.resize(3 * numberOfPoints);
   work.DecodedModels.resize(blocks);
   work.BlockCorrections.resize(blocks);
@@ -2008,8 +2105,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       const std::uint8_t* groupCorrectedLast = state.GroupCorrectedLastFrame.data();
       std::uint8_t* corrected = work.Corrected.data();
       std::fill(corrected + begin, corrected + end, std::uint8_t{ 0 });
-      std::int64_t* codes = work.Codes.data();
-      std::fill(codes + 3 * begin, codes + 3 * end, std::int64_t{ 0 });
+      std::uint32_t* codeMagnitudes = work.CodeMagnitudes.data();
+      std::fill(codeMagnitudes + 3 * begin, codeMagnitudes + 3 * end, std::uint32_t{ 0 });
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       for (std::size_t g = b * clusters; g < (b + 1) * clusters; ++g)
@@ -2044,9 +2141,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             }
             else
             {
-              correction.Code[axis] =
-                models.Residual[axis].Decode(coder, CorrectionEvidence(state, codes, i, axis));
-              codes[3 * i + axis] = correction.Code[axis];
+              correction.Code[axis] = models.Residual[axis].Decode(
+                coder, CorrectionEvidence(state, codeMagnitudes, begin, i, axis));
+              codeMagnitudes[3 * i + axis] = CodeMagnitude(correction.Code[axis]);
             }
           }
           corrections.push_back(correction);
@@ -2058,7 +2155,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       float* current = work.Current.data();
       float* nextReference = work.Reference.data();
       double* deviation = work.Deviation.data();
-      const DeviationField field = DeviationsOf(state, deviation);
+      const DeviationField field = DeviationsOf(state, begin, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
       for (std::uint32_t c = 0; c < clusters; ++c)
@@ -2147,7 +2244,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
   state.LastReconstruction.swap(work.Reference);
   state.GroupPredictorLastFrame.swap(work.GroupPredictor);
-  state.LastCodes.swap(work.Codes);
+  state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
   this->Decoded = FrameStatistics();
