@@ -7,6 +7,8 @@ set(classes
 
 vtk_module_add_module(AffineOctree::Filters
   CLASSES ${classes}
-  SOURCES vtkAffineOctreeBoundary.cxx vtkAffineOctreeData.cxx vtkAffineOctreeWalkExecutive.cxx
-  PRIVATE_HEADERS vtkAffineOctreeBoundary.h vtkAffineOctreeData.h vtkAffineOctreeWalkExecutive.h)
+  SOURCES vtkAffineOctreeArrays.cxx vtkAffineOctreeBoundary.cxx vtkAffineOctreeData.cxx
+    vtkAffineOctreeWalkExecutive.cxx
+  PRIVATE_HEADERS vtkAffineOctreeArrays.h vtkAffineOctreeBoundary.h vtkAffineOctreeData.h
+    vtkAffineOctreeWalkExecutive.h)
 vtk_module_link(AffineOctree::Filters PRIVATE AffineOctreeCore)

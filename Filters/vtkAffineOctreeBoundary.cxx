@@ -94,6 +94,70 @@ void SetNumberOfThreads(vtkObject* self, int value, int& member)
   SetClamped(self, "NumberOfThreads", value, 0, std::numeric_limits<int>::max(), member);
 }
 
+void SetFieldError(vtkObject* self, double value, double& member)
+{
+  SetClamped(self, "FieldError", value, 0.0, 1.0, member);
+}
+
+void AddArrayBound(vtkObject* self,
+  const char* name,
+  const char* kind,
+  double value,
+  std::map<std::string, aoc::ArrayBound>& bounds)
+{
+  const std::string array = name ? name : "";
+  const std::string kindName = kind ? kind : "";
+  aoc::ArrayBound bound;
+  if (kindName == "absolute")
+  {
+    bound.Type = aoc::ArrayBound::Kind::Absolute;
+  }
+  else if (kindName == "relative")
+  {
+    bound.Type = aoc::ArrayBound::Kind::Relative;
+  }
+  else if (kindName == "lossless")
+  {
+    bound.Type = aoc::ArrayBound::Kind::Lossless;
+    value = 0.0;
+  }
+  else
+  {
+    vtkErrorWithObjectMacro(self,
+      << "The bound of array '" << array << "' has the kind '" << kindName
+      << "'; use absolute, relative or lossless");
+    return;
+  }
+  bound.Value = value;
+  aoc::FieldSettings check;
+  check.Overrides[array] = bound;
+  try
+  {
+    check.Validate();
+  }
+  catch (const aoc::CodecError& error)
+  {
+    vtkErrorWithObjectMacro(self, << error.what());
+    return;
+  }
+  const auto found = bounds.find(array);
+  if (found == bounds.end() || found->second.Type != bound.Type ||
+    found->second.Value != bound.Value)
+  {
+    bounds[array] = bound;
+    self->Modified();
+  }
+}
+
+void RemoveAllArrayBounds(vtkObject* self, std::map<std::string, aoc::ArrayBound>& bounds)
+{
+  if (!bounds.empty())
+  {
+    bounds.clear();
+    self->Modified();
+  }
+}
+
 void ReportCurrentException(vtkObject* self, const std::string& context)
 {
   try

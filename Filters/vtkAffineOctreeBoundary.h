@@ -6,6 +6,9 @@
 #ifndef vtkAffineOctreeBoundary_h
 #define vtkAffineOctreeBoundary_h
 
+#include "DataArrays.h"
+
+#include <map>
 #include <string>
 
 class vtkObject;
@@ -44,6 +47,40 @@ void SetNumberOfThreads(vtkObject* self, int value, int& member);
   void Class::SetNumberOfThreads(int value)                                                        \
   {                                                                                                \
     vtkAffineOctreeBoundary::SetNumberOfThreads(this, value, this->NumberOfThreads);               \
+  }                                                                                                \
+  static_assert(true, "a semicolon follows the macro")
+
+///@{
+/// The array properties the encoder and the writer share: FieldError (clamped to [0, 1] like
+/// the codec properties) and the array bound table, whose `kind` is "absolute", "relative" or
+/// "lossless": an unknown kind or an invalid value is refused with an error naming the array.
+void SetFieldError(vtkObject* self, double value, double& member);
+void AddArrayBound(vtkObject* self,
+  const char* name,
+  const char* kind,
+  double value,
+  std::map<std::string, aoc::ArrayBound>& bounds);
+void RemoveAllArrayBounds(vtkObject* self, std::map<std::string, aoc::ArrayBound>& bounds);
+///@}
+
+/// Defines SetFieldError, AddArrayBound, RemoveAllArrayBounds and GetNumberOfArrayBounds for
+/// `Class`, which has a FieldError member and keeps its table in Internal->ArrayBounds.
+#define vtkAffineOctreeDefineFieldSetters(Class)                                                   \
+  void Class::SetFieldError(double value)                                                          \
+  {                                                                                                \
+    vtkAffineOctreeBoundary::SetFieldError(this, value, this->FieldError);                         \
+  }                                                                                                \
+  void Class::AddArrayBound(const char* name, const char* kind, double value)                      \
+  {                                                                                                \
+    vtkAffineOctreeBoundary::AddArrayBound(this, name, kind, value, this->Internal->ArrayBounds);  \
+  }                                                                                                \
+  void Class::RemoveAllArrayBounds()                                                               \
+  {                                                                                                \
+    vtkAffineOctreeBoundary::RemoveAllArrayBounds(this, this->Internal->ArrayBounds);              \
+  }                                                                                                \
+  int Class::GetNumberOfArrayBounds() const                                                        \
+  {                                                                                                \
+    return static_cast<int>(this->Internal->ArrayBounds.size());                                   \
   }                                                                                                \
   static_assert(true, "a semicolon follows the macro")
 

@@ -1,5 +1,7 @@
 #include "vtkAffineOctreeData.h"
 
+#include "vtkAffineOctreeArrays.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -7,6 +9,8 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -16,6 +20,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -59,6 +64,80 @@ vtkSmartPointer<vtkCellArray> MakeCells(const aoc::CellArray& cells)
   return result;
 }
 
+void ExtractCellTypes(vtkUnstructuredGrid* grid, std::vector<std::uint8_t>& types)
+{
+  vtkUnsignedCharArray* typeArray = grid->GetCellTypesArray();
+  const vtkIdType cells = grid->GetNumberOfCells();
+  types.resize(static_cast<std::size_t>(cells));
+  for (vtkIdType cell = 0; cell < cells; ++cell)
+  {
+    types[cell] = typeArray ? typeArray->GetValue(cell) : grid->GetCellType(cell);
+  }
+}
+
+/// VTK 9.2 keeps the face streams of all polyhedra in one array (GetFaces) and, per cell, where
+/// its stream starts (GetFaceLocations, -1 for other cells); the core keeps one entry per
+/// polyhedron.
+void ExtractPolyhedronFaces(vtkUnstructuredGrid* grid, aoc::CellArray& result)
+{
+  result.Offsets.assign(1, 0);
+  result.Connectivity.clear();
+  vtkIdTypeArray* faces = grid->GetFaces();
+  vtkIdTypeArray* locations = grid->GetFaceLocations();
+  if (!faces || !locations)
+  {
+    return;
+  }
+  const vtkIdType cells = std::min(grid->GetNumberOfCells(), locations->GetNumberOfValues());
+  const vtkIdType size = faces->GetNumberOfValues();
+  for (vtkIdType cell = 0; cell < cells; ++cell)
+  {
+    vtkIdType at = locations->GetValue(cell);
+    if (at < 0 || grid->GetCellType(cell) != VTK_POLYHEDRON)
+    {
+      continue;
+    }
+    const vtkIdType start = at;
+    const vtkIdType numberOfFaces = at < size ? faces->GetValue(at++) : 0;
+    for (vtkIdType face = 0; face < numberOfFaces && at < size; ++face)
+    {
+      at += 1 + faces->GetValue(at);
+    }
+    at = std::min(at, size);
+    result.Connectivity.insert(
+      result.Connectivity.end(), faces->GetPointer(start), faces->GetPointer(0) + at);
+    result.Offsets.push_back(static_cast<std::int64_t>(result.Connectivity.size()));
+  }
+}
+
+void AssignGridCells(const aoc::Topology& topology, vtkUnstructuredGrid* grid)
+{
+  vtkNew<vtkUnsignedCharArray> types;
+  types->SetNumberOfValues(static_cast<vtkIdType>(topology.CellTypes.size()));
+  std::copy(topology.CellTypes.begin(), topology.CellTypes.end(), types->GetPointer(0));
+  vtkSmartPointer<vtkCellArray> cells = MakeCells(topology.Cells);
+  if (topology.PolyhedronFaces.NumberOfCells() == 0)
+  {
+    grid->SetCells(types, cells, nullptr, nullptr);
+    return;
+  }
+  vtkNew<vtkIdTypeArray> locations;
+  vtkNew<vtkIdTypeArray> faces;
+  locations->SetNumberOfValues(types->GetNumberOfValues());
+  faces->SetNumberOfValues(static_cast<vtkIdType>(topology.PolyhedronFaces.Connectivity.size()));
+  std::copy(topology.PolyhedronFaces.Connectivity.begin(),
+    topology.PolyhedronFaces.Connectivity.end(),
+    faces->GetPointer(0));
+  std::size_t polyhedron = 0;
+  for (vtkIdType cell = 0; cell < types->GetNumberOfValues(); ++cell)
+  {
+    const bool isPolyhedron = types->GetValue(cell) == VTK_POLYHEDRON &&
+      polyhedron < topology.PolyhedronFaces.NumberOfCells();
+    locations->SetValue(cell, isPolyhedron ? topology.PolyhedronFaces.Offsets[polyhedron++] : -1);
+  }
+  grid->SetCells(types, cells, locations, faces);
+}
+
 template<typename ArrayType, typename ValueType>
 void AddValue(const char* name, ValueType value, vtkFieldData* fieldData)
 {
@@ -70,26 +149,85 @@ void AddValue(const char* name, ValueType value, vtkFieldData* fieldData)
 }
 }
 
-aoc::Topology ExtractTopology(vtkPolyData* mesh)
+aoc::Topology ExtractTopology(vtkPointSet* mesh)
 {
+  if (!mesh)
+  {
+    throw aoc::CodecError("no mesh to take the cells of");
+  }
   aoc::Topology topology;
   topology.NumberOfPoints = static_cast<std::uint64_t>(mesh->GetNumberOfPoints());
-  ExtractCells(mesh->GetVerts(), topology.Verts);
-  ExtractCells(mesh->GetLines(), topology.Lines);
-  ExtractCells(mesh->GetPolys(), topology.Polys);
-  ExtractCells(mesh->GetStrips(), topology.Strips);
+  topology.Kind = MeshKindOf(mesh);
+  if (auto* polyData = vtkPolyData::SafeDownCast(mesh))
+  {
+    ExtractCells(polyData->GetVerts(), topology.Verts);
+    ExtractCells(polyData->GetLines(), topology.Lines);
+    ExtractCells(polyData->GetPolys(), topology.Polys);
+    ExtractCells(polyData->GetStrips(), topology.Strips);
+    return topology;
+  }
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(mesh))
+  {
+    ExtractCells(grid->GetCells(), topology.Cells);
+    ExtractCellTypes(grid, topology.CellTypes);
+    ExtractPolyhedronFaces(grid, topology.PolyhedronFaces);
+    return topology;
+  }
+  // Other point sets (structured grids, ...): their cells one by one.
+  const vtkIdType cells = mesh->GetNumberOfCells();
+  vtkNew<vtkIdList> ids;
+  topology.CellTypes.reserve(static_cast<std::size_t>(cells));
+  for (vtkIdType cell = 0; cell < cells; ++cell)
+  {
+    topology.CellTypes.push_back(static_cast<std::uint8_t>(mesh->GetCellType(cell)));
+    mesh->GetCellPoints(cell, ids);
+    topology.Cells.Connectivity.insert(topology.Cells.Connectivity.end(), ids->begin(), ids->end());
+    topology.Cells.Offsets.push_back(static_cast<std::int64_t>(topology.Cells.Connectivity.size()));
+  }
   return topology;
 }
 
-void AssignTopology(const aoc::Topology& topology, vtkPolyData* mesh)
+int DataSetTypeOf(aoc::MeshKind kind)
 {
-  mesh->SetVerts(MakeCells(topology.Verts));
-  mesh->SetLines(MakeCells(topology.Lines));
-  mesh->SetPolys(MakeCells(topology.Polys));
-  mesh->SetStrips(MakeCells(topology.Strips));
+  return kind == aoc::MeshKind::UnstructuredGrid ? VTK_UNSTRUCTURED_GRID : VTK_POLY_DATA;
 }
 
-const float* PointCoordinates(vtkPolyData* mesh, std::vector<float>& scratch)
+aoc::MeshKind MeshKindOf(vtkPointSet* mesh)
+{
+  return vtkPolyData::SafeDownCast(mesh) ? aoc::MeshKind::PolyData
+                                         : aoc::MeshKind::UnstructuredGrid;
+}
+
+vtkSmartPointer<vtkPointSet> NewMesh(aoc::MeshKind kind)
+{
+  if (kind == aoc::MeshKind::UnstructuredGrid)
+  {
+    return vtkSmartPointer<vtkUnstructuredGrid>::New();
+  }
+  return vtkSmartPointer<vtkPolyData>::New();
+}
+
+void AssignTopology(const aoc::Topology& topology, vtkPointSet* mesh)
+{
+  if (!mesh || mesh->GetDataObjectType() != DataSetTypeOf(topology.Kind))
+  {
+    throw aoc::CodecError(std::string("the stream holds ") +
+      (topology.Kind == aoc::MeshKind::UnstructuredGrid ? "an unstructured grid"
+                                                        : "polygonal data") +
+      ", which cannot be given back as a " + (mesh ? mesh->GetClassName() : "null mesh"));
+  }
+  if (auto* polyData = vtkPolyData::SafeDownCast(mesh))
+  {
+    polyData->SetVerts(MakeCells(topology.Verts));
+    polyData->SetLines(MakeCells(topology.Lines));
+    polyData->SetPolys(MakeCells(topology.Polys));
+    polyData->SetStrips(MakeCells(topology.Strips));
+    return;
+  }
+  AssignGridCells(topology, vtkUnstructuredGrid::SafeDownCast(mesh));
+}
+
+const float* PointCoordinates(vtkPointSet* mesh, std::vector<float>& scratch)
 {
   vtkPoints* points = mesh->GetPoints();
   if (!points || points->GetNumberOfPoints() == 0)
@@ -115,7 +253,7 @@ const float* PointCoordinates(vtkPolyData* mesh, std::vector<float>& scratch)
   return scratch.data();
 }
 
-void AssignPoints(const std::vector<float>& coordinates, vtkPolyData* mesh)
+void AssignPoints(const std::vector<float>& coordinates, vtkPointSet* mesh)
 {
   vtkNew<vtkFloatArray> data;
   data->SetNumberOfComponents(3);
@@ -216,19 +354,69 @@ void AddPacketStatistics(int frame, std::size_t bytes, bool intra, vtkFieldData*
   AddValue<vtkIntArray>(IntraArrayName, intra ? 1 : 0, fieldData);
 }
 
-std::vector<std::string> UnencodedArrayNames(vtkPolyData* mesh)
+std::string DescribeLayoutChange(const aoc::AttributeSet& previous, const aoc::AttributeSet& next)
 {
-  std::vector<std::string> names;
-  for (vtkFieldData* attributes : { static_cast<vtkFieldData*>(mesh->GetPointData()),
-         static_cast<vtkFieldData*>(mesh->GetCellData()) })
+  auto describe = [](const aoc::DataArray& array)
+  { return std::string(aoc::ArrayLocationName(array.Location)) + " array '" + array.Name + "'"; };
+  auto holds = [](const aoc::AttributeSet& set, const aoc::DataArray& array)
   {
-    for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+    return std::any_of(set.Arrays.begin(),
+      set.Arrays.end(),
+      [&](const aoc::DataArray& other)
+      { return other.Name == array.Name && other.Location == array.Location; });
+  };
+  std::string changes;
+  auto add = [&](const std::string& change) { changes += (changes.empty() ? "" : ", ") + change; };
+  for (const aoc::DataArray& array : next.Arrays)
+  {
+    if (!holds(previous, array))
     {
-      const char* name = attributes->GetArrayName(i);
-      names.emplace_back(name ? name : "(unnamed)");
+      add(describe(array) + " added");
     }
   }
-  return names;
+  for (const aoc::DataArray& array : previous.Arrays)
+  {
+    if (!holds(next, array))
+    {
+      add(describe(array) + " removed");
+    }
+  }
+  if (changes.empty() && previous.Arrays.size() == next.Arrays.size())
+  {
+    for (std::size_t i = 0; i < next.Arrays.size(); ++i)
+    {
+      if (!previous.Arrays[i].SameLayout(next.Arrays[i]))
+      {
+        add(describe(next.Arrays[i]) + " changed its type, components or roles, or moved");
+      }
+    }
+  }
+  return changes;
+}
+
+const char* BoundKindName(aoc::ArrayBound::Kind kind)
+{
+  switch (kind)
+  {
+    case aoc::ArrayBound::Kind::Absolute:
+      return "absolute";
+    case aoc::ArrayBound::Kind::Lossless:
+      return "lossless";
+    case aoc::ArrayBound::Kind::Relative:
+      break;
+  }
+  return "relative";
+}
+
+void PassCodecFieldData(vtkFieldData* from, vtkFieldData* to)
+{
+  for (int i = 0; from && i < from->GetNumberOfArrays(); ++i)
+  {
+    if (vtkAffineOctreeArrays::IsCodecArrayName(from->GetArrayName(i)))
+    {
+      to->AddArray(from->GetAbstractArray(i));
+    }
+  }
 }
 
 void TimeSteps::Read(vtkInformation* information)

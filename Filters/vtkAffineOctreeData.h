@@ -1,9 +1,14 @@
-// Conversions between vtkPolyData / field data and the VTK-free codec core, shared by the
-// AffineOctree filters, reader and writer. Not wrapped: an implementation detail of the module.
+// Conversions between VTK point sets (vtkPolyData, vtkUnstructuredGrid, any vtkPointSet with
+// fixed cells) / field data and the VTK-free codec core, shared by the AffineOctree filters,
+// reader and writer; the points and cells conversions are exported for the aoctree command-line
+// tool too (vtkAffineOctreeArrays.h converts the arrays). Not wrapped: plain functions of the
+// module.
 #ifndef vtkAffineOctreeData_h
 #define vtkAffineOctreeData_h
 
 #include "AffineOctreeCodec.h"
+#include "AffineOctreeFiltersModule.h" // for export macro
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <cstddef>
@@ -14,7 +19,7 @@
 class vtkDataObject;
 class vtkFieldData;
 class vtkInformation;
-class vtkPolyData;
+class vtkPointSet;
 
 namespace vtkAffineOctreeData
 {
@@ -30,15 +35,28 @@ constexpr const char* RootCubeEdgeArrayName = "AffineOctreeRootCubeEdge";
 constexpr const char* IntraArrayName = "AffineOctreeIntra";
 constexpr const char* ReconstructionErrorArrayName = "ReconstructionError";
 
-/// The four cell arrays of `mesh` in the core's layout.
-aoc::Topology ExtractTopology(vtkPolyData* mesh);
-/// Replaces the cells of `mesh` by `topology`.
-void AssignTopology(const aoc::Topology& topology, vtkPolyData* mesh);
+/// The cells of `mesh` in the core's layout: the four cell arrays of a vtkPolyData, the cells,
+/// types and polyhedron face streams of a vtkUnstructuredGrid, and those of any other point set
+/// (vtkStructuredGrid, ...) as an unstructured grid's. Throws aoc::CodecError for a null mesh.
+AFFINEOCTREEFILTERS_EXPORT aoc::Topology ExtractTopology(vtkPointSet* mesh);
+/// The kind of data set a stream of `kind` is given back as: VTK_POLY_DATA or
+/// VTK_UNSTRUCTURED_GRID.
+AFFINEOCTREEFILTERS_EXPORT int DataSetTypeOf(aoc::MeshKind kind);
+/// The kind of mesh `mesh` is coded as (an unstructured grid for point sets other than
+/// vtkPolyData).
+AFFINEOCTREEFILTERS_EXPORT aoc::MeshKind MeshKindOf(vtkPointSet* mesh);
+/// A new, empty data set of DataSetTypeOf(kind).
+AFFINEOCTREEFILTERS_EXPORT vtkSmartPointer<vtkPointSet> NewMesh(aoc::MeshKind kind);
+/// Replaces the cells of `mesh` by `topology`. Throws aoc::CodecError if `mesh` is not of
+/// DataSetTypeOf(topology.Kind).
+AFFINEOCTREEFILTERS_EXPORT void AssignTopology(const aoc::Topology& topology, vtkPointSet* mesh);
 /// The point coordinates of `mesh` as float triples; `scratch` holds a converted copy when the
 /// points are not stored as float.
-const float* PointCoordinates(vtkPolyData* mesh, std::vector<float>& scratch);
+AFFINEOCTREEFILTERS_EXPORT const float* PointCoordinates(vtkPointSet* mesh,
+  std::vector<float>& scratch);
 /// Replaces the points of `mesh` by float triples.
-void AssignPoints(const std::vector<float>& coordinates, vtkPolyData* mesh);
+AFFINEOCTREEFILTERS_EXPORT void AssignPoints(const std::vector<float>& coordinates,
+  vtkPointSet* mesh);
 
 /// The codec parameters set by the encoder's and the writer's properties; `mode` is a CodingMode
 /// value, `threads` CodecParameters::Threads.
@@ -59,8 +77,14 @@ void AddStatistics(int frame, const aoc::FrameStatistics& statistics, vtkFieldDa
 /// Adds the statistics a packet alone tells (frame, bytes, intra), for decoded data.
 void AddPacketStatistics(int frame, std::size_t bytes, bool intra, vtkFieldData* fieldData);
 
-/// Names of the point- and cell-data arrays of `mesh`, which the codec does not carry.
-std::vector<std::string> UnencodedArrayNames(vtkPolyData* mesh);
+/// Empty if `next` holds the same arrays as `previous`, in the same order and layout
+/// (aoc::DataArray::SameLayout); otherwise what changed, for a warning ("point array 'p' added").
+std::string DescribeLayoutChange(const aoc::AttributeSet& previous, const aoc::AttributeSet& next);
+/// "absolute", "relative" or "lossless" (the kinds of the array bound tables).
+const char* BoundKindName(aoc::ArrayBound::Kind kind);
+
+/// Adds the arrays the codec keeps in field data ("AffineOctree..." names) of `from` to `to`.
+void PassCodecFieldData(vtkFieldData* from, vtkFieldData* to);
 
 /// The time steps of a pipeline information object (empty if it is not temporal), and snapping a
 /// requested time to one of them.

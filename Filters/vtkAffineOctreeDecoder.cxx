@@ -1,13 +1,15 @@
 #include "vtkAffineOctreeDecoder.h"
 
 #include "AffineOctreeCodec.h"
+#include "vtkAffineOctreeArrays.h"
 #include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
 
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
-#include "vtkPolyData.h"
+#include "vtkPointSet.h"
+#include "vtkUnstructuredGrid.h"
 
 struct vtkAffineOctreeDecoder::Internals
 {
@@ -47,6 +49,12 @@ int vtkAffineOctreeDecoder::FillInputPortInformation(int, vtkInformation* info)
   // The packets are in field data, so any data object can carry them.
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeDecoder::OutputDataType(vtkDataObject* input)
+{
+  return vtkUnstructuredGrid::SafeDownCast(input) ? VTK_UNSTRUCTURED_GRID : VTK_POLY_DATA;
 }
 
 //------------------------------------------------------------------------------
@@ -112,7 +120,7 @@ catch (...)
 }
 
 //------------------------------------------------------------------------------
-bool vtkAffineOctreeDecoder::BuildOutput(vtkDataObject* input, int frame, vtkPolyData* output)
+bool vtkAffineOctreeDecoder::BuildOutput(vtkDataObject* input, int frame, vtkPointSet* output)
 try
 {
   const aoc::FrameDecoder* decoder = this->Internal->Decoder.get();
@@ -121,9 +129,18 @@ try
     vtkErrorMacro("Frame " << frame << ": nothing was decoded");
     return false;
   }
-  vtkAffineOctreeData::AssignTopology(decoder->CurrentTopology(), output);
+  try
+  {
+    vtkAffineOctreeData::AssignTopology(decoder->CurrentTopology(), output);
+    vtkAffineOctreeArrays::AssignAttributes(decoder->Attributes(), output);
+  }
+  catch (const aoc::CodecError& error)
+  {
+    vtkErrorMacro("Frame " << frame << ": " << error.what());
+    return false;
+  }
   vtkAffineOctreeData::AssignPoints(decoder->Reconstruction(), output);
-  output->GetFieldData()->PassData(input->GetFieldData());
+  vtkAffineOctreeData::PassCodecFieldData(input->GetFieldData(), output->GetFieldData());
   return true;
 }
 catch (...)

@@ -5,8 +5,11 @@
  * The input is a temporal dataset whose field data holds, at each time step, one encoded frame
  * ("AffineOctreePacket") and the codec parameters ("AffineOctreeParameters"), as produced by
  * vtkAffineOctreeEncoder or vtkAffineOctreeReader. The output at time t is frame t decoded from
- * the packets alone: the points and cells of the input are never used, so the output is
- * bit-identical to the encoder's reconstruction. Field data is passed through.
+ * the packets alone, with its point, cell and field arrays: the points, cells and arrays of the
+ * input are never used, so the output is bit-identical to the encoder's reconstruction. The
+ * output is a vtkUnstructuredGrid when the input is one (the encoder gives unstructured grids
+ * back as such), a vtkPolyData otherwise; a stream of the other kind is an error. The codec's
+ * field data (packet, parameters, statistics) is passed through.
  *
  * Random access decodes from the nearest intra frame at or before the request (known from the
  * keyframe interval once a packet has been seen, frame 0 otherwise); sequential requests decode
@@ -35,10 +38,11 @@ protected:
   ~vtkAffineOctreeDecoder() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int OutputDataType(vtkDataObject* input) override;
   int ScheduledKeyframeAtOrBefore(int frame) const override;
   void ResetCodec(bool inputChanged) override;
   bool ProcessFrame(vtkDataObject* input, int frame, bool& intra) override;
-  bool BuildOutput(vtkDataObject* input, int frame, vtkPolyData* output) override;
+  bool BuildOutput(vtkDataObject* input, int frame, vtkPointSet* output) override;
   std::size_t CodecStateBytes() const override;
   std::unique_ptr<CodecCheckpoint> SaveCheckpoint() const override;
   void RestoreCheckpoint(const CodecCheckpoint& checkpoint) override;

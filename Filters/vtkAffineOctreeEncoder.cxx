@@ -1,16 +1,24 @@
 #include "vtkAffineOctreeEncoder.h"
 
 #include "AffineOctreeCodec.h"
+#include "vtkAffineOctreeArrays.h"
 #include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArraySelection.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPolyData.h"
+#include "vtkPointSet.h"
 
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -22,6 +30,12 @@ struct vtkAffineOctreeEncoder::Internals
   aoc::FrameStatistics Statistics;
   std::vector<float> Scratch;
   std::set<std::string> WarnedArrays;
+  std::map<std::string, aoc::ArrayBound> ArrayBounds;
+  vtkNew<vtkDataArraySelection> PointSelection;
+  vtkNew<vtkDataArraySelection> CellSelection;
+  vtkNew<vtkCallbackCommand> SelectionObserver;
+  /// Set while the encoder itself lists new arrays in the selections (not a user's change).
+  bool RegisteringNames = false;
 
   /// The encoder after a frame, with that frame's packet and statistics for BuildOutput.
   struct Checkpoint : CodecCheckpoint
@@ -49,13 +63,83 @@ static_assert(vtkAffineOctreeEncoder::PAPER == static_cast<int>(aoc::CodingMode:
 vtkAffineOctreeEncoder::vtkAffineOctreeEncoder()
   : Internal(new Internals)
 {
+  Internals& internal = *this->Internal;
+  internal.SelectionObserver->SetCallback(&vtkAffineOctreeEncoder::SelectionModified);
+  internal.SelectionObserver->SetClientData(this);
+  for (vtkDataArraySelection* selection :
+    { internal.PointSelection.Get(), internal.CellSelection.Get() })
+  {
+    selection->SetUnknownArraySetting(1);
+    selection->AddObserver(vtkCommand::ModifiedEvent, internal.SelectionObserver);
+  }
 }
 
 //------------------------------------------------------------------------------
-vtkAffineOctreeEncoder::~vtkAffineOctreeEncoder() = default;
+vtkAffineOctreeEncoder::~vtkAffineOctreeEncoder()
+{
+  this->Internal->PointSelection->RemoveObserver(this->Internal->SelectionObserver);
+  this->Internal->CellSelection->RemoveObserver(this->Internal->SelectionObserver);
+}
 
 //------------------------------------------------------------------------------
 vtkAffineOctreeDefineCodecSetters(vtkAffineOctreeEncoder);
+vtkAffineOctreeDefineFieldSetters(vtkAffineOctreeEncoder);
+
+//------------------------------------------------------------------------------
+vtkDataArraySelection* vtkAffineOctreeEncoder::GetPointDataArraySelection()
+{
+  return this->Internal->PointSelection;
+}
+
+//------------------------------------------------------------------------------
+vtkDataArraySelection* vtkAffineOctreeEncoder::GetCellDataArraySelection()
+{
+  return this->Internal->CellSelection;
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeEncoder::SelectionModified(vtkObject*, unsigned long, void* self, void*)
+{
+  auto* encoder = static_cast<vtkAffineOctreeEncoder*>(self);
+  if (!encoder->Internal->RegisteringNames)
+  {
+    encoder->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkAffineOctreeEncoder::RegisterArrayNames(vtkDataObject* mesh)
+{
+  auto* dataSet = vtkDataSet::SafeDownCast(mesh);
+  if (!dataSet)
+  {
+    return;
+  }
+  Internals& internal = *this->Internal;
+  internal.RegisteringNames = true;
+  vtkAffineOctreeArrays::RegisterArrayNames(
+    dataSet, internal.PointSelection, internal.CellSelection);
+  internal.RegisteringNames = false;
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeEncoder::RequestInformation(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  // The input's data of its last update (when there is one) lists its arrays before the first
+  // frame is encoded, so that ParaView shows them in the array selections.
+  this->RegisterArrayNames(vtkDataObject::GetData(inputVector[0], 0));
+  return this->Superclass::RequestInformation(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeEncoder::OutputDataType(vtkDataObject* input)
+{
+  auto* mesh = vtkPointSet::SafeDownCast(input);
+  return mesh ? vtkAffineOctreeData::DataSetTypeOf(vtkAffineOctreeData::MeshKindOf(mesh))
+              : VTK_POLY_DATA;
+}
 
 //------------------------------------------------------------------------------
 int vtkAffineOctreeEncoder::ScheduledKeyframeAtOrBefore(int frame) const
@@ -76,12 +160,13 @@ bool vtkAffineOctreeEncoder::ProcessFrame(vtkDataObject* inputObject, int frame,
 try
 {
   Internals& internal = *this->Internal;
-  auto* input = vtkPolyData::SafeDownCast(inputObject);
+  auto* input = vtkPointSet::SafeDownCast(inputObject);
   if (!input)
   {
     vtkErrorMacro("Frame " << frame << ": the input is a "
                            << (inputObject ? inputObject->GetClassName() : "null data object")
-                           << ", the encoder needs a vtkPolyData (apply Extract Surface first)");
+                           << ", the encoder needs a vtkPolyData or vtkUnstructuredGrid (a "
+                              "vtkPointSet)");
     return false;
   }
   if (input->GetNumberOfPoints() == 0)
@@ -90,40 +175,61 @@ try
     return false;
   }
 
-  std::string newArrays;
-  for (const std::string& name : vtkAffineOctreeData::UnencodedArrayNames(input))
+  this->RegisterArrayNames(input);
+  std::vector<std::string> dropped;
+  aoc::AttributeSet attributes;
+  aoc::Topology topology;
+  try
+  {
+    attributes = vtkAffineOctreeArrays::ExtractAttributes(
+      input, internal.PointSelection, internal.CellSelection, &dropped);
+    topology = vtkAffineOctreeData::ExtractTopology(input);
+  }
+  catch (const aoc::CodecError& error)
+  {
+    vtkErrorMacro("Frame " << frame << ": " << error.what());
+    return false;
+  }
+  std::string newlyDropped;
+  for (const std::string& name : dropped)
   {
     if (internal.WarnedArrays.insert(name).second)
     {
-      newArrays += (newArrays.empty() ? "" : ", ") + name;
+      newlyDropped += (newlyDropped.empty() ? "" : ", ") + name;
     }
   }
-  if (!newArrays.empty())
+  if (!newlyDropped.empty())
   {
     vtkWarningMacro(
-      "Only point coordinates and cells are encoded; these input arrays are not: " << newArrays);
+      "Frame " << frame << ": these arrays are not selected and are dropped: " << newlyDropped);
   }
 
   const bool firstOfWalk = !internal.Encoder;
   if (firstOfWalk)
   {
-    internal.Encoder.reset(
-      new aoc::FrameEncoder(vtkAffineOctreeData::MakeParameters(this->MaximumError,
-        this->QuantizationBits,
-        this->KeyframeInterval,
-        this->Mode,
-        this->NumberOfThreads)));
+    aoc::CodecParameters parameters = vtkAffineOctreeData::MakeParameters(this->MaximumError,
+      this->QuantizationBits,
+      this->KeyframeInterval,
+      this->Mode,
+      this->NumberOfThreads);
+    parameters.Fields.FieldError = this->FieldError;
+    parameters.Fields.Overrides = internal.ArrayBounds;
+    internal.Encoder.reset(new aoc::FrameEncoder(parameters));
     internal.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
   }
   const bool scheduledIntra = this->ScheduledKeyframeAtOrBefore(frame) == frame;
   const std::uint64_t previousPoints =
     firstOfWalk ? 0 : internal.Encoder->CurrentTopology().NumberOfPoints;
+  const std::string layoutChange = firstOfWalk
+    ? ""
+    : vtkAffineOctreeData::DescribeLayoutChange(
+        internal.Encoder->ReconstructedAttributes(), attributes);
   try
   {
-    const aoc::Topology topology = vtkAffineOctreeData::ExtractTopology(input);
     internal.Packet =
       internal.Encoder->Encode(vtkAffineOctreeData::PointCoordinates(input, internal.Scratch),
         topology,
+        attributes,
         scheduledIntra || firstOfWalk,
         &internal.Statistics);
   }
@@ -139,9 +245,17 @@ try
   intra = internal.Statistics.Intra;
   if (intra && !scheduledIntra && !firstOfWalk)
   {
-    vtkWarningMacro("Frame " << frame << ": the vertex count or connectivity changed ("
-                             << previousPoints << " -> " << input->GetNumberOfPoints()
-                             << " points); the frame is intra coded");
+    if (layoutChange.empty())
+    {
+      vtkWarningMacro("Frame " << frame << ": the vertex count or connectivity changed ("
+                               << previousPoints << " -> " << input->GetNumberOfPoints()
+                               << " points); the frame is intra coded");
+    }
+    else
+    {
+      vtkWarningMacro("Frame " << frame << ": the arrays changed (" << layoutChange
+                               << "); the frame is intra coded");
+    }
   }
   return true;
 }
@@ -152,11 +266,11 @@ catch (...)
 }
 
 //------------------------------------------------------------------------------
-bool vtkAffineOctreeEncoder::BuildOutput(vtkDataObject* inputObject, int frame, vtkPolyData* output)
+bool vtkAffineOctreeEncoder::BuildOutput(vtkDataObject* inputObject, int frame, vtkPointSet* output)
 try
 {
   Internals& internal = *this->Internal;
-  auto* input = vtkPolyData::SafeDownCast(inputObject);
+  auto* input = vtkPointSet::SafeDownCast(inputObject);
   if (!input || !internal.Encoder ||
     input->GetNumberOfPoints() !=
       static_cast<vtkIdType>(internal.Encoder->CurrentTopology().NumberOfPoints))
@@ -164,18 +278,52 @@ try
     vtkErrorMacro("Frame " << frame << ": the input changed during the time walk");
     return false;
   }
-  output->SetVerts(input->GetVerts());
-  output->SetLines(input->GetLines());
-  output->SetPolys(input->GetPolys());
-  output->SetStrips(input->GetStrips());
+  if (input->GetDataObjectType() == output->GetDataObjectType())
+  {
+    output->CopyStructure(input);
+  }
+  else
+  {
+    vtkAffineOctreeData::AssignTopology(internal.Encoder->CurrentTopology(), output);
+  }
   vtkAffineOctreeData::AssignPoints(internal.Encoder->Reconstruction(), output);
+  const aoc::AttributeSet& reconstructed = internal.Encoder->ReconstructedAttributes();
+  vtkAffineOctreeArrays::AssignAttributes(reconstructed, output);
+
+  bool hasActiveScalars = false;
+  for (const aoc::DataArray& array : reconstructed.Arrays)
+  {
+    if (array.Location == aoc::ArrayLocation::Field)
+    {
+      continue;
+    }
+    const bool onPoints = array.Location == aoc::ArrayLocation::Point;
+    vtkFieldData* inputData = onPoints ? static_cast<vtkFieldData*>(input->GetPointData())
+                                       : static_cast<vtkFieldData*>(input->GetCellData());
+    vtkFieldData* outputData = onPoints ? static_cast<vtkFieldData*>(output->GetPointData())
+                                        : static_cast<vtkFieldData*>(output->GetCellData());
+    hasActiveScalars = hasActiveScalars || (onPoints && (array.Roles & aoc::ArrayRole::Scalars));
+    if (auto errors = vtkAffineOctreeArrays::ReconstructionErrorArray(
+          array, inputData->GetAbstractArray(array.Name.c_str())))
+    {
+      outputData->AddArray(errors);
+    }
+  }
 
   const std::vector<float>& errors = internal.Encoder->ReconstructionError();
   vtkNew<vtkFloatArray> errorArray;
   errorArray->SetName(vtkAffineOctreeData::ReconstructionErrorArrayName);
   errorArray->SetNumberOfValues(static_cast<vtkIdType>(errors.size()));
   std::copy(errors.begin(), errors.end(), errorArray->GetPointer(0));
-  output->GetPointData()->SetScalars(errorArray);
+  // The input's active scalars stay active; without them the vertex error is.
+  if (hasActiveScalars)
+  {
+    output->GetPointData()->AddArray(errorArray);
+  }
+  else
+  {
+    output->GetPointData()->SetScalars(errorArray);
+  }
 
   vtkFieldData* fieldData = output->GetFieldData();
   vtkAffineOctreeData::AddPacket(internal.Packet, fieldData);
@@ -230,4 +378,16 @@ void vtkAffineOctreeEncoder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mode: " << this->Mode << " ("
      << aoc::CodingModeName(static_cast<aoc::CodingMode>(this->Mode)) << ")\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "FieldError: " << this->FieldError << "\n";
+  os << indent << "ArrayBounds:";
+  for (const auto& entry : this->Internal->ArrayBounds)
+  {
+    os << " " << entry.first << "=" << vtkAffineOctreeData::BoundKindName(entry.second.Type) << ":"
+       << entry.second.Value;
+  }
+  os << "\n";
+  os << indent << "PointDataArraySelection:\n";
+  this->Internal->PointSelection->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "CellDataArraySelection:\n";
+  this->Internal->CellSelection->PrintSelf(os, indent.GetNextIndent());
 }

@@ -3,15 +3,18 @@
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
 #include "CheckpointCache.h"
+#include "vtkAffineOctreeArrays.h"
 #include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
 #include "vtkAffineOctreeWalkExecutive.h"
 
+#include "vtkDataObjectTypes.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkPolyData.h"
+#include "vtkPointSet.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <filesystem>
@@ -35,9 +38,15 @@ struct vtkAffineOctreeReader::Internals
   int LastPacketFrame = -1;
   aoc::CheckpointCache<aoc::FrameDecoder> Checkpoints;
   int CheckpointBudget = -1;
+  /// The data set type of the open file's frames; 0 until FileDataType() has decoded frame 0.
+  int DataType = 0;
+  /// Set when RequestDataObject reported that the file cannot be opened, so that the
+  /// RequestInformation of the same update does not report it a second time.
+  bool OpenFailureReported = false;
 
   void Close()
   {
+    this->DataType = 0;
     this->File.reset();
     this->OpenedName.clear();
     this->Decoder.reset();
@@ -144,13 +153,74 @@ int vtkAffineOctreeReader::OpenFile()
 }
 
 //------------------------------------------------------------------------------
+int vtkAffineOctreeReader::FileDataType()
+{
+  Internals& internal = *this->Internal;
+  if (internal.DataType == 0)
+  {
+    // A decoder of its own: what it decodes is not the state of any request, nor counted.
+    aoc::FrameDecoder probe(internal.File->Parameters());
+    const std::vector<std::uint8_t> packet = internal.File->ReadPacket(0);
+    probe.Decode(packet.data(), packet.size());
+    internal.DataType = vtkAffineOctreeData::DataSetTypeOf(probe.CurrentTopology().Kind);
+  }
+  return internal.DataType;
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeReader::RequestDataObject(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
+try
+{
+  Internals& internal = *this->Internal;
+  internal.OpenFailureReported = false;
+  int type = VTK_POLY_DATA;
+  if (this->OpenFile())
+  {
+    try
+    {
+      type = this->FileDataType();
+    }
+    catch (const aoc::CodecError& error)
+    {
+      // RequestData reports the frame that cannot be decoded, with its offset.
+      vtkDebugMacro("Frame 0 of " << this->FileName << " does not decode: " << error.what());
+    }
+  }
+  else
+  {
+    internal.OpenFailureReported = true;
+  }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* output = vtkDataObject::GetData(outInfo);
+  if (!output || output->GetDataObjectType() != type)
+  {
+    vtkSmartPointer<vtkDataObject> created;
+    created.TakeReference(vtkDataObjectTypes::NewDataObject(type));
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), created);
+  }
+  return 1;
+}
+catch (...)
+{
+  vtkAffineOctreeBoundary::ReportCurrentException(
+    this, std::string("Cannot read ") + (this->FileName ? this->FileName : "the file"));
+  this->Internal->Close();
+  this->Internal->OpenFailureReported = true;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkAffineOctreeReader::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 try
 {
   Internals& internal = *this->Internal;
-  if (!this->OpenFile())
+  const bool reported = internal.OpenFailureReported;
+  internal.OpenFailureReported = false;
+  if (reported || !this->OpenFile())
   {
     return 0;
   }
@@ -191,7 +261,7 @@ try
     return 0;
   }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  vtkPointSet* output = vtkPointSet::GetData(outInfo);
   const int target = internal.FileTimeSteps.RequestedFrame(outInfo);
   const int keyframe = static_cast<int>(internal.File->KeyframeAtOrBefore(target));
   auto plan = vtkAffineOctreeData::PlanWalk(target, keyframe, internal.LastFrame);
@@ -267,6 +337,7 @@ try
   }
   vtkAffineOctreeData::AssignTopology(internal.Decoder->CurrentTopology(), output);
   vtkAffineOctreeData::AssignPoints(internal.Decoder->Reconstruction(), output);
+  vtkAffineOctreeArrays::AssignAttributes(internal.Decoder->Attributes(), output);
   vtkFieldData* fieldData = output->GetFieldData();
   vtkAffineOctreeData::AddPacket(internal.LastPacket, fieldData);
   vtkAffineOctreeData::AddParameters(internal.File->Parameters(), fieldData);

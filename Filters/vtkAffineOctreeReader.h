@@ -1,8 +1,11 @@
 /**
  * @class   vtkAffineOctreeReader
- * @brief   reads an Affine-Octree (.aoc) file as a temporal vtkPolyData
+ * @brief   reads an Affine-Octree (.aoc) file as a temporal vtkPolyData or vtkUnstructuredGrid
  *
- * Reports the time values stored in the file as TIME_STEPS. A request for time t is snapped to the
+ * The output is of the kind of data set the file was encoded from (vtkPolyData or
+ * vtkUnstructuredGrid, known by decoding the first frame when the file is opened), with every
+ * point, cell and field array the file carries. Reports the time values stored in the file as
+ * TIME_STEPS. A request for time t is snapped to the
  * last frame at or before t and decoded from the nearest keyframe or checkpoint at or before it;
  * the decoder state is kept, so playing forward decodes one packet per time step. Checkpoints
  * (copies of the decoder state, every CheckpointSpacing frames within CheckpointMemoryBudget)
@@ -22,15 +25,15 @@
 #define vtkAffineOctreeReader_h
 
 #include "AffineOctreeFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDataSetAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
 
-class AFFINEOCTREEFILTERS_EXPORT vtkAffineOctreeReader : public vtkPolyDataAlgorithm
+class AFFINEOCTREEFILTERS_EXPORT vtkAffineOctreeReader : public vtkDataSetAlgorithm
 {
 public:
   static vtkAffineOctreeReader* New();
-  vtkTypeMacro(vtkAffineOctreeReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkAffineOctreeReader, vtkDataSetAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -77,6 +80,10 @@ protected:
   ~vtkAffineOctreeReader() override;
 
   vtkExecutive* CreateDefaultExecutive() override;
+  /** Creates the output of the kind of data set the file holds. */
+  int RequestDataObject(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestInformation(vtkInformation* request,
     vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
@@ -94,6 +101,8 @@ private:
 
   /// Opens FileName unless it is the file already open, unchanged on disk; 0 on failure.
   int OpenFile();
+  /// The data set type of the open file's frames (decodes its first frame once per file).
+  int FileDataType();
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -5,11 +5,13 @@
 #include "vtkAffineOctreeWalkExecutive.h"
 
 #include "vtkDataObject.h"
+#include "vtkDataObjectTypes.h"
 #include "vtkDataSet.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkPolyData.h"
+#include "vtkPointSet.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -71,6 +73,23 @@ int vtkAffineOctreeTemporalAlgorithm::FillInputPortInformation(int, vtkInformati
 {
   // Any dataset is accepted so that a wrong type gets an explanation rather than a type error.
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeTemporalAlgorithm::RequestDataObject(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  const int type = this->OutputDataType(vtkDataObject::GetData(inputVector[0], 0));
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* output = vtkDataObject::GetData(outInfo);
+  if (!output || output->GetDataObjectType() != type)
+  {
+    vtkSmartPointer<vtkDataObject> created;
+    created.TakeReference(vtkDataObjectTypes::NewDataObject(type));
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), created);
+  }
   return 1;
 }
 
@@ -166,7 +185,8 @@ bool vtkAffineOctreeTemporalAlgorithm::RestoreNearestCheckpoint(int target,
 }
 
 //------------------------------------------------------------------------------
-void vtkAffineOctreeTemporalAlgorithm::StopAbortedWalk(vtkInformation* request, vtkPolyData* output)
+void vtkAffineOctreeTemporalAlgorithm::StopAbortedWalk(vtkInformation* request,
+  vtkDataObject* output)
 {
   this->StopWalk(request);
   output->Initialize();
@@ -249,7 +269,7 @@ int vtkAffineOctreeTemporalAlgorithm::RequestData(vtkInformation* request,
 {
   Internals& internal = *this->Internal;
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
   if (!internal.Walking)
   {
     // Executed without an update-extent pass (cannot happen through an executive).

@@ -21,22 +21,25 @@
  *
  * A request without UPDATE_TIME_STEP is a request for the first frame; an input without
  * TIME_STEPS is a one-frame sequence. In a parallel run, a rank whose piece of the input is empty
- * produces an empty output. Subclasses provide the codec step and the output.
+ * produces an empty output. Subclasses provide the codec step, the output and its data set type
+ * (vtkPolyData or vtkUnstructuredGrid).
  */
 
 #ifndef vtkAffineOctreeTemporalAlgorithm_h
 #define vtkAffineOctreeTemporalAlgorithm_h
 
 #include "AffineOctreeFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDataSetAlgorithm.h"
 
 #include <cstddef> // for std::size_t
 #include <memory>  // for std::unique_ptr
 
-class AFFINEOCTREEFILTERS_EXPORT vtkAffineOctreeTemporalAlgorithm : public vtkPolyDataAlgorithm
+class vtkPointSet;
+
+class AFFINEOCTREEFILTERS_EXPORT vtkAffineOctreeTemporalAlgorithm : public vtkDataSetAlgorithm
 {
 public:
-  vtkTypeMacro(vtkAffineOctreeTemporalAlgorithm, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkAffineOctreeTemporalAlgorithm, vtkDataSetAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
@@ -78,6 +81,10 @@ protected:
 
   vtkExecutive* CreateDefaultExecutive() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /** Creates the output of the type OutputDataType() names for the input. */
+  int RequestDataObject(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestInformation(vtkInformation* request,
     vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
@@ -88,6 +95,11 @@ protected:
     vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  /**
+   * The data set type of the output for `input` (the input's data object, possibly not yet
+   * updated): VTK_POLY_DATA or VTK_UNSTRUCTURED_GRID.
+   */
+  virtual int OutputDataType(vtkDataObject* input) = 0;
   /**
    * The latest intra frame at or before `frame` known before any data is seen (frame 0 always is).
    */
@@ -103,8 +115,11 @@ protected:
    * state left on the previous frame.
    */
   virtual bool ProcessFrame(vtkDataObject* input, int frame, bool& intra) = 0;
-  /** Fills `output` from the codec state after `frame`; `input` is that frame's input. */
-  virtual bool BuildOutput(vtkDataObject* input, int frame, vtkPolyData* output) = 0;
+  /**
+   * Fills `output` (of OutputDataType()) from the codec state after `frame`; `input` is that
+   * frame's input.
+   */
+  virtual bool BuildOutput(vtkDataObject* input, int frame, vtkPointSet* output) = 0;
 
   /// A copy of a subclass's codec state after a frame, and what BuildOutput needs of it.
   struct CodecCheckpoint
@@ -131,7 +146,7 @@ private:
   void Invalidate();
   void StopWalk(vtkInformation* request);
   /// Ends an aborted walk keeping its state; the output is left empty.
-  void StopAbortedWalk(vtkInformation* request, vtkPolyData* output);
+  void StopAbortedWalk(vtkInformation* request, vtkDataObject* output);
   void KeepCheckpoint(int frame);
   /// This algorithm's and its inputs' latest modification.
   vtkMTimeType CurrentPipelineMTime();

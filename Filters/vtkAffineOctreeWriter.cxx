@@ -2,6 +2,7 @@
 
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
+#include "vtkAffineOctreeArrays.h"
 #include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
 
@@ -16,9 +17,10 @@
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPolyData.h"
+#include "vtkPointSet.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,7 @@ struct vtkAffineOctreeWriter::Internals
   std::unique_ptr<aoc::FrameEncoder> Encoder;
   aoc::CodecParameters Parameters;
   std::vector<float> Scratch;
+  std::map<std::string, aoc::ArrayBound> ArrayBounds;
   /// Set when a WriteData() walked every frame (and, on the writing rank, committed the file).
   bool Completed = false;
 };
@@ -49,6 +52,7 @@ vtkAffineOctreeWriter::~vtkAffineOctreeWriter()
 
 //------------------------------------------------------------------------------
 vtkAffineOctreeDefineCodecSetters(vtkAffineOctreeWriter);
+vtkAffineOctreeDefineFieldSetters(vtkAffineOctreeWriter);
 
 //------------------------------------------------------------------------------
 int vtkAffineOctreeWriter::Write()
@@ -241,6 +245,8 @@ bool vtkAffineOctreeWriter::WriteFrame(int frame, double time, vtkDataObject* in
           this->KeyframeInterval,
           this->Mode,
           this->NumberOfThreads);
+        internal.Parameters.Fields.FieldError = this->FieldError;
+        internal.Parameters.Fields.Overrides = internal.ArrayBounds;
         internal.Encoder.reset(new aoc::FrameEncoder(internal.Parameters));
       }
       internal.Parameters.Validate();
@@ -264,19 +270,21 @@ bool vtkAffineOctreeWriter::WriteFrame(int frame, double time, vtkDataObject* in
     }
     else
     {
-      auto* mesh = vtkPolyData::SafeDownCast(input);
+      auto* mesh = vtkPointSet::SafeDownCast(input);
       if (!mesh || mesh->GetNumberOfPoints() == 0)
       {
-        vtkErrorMacro(
-          "Frame " << frame << ": the input is "
-                   << (mesh ? "an empty vtkPolyData" : (input ? input->GetClassName() : "missing"))
-                   << "; the writer encodes non-empty vtkPolyData only");
+        vtkErrorMacro("Frame " << frame << ": the input is "
+                               << (mesh ? std::string("an empty ") + mesh->GetClassName()
+                                        : std::string(input ? input->GetClassName() : "missing"))
+                               << "; the writer encodes non-empty vtkPolyData, "
+                                  "vtkUnstructuredGrid or other vtkPointSet only");
         return false;
       }
       aoc::FrameStatistics statistics;
       packet =
         internal.Encoder->Encode(vtkAffineOctreeData::PointCoordinates(mesh, internal.Scratch),
           vtkAffineOctreeData::ExtractTopology(mesh),
+          vtkAffineOctreeArrays::ExtractAttributes(mesh, nullptr, nullptr, nullptr),
           vtkAffineOctreeData::ScheduledKeyframeAtOrBefore(
             frame, internal.Parameters.KeyframeInterval) == frame,
           &statistics);
@@ -303,5 +311,7 @@ void vtkAffineOctreeWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mode: " << this->Mode << " ("
      << aoc::CodingModeName(static_cast<aoc::CodingMode>(this->Mode)) << ")\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "FieldError: " << this->FieldError << "\n";
+  os << indent << "ArrayBounds: " << this->Internal->ArrayBounds.size() << "\n";
   os << indent << "BytesWritten: " << this->BytesWritten << "\n";
 }

@@ -8,9 +8,11 @@
  *
  * If the input carries "AffineOctreePacket" field data (the output of vtkAffineOctreeEncoder or
  * vtkAffineOctreeReader), those packets are written as they are, with the parameters they were
- * coded with. Otherwise the writer encodes the input itself with its own MaximumError,
- * QuantizationBits, KeyframeInterval, Mode and NumberOfThreads. A non-temporal input is written
- * as one frame.
+ * coded with. Otherwise the writer encodes the input (a vtkPolyData, vtkUnstructuredGrid or
+ * other vtkPointSet) itself with its own MaximumError, QuantizationBits, KeyframeInterval, Mode
+ * and NumberOfThreads, and every point, cell and field array of it under FieldError and the
+ * array bound table (see vtkAffineOctreeEncoder; to leave arrays out, write the output of an
+ * encoder whose array selections drop them). A non-temporal input is written as one frame.
  *
  * In a parallel run every rank walks time (the pipeline stays collective) and the first rank
  * writes the file from its data; the mesh must then be whole on the first rank (other ranks may
@@ -95,6 +97,26 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /**
+   * Used when the input is not encoded yet: the relative bound of every floating-point array
+   * without an entry in the array bound table. Default 1e-3, range [0, 1]. See
+   * vtkAffineOctreeEncoder::SetFieldError().
+   */
+  virtual void SetFieldError(double value);
+  vtkGetMacro(FieldError, double);
+  ///@}
+
+  ///@{
+  /**
+   * Used when the input is not encoded yet: the array bound table, `kind` "absolute",
+   * "relative" or "lossless". See vtkAffineOctreeEncoder::AddArrayBound().
+   */
+  void AddArrayBound(const char* name, const char* kind, double value);
+  void RemoveAllArrayBounds();
+  int GetNumberOfArrayBounds() const;
+  ///@}
+
   /**
    * Size of the last file written, in bytes (0 before a successful write).
    */
@@ -124,6 +146,7 @@ protected:
   int KeyframeInterval = 0;
   int Mode = vtkAffineOctreeEncoder::PREDICTIVE;
   int NumberOfThreads = 0;
+  double FieldError = 1e-3;
   vtkTypeUInt64 BytesWritten = 0;
 
 private:

@@ -2,14 +2,18 @@
   <ProxyGroup name="filters">
     <SourceProxy name="AffineOctreeEncoder" class="vtkAffineOctreeEncoder" label="Affine-Octree Encoder">
       <Documentation
-        short_help="Compress an animated mesh with the Affine-Octree codec."
-        long_help="Encodes each time step of an animated mesh against the reconstruction of the previous one and shows the reconstruction.">
+        short_help="Compress an animated mesh or simulation time series with the Affine-Octree codec."
+        long_help="Encodes each time step of an animated surface or unstructured grid, with its point, cell and field arrays, against the reconstruction of the previous one and shows the reconstruction.">
         The output at each time is the reconstruction of that frame exactly as a decoder rebuilds
-        it, with a point array ReconstructionError (distance to the input vertex, world units) and
-        field data holding the frame's packet (AffineOctreePacket), the codec parameters and
-        statistics (bytes, affine matrices, directly coded vertices, maximum error as a fraction of
-        the root cube). Only point coordinates and cells are encoded; other arrays are dropped
-        with a warning. Save the result with File > Save Data as an .aoc file.
+        it, of the input's data set type (polygonal data or unstructured grid), with every point,
+        cell and field array of the input (integer, bit, string and ghost arrays exactly,
+        floating-point arrays within Field Error or their Array Bounds entry), a point array
+        ReconstructionError (distance to the input vertex, world units), per floating-point point
+        or cell array NAME an array NAMEReconstructionError (per tuple, the largest error over its
+        components), and field data holding the frame's packet (AffineOctreePacket), the codec
+        parameters and statistics (bytes, affine matrices, directly coded vertices, maximum error
+        as a fraction of the root cube). Arrays unchecked in Point Arrays or Cell Arrays are
+        dropped with a warning naming them. Save the result with File > Save Data as an .aoc file.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -17,10 +21,11 @@
           <Group name="filters"/>
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
+          <DataType value="vtkPointSet"/>
         </DataTypeDomain>
         <Documentation>
-          An animated mesh: a temporal polygonal dataset whose points move while its cells stay the same.
+          An animated mesh or simulation time series: a temporal polygonal dataset or unstructured
+          grid (any point set) whose points move while its cells stay the same.
         </Documentation>
       </InputProperty>
       <DoubleVectorProperty name="MaximumError" label="Maximum Error" command="SetMaximumError"
@@ -88,6 +93,65 @@
           output is identical whatever the value.
         </Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="PointArrayInfo" command="GetPointDataArraySelection"
+                            number_of_elements_per_command="2" information_only="1"
+                            si_class="vtkSIDataArraySelectionProperty"/>
+      <StringVectorProperty name="PointArrayStatus" label="Point Arrays"
+                            command="GetPointDataArraySelection"
+                            information_property="PointArrayInfo"
+                            number_of_elements_per_command="2" element_types="2 0"
+                            repeat_command="1" si_class="vtkSIDataArraySelectionProperty">
+        <ArraySelectionDomain name="array_list">
+          <RequiredProperties>
+            <Property function="ArrayList" name="PointArrayInfo"/>
+          </RequiredProperties>
+        </ArraySelectionDomain>
+        <Documentation>
+          The point arrays to encode; all of them by default. An unchecked array is dropped from
+          the output (and the file) with a warning naming it. The list shows the input's arrays
+          once the input has been updated.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="CellArrayInfo" command="GetCellDataArraySelection"
+                            number_of_elements_per_command="2" information_only="1"
+                            si_class="vtkSIDataArraySelectionProperty"/>
+      <StringVectorProperty name="CellArrayStatus" label="Cell Arrays"
+                            command="GetCellDataArraySelection"
+                            information_property="CellArrayInfo"
+                            number_of_elements_per_command="2" element_types="2 0"
+                            repeat_command="1" si_class="vtkSIDataArraySelectionProperty">
+        <ArraySelectionDomain name="array_list">
+          <RequiredProperties>
+            <Property function="ArrayList" name="CellArrayInfo"/>
+          </RequiredProperties>
+        </ArraySelectionDomain>
+        <Documentation>
+          The cell arrays to encode; all of them by default. An unchecked array is dropped from
+          the output (and the file) with a warning naming it.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="FieldError" label="Field Error" command="SetFieldError"
+                            number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          The bound of every floating-point array without an Array Bounds entry, relative to the
+          range of each of its components over the time steps coded so far (the first up to the
+          current one): every decoded value is within Field Error times that range of its input
+          value, in every frame and every component. Integer, bit, string and ghost arrays are
+          always exact.
+        </Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="ArrayBounds" label="Array Bounds" command="AddArrayBound"
+                            clean_command="RemoveAllArrayBounds" repeat_command="1"
+                            number_of_elements_per_command="3" element_types="2 2 1"
+                            number_of_elements="0">
+        <Documentation>
+          Per-array bounds replacing Field Error, one row per array: the array's name, the kind
+          (absolute: every decoded value within the value, in the array's units; relative: within
+          the value times each component's range so far, like Field Error; lossless: bit for bit,
+          the value is not used) and the value. For example pressure, absolute, 0.5.
+        </Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper/>
         <Documentation>

@@ -3,7 +3,7 @@
     <SourceProxy name="AffineOctreeReader" class="vtkAffineOctreeReader" label="Affine-Octree Reader">
       <Documentation
         short_help="Read an Affine-Octree compressed animation (.aoc)."
-        long_help="Reads an .aoc file as a temporal polygonal mesh, decoding each time step from the nearest keyframe.">
+        long_help="Reads an .aoc file as a temporal polygonal mesh or unstructured grid, with its point, cell and field arrays, decoding each time step from the nearest keyframe.">
         Reports the time values stored in the file; playing forward decodes one packet per time
         step. The output carries the frame's packet and codec parameters as field data.
       </Documentation>

@@ -4,16 +4,18 @@
                  supports_parallel="1">
       <Documentation short_help="Write all time steps of an animated mesh to one .aoc file.">
         Writes every time step of its input to one Affine-Octree file. The packets of an
-        Affine-Octree Encoder (or reader) output are written as they are; any other polygonal input
-        is encoded with the properties below. The file is written to a temporary name and renamed
+        Affine-Octree Encoder (or reader) output are written as they are; any other polygonal data
+        or unstructured grid is encoded with the properties below, with every point, cell and
+        field array (to leave arrays out, save the output of an Affine-Octree Encoder whose array
+        lists drop them). The file is written to a temporary name and renamed
         on success, so a failed write never harms an existing file.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type" composite_data_supported="0">
-          <DataType value="vtkPolyData"/>
+          <DataType value="vtkPointSet"/>
         </DataTypeDomain>
         <Documentation>
-          An animated polygonal mesh, encoded or not.
+          An animated polygonal mesh or unstructured grid, encoded or not.
         </Documentation>
       </InputProperty>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
@@ -72,6 +74,25 @@
           one per hardware thread, 1 = single thread). The file is identical whatever the value.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FieldError" label="Field Error" command="SetFieldError"
+                            number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Used only when the input is not already encoded: the bound of every floating-point array
+          without an Array Bounds entry, relative to the range of each of its components over the
+          time steps coded so far. Integer, bit, string and ghost arrays are always exact.
+        </Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="ArrayBounds" label="Array Bounds" command="AddArrayBound"
+                            clean_command="RemoveAllArrayBounds" repeat_command="1"
+                            number_of_elements_per_command="3" element_types="2 2 1"
+                            number_of_elements="0">
+        <Documentation>
+          Used only when the input is not already encoded: per-array bounds replacing Field Error,
+          one row per array: name, kind (absolute, relative or lossless) and value, as in the
+          Affine-Octree Encoder.
+        </Documentation>
+      </StringVectorProperty>
       <Hints>
         <Property name="Input" show="0"/>
         <WriterFactory extensions="aoc" file_description="Affine-Octree Animation Files"/>

@@ -14,6 +14,7 @@
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataArraySelection.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkPointData.h"
@@ -560,8 +561,11 @@ void TestBadInput()
   changeEncoder->SetInputConnection(changing->GetOutputPort());
   vtkPolyData* output = UpdateAt(changeEncoder, changing->TimeOf(8));
   CHECK(messages->HasWarning("Frame 6"), "a vertex-count change is reported with its frame");
-  CHECK(messages->HasWarning("Temperature"), "unencoded arrays are named");
   CHECK(messages->Errors.empty(), "a vertex-count change is not an error");
+  CHECK(output->GetPointData()->GetArray("Temperature") &&
+      output->GetPointData()->GetArray("Temperature")->GetNumberOfTuples() ==
+        output->GetNumberOfPoints(),
+    "the point array travels across the topology change");
   vtkNew<vtkPolyData> original;
   changing->Generate(8, original);
   CHECK(output->GetNumberOfPoints() == original->GetNumberOfPoints() && SameCells(output, original),
@@ -572,12 +576,21 @@ void TestBadInput()
   UpdateAt(changeEncoder, changing->TimeOf(7));
   CHECK(changeEncoder->GetNumberOfProcessedFrames() - before == 2,
     "restart from the intra frame 6 encodes frames 6 and 7 only");
+  // An array deselected is dropped with a warning naming it, once.
+  messages->Clear();
+  vtkNew<vtkAffineOctreeEncoder> droppingEncoder;
+  messages->Watch(droppingEncoder);
+  droppingEncoder->SetInputConnection(changing->GetOutputPort());
+  droppingEncoder->GetPointDataArraySelection()->DisableArray("Temperature");
+  vtkPolyData* dropped = UpdateAt(droppingEncoder, changing->TimeOf(3));
+  CHECK(dropped && !dropped->GetPointData()->GetArray("Temperature"),
+    "a deselected array is not in the output");
   int temperatureWarnings = 0;
   for (const std::string& warning : messages->Warnings)
   {
-    temperatureWarnings += warning.find("Temperature") != std::string::npos;
+    temperatureWarnings += warning.find("point array 'Temperature'") != std::string::npos;
   }
-  CHECK(temperatureWarnings == 1, "the unencoded array is named once, not per frame");
+  CHECK(temperatureWarnings == 1, "the dropped array is named once, not per frame");
 
   messages->Clear();
   vtkNew<vtkUnstructuredGrid> grid;
@@ -585,7 +598,7 @@ void TestBadInput()
   messages->Watch(gridEncoder);
   gridEncoder->SetInputData(grid);
   gridEncoder->Update();
-  CHECK(messages->HasError("vtkUnstructuredGrid"), "non-polydata input is explained");
+  CHECK(messages->HasError("Frame 0: the input has no points"), "an empty grid is explained");
 
   // A single non-temporal dataset is a one-frame sequence: lossless in paper mode, within ME
   // of its own root cube in predictive mode.
@@ -599,11 +612,11 @@ void TestBadInput()
   stillEncoder->Update();
   CHECK(messages->Errors.empty(), "a non-temporal input encodes");
   CHECK(stillEncoder->GetOutput()->GetNumberOfPoints() == still->GetNumberOfPoints() &&
-      SameBits(PointsOf(stillEncoder->GetOutput()), PointsOf(still)),
+      SameBits(PointsOf(stillEncoder->GetPolyDataOutput()), PointsOf(still)),
     "a one-frame sequence is intra coded losslessly in paper mode");
   stillEncoder->SetModeToPredictive();
   stillEncoder->Update();
-  vtkPolyData* predicted = stillEncoder->GetOutput();
+  vtkPolyData* predicted = stillEncoder->GetPolyDataOutput();
   CHECK(messages->Errors.empty(), "a non-temporal input encodes in predictive mode");
   CHECK(ModeOf(predicted) == vtkAffineOctreeEncoder::PREDICTIVE, "predictive mode is used");
   CHECK(predicted->GetNumberOfPoints() == still->GetNumberOfPoints(),
