@@ -11,6 +11,8 @@ find_package(Threads REQUIRED)
 
 add_library(AffineOctreeCore STATIC
   AffineFit.cpp
+  CellCoder.cpp
+  CellTypeTable.cpp
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp

@@ -63,7 +63,8 @@ double DecodeFile(FileReader& reader,
 std::size_t CellCount(const Topology& topology)
 {
   return topology.Verts.NumberOfCells() + topology.Lines.NumberOfCells() +
-    topology.Polys.NumberOfCells() + topology.Strips.NumberOfCells();
+    topology.Polys.NumberOfCells() + topology.Strips.NumberOfCells() +
+    topology.Cells.NumberOfCells();
 }
 
 } // namespace aoc

@@ -1,6 +1,6 @@
 #include "TopologyCoder.h"
 
-#include "RangeCoder.h"
+#include "CellCoder.h"
 
 #include <algorithm>
 #include <array>
@@ -43,9 +43,25 @@ enum CellKind
   LinesKind = 1,
   PolysKind = 2,
   StripsKind = 3,
+  /// The cells of an unstructured grid (CellCoder.h), coded as polys are.
+  CellsKind = 4,
 };
 
-const char* const KindNames[4] = { "verts", "lines", "polys", "strips" };
+const char* const KindNames[5] = { "verts", "lines", "polys", "strips", "cells" };
+
+/// Whether a kind's cells are closed polygons (their last id joins their first).
+bool IsPolygonal(int kind)
+{
+  return kind == PolysKind || kind == CellsKind;
+}
+
+/// Whether a cell list codes its cell count and sizes, or takes them from offsets both sides
+/// already hold.
+enum class CellSizes
+{
+  Coded,
+  Known,
+};
 
 // ---------------------------------------------------------------------------------------------
 // Plain delta coding: each cell's first id from the previous cell's first, the others from the
@@ -59,17 +75,26 @@ struct DeltaModels
   SignedIntegerModel NextId;
 };
 
-void EncodeDeltaCells(RangeEncoder& coder, DeltaModels& models, const CellArray& cells)
+void EncodeDeltaCells(RangeEncoder& coder,
+  DeltaModels& models,
+  const CellArray& cells,
+  CellSizes sizes = CellSizes::Coded)
 {
   const std::size_t numberOfCells = cells.NumberOfCells();
-  models.CellCount.Encode(coder, numberOfCells);
+  if (sizes == CellSizes::Coded)
+  {
+    models.CellCount.Encode(coder, numberOfCells);
+  }
   std::int64_t previousSize = 3;
   std::int64_t previousFirst = 0;
   for (std::size_t c = 0; c < numberOfCells; ++c)
   {
     const std::int64_t begin = cells.Offsets[c];
     const std::int64_t size = cells.Offsets[c + 1] - begin;
-    models.CellSize.Encode(coder, size - previousSize);
+    if (sizes == CellSizes::Coded)
+    {
+      models.CellSize.Encode(coder, size - previousSize);
+    }
     previousSize = size;
     for (std::int64_t k = 0; k < size; ++k)
     {
@@ -130,22 +155,32 @@ void RequirePoint(std::int64_t id, std::uint64_t numberOfPoints, int kind, std::
   }
 }
 
+/// With CellSizes::Known, `cells` comes with its offsets (ending within `maximumIds`) and gets
+/// the ids they call for.
 void DecodeDeltaCells(RangeDecoder& coder,
   DeltaModels& models,
   CellArray& cells,
   std::uint64_t numberOfPoints,
   std::uint64_t maximumIds,
-  int kind)
+  int kind,
+  CellSizes sizes = CellSizes::Coded)
 {
-  const std::uint64_t numberOfCells = DecodeCellCount(coder, models.CellCount, maximumIds, kind);
-  cells.Offsets.assign(1, 0);
+  const std::uint64_t numberOfCells = sizes == CellSizes::Coded
+    ? DecodeCellCount(coder, models.CellCount, maximumIds, kind)
+    : cells.NumberOfCells();
+  if (sizes == CellSizes::Coded)
+  {
+    cells.Offsets.assign(1, 0);
+  }
   cells.Connectivity.clear();
   std::int64_t previousSize = 3;
   std::int64_t previousFirst = 0;
   for (std::uint64_t c = 0; c < numberOfCells; ++c)
   {
-    const std::int64_t size = DecodeCellSize(
-      coder, models.CellSize, previousSize, cells.Connectivity.size(), maximumIds, kind, c);
+    const std::int64_t size = sizes == CellSizes::Coded
+      ? DecodeCellSize(
+          coder, models.CellSize, previousSize, cells.Connectivity.size(), maximumIds, kind, c)
+      : cells.Offsets[c + 1] - cells.Offsets[c];
     for (std::int64_t k = 0; k < size; ++k)
     {
       std::int64_t id;
@@ -161,7 +196,15 @@ void DecodeDeltaCells(RangeDecoder& coder,
       RequirePoint(id, numberOfPoints, kind, c);
       cells.Connectivity.push_back(id);
     }
-    cells.Offsets.push_back(static_cast<std::int64_t>(cells.Connectivity.size()));
+    if (coder.IsOverrun())
+    {
+      throw CodecError(std::string("topology stream is truncated in ") + KindNames[kind] +
+        " cell " + std::to_string(c));
+    }
+    if (sizes == CellSizes::Coded)
+    {
+      cells.Offsets.push_back(static_cast<std::int64_t>(cells.Connectivity.size()));
+    }
   }
 }
 
@@ -923,7 +966,7 @@ public:
   {
     if (kind != VertsKind)
     {
-      const bool isPolygon = kind == PolysKind && size >= 3;
+      const bool isPolygon = IsPolygonal(kind) && size >= 3;
       for (std::int64_t k = 0; k + 1 < size; ++k)
       {
         this->Edges.AddEdge(static_cast<std::uint32_t>(cell[k]),
@@ -988,7 +1031,7 @@ private:
   /// Whether the id at `position` of a polygon of `size` ids closes it.
   static bool IsClosing(int kind, std::int64_t position, std::int64_t size)
   {
-    return kind == PolysKind && position == size - 1 && position >= 2;
+    return IsPolygonal(kind) && position == size - 1 && position >= 2;
   }
 
   /// Lists the shared-edge candidates (skipping those listed: listing that stopped resumes) until
@@ -1112,7 +1155,7 @@ int PositionContext(std::int64_t position)
 
 bool IsTriangle(int kind, std::int64_t size)
 {
-  return kind == PolysKind && size == 3;
+  return IsPolygonal(kind) && size == 3;
 }
 
 /// cell[0] + cell[1] - apex, kept in [-1, points).
@@ -1614,10 +1657,14 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
   AdjacencyModels& models,
   AdjacencyState& state,
   const CellArray& cells,
-  int kind)
+  int kind,
+  CellSizes sizes = CellSizes::Coded)
 {
   const std::size_t numberOfCells = cells.NumberOfCells();
-  models.CellCount.Encode(coder, numberOfCells);
+  if (sizes == CellSizes::Coded)
+  {
+    models.CellCount.Encode(coder, numberOfCells);
+  }
   std::int64_t previousSize = 3;
   int gateContext = 1;
   for (std::size_t c = 0; c < numberOfCells; ++c)
@@ -1625,7 +1672,10 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
     const std::int64_t begin = cells.Offsets[c];
     const std::int64_t size = cells.Offsets[c + 1] - begin;
     const std::int64_t* cell = cells.Connectivity.data() + begin;
-    models.CellSize.Encode(coder, size - previousSize);
+    if (sizes == CellSizes::Coded)
+    {
+      models.CellSize.Encode(coder, size - previousSize);
+    }
     previousSize = size;
     if (IsTriangle(kind, size))
     {
@@ -1673,26 +1723,38 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
   }
 }
 
+/// With CellSizes::Known, as DecodeDeltaCells.
 void DecodeAdjacencyCells(RangeDecoder& coder,
   AdjacencyModels& models,
   AdjacencyState& state,
   CellArray& cells,
   std::uint64_t numberOfPoints,
   std::uint64_t totalIds,
-  int kind)
+  int kind,
+  CellSizes sizes = CellSizes::Coded)
 {
-  const std::uint64_t numberOfCells = DecodeCellCount(coder, models.CellCount, totalIds, kind);
-  cells.Offsets.assign(1, 0);
+  std::uint64_t numberOfCells = cells.NumberOfCells();
   cells.Connectivity.clear();
-  // Room for as many triangles (a vertex each for verts), within the ids left.
-  cells.Offsets.reserve(numberOfCells + 1);
-  cells.Connectivity.reserve(std::min(numberOfCells * (kind == VertsKind ? 1 : 3), totalIds));
+  if (sizes == CellSizes::Coded)
+  {
+    numberOfCells = DecodeCellCount(coder, models.CellCount, totalIds, kind);
+    cells.Offsets.assign(1, 0);
+    // Room for as many triangles (a vertex each for verts), within the ids left.
+    cells.Offsets.reserve(numberOfCells + 1);
+    cells.Connectivity.reserve(std::min(numberOfCells * (kind == VertsKind ? 1 : 3), totalIds));
+  }
+  else
+  {
+    cells.Connectivity.reserve(static_cast<std::size_t>(cells.Offsets.back()));
+  }
   std::int64_t previousSize = 3;
   int gateContext = 1;
   for (std::uint64_t c = 0; c < numberOfCells; ++c)
   {
-    const std::int64_t size = DecodeCellSize(
-      coder, models.CellSize, previousSize, cells.Connectivity.size(), totalIds, kind, c);
+    const std::int64_t size = sizes == CellSizes::Coded
+      ? DecodeCellSize(
+          coder, models.CellSize, previousSize, cells.Connectivity.size(), totalIds, kind, c)
+      : cells.Offsets[c + 1] - cells.Offsets[c];
     const std::size_t begin = cells.Connectivity.size();
     cells.Connectivity.resize(begin + size);
     std::int64_t* cell = cells.Connectivity.data() + begin;
@@ -1747,7 +1809,10 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
         " cell " + std::to_string(c));
     }
     state.FinishCell(kind, cell, size);
-    cells.Offsets.push_back(static_cast<std::int64_t>(cells.Connectivity.size()));
+    if (sizes == CellSizes::Coded)
+    {
+      cells.Offsets.push_back(static_cast<std::int64_t>(cells.Connectivity.size()));
+    }
   }
 }
 
@@ -1759,22 +1824,14 @@ const CellArray& CellsOf(const Topology& topology, int kind)
   return *kinds[kind];
 }
 
-} // namespace
-
-std::vector<std::uint8_t> EncodeTopology(const Topology& topology)
+/// The four polydata cell kinds after the point count, `header` carrying on from it.
+void EncodePolyDataCells(RangeEncoder& coder, AdaptiveGolombModel& header, const Topology& topology)
 {
-  if (topology.NumberOfPoints > MaximumPoints)
-  {
-    throw CodecError("meshes of more than 2^32-1 points are not supported");
-  }
   std::uint64_t totalIds = 0;
   for (int kind = 0; kind < 4; ++kind)
   {
     totalIds += CellsOf(topology, kind).Connectivity.size();
   }
-  RangeEncoder coder;
-  AdaptiveGolombModel header;
-  header.Encode(coder, topology.NumberOfPoints);
   header.Encode(coder, totalIds);
   if (UsesAdjacencyCoding(topology.NumberOfPoints, totalIds))
   {
@@ -1794,29 +1851,16 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology)
       EncodeDeltaCells(coder, models, CellsOf(topology, kind));
     }
   }
-  return coder.Finish();
 }
 
-Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints)
+void DecodePolyDataCells(RangeDecoder& coder,
+  AdaptiveGolombModel& header,
+  std::size_t streamBytes,
+  Topology& topology)
 {
-  RangeDecoder coder(bytes.Data, bytes.Size);
-  Topology topology;
-  AdaptiveGolombModel header;
-  topology.NumberOfPoints = header.Decode(coder);
-  if (topology.NumberOfPoints > MaximumPoints)
-  {
-    throw CodecError("topology stream declares " + std::to_string(topology.NumberOfPoints) +
-      " points, more than the 2^32-1 supported");
-  }
-  if (topology.NumberOfPoints > maximumPoints)
-  {
-    throw CodecError("topology stream declares " + std::to_string(topology.NumberOfPoints) +
-      " points, more than the " + std::to_string(maximumPoints) +
-      " that the position bytes after it can hold");
-  }
   const std::uint64_t totalIds = header.Decode(coder);
   // Every id costs at least one symbol.
-  if (totalIds > MaximumSymbols(bytes.Size) || coder.IsOverrun())
+  if (totalIds > MaximumSymbols(streamBytes) || coder.IsOverrun())
   {
     throw CodecError("topology stream declares " + std::to_string(totalIds) +
       " point ids, more than its size can hold");
@@ -1851,6 +1895,100 @@ Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints)
   {
     throw CodecError("topology stream is corrupt: it declares " + std::to_string(totalIds) +
       " point ids but holds " + std::to_string(decodedIds));
+  }
+}
+
+} // namespace
+
+void EncodeCellIds(RangeEncoder& coder, const CellArray& cells, std::uint64_t numberOfPoints)
+{
+  const std::uint64_t totalIds = cells.Connectivity.size();
+  if (UsesAdjacencyCoding(numberOfPoints, totalIds))
+  {
+    AdjacencyState state(
+      static_cast<std::uint32_t>(numberOfPoints), static_cast<std::uint32_t>(totalIds));
+    AdjacencyModels models;
+    EncodeAdjacencyCells(coder, models, state, cells, CellsKind, CellSizes::Known);
+  }
+  else
+  {
+    DeltaModels models;
+    EncodeDeltaCells(coder, models, cells, CellSizes::Known);
+  }
+}
+
+void DecodeCellIds(RangeDecoder& coder, CellArray& cells, std::uint64_t numberOfPoints)
+{
+  const auto totalIds = static_cast<std::uint64_t>(cells.Offsets.back());
+  if (UsesAdjacencyCoding(numberOfPoints, totalIds))
+  {
+    AdjacencyState state(
+      static_cast<std::uint32_t>(numberOfPoints), static_cast<std::uint32_t>(totalIds));
+    AdjacencyModels models;
+    DecodeAdjacencyCells(
+      coder, models, state, cells, numberOfPoints, totalIds, CellsKind, CellSizes::Known);
+  }
+  else
+  {
+    DeltaModels models;
+    DecodeDeltaCells(coder, models, cells, numberOfPoints, totalIds, CellsKind, CellSizes::Known);
+  }
+}
+
+std::vector<std::uint8_t> EncodeTopology(const Topology& topology)
+{
+  if (topology.NumberOfPoints > MaximumPoints)
+  {
+    throw CodecError("meshes of more than 2^32-1 points are not supported");
+  }
+  RangeEncoder coder;
+  AdaptiveGolombModel kindModel;
+  kindModel.Encode(coder, static_cast<std::uint64_t>(topology.Kind));
+  AdaptiveGolombModel header;
+  header.Encode(coder, topology.NumberOfPoints);
+  if (topology.Kind == MeshKind::UnstructuredGrid)
+  {
+    EncodeUnstructuredCells(coder, topology);
+  }
+  else
+  {
+    EncodePolyDataCells(coder, header, topology);
+  }
+  return coder.Finish();
+}
+
+Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints)
+{
+  RangeDecoder coder(bytes.Data, bytes.Size);
+  Topology topology;
+  AdaptiveGolombModel kindModel;
+  const std::uint64_t kind = kindModel.Decode(coder);
+  if (kind > static_cast<std::uint64_t>(MeshKind::UnstructuredGrid))
+  {
+    throw CodecError("topology stream declares mesh kind " + std::to_string(kind) +
+      "; known are 0 (polygonal data) and 1 (unstructured grid)");
+  }
+  topology.Kind = static_cast<MeshKind>(kind);
+  AdaptiveGolombModel header;
+  topology.NumberOfPoints = header.Decode(coder);
+  if (topology.NumberOfPoints > MaximumPoints)
+  {
+    throw CodecError("topology stream declares " + std::to_string(topology.NumberOfPoints) +
+      " points, more than the 2^32-1 supported");
+  }
+  if (topology.NumberOfPoints > maximumPoints)
+  {
+    throw CodecError("topology stream declares " + std::to_string(topology.NumberOfPoints) +
+      " points, more than the " + std::to_string(maximumPoints) +
+      " that the position bytes after it can hold");
+  }
+  if (topology.Kind == MeshKind::UnstructuredGrid)
+  {
+    DecodeUnstructuredCells(coder, bytes.Size, topology);
+  }
+  else
+  {
+    DecodePolyDataCells(coder, header, bytes.Size, topology);
   }
   if (coder.IsOverrun())
   {

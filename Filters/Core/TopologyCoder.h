@@ -1,9 +1,11 @@
-// Lossless coding of a mesh's connectivity (all four vtkPolyData cell kinds).
+// Lossless coding of a mesh's connectivity: the stream says which kind of mesh it holds; the four
+// vtkPolyData cell kinds are coded here, an unstructured grid's cells by CellCoder.h.
 #ifndef AffineOctreeTopologyCoder_h
 #define AffineOctreeTopologyCoder_h
 
 #include "AffineOctreeCodec.h"
 #include "ModeCoder.h"
+#include "RangeCoder.h"
 
 #include <cstdint>
 #include <vector>
@@ -19,6 +21,13 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology);
 /// (what the positions after it can hold: refused before anything is allocated for them); the
 /// result always passes Topology::Validate().
 Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints = MaximumPoints);
+
+/// The point ids of `cells`, whose offsets the decoder already holds, coded as polys are (the
+/// same adjacency or delta coding, by the same rule), with models of their own.
+void EncodeCellIds(RangeEncoder& coder, const CellArray& cells, std::uint64_t numberOfPoints);
+/// Fills `cells.Connectivity` as its Offsets (ending at a count of ids the stream was checked to
+/// be able to hold) call for; throws CodecError on an id outside [0, numberOfPoints).
+void DecodeCellIds(RangeDecoder& coder, CellArray& cells, std::uint64_t numberOfPoints);
 
 } // namespace aoc
 

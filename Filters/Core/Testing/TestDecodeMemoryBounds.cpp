@@ -70,20 +70,31 @@ std::vector<std::uint8_t> PointsWithoutCells(std::uint64_t points)
   return IntraPacket(aoc::EncodeTopology(topology), FormerPointBytes(points));
 }
 
-/// A topology header declaring `points` points and just enough ids for the adjacency coder (which
-/// keeps tables per point), then no cells, padded with zeros to what the former id check
-/// accepted; a few bytes of positions.
-std::vector<std::uint8_t> AdjacencyTables(std::uint64_t points)
+/// A topology header of mesh kind `kind` declaring `points` points and just enough ids for the
+/// adjacency coder (which keeps tables per point), then no cells, padded with zeros to what the
+/// former id check accepted; a few bytes of positions.
+std::vector<std::uint8_t> AdjacencyTables(std::uint64_t points, aoc::MeshKind kind)
 {
   const std::uint64_t ids = (points - 1024 + 1) / 2;
   aoc::RangeEncoder coder;
+  aoc::AdaptiveGolombModel kindModel;
+  kindModel.Encode(coder, static_cast<std::uint64_t>(kind));
   aoc::AdaptiveGolombModel header;
   header.Encode(coder, points);
-  header.Encode(coder, ids);
-  for (int kind = 0; kind < 4; ++kind)
+  if (kind == aoc::MeshKind::UnstructuredGrid)
   {
-    aoc::AdaptiveGolombModel cellCount;
-    cellCount.Encode(coder, 0);
+    aoc::AdaptiveGolombModel counts;
+    counts.Encode(coder, 0);
+    counts.Encode(coder, ids);
+  }
+  else
+  {
+    header.Encode(coder, ids);
+    for (int cellKind = 0; cellKind < 4; ++cellKind)
+    {
+      aoc::AdaptiveGolombModel cellCount;
+      cellCount.Encode(coder, 0);
+    }
   }
   std::vector<std::uint8_t> topology = coder.Finish();
   topology.resize((ids + 799) / 800 - 8, 0);
@@ -193,12 +204,14 @@ int main()
   for (std::uint64_t points : { 100000000ull, 1000000000ull })
   {
     const std::vector<std::uint8_t> withoutCells = PointsWithoutCells(points);
-    const std::vector<std::uint8_t> adjacency = AdjacencyTables(points);
+    const std::vector<std::uint8_t> adjacency = AdjacencyTables(points, aoc::MeshKind::PolyData);
+    const std::vector<std::uint8_t> grid = AdjacencyTables(points, aoc::MeshKind::UnstructuredGrid);
     for (int mode = 0; mode < aoc::NumberOfCodingModes; ++mode)
     {
       const auto codingMode = static_cast<aoc::CodingMode>(mode);
       CheckBoundedRefusal(folder, codingMode, "points without cells", points, withoutCells);
       CheckBoundedRefusal(folder, codingMode, "adjacency-coded topology", points, adjacency);
+      CheckBoundedRefusal(folder, codingMode, "unstructured-grid topology", points, grid);
     }
   }
   // The bound is the coder's: no honest stream exceeds it. A stream of nothing but the most

@@ -1,10 +1,12 @@
 // Writes the fuzzer's seed corpus: small .aoc files and raw packet streams (the two input shapes
-// FuzzAocFile.cpp understands) covering every cell kind, keyframes, direct vertices, escapes and a
-// topology change. Usage: MakeFuzzSeeds OUTPUT_FOLDER (Scripts/fuzz.sh --regenerate-seeds).
+// FuzzAocFile.cpp understands) covering every cell kind and cell type, keyframes, direct vertices,
+// escapes and a topology change. Usage: MakeFuzzSeeds OUTPUT_FOLDER (Scripts/fuzz.sh
+// --regenerate-seeds).
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
 
 #include "SyntheticSequences.h"
+#include "UnstructuredGrids.h"
 #include <algorithm> // SyntheticSequences.h needs it and does not include it
 
 #include <cmath>
@@ -136,6 +138,21 @@ Sequence TopologyChange()
   return sequence;
 }
 
+/// An unstructured grid of every cell type family (polyhedra with their face streams included),
+/// waving, keyframed.
+Sequence UnstructuredCells()
+{
+  const int side = 4;
+  const aoc::Topology grid = aoctest::MixedCellGrid(side);
+  Sequence sequence{ "unstructured-cells", Parameters(0.01, 12, 3), {}, {} };
+  for (int f = 0; f < 4; ++f)
+  {
+    sequence.Topologies.push_back(grid);
+    sequence.Frames.push_back(aoctest::LatticeFrame(grid.NumberOfPoints, side, f));
+  }
+  return sequence;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -161,6 +178,7 @@ int main(int argc, char* argv[])
       Sphere("sphere-fine", Parameters(0.0005, 24, 0), 3),
       Sphere("sphere-still", Parameters(0.01, 16, 0), 3, 2),
       MixedCells(),
+      UnstructuredCells(),
       TopologyChange(),
       single,
       Sequence{ "no-frames", Parameters(0.01, 16, 0), {}, {} } };
