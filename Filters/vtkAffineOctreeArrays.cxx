@@ -4,13 +4,27 @@
 
 #include "vtkBitArray.h"
 #include "vtkCellData.h"
+#include "vtkCharArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataArraySelection.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkLongArray.h"
+#include "vtkLongLongArray.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkShortArray.h"
+#include "vtkSignedCharArray.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedIntArray.h"
+#include "vtkUnsignedLongArray.h"
+#include "vtkUnsignedLongLongArray.h"
+#include "vtkUnsignedShortArray.h"
 
 #include <algorithm>
 #include <cmath>
@@ -126,6 +140,49 @@ void RegisterNames(vtkFieldData* data, vtkDataArraySelection* selection)
     {
       selection->AddArray(name ? name : "", selection->GetUnknownArraySetting() != 0);
     }
+  }
+}
+
+/// A new array of the usual class of `vtkType` (vtkAbstractArray::CreateArray makes the
+/// fixed-size classes, vtkTypeFloat32Array for VTK_FLOAT, ...); null for other types.
+vtkAbstractArray* NewArrayOfType(int vtkType)
+{
+  switch (vtkType)
+  {
+    case VTK_BIT:
+      return vtkBitArray::New();
+    case VTK_STRING:
+      return vtkStringArray::New();
+    case VTK_CHAR:
+      return vtkCharArray::New();
+    case VTK_SIGNED_CHAR:
+      return vtkSignedCharArray::New();
+    case VTK_UNSIGNED_CHAR:
+      return vtkUnsignedCharArray::New();
+    case VTK_SHORT:
+      return vtkShortArray::New();
+    case VTK_UNSIGNED_SHORT:
+      return vtkUnsignedShortArray::New();
+    case VTK_INT:
+      return vtkIntArray::New();
+    case VTK_UNSIGNED_INT:
+      return vtkUnsignedIntArray::New();
+    case VTK_LONG:
+      return vtkLongArray::New();
+    case VTK_UNSIGNED_LONG:
+      return vtkUnsignedLongArray::New();
+    case VTK_LONG_LONG:
+      return vtkLongLongArray::New();
+    case VTK_UNSIGNED_LONG_LONG:
+      return vtkUnsignedLongLongArray::New();
+    case VTK_ID_TYPE:
+      return vtkIdTypeArray::New();
+    case VTK_FLOAT:
+      return vtkFloatArray::New();
+    case VTK_DOUBLE:
+      return vtkDoubleArray::New();
+    default:
+      return nullptr;
   }
 }
 
@@ -259,7 +316,7 @@ vtkSmartPointer<vtkAbstractArray> ToVTKArray(const aoc::DataArray& array)
     ? array.SourceType
     : DefaultVTKType(array.Type);
   vtkSmartPointer<vtkAbstractArray> result;
-  result.TakeReference(vtkAbstractArray::CreateArray(vtkType));
+  result.TakeReference(NewArrayOfType(vtkType));
   if (!result || array.Components == 0)
   {
     throw aoc::CodecError(Describe(array) + " has no VTK array class (type " +

@@ -1,17 +1,20 @@
-// What the pipeline tests share: a CHECK that counts failures, and the frame contents every
-// decoded path must reproduce bit for bit.
+// What the pipeline tests share: a CHECK that counts failures, an observer of the messages an
+// object emits, and the frame contents every decoded path must reproduce bit for bit.
 #ifndef PipelineTestSupport_h
 #define PipelineTestSupport_h
 
 #include "vtkAlgorithm.h"
+#include "vtkCommand.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cstring>
 #include <iostream>
+#include <string>
 #include <vector>
 
 namespace
@@ -28,6 +31,39 @@ int Failures = 0;
       ++Failures;                                                                                  \
     }                                                                                              \
   } while (false)
+
+/// Collects the error and warning messages an object emits (and keeps them off the console).
+class MessageObserver : public vtkCommand
+{
+public:
+  static MessageObserver* New() { return new MessageObserver; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)
+      .emplace_back(static_cast<const char*>(data));
+  }
+  void Watch(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this);
+    object->AddObserver(vtkCommand::WarningEvent, this);
+  }
+  bool HasError(const std::string& text) const { return Contains(this->Errors, text); }
+  bool HasWarning(const std::string& text) const { return Contains(this->Warnings, text); }
+  void Clear()
+  {
+    this->Errors.clear();
+    this->Warnings.clear();
+  }
+  std::vector<std::string> Errors, Warnings;
+
+private:
+  static bool Contains(const std::vector<std::string>& messages, const std::string& text)
+  {
+    return std::any_of(messages.begin(),
+      messages.end(),
+      [&](const std::string& message) { return message.find(text) != std::string::npos; });
+  }
+};
 
 /// One frame as the encoder gave it: what every other path must reproduce exactly.
 struct Frame

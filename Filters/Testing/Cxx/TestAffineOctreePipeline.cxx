@@ -35,39 +35,6 @@
 
 namespace
 {
-/// Collects the error and warning messages an object emits (and keeps them off the console).
-class MessageObserver : public vtkCommand
-{
-public:
-  static MessageObserver* New() { return new MessageObserver; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)
-      .emplace_back(static_cast<const char*>(data));
-  }
-  void Watch(vtkObject* object)
-  {
-    object->AddObserver(vtkCommand::ErrorEvent, this);
-    object->AddObserver(vtkCommand::WarningEvent, this);
-  }
-  bool HasError(const std::string& text) const { return Contains(this->Errors, text); }
-  bool HasWarning(const std::string& text) const { return Contains(this->Warnings, text); }
-  void Clear()
-  {
-    this->Errors.clear();
-    this->Warnings.clear();
-  }
-  std::vector<std::string> Errors, Warnings;
-
-private:
-  static bool Contains(const std::vector<std::string>& messages, const std::string& text)
-  {
-    return std::any_of(messages.begin(),
-      messages.end(),
-      [&](const std::string& message) { return message.find(text) != std::string::npos; });
-  }
-};
-
 double FieldValue(vtkPolyData* mesh, const char* name)
 {
   vtkDataArray* array = mesh->GetFieldData()->GetArray(name);
