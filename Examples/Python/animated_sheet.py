@@ -65,19 +65,25 @@ class AnimatedSheet(VTKPythonAlgorithmBase):
         return 1
 
 
-def write_pvd_series(directory, frames=10, time_spacing=0.5, name="sheet"):
-    """Writes ``name_<f>.vtp`` for every frame and ``name.pvd`` listing them; returns the .pvd path."""
+def write_collection(directory, name, meshes, times, writer):
+    """Writes each mesh with ``writer`` (a VTK XML writer) as ``name_<f>.<its extension>`` and
+    ``name.pvd`` listing them at ``times``; returns the .pvd path."""
     os.makedirs(directory, exist_ok=True)
-    writer = vtkXMLPolyDataWriter()
     entries = []
-    for f in range(frames):
-        file_name = "%s_%03d.vtp" % (name, f)
-        writer.SetInputData(sheet(f))
+    for f, (mesh, time) in enumerate(zip(meshes, times)):
+        file_name = "%s_%03d.%s" % (name, f, writer.GetDefaultFileExtension())
+        writer.SetInputData(mesh)
         writer.SetFileName(os.path.join(directory, file_name))
         writer.Write()
-        entries.append('    <DataSet timestep="%r" part="0" file="%s"/>' % (f * time_spacing, file_name))
+        entries.append('    <DataSet timestep="%r" part="0" file="%s"/>' % (time, file_name))
     pvd = os.path.join(directory, name + ".pvd")
     with open(pvd, "w") as stream:
         stream.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
                      '  <Collection>\n%s\n  </Collection>\n</VTKFile>\n' % "\n".join(entries))
     return pvd
+
+
+def write_pvd_series(directory, frames=10, time_spacing=0.5, name="sheet"):
+    """Writes ``name_<f>.vtp`` for every frame and ``name.pvd`` listing them; returns the .pvd path."""
+    return write_collection(directory, name, (sheet(f) for f in range(frames)),
+                            [f * time_spacing for f in range(frames)], vtkXMLPolyDataWriter())

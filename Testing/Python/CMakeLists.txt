@@ -2,7 +2,7 @@
 set(affineoctree_python_test_output "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${affineoctree_python_test_output}")
 set(affineoctree_python_environment
-  "PYTHONPATH=${AFFINEOCTREE_PYTHONPATH}:${PROJECT_SOURCE_DIR}/Examples/Python"
+  "PYTHONPATH=${AFFINEOCTREE_PYTHONPATH}:${PROJECT_SOURCE_DIR}/Examples/Python:${CMAKE_CURRENT_SOURCE_DIR}"
   "PV_PLUGIN_PATH=${AFFINEOCTREE_PLUGIN_DIRECTORY}")
 
 add_test(NAME AffineOctree.Python.Package
@@ -57,6 +57,6 @@ if(AFFINEOCTREE_XVFB_RUN AND AFFINEOCTREE_PARAVIEW_GUI)
       "-DOUTPUT=${affineoctree_python_test_output}/gui"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGUITest.cmake")
   set_tests_properties(AffineOctree.ParaView.GUISmoke PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/Scripts;AOC_GUI_RESULT=${affineoctree_python_test_output}/gui/result.txt;AOC_GUI_OUTPUT=${affineoctree_python_test_output}/gui;AOC_PLUGIN=${AFFINEOCTREE_PLUGIN_FILE}"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/Scripts:${PROJECT_SOURCE_DIR}/Examples/Python:${CMAKE_CURRENT_SOURCE_DIR};AOC_GUI_RESULT=${affineoctree_python_test_output}/gui/result.txt;AOC_GUI_OUTPUT=${affineoctree_python_test_output}/gui;AOC_PLUGIN=${AFFINEOCTREE_PLUGIN_FILE}"
     TIMEOUT 400)
 endif()

@@ -2,11 +2,15 @@
 loads in the real GUI, the encoder runs over an original (not yet compressed) series, the sample
 animation of Scripts/make_sample.py, as the README's GUI walk does, and renders colored by
 ReconstructionError while the animation scene steps through the time steps; File > Save Data
-writes .aoc and the reader shows it. The GUI's exit status does not reflect script errors, so the
-outcome is written to the file named by AOC_GUI_RESULT: "OK" or the failure.
+writes .aoc and the reader shows it. Then the same for a simulation, a .pvd of .vtu (an
+unstructured grid with point, cell and field arrays): encoder with a Field Error and an Array
+Bounds row, colored by a point array, saved as .aoc and read back as an unstructured grid with
+every array, exact or within its bound (array_checks). The GUI's exit status does not reflect
+script errors, so the outcome is written to the file named by AOC_GUI_RESULT: "OK" or the failure.
 
 Environment: AOC_GUI_RESULT, AOC_GUI_OUTPUT (a folder), AOC_PLUGIN (the plugin file; unset for an
-installed package, whose plugin ParaView must have loaded at start-up), PYTHONPATH (Scripts)."""
+installed package, whose plugin ParaView must have loaded at start-up), PYTHONPATH (Scripts,
+Examples/Python, Testing/Python)."""
 import os
 import traceback
 
@@ -56,6 +60,48 @@ def run():
     points = reader.GetDataInformation().GetNumberOfPoints()
     assert points == series.GetDataInformation().GetNumberOfPoints(), points
     simple.SaveScreenshot(os.path.join(output, "reader.png"), view, ImageResolution=[400, 300])
+    simple.Hide(reader, view)
+    simulation(view, scene)
+
+
+def simulation(view, scene):
+    from array_checks import check_frame, track_ranges
+    from paraview import simple
+    from simulation_grid import grid, write_pvd_series
+
+    failures = []
+
+    def check(condition, message):
+        if not condition:
+            failures.append(message)
+
+    series = simple.OpenDataFile(write_pvd_series(os.path.join(output, "simulation"), frames=5))
+    times = list(series.TimestepValues)
+    encoder = AffineOctreeEncoder(Input=series, FieldError=1e-4, ArrayBounds=["pressure", "absolute", "0.5"])  # noqa: F821
+    display = simple.Show(encoder, view)
+    simple.ColorBy(display, ("POINTS", "pressure"))
+    scene.UpdateAnimationUsingDataTimeSteps()
+    scene.AnimationTime = times[2]
+    simple.Render(view)
+    simple.SaveScreenshot(os.path.join(output, "simulation_encoder.png"), view, ImageResolution=[400, 300])
+    aoc = os.path.join(output, "simulation.aoc")
+    if os.path.exists(aoc):
+        os.remove(aoc)
+    simple.SaveData(aoc, proxy=encoder)
+    reader = simple.OpenDataFile(aoc)
+    simple.Hide(encoder, view)
+    simple.Show(reader, view)
+    ranges = {}
+    for f, t in enumerate(times):
+        expected = grid(f)
+        track_ranges(ranges, expected)
+        scene.AnimationTime = t
+        simple.Render(view)
+        reader.UpdatePipeline(t)
+        check_frame(check, expected, reader.GetClientSideObject().GetOutputDataObject(0), ranges, 1e-4,
+                    absolute={"pressure": 0.5}, what="GUI reader frame %d" % f)
+    simple.SaveScreenshot(os.path.join(output, "simulation_reader.png"), view, ImageResolution=[400, 300])
+    assert not failures, "\n".join(failures)
 
 
 try:

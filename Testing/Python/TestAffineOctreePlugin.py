@@ -3,7 +3,10 @@ saves .aoc with SaveData, reopens it with OpenDataFile and checks every time ste
 encoder's output (bit for bit), the error bound against the input, and the decoder filter, in both
 coding modes (Paper and the default Predictive); and that MaximumError = NaN followed by an update
 is refused with an error and leaves the session running (it used to abort it), out-of-range values
-being clamped with a warning that says so.
+being clamped with a warning that says so; and a .pvd of .vtu (an unstructured grid with point,
+cell and field arrays) through the encoder's properties by name (FieldError, ArrayBounds,
+CellArrays), SaveData and OpenDataFile: every array there, exact or within its bound
+(array_checks), the deselected one dropped.
 
 Usage: pvpython TestAffineOctreePlugin.py PLUGIN.so OUTPUT_DIRECTORY (PYTHONPATH: the build's
 Python package folder and Examples/Python). Also runs as `mpiexec -np 2 pvbatch ...`: the serial
@@ -25,6 +28,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 import affineoctree  # noqa: E402  (client-side objects get their real class)
 from animated_sheet import write_pvd_series  # noqa: E402
+from array_checks import check_frame, track_ranges  # noqa: E402
+from simulation_grid import grid, write_pvd_series as write_grid_series  # noqa: E402
 from vtk_messages import Messages  # noqa: E402
 
 failures = []
@@ -152,7 +157,37 @@ def nan_maximum_error():
     simple.Delete(encoder)
 
 
+def unstructured_round_trip():
+    """A .pvd of .vtu with arrays: encoder properties by name -> SaveData -> OpenDataFile."""
+    grids = simple.OpenDataFile(write_grid_series(os.path.join(directory, "grid_series"), frames=6))
+    grid_times = list(grids.TimestepValues)
+    encoder = AffineOctreeEncoder(Input=grids, FieldError=1e-4,  # noqa: F821
+                                  ArrayBounds=["pressure", "absolute", "0.5", "von_mises", "lossless", "0"])
+    encoder.UpdatePipeline(grid_times[0])
+    encoder.UpdatePipelineInformation()
+    listed = list(encoder.GetProperty("CellArrayInfo"))
+    check(listed[0::2] == ["material", "vtkGhostType", "label", "von_mises"] and set(listed[1::2]) == {"1"},
+          "the encoder lists the input's cell arrays, all selected (%r)" % listed)
+    encoder.CellArrays = ["material", "vtkGhostType", "von_mises"]  # every cell array but label
+    aoc = os.path.join(directory, "plugin_grid.aoc")
+    if os.path.exists(aoc):
+        os.remove(aoc)
+    simple.SaveData(aoc, proxy=encoder)
+    reader = simple.OpenDataFile(aoc)
+    ranges = {}
+    for f, t in enumerate(grid_times):
+        expected = grid(f)
+        track_ranges(ranges, expected)
+        for name, proxy in (("encoder", encoder), ("reader", reader)):
+            check_frame(check, expected, output_at(proxy, t), ranges, 1e-4, absolute={"pressure": 0.5},
+                        lossless=("von_mises",), dropped=("label",), what="pvpython %s frame %d" % (name, f))
+    print("pvpython unstructured grid: %d time steps, %d bytes" % (len(grid_times), os.path.getsize(aoc)))
+    for proxy in (reader, encoder, grids):
+        simple.Delete(proxy)
+
+
 nan_maximum_error()
+unstructured_round_trip()
 sizes = {mode: round_trip(mode) for mode in MODE_VALUES}
 check(sizes["Predictive"] < sizes["Paper"], "Predictive files are smaller than Paper ones (%s)" % sizes)
 # Ending normally (not through sys.exit(0)) lets pvbatch shut its MPI ranks down cleanly.

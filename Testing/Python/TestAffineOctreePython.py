@@ -1,7 +1,9 @@
 """/usr/bin/python3 test of the wrapped package: `from affineoctree import ...` works next to the
 distribution's vtkmodules, and an encode -> write -> read -> decode round trip through Python is
 bit-identical in both coding modes, with the encoder running each frame once when played forward;
-the Mode and NumberOfThreads properties and their defaults.
+the Mode and NumberOfThreads properties and their defaults; an unstructured grid with point, cell
+and field arrays through the encoder, writer and reader (array_checks: every array there, exact or
+within its bound), with an array left out of the selection dropped.
 
 Usage: python3 TestAffineOctreePython.py OUTPUT_DIRECTORY (PYTHONPATH: the build's site-packages
 and Examples/Python)."""
@@ -14,6 +16,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from affineoctree import (vtkAffineOctreeDecoder, vtkAffineOctreeEncoder,
                           vtkAffineOctreeReader, vtkAffineOctreeWriter)
 from animated_sheet import AnimatedSheet
+from array_checks import check_frame, track_ranges
+from simulation_grid import SimulationGrid, grid
 
 failures = []
 
@@ -106,12 +110,45 @@ def round_trip(directory, mode):
     return size
 
 
+def check_unstructured(directory):
+    """A simulation grid with arrays: encoder (bound table, a deselected array) -> writer -> reader."""
+    source = SimulationGrid(frames=6)
+    encoder = vtkAffineOctreeEncoder()
+    encoder.SetInputConnection(source.GetOutputPort())
+    encoder.SetFieldError(1e-4)
+    encoder.AddArrayBound("pressure", "absolute", 0.5)
+    encoder.AddArrayBound("von_mises", "lossless", 0)
+    encoder.GetCellDataArraySelection().DisableArray("label")
+    check(encoder.GetNumberOfArrayBounds() == 2, "two entries in the array bound table")
+    path = os.path.join(directory, "python_grid.aoc")
+    writer = vtkAffineOctreeWriter()
+    writer.SetInputConnection(encoder.GetOutputPort())
+    writer.SetFileName(path)
+    check(writer.Write() == 1, "write " + path)
+    reader = vtkAffineOctreeReader()
+    reader.SetFileName(path)
+    ranges = {}
+    for f, t in enumerate(source.times):
+        expected = grid(f)
+        track_ranges(ranges, expected)
+        for name, algorithm in (("encoder", encoder), ("reader", reader)):
+            algorithm.UpdateTimeStep(t)
+            check_frame(check, expected, algorithm.GetOutputDataObject(0), ranges, 1e-4,
+                        absolute={"pressure": 0.5}, lossless=("von_mises",), dropped=("label",),
+                        what="python %s frame %d" % (name, f))
+        errors = encoder.GetOutputDataObject(0).GetPointData().GetArray("displacementReconstructionError")
+        check(errors is not None and errors.GetNumberOfTuples() == expected.GetNumberOfPoints(),
+              "frame %d: the encoder shows displacementReconstructionError" % f)
+    print("python unstructured grid: %d frames, %d bytes" % (len(source.times), os.path.getsize(path)))
+
+
 def main(directory):
     os.makedirs(directory, exist_ok=True)
     check_properties()
     paper = round_trip(directory, vtkAffineOctreeEncoder.PAPER)
     predictive = round_trip(directory, vtkAffineOctreeEncoder.PREDICTIVE)
     check(predictive < paper, "Predictive (%d bytes) is smaller than Paper (%d bytes)" % (predictive, paper))
+    check_unstructured(directory)
     return 1 if failures else 0
 
 
