@@ -22,6 +22,12 @@ target_include_directories(AffineOctreeExample PRIVATE
 target_link_libraries(AffineOctreeExample PRIVATE
   AffineOctree::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
 
+add_executable(UnstructuredGridExample Cxx/UnstructuredGridExample.cxx)
+target_include_directories(UnstructuredGridExample PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/Testing/Cxx") # DeformingGridSource.h, a synthetic simulation
+target_link_libraries(UnstructuredGridExample PRIVATE
+  AffineOctree::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+
 if(BUILD_TESTING)
   set(affineoctree_example_output "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
   file(MAKE_DIRECTORY "${affineoctree_example_output}")
@@ -31,13 +37,19 @@ if(BUILD_TESTING)
     COMMAND "${CMAKE_COMMAND}" "-DEXAMPLE=$<TARGET_FILE:AffineOctreeExample>"
       "-DWORK=${affineoctree_example_output}/arguments"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunExampleArgumentsTest.cmake")
+  add_test(NAME AffineOctree.Example.CxxUnstructuredGrid
+    COMMAND UnstructuredGridExample "${affineoctree_example_output}/example_grid_cxx.aoc")
   add_test(NAME AffineOctree.Example.VTKPython
     COMMAND "${affineoctree_examples_python}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/encode_with_vtk.py"
       "${affineoctree_example_output}/example_vtk.aoc")
+  add_test(NAME AffineOctree.Example.VTKPythonUnstructuredGrid
+    COMMAND "${affineoctree_examples_python}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/encode_grid_with_vtk.py"
+      "${affineoctree_example_output}/example_grid_vtk.aoc")
   add_test(NAME AffineOctree.Example.PVPython
     COMMAND "$<TARGET_FILE:ParaView::pvpython>"
       "${CMAKE_CURRENT_SOURCE_DIR}/Python/encode_with_pvpython.py"
       "${affineoctree_example_output}/pvpython")
-  set_tests_properties(AffineOctree.Example.VTKPython AffineOctree.Example.PVPython PROPERTIES
+  set_tests_properties(AffineOctree.Example.VTKPython AffineOctree.Example.VTKPythonUnstructuredGrid
+    AffineOctree.Example.PVPython PROPERTIES
     ENVIRONMENT "PYTHONPATH=${affineoctree_examples_pythonpath}:${CMAKE_CURRENT_SOURCE_DIR}/Python;PV_PLUGIN_PATH=${affineoctree_examples_plugin_directory}")
 endif()
