@@ -18,6 +18,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -336,7 +337,10 @@ bool FindParameters(vtkFieldData* fieldData, aoc::CodecParameters& parameters)
   return true;
 }
 
-void AddStatistics(int frame, const aoc::FrameStatistics& statistics, vtkFieldData* fieldData)
+void AddStatistics(int frame,
+  const aoc::FrameStatistics& statistics,
+  const aoc::AttributeSet& attributes,
+  vtkFieldData* fieldData)
 {
   AddPacketStatistics(frame, statistics.Bytes, statistics.Intra, fieldData);
   AddValue<vtkTypeInt64Array>(
@@ -345,6 +349,26 @@ void AddStatistics(int frame, const aoc::FrameStatistics& statistics, vtkFieldDa
     DirectVerticesArrayName, static_cast<vtkTypeInt64>(statistics.DirectVertices), fieldData);
   AddValue<vtkDoubleArray>(MaxErrorArrayName, statistics.MaxError, fieldData);
   AddValue<vtkDoubleArray>(RootCubeEdgeArrayName, statistics.RootCubeEdge, fieldData);
+  AddValue<vtkTypeInt64Array>(
+    TopologyBytesArrayName, static_cast<vtkTypeInt64>(statistics.TopologyBytes), fieldData);
+  AddValue<vtkTypeInt64Array>(
+    PositionBytesArrayName, static_cast<vtkTypeInt64>(statistics.PositionBytes), fieldData);
+  if (statistics.Arrays.size() != attributes.Arrays.size() || attributes.Arrays.empty())
+  {
+    return;
+  }
+  vtkNew<vtkTypeInt64Array> bytes;
+  bytes->SetName(ArrayBytesArrayName);
+  vtkNew<vtkStringArray> names;
+  names->SetName(ArrayNamesArrayName);
+  for (std::size_t i = 0; i < attributes.Arrays.size(); ++i)
+  {
+    bytes->InsertNextValue(static_cast<vtkTypeInt64>(statistics.Arrays[i].Bytes));
+    names->InsertNextValue(std::string(aoc::ArrayLocationName(attributes.Arrays[i].Location)) +
+      " " + attributes.Arrays[i].Name);
+  }
+  fieldData->AddArray(bytes);
+  fieldData->AddArray(names);
 }
 
 void AddPacketStatistics(int frame, std::size_t bytes, bool intra, vtkFieldData* fieldData)
@@ -392,6 +416,18 @@ std::string DescribeLayoutChange(const aoc::AttributeSet& previous, const aoc::A
     }
   }
   return changes;
+}
+
+std::string DescribeIntraCause(std::uint64_t previousPoints,
+  std::uint64_t points,
+  const std::string& layoutChange)
+{
+  if (!layoutChange.empty())
+  {
+    return "the arrays changed (" + layoutChange + "); the frame is intra coded";
+  }
+  return "the vertex count or connectivity changed (" + std::to_string(previousPoints) + " -> " +
+    std::to_string(points) + " points); the frame is intra coded";
 }
 
 const char* BoundKindName(aoc::ArrayBound::Kind kind)

@@ -33,6 +33,11 @@ constexpr const char* DirectVerticesArrayName = "AffineOctreeDirectVertices";
 constexpr const char* MaxErrorArrayName = "AffineOctreeMaxError";
 constexpr const char* RootCubeEdgeArrayName = "AffineOctreeRootCubeEdge";
 constexpr const char* IntraArrayName = "AffineOctreeIntra";
+constexpr const char* TopologyBytesArrayName = "AffineOctreeTopologyBytes";
+constexpr const char* PositionBytesArrayName = "AffineOctreePositionBytes";
+/// One value per encoded array, in the order of AffineOctreeArrayNames ("point pressure", ...).
+constexpr const char* ArrayBytesArrayName = "AffineOctreeArrayBytes";
+constexpr const char* ArrayNamesArrayName = "AffineOctreeArrayNames";
 constexpr const char* ReconstructionErrorArrayName = "ReconstructionError";
 
 /// The cells of `mesh` in the core's layout: the four cell arrays of a vtkPolyData, the cells,
@@ -72,14 +77,24 @@ bool FindPacket(vtkFieldData* fieldData, const std::uint8_t*& packet, std::size_
 void AddParameters(const aoc::CodecParameters& parameters, vtkFieldData* fieldData);
 /// False if `fieldData` has no (well-formed) parameters array.
 bool FindParameters(vtkFieldData* fieldData, aoc::CodecParameters& parameters);
-/// Adds one single-value array per statistic (the encoder knows all of them).
-void AddStatistics(int frame, const aoc::FrameStatistics& statistics, vtkFieldData* fieldData);
+/// Adds one single-value array per statistic (the encoder knows all of them), and the bytes of
+/// each of the frame's `attributes`.
+void AddStatistics(int frame,
+  const aoc::FrameStatistics& statistics,
+  const aoc::AttributeSet& attributes,
+  vtkFieldData* fieldData);
 /// Adds the statistics a packet alone tells (frame, bytes, intra), for decoded data.
 void AddPacketStatistics(int frame, std::size_t bytes, bool intra, vtkFieldData* fieldData);
 
 /// Empty if `next` holds the same arrays as `previous`, in the same order and layout
 /// (aoc::DataArray::SameLayout); otherwise what changed, for a warning ("point array 'p' added").
 std::string DescribeLayoutChange(const aoc::AttributeSet& previous, const aoc::AttributeSet& next);
+/// Why a frame the schedule did not make intra was intra coded, for the warning that names it:
+/// the arrays changed (`layoutChange`, DescribeLayoutChange's text), or else the vertex count or
+/// connectivity did.
+std::string DescribeIntraCause(std::uint64_t previousPoints,
+  std::uint64_t points,
+  const std::string& layoutChange);
 /// "absolute", "relative" or "lossless" (the kinds of the array bound tables).
 const char* BoundKindName(aoc::ArrayBound::Kind kind);
 

@@ -245,17 +245,10 @@ try
   intra = internal.Statistics.Intra;
   if (intra && !scheduledIntra && !firstOfWalk)
   {
-    if (layoutChange.empty())
-    {
-      vtkWarningMacro("Frame " << frame << ": the vertex count or connectivity changed ("
-                               << previousPoints << " -> " << input->GetNumberOfPoints()
-                               << " points); the frame is intra coded");
-    }
-    else
-    {
-      vtkWarningMacro("Frame " << frame << ": the arrays changed (" << layoutChange
-                               << "); the frame is intra coded");
-    }
+    vtkWarningMacro("Frame " << frame << ": "
+                             << vtkAffineOctreeData::DescribeIntraCause(previousPoints,
+                                  static_cast<std::uint64_t>(input->GetNumberOfPoints()),
+                                  layoutChange));
   }
   return true;
 }
@@ -328,7 +321,7 @@ try
   vtkFieldData* fieldData = output->GetFieldData();
   vtkAffineOctreeData::AddPacket(internal.Packet, fieldData);
   vtkAffineOctreeData::AddParameters(internal.Encoder->Parameters(), fieldData);
-  vtkAffineOctreeData::AddStatistics(frame, internal.Statistics, fieldData);
+  vtkAffineOctreeData::AddStatistics(frame, internal.Statistics, reconstructed, fieldData);
   return true;
 }
 catch (...)

@@ -18,7 +18,9 @@
  * the codec parameters ("AffineOctreeParameters": MaximumError, QuantizationBits,
  * KeyframeInterval, Mode) and statistics ("AffineOctreeFrame", "AffineOctreeBytes",
  * "AffineOctreeMatrices", "AffineOctreeDirectVertices", "AffineOctreeMaxError" as a fraction of
- * the root cube edge, "AffineOctreeRootCubeEdge", "AffineOctreeIntra").
+ * the root cube edge, "AffineOctreeRootCubeEdge", "AffineOctreeIntra"; the parts of the bytes:
+ * "AffineOctreeTopologyBytes", "AffineOctreePositionBytes", and per array "AffineOctreeArrayBytes"
+ * in the order of "AffineOctreeArrayNames", e.g. "point pressure").
  *
  * Any time may be requested in any order; the result equals a sequential encode. Only the frames
  * needed are encoded (see vtkAffineOctreeTemporalAlgorithm). Every array is encoded: integer,

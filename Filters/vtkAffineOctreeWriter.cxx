@@ -280,15 +280,32 @@ bool vtkAffineOctreeWriter::WriteFrame(int frame, double time, vtkDataObject* in
                                   "vtkUnstructuredGrid or other vtkPointSet only");
         return false;
       }
+      const aoc::Topology topology = vtkAffineOctreeData::ExtractTopology(mesh);
+      const aoc::AttributeSet attributes =
+        vtkAffineOctreeArrays::ExtractAttributes(mesh, nullptr, nullptr, nullptr);
+      const bool scheduledIntra = vtkAffineOctreeData::ScheduledKeyframeAtOrBefore(
+                                    frame, internal.Parameters.KeyframeInterval) == frame;
+      const bool first = !internal.Encoder->HasReference();
+      const std::uint64_t previousPoints =
+        first ? 0 : internal.Encoder->CurrentTopology().NumberOfPoints;
+      const std::string layoutChange = first
+        ? ""
+        : vtkAffineOctreeData::DescribeLayoutChange(
+            internal.Encoder->ReconstructedAttributes(), attributes);
       aoc::FrameStatistics statistics;
       packet =
         internal.Encoder->Encode(vtkAffineOctreeData::PointCoordinates(mesh, internal.Scratch),
-          vtkAffineOctreeData::ExtractTopology(mesh),
-          vtkAffineOctreeArrays::ExtractAttributes(mesh, nullptr, nullptr, nullptr),
-          vtkAffineOctreeData::ScheduledKeyframeAtOrBefore(
-            frame, internal.Parameters.KeyframeInterval) == frame,
+          topology,
+          attributes,
+          scheduledIntra,
           &statistics);
       intra = statistics.Intra;
+      if (intra && !scheduledIntra && !first)
+      {
+        vtkWarningMacro("Frame " << frame << ": "
+                                 << vtkAffineOctreeData::DescribeIntraCause(
+                                      previousPoints, topology.NumberOfPoints, layoutChange));
+      }
     }
     internal.File->WriteFrame(time, packet, intra);
   }

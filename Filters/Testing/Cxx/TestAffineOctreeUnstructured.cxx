@@ -387,7 +387,7 @@ void TestRoundTrips(const std::string& directory, int mode)
   CheckSameBits(encoded[3], reader->GetOutputDataObject(0), modeName + " reader, back to frame 3");
 }
 
-void TestSelectionAndChanges()
+void TestSelectionAndChanges(const std::string& directory)
 {
   vtkNew<DeformingGridSource> source;
   source->SetNewArrayFrame(4);
@@ -413,6 +413,24 @@ void TestSelectionAndChanges()
   CHECK(messages->HasWarning("Frame 4: the arrays changed (point array 'Damage' added)"),
     "an array added mid-series makes an intra frame with a warning naming the frame");
   CHECK(messages->Errors.empty(), "neither is an error");
+  auto* names = output ? vtkStringArray::SafeDownCast(
+                           output->GetFieldData()->GetAbstractArray("AffineOctreeArrayNames"))
+                       : nullptr;
+  auto* bytes = output ? output->GetFieldData()->GetArray("AffineOctreeArrayBytes") : nullptr;
+  CHECK(names && bytes && names->GetNumberOfValues() == bytes->GetNumberOfValues() &&
+      names->GetValue(0) == "point displacement",
+    "the field data gives the bytes of each array, named");
+
+  // The writer encoding the series itself warns alike.
+  vtkNew<vtkAffineOctreeWriter> writer;
+  vtkNew<MessageObserver> writerMessages;
+  writerMessages->Watch(writer);
+  writer->SetInputConnection(source->GetOutputPort());
+  const std::string changing = directory + "/grid_changing.aoc";
+  writer->SetFileName(changing.c_str());
+  CHECK(writer->Write() == 1, "a series whose arrays change is written");
+  CHECK(writerMessages->HasWarning("Frame 4: the arrays changed (point array 'Damage' added)"),
+    "the writer names the frame whose arrays changed");
   vtkDataArraySelection* selection = encoder->GetPointDataArraySelection();
   CHECK(selection->ArrayExists("displacement") && selection->ArrayIsEnabled("displacement") &&
       !selection->ArrayIsEnabled("code"),
@@ -441,7 +459,7 @@ int main(int argc, char* argv[])
   }
   TestRoundTrips(argv[1], vtkAffineOctreeEncoder::PREDICTIVE);
   TestRoundTrips(argv[1], vtkAffineOctreeEncoder::PAPER);
-  TestSelectionAndChanges();
+  TestSelectionAndChanges(argv[1]);
   if (Failures)
   {
     std::cerr << Failures << " check(s) failed\n";
