@@ -6,6 +6,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDataObjectTypes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -418,16 +419,29 @@ std::string DescribeLayoutChange(const aoc::AttributeSet& previous, const aoc::A
   return changes;
 }
 
-std::string DescribeIntraCause(std::uint64_t previousPoints,
+std::string DescribeIntraCause(const aoc::FrameEncoder& encoder,
   std::uint64_t points,
-  const std::string& layoutChange)
+  const aoc::AttributeSet& next)
 {
+  const std::string layoutChange = DescribeLayoutChange(encoder.ReconstructedAttributes(), next);
   if (!layoutChange.empty())
   {
     return "the arrays changed (" + layoutChange + "); the frame is intra coded";
   }
-  return "the vertex count or connectivity changed (" + std::to_string(previousPoints) + " -> " +
-    std::to_string(points) + " points); the frame is intra coded";
+  return "the vertex count or connectivity changed (" +
+    std::to_string(encoder.CurrentTopology().NumberOfPoints) + " -> " + std::to_string(points) +
+    " points); the frame is intra coded";
+}
+
+void EnsureOutputType(vtkInformation* outputInformation, int type)
+{
+  vtkDataObject* output = vtkDataObject::GetData(outputInformation);
+  if (!output || output->GetDataObjectType() != type)
+  {
+    vtkSmartPointer<vtkDataObject> created;
+    created.TakeReference(vtkDataObjectTypes::NewDataObject(type));
+    outputInformation->Set(vtkDataObject::DATA_OBJECT(), created);
+  }
 }
 
 const char* BoundKindName(aoc::ArrayBound::Kind kind)

@@ -89,14 +89,18 @@ void AddPacketStatistics(int frame, std::size_t bytes, bool intra, vtkFieldData*
 /// Empty if `next` holds the same arrays as `previous`, in the same order and layout
 /// (aoc::DataArray::SameLayout); otherwise what changed, for a warning ("point array 'p' added").
 std::string DescribeLayoutChange(const aoc::AttributeSet& previous, const aoc::AttributeSet& next);
-/// Why a frame the schedule did not make intra was intra coded, for the warning that names it:
-/// the arrays changed (`layoutChange`, DescribeLayoutChange's text), or else the vertex count or
-/// connectivity did.
-std::string DescribeIntraCause(std::uint64_t previousPoints,
+/// Why `encoder` would code a frame of `points` points and `next` arrays intra although the
+/// schedule does not ask for it, for the warning that names the frame (call before coding it):
+/// the arrays changed (DescribeLayoutChange), or else the vertex count or connectivity did.
+std::string DescribeIntraCause(const aoc::FrameEncoder& encoder,
   std::uint64_t points,
-  const std::string& layoutChange);
+  const aoc::AttributeSet& next);
 /// "absolute", "relative" or "lossless" (the kinds of the array bound tables).
 const char* BoundKindName(aoc::ArrayBound::Kind kind);
+
+/// Puts a new data object of `type` (VTK_POLY_DATA, ...) in `outputInformation` unless it holds
+/// one of that type already (for RequestDataObject).
+void EnsureOutputType(vtkInformation* outputInformation, int type);
 
 /// Adds the arrays the codec keeps in field data ("AffineOctree..." names) of `from` to `to`.
 void PassCodecFieldData(vtkFieldData* from, vtkFieldData* to);

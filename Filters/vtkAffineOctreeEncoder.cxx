@@ -218,12 +218,10 @@ try
     internal.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
   }
   const bool scheduledIntra = this->ScheduledKeyframeAtOrBefore(frame) == frame;
-  const std::uint64_t previousPoints =
-    firstOfWalk ? 0 : internal.Encoder->CurrentTopology().NumberOfPoints;
-  const std::string layoutChange = firstOfWalk
+  const std::string intraCause = firstOfWalk
     ? ""
-    : vtkAffineOctreeData::DescribeLayoutChange(
-        internal.Encoder->ReconstructedAttributes(), attributes);
+    : vtkAffineOctreeData::DescribeIntraCause(
+        *internal.Encoder, topology.NumberOfPoints, attributes);
   try
   {
     internal.Packet =
@@ -245,10 +243,7 @@ try
   intra = internal.Statistics.Intra;
   if (intra && !scheduledIntra && !firstOfWalk)
   {
-    vtkWarningMacro("Frame " << frame << ": "
-                             << vtkAffineOctreeData::DescribeIntraCause(previousPoints,
-                                  static_cast<std::uint64_t>(input->GetNumberOfPoints()),
-                                  layoutChange));
+    vtkWarningMacro("Frame " << frame << ": " << intraCause);
   }
   return true;
 }

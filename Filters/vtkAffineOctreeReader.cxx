@@ -8,13 +8,11 @@
 #include "vtkAffineOctreeData.h"
 #include "vtkAffineOctreeWalkExecutive.h"
 
-#include "vtkDataObjectTypes.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
-#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <filesystem>
@@ -192,14 +190,7 @@ try
   {
     internal.OpenFailureReported = true;
   }
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkDataObject* output = vtkDataObject::GetData(outInfo);
-  if (!output || output->GetDataObjectType() != type)
-  {
-    vtkSmartPointer<vtkDataObject> created;
-    created.TakeReference(vtkDataObjectTypes::NewDataObject(type));
-    outInfo->Set(vtkDataObject::DATA_OBJECT(), created);
-  }
+  vtkAffineOctreeData::EnsureOutputType(outputVector->GetInformationObject(0), type);
   return 1;
 }
 catch (...)

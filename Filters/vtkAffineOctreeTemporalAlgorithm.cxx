@@ -5,13 +5,11 @@
 #include "vtkAffineOctreeWalkExecutive.h"
 
 #include "vtkDataObject.h"
-#include "vtkDataObjectTypes.h"
 #include "vtkDataSet.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPointSet.h"
-#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -82,14 +80,7 @@ int vtkAffineOctreeTemporalAlgorithm::RequestDataObject(vtkInformation*,
   vtkInformationVector* outputVector)
 {
   const int type = this->OutputDataType(vtkDataObject::GetData(inputVector[0], 0));
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkDataObject* output = vtkDataObject::GetData(outInfo);
-  if (!output || output->GetDataObjectType() != type)
-  {
-    vtkSmartPointer<vtkDataObject> created;
-    created.TakeReference(vtkDataObjectTypes::NewDataObject(type));
-    outInfo->Set(vtkDataObject::DATA_OBJECT(), created);
-  }
+  vtkAffineOctreeData::EnsureOutputType(outputVector->GetInformationObject(0), type);
   return 1;
 }
 

@@ -286,12 +286,10 @@ bool vtkAffineOctreeWriter::WriteFrame(int frame, double time, vtkDataObject* in
       const bool scheduledIntra = vtkAffineOctreeData::ScheduledKeyframeAtOrBefore(
                                     frame, internal.Parameters.KeyframeInterval) == frame;
       const bool first = !internal.Encoder->HasReference();
-      const std::uint64_t previousPoints =
-        first ? 0 : internal.Encoder->CurrentTopology().NumberOfPoints;
-      const std::string layoutChange = first
+      const std::string intraCause = first
         ? ""
-        : vtkAffineOctreeData::DescribeLayoutChange(
-            internal.Encoder->ReconstructedAttributes(), attributes);
+        : vtkAffineOctreeData::DescribeIntraCause(
+            *internal.Encoder, topology.NumberOfPoints, attributes);
       aoc::FrameStatistics statistics;
       packet =
         internal.Encoder->Encode(vtkAffineOctreeData::PointCoordinates(mesh, internal.Scratch),
@@ -302,9 +300,7 @@ bool vtkAffineOctreeWriter::WriteFrame(int frame, double time, vtkDataObject* in
       intra = statistics.Intra;
       if (intra && !scheduledIntra && !first)
       {
-        vtkWarningMacro("Frame " << frame << ": "
-                                 << vtkAffineOctreeData::DescribeIntraCause(
-                                      previousPoints, topology.NumberOfPoints, layoutChange));
+        vtkWarningMacro("Frame " << frame << ": " << intraCause);
       }
     }
     internal.File->WriteFrame(time, packet, intra);

@@ -9,7 +9,7 @@ import os
 
 from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataObject, vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
@@ -37,12 +37,12 @@ def sheet(frame, rows=10, columns=14):
     return mesh
 
 
-class AnimatedSheet(VTKPythonAlgorithmBase):
-    """Temporal source: frame f at time ``f * time_spacing``."""
+class TemporalSource(VTKPythonAlgorithmBase):
+    """Temporal source of ``frames`` frames, frame f at time ``f * time_spacing``: subclasses
+    give ``mesh(frame)``, a data set of ``output_type``."""
 
-    def __init__(self, frames=10, time_spacing=0.5):
-        VTKPythonAlgorithmBase.__init__(self, nInputPorts=0, nOutputPorts=1,
-                                        outputType="vtkPolyData")
+    def __init__(self, output_type, frames, time_spacing):
+        VTKPythonAlgorithmBase.__init__(self, nInputPorts=0, nOutputPorts=1, outputType=output_type)
         self.frames = frames
         self.times = [f * time_spacing for f in range(frames)]
         self.executions = 0
@@ -60,9 +60,18 @@ class AnimatedSheet(VTKPythonAlgorithmBase):
         if info.Has(vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP()):
             time = info.Get(vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP())
             frame = min(range(self.frames), key=lambda f: abs(self.times[f] - time))
-        output = vtkPolyData.GetData(out_info)
-        output.ShallowCopy(sheet(frame))
+        vtkDataObject.GetData(out_info).ShallowCopy(self.mesh(frame))
         return 1
+
+
+class AnimatedSheet(TemporalSource):
+    """The rippling sheet as a temporal source."""
+
+    def __init__(self, frames=10, time_spacing=0.5):
+        TemporalSource.__init__(self, "vtkPolyData", frames, time_spacing)
+
+    def mesh(self, frame):
+        return sheet(frame)
 
 
 def write_collection(directory, name, meshes, times, writer):

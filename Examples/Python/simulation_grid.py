@@ -10,13 +10,11 @@ collection of ``.vtu`` files, the form ParaView users have simulation output in.
 """
 import math
 
-from animated_sheet import write_collection
-from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
+from animated_sheet import TemporalSource, write_collection
 from vtkmodules.vtkCommonCore import (vtkBitArray, vtkDoubleArray, vtkFloatArray, vtkIdTypeArray,
                                       vtkIntArray, vtkPoints, vtkStringArray, vtkUnsignedCharArray)
 from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_TETRA, vtkDataSetAttributes,
                                            vtkUnstructuredGrid)
-from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 BLOCKS = (6, 3, 2)
@@ -95,29 +93,14 @@ def grid(frame):
     return mesh
 
 
-class SimulationGrid(VTKPythonAlgorithmBase):
-    """Temporal source: frame f at time ``f * time_spacing``."""
+class SimulationGrid(TemporalSource):
+    """The grid as a temporal source: frame f at time ``f * time_spacing``."""
 
     def __init__(self, frames=8, time_spacing=0.5):
-        VTKPythonAlgorithmBase.__init__(self, nInputPorts=0, nOutputPorts=1,
-                                        outputType="vtkUnstructuredGrid")
-        self.frames = frames
-        self.times = [f * time_spacing for f in range(frames)]
+        TemporalSource.__init__(self, "vtkUnstructuredGrid", frames, time_spacing)
 
-    def RequestInformation(self, request, in_info, out_info):
-        info = out_info.GetInformationObject(0)
-        info.Set(vtkStreamingDemandDrivenPipeline.TIME_STEPS(), self.times, len(self.times))
-        info.Set(vtkStreamingDemandDrivenPipeline.TIME_RANGE(), [self.times[0], self.times[-1]], 2)
-        return 1
-
-    def RequestData(self, request, in_info, out_info):
-        info = out_info.GetInformationObject(0)
-        frame = 0
-        if info.Has(vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP()):
-            time = info.Get(vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP())
-            frame = min(range(self.frames), key=lambda f: abs(self.times[f] - time))
-        vtkUnstructuredGrid.GetData(out_info).ShallowCopy(grid(frame))
-        return 1
+    def mesh(self, frame):
+        return grid(frame)
 
 
 def write_pvd_series(directory, frames=8, time_spacing=0.5, name="simulation"):

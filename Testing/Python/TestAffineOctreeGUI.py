@@ -18,6 +18,23 @@ result_path = os.environ["AOC_GUI_RESULT"]
 output = os.environ["AOC_GUI_OUTPUT"]
 
 
+def save_and_reopen(encoder, series, view, name):
+    """File > Save Data of the encoder as `name` in the output folder, then File > Open of it,
+    shown in place of the encoder; returns the reader."""
+    from paraview import simple
+
+    aoc = os.path.join(output, name)
+    if os.path.exists(aoc):
+        os.remove(aoc)
+    simple.SaveData(aoc, proxy=encoder)
+    reader = simple.OpenDataFile(aoc)
+    assert reader.GetXMLName() == "AffineOctreeReader", reader.GetXMLName()
+    assert list(reader.TimestepValues) == list(series.TimestepValues), list(reader.TimestepValues)
+    simple.Hide(encoder, view)
+    simple.Show(reader, view)
+    return reader
+
+
 def run():
     from paraview import simple
     from make_sample import write_sample
@@ -45,15 +62,7 @@ def run():
     simple.Render(view)
     simple.SaveScreenshot(os.path.join(output, "encoder.png"), view, ImageResolution=[400, 300])
 
-    aoc = os.path.join(output, "gui.aoc")
-    if os.path.exists(aoc):
-        os.remove(aoc)
-    simple.SaveData(aoc, proxy=encoder)
-    reader = simple.OpenDataFile(aoc)
-    assert reader.GetXMLName() == "AffineOctreeReader", reader.GetXMLName()
-    assert list(reader.TimestepValues) == list(series.TimestepValues), list(reader.TimestepValues)
-    simple.Hide(encoder, view)
-    simple.Show(reader, view)
+    reader = save_and_reopen(encoder, series, view, "gui.aoc")
     scene.AnimationTime = series.TimestepValues[-1]
     simple.Render(view)
     reader.UpdatePipeline(series.TimestepValues[-1])
@@ -84,13 +93,7 @@ def simulation(view, scene):
     scene.AnimationTime = times[2]
     simple.Render(view)
     simple.SaveScreenshot(os.path.join(output, "simulation_encoder.png"), view, ImageResolution=[400, 300])
-    aoc = os.path.join(output, "simulation.aoc")
-    if os.path.exists(aoc):
-        os.remove(aoc)
-    simple.SaveData(aoc, proxy=encoder)
-    reader = simple.OpenDataFile(aoc)
-    simple.Hide(encoder, view)
-    simple.Show(reader, view)
+    reader = save_and_reopen(encoder, series, view, "simulation.aoc")
     ranges = {}
     for f, t in enumerate(times):
         expected = grid(f)

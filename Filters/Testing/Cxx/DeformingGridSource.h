@@ -7,6 +7,8 @@
 #ifndef DeformingGridSource_h
 #define DeformingGridSource_h
 
+#include "TemporalSourceSupport.h"
+
 #include "vtkBitArray.h"
 #include "vtkCellData.h"
 #include "vtkCharArray.h"
@@ -33,17 +35,17 @@
 #include <string>
 #include <vector>
 
-class DeformingGridSource : public vtkUnstructuredGridAlgorithm
+class DeformingGridSource : public TemporalTestSource<vtkUnstructuredGridAlgorithm>
 {
 public:
   static DeformingGridSource* New();
-  vtkTypeMacro(DeformingGridSource, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(DeformingGridSource, TemporalTestSource<vtkUnstructuredGridAlgorithm>);
 
   vtkSetMacro(NumberOfFrames, int);
-  vtkGetMacro(NumberOfFrames, int);
+  int GetNumberOfFrames() override { return this->NumberOfFrames; }
   /// First frame that carries the extra point array "Damage" (-1: none).
   vtkSetMacro(NewArrayFrame, int);
-  double TimeOf(int frame) const { return 0.5 * frame; }
+  double TimeOf(int frame) const override { return 0.5 * frame; }
 
   /// Blocks of the grid along x, y and z.
   static constexpr int BlocksX = 6, BlocksY = 3, BlocksZ = 2;
@@ -250,40 +252,12 @@ public:
   }
 
 protected:
-  DeformingGridSource() { this->SetNumberOfInputPorts(0); }
+  DeformingGridSource() = default;
 
-  int RequestInformation(vtkInformation*,
-    vtkInformationVector**,
-    vtkInformationVector* outputVector) override
+  bool ProduceFrame(int frame, vtkDataObject* output) override
   {
-    std::vector<double> times;
-    for (int f = 0; f < this->NumberOfFrames; ++f)
-    {
-      times.push_back(this->TimeOf(f));
-    }
-    vtkInformation* info = outputVector->GetInformationObject(0);
-    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), this->NumberOfFrames);
-    const double range[2] = { times.front(), times.back() };
-    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
-    return 1;
-  }
-
-  int RequestData(vtkInformation*,
-    vtkInformationVector**,
-    vtkInformationVector* outputVector) override
-  {
-    vtkInformation* info = outputVector->GetInformationObject(0);
-    int frame = 0;
-    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-    {
-      frame = static_cast<int>(
-        std::lround(info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()) / 0.5));
-      frame = std::max(0, std::min(frame, this->NumberOfFrames - 1));
-    }
-    vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(info);
-    this->Generate(frame, output);
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->TimeOf(frame));
-    return 1;
+    this->Generate(frame, vtkUnstructuredGrid::SafeDownCast(output));
+    return true;
   }
 
 private:

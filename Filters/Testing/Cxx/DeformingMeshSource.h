@@ -5,6 +5,7 @@
 #ifndef DeformingMeshSource_h
 #define DeformingMeshSource_h
 
+#include "TemporalSourceSupport.h"
 #include "vtkCellArray.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
@@ -21,14 +22,14 @@
 #include <limits>
 #include <vector>
 
-class DeformingMeshSource : public vtkPolyDataAlgorithm
+class DeformingMeshSource : public TemporalTestSource<vtkPolyDataAlgorithm>
 {
 public:
   static DeformingMeshSource* New();
-  vtkTypeMacro(DeformingMeshSource, vtkPolyDataAlgorithm);
+  vtkTypeMacro(DeformingMeshSource, TemporalTestSource<vtkPolyDataAlgorithm>);
 
   vtkSetMacro(NumberOfFrames, int);
-  vtkGetMacro(NumberOfFrames, int);
+  int GetNumberOfFrames() override { return this->NumberOfFrames; }
   /// Time of frame f is TimeOffset + f * TimeSpacing.
   vtkSetMacro(TimeSpacing, double);
   vtkSetMacro(TimeOffset, double);
@@ -44,7 +45,7 @@ public:
   /// The sheet's size in points (default 12 x 15); tests of memory budgets want larger ones.
   vtkSetMacro(Rows, int);
   vtkSetMacro(Columns, int);
-  double TimeOf(int frame) const { return this->TimeOffset + frame * this->TimeSpacing; }
+  double TimeOf(int frame) const override { return this->TimeOffset + frame * this->TimeSpacing; }
 
   /// The mesh of one frame, as the pipeline produces it.
   void Generate(int frame, vtkPolyData* output) const
@@ -109,46 +110,18 @@ public:
   }
 
 protected:
-  DeformingMeshSource() { this->SetNumberOfInputPorts(0); }
+  DeformingMeshSource() = default;
 
-  int RequestInformation(vtkInformation*,
-    vtkInformationVector**,
-    vtkInformationVector* outputVector) override
-  {
-    std::vector<double> times;
-    for (int f = 0; f < this->NumberOfFrames; ++f)
-    {
-      times.push_back(this->TimeOf(f));
-    }
-    vtkInformation* info = outputVector->GetInformationObject(0);
-    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), this->NumberOfFrames);
-    const double range[2] = { times.front(), times.back() };
-    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
-    return 1;
-  }
-
-  int RequestData(vtkInformation*,
-    vtkInformationVector**,
-    vtkInformationVector* outputVector) override
+  bool ProduceFrame(int frame, vtkDataObject* output) override
   {
     ++this->ExecutionCount;
-    vtkInformation* info = outputVector->GetInformationObject(0);
-    int frame = 0;
-    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-    {
-      const double time = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-      frame = static_cast<int>(std::lround((time - this->TimeOffset) / this->TimeSpacing));
-      frame = std::max(0, std::min(frame, this->NumberOfFrames - 1));
-    }
     if (frame == this->FailFrame)
     {
       vtkErrorMacro("Frame " << frame << " cannot be produced");
-      return 0;
+      return false;
     }
-    vtkPolyData* output = vtkPolyData::GetData(info);
-    this->Generate(frame, output);
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->TimeOf(frame));
-    return 1;
+    this->Generate(frame, vtkPolyData::SafeDownCast(output));
+    return true;
   }
 
 private:
