@@ -18,6 +18,7 @@
 #include "vtkCellArray.h"
 #include "vtkDataArraySelection.h"
 #include "vtkSmartPointer.h"
+#include "vtkVariantArray.h"
 
 #include <fstream>
 #include <map>
@@ -435,6 +436,29 @@ void TestSelectionAndChanges(const std::string& directory)
   CHECK(selection->ArrayExists("displacement") && selection->ArrayIsEnabled("displacement") &&
       !selection->ArrayIsEnabled("code"),
     "the selection lists the input's arrays, selected unless disabled");
+
+  // An array class the codec cannot carry is an error naming it, unless it is deselected.
+  vtkNew<vtkUnstructuredGrid> withVariants;
+  source->Generate(0, withVariants);
+  vtkNew<vtkVariantArray> variants;
+  variants->SetName("notes");
+  variants->SetNumberOfValues(withVariants->GetNumberOfPoints());
+  withVariants->GetPointData()->AddArray(variants);
+  vtkNew<vtkAffineOctreeEncoder> variantEncoder;
+  vtkNew<MessageObserver> variantMessages;
+  variantMessages->Watch(variantEncoder);
+  variantEncoder->SetInputData(withVariants);
+  variantEncoder->Update();
+  CHECK(variantMessages->HasError(
+          "Frame 0: point array 'notes' is a vtkVariantArray, which the codec cannot carry"),
+    "an unsupported array is an error naming it");
+  variantMessages->Clear();
+  variantEncoder->GetPointDataArraySelection()->DisableArray("notes");
+  variantEncoder->Update();
+  CHECK(variantMessages->Errors.empty() && variantMessages->HasWarning("point array 'notes'") &&
+      vtkUnstructuredGrid::SafeDownCast(variantEncoder->GetOutputDataObject(0))
+          ->GetNumberOfPoints() == withVariants->GetNumberOfPoints(),
+    "deselected, it is dropped with a warning and the grid encodes");
 
   messages->Clear();
   encoder->AddArrayBound("pressure", "sideways", 1.0);
