@@ -29,9 +29,12 @@ add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
 add_aoc_core_test(TestCellCoder TestCellCoder.cpp)
 add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
 add_aoc_core_test(TestFieldArrays TestFieldArrays.cpp)
+# skfem_plate_impact's fields, from the shared data beside the repository (skipped if absent).
+add_aoc_core_test(TestPlateFields TestPlateFields.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/data")
 # Read the shared .npz sequences with the command-line tool's reader (AffineOctreeNpz).
 target_link_libraries(TestPredictiveMode PRIVATE AffineOctreeNpz)
 target_link_libraries(TestTopologyCoder PRIVATE AffineOctreeNpz)
+target_link_libraries(TestPlateFields PRIVATE AffineOctreeNpz)
 
 option(AOC_BUILD_FUZZERS "Build the libFuzzer target (needs clang and -fsanitize=fuzzer)" OFF)
 if(AOC_BUILD_FUZZERS)

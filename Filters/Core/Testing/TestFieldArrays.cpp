@@ -54,6 +54,15 @@ aoc::AttributeSet ArraysOf(const aoctest::SphereMesh& sphere, int f)
   vectors.ComponentNames = { "vx", "vy", "vz" };
   vectors.Roles = aoc::ArrayRole::Vectors;
   set.Arrays.push_back(vectors);
+  // A magnitude array after its vector array (FieldCoder may predict it from the vectors' norms).
+  std::vector<float> speed(points);
+  for (std::size_t i = 0; i < points; ++i)
+  {
+    speed[i] = std::sqrt(velocity[3 * i] * velocity[3 * i] +
+      velocity[3 * i + 1] * velocity[3 * i + 1] + velocity[3 * i + 2] * velocity[3 * i + 2]);
+  }
+  set.Arrays.push_back(
+    aoctest::MakeArray("speed", ArrayLocation::Point, ValueType::Float32, 1, speed));
   aoc::DataArray pressure = aoctest::MakeArray(
     "pressure", ArrayLocation::Point, ValueType::Float64, 1, Ramp<double>(points, f, 1e5, 1e6));
   pressure.Roles = aoc::ArrayRole::Scalars;
@@ -211,8 +220,8 @@ void TestEveryTypeRoundTrips()
   const Coded coded = CheckRoundTrip(overrides, frames, sphere.Mesh, arrays, "overrides");
   AOC_CHECK_MSG(
     coded.Statistics[3].Arrays[0].AbsoluteBound.empty(), "a lossless array has no bound");
-  AOC_CHECK(coded.Statistics[3].Arrays[1].AbsoluteBound == std::vector<double>{ 0.5 });
-  AOC_CHECK(coded.Statistics[3].Arrays[1].MaxError[0] <= 0.5);
+  AOC_CHECK(coded.Statistics[3].Arrays[2].AbsoluteBound == std::vector<double>{ 0.5 });
+  AOC_CHECK(coded.Statistics[3].Arrays[2].MaxError[0] <= 0.5);
 }
 
 void TestNonFiniteValuesComeBackExactly()
