@@ -12,6 +12,8 @@ find_package(Threads REQUIRED)
 add_library(AffineOctreeCore STATIC
   AffineFit.cpp
   AttributeCoder.cpp
+  CellCoder.cpp
+  CellTypeTable.cpp
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp
