@@ -84,7 +84,7 @@ def write_collection(directory, name, meshes, times, writer):
         writer.SetInputData(mesh)
         writer.SetFileName(os.path.join(directory, file_name))
         writer.Write()
-        entries.append('    <DataSet timestep="%r" part="0" file="%s"/>' % (time, file_name))
+        entries.append('    <DataSet timestep="%r" part="0" file="%s"/>' % (float(time), file_name))
     pvd = os.path.join(directory, name + ".pvd")
     with open(pvd, "w") as stream:
         stream.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
