@@ -28,6 +28,9 @@ import time
 
 import numpy as np
 
+import bandwidth
+import large_meshes
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 PROJECT_ROOT = os.path.dirname(os.path.dirname(HERE))
 
@@ -63,14 +66,21 @@ PSNR_NOTE = ("PSNR(paper): the paper's exact PSNR formula could not be found wit
              "decoded exactly are left out of that mean). PSNR(diag) is 20 log10(d / RMSE), d the largest diagonal of the sequence, RMSE over all "
              "vertex-frames.")
 
-PEERS = ["sz3", "zfp", "zstd19", "qdelta_zstd19", "draco", "fpzip"]
-LOSSLESS_PEERS = {"zstd19", "fpzip"}
+XML_PEERS = {"vtp_zlib": "zlib", "vtp_lz4": "lz4", "vtp_lzma": "lzma"}  # peer -> compressor
+PEERS = ["sz3", "zfp", "zstd19", "qdelta_zstd19", "draco", "draco_fair", "fpzip"] + list(XML_PEERS)
+LOSSLESS_PEERS = {"zstd19", "fpzip"} | set(XML_PEERS)
+# Peers whose output carries the connectivity itself (the others pay for the faces through zstd-19).
+CONNECTIVITY_INCLUDED_PEERS = {"draco", "draco_fair"} | set(XML_PEERS)
 # Run on lossless rows only: fpzip's lossy mode bounds relative precision, not a distance.
 LOSSLESS_ONLY_PEERS = {"fpzip"}
 PEER_LABELS = {"aoctree": "aoctree", "sz3": "SZ3", "zfp": "ZFP", "zstd19": "zstd-19 lossless",
-               "qdelta_zstd19": "quant+delta+zstd-19", "draco": "Draco/frame", "fpzip": "fpzip lossless"}
+               "qdelta_zstd19": "quant+delta+zstd-19", "draco": "Draco/frame ordered",
+               "draco_fair": "Draco/frame + permutation", "fpzip": "fpzip lossless",
+               "vtp_zlib": "ParaView XML ZLib", "vtp_lz4": "ParaView XML LZ4", "vtp_lzma": "ParaView XML LZMA",
+               "aoctree_paper": "aoctree paper mode"}
 PEER_MODULES = {"sz3": "pysz", "zfp": "zfpy", "zstd19": "zstandard", "qdelta_zstd19": "zstandard",
-                "draco": "DracoPy", "fpzip": "fpzip"}
+                "draco": "DracoPy", "draco_fair": "DracoPy", "fpzip": "fpzip",
+                "vtp_zlib": "vtkmodules", "vtp_lz4": "vtkmodules", "vtp_lzma": "vtkmodules"}
 GUARANTEE_TOLERANCE = 1e-5  # relative slack on the bound, the same as ../shared/checks/evaluate.py
 ZSTD_LEVEL = 19
 DRACO_COMPRESSION_LEVEL = 7
@@ -333,26 +343,17 @@ def peer_qdelta_zstd19(positions, faces, me, tuning_steps):
     return {"step": step}, lambda: compress_with(step), decompress
 
 
-def peer_draco(positions, faces, me, tuning_steps):
-    """Draco on every frame (mesh with its faces), vertex order preserved: without preserve_order
-    Draco merges coincident vertices, which breaks the correspondence an animation needs. Each
-    frame gets the fewest quantization bits that hold its bound against the decoded previous frame."""
-    import DracoPy
-
-    def encode(frame, bits):
-        return DracoPy.encode(positions[frame], faces, quantization_bits=int(bits),
-                              compression_level=DRACO_COMPRESSION_LEVEL, preserve_order=True)
-
-    def decode(blob):
-        return np.asarray(DracoPy.decode(blob).points, dtype=np.float32).reshape(-1, 3)
-
+def fewest_draco_bits(positions, me, decoded_frame):
+    """Per frame, the fewest Draco quantization bits whose decoded frame holds its bound against the
+    decoded previous frame; decoded_frame(frame, bits) gives the frame back in the original vertex
+    order. Returns the bits of every frame."""
     bounds = conservative_bounds(positions, me)
     bits_used, previous = [], None
     for frame in range(positions.shape[0]):
         reference_cube = None if previous is None else float((previous.max(axis=0) - previous.min(axis=0)).max())
 
         def decoded_if_held(bits):
-            frame_decoded = decode(encode(frame, bits))
+            frame_decoded = decoded_frame(frame, bits)
             cube = reference_cube or float((frame_decoded.max(axis=0) - frame_decoded.min(axis=0)).max())
             error = float(np.sqrt(((positions[frame].astype(np.float64) - frame_decoded) ** 2).sum(axis=1)).max())
             return frame_decoded if error <= me * cube * (1 + GUARANTEE_TOLERANCE) else None
@@ -374,11 +375,33 @@ def peer_draco(positions, faces, me, tuning_steps):
             bits, held = bits - 1, lower
         bits_used.append(bits)
         previous = held
+    return bits_used
 
+
+def peer_draco(positions, faces, me, tuning_steps):
+    """Draco on every frame (mesh with its faces), vertex order preserved (preserve_order), the
+    fewest quantization bits per frame that hold its bound."""
+    import DracoPy
+
+    def encode(frame, bits):
+        return DracoPy.encode(positions[frame], faces, quantization_bits=int(bits),
+                              compression_level=DRACO_COMPRESSION_LEVEL, preserve_order=True)
+
+    def decode(blob):
+        return np.asarray(DracoPy.decode(blob).points, dtype=np.float32).reshape(-1, 3)
+
+    bits_used = fewest_draco_bits(positions, me, lambda frame, bits: decode(encode(frame, bits)))
     return ({"quantization_bits_min": min(bits_used), "quantization_bits_max": max(bits_used),
              "compression_level": DRACO_COMPRESSION_LEVEL, "preserve_order": True},
             lambda: [encode(frame, bits) for frame, bits in enumerate(bits_used)],
             lambda blobs: np.stack([decode(blob) for blob in blobs]))
+
+
+def peer_draco_fair(positions, faces, me, tuning_steps):
+    """Draco's own vertex order (no preserve_order) with the permutation sent separately: see
+    draco_fair.py."""
+    import draco_fair
+    return draco_fair.peer(positions, faces, me, fewest_draco_bits, DRACO_COMPRESSION_LEVEL)
 
 
 def peer_fpzip(positions, faces, me, tuning_steps):
@@ -391,11 +414,22 @@ def peer_fpzip(positions, faces, me, tuning_steps):
     return ({"precision": 0}, lambda: fpzip.compress(positions, precision=0, order="C"), decompress)
 
 
+def xml_peer(compressor):
+    """ParaView's XML writer and reader (see paraview_xml.py), the files in the job's workspace."""
+    def peer(positions, faces, me, tuning_steps, workspace):
+        import paraview_xml
+        return paraview_xml.peer(positions, faces, workspace, compressor)
+    return peer
+
+
 PEER_FUNCTIONS = {"sz3": peer_sz3, "zfp": peer_zfp, "zstd19": peer_zstd19,
-                  "qdelta_zstd19": peer_qdelta_zstd19, "draco": peer_draco, "fpzip": peer_fpzip}
+                  "qdelta_zstd19": peer_qdelta_zstd19, "draco": peer_draco, "draco_fair": peer_draco_fair,
+                  "fpzip": peer_fpzip, **{peer: xml_peer(compressor) for peer, compressor in XML_PEERS.items()}}
 
 
 def blob_size(blob):
+    if hasattr(blob, "total_bytes"):  # files on disk (paraview_xml.SeriesOnDisk)
+        return blob.total_bytes
     return sum(len(part) for part in blob) if isinstance(blob, list) else len(blob)
 
 
@@ -422,14 +456,15 @@ def run_peer_job(job, queue):
     try:
         positions, faces = load_sequence(job["path"], job["frames"])
         frames, vertices, _ = positions.shape
+        workspace = {"workspace": os.path.join(job["scratch"], "peers", job["peer"])} if job["peer"] in XML_PEERS else {}
         parameters, compress, decompress = PEER_FUNCTIONS[job["peer"]](
-            positions, faces, job["me"], job["tuning_steps"])
+            positions, faces, job["me"], job["tuning_steps"], **workspace)
         reset_peak_memory()
         compress_seconds, compress_times, blob = median_seconds(compress, job["repeat"])
         decompress_seconds, decompress_times, decoded = median_seconds(lambda: decompress(blob), job["repeat"])
         peak_mib = peak_memory_mib()
         size = blob_size(blob)
-        extra = 0 if job["peer"] == "draco" else connectivity_bytes(faces)
+        extra = 0 if job["peer"] in CONNECTIVITY_INCLUDED_PEERS else connectivity_bytes(faces)
         total = size + extra
         result = {"codec": job["peer"], "bytes": total, "bytes_positions": size, "bytes_connectivity": extra,
                   "ratio": frames * vertices * 12 / total, "bpvf": 8 * total / (frames * vertices),
@@ -542,12 +577,35 @@ def read_stats(path):
         return json.load(handle)
 
 
-def run_aoctree(codec, row, positions, scratch):
-    frames, vertices, _ = positions.shape
+def run_aoctree(codec, row, positions, scratch, name="aoctree"):
+    """The CLI on one row, its decoded output checked against the original sequence in memory."""
+    result, encode, decoded_path = run_aoctree_files(codec, row, scratch, name)
+    frames = row["frames"]
+    packet_bytes = np.asarray(encode["per_frame"]["packet_bytes"], dtype=np.float64)
+    predicted = np.ones(frames, dtype=bool)
+    predicted[encode["keyframes"]] = False
+    still = still_frames(positions) & predicted
+    if still.any():
+        # The codec's packets (kind byte included); the container adds each record's header and CRC.
+        result["still_frames"] = int(still.sum())
+        result["packet_bytes_per_still_frame"] = float(packet_bytes[still].mean())
+        result["packet_bytes_per_other_predicted_frame"] = float(packet_bytes[predicted & ~still].mean())
+    with np.load(decoded_path) as archive:
+        decoded = np.asarray(archive["positions"], dtype=np.float32)
+    if decoded.shape != positions.shape:
+        raise RuntimeError(f"decoded shape {decoded.shape} differs from the original {positions.shape}")
+    result.update(quality(positions, decoded, row["me"]))
+    return result
+
+
+def run_aoctree_files(codec, row, scratch, name):
+    """Encodes and decodes row["path"] with the CLI (one thread, then all), times both, counts the
+    matrices; returns the result so far, the one-thread encoder statistics and the decoded .npz."""
+    frames, vertices = row["frames"], row["vertices"]
     source = row["path"]
-    stem = os.path.join(scratch, f"{row['folder']}_me{row['me_percent']:g}")
+    stem = os.path.join(scratch, f"{row['folder']}_me{row['me_percent']:g}" + ("" if name == "aoctree" else "_" + name))
     container, decoded_path = stem + ".aoc", stem + ".decoded.npz"
-    result = {"codec": "aoctree", "arguments": codec.extra}
+    result = {"codec": name, "arguments": codec.extra}
     for threads in [1] if codec.threads == 1 else [1, codec.threads]:
         tag = "1t" if threads == 1 else "all"
         encode_stats, decode_stats = f"{stem}.encode.{tag}.json", f"{stem}.decode.{tag}.json"
@@ -564,11 +622,11 @@ def run_aoctree(codec, row, positions, scratch):
             result[f"{kind}_peak_rss_mib_{tag}"] = stats["peak_rss_kib"] / 1024.0
         if threads == 1:
             result["encoder_statistics"] = {key: value for key, value in encode.items() if key != "per_frame"}
-            packet_bytes = np.asarray(encode["per_frame"]["packet_bytes"], dtype=np.float64)
-            predicted = np.ones(frames, dtype=bool)
-            predicted[encode["keyframes"]] = False
+            encode_1t = encode
     result["threads_all"] = codec.threads
     result["peak_rss_mib"] = max(result["encode_peak_rss_mib_1t"], result["decode_peak_rss_mib_1t"])
+    peak_all = max(value for key, value in result.items() if key.endswith(("_peak_rss_mib_1t", "_peak_rss_mib_all")))
+    result["peak_bytes_per_vertex"] = peak_all * 2 ** 20 / vertices
     size = os.path.getsize(container)
     result.update({"bytes": size, "ratio": frames * vertices * 12 / size, "bpvf": 8 * size / (frames * vertices)})
     info = codec.info(container)
@@ -581,18 +639,107 @@ def run_aoctree(codec, row, positions, scratch):
         raise RuntimeError(f"aoctree info counts {info.get('matrices')} matrices in the file, the encoder "
                            f"reported {encode.get('matrices')}")
     result["matrices"] = info["matrices"]
-    still = still_frames(positions) & predicted
-    if still.any():
-        # The codec's packets (kind byte included); the container adds each record's header and CRC.
-        result["still_frames"] = int(still.sum())
-        result["packet_bytes_per_still_frame"] = float(packet_bytes[still].mean())
-        result["packet_bytes_per_other_predicted_frame"] = float(packet_bytes[predicted & ~still].mean())
-    with np.load(decoded_path) as archive:
-        decoded = np.asarray(archive["positions"], dtype=np.float32)
-    if decoded.shape != positions.shape:
-        raise RuntimeError(f"decoded shape {decoded.shape} differs from the original {positions.shape}")
-    result.update(quality(positions, decoded, row["me"]))
+    return result, encode_1t, decoded_path
+
+
+# --- Scale: the generated torus rows (1M and 4M vertices) and the 10M x 20 run (--huge).
+
+LARGE_ROWS = ["torus_1m", "torus_4m"]
+HUGE_ROW = "torus_10m"
+LARGE_ME_PERCENT = 1
+LARGE_PEERS = ["sz3", "zfp"]
+
+
+def torus_row(name, scale, scratch):
+    """A generated torus row (written afresh); scale < 1 shrinks it, to try the harness quickly."""
+    nu, nv, frames = large_meshes.TORUS_ROWS[name]
+    nu, nv = (max(8, round(n * math.sqrt(scale))) for n in (nu, nv))
+    path = os.path.join(scratch, "generated", name + ".npz")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    large_meshes.write_torus_npz(path, nu, nv, frames)
+    return {"folder": name, "label": f"{name} (generated)", "path": path, "frames": frames, "vertices": nu * nv,
+            "me_percent": LARGE_ME_PERCENT, "me": LARGE_ME_PERCENT / 100.0, "results": [], "paper": None,
+            "torus": [nu, nv]}
+
+
+def run_large_aoctree(codec, row, scratch):
+    """The CLI on a torus row, checked frame by frame against the regenerated original frames."""
+    result, _, decoded_path = run_aoctree_files(codec, row, scratch, "aoctree")
+    nu, nv = row["torus"]
+    originals = (large_meshes.torus_frame(nu, nv, frame) for frame in range(row["frames"]))
+    result.update(large_meshes.streamed_quality(originals, large_meshes.npz_frames(decoded_path), row["me"]))
+    if result["frames_checked"] != row["frames"]:
+        raise RuntimeError(f"{decoded_path} holds {result['frames_checked']} frames, expected {row['frames']}")
+    result.update({"held": result["max_error_over_cube"] <= row["me"] * (1 + GUARANTEE_TOLERANCE),
+                   "bit_exact": False, "psnr_paper_form": None, "psnr_diag": None})
+    os.remove(decoded_path)
     return result
+
+
+def run_pvpython_roundtrip(codec, pvpython, plugin, row, container, scratch):
+    """pvpython_roundtrip.py on an .aoc: every frame decoded through the plugin's reader, then
+    encoded again through its encoder; its peak RSS per vertex, its output checked by `aoctree info`."""
+    target = os.path.join(scratch, row["folder"] + ".pvpython.aoc")
+    command = [pvpython, os.path.join(HERE, "pvpython_roundtrip.py"), plugin, container, target, repr(row["me"])]
+    completed = subprocess.run(["/bin/sh", "-c", '"$0" "$@"; exit $?'] + command, capture_output=True, text=True)
+    if completed.returncode != 0:
+        last_line = (completed.stderr.strip().splitlines() or ["(no output)"])[-1]
+        raise RuntimeError(f"{shlex.join(command)} exited {completed.returncode}: {last_line}")
+    result = json.loads(completed.stdout.strip().splitlines()[-1])
+    if (result["frames"], result["vertices"]) != (row["frames"], row["vertices"]):
+        raise RuntimeError(f"pvpython decoded {result['frames']} x {result['vertices']}, "
+                           f"expected {row['frames']} x {row['vertices']}")
+    info = codec.info(target)
+    if (info.get("frames"), info.get("vertices")) != (row["frames"], row["vertices"]):
+        raise RuntimeError(f"aoctree info reports {info.get('frames')} x {info.get('vertices')} in {target}")
+    result.update({"codec": "aoctree_pvpython", "bytes": os.path.getsize(target),
+                   "peak_bytes_per_vertex": result["peak_rss_kib"] * 1024 / row["vertices"]})
+    return result
+
+
+def large_rows(arguments, codec, availability, requested):
+    """The torus rows asked for: aoctree (and pvpython on the --huge one) and the large-row peers."""
+    names = [name for name in LARGE_ROWS if not arguments.quick and
+             (arguments.datasets is None or name in arguments.datasets.split(","))]
+    if arguments.huge:
+        names.append(HUGE_ROW)
+    rows = []
+    for name in names:
+        row = torus_row(name, arguments.large_scale, arguments.scratch)
+        print(f"== {row['label']} ({row['frames']} frames x {row['vertices']} vertices) ME {LARGE_ME_PERCENT}%",
+              flush=True)
+        huge = name == HUGE_ROW
+        if codec:
+            row_codec = Aoctree(codec.executable, codec.extra, 1, codec.threads) if huge else codec
+            try:
+                result = run_large_aoctree(row_codec, row, arguments.scratch)
+                bandwidth.decode_fraction_of_copy(result, row["frames"] * row["vertices"] * 12,
+                                                  bandwidth.copy_seconds(row["frames"] * row["vertices"] * 12))
+            except Exception as error:
+                result = {"codec": "aoctree", "error": f"{type(error).__name__}: {error}"}
+            row["results"].append(result)
+            print("   aoctree:", short(result), flush=True)
+            if huge and "error" not in result:
+                try:
+                    pvpython = run_pvpython_roundtrip(codec, arguments.pvpython, arguments.plugin, row,
+                                                      os.path.join(arguments.scratch, f"{name}_me{LARGE_ME_PERCENT:g}.aoc"),
+                                                      arguments.scratch)
+                except Exception as error:
+                    pvpython = {"codec": "aoctree_pvpython", "error": f"{type(error).__name__}: {error}"}
+                row["pvpython"] = pvpython
+                print("   pvpython:", json.dumps(pvpython), flush=True)
+        for peer in [] if huge else [p for p in LARGE_PEERS if p in requested]:
+            result = ({"codec": peer, "error": "missing: " + availability[peer]["reason"]}
+                      if not availability[peer]["ok"] else
+                      run_peer({"peer": peer, "path": row["path"], "frames": row["frames"], "me": row["me"],
+                                "repeat": arguments.repeat, "tuning_steps": arguments.tuning_steps,
+                                "scratch": arguments.scratch}, arguments.peer_timeout))
+            row["results"].append(result)
+            print(f"   {peer}:", short(result), flush=True)
+        row["summary"] = summarize(row)
+        os.remove(row["path"])
+        rows.append(row)
+    return rows
 
 
 # --- Reporting.
@@ -649,6 +796,14 @@ def speed_cell(result, kind):
     return f"{single:.2f} / {every:.2f}" if every is not None else f"{single:.2f} / -"
 
 
+def copy_fraction_cell(result):
+    single = result.get("decode_fraction_of_copy_1t")
+    every = result.get("decode_fraction_of_copy_all")
+    if single is None:
+        return ""
+    return f"{single:.3f} / {every:.3f}" if every is not None else f"{single:.3f} / -"
+
+
 def markdown(report):
     machine = report["machine"]
     lines = ["# Affine-Octree benchmark", "",
@@ -668,31 +823,35 @@ def markdown(report):
     lines += ["",
               "| sequence | F x V | ME | codec | ratio | paper ratio | bpvf | bytes | matrices | max err / cube | "
               "held | KG % | paper KG | PSNR(paper) dB | PSNR(diag) dB | enc MVF/s 1T / all | "
-              "dec MVF/s 1T / all | peak MiB |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "dec MVF/s 1T / all | dec / copy 1T / all | peak MiB | peak B/vertex |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in report["rows"]:
         paper = PAPER.get(row["folder"], {}).get(row["me_percent"], {})
         for result in row["results"]:
             label = PEER_LABELS[result["codec"]]
             prefix = f"| {row['label']} | {row['frames']} x {row['vertices']} | {me_label(row['me_percent'])} | {label} |"
             if "error" in result:
-                lines.append(prefix + f" failed: {result['error'].replace('|', '/')} |" + " |" * 13)
+                lines.append(prefix + f" failed: {result['error'].replace('|', '/')} |" + " |" * 15)
                 continue
-            mine = result["codec"] == "aoctree"
+            mine = result["codec"].startswith("aoctree")
             lines.append(prefix + " " + " | ".join([
                 fmt(result["ratio"]), fmt(paper.get("ratio")) if mine else "",
                 fmt(result["bpvf"], 3), str(result["bytes"]), fmt(result.get("matrices")) if mine else "",
                 f"{100 * result['max_error_over_cube']:.3f}%", fmt(result["held"]), fmt(result["kg"], 3),
                 fmt(paper.get("kg")) if mine else "", fmt(result["psnr_paper_form"]), fmt(result["psnr_diag"]),
-                speed_cell(result, "encode"), speed_cell(result, "decode"), fmt(result.get("peak_rss_mib"), 1)]) + " |")
+                speed_cell(result, "encode"), speed_cell(result, "decode"), copy_fraction_cell(result),
+                fmt(result.get("peak_rss_mib"), 1), fmt(result.get("peak_bytes_per_vertex"), 0)]) + " |")
         summary = row.get("summary")
         if summary:
             lines.append(f"| {row['label']} | | {me_label(row['me_percent'])} | *aoctree vs best peer* | "
-                         f"{summary} |" + " |" * 13)
+                         f"{summary} |" + " |" * 15)
         mine = next((r for r in row["results"] if r["codec"] == "aoctree" and "still_frames" in r), None)
         if mine:
             lines.append(f"| {row['label']} | | {row['me_percent']:g}% | *aoctree still frames* | "
-                         f"{still_summary(mine)} |" + " |" * 13)
+                         f"{still_summary(mine)} |" + " |" * 15)
+        if "pvpython" in row:
+            lines.append(f"| {row['label']} | | {me_label(row['me_percent'])} | *pvpython round trip* | "
+                         f"{pvpython_summary(row['pvpython'])} |" + " |" * 15)
     lines += ["", "Notes:",
               "- ratio = F x V x 12 / bytes (raw float32 positions); bytes = the whole .aoc file for aoctree. "
               "Positions-only peers also pay for the connectivity (faces through zstd-19); Draco codes the "
@@ -705,10 +864,25 @@ def markdown(report):
               "- Peers at the same bound: each peer's parameter is tuned (bisection) to the largest value "
               "that still holds the bound on its decoded output. SZ3, ZFP and quant+delta take one bound for "
               "the whole sequence, so the smallest frame cube limits them; Draco is tuned per frame.",
-              "- SZ3, ZFP and quant+delta see the positions as a [3V, F] array (time fastest). Draco runs "
-              "with preserve_order: without it Draco is about 3.7x smaller per frame (Chicken, 14 bits) but "
-              "merges coincident vertices and renumbers them, so the decoded frames lose the per-vertex "
-              "correspondence an animation needs.",
+              "- SZ3, ZFP and quant+delta see the positions as a [3V, F] array (time fastest). Draco/frame "
+              "ordered runs with preserve_order (Draco's order-preserving path, far larger). Draco/frame + "
+              "permutation is Draco's best fair mode: its own vertex order, with the permutation back to "
+              "the original order sent once per distinct welding pattern (frames whose coincident "
+              "vertices are the same share it), zstd-19 compressed, and counted in its bytes "
+              "(draco_fair.py).",
+              "- ParaView XML: the sequence as a .pvd of one .vtp per frame from vtkXMLPolyDataWriter "
+              "(appended raw binary, its default compression level, every array kept), read back with "
+              "vtkXMLPolyDataReader; lossless, run once per sequence; its enc / dec figures are the write "
+              "and read of every file (paraview_xml.py).",
+              "- aoctree paper mode: `--mode paper` on the rows that have the paper's figures; its paper "
+              "ratio column is the table's, ratio_over_paper in latest.json their quotient.",
+              "- dec / copy: a plain numpy copy (one thread) of the decoded bytes (F x V x 12) over the "
+              "decode time: the fraction of this machine's memory bandwidth the decoder reaches.",
+              "- peak B/vertex: aoctree's peak RSS (the largest of encode and decode, every thread count) "
+              "over the vertex count.",
+              "- torus_1m / torus_4m (generated): a deforming torus of 1M vertices x 30 frames and 4M x 10 "
+              "(large_meshes.py), ME 1%, checked frame by frame; peers SZ3 and ZFP only. torus_10m (`--huge`): "
+              "10M x 20, aoctree through the CLI (one run each, not a median) and pvpython.",
               "- Throughput: million vertex-frames per second, median of the repeats, in-process (aoctree: "
               "the CLI's own timing of the codec calls, excluding file reading and writing; peers: the "
               "compress and decompress calls, decompress including the reshape back to [F,V,3]). Peers run "
@@ -740,13 +914,13 @@ def plot(report, path):
             folders.append(row["folder"])
     figure, axes = plt.subplots(2, len(folders), figsize=(4.6 * len(folders), 8.5), squeeze=False)
     markers = {"aoctree": "o", "sz3": "s", "zfp": "^", "zstd19": "x", "qdelta_zstd19": "D", "draco": "v",
-               "fpzip": "P"}
+               "draco_fair": "<", "fpzip": "P", "vtp_zlib": "1", "vtp_lz4": "2", "vtp_lzma": "3", "aoctree_paper": "h"}
     for column, folder in enumerate(folders):
         rows = [r for r in report["rows"] if r["folder"] == folder]
         # Over decades of ME (the sweep) the ME axis is logarithmic; lossless rows (ME 0) cannot sit
         # on it and are drawn as dotted horizontal lines instead.
         log_me = min((r["me_percent"] for r in rows if r["me_percent"] > 0), default=1) < 0.1
-        for index, codec in enumerate(["aoctree"] + PEERS):
+        for index, codec in enumerate(["aoctree", "aoctree_paper"] + PEERS):
             color = f"C{index}"
             results = [(r["me_percent"], res) for r in rows for res in r["results"]
                        if res["codec"] == codec and "error" not in res]
@@ -785,7 +959,7 @@ def plot(report, path):
 
 def summarize(row):
     mine = next((r for r in row["results"] if r["codec"] == "aoctree" and "error" not in r), None)
-    peers = [r for r in row["results"] if r["codec"] != "aoctree" and "error" not in r and r["held"]]
+    peers = [r for r in row["results"] if not r["codec"].startswith("aoctree") and "error" not in r and r["held"]]
     if not mine or not peers:
         return None
     best = max(peers, key=lambda r: r["ratio"])
@@ -815,6 +989,16 @@ def parse_arguments():
     parser.add_argument("--scratch", default=os.path.join(PROJECT_ROOT, "build", "bench-scratch"),
                         help="folder for .aoc and decoded files (outside the sources)")
     parser.add_argument("--output", default=os.path.join(HERE, "results"), help="folder for latest.{md,json}, rd.png")
+    parser.add_argument("--no-paper-mode", action="store_true",
+                        help="skip the paper-mode aoctree runs on the rows that have the paper's figures")
+    parser.add_argument("--huge", action="store_true", help="also the 10M-vertex x 20-frame torus through the CLI "
+                        "and pvpython (peak memory reported; several minutes, about 6 GB of scratch)")
+    parser.add_argument("--large-scale", type=float, default=1.0,
+                        help="vertex count factor for the generated torus rows (below 1 to try the harness quickly)")
+    parser.add_argument("--pvpython", default="pvpython", help="pvpython for the --huge run")
+    parser.add_argument("--plugin", default=os.path.join(PROJECT_ROOT, "build", "lib", "paraview-5.11", "plugins",
+                                                         "AffineOctree", "AffineOctree.so"),
+                        help="the plugin pvpython loads for the --huge run")
     arguments = parser.parse_args()
     if arguments.repeat < 3:
         parser.error("--repeat must be at least 3 (the figures are medians of at least 3 runs)")
@@ -828,7 +1012,7 @@ def select_rows(arguments):
         wanted = None
         if arguments.datasets:
             wanted = {ALIASES.get(name.strip().lower(), name.strip().lower()) for name in arguments.datasets.split(",")}
-            unknown = wanted - {d[0] for d in DATASETS}
+            unknown = wanted - {d[0] for d in DATASETS} - set(LARGE_ROWS)
             if unknown:
                 sys.exit(f"unknown dataset(s): {', '.join(sorted(unknown))}")
         mes = [float(v) for v in arguments.me.split(",")] if arguments.me else None
@@ -867,6 +1051,10 @@ def main():
             sys.exit(f"aoctree executable not found: {arguments.aoctree} (build it, or pass --aoctree)")
         codec = Aoctree(arguments.aoctree, shlex.split(arguments.codec_args), arguments.repeat, arguments.threads)
         aoctree_note = codec.threads_note(arguments.threads)
+    paper_codec = None
+    if codec and not arguments.no_paper_mode:
+        paper_codec = Aoctree(arguments.aoctree, shlex.split(arguments.codec_args) + ["--mode", "paper"],
+                              arguments.repeat, arguments.threads)
 
     report = {"started": started, "machine": machine_description(), "peers": availability,
               "aoctree": {"executable": arguments.aoctree, "arguments": arguments.codec_args,
@@ -892,6 +1080,11 @@ def main():
                     result = {"codec": "aoctree", "error": f"{type(error).__name__}: {error}"}
                 row["results"].append(result)
                 print("   aoctree:", short(result), flush=True)
+                if paper_codec and row["paper"]:
+                    row["results"].append(paper_mode_result(paper_codec, row, positions, arguments.scratch))
+                    print("   aoctree paper mode:", short(row["results"][-1]), flush=True)
+                add_decode_fraction_of_copy(row)
+
             def peer_result(peer):
                 if not availability[peer]["ok"]:
                     return {"codec": peer, "error": "missing: " + availability[peer]["reason"]}
@@ -901,7 +1094,8 @@ def main():
                                       result["max_error_over_cube"] <= row["me"] * (1 + GUARANTEE_TOLERANCE))
                     return result
                 return run_peer({"peer": peer, "path": path, "frames": row["frames"], "me": row["me"],
-                                 "repeat": arguments.repeat, "tuning_steps": arguments.tuning_steps},
+                                 "repeat": arguments.repeat, "tuning_steps": arguments.tuning_steps,
+                                 "scratch": arguments.scratch},
                                 arguments.peer_timeout)
 
             # A full run times each peer alone; --quick runs them side by side, one per core, to
@@ -914,6 +1108,7 @@ def main():
                     print(f"   {peer}:", short(result), flush=True)
             row["summary"] = summarize(row)
             report["rows"].append(row)
+    report["rows"] += large_rows(arguments, codec, availability, requested)
     report["wall_seconds"] = time.perf_counter() - wall_start
 
     table = markdown(report)
@@ -926,11 +1121,38 @@ def main():
     print(table)
     print(f"written: {arguments.output}/latest.md, latest.json, rd.png")
     broken = [f"{r['label']} {me_label(r['me_percent'])} {res['codec']}" for r in report["rows"] for res in r["results"]
-              if res["codec"] == "aoctree" and ("error" in res or not res["held"])]
+              if res["codec"].startswith("aoctree") and ("error" in res or not res["held"])]
     if broken:
         print("aoctree failed or broke the guarantee on: " + "; ".join(broken))
         return 1
     return 0
+
+
+def paper_mode_result(paper_codec, row, positions, scratch):
+    """aoctree --mode paper on a row of the paper's Tables II-IV, with its ratio over the table's."""
+    try:
+        result = run_aoctree(paper_codec, row, positions, scratch, name="aoctree_paper")
+    except Exception as error:
+        return {"codec": "aoctree_paper", "error": f"{type(error).__name__}: {error}"}
+    result["ratio_over_paper"] = result["ratio"] / row["paper"]["ratio"]
+    return result
+
+
+def add_decode_fraction_of_copy(row):
+    """Each aoctree result's decode time as a fraction of a plain copy of the decoded bytes."""
+    byte_count = row["frames"] * row["vertices"] * 12
+    seconds_of_copy = bandwidth.copy_seconds(byte_count)
+    for result in row["results"]:
+        if result["codec"].startswith("aoctree") and "error" not in result:
+            bandwidth.decode_fraction_of_copy(result, byte_count, seconds_of_copy)
+
+
+def pvpython_summary(result):
+    if "error" in result:
+        return "failed: " + result["error"].replace("|", "/")
+    return (f"decoded every frame through the plugin's reader in {result['decode_seconds']:.1f} s, encoded "
+            f"again in {result['encode_seconds']:.1f} s ({result['bytes']} bytes); peak RSS "
+            f"{result['peak_rss_kib'] / 1024:.0f} MiB = {result['peak_bytes_per_vertex']:.0f} bytes per vertex")
 
 
 def still_summary(result):
