@@ -8,7 +8,7 @@ build="${AOC_BUILD_DIR:-$root/build}" # another folder for development builds
 packages=(paraview paraview-dev python3-paraview libeigen3-dev mpi-default-dev libdouble-conversion-dev
   xvfb xauth zlib1g-dev ninja-build cmake g++ python3-numpy python3-matplotlib clang
   libclang-rt-14-dev libzstd-dev qttools5-dev qtxmlpatterns5-dev-tools dpkg-dev libarchive-dev
-  pybind11-dev python3-venv)
+  pybind11-dev python3-venv python3-scipy)
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then

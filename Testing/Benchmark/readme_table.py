@@ -35,12 +35,9 @@ PEER_NAMES = {"sz3": "SZ3", "zfp": "ZFP", "zstd19": "zstd-19", "qdelta_zstd19": 
               "vtp_zlib": "XML ZLib", "vtp_lz4": "XML LZ4", "vtp_lzma": "XML LZMA"}
 
 
-def number(value, digits=1):
-    if value is None:
-        return ""
-    if value >= 100:
-        return f"{value:.0f}" if digits == 1 else f"{value:.1f}"
-    return f"{value:.{digits}f}"
+def number(value):
+    """A ratio: two decimals below 10, one above."""
+    return f"{value:.2f}" if value < 10 else f"{value:.1f}"
 
 
 def median_mvfs(result, kind, tag, frames, vertices):
@@ -62,7 +59,7 @@ def table(report):
     header = (["sequence", "ME", "aoctree", "paper", "target", "paper mode (/ paper)"] +
               [title for title, _ in PEER_COLUMNS] +
               ["x best peer", "KG %", "enc Mvf/s 1T / 2T", "dec Mvf/s 1T / 2T", "SZ3 enc / dec Mvf/s",
-               "enc / SZ3", "dec / SZ3", "dec / copy", "peak B/vertex"])
+               "enc / SZ3", "dec / SZ3", "2T / 1T enc / dec", "dec / copy", "peak B/vertex"])
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for row in report["rows"]:
         if row["me_percent"] == 0:
@@ -79,7 +76,7 @@ def table(report):
             result = results.get(codec)
             if result is None:
                 return "-"
-            return number(result["ratio"], 2 if result["ratio"] < 10 else 1) + ("" if result["held"] else " (broke ME)")
+            return number(result["ratio"]) + ("" if result["held"] else " (broke ME)")
 
         paper_mode = results.get("aoctree_paper")
         paper_mode_cell = ""
@@ -103,6 +100,7 @@ def table(report):
         cells += [f"{mine['ratio'] / best['ratio']:.2f} ({PEER_NAMES[best['codec']]})" if mine and best else "",
                   f"{mine['kg']:.2f}" if mine else "", pair(*enc), pair(*dec), pair(*sz3_speed),
                   quotient(enc[0], sz3_speed[0]), quotient(dec[0], sz3_speed[1]),
+                  f"{quotient(enc[1], enc[0])} / {quotient(dec[1], dec[0])}" if enc[1] else "",
                   f"{mine['decode_fraction_of_copy_1t']:.3f}" if mine and "decode_fraction_of_copy_1t" in mine else "",
                   f"{mine['peak_bytes_per_vertex']:.0f}" if mine and "peak_bytes_per_vertex" in mine else ""]
         lines.append("| " + " | ".join(cells) + " |")

@@ -19,6 +19,7 @@ fi
 peers=(
   "numpy numpy"
   "matplotlib matplotlib"
+  "scipy scipy"
   "pysz pysz"
   "zfpy zfpy==1.0.1"
   "zstandard zstandard"
