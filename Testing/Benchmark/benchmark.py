@@ -81,6 +81,9 @@ PEER_LABELS = {"aoctree": "aoctree", "sz3": "SZ3", "zfp": "ZFP", "zstd19": "zstd
 PEER_MODULES = {"sz3": "pysz", "zfp": "zfpy", "zstd19": "zstandard", "qdelta_zstd19": "zstandard",
                 "draco": "DracoPy", "draco_fair": "DracoPy", "fpzip": "fpzip",
                 "vtp_zlib": "vtkmodules", "vtp_lz4": "vtkmodules", "vtp_lzma": "vtkmodules"}
+# ParaView XML with LZ4 and LZMA: LZMA took 2 minutes per write of Chicken (a loaded 2-core VM); --quick keeps
+# ZLib, ParaView's default, to stay within two minutes.
+QUICK_SKIPPED_PEERS = ["vtp_lz4", "vtp_lzma"]
 GUARANTEE_TOLERANCE = 1e-5  # relative slack on the bound, the same as ../shared/checks/evaluate.py
 ZSTD_LEVEL = 19
 DRACO_COMPRESSION_LEVEL = 7
@@ -701,7 +704,7 @@ def large_rows(arguments, codec, availability, requested):
     """The torus rows asked for: aoctree (and pvpython on the --huge one) and the large-row peers."""
     names = [name for name in LARGE_ROWS if not arguments.quick and
              (arguments.datasets is None or name in arguments.datasets.split(","))]
-    if arguments.huge:
+    if arguments.huge or (arguments.datasets and HUGE_ROW in arguments.datasets.split(",")):
         names.append(HUGE_ROW)
     rows = []
     for name in names:
@@ -710,7 +713,8 @@ def large_rows(arguments, codec, availability, requested):
               flush=True)
         huge = name == HUGE_ROW
         if codec:
-            row_codec = Aoctree(codec.executable, codec.extra, 1, codec.threads) if huge else codec
+            # One run on one thread: the huge row is there for its peak memory, not a median.
+            row_codec = Aoctree(codec.executable, codec.extra, 1, 1) if huge else codec
             try:
                 result = run_large_aoctree(row_codec, row, arguments.scratch)
                 bandwidth.decode_fraction_of_copy(result, row["frames"] * row["vertices"] * 12,
@@ -882,7 +886,7 @@ def markdown(report):
               "over the vertex count.",
               "- torus_1m / torus_4m (generated): a deforming torus of 1M vertices x 30 frames and 4M x 10 "
               "(large_meshes.py), ME 1%, checked frame by frame; peers SZ3 and ZFP only. torus_10m (`--huge`): "
-              "10M x 20, aoctree through the CLI (one run each, not a median) and pvpython.",
+              "10M x 20, aoctree through the CLI (one run each on one thread, not a median) and pvpython.",
               "- Throughput: million vertex-frames per second, median of the repeats, in-process (aoctree: "
               "the CLI's own timing of the codec calls, excluding file reading and writing; peers: the "
               "compress and decompress calls, decompress including the reshape back to [F,V,3]). Peers run "
@@ -980,7 +984,8 @@ def parse_arguments():
     parser.add_argument("--aoctree", default=os.path.join(PROJECT_ROOT, "build", "bin", "aoctree"),
                         help="the aoctree executable (default: build/bin/aoctree)")
     parser.add_argument("--codec-args", default="", help="extra arguments for `aoctree encode`, e.g. '--mode paper'")
-    parser.add_argument("--peers", default=",".join(PEERS), help="comma-separated peers to run, or 'none'")
+    parser.add_argument("--peers", help="comma-separated peers to run, or 'none' (default: all; with --quick "
+                        "all but " + ", ".join(QUICK_SKIPPED_PEERS) + ")")
     parser.add_argument("--no-aoctree", action="store_true", help="peers only")
     parser.add_argument("--repeat", type=int, default=3, help="timed repeats (median), at least 3")
     parser.add_argument("--threads", type=int, default=os.cpu_count(), help="'all threads' count for aoctree")
@@ -1012,7 +1017,7 @@ def select_rows(arguments):
         wanted = None
         if arguments.datasets:
             wanted = {ALIASES.get(name.strip().lower(), name.strip().lower()) for name in arguments.datasets.split(",")}
-            unknown = wanted - {d[0] for d in DATASETS} - set(LARGE_ROWS)
+            unknown = wanted - {d[0] for d in DATASETS} - set(LARGE_ROWS) - {HUGE_ROW}
             if unknown:
                 sys.exit(f"unknown dataset(s): {', '.join(sorted(unknown))}")
         mes = [float(v) for v in arguments.me.split(",")] if arguments.me else None
@@ -1039,7 +1044,10 @@ def main():
     os.makedirs(arguments.scratch, exist_ok=True)
     os.makedirs(arguments.output, exist_ok=True)
     availability = peer_availability()
-    requested = [] if arguments.peers == "none" else [p.strip() for p in arguments.peers.split(",")]
+    if arguments.peers is None:
+        requested = [p for p in PEERS if not (arguments.quick and p in QUICK_SKIPPED_PEERS)]
+    else:
+        requested = [] if arguments.peers == "none" else [p.strip() for p in arguments.peers.split(",")]
     for peer in requested:
         if peer not in PEERS:
             sys.exit(f"unknown peer {peer}; known: {', '.join(PEERS)}")
