@@ -11,6 +11,7 @@ find_package(Threads REQUIRED)
 
 add_library(AffineOctreeCore STATIC
   AffineFit.cpp
+  ArrayReport.cpp
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp

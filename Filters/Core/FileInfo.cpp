@@ -1,4 +1,5 @@
 #include "FileInfo.h"
+#include "ArrayReport.h"
 #include "JsonWriter.h"
 #include "SequenceFile.h"
 
@@ -26,7 +27,8 @@ std::string DescribeFile(const std::string& path,
   std::vector<std::size_t> keyframes, topologyChanges;
   std::vector<double> packetBytes;
   double vertexFrames = 0.0;
-  std::size_t matrices = 0, direct = 0;
+  std::size_t matrices = 0, direct = 0, topologyBytes = 0, positionBytes = 0;
+  ArrayReport arrays;
   DecodeFile(reader,
     path,
     threads,
@@ -34,6 +36,9 @@ std::string DescribeFile(const std::string& path,
     {
       matrices += decoder.LastStatistics().Matrices;
       direct += decoder.LastStatistics().DirectVertices;
+      topologyBytes += decoder.LastStatistics().TopologyBytes;
+      positionBytes += decoder.LastStatistics().PositionBytes;
+      arrays.AddFrame(decoder.Attributes(), decoder.LastStatistics().Arrays);
       const Topology& topology = decoder.CurrentTopology();
       if (f == 0)
       {
@@ -67,12 +72,22 @@ std::string DescribeFile(const std::string& path,
   json.Key("frames").Value(reader.NumberOfFrames());
   json.Key("vertices").Value(static_cast<std::size_t>(firstTopology.NumberOfPoints));
   json.Key("frames_with_other_vertex_counts").Value(topologyChanges);
+  const bool grid = firstTopology.Kind == MeshKind::UnstructuredGrid;
+  json.Key("mesh").Value(grid ? "unstructured grid" : "polydata");
   json.Key("cells").Value(CellCount(firstTopology));
   json.Key("cell_kinds").BeginObject();
-  json.Key("verts").Value(firstTopology.Verts.NumberOfCells());
-  json.Key("lines").Value(firstTopology.Lines.NumberOfCells());
-  json.Key("polys").Value(firstTopology.Polys.NumberOfCells());
-  json.Key("strips").Value(firstTopology.Strips.NumberOfCells());
+  if (grid)
+  {
+    json.Key("cells").Value(firstTopology.Cells.NumberOfCells());
+    json.Key("polyhedra").Value(firstTopology.PolyhedronFaces.NumberOfCells());
+  }
+  else
+  {
+    json.Key("verts").Value(firstTopology.Verts.NumberOfCells());
+    json.Key("lines").Value(firstTopology.Lines.NumberOfCells());
+    json.Key("polys").Value(firstTopology.Polys.NumberOfCells());
+    json.Key("strips").Value(firstTopology.Strips.NumberOfCells());
+  }
   json.EndObject();
   json.Key("max_error_bound").Value(parameters.MaximumError);
   json.Key("quantization_bits").Value(parameters.QuantizationBits);
@@ -81,6 +96,8 @@ std::string DescribeFile(const std::string& path,
   json.Key("keyframes").Value(keyframes);
   json.Key("time_range").Value(std::vector<double>{ times.front(), times.back() });
   json.Key("ratio").Value(vertexFrames * 12.0 / bytes);
+  // Against everything the file carries: the float32 points and the arrays' raw values.
+  json.Key("whole_file_ratio").Value((vertexFrames * 12.0 + arrays.RawBytes()) / bytes);
   json.Key("bits_per_vertex_per_frame").Value(8.0 * bytes / vertexFrames);
   // Counted while decoding every frame, as the encoder counts them.
   json.Key("matrices").Value(matrices);
@@ -94,6 +111,16 @@ std::string DescribeFile(const std::string& path,
   json.Key("mean").Value(total / static_cast<double>(packetBytes.size()));
   json.Key("max").Value(*std::max_element(packetBytes.begin(), packetBytes.end()));
   json.EndObject();
+  // The parts of the packets: connectivity (intra frames), points, and the arrays.
+  json.Key("part_bytes").BeginObject();
+  json.Key("topology").Value(topologyBytes);
+  json.Key("points").Value(positionBytes);
+  json.Key("arrays").Value(arrays.CodedBytes());
+  json.EndObject();
+  json.Key("points_ratio")
+    .Value(positionBytes > 0 ? vertexFrames * 12.0 / static_cast<double>(positionBytes) : 0.0);
+  json.Key("arrays");
+  arrays.Write(json);
   json.EndObject();
   return json.Text();
 }

@@ -1,5 +1,5 @@
 // A minimal JSON emitter for the reports of the CLI and the Python binding: objects, arrays of
-// numbers, strings, null.
+// numbers or of objects, strings, null.
 #ifndef JsonWriter_h
 #define JsonWriter_h
 
@@ -26,6 +26,20 @@ public:
   {
     this->First.pop_back();
     this->Output += this->First.empty() ? "\n}" : "}";
+    return *this;
+  }
+  /// A list of objects (lists of numbers are Value(std::vector)).
+  JsonWriter& BeginArray()
+  {
+    this->Separate();
+    this->Output += '[';
+    this->First.push_back(true);
+    return *this;
+  }
+  JsonWriter& EndArray()
+  {
+    this->First.pop_back();
+    this->Output += ']';
     return *this;
   }
   JsonWriter& Key(const std::string& key)

@@ -1,6 +1,7 @@
-# aoctree: the command-line encoder/decoder. Links the VTK-free codec core and VTK's readers and
-# writers for .pvd/.vtp/.vtk/.obj/.ply; .npz files go through libarchive (zip: stored, deflated,
-# ZIP64), their .npy headers through NpyArray.
+# aoctree: the command-line encoder/decoder. Links the VTK-free codec core, the AffineOctree
+# module (its conversions between VTK data sets and the core's points, cells and arrays) and VTK's
+# readers and writers for .pvd/.vtp/.vtu/.vtk/.obj/.ply; .npz files go through libarchive (zip:
+# stored, deflated, ZIP64), their .npy headers through NpyArray.
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel IOGeometry IOLegacy IOPLY IOXML IOXMLParser)
 find_package(LibArchive REQUIRED)
@@ -15,6 +16,8 @@ target_link_libraries(AffineOctreeNpz PRIVATE LibArchive::LibArchive)
 add_executable(aoctree
   aoctree.cxx
   MeshSequence.cxx
+  NpzAttributes.cxx
+  NpzFrameStream.cxx
   NpzSequence.cxx
   OutputFiles.cxx
   ProgressMeter.cxx
@@ -23,6 +26,7 @@ add_executable(aoctree
   VtkSequence.cxx)
 target_compile_features(aoctree PRIVATE cxx_std_17)
 target_link_libraries(aoctree PRIVATE
+  AffineOctree::Filters
   AffineOctreeCore
   AffineOctreeNpz
   Threads::Threads

@@ -29,13 +29,13 @@ void Warn(const std::string& message)
   std::fprintf(stderr, "aoctree: warning: %s\n", message.c_str());
 }
 
-std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input)
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input, const SourceOptions& options)
 {
   if (ExtensionOf(input) == ".npz")
   {
-    return OpenNpzSource(input);
+    return OpenNpzSource(input, options);
   }
-  return OpenVtkSource(input);
+  return OpenVtkSource(input, options);
 }
 
 std::unique_ptr<FrameSink> CreateFrameSink(const std::string& output,

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,14 @@ struct MeshFrame
   /// NumberOfPoints x,y,z triples.
   std::vector<float> Positions;
   aoc::Topology Topology;
+  /// The point, cell and field arrays of the frame, in the order of the input.
+  aoc::AttributeSet Attributes;
+};
+
+struct SourceOptions
+{
+  /// Names of arrays to leave out (with a warning) rather than fail on.
+  std::set<std::string> DroppedArrays;
 };
 
 class FrameSource
@@ -34,9 +43,10 @@ public:
 };
 
 /// Chooses the reader from INPUT: a .npz, a .pvd, a printf pattern ("mesh_%04d.vtp"), a folder
-/// or a quoted glob of numbered .vtp/.vtk/.obj/.ply files. Throws std::runtime_error saying why
-/// INPUT cannot be read.
-std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input);
+/// or a quoted glob of numbered .vtp/.vtu/.vtk/.obj/.ply files. Throws std::runtime_error saying
+/// why INPUT cannot be read, or naming an array of a type the codec cannot take.
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input,
+  const SourceOptions& options);
 
 /// Writes a sequence to temporaries (OutputFiles.h) and moves them onto the target only in
 /// Commit(); a sink destroyed without Commit() removes everything it wrote.
@@ -46,7 +56,8 @@ public:
   virtual ~FrameSink() = default;
   virtual void WriteFrame(double time,
     const std::vector<float>& positions,
-    const aoc::Topology& topology) = 0;
+    const aoc::Topology& topology,
+    const aoc::AttributeSet& attributes) = 0;
   virtual void Commit() = 0;
 };
 
@@ -59,8 +70,9 @@ struct SinkOptions
 };
 
 /// OUTPUT ending in .npz (positions [F,V,3], faces [T,3] (empty [0,3] when the mesh has no
-/// triangles), VTK-style arrays for the other cells, times [F]) or .pvd (a sibling folder of .vtp
-/// files). `numberOfFrames` is the number of frames that will be written.
+/// triangles), VTK-style arrays for the other cells, point_/cell_/field_<name> arrays, times [F])
+/// or .pvd (a sibling folder of .vtp files, or .vtu for unstructured grids). `numberOfFrames` is
+/// the number of frames that will be written.
 std::unique_ptr<FrameSink> CreateFrameSink(const std::string& output,
   std::size_t numberOfFrames,
   const SinkOptions& options);
@@ -75,8 +87,8 @@ std::string ExtensionOf(const std::string& path);
 void Warn(const std::string& message);
 
 // The formats behind the two factories.
-std::unique_ptr<FrameSource> OpenNpzSource(const std::string& path);
-std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input);
+std::unique_ptr<FrameSource> OpenNpzSource(const std::string& path, const SourceOptions& options);
+std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input, const SourceOptions& options);
 std::unique_ptr<FrameSink> CreateNpzSink(const std::string& path,
   std::size_t numberOfFrames,
   const SinkOptions& options);

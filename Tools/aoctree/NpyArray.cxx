@@ -14,15 +14,6 @@ namespace
 {
 const char NpyMagic[] = "\x93NUMPY";
 
-NpyHeader MakeHeader(char kind, std::size_t size, std::vector<std::uint64_t> shape)
-{
-  NpyHeader header;
-  header.Kind = kind;
-  header.ElementSize = size;
-  header.Shape = std::move(shape);
-  return header;
-}
-
 template<typename Stored>
 Stored LoadElement(const unsigned char* bytes, bool swap)
 {
@@ -68,7 +59,7 @@ void ConvertNpyElements(const NpyHeader& header,
     return;
   }
   switch (header.Kind == 'f' ? 100 + header.ElementSize
-                             : (header.Kind == 'u' ? 10 : 0) + header.ElementSize)
+                             : (header.Kind == 'i' ? 0 : 10) + header.ElementSize)
   {
     case 104:
       return ConvertAs<float>(raw, count, swap, out);
@@ -123,21 +114,31 @@ std::string NpyHeader::Descr() const
   return std::string(1, this->ByteOrder) + this->Kind + std::to_string(this->ElementSize);
 }
 
+NpyHeader NpyHeaderOf(char kind, std::size_t elementSize, std::vector<std::uint64_t> shape)
+{
+  NpyHeader header;
+  header.ByteOrder = elementSize > 1 ? '<' : '|';
+  header.Kind = kind;
+  header.ElementSize = elementSize;
+  header.Shape = std::move(shape);
+  return header;
+}
+
 NpyHeader NpyFloat32Header(std::vector<std::uint64_t> shape)
 {
-  return MakeHeader('f', 4, std::move(shape));
+  return NpyHeaderOf('f', 4, std::move(shape));
 }
 NpyHeader NpyFloat64Header(std::vector<std::uint64_t> shape)
 {
-  return MakeHeader('f', 8, std::move(shape));
+  return NpyHeaderOf('f', 8, std::move(shape));
 }
 NpyHeader NpyInt32Header(std::vector<std::uint64_t> shape)
 {
-  return MakeHeader('i', 4, std::move(shape));
+  return NpyHeaderOf('i', 4, std::move(shape));
 }
 NpyHeader NpyInt64Header(std::vector<std::uint64_t> shape)
 {
-  return MakeHeader('i', 8, std::move(shape));
+  return NpyHeaderOf('i', 8, std::move(shape));
 }
 
 NpyHeader ParseNpyHeaderText(const std::string& text, const std::string& where)
@@ -186,7 +187,7 @@ NpyHeader ParseNpyHeaderText(const std::string& text, const std::string& where)
   }
   // '=' is native order, which on the machines this tool runs on is little-endian.
   header.ByteOrder = descr[0] == '=' ? '<' : descr[0];
-  header.Kind = descr[1] == 'b' ? 'u' : descr[1];
+  header.Kind = descr[1];
   header.ElementSize = static_cast<std::size_t>(size);
 
   at = valueOf("fortran_order");

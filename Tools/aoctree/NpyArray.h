@@ -34,6 +34,8 @@ NpyHeader NpyFloat32Header(std::vector<std::uint64_t> shape);
 NpyHeader NpyFloat64Header(std::vector<std::uint64_t> shape);
 NpyHeader NpyInt32Header(std::vector<std::uint64_t> shape);
 NpyHeader NpyInt64Header(std::vector<std::uint64_t> shape);
+/// Any kind ('b', 'i', 'u', 'f') and size, little-endian ('|' for single bytes).
+NpyHeader NpyHeaderOf(char kind, std::size_t elementSize, std::vector<std::uint64_t> shape);
 
 /// Parses the header dictionary "{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3), }".
 /// Throws std::runtime_error, prefixed by `where`, for structured or unsupported types.

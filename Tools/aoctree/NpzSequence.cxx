@@ -1,13 +1,17 @@
 // The .npz layout of the shared data: positions float32 [F,V,3] and faces int32 [T,3]. Cells
 // other than triangles use VTK-style <kind>_offsets/<kind>_connectivity int64 arrays; 'faces' is
-// always there, empty [0,3] when no polygon is a triangle.
+// always there, empty [0,3] when no polygon is a triangle. An unstructured grid has VTK's
+// offsets/connectivity/types arrays instead (and polyhedron_offsets/polyhedron_faces for the face
+// streams of its polyhedra). Point, cell and field arrays are NpzAttributes.h's.
 //
-// Input arrays may have any byte order, integer or float type and C or Fortran order. Positions
-// in C order are read one frame at a time; in Fortran order a frame is spread over the whole
-// array, so frames are gathered in blocks of up to FortranBlockBytes, one pass per block.
+// Input arrays may have any byte order, integer or float type and C or Fortran order; each is
+// read a frame at a time (NpzFrameStream.h).
 #include "MeshSequence.h"
 #include "NpzArchive.h"
+#include "NpzAttributes.h"
+#include "NpzFrameStream.h"
 #include "OutputFiles.h"
+#include "SequenceFile.h"
 
 #include <algorithm>
 #include <climits>
@@ -21,8 +25,7 @@ namespace
 const char* const PositionsArray = "positions";
 const char* const FacesArray = "faces";
 const char* const TimesArray = "times";
-constexpr std::uint64_t FortranBlockBytes = std::uint64_t(256) << 20;
-constexpr std::size_t FortranChunkElements = std::size_t(1) << 18;
+const char* const CellTypesArray = "types";
 constexpr std::size_t ListedNamesLimit = 10;
 
 struct CellKind
@@ -34,14 +37,31 @@ const CellKind CellKinds[] = { { "verts", &aoc::Topology::Verts },
   { "lines", &aoc::Topology::Lines },
   { "polys", &aoc::Topology::Polys },
   { "strips", &aoc::Topology::Strips } };
+/// The unstructured grid's cells: VTK's own names ("offsets", "connectivity"), and the face
+/// streams of its polyhedra.
+const CellKind GridCells{ "", &aoc::Topology::Cells };
+const CellKind PolyhedronFaces{ "polyhedron", &aoc::Topology::PolyhedronFaces };
 
 std::string OffsetsName(const CellKind& kind)
 {
-  return std::string(kind.Name) + "_offsets";
+  return *kind.Name ? std::string(kind.Name) + "_offsets" : "offsets";
 }
 std::string ConnectivityName(const CellKind& kind)
 {
-  return std::string(kind.Name) + "_connectivity";
+  if (kind.Cells == &aoc::Topology::PolyhedronFaces)
+  {
+    return "polyhedron_faces";
+  }
+  return *kind.Name ? std::string(kind.Name) + "_connectivity" : "connectivity";
+}
+
+bool IsTopologyArray(const std::string& name)
+{
+  auto named = [&](const CellKind& kind)
+  { return name == OffsetsName(kind) || name == ConnectivityName(kind); };
+  return name == PositionsArray || name == FacesArray || name == TimesArray ||
+    name == CellTypesArray || named(GridCells) || named(PolyhedronFaces) ||
+    std::any_of(std::begin(CellKinds), std::end(CellKinds), named);
 }
 
 bool AllTriangles(const aoc::CellArray& polys)
@@ -73,17 +93,16 @@ auto InFile(const std::string& path, Check check)
 class NpzFrameSource : public FrameSource
 {
 public:
-  explicit NpzFrameSource(const std::string& path)
+  NpzFrameSource(const std::string& path, const SourceOptions& options)
     : Reader(path)
+    , Attributes(Reader, options.DroppedArrays)
   {
     std::vector<std::string> ignored;
     for (const std::string& name : this->Reader.ArrayNames())
     {
-      if (name != PositionsArray && name != FacesArray && name != TimesArray &&
-        std::none_of(std::begin(CellKinds),
-          std::end(CellKinds),
-          [&](const CellKind& kind)
-          { return name == OffsetsName(kind) || name == ConnectivityName(kind); }))
+      aoc::ArrayLocation location;
+      std::string arrayName;
+      if (!IsTopologyArray(name) && !ParseNpzArrayKey(name, location, arrayName))
       {
         ignored.push_back(name);
       }
@@ -99,7 +118,7 @@ public:
       {
         list += " and " + std::to_string(ignored.size() - ListedNamesLimit) + " more";
       }
-      Warn(path + ": arrays not encoded (only positions and connectivity are): " + list);
+      Warn(path + ": arrays not encoded (not point_, cell_ or field_ arrays): " + list);
     }
     if (!this->Reader.HasArray(PositionsArray))
     {
@@ -108,7 +127,8 @@ public:
     }
 
     this->ReadTopology();
-    const NpyHeader positions = this->Reader.OpenArray(PositionsArray);
+    this->Positions = std::make_unique<NpzFrameStream>(path, PositionsArray);
+    const NpyHeader& positions = this->Positions->Header();
     if (positions.Shape.size() != 3 || positions.Shape[2] != 3)
     {
       throw std::runtime_error(path + ": 'positions' must have shape [frames, vertices, 3]");
@@ -118,7 +138,6 @@ public:
       throw std::runtime_error(
         path + ": 'positions' has type '" + positions.Descr() + "' (expected float32 or float64)");
     }
-    this->Positions = positions;
     this->Frames = static_cast<std::size_t>(positions.Shape[0]);
     this->Vertices = positions.Shape[1];
     if (this->Frames == 0 || this->Vertices == 0)
@@ -135,6 +154,7 @@ public:
           PositionsArray);
       });
     this->Topology.NumberOfPoints = this->Vertices;
+    this->Attributes.CheckCounts(this->Frames, this->Vertices, aoc::CellCount(this->Topology));
     if (!this->Times.empty() && this->Times.size() != this->Frames)
     {
       throw std::runtime_error(path + ": 'times' has " + std::to_string(this->Times.size()) +
@@ -156,92 +176,95 @@ public:
     }
     frame.Time = this->Times.empty() ? static_cast<double>(this->Next) : this->Times[this->Next];
     frame.Positions.resize(this->Vertices * 3);
-    if (this->Positions.FortranOrder)
-    {
-      this->ReadFortranFrame(this->Next, frame.Positions);
-    }
-    else
-    {
-      this->Raw.resize(frame.Positions.size() * this->Positions.ElementSize);
-      this->Reader.Read(this->Raw.data(), this->Raw.size());
-      ConvertNpyElements(this->Positions,
-        this->Raw.data(),
-        frame.Positions.size(),
-        frame.Positions.data(),
-        this->Reader.Path() + ": 'positions'");
-    }
+    const NpyHeader native = this->Positions->NativeHeader();
+    this->Raw.resize(frame.Positions.size() * native.ElementSize);
+    this->Positions->ReadFrame(this->Next, this->Raw.data());
+    ConvertNpyElements(native,
+      this->Raw.data(),
+      frame.Positions.size(),
+      frame.Positions.data(),
+      this->Reader.Path() + ": 'positions'");
+    this->Attributes.ReadFrame(this->Next, frame.Attributes);
     ++this->Next;
   }
 
 private:
   NpzReader Reader;
+  NpzAttributeReader Attributes;
   aoc::Topology Topology;
   std::vector<double> Times;
   std::size_t Frames = 0;
   std::uint64_t Vertices = 0;
   std::size_t Next = 0;
-  NpyHeader Positions;
+  std::unique_ptr<NpzFrameStream> Positions;
   std::vector<unsigned char> Raw;
-  std::vector<float> Block; // Fortran order: frames [BlockStart, BlockStart + BlockFrames)
-  std::size_t BlockStart = 0, BlockFrames = 0;
 
-  void ReadFortranFrame(std::size_t f, std::vector<float>& positions)
+  /// Reads one offsets/connectivity pair if the file has it; false if it has neither.
+  bool ReadCells(const CellKind& kind, aoc::CellArray& cells)
   {
-    if (f < this->BlockStart || f >= this->BlockStart + this->BlockFrames)
+    const std::string& path = this->Reader.Path();
+    const bool hasOffsets = this->Reader.HasArray(OffsetsName(kind));
+    if (hasOffsets != this->Reader.HasArray(ConnectivityName(kind)))
     {
-      this->GatherFortranBlock(f);
+      throw std::runtime_error(path + ": '" + OffsetsName(kind) + "' and '" +
+        ConnectivityName(kind) + "' must come together");
     }
-    const std::size_t values = static_cast<std::size_t>(this->Vertices) * 3;
-    const auto first =
-      this->Block.begin() + static_cast<std::ptrdiff_t>((f - this->BlockStart) * values);
-    std::copy(first, first + static_cast<std::ptrdiff_t>(values), positions.begin());
+    if (!hasOffsets)
+    {
+      return false;
+    }
+    cells.Offsets = this->Reader.ReadIntegerArray(OffsetsName(kind));
+    cells.Connectivity = this->Reader.ReadIntegerArray(ConnectivityName(kind));
+    if (cells.Offsets.empty() || cells.Offsets.front() != 0 ||
+      cells.Offsets.back() != static_cast<std::int64_t>(cells.Connectivity.size()) ||
+      !std::is_sorted(cells.Offsets.begin(), cells.Offsets.end()))
+    {
+      throw std::runtime_error(path + ": '" + OffsetsName(kind) +
+        "' must rise from 0 to the length of '" + ConnectivityName(kind) + "'");
+    }
+    return true;
   }
 
-  // Element (f, v, c) of a Fortran-ordered [F,V,3] array sits at f + F * (v + V * c).
-  void GatherFortranBlock(std::size_t start)
+  /// VTK's offsets/connectivity/types: the file is an unstructured grid.
+  void ReadGridTopology(std::int64_t& largest)
   {
-    const std::uint64_t frameBytes = this->Vertices * 3 * sizeof(float);
-    this->BlockStart = start;
-    this->BlockFrames = static_cast<std::size_t>(std::min<std::uint64_t>(
-      this->Frames - start, std::max<std::uint64_t>(1, FortranBlockBytes / frameBytes)));
-    this->Block.assign(this->BlockFrames * this->Vertices * 3, 0.0f);
-    this->Reader.OpenArray(PositionsArray);
-    const std::uint64_t total = this->Positions.ElementCount();
-    std::vector<float> values;
-    std::uint64_t f = 0, v = 0, c = 0;
-    for (std::uint64_t at = 0; at < total;)
+    const std::string& path = this->Reader.Path();
+    if (!this->ReadCells(GridCells, this->Topology.Cells) || !this->Reader.HasArray(CellTypesArray))
     {
-      const std::size_t count =
-        static_cast<std::size_t>(std::min<std::uint64_t>(FortranChunkElements, total - at));
-      this->Raw.resize(count * this->Positions.ElementSize);
-      values.resize(count);
-      this->Reader.Read(this->Raw.data(), this->Raw.size());
-      ConvertNpyElements(this->Positions,
-        this->Raw.data(),
-        count,
-        values.data(),
-        this->Reader.Path() + ": 'positions'");
-      for (std::size_t i = 0; i < count; ++i)
+      throw std::runtime_error(path +
+        ": an unstructured grid needs 'offsets', 'connectivity' and "
+        "'types' together");
+    }
+    for (const CellKind& kind : CellKinds)
+    {
+      if (this->Reader.HasArray(OffsetsName(kind)))
       {
-        if (f >= start && f < start + this->BlockFrames)
-        {
-          this->Block[((f - start) * this->Vertices + v) * 3 + c] = values[i];
-        }
-        if (++f == this->Frames)
-        {
-          f = 0;
-          if (++v == this->Vertices)
-          {
-            v = 0;
-            ++c;
-          }
-        }
+        throw std::runtime_error(path + ": '" + OffsetsName(kind) +
+          "' (polygonal data) beside 'types' (an unstructured grid)");
       }
-      at += count;
     }
+    this->Topology.Kind = aoc::MeshKind::UnstructuredGrid;
+    largest = InFile(path,
+      [&]() { return aoc::LargestPointId(this->Topology.Cells.Connectivity, "connectivity"); });
+    const std::vector<std::int64_t> types = this->Reader.ReadIntegerArray(CellTypesArray);
+    if (types.size() != this->Topology.Cells.NumberOfCells())
+    {
+      throw std::runtime_error(path + ": 'types' has " + std::to_string(types.size()) +
+        " cell types for " + std::to_string(this->Topology.Cells.NumberOfCells()) + " cells");
+    }
+    this->Topology.CellTypes.clear();
+    for (std::int64_t type : types)
+    {
+      if (type < 0 || type > 255)
+      {
+        throw std::runtime_error(
+          path + ": 'types' holds " + std::to_string(type) + ", not a VTK cell type");
+      }
+      this->Topology.CellTypes.push_back(static_cast<std::uint8_t>(type));
+    }
+    this->ReadCells(PolyhedronFaces, this->Topology.PolyhedronFaces);
   }
 
-  // Reads connectivity and times before positions, since the stream then stays on positions.
   // Sets Topology.NumberOfPoints to one past the largest referenced point id.
   void ReadTopology()
   {
@@ -262,33 +285,28 @@ private:
       check(faces, FacesArray);
       this->Topology.Polys = aoc::UniformCells(faces, static_cast<std::size_t>(header.Shape[1]));
     }
+    if (this->Reader.HasArray(CellTypesArray) || this->Reader.HasArray(OffsetsName(GridCells)))
+    {
+      if (this->Topology.Polys.NumberOfCells() > 0)
+      {
+        throw std::runtime_error(
+          path + ": 'faces' holds triangles beside the cells of an unstructured grid ('types')");
+      }
+      this->Topology.Polys = aoc::CellArray();
+      this->ReadGridTopology(largest);
+    }
     for (const CellKind& kind : CellKinds)
     {
-      const bool hasOffsets = this->Reader.HasArray(OffsetsName(kind));
-      if (hasOffsets != this->Reader.HasArray(ConnectivityName(kind)))
-      {
-        throw std::runtime_error(path + ": '" + OffsetsName(kind) + "' and '" +
-          ConnectivityName(kind) + "' must come together");
-      }
-      if (!hasOffsets)
-      {
-        continue;
-      }
-      if (kind.Cells == &aoc::Topology::Polys && this->Topology.Polys.NumberOfCells() > 0)
+      if (kind.Cells == &aoc::Topology::Polys && this->Topology.Polys.NumberOfCells() > 0 &&
+        this->Reader.HasArray(OffsetsName(kind)))
       {
         throw std::runtime_error(
           path + ": both 'faces' and 'polys_offsets' hold polygons (one of them must be empty)");
       }
       aoc::CellArray& cells = this->Topology.*kind.Cells;
-      cells.Offsets = this->Reader.ReadIntegerArray(OffsetsName(kind));
-      cells.Connectivity = this->Reader.ReadIntegerArray(ConnectivityName(kind));
-      check(cells.Connectivity, ConnectivityName(kind));
-      if (cells.Offsets.empty() || cells.Offsets.front() != 0 ||
-        cells.Offsets.back() != static_cast<std::int64_t>(cells.Connectivity.size()) ||
-        !std::is_sorted(cells.Offsets.begin(), cells.Offsets.end()))
+      if (this->ReadCells(kind, cells))
       {
-        throw std::runtime_error(path + ": '" + OffsetsName(kind) +
-          "' must rise from 0 to the length of '" + ConnectivityName(kind) + "'");
+        check(cells.Connectivity, ConnectivityName(kind));
       }
     }
     this->Topology.NumberOfPoints = static_cast<std::uint64_t>(largest + 1);
@@ -307,12 +325,14 @@ public:
     , Frames(numberOfFrames)
     , Temporary(path, TemporaryOutput::Kind::File)
     , Writer(Temporary.Descriptor(), path, options.Compress)
+    , Attributes(path)
   {
   }
 
   void WriteFrame(double time,
     const std::vector<float>& positions,
-    const aoc::Topology& topology) override
+    const aoc::Topology& topology,
+    const aoc::AttributeSet& attributes) override
   {
     if (this->Written == 0)
     {
@@ -335,6 +355,7 @@ public:
       throw std::runtime_error(this->TargetPath + ": more frames than announced");
     }
     this->Writer.Write(positions.data(), positions.size() * sizeof(float));
+    this->Attributes.WriteFrame(static_cast<std::size_t>(this->Written), attributes);
     this->Times.push_back(time);
     ++this->Written;
   }
@@ -348,6 +369,7 @@ public:
     }
     this->Writer.EndArray();
     this->WriteConnectivity();
+    this->Attributes.WriteMembers(this->Writer, this->Frames);
     this->Writer.WriteArray(
       TimesArray, NpyFloat64Header({ this->Times.size() }), this->Times.data());
     this->Writer.Close();
@@ -359,9 +381,30 @@ private:
   std::uint64_t Frames;
   TemporaryOutput Temporary;
   NpzWriter Writer;
+  NpzAttributeWriter Attributes;
   aoc::Topology Topology;
   std::vector<double> Times;
   std::uint64_t Written = 0;
+
+  void WriteCells(const CellKind& kind, const aoc::CellArray& cells)
+  {
+    this->Writer.WriteArray(
+      OffsetsName(kind), NpyInt64Header({ cells.Offsets.size() }), cells.Offsets.data());
+    this->Writer.WriteArray(ConnectivityName(kind),
+      NpyInt64Header({ cells.Connectivity.size() }),
+      cells.Connectivity.data());
+  }
+
+  void WriteGridConnectivity()
+  {
+    this->WriteCells(GridCells, this->Topology.Cells);
+    const std::vector<std::uint8_t>& types = this->Topology.CellTypes;
+    this->Writer.WriteArray(CellTypesArray, NpyHeaderOf('u', 1, { types.size() }), types.data());
+    if (this->Topology.PolyhedronFaces.NumberOfCells() > 0)
+    {
+      this->WriteCells(PolyhedronFaces, this->Topology.PolyhedronFaces);
+    }
+  }
 
   // 'faces' holds the polygons when they are all triangles, and is empty [0,3] otherwise, so
   // that readers of the documented layout always find it; everything else goes to VTK-style
@@ -381,26 +424,26 @@ private:
     {
       this->Writer.WriteArray(FacesArray, NpyInt64Header({ ids.size() / 3, 3 }), ids.data());
     }
+    if (this->Topology.Kind == aoc::MeshKind::UnstructuredGrid)
+    {
+      this->WriteGridConnectivity();
+      return;
+    }
     for (const CellKind& kind : CellKinds)
     {
       const aoc::CellArray& cells = this->Topology.*kind.Cells;
-      if (cells.NumberOfCells() == 0 || (kind.Cells == &aoc::Topology::Polys && triangles))
+      if (cells.NumberOfCells() > 0 && !(kind.Cells == &aoc::Topology::Polys && triangles))
       {
-        continue;
+        this->WriteCells(kind, cells);
       }
-      this->Writer.WriteArray(
-        OffsetsName(kind), NpyInt64Header({ cells.Offsets.size() }), cells.Offsets.data());
-      this->Writer.WriteArray(ConnectivityName(kind),
-        NpyInt64Header({ cells.Connectivity.size() }),
-        cells.Connectivity.data());
     }
   }
 };
 } // namespace
 
-std::unique_ptr<FrameSource> OpenNpzSource(const std::string& path)
+std::unique_ptr<FrameSource> OpenNpzSource(const std::string& path, const SourceOptions& options)
 {
-  return std::make_unique<NpzFrameSource>(path);
+  return std::make_unique<NpzFrameSource>(path, options);
 }
 
 std::unique_ptr<FrameSink> CreateNpzSink(const std::string& path,

@@ -1,5 +1,5 @@
-// .pvd output: a collection file plus a folder of .vtp files, one per frame, written by a pool of
-// threads while the decoder produces the next frames.
+// .pvd output: a collection file plus a folder of .vtp files (.vtu for unstructured grids), one
+// per frame, written by a pool of threads while the decoder produces the next frames.
 //
 // Writer settings: appended raw binary, no compressor, 32-bit cell arrays while the ids fit.
 // Measured on a 1M-vertex, 2M-triangle frame (Debian's VTK 9.2): raw 0.45 s and 44 MB, zlib
@@ -8,10 +8,13 @@
 #include "MeshSequence.h"
 #include "OutputFiles.h"
 #include "VtkMessages.h"
+#include "vtkAffineOctreeArrays.h"
+#include "vtkAffineOctreeData.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkCellTypes.h>
+#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationDoubleVectorKey.h>
@@ -22,7 +25,9 @@
 #include <vtkSmartPointer.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -102,17 +107,32 @@ void AddCellTypes(const aoc::CellArray& cells,
 }
 
 /// A writer thread's mesh: the cells of one topology, kept while frames share it (VTK then builds
-/// its cell lookup once, not per frame), and the points of the frame being written.
+/// its cell lookup once, not per frame), and the points and arrays of the frame being written.
 struct FrameMesh
 {
   // Held, so that its address cannot be reused by the next topology while it is cached.
   std::shared_ptr<const aoc::Topology> Source;
-  vtkNew<KnownCellTypesPolyData> Mesh;
+  vtkNew<KnownCellTypesPolyData> Surface;
+  vtkSmartPointer<vtkPointSet> Grid;
+
+  vtkPointSet* Mesh() const
+  {
+    return this->Source && this->Source->Kind == aoc::MeshKind::UnstructuredGrid
+      ? static_cast<vtkPointSet*>(this->Grid)
+      : static_cast<vtkPointSet*>(this->Surface);
+  }
 
   void SetTopology(const std::shared_ptr<const aoc::Topology>& source)
   {
     if (this->Source == source)
     {
+      return;
+    }
+    this->Source = source;
+    if (source->Kind == aoc::MeshKind::UnstructuredGrid)
+    {
+      this->Grid = vtkAffineOctreeData::NewMesh(source->Kind);
+      vtkAffineOctreeData::AssignTopology(*source, this->Grid);
       return;
     }
     const aoc::Topology& topology = *source;
@@ -124,46 +144,51 @@ struct FrameMesh
     // Ids and offsets that fit in 32 bits halve the size of the connectivity on disk.
     const bool narrow = largest <= static_cast<std::uint64_t>(std::numeric_limits<int>::max());
     auto make = narrow ? MakeCellsAs<vtkTypeInt32Array> : MakeCellsAs<vtkTypeInt64Array>;
-    this->Mesh->Initialize();
-    this->Mesh->SetVerts(make(topology.Verts));
-    this->Mesh->SetLines(make(topology.Lines));
-    this->Mesh->SetPolys(make(topology.Polys));
-    this->Mesh->SetStrips(make(topology.Strips));
-    std::vector<unsigned char>& types = this->Mesh->CellTypes;
+    this->Surface->Initialize();
+    this->Surface->SetVerts(make(topology.Verts));
+    this->Surface->SetLines(make(topology.Lines));
+    this->Surface->SetPolys(make(topology.Polys));
+    this->Surface->SetStrips(make(topology.Strips));
+    std::vector<unsigned char>& types = this->Surface->CellTypes;
     types.clear();
     AddCellTypes(topology.Verts, 1, VTK_VERTEX, VTK_POLY_VERTEX, VTK_POLY_VERTEX, types);
     AddCellTypes(topology.Lines, 2, VTK_LINE, VTK_POLY_LINE, VTK_POLY_LINE, types);
     AddCellTypes(topology.Polys, 3, VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON, types);
     AddCellTypes(
       topology.Strips, -1, VTK_TRIANGLE_STRIP, VTK_TRIANGLE_STRIP, VTK_TRIANGLE_STRIP, types);
-    this->Source = source;
   }
 };
 
-/// One frame as it waits for a writer thread: its own copy of the points, a shared topology.
+/// One frame as it waits for a writer thread: its own copy of the points and arrays, a shared
+/// topology.
 struct FrameJob
 {
   std::size_t Index = 0;
   std::string Path;
   std::vector<float> Positions;
   std::shared_ptr<const aoc::Topology> Topology;
+  aoc::AttributeSet Attributes;
 };
 
 /// VTK's XML writer onto a stream of this tool's, so that a failed write reports the system's
 /// reason (errno) rather than a fragment of VTK's message.
-class StreamingPolyDataWriter : public vtkXMLPolyDataWriter
+template<typename Writer>
+class StreamingWriter : public Writer
 {
 public:
-  static StreamingPolyDataWriter* New();
-  vtkTypeMacro(StreamingPolyDataWriter, vtkXMLPolyDataWriter);
+  static StreamingWriter* New()
+  {
+    auto* writer = new StreamingWriter;
+    writer->InitializeObjectBase();
+    return writer;
+  }
   /// For the next Write() only: VTK forgets the stream when it is done.
   void SetOutputStream(std::ostream* stream) { this->Stream = stream; }
 
 protected:
-  StreamingPolyDataWriter() = default;
-  ~StreamingPolyDataWriter() override = default;
+  StreamingWriter() = default;
+  ~StreamingWriter() override = default;
 };
-vtkStandardNewMacro(StreamingPolyDataWriter);
 
 /// Stores the range of the points' lengths where VTK's writer looks for it (its RangeMin and
 /// RangeMax attributes): VTK's own computation took 25% of the writing time. The writer also
@@ -185,7 +210,15 @@ void CacheNormRange(vtkFloatArray* coordinates)
   coordinates->GetInformation()->Set(vtkDataArray::L2_NORM_RANGE(), range, 2);
 }
 
-void WriteVtp(FrameJob& job, FrameMesh& mesh)
+template<typename Writer>
+vtkSmartPointer<vtkXMLWriter> MakeWriter(std::ostream& stream)
+{
+  auto writer = vtkSmartPointer<StreamingWriter<Writer>>::New();
+  writer->SetOutputStream(&stream);
+  return writer;
+}
+
+void WriteMeshFile(FrameJob& job, FrameMesh& mesh)
 {
   vtkNew<vtkFloatArray> coordinates;
   coordinates->SetNumberOfComponents(3);
@@ -194,14 +227,18 @@ void WriteVtp(FrameJob& job, FrameMesh& mesh)
   vtkNew<vtkPoints> points;
   points->SetData(coordinates);
   mesh.SetTopology(job.Topology);
-  mesh.Mesh->SetPoints(points);
+  vtkPointSet* data = mesh.Mesh();
+  data->SetPoints(points);
+  data->GetFieldData()->Initialize();
+  vtkAffineOctreeArrays::AssignAttributes(job.Attributes, data);
   CacheNormRange(coordinates);
 
   NewFileBuffer file(job.Path);
   std::ostream stream(&file);
-  vtkNew<StreamingPolyDataWriter> writer;
-  writer->SetInputData(mesh.Mesh);
-  writer->SetOutputStream(&stream);
+  vtkSmartPointer<vtkXMLWriter> writer = job.Topology->Kind == aoc::MeshKind::UnstructuredGrid
+    ? MakeWriter<vtkXMLUnstructuredGridWriter>(stream)
+    : MakeWriter<vtkXMLPolyDataWriter>(stream);
+  writer->SetInputData(data);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToNone();
@@ -212,7 +249,7 @@ void WriteVtp(FrameJob& job, FrameMesh& mesh)
     TakeVtkError(); // VTK's account of the same failure
     file.Finish();  // throws with the system's reason
   }
-  mesh.Mesh->SetPoints(nullptr); // the points die with the job
+  data->SetPoints(nullptr); // the points die with the job
   ThrowIfVtkFailed(job.Path, written, "cannot write");
   file.Finish();
 }
@@ -247,23 +284,28 @@ public:
 
   void WriteFrame(double time,
     const std::vector<float>& positions,
-    const aoc::Topology& topology) override
+    const aoc::Topology& topology,
+    const aoc::AttributeSet& attributes) override
   {
     if (!this->Topology || *this->Topology != topology)
     {
       this->Topology = std::make_shared<const aoc::Topology>(topology);
     }
     char name[64];
-    std::snprintf(name, sizeof(name), "_%06zu.vtp", this->Entries.size());
+    std::snprintf(name,
+      sizeof(name),
+      topology.Kind == aoc::MeshKind::UnstructuredGrid ? "_%06zu.vtu" : "_%06zu.vtp",
+      this->Entries.size());
     const std::string file = this->Stem + name;
     FrameJob job{ this->Entries.size(),
       (fs::path(this->TemporaryFolder->Path()) / file).string(),
       positions,
-      this->Topology };
+      this->Topology,
+      attributes };
     this->Entries.emplace_back(time, file);
     if (this->Writers.empty())
     {
-      WriteVtp(job, this->InlineMesh);
+      WriteMeshFile(job, this->InlineMesh);
       return;
     }
     std::unique_lock<std::mutex> lock(this->Guard);
@@ -346,7 +388,7 @@ private:
       std::string error;
       try
       {
-        WriteVtp(job, mesh);
+        WriteMeshFile(job, mesh);
       }
       catch (const std::exception& failure)
       {

@@ -1,21 +1,27 @@
-// Mesh sequences read through VTK IO: .pvd collections and numbered series of .vtp/.vtk/.obj/.ply.
+// Mesh sequences read through VTK IO: .pvd collections and numbered series of
+// .vtp/.vtu/.vtk/.obj/.ply, converted to the codec's points, cells and arrays by the AffineOctree
+// module's own conversions (the filters' and this tool's data are the same).
 #include "MeshSequence.h"
 #include "VtkMessages.h"
+#include "vtkAffineOctreeArrays.h"
+#include "vtkAffineOctreeData.h"
 
 #include <vtkAlgorithm.h>
-#include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDataSetReader.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
-#include <vtkPolyData.h>
+#include <vtkPointSet.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnstructuredGridReader.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
 
 #include <glob.h>
 
@@ -34,10 +40,34 @@ namespace
 {
 bool IsMeshExtension(const std::string& extension)
 {
-  return extension == ".vtp" || extension == ".vtk" || extension == ".obj" || extension == ".ply";
+  return extension == ".vtp" || extension == ".vtu" || extension == ".vtk" || extension == ".obj" ||
+    extension == ".ply";
 }
 
-vtkSmartPointer<vtkPolyData> ReadPolyDataFile(const std::string& path)
+/// The legacy reader for the kinds of data set the codec takes (a legacy file of structured
+/// points or a rectilinear grid has no points of its own to move).
+vtkSmartPointer<vtkAlgorithm> LegacyReader(const std::string& path)
+{
+  vtkNew<vtkDataSetReader> probe;
+  probe->SetFileName(path.c_str());
+  if (probe->IsFilePolyData())
+  {
+    auto reader = vtkSmartPointer<vtkPolyDataReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (probe->IsFileUnstructuredGrid())
+  {
+    auto reader = vtkSmartPointer<vtkUnstructuredGridReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  throw std::runtime_error(path +
+    ": neither polygonal data nor an unstructured grid (the codec takes vtkPolyData and "
+    "vtkUnstructuredGrid meshes)");
+}
+
+vtkSmartPointer<vtkPointSet> ReadMeshFile(const std::string& path)
 {
   TakeVtkError();
   std::error_code error;
@@ -53,15 +83,15 @@ vtkSmartPointer<vtkPolyData> ReadPolyDataFile(const std::string& path)
     xml->SetFileName(path.c_str());
     reader = xml;
   }
+  else if (extension == ".vtu")
+  {
+    auto xml = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+    xml->SetFileName(path.c_str());
+    reader = xml;
+  }
   else if (extension == ".vtk")
   {
-    auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
-    legacy->SetFileName(path.c_str());
-    if (!legacy->IsFilePolyData())
-    {
-      throw std::runtime_error(path + ": not polygonal data (the codec takes vtkPolyData meshes)");
-    }
-    reader = legacy;
+    reader = LegacyReader(path);
   }
   else if (extension == ".obj")
   {
@@ -78,11 +108,12 @@ vtkSmartPointer<vtkPolyData> ReadPolyDataFile(const std::string& path)
   else
   {
     throw std::runtime_error(path + ": unsupported mesh extension '" + extension +
-      "' (the codec takes polygonal meshes: .vtp, .vtk polydata, .obj, .ply, or .pvd/.npz)");
+      "' (the codec takes .vtp, .vtu, .vtk polydata or unstructured grids, .obj, .ply, or "
+      ".pvd/.npz)");
   }
   reader->Update();
-  vtkPolyData* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  ThrowIfVtkFailed(path, output != nullptr, "cannot read as polygonal data");
+  vtkPointSet* output = vtkPointSet::SafeDownCast(reader->GetOutputDataObject(0));
+  ThrowIfVtkFailed(path, output != nullptr, "cannot read as a mesh");
   if (output->GetNumberOfPoints() == 0)
   {
     throw std::runtime_error(path + ": empty mesh (no points)");
@@ -90,49 +121,37 @@ vtkSmartPointer<vtkPolyData> ReadPolyDataFile(const std::string& path)
   return output;
 }
 
-void CopyCells(vtkCellArray* source, aoc::CellArray& target)
+/// Removes the arrays named in `dropped` from every attribute of `mesh`, returning what it
+/// removed ("point array 'p'").
+std::vector<std::string> RemoveArrays(vtkPointSet* mesh, const std::set<std::string>& dropped)
 {
-  target.Offsets.assign(1, 0);
-  target.Connectivity.clear();
-  if (!source)
+  std::vector<std::string> removed;
+  auto remove = [&](vtkFieldData* data, const char* where)
   {
-    return;
-  }
-  target.Offsets.reserve(source->GetNumberOfCells() + 1);
-  target.Connectivity.reserve(source->GetNumberOfConnectivityIds());
-  vtkIdType size = 0;
-  const vtkIdType* ids = nullptr;
-  for (vtkIdType cell = 0; cell < source->GetNumberOfCells(); ++cell)
-  {
-    source->GetCellAtId(cell, size, ids);
-    target.Connectivity.insert(target.Connectivity.end(), ids, ids + size);
-    target.Offsets.push_back(static_cast<std::int64_t>(target.Connectivity.size()));
-  }
-}
-
-std::vector<std::string> ArrayNames(vtkPolyData* mesh)
-{
-  std::vector<std::string> names;
-  auto collect = [&](vtkFieldData* data, const char* where)
-  {
-    for (int i = 0; data && i < data->GetNumberOfArrays(); ++i)
+    for (const std::string& name : dropped)
     {
-      const char* name = data->GetArrayName(i);
-      names.push_back(std::string(where) + " '" + (name ? name : "(unnamed)") + "'");
+      if (data && data->GetAbstractArray(name.c_str()))
+      {
+        data->RemoveArray(name.c_str());
+        removed.push_back(std::string(where) + " '" + name + "'");
+      }
     }
   };
-  collect(mesh->GetPointData(), "point array");
-  collect(mesh->GetCellData(), "cell array");
-  collect(mesh->GetFieldData(), "field array");
-  return names;
+  remove(mesh->GetPointData(), "point array");
+  remove(mesh->GetCellData(), "cell array");
+  remove(mesh->GetFieldData(), "field array");
+  return removed;
 }
 
 class FileSeriesSource : public FrameSource
 {
 public:
-  FileSeriesSource(std::vector<std::string> files, std::vector<double> times)
+  FileSeriesSource(std::vector<std::string> files,
+    std::vector<double> times,
+    const SourceOptions& options)
     : Files(std::move(files))
     , Times(std::move(times))
+    , Options(options)
   {
     if (this->Files.empty())
     {
@@ -149,27 +168,27 @@ public:
   void ReadFrame(MeshFrame& frame) override
   {
     const std::string& path = this->Files.at(this->Next);
-    vtkSmartPointer<vtkPolyData> mesh = ReadPolyDataFile(path);
-    for (const std::string& name : ArrayNames(mesh))
+    vtkSmartPointer<vtkPointSet> mesh = ReadMeshFile(path);
+    for (const std::string& name : RemoveArrays(mesh, this->Options.DroppedArrays))
     {
       if (this->Dropped.insert(name).second)
       {
-        Warn(path + ": " + name + " is not encoded (only point coordinates are)");
+        Warn(path + ": " + name + " is dropped (--drop-array)");
       }
     }
-    const vtkIdType points = mesh->GetNumberOfPoints();
-    frame.Positions.resize(static_cast<std::size_t>(points) * 3);
-    for (vtkIdType id = 0; id < points; ++id)
+    try
     {
-      double point[3];
-      mesh->GetPoint(id, point);
-      std::copy(point, point + 3, frame.Positions.begin() + 3 * id);
+      std::vector<float> converted;
+      const float* points = vtkAffineOctreeData::PointCoordinates(mesh, converted);
+      frame.Positions.assign(points, points + 3 * mesh->GetNumberOfPoints());
+      frame.Topology = vtkAffineOctreeData::ExtractTopology(mesh);
+      frame.Attributes = vtkAffineOctreeArrays::ExtractAttributes(mesh, nullptr, nullptr, nullptr);
     }
-    frame.Topology.NumberOfPoints = static_cast<std::uint64_t>(points);
-    CopyCells(mesh->GetVerts(), frame.Topology.Verts);
-    CopyCells(mesh->GetLines(), frame.Topology.Lines);
-    CopyCells(mesh->GetPolys(), frame.Topology.Polys);
-    CopyCells(mesh->GetStrips(), frame.Topology.Strips);
+    catch (const aoc::CodecError& error)
+    {
+      throw std::runtime_error(
+        path + ": " + error.what() + " (--drop-array NAME encodes without the array NAME)");
+    }
     frame.Time = this->Times.empty() ? static_cast<double>(this->Next) : this->Times[this->Next];
     ++this->Next;
   }
@@ -177,11 +196,12 @@ public:
 private:
   std::vector<std::string> Files;
   std::vector<double> Times;
+  SourceOptions Options;
   std::set<std::string> Dropped;
   std::size_t Next = 0;
 };
 
-std::unique_ptr<FrameSource> OpenPvd(const std::string& path)
+std::unique_ptr<FrameSource> OpenPvd(const std::string& path, const SourceOptions& options)
 {
   std::error_code error;
   if (!fs::is_regular_file(path, error))
@@ -247,7 +267,7 @@ std::unique_ptr<FrameSource> OpenPvd(const std::string& path)
   {
     throw std::runtime_error(path + ": empty input: the collection lists no data sets");
   }
-  return std::make_unique<FileSeriesSource>(std::move(files), std::move(times));
+  return std::make_unique<FileSeriesSource>(std::move(files), std::move(times), options);
 }
 
 /// Orders numbered files by the last number in their names ("mesh_10" after "mesh_9").
@@ -305,12 +325,12 @@ std::vector<std::string> ExpandPattern(const std::string& pattern)
 }
 } // namespace
 
-std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input)
+std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input, const SourceOptions& options)
 {
   const std::string extension = ExtensionOf(input);
   if (extension == ".pvd")
   {
-    return OpenPvd(input);
+    return OpenPvd(input, options);
   }
   std::vector<std::string> files;
   std::error_code error;
@@ -341,7 +361,7 @@ std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input)
     if (files.empty())
     {
       throw std::runtime_error(
-        input + ": empty input: the folder holds no .vtp/.vtk/.obj/.ply files");
+        input + ": empty input: the folder holds no .vtp/.vtu/.vtk/.obj/.ply files");
     }
     files = SortNumbered(files, input);
   }
@@ -370,9 +390,9 @@ std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input)
   else
   {
     throw std::runtime_error(input + ": unsupported input extension '" + extension +
-      "' (use .npz, .pvd, a numbered series of .vtp/.vtk/.obj/.ply, or a folder of them)");
+      "' (use .npz, .pvd, a numbered series of .vtp/.vtu/.vtk/.obj/.ply, or a folder of them)");
   }
-  return std::make_unique<FileSeriesSource>(std::move(files), std::vector<double>{});
+  return std::make_unique<FileSeriesSource>(std::move(files), std::vector<double>{}, options);
 }
 
 } // namespace aoctree

@@ -1,6 +1,7 @@
 // aoctree: encode animated meshes to .aoc files, decode them back, and describe them.
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
+#include "ArrayReport.h"
 #include "FileInfo.h"
 #include "JsonWriter.h"
 #include "MeshSequence.h"
@@ -33,19 +34,34 @@ const char* const Usage =
   "  aoctree encode INPUT OUTPUT.aoc [--max-error ME | --lossless] [--bits K]\n"
   "                 [--keyframe-interval N] [--frames N] [--mode predictive|paper]\n"
   "                 [--threads N] [--force] [--stats-json FILE] [--repeat R] [--quiet]\n"
+  "                 [--field-error REL] [--array-error NAME=ABS]... [--lossless-array NAME]...\n"
+  "                 [--drop-array NAME]...\n"
   "      --max-error ME: fraction of the root cube, 1e-6 to 1; 0 (or --lossless) keeps every\n"
   "             float bit for bit (predictive mode)\n"
-  "      INPUT: .npz (positions [F,V,3], faces [T,3]), .pvd, a series pattern (mesh_%04d.vtp),\n"
-  "             a folder or a quoted glob of numbered .vtp/.vtk/.obj/.ply files; .npz arrays of\n"
-  "             any dtype and byte order, C or Fortran order, stored or compressed, ZIP64\n"
+  "      INPUT: .npz (positions [F,V,3], faces [T,3] or an unstructured grid's offsets,\n"
+  "             connectivity and types; point_NAME / cell_NAME / field_NAME arrays [F,N] or\n"
+  "             [F,N,C]), .pvd of .vtp/.vtu, a series pattern (mesh_%04d.vtu), a folder or a\n"
+  "             quoted glob of numbered .vtp/.vtu/.vtk/.obj/.ply files; .npz arrays of any\n"
+  "             dtype and byte order, C or Fortran order, stored or compressed, ZIP64\n"
+  "      Every point, cell and field array is encoded: integer, bit and string arrays\n"
+  "             exactly, float arrays within a bound per value:\n"
+  "      --field-error REL: default bound of float arrays, a fraction of each component's\n"
+  "             range over the frames coded so far (default 1e-3)\n"
+  "      --array-error NAME=ABS: array NAME within ABS (its own units) instead\n"
+  "      --lossless-array NAME: array NAME bit for bit\n"
+  "      --drop-array NAME: leave array NAME out (with a warning); an array of a type the\n"
+  "             codec cannot take is an error naming it unless it is dropped\n"
   "      --mode predictive (default): position-space quantization tied to ME, predicted\n"
   "             per-cluster affine motion, lossy intra frames (within ME of their own cube);\n"
   "             paper: Wang & DeSouza as published (--bits applies), lossless intra frames\n"
   "  aoctree decode INPUT.aoc OUTPUT.(pvd|npz) [--threads N] [--force] [--stats-json FILE]\n"
   "                 [--repeat R] [--compress] [--quiet]\n"
-  "      .pvd: a folder of .vtp files beside it (raw appended binary), written in parallel\n"
+  "      .pvd: a folder of .vtp (.vtu for unstructured grids) files beside it (raw appended\n"
+  "             binary), written in parallel; .npz: the input layout, every array included\n"
   "      --compress: deflated .npz members (numpy.savez_compressed); default stored (savez)\n"
   "  aoctree info INPUT.aoc [--quiet]\n"
+  "      a JSON report: parameters, sizes, the bytes of the points, the connectivity and each\n"
+  "             array, and per array its bound, bytes and ratio\n"
   "  --threads N: threads per frame, 0 = all hardware threads (default), 1 = single thread;\n"
   "             the output is the same whatever N\n"
   "  --quiet: no progress line (it is shown only when stderr is a terminal)\n"
@@ -70,6 +86,7 @@ struct Options
   bool Compress = false;
   std::string StatsJson;
   int Repeat = 1;
+  aoctree::SourceOptions Source;
 };
 
 double ParseNumber(const std::string& option, const std::string& text)
@@ -109,6 +126,61 @@ aoc::CodingMode ParseMode(const std::string& text)
     }
   }
   throw UsageError("--mode: '" + text + "' is not a coding mode (paper or predictive)");
+}
+
+/// --field-error, --array-error, --lossless-array and --drop-array. An array may be named by one
+/// of the last three only, so that no option silently overrides another.
+void ParseArrayOption(const std::string& option, const std::string& value, Options& options)
+{
+  aoc::FieldSettings& fields = options.Parameters.Fields;
+  if (option == "--field-error")
+  {
+    fields.FieldError = ParseNumber(option, value);
+    if (fields.FieldError <= 0.0 || fields.FieldError >= 1.0)
+    {
+      throw UsageError(option + ": " + value +
+        " is out of range (0, 1) (a fraction of each component's range: 1e-3 is 0.1%)");
+    }
+    return;
+  }
+  std::string name = value;
+  aoc::ArrayBound bound;
+  if (option == "--array-error")
+  {
+    const std::size_t equals = value.rfind('=');
+    if (equals == std::string::npos || equals == 0)
+    {
+      throw UsageError(option + ": '" + value + "' is not NAME=ABS");
+    }
+    name = value.substr(0, equals);
+    bound.Type = aoc::ArrayBound::Kind::Absolute;
+    bound.Value = ParseNumber(option, value.substr(equals + 1));
+    if (bound.Value <= 0.0)
+    {
+      throw UsageError(option + ": the bound of '" + name +
+        "' must be positive (use --lossless-array " + name + " for exact values)");
+    }
+  }
+  else if (option == "--lossless-array")
+  {
+    bound.Type = aoc::ArrayBound::Kind::Lossless;
+    bound.Value = 0.0;
+  }
+  if (name.empty())
+  {
+    throw UsageError(option + " needs an array name");
+  }
+  if (fields.Overrides.count(name) || options.Source.DroppedArrays.count(name))
+  {
+    throw UsageError(option + ": array '" + name +
+      "' is named twice by --array-error, --lossless-array or --drop-array");
+  }
+  if (option == "--drop-array")
+  {
+    options.Source.DroppedArrays.insert(name);
+    return;
+  }
+  fields.Overrides[name] = bound;
 }
 
 /// `allowed` lists the options the subcommand takes; anything else is a usage error.
@@ -189,9 +261,14 @@ Options ParseOptions(int argc, char** argv, const std::vector<std::string>& allo
     {
       options.Repeat = static_cast<int>(ParseInteger(argument, value, 1, 1000));
     }
+    else
+    {
+      ParseArrayOption(argument, value, options);
+    }
   }
   try
   {
+    options.Parameters.Fields.Validate();
     options.Parameters.Validate();
   }
   catch (const aoc::CodecError& error)
@@ -283,6 +360,23 @@ std::string FramesAndVertices(std::size_t frames, std::uint64_t fewest, std::uin
   return text;
 }
 
+/// An override or drop for an array the input does not have is most likely a misspelt name.
+void WarnUnmatchedOverrides(const aoc::FieldSettings& fields, const aoc::AttributeSet& arrays)
+{
+  for (const auto& entry : fields.Overrides)
+  {
+    if (std::none_of(arrays.Arrays.begin(),
+          arrays.Arrays.end(),
+          [&](const aoc::DataArray& array) { return array.Name == entry.first; }))
+    {
+      aoctree::Warn("no array named '" + entry.first + "' in the first frame (" +
+        (entry.second.Type == aoc::ArrayBound::Kind::Lossless ? "--lossless-array"
+                                                              : "--array-error") +
+        " has no effect there)");
+    }
+  }
+}
+
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point start)
 {
@@ -303,7 +397,11 @@ int Encode(int argc, char** argv)
       "--force",
       "--stats-json",
       "--repeat",
-      "--quiet" });
+      "--quiet",
+      "--field-error",
+      "--array-error",
+      "--lossless-array",
+      "--drop-array" });
   if (options.Positional.size() != 2)
   {
     throw UsageError("encode takes INPUT and OUTPUT.aoc");
@@ -321,11 +419,12 @@ int Encode(int argc, char** argv)
   };
   std::vector<FrameRow> rows;
   std::vector<double> seconds;
-  std::size_t cells = 0;
+  std::size_t cells = 0, topologyBytes = 0, positionBytes = 0;
+  aoc::ArrayReport arrays;
   for (int repeat = 0; repeat < options.Repeat; ++repeat)
   {
     const bool first = repeat == 0;
-    std::unique_ptr<aoctree::FrameSource> source = aoctree::OpenFrameSource(input);
+    std::unique_ptr<aoctree::FrameSource> source = aoctree::OpenFrameSource(input, options.Source);
     const std::size_t frames = options.Frames ? std::min(options.Frames, source->NumberOfFrames())
                                               : source->NumberOfFrames();
     aoc::FrameEncoder encoder(parameters);
@@ -359,7 +458,8 @@ int Encode(int argc, char** argv)
       const Clock::time_point start = Clock::now();
       try
       {
-        packet = encoder.Encode(frame.Positions.data(), frame.Topology, intra, &statistics);
+        packet = encoder.Encode(
+          frame.Positions.data(), frame.Topology, frame.Attributes, intra, &statistics);
       }
       catch (const aoc::CodecError& error)
       {
@@ -371,6 +471,13 @@ int Encode(int argc, char** argv)
         writer.WriteFrame(frame.Time, packet, statistics.Intra);
         rows.push_back({ statistics, frame.Topology.NumberOfPoints });
         cells = std::max(cells, aoc::CellCount(frame.Topology));
+        topologyBytes += statistics.TopologyBytes;
+        positionBytes += statistics.PositionBytes;
+        arrays.AddFrame(frame.Attributes, statistics.Arrays);
+        if (f == 0)
+        {
+          WarnUnmatchedOverrides(parameters.Fields, frame.Attributes);
+        }
       }
       progress.FrameDone(frame.Topology.NumberOfPoints);
     }
@@ -414,6 +521,18 @@ int Encode(int argc, char** argv)
     matrices,
     direct,
     keyframes.size());
+  if (arrays.RawBytes() > 0)
+  {
+    std::printf("  points %zu bytes (ratio %.2f), connectivity %zu bytes, arrays %zu bytes "
+                "(ratio %.2f vs their raw values); whole file ratio %.2f (aoctree info lists "
+                "every array)\n",
+      positionBytes,
+      positionBytes ? rawBytes / static_cast<double>(positionBytes) : 0.0,
+      topologyBytes,
+      arrays.CodedBytes(),
+      arrays.CodedBytes() ? arrays.RawBytes() / static_cast<double>(arrays.CodedBytes()) : 0.0,
+      (rawBytes + arrays.RawBytes()) / static_cast<double>(bytes));
+  }
 
   if (!options.StatsJson.empty())
   {
@@ -428,6 +547,17 @@ int Encode(int argc, char** argv)
     json.Key("bytes").Value(static_cast<std::size_t>(bytes));
     json.Key("raw_float32_bytes").Value(rawBytes);
     json.Key("ratio").Value(ratio);
+    json.Key("whole_file_ratio").Value((rawBytes + arrays.RawBytes()) / static_cast<double>(bytes));
+    json.Key("points_ratio")
+      .Value(positionBytes ? rawBytes / static_cast<double>(positionBytes) : 0.0);
+    json.Key("part_bytes").BeginObject();
+    json.Key("topology").Value(topologyBytes);
+    json.Key("points").Value(positionBytes);
+    json.Key("arrays").Value(arrays.CodedBytes());
+    json.EndObject();
+    json.Key("field_error").Value(parameters.Fields.FieldError);
+    json.Key("arrays");
+    arrays.Write(json);
     json.Key("bits_per_vertex_per_frame").Value(bitsPerVertexFrame);
     json.Key("max_error").Value(maxError);
     json.Key("maximum_error_bound").Value(parameters.MaximumError);
@@ -506,7 +636,8 @@ int Decode(int argc, char** argv)
       {
         if (sink)
         {
-          sink->WriteFrame(times[f], decoder.Reconstruction(), decoder.CurrentTopology());
+          sink->WriteFrame(
+            times[f], decoder.Reconstruction(), decoder.CurrentTopology(), decoder.Attributes());
           const std::uint64_t points = decoder.CurrentTopology().NumberOfPoints;
           vertexFrames += static_cast<double>(points);
           vertices = f == 0 ? points : vertices;
