@@ -28,6 +28,8 @@ import time
 
 import numpy as np
 
+import field_benchmark
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 PROJECT_ROOT = os.path.dirname(os.path.dirname(HERE))
 
@@ -815,6 +817,10 @@ def parse_arguments():
     parser.add_argument("--scratch", default=os.path.join(PROJECT_ROOT, "build", "bench-scratch"),
                         help="folder for .aoc and decoded files (outside the sources)")
     parser.add_argument("--output", default=os.path.join(HERE, "results"), help="folder for latest.{md,json}, rd.png")
+    parser.add_argument("--fields", choices=["yes", "no", "only"], default="yes",
+                        help="the simulation rows (point/cell/field arrays against SZ3, ZFP, fpzip; "
+                        "field_benchmark.py): with the others (default; --quick: one bound on the first "
+                        f"{field_benchmark.QUICK_FRAMES} frames), not at all, or alone")
     arguments = parser.parse_args()
     if arguments.repeat < 3:
         parser.error("--repeat must be at least 3 (the figures are medians of at least 3 runs)")
@@ -822,6 +828,8 @@ def parse_arguments():
 
 
 def select_rows(arguments):
+    if arguments.fields == "only":
+        return []
     if arguments.quick:
         chosen = [(DATASETS[0], [1])]
     else:
@@ -914,9 +922,14 @@ def main():
                     print(f"   {peer}:", short(result), flush=True)
             row["summary"] = summarize(row)
             report["rows"].append(row)
+    if codec and arguments.fields != "no":
+        report["field_rows"] = field_benchmark.run_field_rows(
+            arguments.aoctree, data, arguments.scratch, arguments.quick, arguments.repeat, availability)
     report["wall_seconds"] = time.perf_counter() - wall_start
 
     table = markdown(report)
+    if report.get("field_rows"):
+        table += "\n" + field_benchmark.field_markdown(report["field_rows"])
     with open(os.path.join(arguments.output, "latest.md"), "w") as handle:
         handle.write(table)
     with open(os.path.join(arguments.output, "latest.json"), "w") as handle:
@@ -927,6 +940,8 @@ def main():
     print(f"written: {arguments.output}/latest.md, latest.json, rd.png")
     broken = [f"{r['label']} {me_label(r['me_percent'])} {res['codec']}" for r in report["rows"] for res in r["results"]
               if res["codec"] == "aoctree" and ("error" in res or not res["held"])]
+    broken += [f"{r['label']} REL {r.get('field_error')}" for r in report.get("field_rows", [])
+               if "error" in r or any(a["aoctree_max_error_over_bound"] > 1 for a in r["arrays"])]
     if broken:
         print("aoctree failed or broke the guarantee on: " + "; ".join(broken))
         return 1
