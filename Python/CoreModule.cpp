@@ -1,16 +1,19 @@
 // affineoctree._core: the codec core for numpy arrays. It takes arrays already checked and
 // converted by affineoctree/_codec.py (float32 positions [F, V, 3], int64 faces [T, n], float64
-// times [F]) and codes them with the same core calls as `aoctree encode`, so the files are the
-// same bytes. The interpreter lock is released while coding.
+// times [F], point/cell/field arrays [F, N(, C)]) and codes them with the same core calls as
+// `aoctree encode`, so the files are the same bytes. The interpreter lock is released while
+// coding.
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
 #include "FileInfo.h"
+#include "NumpyAttributes.h"
 #include "SequenceFile.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -58,13 +61,27 @@ void Save(const std::string& path,
   double maxError,
   const std::string& mode,
   int keyframeInterval,
-  int threads)
+  int threads,
+  const py::list& arrays,
+  double fieldError,
+  const std::map<std::string, double>& arrayErrors,
+  const std::vector<std::string>& losslessArrays)
 {
   aoc::CodecParameters parameters;
   parameters.MaximumError = maxError;
   parameters.KeyframeInterval = keyframeInterval;
   parameters.Mode = ParseMode(mode);
   parameters.Threads = threads;
+  parameters.Fields.FieldError = fieldError;
+  for (const auto& entry : arrayErrors)
+  {
+    parameters.Fields.Overrides[entry.first] = { aoc::ArrayBound::Kind::Absolute, entry.second };
+  }
+  for (const std::string& name : losslessArrays)
+  {
+    parameters.Fields.Overrides[name] = { aoc::ArrayBound::Kind::Lossless, 0.0 };
+  }
+  parameters.Fields.Validate();
   parameters.Validate();
   if (positions.ndim() != 3 || positions.shape(2) != 3 || (faces && faces->ndim() != 2) ||
     times.ndim() != 1 || times.shape(0) != positions.shape(0))
@@ -77,19 +94,23 @@ void Save(const std::string& path,
     MeshTopology(faces, static_cast<std::uint64_t>(positions.shape(1)));
   const float* coordinatesOfFrame0 = positions.data();
   const double* timeValues = times.data();
+  const affineoctree::NumpyAttributeSource source(arrays, frames);
 
   py::gil_scoped_release unlocked;
   aoc::FrameEncoder encoder(parameters);
   aoc::FileWriter writer;
   writer.Open(path, parameters);
+  aoc::AttributeSet attributes;
   for (std::size_t f = 0; f < frames; ++f)
   {
     aoc::FrameStatistics statistics;
     std::vector<std::uint8_t> packet;
     try
     {
+      source.FrameAttributes(f, attributes);
       packet = encoder.Encode(coordinatesOfFrame0 + f * coordinates,
         topology,
+        attributes,
         aoc::IsScheduledKeyframe(parameters, f),
         &statistics);
     }
@@ -137,6 +158,7 @@ py::dict Load(const std::string& path, int threads)
   auto positions = std::make_unique<std::vector<float>>();
   aoc::Topology mesh;
   std::vector<double> times;
+  affineoctree::NumpyAttributeSink arrays;
   {
     py::gil_scoped_release unlocked;
     aoc::FileReader reader;
@@ -159,6 +181,7 @@ py::dict Load(const std::string& path, int threads)
         }
         positions->insert(
           positions->end(), decoder.Reconstruction().begin(), decoder.Reconstruction().end());
+        arrays.AddFrame(f, decoder.Attributes(), path);
       });
   }
   std::size_t corners = 0;
@@ -168,7 +191,7 @@ py::dict Load(const std::string& path, int threads)
       ": the mesh has cells other than polygons of one size, which affineoctree.load cannot "
       "return as faces yet");
   }
-  py::dict sequence;
+  py::dict sequence = arrays.Result(times.size());
   const py::ssize_t frames = static_cast<py::ssize_t>(times.size());
   sequence["positions"] = OwningArray(std::move(positions),
     { frames, static_cast<py::ssize_t>(mesh.NumberOfPoints), py::ssize_t{ 3 } });
@@ -209,7 +232,11 @@ PYBIND11_MODULE(_core, module)
     py::arg("max_error"),
     py::arg("mode"),
     py::arg("keyframe_interval"),
-    py::arg("threads"));
+    py::arg("threads"),
+    py::arg("arrays"),
+    py::arg("field_error"),
+    py::arg("array_errors"),
+    py::arg("lossless_arrays"));
   module.def("load", &Load, py::arg("path"), py::arg("threads"));
   module.def("describe", &Describe, py::arg("path"), py::arg("threads"));
 }

@@ -29,3 +29,7 @@ foreach(name chicken_crossing cow_elastic dance elephant_gallop horse_collapse h
 endforeach()
 aoctree_pip_test(example_numpy_roundtrip "${PROJECT_SOURCE_DIR}/Examples/Python/numpy_roundtrip.py"
   "${pip_work}/example" --no-plot)
+aoctree_pip_test(arrays_roundtrip "${CMAKE_CURRENT_SOURCE_DIR}/pip_array_checks.py" roundtrip
+  "${pip_work}/arrays")
+aoctree_pip_test(arrays_same_bytes_as_cli "${CMAKE_CURRENT_SOURCE_DIR}/pip_array_checks.py" same-bytes
+  ${pip_tool} "${pip_work}/arrays_same_bytes")

@@ -211,9 +211,11 @@ def errors(aoctree, work):
     expect_error("missing file", affineoctree.CodecError,
                  cli_error(aoctree, "info", missing), lambda: affineoctree.load(missing))
 
-    expect_error("point_data", NotImplementedError, "point_data: fields are not supported yet; only "
-                 "positions and connectivity are encoded",
-                 lambda: affineoctree.compress(positions, faces, point_data={"p": positions[..., 0]}))
+    expect_error("float16 point_data", TypeError, "point_data['p'] has type 'float16', which the codec cannot take",
+                 lambda: affineoctree.compress(positions, faces, point_data={"p": positions[..., 0].astype(np.float16)}))
+    expect_error("cell_data of the wrong length", ValueError,
+                 f"cell_data['c'] has 3 tuples a frame for {len(faces)} cells",
+                 lambda: affineoctree.compress(positions, faces, cell_data={"c": np.zeros((len(positions), 3))}))
     expect_error("integer positions", TypeError, None, lambda: affineoctree.compress(positions.astype(np.int32), faces))
     expect_error("2-D positions", ValueError, None, lambda: affineoctree.compress(positions[0], faces))
     expect_error("no frames", ValueError, None, lambda: affineoctree.compress(positions[:0], faces))
