@@ -15,33 +15,11 @@ namespace aoc
 class JsonWriter
 {
 public:
-  JsonWriter& BeginObject()
-  {
-    this->Separate();
-    this->Output += '{';
-    this->First.push_back(true);
-    return *this;
-  }
-  JsonWriter& EndObject()
-  {
-    this->First.pop_back();
-    this->Output += this->First.empty() ? "\n}" : "}";
-    return *this;
-  }
+  JsonWriter& BeginObject() { return this->Open('{'); }
+  JsonWriter& EndObject() { return this->Close(this->First.size() == 1 ? "\n}" : "}"); }
   /// A list of objects (lists of numbers are Value(std::vector)).
-  JsonWriter& BeginArray()
-  {
-    this->Separate();
-    this->Output += '[';
-    this->First.push_back(true);
-    return *this;
-  }
-  JsonWriter& EndArray()
-  {
-    this->First.pop_back();
-    this->Output += ']';
-    return *this;
-  }
+  JsonWriter& BeginArray() { return this->Open('['); }
+  JsonWriter& EndArray() { return this->Close("]"); }
   JsonWriter& Key(const std::string& key)
   {
     this->Separate();
@@ -110,6 +88,20 @@ private:
   std::string Output;
   std::vector<bool> First;
   bool AfterKey = false;
+
+  JsonWriter& Open(char bracket)
+  {
+    this->Separate();
+    this->Output += bracket;
+    this->First.push_back(true);
+    return *this;
+  }
+  JsonWriter& Close(const char* bracket)
+  {
+    this->First.pop_back();
+    this->Output += bracket;
+    return *this;
+  }
 
   // Commas go between members; a value right after its key needs none.
   void Separate()
