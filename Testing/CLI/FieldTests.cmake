@@ -75,3 +75,6 @@ aoctree_cli_failure(fields.drop_array_missing_value "--drop-array needs a value"
 aoctree_cli_failure(fields.array_option_on_decode "unknown option --field-error for 'decode'"
   REQUIRES CliFieldsEncoded_surface
   ARGS -- decode "${field_work}/surface.aoc" "${field_work}/bad.npz" --field-error 1e-2)
+
+# Arrays that appear and disappear mid-series: a warning naming the frame, an intra frame.
+aoctree_cli_test(fields.layout_change COMMAND ${field_check} layout-change ${cli_tool} "${field_work}")

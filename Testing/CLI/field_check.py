@@ -9,6 +9,7 @@ grids (issue 11), run by ctest (see CMakeLists.txt beside this file).
   field_check.py pvd AOCTREE FILE.aoc DECODED.npz PREFIX
   field_check.py make-legacy DECODED.pvd OUT_DIR
   field_check.py vtk-input AOCTREE SERIES ORIG.npz PREFIX [ENCODE_OPTION...]
+  field_check.py layout-change AOCTREE WORK_DIR
   field_check.py help AOCTREE
 
 ORIG.npz may be shared:NAME, a sequence of ../shared/data (or $AOC_SHARED_DATA); the check exits
@@ -415,6 +416,58 @@ def make_unsupported(path):
              point_half=np.ones((2, 4), np.float16), point_kept=np.arange(8, dtype=np.float32).reshape(2, 4))
 
 
+def layout_change(aoctree, work):
+    """A .vtp series whose frame 1 has one more point array: encode warns naming the frame and the
+    array and codes it intra; the .pvd decode gives each frame its own arrays; the .npz decode
+    (one layout for all frames) is refused, saying so."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+    folder = os.path.join(work, "layout_change")
+    os.makedirs(folder, exist_ok=True)
+    grid = np.array([[x, y, 0.0] for y in range(4) for x in range(4)])
+    for index in range(3):
+        mesh = vtkPolyData()
+        points = vtkPoints()
+        points.SetData(numpy_to_vtk(grid * (1 + 0.01 * index), deep=True))
+        mesh.SetPoints(points)
+        cells = vtkCellArray()
+        for a in (0, 1, 2, 4, 5, 6, 8, 9, 10):
+            cells.InsertNextCell(3, (a, a + 1, a + 5))
+        mesh.SetPolys(cells)
+        arrays = {"height": grid[:, 1] * (1 + index)}
+        if index == 1:
+            arrays["extra"] = grid[:, 0]
+        for name, values in arrays.items():
+            array = numpy_to_vtk(values, deep=True)
+            array.SetName(name)
+            mesh.GetPointData().AddArray(array)
+        writer = vtkXMLPolyDataWriter()
+        writer.SetInputData(mesh)
+        writer.SetFileName(os.path.join(folder, f"step_{index}.vtp"))
+        writer.Write()
+    compressed = os.path.join(work, "layout_change.aoc")
+    encoded = run([aoctree, "encode", folder, compressed, "--force"])
+    print(encoded.stderr.strip())
+    for frame, change in ((1, "point array 'extra' added"), (2, "point array 'extra' removed")):
+        if not any(f"frame {frame}" in line and change in line and "intra" in line
+                   for line in encoded.stderr.splitlines()):
+            fail(f"encode did not warn that frame {frame} has its {change}")
+    decoded = os.path.join(work, "layout_change_decoded.pvd")
+    run([aoctree, "decode", compressed, decoded, "--force"])
+    names = [sorted(frame["point"]) for frame in read_pvd(decoded)]
+    if names != [["height"], ["extra", "height"], ["height"]]:
+        fail(f"decoded point arrays per frame {names}")
+    refused = subprocess.run([aoctree, "decode", compressed, os.path.join(work, "layout_change.npz"), "--force"],
+                             capture_output=True, text=True)
+    print(f"decode to .npz: exit {refused.returncode}, {refused.stderr.strip()!r}")
+    if refused.returncode == 0 or "frame 1" not in refused.stderr or "decode to .pvd" not in refused.stderr:
+        fail("decode to .npz should refuse arrays that change, naming the frame")
+    print("array layout change: warned, intra coded, each .pvd frame has its own arrays")
+
+
 def help_text(aoctree):
     text = run([aoctree, "--help"]).stdout
     for option in ("--field-error REL", "--array-error NAME=ABS", "--lossless-array NAME", "--drop-array NAME",
@@ -425,7 +478,7 @@ def help_text(aoctree):
 
 
 CHECKS = {"make-fields": make_fields, "make-unsupported": make_unsupported, "make-legacy": make_legacy,
-          "roundtrip": roundtrip,
+          "roundtrip": roundtrip, "layout-change": layout_change,
           "info": info, "pvd": pvd, "vtk-input": vtk_input, "help": help_text}
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@
 #include "MeshSequence.h"
 #include "ProgressMeter.h"
 #include "SequenceFile.h"
+#include "vtkAffineOctreeData.h"
 
 #include <sys/resource.h>
 
@@ -451,6 +452,15 @@ int Encode(int argc, char** argv)
                 std::to_string(before) + " to " + std::to_string(frame.Topology.NumberOfPoints)
                                                    : std::string("connectivity changes")) +
           "; coded as an intra frame");
+      }
+      else if (first && encoder.HasReference())
+      {
+        const std::string change = vtkAffineOctreeData::DescribeLayoutChange(
+          encoder.ReconstructedAttributes(), frame.Attributes);
+        if (!change.empty())
+        {
+          aoctree::Warn(source->FrameName(f) + ": " + change + "; coded as an intra frame");
+        }
       }
       const bool intra = aoc::IsScheduledKeyframe(parameters, f);
       aoc::FrameStatistics statistics;
