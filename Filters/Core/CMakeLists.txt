@@ -12,15 +12,20 @@ find_package(Threads REQUIRED)
 add_library(AffineOctreeCore STATIC
   AffineFit.cpp
   ArrayReport.cpp
+  AttributeCoder.cpp
   CellCoder.cpp
   CellTypeTable.cpp
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp
+  DataArrays.cpp
   DeviationPredictor.cpp
+  ExactArrayCoder.cpp
+  FieldCoder.cpp
   FileInfo.cpp
   FrameDecoder.cpp
   FrameEncoder.cpp
+  MeshNeighbours.cpp
   OctreePartition.cpp
   ModeCoder.cpp
   PaperModeCoder.cpp
