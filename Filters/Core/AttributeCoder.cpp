@@ -3,6 +3,7 @@
 #include "PacketLayout.h"
 #include "RangeCoder.h"
 
+#include <algorithm>
 #include <string>
 
 namespace aoc
@@ -420,6 +421,22 @@ void AttributeCoder::Repeat()
     }
   }
   std::fill(this->Bytes.begin(), this->Bytes.end(), 0);
+}
+
+std::vector<std::vector<double>> AttributeCoder::DecodedBounds() const
+{
+  std::vector<std::vector<double>> bounds;
+  for (const ArrayCoder& coder : this->Coders)
+  {
+    const FieldCoder* field = std::get_if<FieldCoder>(&coder);
+    std::vector<double> bound = field ? field->Bounds() : std::vector<double>();
+    if (std::all_of(bound.begin(), bound.end(), [](double value) { return value <= 0.0; }))
+    {
+      bound.clear();
+    }
+    bounds.push_back(std::move(bound));
+  }
+  return bounds;
 }
 
 std::size_t AttributeCoder::StateBytes() const

@@ -51,6 +51,9 @@ public:
   void Repeat();
   /// The bytes each array took in the last decoded section.
   const std::vector<std::size_t>& DecodedBytes() const { return this->Bytes; }
+  /// The absolute bound each float array was last coded under, per component; empty for exact
+  /// arrays and for float arrays coded bit for bit (every bound 0).
+  std::vector<std::vector<double>> DecodedBounds() const;
 
   const AttributeSet& Reconstruction() const { return this->Reconstructed; }
   std::size_t StateBytes() const;

@@ -165,10 +165,12 @@ const std::vector<float>& FrameDecoder::Decode(const std::uint8_t* packet, std::
   state.Statistics.TopologyBytes = topologyBytes;
   state.Statistics.PositionBytes = positionBytes;
   state.Statistics.Arrays.clear();
-  for (const std::size_t arrayBytes : state.Attributes.DecodedBytes())
+  const std::vector<std::vector<double>> bounds = state.Attributes.DecodedBounds();
+  for (std::size_t i = 0; i < state.Attributes.DecodedBytes().size(); ++i)
   {
     ArrayStatistics array;
-    array.Bytes = arrayBytes;
+    array.Bytes = state.Attributes.DecodedBytes()[i];
+    array.AbsoluteBound = i < bounds.size() ? bounds[i] : std::vector<double>();
     state.Statistics.Arrays.push_back(array);
   }
   return state.Reconstruction;

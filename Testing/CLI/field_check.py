@@ -235,10 +235,16 @@ def info(aoctree, compressed, original, *options):
                 if row["bound"] != "lossless":
                     fail(f"{key}: bound {row['bound']!r}, expected 'lossless'")
                 continue
-            expected = (np.full(components, kind[1]) if kind[0] == "absolute"
-                        else relative_bounds(values, field_error)[-1])
-            if not np.allclose(row["bound"], expected, rtol=1e-9, atol=0):
-                fail(f"{key}: bound {row['bound']}, expected {list(expected)}")
+            # The largest bound allowed over the sequence: the absolute one, or REL x the whole
+            # range (the range of frames 0..f only widens). The codec may code under a slightly
+            # tighter bound (it stores a bound as a float32, and sends a new one only when the
+            # allowed bound has grown noticeably), never a looser one.
+            allowed = (np.full(components, kind[1]) if kind[0] == "absolute"
+                       else relative_bounds(values, field_error)[-1])
+            bound = np.asarray(row["bound"], dtype=np.float64)
+            if bound.shape != allowed.shape or np.any(bound > allowed * (1 + 1e-7)) or \
+                    np.any(bound < 0.9 * allowed):
+                fail(f"{key}: bound {row['bound']}, allowed {list(allowed)}")
     parts = report["part_bytes"]
     if parts["arrays"] != sum(row["bytes"] for row in rows.values()):
         fail(f"part_bytes.arrays {parts['arrays']} is not the sum of the arrays' bytes")
@@ -277,7 +283,12 @@ def read_pvd(path):
                 array = data.GetAbstractArray(i)
                 if array.GetName().startswith("AffineOctree"):
                     continue
-                frame[location][array.GetName()] = vtk_to_numpy(array).copy()
+                if array.IsA("vtkBitArray"):  # numpy_support does not take bit arrays
+                    values = np.array([array.GetValue(v) for v in range(array.GetNumberOfValues())],
+                                      dtype=np.uint8)
+                else:
+                    values = vtk_to_numpy(array).copy()
+                frame[location][array.GetName()] = values
         frames.append(frame)
     return frames
 
