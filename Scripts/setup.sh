@@ -8,7 +8,7 @@ build="${AOC_BUILD_DIR:-$root/build}" # another folder for development builds
 packages=(paraview paraview-dev python3-paraview libeigen3-dev mpi-default-dev libdouble-conversion-dev
   xvfb xauth zlib1g-dev ninja-build cmake g++ python3-numpy python3-matplotlib clang
   libclang-rt-14-dev libzstd-dev qttools5-dev qtxmlpatterns5-dev-tools dpkg-dev libarchive-dev
-  pybind11-dev python3-venv)
+  pybind11-dev python3-venv python3-pip python3-scipy)
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
@@ -24,6 +24,24 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   "${sudo[@]}" apt-get update
   "${sudo[@]}" apt-get install -y "${missing[@]}"
+fi
+
+# PyPI packages for /usr/bin/python3 that Debian does not package: scikit-fem, the solver of
+# Scripts/generate-simulation.py.
+pip_packages=(scikit-fem)
+pip_missing=()
+for package in "${pip_packages[@]}"; do
+  if ! /usr/bin/python3 -m pip show --quiet "$package" >/dev/null 2>&1; then
+    pip_missing+=("$package")
+  fi
+done
+if ((${#pip_missing[@]})); then
+  echo "setup: installing ${pip_missing[*]} from PyPI"
+  pip_sudo=()
+  if ((EUID != 0)); then
+    pip_sudo=(sudo)
+  fi
+  "${pip_sudo[@]}" /usr/bin/python3 -m pip install --break-system-packages "${pip_missing[@]}"
 fi
 
 # /usr/bin/python3 is the interpreter that has Debian's vtkmodules and paraview packages.

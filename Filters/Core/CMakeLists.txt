@@ -12,6 +12,7 @@ find_package(Threads REQUIRED)
 add_library(AffineOctreeCore STATIC
   AffineFit.cpp
   CellCoder.cpp
+  CellEdges.cpp
   CellTypeTable.cpp
   CodecParameters.cpp
   Container.cpp

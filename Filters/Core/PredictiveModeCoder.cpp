@@ -1,5 +1,6 @@
 #include "PredictiveModeCoder.h"
 
+#include "CellEdges.h"
 #include "FiniteCheck.h"
 #include "PacketLayout.h"
 #include "RangeCoder.h"
@@ -240,9 +241,9 @@ std::vector<Point> ClusterCentroids(const SequenceState& state, const float* pos
   return centroids;
 }
 
-/// Edges of every line, polygon and strip, as sorted, duplicate-free neighbour lists. Built as
-/// buckets (one counting pass, one filling pass) whose short lists are then sorted in place: a
-/// global sort of the edge list costs several times more on large meshes.
+/// Edges of every line, polygon, strip and unstructured-grid cell, as sorted, duplicate-free
+/// neighbour lists. Built as buckets (one counting pass, one filling pass) whose short lists are
+/// then sorted in place: a global sort of the edge list costs several times more on large meshes.
 void BuildNeighbours(const Topology& topology, SequenceState& state)
 {
   const std::size_t numberOfPoints = topology.NumberOfPoints;
@@ -284,6 +285,7 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
           }
         }
       });
+    ForEachCellEdge(topology, visit);
   };
   // Bucket i holds every neighbour of i, duplicates included, at [start[i], start[i + 1]).
   std::vector<std::uint32_t> start(numberOfPoints + 1, 0);

@@ -26,11 +26,17 @@ target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
 add_aoc_core_test(TestPrecision TestPrecision.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
-add_aoc_core_test(TestCellCoder TestCellCoder.cpp)
+add_aoc_core_test(TestCellCoder TestCellCoder.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
+# Against zstd-19 on the raw VTK arrays of Data/beam_strike.npz and a hexahedral block.
+add_aoc_core_test(TestCellCompression TestCellCompression.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
 add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
 # Read the shared .npz sequences with the command-line tool's reader (AffineOctreeNpz).
 target_link_libraries(TestPredictiveMode PRIVATE AffineOctreeNpz)
 target_link_libraries(TestTopologyCoder PRIVATE AffineOctreeNpz)
+target_link_libraries(TestCellCoder PRIVATE AffineOctreeNpz)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+target_link_libraries(TestCellCompression PRIVATE AffineOctreeNpz PkgConfig::ZSTD)
 
 option(AOC_BUILD_FUZZERS "Build the libFuzzer target (needs clang and -fsanitize=fuzzer)" OFF)
 if(AOC_BUILD_FUZZERS)

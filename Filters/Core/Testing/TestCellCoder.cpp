@@ -1,15 +1,22 @@
 // Unstructured-grid connectivity: exact round trips of every VTK cell type family (alone, in the
-// topology stream, and through the codec in both modes), validation messages that name the cell,
-// and clean refusal of truncated or corrupt streams.
+// topology stream, and through the codec in both modes), the position bound on the project's
+// simulation (Data/beam_strike.npz), validation messages that name the cell, and clean refusal of
+// truncated or corrupt streams. Usage: TestCellCoder DATA_FOLDER
 #include "AffineOctreeCodec.h"
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
+#include "CellEdges.h"
+#include "NpzArchive.h"
 #include "TopologyCoder.h"
 #include "UnstructuredGrids.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <random>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -62,6 +69,161 @@ void TestBothModesKeepCellsAndBound()
       aoctest::VerifyRoundTrip(aoctest::CodecSettings(mode, 0.004), frames, { grid }, &worst);
     AOC_CHECK_MSG(broken.empty(), std::string(aoc::CodingModeName(mode)) + ": " + broken);
     AOC_CHECK(worst <= 1.0);
+  }
+}
+
+using EdgeList = std::vector<std::pair<std::int64_t, std::int64_t>>;
+
+/// The edges ForEachCellEdge visits for one cell of `type` over `ids`, in visiting order.
+EdgeList EdgesOfOneCell(std::uint8_t type, const std::vector<std::int64_t>& ids)
+{
+  aoc::Topology topology = aoctest::LatticeGrid(4);
+  aoctest::AddCell(topology, type, ids);
+  EdgeList edges;
+  aoc::ForEachCellEdge(
+    topology, [&edges](std::int64_t a, std::int64_t b) { edges.emplace_back(a, b); });
+  return edges;
+}
+
+std::set<std::pair<std::int64_t, std::int64_t>> Undirected(const EdgeList& edges)
+{
+  std::set<std::pair<std::int64_t, std::int64_t>> set;
+  for (auto [a, b] : edges)
+  {
+    set.emplace(std::min(a, b), std::max(a, b));
+  }
+  return set;
+}
+
+void TestCellEdgesFollowTheCellType()
+{
+  AOC_CHECK((EdgesOfOneCell(10, { 10, 11, 12, 13 }) ==
+    EdgeList{ { 10, 11 }, { 11, 12 }, { 12, 10 }, { 10, 13 }, { 11, 13 }, { 12, 13 } }));
+  const EdgeList hexahedron = EdgesOfOneCell(12, aoctest::HexCorners(4, 0, 0, 0));
+  AOC_CHECK(hexahedron.size() == 12 && Undirected(hexahedron).size() == 12);
+  AOC_CHECK(Undirected(hexahedron).count({ 0, 16 }) == 1); // a vertical edge
+  AOC_CHECK(Undirected(hexahedron).count({ 0, 21 }) == 0); // a body diagonal is not one
+  // A quadratic tetrahedron's edges run through their mid-edge points: 0-4-1, ..., 2-9-3.
+  const EdgeList quadratic = EdgesOfOneCell(24, { 30, 31, 32, 33, 40, 41, 42, 43, 44, 45 });
+  AOC_CHECK(quadratic.size() == 12);
+  AOC_CHECK(
+    Undirected(quadratic).count({ 30, 40 }) == 1 && Undirected(quadratic).count({ 31, 40 }) == 1);
+  AOC_CHECK(
+    Undirected(quadratic).count({ 32, 45 }) == 1 && Undirected(quadratic).count({ 33, 45 }) == 1);
+  AOC_CHECK(Undirected(quadratic).count({ 30, 31 }) == 0);
+  AOC_CHECK((EdgesOfOneCell(7, { 1, 2, 3, 4, 5 }) ==
+    EdgeList{ { 1, 2 }, { 2, 3 }, { 3, 4 }, { 4, 5 }, { 5, 1 } }));
+  AOC_CHECK((EdgesOfOneCell(6, { 1, 2, 3, 4 }) ==
+    EdgeList{ { 1, 2 }, { 1, 3 }, { 2, 3 }, { 2, 4 }, { 3, 4 } }));
+  // Types without a table (here a Lagrange hexahedron of order 2) join consecutive ids.
+  const EdgeList lagrange =
+    EdgesOfOneCell(72, aoctest::LatticeRun(aoctest::LatticeGrid(4), 0, 27, 1));
+  AOC_CHECK((lagrange.size() == 26 && lagrange.front() == EdgeList::value_type{ 0, 1 }));
+  AOC_CHECK(EdgesOfOneCell(1, { 5 }).empty() && EdgesOfOneCell(2, { 5, 6, 7 }).empty());
+  AOC_CHECK(EdgesOfOneCell(0, {}).empty());
+
+  // A polyhedron's edges are those of its faces: a cube's six quads give each of its 12 edges
+  // twice.
+  aoc::Topology cube = aoctest::LatticeGrid(4);
+  aoctest::AddPolyhedron(cube,
+    aoctest::HexCorners(4, 0, 0, 0),
+    { { 0, 3, 2, 1 },
+      { 4, 5, 6, 7 },
+      { 0, 1, 5, 4 },
+      { 1, 2, 6, 5 },
+      { 2, 3, 7, 6 },
+      { 3, 0, 4, 7 } });
+  EdgeList faces;
+  aoc::ForEachCellEdge(
+    cube, [&faces](std::int64_t a, std::int64_t b) { faces.emplace_back(a, b); });
+  AOC_CHECK(faces.size() == 24 && Undirected(faces) == Undirected(hexahedron));
+
+  // Polygonal data's cells are not unstructured-grid cells.
+  aoc::Topology surface;
+  surface.NumberOfPoints = 3;
+  surface.Polys = aoc::UniformCells({ 0, 1, 2 }, 3);
+  int visits = 0;
+  aoc::ForEachCellEdge(surface, [&visits](std::int64_t, std::int64_t) { ++visits; });
+  AOC_CHECK(visits == 0);
+}
+
+struct SimulationGrid
+{
+  aoc::Topology Grid;
+  std::vector<std::vector<float>> Frames;
+};
+
+SimulationGrid ReadSimulation(const std::filesystem::path& data)
+{
+  aoctree::NpzReader archive((data / "beam_strike.npz").string());
+  aoc::Topology grid;
+  grid.Kind = aoc::MeshKind::UnstructuredGrid;
+  aoctree::NpyHeader header;
+  const std::vector<double> positions = archive.ReadFloatArray("positions", &header);
+  grid.NumberOfPoints = header.Shape[1];
+  grid.Cells.Offsets = archive.ReadIntegerArray("offsets");
+  grid.Cells.Connectivity = archive.ReadIntegerArray("connectivity");
+  for (std::int64_t type : archive.ReadIntegerArray("types"))
+  {
+    grid.CellTypes.push_back(static_cast<std::uint8_t>(type));
+  }
+  std::vector<std::vector<float>> frames(header.Shape[0]);
+  const std::size_t values = 3 * grid.NumberOfPoints;
+  for (std::size_t f = 0; f < frames.size(); ++f)
+  {
+    frames[f].assign(positions.begin() + f * values, positions.begin() + (f + 1) * values);
+  }
+  return { grid, frames };
+}
+
+void TestSimulationKeepsTheBound(const SimulationGrid& simulation)
+{
+  const aoc::Topology& grid = simulation.Grid;
+  const std::vector<std::vector<float>>& frames = simulation.Frames;
+  for (aoc::CodingMode mode : { aoc::CodingMode::Paper, aoc::CodingMode::Predictive })
+  {
+    for (double maximumError : { 0.01, 0.001 })
+    {
+      double worst = 0.0;
+      const std::string what =
+        std::string(aoc::CodingModeName(mode)) + " mode, ME " + std::to_string(maximumError);
+      const std::string broken = aoctest::VerifyRoundTrip(
+        aoctest::CodecSettings(mode, maximumError), frames, { grid }, &worst);
+      AOC_CHECK_MSG(broken.empty(), what + ": " + broken);
+      AOC_CHECK_MSG(worst <= 1.0, what + ": error / bound " + std::to_string(worst));
+      std::cout << "beam_strike, " << what << ": worst error / bound " << worst << "\n";
+    }
+  }
+}
+
+/// The predictive coder predicts an intra frame's point from its earlier mesh neighbours (with
+/// none, from the point before it): the cells' edges change what the simulation's first frame
+/// costs. At a coarse bound they make it cheaper; at fine bounds the mean of the earlier
+/// neighbours (all on one side of the point) loses to the previous point of this lattice-numbered
+/// mesh, which the figures printed show.
+void TestPredictionUsesCellEdges(const SimulationGrid& simulation)
+{
+  aoc::Topology loose = aoctest::LatticeGrid(0);
+  loose.NumberOfPoints = simulation.Grid.NumberOfPoints;
+  for (std::uint64_t p = 0; p < loose.NumberOfPoints; ++p)
+  {
+    aoctest::AddCell(loose, 1, { static_cast<std::int64_t>(p) });
+  }
+  const auto intraPositionBytes = [&simulation](const aoc::Topology& topology, double bound)
+  {
+    aoc::FrameEncoder encoder(aoctest::CodecSettings(aoc::CodingMode::Predictive, bound));
+    const std::vector<std::uint8_t> packet =
+      encoder.Encode(simulation.Frames[0].data(), topology, true);
+    return packet.size() - aoc::EncodeTopology(topology).size();
+  };
+  for (double bound : { 0.01, 0.001, 0.0001 })
+  {
+    const std::size_t withEdges = intraPositionBytes(simulation.Grid, bound);
+    const std::size_t withoutEdges = intraPositionBytes(loose, bound);
+    std::cout << "beam_strike frame 0, predictive mode, ME " << bound << ": positions take "
+              << withEdges << " bytes with the cells' edges, " << withoutEdges
+              << " as loose vertices\n";
+    AOC_CHECK(bound < 0.01 || withEdges < withoutEdges);
   }
 }
 
@@ -213,10 +375,19 @@ void TestCorruptStreamsAreRefused()
 
 } // namespace
 
-int main()
+int main(int argc, char* argv[])
 {
+  if (argc != 2)
+  {
+    std::cerr << "usage: " << argv[0] << " DATA_FOLDER\n";
+    return 2;
+  }
   TestEveryCellTypeFamilyRoundTrips();
   TestBothModesKeepCellsAndBound();
+  TestCellEdgesFollowTheCellType();
+  const SimulationGrid simulation = ReadSimulation(argv[1]);
+  TestSimulationKeepsTheBound(simulation);
+  TestPredictionUsesCellEdges(simulation);
   TestTopologyChangeIsIntra();
   TestValidationNamesTheCell();
   TestCorruptStreamsAreRefused();
