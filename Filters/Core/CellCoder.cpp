@@ -265,7 +265,17 @@ void EncodeUnstructuredCells(RangeEncoder& coder, const Topology& topology)
       sizes.Last[type] = size;
     }
   }
-  EncodeCellIds(coder, cells, topology.NumberOfPoints);
+  // Which edges suit the adjacency coder depends on the mesh (cell-type edges give hexahedra all
+  // their neighbours; consecutive ids follow the patterns of tensor-grid tetrahedra): the
+  // encoder tries both.
+  const std::uint8_t* cellTypes = topology.CellTypes.data();
+  RangeEncoder consecutive, typed;
+  EncodeCellIds(consecutive, cells, topology.NumberOfPoints);
+  EncodeCellIds(typed, cells, topology.NumberOfPoints, cellTypes);
+  const bool typeEdges = typed.Finish().size() < consecutive.Finish().size();
+  BitModel edgeRule;
+  coder.Encode(edgeRule, typeEdges ? 1 : 0);
+  EncodeCellIds(coder, cells, topology.NumberOfPoints, typeEdges ? cellTypes : nullptr);
   FaceModels faces;
   std::size_t polyhedron = 0;
   for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
@@ -330,7 +340,10 @@ void DecodeUnstructuredCells(RangeDecoder& coder, std::size_t streamBytes, Topol
     throw CodecError("topology stream is corrupt: it declares " + std::to_string(totalIds) +
       " point ids but its cells hold " + std::to_string(cells.Offsets.back()));
   }
-  DecodeCellIds(coder, cells, topology.NumberOfPoints);
+  BitModel edgeRule;
+  const bool typeEdges = coder.Decode(edgeRule) == 1;
+  DecodeCellIds(
+    coder, cells, topology.NumberOfPoints, typeEdges ? topology.CellTypes.data() : nullptr);
   FaceModels faces;
   FaceBudget budget{ capacity };
   CellArray& streams = topology.PolyhedronFaces;

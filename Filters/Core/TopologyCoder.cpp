@@ -1,6 +1,7 @@
 #include "TopologyCoder.h"
 
 #include "CellCoder.h"
+#include "CellEdges.h"
 
 #include <algorithm>
 #include <array>
@@ -962,9 +963,23 @@ public:
     }
   }
 
-  void FinishCell(int kind, const std::int64_t* cell, std::int64_t size)
+  /// `edges` (if not null) replaces the consecutive ids by the pairs of its table, for a cell
+  /// type that has one.
+  void FinishCell(int kind,
+    const std::int64_t* cell,
+    std::int64_t size,
+    const CellEdgeTable* edges = nullptr)
   {
-    if (kind != VertsKind)
+    if (edges && edges->Rule == EdgeRule::Table)
+    {
+      for (int e = 0; e < edges->Count; ++e)
+      {
+        this->Edges.AddEdge(static_cast<std::uint32_t>(cell[edges->Ends[2 * e]]),
+          static_cast<std::uint32_t>(cell[edges->Ends[2 * e + 1]]),
+          -1);
+      }
+    }
+    else if (kind != VertsKind)
     {
       const bool isPolygon = IsPolygonal(kind) && size >= 3;
       for (std::int64_t k = 0; k + 1 < size; ++k)
@@ -1653,12 +1668,15 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   return cheapest;
 }
 
+/// `edgeTypes` (if not null): each cell's type, whose edge table (CellEdges.h) gives the edges
+/// that cell adds.
 void EncodeAdjacencyCells(RangeEncoder& coder,
   AdjacencyModels& models,
   AdjacencyState& state,
   const CellArray& cells,
   int kind,
-  CellSizes sizes = CellSizes::Coded)
+  CellSizes sizes = CellSizes::Coded,
+  const std::uint8_t* edgeTypes = nullptr)
 {
   const std::size_t numberOfCells = cells.NumberOfCells();
   if (sizes == CellSizes::Coded)
@@ -1719,11 +1737,11 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
         EncodeId(coder, models.Ids, state, kind, cell, k, size);
       }
     }
-    state.FinishCell(kind, cell, size);
+    state.FinishCell(kind, cell, size, edgeTypes ? &EdgesOfCellType(edgeTypes[c]) : nullptr);
   }
 }
 
-/// With CellSizes::Known, as DecodeDeltaCells.
+/// With CellSizes::Known, as DecodeDeltaCells; `edgeTypes` as EncodeAdjacencyCells.
 void DecodeAdjacencyCells(RangeDecoder& coder,
   AdjacencyModels& models,
   AdjacencyState& state,
@@ -1731,7 +1749,8 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
   std::uint64_t numberOfPoints,
   std::uint64_t totalIds,
   int kind,
-  CellSizes sizes = CellSizes::Coded)
+  CellSizes sizes = CellSizes::Coded,
+  const std::uint8_t* edgeTypes = nullptr)
 {
   std::uint64_t numberOfCells = cells.NumberOfCells();
   cells.Connectivity.clear();
@@ -1808,7 +1827,7 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
       throw CodecError(std::string("topology stream is truncated in ") + KindNames[kind] +
         " cell " + std::to_string(c));
     }
-    state.FinishCell(kind, cell, size);
+    state.FinishCell(kind, cell, size, edgeTypes ? &EdgesOfCellType(edgeTypes[c]) : nullptr);
     if (sizes == CellSizes::Coded)
     {
       cells.Offsets.push_back(static_cast<std::int64_t>(cells.Connectivity.size()));
@@ -1900,7 +1919,10 @@ void DecodePolyDataCells(RangeDecoder& coder,
 
 } // namespace
 
-void EncodeCellIds(RangeEncoder& coder, const CellArray& cells, std::uint64_t numberOfPoints)
+void EncodeCellIds(RangeEncoder& coder,
+  const CellArray& cells,
+  std::uint64_t numberOfPoints,
+  const std::uint8_t* edgeTypes)
 {
   const std::uint64_t totalIds = cells.Connectivity.size();
   if (UsesAdjacencyCoding(numberOfPoints, totalIds))
@@ -1908,7 +1930,7 @@ void EncodeCellIds(RangeEncoder& coder, const CellArray& cells, std::uint64_t nu
     AdjacencyState state(
       static_cast<std::uint32_t>(numberOfPoints), static_cast<std::uint32_t>(totalIds));
     AdjacencyModels models;
-    EncodeAdjacencyCells(coder, models, state, cells, CellsKind, CellSizes::Known);
+    EncodeAdjacencyCells(coder, models, state, cells, CellsKind, CellSizes::Known, edgeTypes);
   }
   else
   {
@@ -1917,7 +1939,10 @@ void EncodeCellIds(RangeEncoder& coder, const CellArray& cells, std::uint64_t nu
   }
 }
 
-void DecodeCellIds(RangeDecoder& coder, CellArray& cells, std::uint64_t numberOfPoints)
+void DecodeCellIds(RangeDecoder& coder,
+  CellArray& cells,
+  std::uint64_t numberOfPoints,
+  const std::uint8_t* edgeTypes)
 {
   const auto totalIds = static_cast<std::uint64_t>(cells.Offsets.back());
   if (UsesAdjacencyCoding(numberOfPoints, totalIds))
@@ -1925,8 +1950,15 @@ void DecodeCellIds(RangeDecoder& coder, CellArray& cells, std::uint64_t numberOf
     AdjacencyState state(
       static_cast<std::uint32_t>(numberOfPoints), static_cast<std::uint32_t>(totalIds));
     AdjacencyModels models;
-    DecodeAdjacencyCells(
-      coder, models, state, cells, numberOfPoints, totalIds, CellsKind, CellSizes::Known);
+    DecodeAdjacencyCells(coder,
+      models,
+      state,
+      cells,
+      numberOfPoints,
+      totalIds,
+      CellsKind,
+      CellSizes::Known,
+      edgeTypes);
   }
   else
   {

@@ -23,11 +23,19 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology);
 Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints = MaximumPoints);
 
 /// The point ids of `cells`, whose offsets the decoder already holds, coded as polys are (the
-/// same adjacency or delta coding, by the same rule), with models of their own.
-void EncodeCellIds(RangeEncoder& coder, const CellArray& cells, std::uint64_t numberOfPoints);
+/// same adjacency or delta coding, by the same rule), with models of their own. With
+/// `edgeTypes` (one VTK cell type a cell), a cell whose type has an edge table (CellEdges.h)
+/// tells the adjacency coder those edges instead of its consecutive ids'.
+void EncodeCellIds(RangeEncoder& coder,
+  const CellArray& cells,
+  std::uint64_t numberOfPoints,
+  const std::uint8_t* edgeTypes = nullptr);
 /// Fills `cells.Connectivity` as its Offsets (ending at a count of ids the stream was checked to
 /// be able to hold) call for; throws CodecError on an id outside [0, numberOfPoints).
-void DecodeCellIds(RangeDecoder& coder, CellArray& cells, std::uint64_t numberOfPoints);
+void DecodeCellIds(RangeDecoder& coder,
+  CellArray& cells,
+  std::uint64_t numberOfPoints,
+  const std::uint8_t* edgeTypes = nullptr);
 
 } // namespace aoc
 

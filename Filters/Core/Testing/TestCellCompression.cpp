@@ -78,7 +78,7 @@ int main(int argc, char* argv[])
   }
   // Each a little below what the coder reaches, so that a loss of compression shows.
   CheckFactor(
-    ReadGrid(std::filesystem::path(argv[1]) / "beam_strike.npz"), "tetrahedra (beam_strike)", 2.5);
-  CheckFactor(aoctest::HexBlock(40, 12, 8), "hexahedra (40 x 12 x 8 block)", 2.5);
+    ReadGrid(std::filesystem::path(argv[1]) / "beam_strike.npz"), "tetrahedra (beam_strike)", 3.0);
+  CheckFactor(aoctest::HexBlock(40, 12, 8), "hexahedra (40 x 12 x 8 block)", 4.0);
   return aoctest::Finish("TestCellCompression");
 }
