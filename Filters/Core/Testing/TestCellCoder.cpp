@@ -6,8 +6,9 @@
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
 #include "CellEdges.h"
-#include "NpzArchive.h"
+#include "SimulationGrid.h"
 #include "TopologyCoder.h"
+#include "TopologyCorruption.h"
 #include "UnstructuredGrids.h"
 
 #include <algorithm>
@@ -125,14 +126,7 @@ void TestCellEdgesFollowTheCellType()
   // A polyhedron's edges are those of its faces: a cube's six quads give each of its 12 edges
   // twice.
   aoc::Topology cube = aoctest::LatticeGrid(4);
-  aoctest::AddPolyhedron(cube,
-    aoctest::HexCorners(4, 0, 0, 0),
-    { { 0, 3, 2, 1 },
-      { 4, 5, 6, 7 },
-      { 0, 1, 5, 4 },
-      { 1, 2, 6, 5 },
-      { 2, 3, 7, 6 },
-      { 3, 0, 4, 7 } });
+  aoctest::AddCubePolyhedron(cube, aoctest::HexCorners(4, 0, 0, 0));
   EdgeList faces;
   aoc::ForEachCellEdge(
     cube, [&faces](std::int64_t a, std::int64_t b) { faces.emplace_back(a, b); });
@@ -147,36 +141,7 @@ void TestCellEdgesFollowTheCellType()
   AOC_CHECK(visits == 0);
 }
 
-struct SimulationGrid
-{
-  aoc::Topology Grid;
-  std::vector<std::vector<float>> Frames;
-};
-
-SimulationGrid ReadSimulation(const std::filesystem::path& data)
-{
-  aoctree::NpzReader archive((data / "beam_strike.npz").string());
-  aoc::Topology grid;
-  grid.Kind = aoc::MeshKind::UnstructuredGrid;
-  aoctree::NpyHeader header;
-  const std::vector<double> positions = archive.ReadFloatArray("positions", &header);
-  grid.NumberOfPoints = header.Shape[1];
-  grid.Cells.Offsets = archive.ReadIntegerArray("offsets");
-  grid.Cells.Connectivity = archive.ReadIntegerArray("connectivity");
-  for (std::int64_t type : archive.ReadIntegerArray("types"))
-  {
-    grid.CellTypes.push_back(static_cast<std::uint8_t>(type));
-  }
-  std::vector<std::vector<float>> frames(header.Shape[0]);
-  const std::size_t values = 3 * grid.NumberOfPoints;
-  for (std::size_t f = 0; f < frames.size(); ++f)
-  {
-    frames[f].assign(positions.begin() + f * values, positions.begin() + (f + 1) * values);
-  }
-  return { grid, frames };
-}
-
-void TestSimulationKeepsTheBound(const SimulationGrid& simulation)
+void TestSimulationKeepsTheBound(const aoctest::SimulationGrid& simulation)
 {
   const aoc::Topology& grid = simulation.Grid;
   const std::vector<std::vector<float>>& frames = simulation.Frames;
@@ -201,7 +166,7 @@ void TestSimulationKeepsTheBound(const SimulationGrid& simulation)
 /// costs. At a coarse bound they make it cheaper; at fine bounds the mean of the earlier
 /// neighbours (all on one side of the point) loses to the previous point of this lattice-numbered
 /// mesh, which the figures printed show.
-void TestPredictionUsesCellEdges(const SimulationGrid& simulation)
+void TestPredictionUsesCellEdges(const aoctest::SimulationGrid& simulation)
 {
   aoc::Topology loose = aoctest::LatticeGrid(0);
   loose.NumberOfPoints = simulation.Grid.NumberOfPoints;
@@ -316,40 +281,8 @@ void TestValidationNamesTheCell()
 
 void TestCorruptStreamsAreRefused()
 {
-  const aoc::Topology grid = aoctest::MixedCellGrid(5);
-  const std::vector<std::uint8_t> bytes = aoc::EncodeTopology(grid);
-  int refused = 0;
-  for (std::size_t cut = 0; cut < bytes.size(); ++cut)
-  {
-    try
-    {
-      aoc::DecodeTopology({ bytes.data(), cut }).Validate();
-    }
-    catch (const aoc::CodecError&)
-    {
-      ++refused;
-    }
-  }
-  AOC_CHECK_MSG(refused > 0, "no truncation was refused");
-  AOC_CHECK_THROWS(aoc::DecodeTopology({ bytes.data(), bytes.size() / 2 }), "topology stream");
-
-  // Whatever a corrupt stream decodes to is a valid topology or a CodecError, never a crash.
-  std::mt19937 random(29);
-  int corruptRefused = 0;
-  for (int trial = 0; trial < 600; ++trial)
-  {
-    std::vector<std::uint8_t> corrupt = bytes;
-    corrupt[random() % corrupt.size()] ^= static_cast<std::uint8_t>(1 + random() % 255);
-    try
-    {
-      aoc::DecodeTopology({ corrupt.data(), corrupt.size() }).Validate();
-    }
-    catch (const aoc::CodecError&)
-    {
-      ++corruptRefused;
-    }
-  }
-  AOC_CHECK_MSG(corruptRefused > 0, "no corruption was refused");
+  aoctest::CheckCorruptionHandling(aoctest::MixedCellGrid(5), "mixed grid");
+  aoctest::CheckCorruptionHandling(aoctest::HexBlock(6, 5, 4), "hexahedral block");
 
   // Counts beyond what the stream's bytes can hold are refused before anything is allocated.
   {
@@ -385,7 +318,8 @@ int main(int argc, char* argv[])
   TestEveryCellTypeFamilyRoundTrips();
   TestBothModesKeepCellsAndBound();
   TestCellEdgesFollowTheCellType();
-  const SimulationGrid simulation = ReadSimulation(argv[1]);
+  const aoctest::SimulationGrid simulation =
+    aoctest::ReadSimulationGrid(std::filesystem::path(argv[1]) / "beam_strike.npz");
   TestSimulationKeepsTheBound(simulation);
   TestPredictionUsesCellEdges(simulation);
   TestTopologyChangeIsIntra();

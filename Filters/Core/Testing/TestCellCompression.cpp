@@ -4,7 +4,7 @@
 // times fewer bytes. Usage: TestCellCompression DATA_FOLDER
 #include "AffineOctreeCodec.h"
 #include "AocTestSupport.h"
-#include "NpzArchive.h"
+#include "SimulationGrid.h"
 #include "TopologyCoder.h"
 #include "UnstructuredGrids.h"
 
@@ -51,22 +51,6 @@ void CheckFactor(const aoc::Topology& topology, const std::string& what, double 
   AOC_CHECK_MSG(factor >= minimumFactor, what + ": " + std::to_string(factor) + " x");
 }
 
-aoc::Topology ReadGrid(const std::filesystem::path& path)
-{
-  aoctree::NpzReader archive(path.string());
-  aoc::Topology topology;
-  topology.Kind = aoc::MeshKind::UnstructuredGrid;
-  topology.NumberOfPoints = archive.OpenArray("positions").Shape[1];
-  topology.Cells.Offsets = archive.ReadIntegerArray("offsets");
-  topology.Cells.Connectivity = archive.ReadIntegerArray("connectivity");
-  for (std::int64_t type : archive.ReadIntegerArray("types"))
-  {
-    topology.CellTypes.push_back(static_cast<std::uint8_t>(type));
-  }
-  topology.Validate();
-  return topology;
-}
-
 } // namespace
 
 int main(int argc, char* argv[])
@@ -77,8 +61,8 @@ int main(int argc, char* argv[])
     return 2;
   }
   // Each a little below what the coder reaches, so that a loss of compression shows.
-  CheckFactor(
-    ReadGrid(std::filesystem::path(argv[1]) / "beam_strike.npz"), "tetrahedra (beam_strike)", 3.0);
+  const std::filesystem::path simulation = std::filesystem::path(argv[1]) / "beam_strike.npz";
+  CheckFactor(aoctest::ReadSimulationGrid(simulation).Grid, "tetrahedra (beam_strike)", 3.0);
   CheckFactor(aoctest::HexBlock(40, 12, 8), "hexahedra (40 x 12 x 8 block)", 4.0);
   return aoctest::Finish("TestCellCompression");
 }

@@ -4,6 +4,7 @@
 #include "AocTestSupport.h"
 #include "NpzArchive.h"
 #include "TopologyCoder.h"
+#include "TopologyCorruption.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -194,53 +195,16 @@ void TestSurfacesAndDegenerateCells()
   CheckRoundTrip(sparse, "a few cells over many points");
 }
 
-/// Every prefix and many single-byte corruptions of `topology`'s stream either throw CodecError
-/// or decode to a valid topology; never another exception, a crash or a hang.
-void CheckCorruptionHandling(const aoc::Topology& topology, const std::string& what)
-{
-  const std::vector<std::uint8_t> bytes = aoc::EncodeTopology(topology);
-  int refused = 0;
-  for (std::size_t cut = 0; cut < bytes.size(); ++cut)
-  {
-    try
-    {
-      aoc::DecodeTopology({ bytes.data(), cut }).Validate();
-    }
-    catch (const aoc::CodecError&)
-    {
-      ++refused;
-    }
-  }
-  AOC_CHECK_MSG(refused > 0, "no truncation of the " + what + " was refused");
-  AOC_CHECK_THROWS(aoc::DecodeTopology({ bytes.data(), bytes.size() / 2 }), "topology");
-
-  std::mt19937 random(13);
-  int corruptRefused = 0;
-  for (int trial = 0; trial < 400; ++trial)
-  {
-    std::vector<std::uint8_t> corrupt = bytes;
-    corrupt[random() % corrupt.size()] ^= static_cast<std::uint8_t>(1 + random() % 255);
-    try
-    {
-      aoc::DecodeTopology({ corrupt.data(), corrupt.size() }).Validate();
-    }
-    catch (const aoc::CodecError&)
-    {
-      ++corruptRefused;
-    }
-  }
-  AOC_CHECK_MSG(corruptRefused > 0, "no corruption of the " + what + " was refused");
-}
-
 void TestTruncatedAndCorruptStreams()
 {
   aoc::Topology topology = Grid(20, 20);
   AddCell(topology.Lines, { 0, 5, 9 });
   AddCell(topology.Verts, { 7 });
-  CheckCorruptionHandling(topology, "grid");
+  aoctest::CheckCorruptionHandling(topology, "grid");
   // Streams that name open edges by rank and predict points across edges.
-  CheckCorruptionHandling(Grid(20, 20, { 0, 10, 1, 11, 2, 12, 3, 13, 4, 14 }), "two fronts");
-  CheckCorruptionHandling(ColumnMajorGrid(20, 20), "column-major grid");
+  aoctest::CheckCorruptionHandling(
+    Grid(20, 20, { 0, 10, 1, 11, 2, 12, 3, 13, 4, 14 }), "two fronts");
+  aoctest::CheckCorruptionHandling(ColumnMajorGrid(20, 20), "column-major grid");
 
   // A header declaring far more ids than the stream can hold is refused before any allocation.
   const std::uint8_t huge[] = { 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF };

@@ -53,11 +53,25 @@ inline void AddPolyhedron(aoc::Topology& topology,
   streams.Offsets.push_back(static_cast<std::int64_t>(streams.Connectivity.size()));
 }
 
-/// The corner ids of lattice cube (i, j, k) of an n-lattice, in VTK hexahedron order.
-inline std::vector<std::int64_t> HexCorners(int n, int i, int j, int k)
+/// A VTK_POLYHEDRON of the six quads of a cube whose `corners` are in VTK hexahedron order.
+inline void AddCubePolyhedron(aoc::Topology& topology, const std::vector<std::int64_t>& corners)
 {
-  const auto id = [n](int x, int y, int z)
-  { return (static_cast<std::int64_t>(z) * n + y) * n + x; };
+  AddPolyhedron(topology,
+    corners,
+    { { 0, 3, 2, 1 },
+      { 4, 5, 6, 7 },
+      { 0, 1, 5, 4 },
+      { 1, 2, 6, 5 },
+      { 2, 3, 7, 6 },
+      { 3, 0, 4, 7 } });
+}
+
+/// The corner ids of cube (i, j, k) of a lattice of nx x ny points a layer, x fastest, in VTK
+/// hexahedron order.
+inline std::vector<std::int64_t> LatticeHexCorners(int nx, int ny, int i, int j, int k)
+{
+  const auto id = [nx, ny](int x, int y, int z)
+  { return (static_cast<std::int64_t>(z) * ny + y) * nx + x; };
   return { id(i, j, k),
     id(i + 1, j, k),
     id(i + 1, j + 1, k),
@@ -66,6 +80,12 @@ inline std::vector<std::int64_t> HexCorners(int n, int i, int j, int k)
     id(i + 1, j, k + 1),
     id(i + 1, j + 1, k + 1),
     id(i, j + 1, k + 1) };
+}
+
+/// The corner ids of lattice cube (i, j, k) of an n-lattice, in VTK hexahedron order.
+inline std::vector<std::int64_t> HexCorners(int n, int i, int j, int k)
+{
+  return LatticeHexCorners(n, n, i, j, k);
 }
 
 /// `count` distinct lattice points from `first` on, `stride` apart (mod the lattice), standing in
@@ -148,14 +168,7 @@ inline aoc::Topology MixedCellGrid(int n)
           case 8:
             // A cube as a polyhedron, then a pyramid-like one whose apex face names a point
             // outside its own ids.
-            AddPolyhedron(topology,
-              h,
-              { { 0, 3, 2, 1 },
-                { 4, 5, 6, 7 },
-                { 0, 1, 5, 4 },
-                { 1, 2, 6, 5 },
-                { 2, 3, 7, 6 },
-                { 3, 0, 4, 7 } });
+            AddCubePolyhedron(topology, h);
             AddPolyhedron(topology,
               { h[0], h[1], h[2], h[3], h[6] },
               { { 0, 3, 2, 1 }, { 0, 1, 4 }, { 1, 2, 4 }, { 2, 3, -1 - h[7] }, { 3, 0, 4 } });
@@ -210,24 +223,13 @@ inline aoc::Topology HexBlock(int nx, int ny, int nz)
   aoc::Topology topology;
   topology.Kind = aoc::MeshKind::UnstructuredGrid;
   topology.NumberOfPoints = static_cast<std::uint64_t>(nx + 1) * (ny + 1) * (nz + 1);
-  const auto id = [nx, ny](int x, int y, int z)
-  { return (static_cast<std::int64_t>(z) * (ny + 1) + y) * (nx + 1) + x; };
   for (int k = 0; k < nz; ++k)
   {
     for (int j = 0; j < ny; ++j)
     {
       for (int i = 0; i < nx; ++i)
       {
-        AddCell(topology,
-          12,
-          { id(i, j, k),
-            id(i + 1, j, k),
-            id(i + 1, j + 1, k),
-            id(i, j + 1, k),
-            id(i, j, k + 1),
-            id(i + 1, j, k + 1),
-            id(i + 1, j + 1, k + 1),
-            id(i, j + 1, k + 1) });
+        AddCell(topology, 12, LatticeHexCorners(nx + 1, ny + 1, i, j, k));
       }
     }
   }
