@@ -26,6 +26,7 @@ Needs scikit-fem (pip install scikit-fem) and SciPy.
 """
 
 import argparse
+import inspect
 import os
 import sys
 
@@ -127,8 +128,21 @@ def simulate(element_name, divisions, frames, steps_per_frame):
     # Rayleigh damping of about 1% at the first mode.
     damping = 0.02 / first_mode * stiffness
     beta, gamma = 0.25, 0.5
-    effective = (mass + gamma * dt * damping + beta * dt * dt * stiffness)[free][:, free].tocsc()
-    solve = scipy.sparse.linalg.splu(effective).solve
+    effective = (mass + gamma * dt * damping + beta * dt * dt * stiffness)[free][:, free].tocsr()
+    # At this time step the mass dominates the effective matrix: conjugate gradients with a
+    # diagonal preconditioner converge in tens of iterations, where a direct factorization of a
+    # large 3D mesh fills in gigabytes.
+    inverse_diagonal = scipy.sparse.diags(1.0 / effective.diagonal())
+    # SciPy 1.12 renamed cg's tol to rtol (Debian 12 has 1.10).
+    cg = scipy.sparse.linalg.cg
+    tolerance = {"rtol" if "rtol" in inspect.signature(cg).parameters else "tol": 1e-12}
+
+    def solve(rhs, start):
+        solution, info = cg(effective, rhs, x0=start, atol=0.0, maxiter=10000, M=inverse_diagonal,
+                            **tolerance)
+        if info != 0:
+            sys.exit(f"generate-simulation: the solver did not converge (cg info {info})")
+        return solution
     u = np.zeros(basis.N)
     v = np.zeros(basis.N)
     a = np.zeros(basis.N)
@@ -157,8 +171,9 @@ def simulate(element_name, divisions, frames, steps_per_frame):
         predicted_u = u + dt * v + (0.5 - beta) * dt * dt * a
         predicted_v = v + (1 - gamma) * dt * a
         rhs = force - stiffness @ predicted_u - damping @ predicted_v
+        start = a[free]
         a = np.zeros(basis.N)
-        a[free] = solve(rhs[free])
+        a[free] = solve(rhs[free], start)
         u = predicted_u + beta * dt * dt * a
         v = predicted_v + gamma * dt * a
         if step % steps_per_frame == 0:
