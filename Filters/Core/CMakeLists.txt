@@ -14,6 +14,7 @@ add_library(AffineOctreeCore STATIC
   ArrayReport.cpp
   AttributeCoder.cpp
   CellCoder.cpp
+  CellEdges.cpp
   CellTypeTable.cpp
   CodecParameters.cpp
   Container.cpp
