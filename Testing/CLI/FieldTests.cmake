@@ -78,3 +78,14 @@ aoctree_cli_failure(fields.array_option_on_decode "unknown option --field-error 
 
 # Arrays that appear and disappear mid-series: a warning naming the frame, an intra frame.
 aoctree_cli_test(fields.layout_change COMMAND ${field_check} layout-change ${cli_tool} "${field_work}")
+
+# The unstructured-grid simulation of Data/ (Scripts/generate-simulation.py, scikit-fem): tetrahedra,
+# point displacement/velocity/von Mises, cell von Mises and material ids.
+set(beam "${PROJECT_SOURCE_DIR}/Data/beam_strike.npz")
+aoctree_cli_test(fields.roundtrip_beam_strike SETUP CliFieldsBeam
+  COMMAND ${field_check} roundtrip ${cli_tool} "${beam}" "${field_work}/beam_strike")
+aoctree_cli_test(fields.info_beam_strike REQUIRES CliFieldsBeam
+  COMMAND ${field_check} info ${cli_tool} "${field_work}/beam_strike.aoc" "${beam}")
+aoctree_cli_test(fields.pvd_beam_strike REQUIRES CliFieldsBeam
+  COMMAND ${field_check} pvd ${cli_tool} "${field_work}/beam_strike.aoc"
+    "${field_work}/beam_strike_decoded.npz" "${field_work}/beam_strike_pvd")
