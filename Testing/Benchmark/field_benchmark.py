@@ -19,6 +19,7 @@ import json
 import math
 import os
 import subprocess
+import sys
 import time
 
 import numpy as np
@@ -26,19 +27,38 @@ import numpy as np
 FIELD_BOUNDS = [1e-2, 1e-3, 1e-4, 1e-5]
 QUICK_BOUNDS = [1e-3]
 QUICK_FRAMES = 60
-# (name, label, how to get it): shared sequences, and ones a repository script generates.
+PROJECT_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+# (name, label, how to get it): a shared sequence, or the arguments of a repository script that
+# writes it (to the path given last).
 FIELD_SEQUENCES = [
     ("skfem_plate_impact", "skfem_plate_impact (scikit-fem plate impact, surface)", "shared"),
+    ("beam_strike_large", "beam_strike large (scikit-fem beam, tetrahedra)",
+     [os.path.join(PROJECT_ROOT, "Scripts", "generate-simulation.py"), "--size", "large"]),
 ]
+# --quick: the small instance of the beam that Data/ holds instead of the generated large one
+# (solving that takes minutes).
+QUICK_SEQUENCES = {"beam_strike_large": ("beam_strike", "beam_strike small (Data/, tetrahedra)",
+                                         "repo:Data/beam_strike.npz")}
 ZFP_TOLERANCE_STEPS = 6
 
 
 def sequence_file(name, origin, shared_data, scratch):
+    """The .npz of a row. A generated one is made once per scratch folder (the generator is
+    deterministic, and solving takes minutes) and kept beside the script's arguments."""
     if origin == "shared":
         return os.path.join(shared_data, name, name + ".npz")
+    if isinstance(origin, str) and origin.startswith("repo:"):
+        return os.path.join(PROJECT_ROOT, origin[len("repo:"):])
     path = os.path.join(scratch, "generated", name + ".npz")
+    made_with = path + ".arguments"
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    subprocess.run(origin + [path], check=True, capture_output=True, text=True)
+    if os.path.exists(path) and os.path.exists(made_with):
+        with open(made_with) as handle:
+            if handle.read() == " ".join(origin):
+                return path
+    subprocess.run([sys.executable] + origin + [path], check=True, capture_output=True, text=True)
+    with open(made_with, "w") as handle:
+        handle.write(" ".join(origin))
     return path
 
 
@@ -243,6 +263,8 @@ def run_field_rows(aoctree, shared_data, scratch, quick, repeat, available_peers
     frames = QUICK_FRAMES if quick else None
     peers = {peer for peer in ("sz3", "zfp", "fpzip") if available_peers.get(peer, {}).get("ok")}
     for name, label, origin in FIELD_SEQUENCES:
+        if quick:
+            name, label, origin = QUICK_SEQUENCES.get(name, (name, label, origin))
         if only and name not in only:
             continue
         try:
