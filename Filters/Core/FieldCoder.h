@@ -24,6 +24,16 @@ namespace aoc
 class FieldCoder
 {
 public:
+  /// How the temporal prediction's errors at the value's decoded neighbours correct it.
+  enum class Correction : std::uint8_t
+  {
+    None = 0,
+    /// By their mean.
+    Mean = 1,
+    /// By the parallelogram rule over the point's triangles (MeshNeighbours), their mean where
+    /// a point has none.
+    Parallelogram = 2,
+  };
   /// The range (encoder) and bounds carried over from `previous` (the same array's coder before an
   /// intra frame), so a relative bound keeps measuring the range from frame 0.
   void CarryRangeFrom(const FieldCoder& previous);
@@ -42,14 +52,21 @@ public:
 
   /// Codes `input` under `allowed`; `reconstruction` (of the same layout) receives what the
   /// decoder rebuilds. Returns the bound each component was coded under (at most `allowed`).
+  ///
+  /// `companion` (may be null) is this frame's reconstruction of an array with as many tuples,
+  /// whose norms may predict a one-component array.
   void Encode(RangeEncoder& coder,
     const DataArray& input,
     const std::vector<double>& allowed,
     const MeshNeighbours& neighbours,
+    const DataArray* companion,
     DataArray& reconstruction);
   /// Decodes into `reconstruction`, whose layout and tuple count are set; throws CodecError on an
   /// invalid bound.
-  void Decode(RangeDecoder& coder, const MeshNeighbours& neighbours, DataArray& reconstruction);
+  void Decode(RangeDecoder& coder,
+    const MeshNeighbours& neighbours,
+    const DataArray* companion,
+    DataArray& reconstruction);
   /// The frame repeated the previous reconstruction.
   void Repeat();
 
@@ -58,21 +75,32 @@ public:
   std::size_t StateBytes() const;
 
 private:
-  enum Predictor : std::uint32_t
+  /// What the temporal prediction extrapolates from the last frames' reconstructions.
+  enum class History : std::uint32_t
   {
     Previous = 0,
     Extrapolated = 1,
-    PreviousAndNeighbours = 2,
-    ExtrapolatedAndNeighbours = 3,
+    /// Weights of the last three frames fitted to the frame by least squares (an order-3 linear
+    /// predictor, which follows vibrations: a single mode is exactly x_f = w x_f-1 - x_f-2).
+    Fitted = 2,
+    /// Instead of a history, the norm of the tuple in the companion array (a magnitude array
+    /// after its vector array).
+    Norm = 3,
   };
-  static constexpr int PredictorBits = 2;
+  static constexpr int HistoryBits = 2;
+  struct Prediction
+  {
+    History Temporal = History::Previous;
+    Correction Spatial = Correction::None;
+    float Weights[3] = { 1.0f, 0.0f, 0.0f };
+  };
 
-  /// Reconstructions of the two frames before, as doubles with non-finite values as 0 (so they
+  /// Reconstructions of the three frames before, as doubles with non-finite values as 0 (so they
   /// can always serve a prediction), value after value in the array's order.
-  std::vector<double> Last, BeforeLast;
+  std::vector<double> Last, BeforeLast, ThirdLast;
   int Frames = 0;
-  /// |residual| of each value in the last frame, the evidence of the same value in the next.
-  std::vector<std::uint32_t> LastMagnitude;
+  /// Each value's residual in the last frame (saturated), evidence for the same value's next.
+  std::vector<std::int32_t> LastResidual;
   std::vector<double> Minimum, Maximum;
   /// Per component, the bound stored in the stream (negative: none yet).
   std::vector<float> Bound;
@@ -80,12 +108,28 @@ private:
   BitModel BoundChanged;
   BitModel HasExceptions;
   BitModel IsException;
-  BitTreeModel PredictorModel{ PredictorBits };
+  BitTreeModel HistoryModel{ HistoryBits };
+  BitModel CorrectedModel;
+  BitModel ParallelogramModel;
 
-  void BeginFrame(const DataArray& layout);
-  void EndFrame(std::vector<double>&& current, std::vector<std::uint32_t>&& magnitudes);
-  double Temporal(Predictor predictor, std::size_t value) const;
-  Predictor Choose(const DataArray& input,
+  /// The norms of the companion's tuples in this frame (empty without a companion).
+  std::vector<double> CompanionNorms;
+
+  void BeginFrame(const DataArray& layout, const DataArray* companion);
+  void EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals);
+  double Temporal(const Prediction& prediction, std::size_t value) const;
+  /// One pass of `prediction` over `component` (PredictComponent in FieldCoder.cpp).
+  template<class Visit>
+  void Pass(std::uint32_t component,
+    std::uint32_t components,
+    const Prediction& prediction,
+    const MeshNeighbours& neighbours,
+    std::vector<double>& current,
+    const Visit& visit,
+    std::size_t stride = 1) const;
+  /// The least-squares weights of the last three frames for `component` of `input`.
+  Prediction Fit(const DataArray& input, std::uint32_t component) const;
+  Prediction Choose(const DataArray& input,
     std::uint32_t component,
     double step,
     const MeshNeighbours& neighbours) const;

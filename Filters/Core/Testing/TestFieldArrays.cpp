@@ -54,6 +54,15 @@ aoc::AttributeSet ArraysOf(const aoctest::SphereMesh& sphere, int f)
   vectors.ComponentNames = { "vx", "vy", "vz" };
   vectors.Roles = aoc::ArrayRole::Vectors;
   set.Arrays.push_back(vectors);
+  // A magnitude array after its vector array (FieldCoder may predict it from the vectors' norms).
+  std::vector<float> speed(points);
+  for (std::size_t i = 0; i < points; ++i)
+  {
+    speed[i] = std::sqrt(velocity[3 * i] * velocity[3 * i] +
+      velocity[3 * i + 1] * velocity[3 * i + 1] + velocity[3 * i + 2] * velocity[3 * i + 2]);
+  }
+  set.Arrays.push_back(
+    aoctest::MakeArray("speed", ArrayLocation::Point, ValueType::Float32, 1, speed));
   aoc::DataArray pressure = aoctest::MakeArray(
     "pressure", ArrayLocation::Point, ValueType::Float64, 1, Ramp<double>(points, f, 1e5, 1e6));
   pressure.Roles = aoc::ArrayRole::Scalars;
@@ -211,8 +220,8 @@ void TestEveryTypeRoundTrips()
   const Coded coded = CheckRoundTrip(overrides, frames, sphere.Mesh, arrays, "overrides");
   AOC_CHECK_MSG(
     coded.Statistics[3].Arrays[0].AbsoluteBound.empty(), "a lossless array has no bound");
-  AOC_CHECK(coded.Statistics[3].Arrays[1].AbsoluteBound == std::vector<double>{ 0.5 });
-  AOC_CHECK(coded.Statistics[3].Arrays[1].MaxError[0] <= 0.5);
+  AOC_CHECK(coded.Statistics[3].Arrays[2].AbsoluteBound == std::vector<double>{ 0.5 });
+  AOC_CHECK(coded.Statistics[3].Arrays[2].MaxError[0] <= 0.5);
 }
 
 void TestNonFiniteValuesComeBackExactly()
@@ -254,6 +263,33 @@ void TestNonFiniteValuesComeBackExactly()
     const aoc::DataArray& decoded = coded.Reconstructions[2].Arrays[0];
     AOC_CHECK(std::memcmp(decoded.Values.data() + 4 * 21, &payloadNaN, 4) == 0);
   }
+}
+
+void TestSignedZeroPredictions()
+{
+  // Frame 0 has a zero range (coded lossless): point 0 keeps its -0.0, which predicts it in
+  // frame 1, where a tiny negative value quantizes to -0.0 steps: the encoder must rebuild +0.0
+  // as the decoder does.
+  const aoctest::SphereMesh sphere(Rings, Segments);
+  const std::size_t points = sphere.Mesh.NumberOfPoints;
+  std::vector<std::vector<float>> frames;
+  std::vector<aoc::AttributeSet> arrays;
+  for (int f = 0; f < 2; ++f)
+  {
+    frames.push_back(sphere.Frame(f));
+    std::vector<float> values(points, 0.0f);
+    values[0] = f == 0 ? -0.0f : -1e-30f;
+    values[1] = static_cast<float>(f);
+    aoc::AttributeSet set;
+    set.Arrays.push_back(
+      aoctest::MakeArray("zeros", ArrayLocation::Point, ValueType::Float32, 1, values));
+    arrays.push_back(set);
+  }
+  CheckRoundTrip(aoctest::CodecSettings(aoc::CodingMode::Predictive, 0.01),
+    frames,
+    sphere.Mesh,
+    arrays,
+    "signed zero");
 }
 
 void TestUnchangedArraysCostAlmostNothing()
@@ -441,6 +477,7 @@ int main()
 {
   TestEveryTypeRoundTrips();
   TestNonFiniteValuesComeBackExactly();
+  TestSignedZeroPredictions();
   TestUnchangedArraysCostAlmostNothing();
   TestSchemaChangeIsIntra();
   TestInvalidInputsAreRefused();
