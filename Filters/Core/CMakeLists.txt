@@ -14,6 +14,7 @@ add_library(AffineOctreeCore STATIC
   CellCoder.cpp
   CellEdges.cpp
   CellTypeTable.cpp
+  LaggedCellIds.cpp
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp

@@ -1,6 +1,7 @@
 #include "CellCoder.h"
 
 #include "CellTypeTable.h"
+#include "LaggedCellIds.h"
 #include "TopologyCoder.h"
 
 #include <algorithm>
@@ -244,6 +245,35 @@ void DecodeFaceStream(RangeDecoder& coder,
   }
 }
 
+/// How the point ids of the cells are coded.
+enum class IdCoding : std::uint8_t
+{
+  /// The adjacency coder learning each cell's consecutive ids as edges (as for polys).
+  ConsecutiveEdges = 0,
+  /// The adjacency coder learning the edges of each cell's type where it has a table.
+  CellTypeEdges = 1,
+  /// LaggedCellIds.h, against the cells a lag before.
+  Lagged = 2,
+};
+
+void EncodeIds(RangeEncoder& coder,
+  const CellArray& cells,
+  std::uint64_t numberOfPoints,
+  const std::uint8_t* cellTypes,
+  IdCoding coding,
+  int lag)
+{
+  if (coding == IdCoding::Lagged)
+  {
+    EncodeLaggedCellIds(coder, cells, lag);
+  }
+  else
+  {
+    EncodeCellIds(
+      coder, cells, numberOfPoints, coding == IdCoding::CellTypeEdges ? cellTypes : nullptr);
+  }
+}
+
 } // namespace
 
 void EncodeUnstructuredCells(RangeEncoder& coder, const Topology& topology)
@@ -265,17 +295,41 @@ void EncodeUnstructuredCells(RangeEncoder& coder, const Topology& topology)
       sizes.Last[type] = size;
     }
   }
-  // Which edges suit the adjacency coder depends on the mesh (cell-type edges give hexahedra all
-  // their neighbours; consecutive ids follow the patterns of tensor-grid tetrahedra): the
-  // encoder tries both.
+  // Which coding suits the ids depends on how the mesh is numbered (cell-type edges give the
+  // adjacency coder all of a hexahedron's neighbours; consecutive ids follow the patterns of
+  // tetrahedra better; tensor grids repeat a cell a few places back): the encoder tries them all.
   const std::uint8_t* cellTypes = topology.CellTypes.data();
-  RangeEncoder consecutive, typed;
-  EncodeCellIds(consecutive, cells, topology.NumberOfPoints);
-  EncodeCellIds(typed, cells, topology.NumberOfPoints, cellTypes);
-  const bool typeEdges = typed.Finish().size() < consecutive.Finish().size();
-  BitModel edgeRule;
-  coder.Encode(edgeRule, typeEdges ? 1 : 0);
-  EncodeCellIds(coder, cells, topology.NumberOfPoints, typeEdges ? cellTypes : nullptr);
+  const auto trial = [&](IdCoding coding, int lag)
+  {
+    RangeEncoder scratch;
+    EncodeIds(scratch, cells, topology.NumberOfPoints, cellTypes, coding, lag);
+    return scratch.Finish().size();
+  };
+  IdCoding best = IdCoding::ConsecutiveEdges;
+  int bestLag = 1;
+  std::size_t shortest = trial(best, bestLag);
+  const auto consider = [&](IdCoding coding, int lag)
+  {
+    const std::size_t size = trial(coding, lag);
+    if (size < shortest)
+    {
+      shortest = size;
+      best = coding;
+      bestLag = lag;
+    }
+  };
+  consider(IdCoding::CellTypeEdges, 1);
+  for (int lag = 1; lag <= MaximumCellLag; ++lag)
+  {
+    consider(IdCoding::Lagged, lag);
+  }
+  AdaptiveGolombModel idCoding;
+  idCoding.Encode(coder, static_cast<std::uint64_t>(best));
+  if (best == IdCoding::Lagged)
+  {
+    idCoding.Encode(coder, static_cast<std::uint64_t>(bestLag - 1));
+  }
+  EncodeIds(coder, cells, topology.NumberOfPoints, cellTypes, best, bestLag);
   FaceModels faces;
   std::size_t polyhedron = 0;
   for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
@@ -340,10 +394,31 @@ void DecodeUnstructuredCells(RangeDecoder& coder, std::size_t streamBytes, Topol
     throw CodecError("topology stream is corrupt: it declares " + std::to_string(totalIds) +
       " point ids but its cells hold " + std::to_string(cells.Offsets.back()));
   }
-  BitModel edgeRule;
-  const bool typeEdges = coder.Decode(edgeRule) == 1;
-  DecodeCellIds(
-    coder, cells, topology.NumberOfPoints, typeEdges ? topology.CellTypes.data() : nullptr);
+  AdaptiveGolombModel idCoding;
+  const std::uint64_t coding = idCoding.Decode(coder);
+  if (coding > static_cast<std::uint64_t>(IdCoding::Lagged))
+  {
+    throw CodecError(
+      "topology stream is corrupt: unknown cell id coding " + std::to_string(coding));
+  }
+  if (coding == static_cast<std::uint64_t>(IdCoding::Lagged))
+  {
+    const std::uint64_t lag = idCoding.Decode(coder) + 1;
+    if (lag > static_cast<std::uint64_t>(MaximumCellLag))
+    {
+      throw CodecError("topology stream is corrupt: cell lag " + std::to_string(lag) +
+        " is beyond " + std::to_string(MaximumCellLag));
+    }
+    DecodeLaggedCellIds(coder, cells, topology.NumberOfPoints, static_cast<int>(lag));
+  }
+  else
+  {
+    DecodeCellIds(coder,
+      cells,
+      topology.NumberOfPoints,
+      coding == static_cast<std::uint64_t>(IdCoding::CellTypeEdges) ? topology.CellTypes.data()
+                                                                    : nullptr);
+  }
   FaceModels faces;
   FaceBudget budget{ capacity };
   CellArray& streams = topology.PolyhedronFaces;

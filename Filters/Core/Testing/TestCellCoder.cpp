@@ -43,6 +43,19 @@ void TestEveryCellTypeFamilyRoundTrips()
   AOC_CHECK(aoc::DecodeTopology({ polyBytes.data(), polyBytes.size() }) == asPolys);
   AOC_CHECK(polyBytes != bytes);
 
+  // A tensor-grid block (coded against the cell before), with cells that break the pattern:
+  // one with its ids in another order, one pointing elsewhere, and an empty cell in a run.
+  aoc::Topology block = aoctest::HexBlock(7, 4, 3);
+  std::swap(block.Cells.Connectivity[8 * 10], block.Cells.Connectivity[8 * 10 + 5]);
+  block.Cells.Connectivity[8 * 30 + 3] = 0;
+  aoctest::AddCell(block, 0, {});
+  aoctest::AddCell(block, 12, aoctest::LatticeHexCorners(8, 5, 6, 3, 2));
+  block.Validate();
+  const std::vector<std::uint8_t> blockBytes = aoc::EncodeTopology(block);
+  AOC_CHECK(aoc::DecodeTopology({ blockBytes.data(), blockBytes.size() }) == block);
+  std::cout << "hexahedral block of " << block.Cells.NumberOfCells()
+            << " cells, the pattern broken 4 times: " << blockBytes.size() << " bytes\n";
+
   // A grid without cells, and one of cells without points.
   const aoc::Topology empty = aoctest::LatticeGrid(3);
   const std::vector<std::uint8_t> emptyBytes = aoc::EncodeTopology(empty);
