@@ -3,9 +3,11 @@
 // deletions, records spliced in from a second file of the same parameters, with the original
 // keyframe index and trailer or with ones rebuilt to match) must give a clean CodecError or
 // frames that are exactly right -- a rearrangement always reported --, and packets corrupted
-// past the checksum must decode to a clean error or finite coordinates.
+// past the checksum (a sphere's, and an unstructured grid's of every cell type) must decode to a
+// clean error or finite coordinates.
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
+#include "UnstructuredGrids.h"
 
 #include <cmath>
 #include <iostream>
@@ -38,6 +40,20 @@ aoctest::EncodedSequence EncodeSphere(const aoc::CodecParameters& parameters, in
     frames.push_back(sphere.Frame(f + phase));
   }
   return aoctest::EncodeSequence(parameters, frames, { sphere.Mesh });
+}
+
+/// An unstructured grid of every cell type family, waving: its intra packets carry the
+/// unstructured-grid topology stream.
+aoctest::EncodedSequence EncodeMixedCells(const aoc::CodecParameters& parameters)
+{
+  const int side = 4;
+  const aoc::Topology grid = aoctest::MixedCellGrid(side);
+  std::vector<std::vector<float>> frames;
+  for (int f = 0; f < NumberOfFrames; ++f)
+  {
+    frames.push_back(aoctest::LatticeFrame(grid.NumberOfPoints, side, f));
+  }
+  return aoctest::EncodeSequence(parameters, frames, { grid });
 }
 
 struct Outcomes
@@ -512,6 +528,7 @@ int main()
     aoctest::WriteSequence(other, parameters, EncodeSphere(parameters, 5));
     SweepRecordRearrangements(original, other, encoded, folder);
     SweepRandomPacketCorruptions(parameters, encoded);
+    SweepRandomPacketCorruptions(parameters, EncodeMixedCells(parameters));
   }
   return aoctest::Finish("TestCorruptionSweep");
 }
