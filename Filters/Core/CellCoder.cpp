@@ -311,7 +311,10 @@ void EncodeUnstructuredCells(RangeEncoder& coder, const Topology& topology)
   const auto consider = [&](IdCoding coding, int lag)
   {
     const std::size_t size = trial(coding, lag);
-    if (size < shortest)
+    // A decoder refuses more ids than the stream's size can hold in that coding.
+    const bool decodable = coding != IdCoding::Lagged ||
+      cells.Connectivity.size() <= MaximumLaggedIdsPerSymbol * MaximumSymbols(size);
+    if (size < shortest && decodable)
     {
       shortest = size;
       best = coding;
@@ -352,8 +355,10 @@ void DecodeUnstructuredCells(RangeDecoder& coder, std::size_t streamBytes, Topol
   AdaptiveGolombModel counts;
   const std::uint64_t numberOfCells = counts.Decode(coder);
   const std::uint64_t totalIds = counts.Decode(coder);
-  // Every cell's type costs at least one symbol, every id too.
-  if (numberOfCells > capacity || totalIds > capacity || coder.IsOverrun())
+  // Every cell's type costs at least one symbol; ids at least one symbol per
+  // MaximumLaggedIdsPerSymbol (one each but in lagged coding, checked again below).
+  if (numberOfCells > capacity || totalIds > MaximumLaggedIdsPerSymbol * capacity ||
+    coder.IsOverrun())
   {
     throw CodecError("topology stream declares " + std::to_string(numberOfCells) + " cells of " +
       std::to_string(totalIds) + " point ids, more than its size can hold");
@@ -400,6 +405,11 @@ void DecodeUnstructuredCells(RangeDecoder& coder, std::size_t streamBytes, Topol
   {
     throw CodecError(
       "topology stream is corrupt: unknown cell id coding " + std::to_string(coding));
+  }
+  if (coding != static_cast<std::uint64_t>(IdCoding::Lagged) && totalIds > capacity)
+  {
+    throw CodecError("topology stream declares " + std::to_string(totalIds) +
+      " point ids, more than its size can hold");
   }
   if (coding == static_cast<std::uint64_t>(IdCoding::Lagged))
   {

@@ -16,6 +16,9 @@ namespace aoc
 
 /// The longest lag CellCoder tries.
 constexpr int MaximumCellLag = 16;
+/// Ids a lagged stream may hold per symbol its size can hold (a shifted copy costs two symbols,
+/// whatever its size): a decoder refuses more, an encoder does not choose lagged coding for them.
+constexpr std::uint64_t MaximumLaggedIdsPerSymbol = 16;
 
 /// Codes the ids of `cells` (whose offsets the decoder holds) against the cells `lag` (>= 1)
 /// places before them.

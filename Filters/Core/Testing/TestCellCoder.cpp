@@ -310,6 +310,28 @@ void TestCorruptStreamsAreRefused()
       "topology stream declares 1000000000 cells of 0 point ids, more than its size can hold");
   }
 
+  // Lagged coding holds up to 16 ids a symbol, the other codings one: a header declaring more
+  // ids than one a symbol passes only if lagged coding follows.
+  {
+    aoc::RangeEncoder coder;
+    aoc::AdaptiveGolombModel kind, header, counts, idCoding;
+    kind.Encode(coder, 1);
+    header.Encode(coder, 8);
+    counts.Encode(coder, 1);
+    counts.Encode(coder, 30000);
+    aoc::BitModel previous, second;
+    coder.Encode(previous, 0);
+    coder.Encode(second, 0);
+    aoc::BitTreeModel type(8);
+    type.Encode(coder, 4); // one poly-line of 30000 ids
+    aoc::SignedIntegerModel size;
+    size.Encode(coder, 30000);
+    idCoding.Encode(coder, 0);
+    const std::vector<std::uint8_t> stream = coder.Finish();
+    AOC_CHECK_THROWS(aoc::DecodeTopology({ stream.data(), stream.size() }),
+      "topology stream declares 30000 point ids, more than its size can hold");
+  }
+
   // A stream naming a mesh kind beyond the unstructured grid.
   aoc::RangeEncoder coder;
   aoc::AdaptiveGolombModel kind;
