@@ -43,6 +43,19 @@ void TestEveryCellTypeFamilyRoundTrips()
   AOC_CHECK(aoc::DecodeTopology({ polyBytes.data(), polyBytes.size() }) == asPolys);
   AOC_CHECK(polyBytes != bytes);
 
+  // A tensor-grid block (coded against the cell before), with cells that break the pattern:
+  // one with its ids in another order, one pointing elsewhere, and an empty cell in a run.
+  aoc::Topology block = aoctest::HexBlock(7, 4, 3);
+  std::swap(block.Cells.Connectivity[8 * 10], block.Cells.Connectivity[8 * 10 + 5]);
+  block.Cells.Connectivity[8 * 30 + 3] = 0;
+  aoctest::AddCell(block, 0, {});
+  aoctest::AddCell(block, 12, aoctest::LatticeHexCorners(8, 5, 6, 3, 2));
+  block.Validate();
+  const std::vector<std::uint8_t> blockBytes = aoc::EncodeTopology(block);
+  AOC_CHECK(aoc::DecodeTopology({ blockBytes.data(), blockBytes.size() }) == block);
+  std::cout << "hexahedral block of " << block.Cells.NumberOfCells()
+            << " cells, the pattern broken 4 times: " << blockBytes.size() << " bytes\n";
+
   // A grid without cells, and one of cells without points.
   const aoc::Topology empty = aoctest::LatticeGrid(3);
   const std::vector<std::uint8_t> emptyBytes = aoc::EncodeTopology(empty);
@@ -295,6 +308,28 @@ void TestCorruptStreamsAreRefused()
     const std::vector<std::uint8_t> stream = coder.Finish();
     AOC_CHECK_THROWS(aoc::DecodeTopology({ stream.data(), stream.size() }),
       "topology stream declares 1000000000 cells of 0 point ids, more than its size can hold");
+  }
+
+  // Lagged coding holds up to 16 ids a symbol, the other codings one: a header declaring more
+  // ids than one a symbol passes only if lagged coding follows.
+  {
+    aoc::RangeEncoder coder;
+    aoc::AdaptiveGolombModel kind, header, counts, idCoding;
+    kind.Encode(coder, 1);
+    header.Encode(coder, 8);
+    counts.Encode(coder, 1);
+    counts.Encode(coder, 30000);
+    aoc::BitModel previous, second;
+    coder.Encode(previous, 0);
+    coder.Encode(second, 0);
+    aoc::BitTreeModel type(8);
+    type.Encode(coder, 4); // one poly-line of 30000 ids
+    aoc::SignedIntegerModel size;
+    size.Encode(coder, 30000);
+    idCoding.Encode(coder, 0);
+    const std::vector<std::uint8_t> stream = coder.Finish();
+    AOC_CHECK_THROWS(aoc::DecodeTopology({ stream.data(), stream.size() }),
+      "topology stream declares 30000 point ids, more than its size can hold");
   }
 
   // A stream naming a mesh kind beyond the unstructured grid.
