@@ -6,6 +6,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDataObjectTypes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -18,6 +19,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -336,7 +338,10 @@ bool FindParameters(vtkFieldData* fieldData, aoc::CodecParameters& parameters)
   return true;
 }
 
-void AddStatistics(int frame, const aoc::FrameStatistics& statistics, vtkFieldData* fieldData)
+void AddStatistics(int frame,
+  const aoc::FrameStatistics& statistics,
+  const aoc::AttributeSet& attributes,
+  vtkFieldData* fieldData)
 {
   AddPacketStatistics(frame, statistics.Bytes, statistics.Intra, fieldData);
   AddValue<vtkTypeInt64Array>(
@@ -345,6 +350,26 @@ void AddStatistics(int frame, const aoc::FrameStatistics& statistics, vtkFieldDa
     DirectVerticesArrayName, static_cast<vtkTypeInt64>(statistics.DirectVertices), fieldData);
   AddValue<vtkDoubleArray>(MaxErrorArrayName, statistics.MaxError, fieldData);
   AddValue<vtkDoubleArray>(RootCubeEdgeArrayName, statistics.RootCubeEdge, fieldData);
+  AddValue<vtkTypeInt64Array>(
+    TopologyBytesArrayName, static_cast<vtkTypeInt64>(statistics.TopologyBytes), fieldData);
+  AddValue<vtkTypeInt64Array>(
+    PositionBytesArrayName, static_cast<vtkTypeInt64>(statistics.PositionBytes), fieldData);
+  if (statistics.Arrays.size() != attributes.Arrays.size() || attributes.Arrays.empty())
+  {
+    return;
+  }
+  vtkNew<vtkTypeInt64Array> bytes;
+  bytes->SetName(ArrayBytesArrayName);
+  vtkNew<vtkStringArray> names;
+  names->SetName(ArrayNamesArrayName);
+  for (std::size_t i = 0; i < attributes.Arrays.size(); ++i)
+  {
+    bytes->InsertNextValue(static_cast<vtkTypeInt64>(statistics.Arrays[i].Bytes));
+    names->InsertNextValue(std::string(aoc::ArrayLocationName(attributes.Arrays[i].Location)) +
+      " " + attributes.Arrays[i].Name);
+  }
+  fieldData->AddArray(bytes);
+  fieldData->AddArray(names);
 }
 
 void AddPacketStatistics(int frame, std::size_t bytes, bool intra, vtkFieldData* fieldData)
@@ -392,6 +417,31 @@ std::string DescribeLayoutChange(const aoc::AttributeSet& previous, const aoc::A
     }
   }
   return changes;
+}
+
+std::string DescribeIntraCause(const aoc::FrameEncoder& encoder,
+  std::uint64_t points,
+  const aoc::AttributeSet& next)
+{
+  const std::string layoutChange = DescribeLayoutChange(encoder.ReconstructedAttributes(), next);
+  if (!layoutChange.empty())
+  {
+    return "the arrays changed (" + layoutChange + "); the frame is intra coded";
+  }
+  return "the vertex count or connectivity changed (" +
+    std::to_string(encoder.CurrentTopology().NumberOfPoints) + " -> " + std::to_string(points) +
+    " points); the frame is intra coded";
+}
+
+void EnsureOutputType(vtkInformation* outputInformation, int type)
+{
+  vtkDataObject* output = vtkDataObject::GetData(outputInformation);
+  if (!output || output->GetDataObjectType() != type)
+  {
+    vtkSmartPointer<vtkDataObject> created;
+    created.TakeReference(vtkDataObjectTypes::NewDataObject(type));
+    outputInformation->Set(vtkDataObject::DATA_OBJECT(), created);
+  }
 }
 
 const char* BoundKindName(aoc::ArrayBound::Kind kind)

@@ -218,12 +218,10 @@ try
     internal.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
   }
   const bool scheduledIntra = this->ScheduledKeyframeAtOrBefore(frame) == frame;
-  const std::uint64_t previousPoints =
-    firstOfWalk ? 0 : internal.Encoder->CurrentTopology().NumberOfPoints;
-  const std::string layoutChange = firstOfWalk
+  const std::string intraCause = firstOfWalk
     ? ""
-    : vtkAffineOctreeData::DescribeLayoutChange(
-        internal.Encoder->ReconstructedAttributes(), attributes);
+    : vtkAffineOctreeData::DescribeIntraCause(
+        *internal.Encoder, topology.NumberOfPoints, attributes);
   try
   {
     internal.Packet =
@@ -245,17 +243,7 @@ try
   intra = internal.Statistics.Intra;
   if (intra && !scheduledIntra && !firstOfWalk)
   {
-    if (layoutChange.empty())
-    {
-      vtkWarningMacro("Frame " << frame << ": the vertex count or connectivity changed ("
-                               << previousPoints << " -> " << input->GetNumberOfPoints()
-                               << " points); the frame is intra coded");
-    }
-    else
-    {
-      vtkWarningMacro("Frame " << frame << ": the arrays changed (" << layoutChange
-                               << "); the frame is intra coded");
-    }
+    vtkWarningMacro("Frame " << frame << ": " << intraCause);
   }
   return true;
 }
@@ -328,7 +316,7 @@ try
   vtkFieldData* fieldData = output->GetFieldData();
   vtkAffineOctreeData::AddPacket(internal.Packet, fieldData);
   vtkAffineOctreeData::AddParameters(internal.Encoder->Parameters(), fieldData);
-  vtkAffineOctreeData::AddStatistics(frame, internal.Statistics, fieldData);
+  vtkAffineOctreeData::AddStatistics(frame, internal.Statistics, reconstructed, fieldData);
   return true;
 }
 catch (...)

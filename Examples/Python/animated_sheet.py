@@ -9,7 +9,7 @@ import os
 
 from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataObject, vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
@@ -37,12 +37,12 @@ def sheet(frame, rows=10, columns=14):
     return mesh
 
 
-class AnimatedSheet(VTKPythonAlgorithmBase):
-    """Temporal source: frame f at time ``f * time_spacing``."""
+class TemporalSource(VTKPythonAlgorithmBase):
+    """Temporal source of ``frames`` frames, frame f at time ``f * time_spacing``: subclasses
+    give ``mesh(frame)``, a data set of ``output_type``."""
 
-    def __init__(self, frames=10, time_spacing=0.5):
-        VTKPythonAlgorithmBase.__init__(self, nInputPorts=0, nOutputPorts=1,
-                                        outputType="vtkPolyData")
+    def __init__(self, output_type, frames, time_spacing):
+        VTKPythonAlgorithmBase.__init__(self, nInputPorts=0, nOutputPorts=1, outputType=output_type)
         self.frames = frames
         self.times = [f * time_spacing for f in range(frames)]
         self.executions = 0
@@ -60,24 +60,39 @@ class AnimatedSheet(VTKPythonAlgorithmBase):
         if info.Has(vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP()):
             time = info.Get(vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP())
             frame = min(range(self.frames), key=lambda f: abs(self.times[f] - time))
-        output = vtkPolyData.GetData(out_info)
-        output.ShallowCopy(sheet(frame))
+        vtkDataObject.GetData(out_info).ShallowCopy(self.mesh(frame))
         return 1
 
 
-def write_pvd_series(directory, frames=10, time_spacing=0.5, name="sheet"):
-    """Writes ``name_<f>.vtp`` for every frame and ``name.pvd`` listing them; returns the .pvd path."""
+class AnimatedSheet(TemporalSource):
+    """The rippling sheet as a temporal source."""
+
+    def __init__(self, frames=10, time_spacing=0.5):
+        TemporalSource.__init__(self, "vtkPolyData", frames, time_spacing)
+
+    def mesh(self, frame):
+        return sheet(frame)
+
+
+def write_collection(directory, name, meshes, times, writer):
+    """Writes each mesh with ``writer`` (a VTK XML writer) as ``name_<f>.<its extension>`` and
+    ``name.pvd`` listing them at ``times``; returns the .pvd path."""
     os.makedirs(directory, exist_ok=True)
-    writer = vtkXMLPolyDataWriter()
     entries = []
-    for f in range(frames):
-        file_name = "%s_%03d.vtp" % (name, f)
-        writer.SetInputData(sheet(f))
+    for f, (mesh, time) in enumerate(zip(meshes, times)):
+        file_name = "%s_%03d.%s" % (name, f, writer.GetDefaultFileExtension())
+        writer.SetInputData(mesh)
         writer.SetFileName(os.path.join(directory, file_name))
         writer.Write()
-        entries.append('    <DataSet timestep="%r" part="0" file="%s"/>' % (f * time_spacing, file_name))
+        entries.append('    <DataSet timestep="%r" part="0" file="%s"/>' % (time, file_name))
     pvd = os.path.join(directory, name + ".pvd")
     with open(pvd, "w") as stream:
         stream.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
                      '  <Collection>\n%s\n  </Collection>\n</VTKFile>\n' % "\n".join(entries))
     return pvd
+
+
+def write_pvd_series(directory, frames=10, time_spacing=0.5, name="sheet"):
+    """Writes ``name_<f>.vtp`` for every frame and ``name.pvd`` listing them; returns the .pvd path."""
+    return write_collection(directory, name, (sheet(f) for f in range(frames)),
+                            [f * time_spacing for f in range(frames)], vtkXMLPolyDataWriter())
