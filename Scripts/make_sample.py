@@ -103,7 +103,7 @@ def write_sample(output, frames, pvd=None):
     for f in range(frames):
         name = f"sample_wave_{f:04d}.vtp"
         write_vtp(os.path.join(pvd, name), positions[f], faces)
-        entries.append(f'    <DataSet timestep="{times[f]!r}" part="0" file="{name}"/>')
+        entries.append(f'    <DataSet timestep="{float(times[f])!r}" part="0" file="{name}"/>')
     series = os.path.join(pvd, "sample_wave.pvd")
     with open(series, "w") as out:
         out.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n')
