@@ -934,7 +934,8 @@ def main():
         handle.write(table)
     with open(os.path.join(arguments.output, "latest.json"), "w") as handle:
         json.dump(finite_json(report), handle, indent=1)
-    plot(report, os.path.join(arguments.output, "rd.png"))
+    if report["rows"]:  # --fields only has no mesh rows to plot
+        plot(report, os.path.join(arguments.output, "rd.png"))
     print()
     print(table)
     print(f"written: {arguments.output}/latest.md, latest.json, rd.png")
