@@ -938,7 +938,7 @@ def main():
         plot(report, os.path.join(arguments.output, "rd.png"))
     print()
     print(table)
-    print(f"written: {arguments.output}/latest.md, latest.json, rd.png")
+    print(f"written: {arguments.output}/latest.md, latest.json" + (", rd.png" if report["rows"] else ""))
     broken = [f"{r['label']} {me_label(r['me_percent'])} {res['codec']}" for r in report["rows"] for res in r["results"]
               if res["codec"] == "aoctree" and ("error" in res or not res["held"])]
     broken += [f"{r['label']} REL {r.get('field_error')}" for r in report.get("field_rows", [])
