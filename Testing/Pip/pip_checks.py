@@ -271,7 +271,10 @@ def shared(aoctree, name, me, work):
         sys.exit(SKIPPED)
     arrays = np.load(original)
     positions, faces = arrays["positions"], arrays["faces"]
-    data = check_roundtrip(name, positions, faces, me)
+    # Their arrays too (skfem_plate_impact's point fields), as aoctree encodes every array.
+    fields = {location: {key[len(location) + 1:]: arrays[key] for key in arrays.files
+                         if key.startswith(location + "_")} for location in ("point", "cell")}
+    data = check_roundtrip(name, positions, faces, me, point_data=fields["point"], cell_data=fields["cell"])
     compressed = os.path.join(work, name + ".aoc")
     run = run_cli(aoctree, "encode", original, compressed, "--force", "--max-error", str(me))
     if run.returncode != 0:
