@@ -11,9 +11,12 @@ find_package(Threads REQUIRED)
 
 add_library(AffineOctreeCore STATIC
   AffineFit.cpp
+  ArrayReport.cpp
   AttributeCoder.cpp
   CellCoder.cpp
+  CellEdges.cpp
   CellTypeTable.cpp
+  LaggedCellIds.cpp
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp

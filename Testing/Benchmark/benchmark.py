@@ -29,6 +29,7 @@ import time
 import numpy as np
 
 import bandwidth
+import field_benchmark
 import large_meshes
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -1004,6 +1005,10 @@ def parse_arguments():
     parser.add_argument("--plugin", default=os.path.join(PROJECT_ROOT, "build", "lib", "paraview-5.11", "plugins",
                                                          "AffineOctree", "AffineOctree.so"),
                         help="the plugin pvpython loads for the --huge run")
+    parser.add_argument("--fields", choices=["yes", "no", "only"], default="yes",
+                        help="the simulation rows (point/cell/field arrays against SZ3, ZFP, fpzip; "
+                        "field_benchmark.py): with the others (default; --quick: one bound on the first "
+                        f"{field_benchmark.QUICK_FRAMES} frames), not at all, or alone")
     arguments = parser.parse_args()
     if arguments.repeat < 3:
         parser.error("--repeat must be at least 3 (the figures are medians of at least 3 runs)")
@@ -1011,6 +1016,8 @@ def parse_arguments():
 
 
 def select_rows(arguments):
+    if arguments.fields == "only":
+        return []
     if arguments.quick:
         chosen = [(DATASETS[0], [1])]
     else:
@@ -1116,20 +1123,29 @@ def main():
                     print(f"   {peer}:", short(result), flush=True)
             row["summary"] = summarize(row)
             report["rows"].append(row)
-    report["rows"] += large_rows(arguments, codec, availability, requested)
+    if arguments.fields != "only":
+        report["rows"] += large_rows(arguments, codec, availability, requested)
+    if codec and arguments.fields != "no":
+        report["field_rows"] = field_benchmark.run_field_rows(
+            arguments.aoctree, data, arguments.scratch, arguments.quick, arguments.repeat, availability)
     report["wall_seconds"] = time.perf_counter() - wall_start
 
     table = markdown(report)
+    if report.get("field_rows"):
+        table += "\n" + field_benchmark.field_markdown(report["field_rows"])
     with open(os.path.join(arguments.output, "latest.md"), "w") as handle:
         handle.write(table)
     with open(os.path.join(arguments.output, "latest.json"), "w") as handle:
         json.dump(finite_json(report), handle, indent=1)
-    plot(report, os.path.join(arguments.output, "rd.png"))
+    if report["rows"]:  # --fields only has no mesh rows to plot
+        plot(report, os.path.join(arguments.output, "rd.png"))
     print()
     print(table)
-    print(f"written: {arguments.output}/latest.md, latest.json, rd.png")
+    print(f"written: {arguments.output}/latest.md, latest.json" + (", rd.png" if report["rows"] else ""))
     broken = [f"{r['label']} {me_label(r['me_percent'])} {res['codec']}" for r in report["rows"] for res in r["results"]
               if res["codec"].startswith("aoctree") and ("error" in res or not res["held"])]
+    broken += [f"{r['label']} REL {r.get('field_error')}" for r in report.get("field_rows", [])
+               if "error" in r or any(a["aoctree_max_error_over_bound"] > 1 for a in r["arrays"])]
     if broken:
         print("aoctree failed or broke the guarantee on: " + "; ".join(broken))
         return 1

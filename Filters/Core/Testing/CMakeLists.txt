@@ -26,7 +26,9 @@ target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
 add_aoc_core_test(TestPrecision TestPrecision.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
-add_aoc_core_test(TestCellCoder TestCellCoder.cpp)
+add_aoc_core_test(TestCellCoder TestCellCoder.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
+# Against zstd-19 on the raw VTK arrays of Data/beam_strike.npz and a hexahedral block.
+add_aoc_core_test(TestCellCompression TestCellCompression.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
 add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
 add_aoc_core_test(TestFieldArrays TestFieldArrays.cpp)
 # skfem_plate_impact's fields, from the shared data beside the repository (skipped if absent).
@@ -34,6 +36,10 @@ add_aoc_core_test(TestPlateFields TestPlateFields.cpp "${CMAKE_CURRENT_SOURCE_DI
 # Read the shared .npz sequences with the command-line tool's reader (AffineOctreeNpz).
 target_link_libraries(TestPredictiveMode PRIVATE AffineOctreeNpz)
 target_link_libraries(TestTopologyCoder PRIVATE AffineOctreeNpz)
+target_link_libraries(TestCellCoder PRIVATE AffineOctreeNpz)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+target_link_libraries(TestCellCompression PRIVATE AffineOctreeNpz PkgConfig::ZSTD)
 target_link_libraries(TestPlateFields PRIVATE AffineOctreeNpz)
 
 option(AOC_BUILD_FUZZERS "Build the libFuzzer target (needs clang and -fsanitize=fuzzer)" OFF)

@@ -3,10 +3,12 @@
 // deletions, records spliced in from a second file of the same parameters, with the original
 // keyframe index and trailer or with ones rebuilt to match) must give a clean CodecError or
 // frames that are exactly right -- a rearrangement always reported --, and packets corrupted
-// past the checksum must decode to a clean error or finite coordinates.
+// past the checksum (a sphere's, and an unstructured grid's of every cell type) must decode to a
+// clean error or finite coordinates.
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
 #include "FieldTestSupport.h"
+#include "UnstructuredGrids.h"
 
 #include <algorithm>
 #include <cmath>
@@ -79,6 +81,20 @@ aoctest::EncodedSequence EncodeSphere(const aoc::CodecParameters& parameters,
     }
   }
   return aoctest::EncodeSequence(parameters, frames, { sphere.Mesh }, attributes);
+}
+
+/// An unstructured grid of every cell type family, waving: its intra packets carry the
+/// unstructured-grid topology stream.
+aoctest::EncodedSequence EncodeMixedCells(const aoc::CodecParameters& parameters)
+{
+  const int side = 4;
+  const aoc::Topology grid = aoctest::MixedCellGrid(side);
+  std::vector<std::vector<float>> frames;
+  for (int f = 0; f < NumberOfFrames; ++f)
+  {
+    frames.push_back(aoctest::LatticeFrame(grid.NumberOfPoints, side, f));
+  }
+  return aoctest::EncodeSequence(parameters, frames, { grid });
 }
 
 struct Outcomes
@@ -556,6 +572,7 @@ int main()
     aoctest::WriteSequence(other, parameters, EncodeSphere(parameters, withArrays, 5));
     SweepRecordRearrangements(original, other, encoded, folder);
     SweepRandomPacketCorruptions(parameters, encoded);
+    SweepRandomPacketCorruptions(parameters, EncodeMixedCells(parameters));
   }
   return aoctest::Finish("TestCorruptionSweep");
 }
