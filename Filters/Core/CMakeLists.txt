@@ -15,13 +15,18 @@ add_library(AffineOctreeCore STATIC
   CellEdges.cpp
   CellTypeTable.cpp
   LaggedCellIds.cpp
+  AttributeCoder.cpp
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp
+  DataArrays.cpp
   DeviationPredictor.cpp
+  ExactArrayCoder.cpp
+  FieldCoder.cpp
   FileInfo.cpp
   FrameDecoder.cpp
   FrameEncoder.cpp
+  MeshNeighbours.cpp
   OctreePartition.cpp
   ModeCoder.cpp
   PaperModeCoder.cpp

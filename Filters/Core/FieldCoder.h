@@ -1,0 +1,121 @@
+// One floating-point array (float32 or float64, any number of components) over the frames of an
+// intra period. Each component of each frame is predicted from the array's earlier
+// reconstructions (previous frame, or linear extrapolation from the two before) corrected by the
+// same prediction's error at the value's already-decoded neighbours (space-time prediction, as in
+// Dynapack), the predictor chosen per component and frame by the bits it would cost. The residual
+// is quantized under the component's absolute bound B (steps of 2B, so every value is within B),
+// or, with B = 0 (lossless), taken on the floats' ordered integer representation; both go to the
+// evidence-chosen models of ResidualCoder.h. Values the quantizer cannot hold within B (NaN, Inf,
+// overflow) are exceptions stored bit for bit.
+#ifndef AffineOctreeFieldCoder_h
+#define AffineOctreeFieldCoder_h
+
+#include "AffineOctreeCodec.h"
+#include "MeshNeighbours.h"
+#include "RangeCoder.h"
+#include "ResidualCoder.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace aoc
+{
+
+class FieldCoder
+{
+public:
+  /// The range (encoder) and bounds carried over from `previous` (the same array's coder before an
+  /// intra frame), so a relative bound keeps measuring the range from frame 0.
+  void CarryRangeFrom(const FieldCoder& previous);
+  /// Encoder: widens each component's range with the frame's finite values.
+  void Observe(const DataArray& input);
+  /// Encoder: the absolute bound each component may be coded under in this frame (after Observe).
+  std::vector<double> AllowedBounds(const DataArray& input, const ArrayBound& bound) const;
+  /// Encoder: whether `previous` (the last reconstruction) holds every value of `input` within
+  /// `allowed` (non-finite values bit for bit), so the frame can repeat it.
+  static bool Holds(const DataArray& input,
+    const DataArray& previous,
+    const std::vector<double>& allowed);
+
+  /// The largest |reconstruction - input| of each component (non-finite values are exact).
+  static std::vector<double> LargestErrors(const DataArray& input, const DataArray& reconstruction);
+
+  /// Codes `input` under `allowed`; `reconstruction` (of the same layout) receives what the
+  /// decoder rebuilds. Returns the bound each component was coded under (at most `allowed`).
+  ///
+  /// `companion` (may be null) is this frame's reconstruction of an array with as many tuples,
+  /// whose norms may predict a one-component array.
+  void Encode(RangeEncoder& coder,
+    const DataArray& input,
+    const std::vector<double>& allowed,
+    const MeshNeighbours& neighbours,
+    const DataArray* companion,
+    DataArray& reconstruction);
+  /// Decodes into `reconstruction`, whose layout and tuple count are set; throws CodecError on an
+  /// invalid bound.
+  void Decode(RangeDecoder& coder,
+    const MeshNeighbours& neighbours,
+    const DataArray* companion,
+    DataArray& reconstruction);
+  /// The frame repeated the previous reconstruction.
+  void Repeat();
+
+  /// The bounds of the last coded frame, per component.
+  std::vector<double> Bounds() const { return { this->Bound.begin(), this->Bound.end() }; }
+  std::size_t StateBytes() const;
+
+private:
+  /// What the temporal prediction extrapolates from the last frames' reconstructions.
+  enum class History : std::uint32_t
+  {
+    Previous = 0,
+    Extrapolated = 1,
+    /// Weights of the last three frames fitted to the frame by least squares (an order-3 linear
+    /// predictor, which follows vibrations: a single mode is exactly x_f = w x_f-1 - x_f-2).
+    Fitted = 2,
+    /// Instead of a history, the norm of the tuple in the companion array (a magnitude array
+    /// after its vector array).
+    Norm = 3,
+  };
+  static constexpr int HistoryBits = 2;
+  struct Prediction
+  {
+    History Temporal = History::Previous;
+    /// Whether the neighbours' errors of the temporal prediction correct it.
+    bool Neighbours = false;
+    float Weights[3] = { 1.0f, 0.0f, 0.0f };
+  };
+
+  /// Reconstructions of the three frames before, as doubles with non-finite values as 0 (so they
+  /// can always serve a prediction), value after value in the array's order.
+  std::vector<double> Last, BeforeLast, ThirdLast;
+  int Frames = 0;
+  /// Each value's residual in the last frame (saturated), evidence for the same value's next.
+  std::vector<std::int32_t> LastResidual;
+  std::vector<double> Minimum, Maximum;
+  /// Per component, the bound stored in the stream (negative: none yet).
+  std::vector<float> Bound;
+  ResidualModels Models;
+  BitModel BoundChanged;
+  BitModel HasExceptions;
+  BitModel IsException;
+  BitTreeModel HistoryModel{ HistoryBits };
+  BitModel NeighboursModel;
+
+  /// The norms of the companion's tuples in this frame (empty without a companion).
+  std::vector<double> CompanionNorms;
+
+  void BeginFrame(const DataArray& layout, const DataArray* companion);
+  void EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals);
+  double Temporal(const Prediction& prediction, std::size_t value) const;
+  /// The least-squares weights of the last three frames for `component` of `input`.
+  Prediction Fit(const DataArray& input, std::uint32_t component) const;
+  Prediction Choose(const DataArray& input,
+    std::uint32_t component,
+    double step,
+    const MeshNeighbours& neighbours) const;
+};
+
+} // namespace aoc
+
+#endif
