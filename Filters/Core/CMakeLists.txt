@@ -11,11 +11,10 @@ find_package(Threads REQUIRED)
 
 add_library(AffineOctreeCore STATIC
   AffineFit.cpp
+  AttributeCoder.cpp
   CellCoder.cpp
   CellEdges.cpp
   CellTypeTable.cpp
-  LaggedCellIds.cpp
-  AttributeCoder.cpp
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp
@@ -26,9 +25,10 @@ add_library(AffineOctreeCore STATIC
   FileInfo.cpp
   FrameDecoder.cpp
   FrameEncoder.cpp
+  LaggedCellIds.cpp
   MeshNeighbours.cpp
-  OctreePartition.cpp
   ModeCoder.cpp
+  OctreePartition.cpp
   PaperModeCoder.cpp
   PositionCoder.cpp
   PredictiveModeCoder.cpp

@@ -209,8 +209,6 @@ Sequence TopologyChange()
   return sequence;
 }
 
-/// An unstructured grid of every cell type family (polyhedra with their face streams included),
-/// waving, keyframed.
 Sequence UnstructuredCells()
 {
   const int side = 4;
