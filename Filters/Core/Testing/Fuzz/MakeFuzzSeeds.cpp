@@ -1,7 +1,7 @@
 // Writes the fuzzer's seed corpus: small .aoc files and raw packet streams (the two input shapes
 // FuzzAocFile.cpp understands) covering every cell kind and cell type, keyframes, direct vertices,
-// escapes, a topology change and point, cell and field arrays of every coder. Usage: MakeFuzzSeeds
-// OUTPUT_FOLDER (Scripts/fuzz.sh --regenerate-seeds).
+// escapes, a topology change and point, cell and field arrays of every coder. Usage:
+// MakeFuzzSeeds OUTPUT_FOLDER (Scripts/fuzz.sh --regenerate-seeds).
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
 
@@ -209,6 +209,8 @@ Sequence TopologyChange()
   return sequence;
 }
 
+/// An unstructured grid of every cell type family (polyhedra with their face streams included),
+/// waving, keyframed.
 Sequence UnstructuredCells()
 {
   const int side = 4;
