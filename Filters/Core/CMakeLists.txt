@@ -19,6 +19,7 @@ add_library(AffineOctreeCore STATIC
   FrameDecoder.cpp
   FrameEncoder.cpp
   OctreePartition.cpp
+  PieceIndex.cpp
   ModeCoder.cpp
   PaperModeCoder.cpp
   PositionCoder.cpp

@@ -27,6 +27,7 @@ add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
 add_aoc_core_test(TestPrecision TestPrecision.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
 add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
+add_aoc_core_test(TestPieceIndex TestPieceIndex.cpp)
 # Read the shared .npz sequences with the command-line tool's reader (AffineOctreeNpz).
 target_link_libraries(TestPredictiveMode PRIVATE AffineOctreeNpz)
 target_link_libraries(TestTopologyCoder PRIVATE AffineOctreeNpz)
