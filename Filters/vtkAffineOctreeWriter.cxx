@@ -95,7 +95,8 @@ bool vtkAffineOctreeWriter::AgreeAcrossRanks(int frame, bool success, vtkDataObj
   {
     vtkErrorMacro("Frame " << frame << ": the mesh is split over "
                            << controller->GetNumberOfProcesses()
-                           << " ranks; the .aoc writer needs it whole on the first rank");
+                           << " ranks; the .aoc writer needs it whole on the first rank "
+                              "(vtkAffineOctreePieceWriter writes every rank's piece)");
   }
   else if (global[0] && success)
   {
@@ -131,7 +132,7 @@ try
   vtkAffineOctreeData::TimeSteps timeSteps;
   timeSteps.Read(producer->GetOutputInformation(port));
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool writes = !controller || controller->GetLocalProcessId() == 0;
+  const bool writes = this->WritesOnThisRank();
 
   // The writer state lives for one Write(): destroying an uncommitted file writer removes its
   // temporary file, so every early return below leaves the target untouched.
@@ -183,22 +184,7 @@ try
     this->UpdateProgress(static_cast<double>(frame + 1) / frames);
   }
 
-  if (!writes)
-  {
-    internal.Completed = true;
-    return;
-  }
-  try
-  {
-    internal.File->Commit();
-    this->BytesWritten = internal.File->BytesWritten();
-    internal.Completed = true;
-  }
-  catch (const aoc::CodecError& error)
-  {
-    vtkErrorMacro("Cannot complete " << this->FileName << ": " << error.what());
-    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
-  }
+  internal.Completed = this->CommitFiles();
   internal.File.reset();
   internal.Encoder.reset();
 }
@@ -210,6 +196,36 @@ catch (...)
   this->Internal->File.reset();
   this->Internal->Encoder.reset();
   this->SetErrorCode(vtkErrorCode::UserError);
+}
+
+//------------------------------------------------------------------------------
+bool vtkAffineOctreeWriter::WritesOnThisRank()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return !controller || controller->GetLocalProcessId() == 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAffineOctreeWriter::CommitFiles()
+{
+  return !this->WritesOnThisRank() || this->CommitFile();
+}
+
+//------------------------------------------------------------------------------
+bool vtkAffineOctreeWriter::CommitFile()
+{
+  try
+  {
+    this->Internal->File->Commit();
+    this->BytesWritten = this->Internal->File->BytesWritten();
+    return true;
+  }
+  catch (const aoc::CodecError& error)
+  {
+    vtkErrorMacro("Cannot complete " << this->FileName << ": " << error.what());
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+    return false;
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -15,9 +15,10 @@
  * In a parallel run every rank walks time (the pipeline stays collective) and the first rank
  * writes the file from its data; the mesh must then be whole on the first rank (other ranks may
  * hold nothing or a copy, as serial readers deliver it): a mesh split over several ranks is
- * reported as an error rather than written in part.
+ * reported as an error rather than written in part: vtkAffineOctreePieceWriter writes such a
+ * mesh, and composite data sets, as one file per piece.
  *
- * @sa vtkAffineOctreeReader vtkAffineOctreeEncoder
+ * @sa vtkAffineOctreeReader vtkAffineOctreeEncoder vtkAffineOctreePieceWriter
  */
 
 #ifndef vtkAffineOctreeWriter_h
@@ -126,14 +127,24 @@ protected:
   int NumberOfThreads = 0;
   vtkTypeUInt64 BytesWritten = 0;
 
+  /// Writes one frame of `input` (opening the file at frame 0); false after reporting an error.
+  virtual bool WriteFrame(int frame, double time, vtkDataObject* input);
+  /// Every rank's outcome of a frame, so that all ranks stop together (collectively). False if
+  /// any rank failed or a rank other than the first holds part of the mesh.
+  virtual bool AgreeAcrossRanks(int frame, bool success, vtkDataObject* input);
+  /// Whether this rank writes frames: the first rank only, which holds the whole mesh.
+  virtual bool WritesOnThisRank();
+  /// After the last frame, on every rank: completes what this rank wrote; false after an error.
+  virtual bool CommitFiles();
+
 private:
   vtkAffineOctreeWriter(const vtkAffineOctreeWriter&) = delete;
   void operator=(const vtkAffineOctreeWriter&) = delete;
 
-  bool WriteFrame(int frame, double time, vtkDataObject* input);
-  /// Every rank's outcome of a frame, so that all ranks stop together (collectively). False if
-  /// any rank failed or a rank other than the first holds part of the mesh.
-  bool AgreeAcrossRanks(int frame, bool success, vtkDataObject* input);
+  /// Writes each of its local pieces through a writer of this class of its own.
+  friend class vtkAffineOctreePieceWriter;
+  /// Completes the file written frame by frame; false after reporting an error.
+  bool CommitFile();
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

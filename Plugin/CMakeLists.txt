@@ -4,7 +4,8 @@ set(affineoctree_server_manager_xmls
   AffineOctreeEncoder.xml
   AffineOctreeDecoder.xml
   AffineOctreeReader.xml
-  AffineOctreeWriter.xml)
+  AffineOctreeWriter.xml
+  AffineOctreePieces.xml)
 paraview_add_plugin(AffineOctree
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"

@@ -38,6 +38,11 @@ struct HierarchyLevel
   {
     return this->ChildIndex == other.ChildIndex && this->Name == other.Name;
   }
+  bool operator<(const HierarchyLevel& other) const
+  {
+    return this->ChildIndex != other.ChildIndex ? this->ChildIndex < other.ChildIndex
+                                                : this->Name < other.Name;
+  }
 };
 
 struct PieceEntry

@@ -43,6 +43,26 @@ if(AFFINEOCTREE_MPIEXEC)
     ENVIRONMENT "${affineoctree_python_environment}")
 endif()
 
+# Piece writer and reader: serially (pvpython), then on 2, 3 and 4 ranks, which share 5 partitions
+# and 3 * ranks multi-part pieces unevenly.
+add_test(NAME AffineOctree.ParaView.Pieces.Serial
+  COMMAND "$<TARGET_FILE:ParaView::pvpython>"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreePieces.py"
+    "${AFFINEOCTREE_PLUGIN_FILE}" "${affineoctree_python_test_output}/pieces")
+set_tests_properties(AffineOctree.ParaView.Pieces.Serial PROPERTIES
+  ENVIRONMENT "${affineoctree_python_environment}")
+if(AFFINEOCTREE_MPIEXEC)
+  foreach(ranks 2 3 4)
+    add_test(NAME AffineOctree.ParaView.Pieces.MPI${ranks}
+      COMMAND "${AFFINEOCTREE_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}
+        "$<TARGET_FILE:ParaView::pvbatch>" --symmetric
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreePieces.py"
+        "${AFFINEOCTREE_PLUGIN_FILE}" "${affineoctree_python_test_output}/pieces")
+    set_tests_properties(AffineOctree.ParaView.Pieces.MPI${ranks} PROPERTIES
+      ENVIRONMENT "${affineoctree_python_environment}")
+  endforeach()
+endif()
+
 # The real GUI renders: it needs a (virtual) display.
 find_program(AFFINEOCTREE_XVFB_RUN xvfb-run)
 find_program(AFFINEOCTREE_PARAVIEW_GUI paraview)
