@@ -796,6 +796,8 @@ def summarize(row):
 def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="Chicken at ME 1%% with all peers only")
+    parser.add_argument("--ranks", action="store_true", help="only the MPI rank-scaling rows (ranks.py: a "
+                        "2.1M-point partitioned mesh encoded and decoded on 1 and 2 ranks)")
     parser.add_argument("--datasets", help="comma-separated folders or short names (chicken, cow, dance, "
                         "horse_gallop, horse_collapse, elephant_gallop, sheet: the generated struck_sheet)")
     parser.add_argument("--me", help="comma-separated ME values in percent, kept where a sequence lists them "
@@ -847,6 +849,8 @@ def select_rows(arguments):
 
 def main():
     arguments = parse_arguments()
+    if arguments.ranks:
+        sys.exit(subprocess.call([sys.executable, os.path.join(HERE, "ranks.py"), "--output", arguments.output]))
     started = time.strftime("%Y-%m-%d %H:%M:%S %Z")
     wall_start = time.perf_counter()
     data = shared_data_dir()
