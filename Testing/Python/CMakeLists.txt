@@ -63,6 +63,15 @@ if(AFFINEOCTREE_MPIEXEC)
   endforeach()
 endif()
 
+# The command-line tool on a multi-part .pvd, read back with the VTK piece reader.
+if(TARGET aoctree)
+  add_test(NAME AffineOctree.Python.MultiPartCLI
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreeMultiPartCLI.py"
+      "$<TARGET_FILE:aoctree>" "${affineoctree_python_test_output}/multipart_cli")
+  set_tests_properties(AffineOctree.Python.MultiPartCLI PROPERTIES
+    ENVIRONMENT "${affineoctree_python_environment}")
+endif()
+
 # The real GUI renders: it needs a (virtual) display.
 find_program(AFFINEOCTREE_XVFB_RUN xvfb-run)
 find_program(AFFINEOCTREE_PARAVIEW_GUI paraview)

@@ -17,6 +17,7 @@ add_executable(aoctree
   MeshSequence.cxx
   NpzSequence.cxx
   OutputFiles.cxx
+  PartsCommand.cxx
   ProgressMeter.cxx
   PvdFrameSink.cxx
   VtkMessages.cxx

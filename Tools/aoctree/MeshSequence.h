@@ -38,6 +38,13 @@ public:
 /// INPUT cannot be read.
 std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input);
 
+/// The distinct `part` attributes of a .pvd collection's data sets, in order of appearance (a
+/// data set without one is part "0"); empty if INPUT is not a .pvd. A multi-part collection (the
+/// parts a parallel run wrote) holds one mesh series per part.
+std::vector<std::string> PvdParts(const std::string& input);
+/// The series of one part of a .pvd collection.
+std::unique_ptr<FrameSource> OpenPvdPart(const std::string& path, const std::string& part);
+
 /// Writes a sequence to temporaries (OutputFiles.h) and moves them onto the target only in
 /// Commit(); a sink destroyed without Commit() removes everything it wrote.
 class FrameSink

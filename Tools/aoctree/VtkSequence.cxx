@@ -181,7 +181,15 @@ private:
   std::size_t Next = 0;
 };
 
-std::unique_ptr<FrameSource> OpenPvd(const std::string& path)
+struct PvdEntry
+{
+  double Time;
+  std::string File;
+  std::string Part;
+};
+
+/// Every DataSet of a .pvd collection, with file paths resolved against its folder.
+std::vector<PvdEntry> ReadPvd(const std::string& path)
 {
   std::error_code error;
   if (!fs::is_regular_file(path, error))
@@ -201,13 +209,7 @@ std::unique_ptr<FrameSource> OpenPvd(const std::string& path)
   {
     throw std::runtime_error(path + ": not a .pvd collection (no VTKFile type=\"Collection\")");
   }
-  struct Entry
-  {
-    double Time;
-    std::string File;
-  };
-  std::vector<Entry> entries;
-  std::set<std::string> parts;
+  std::vector<PvdEntry> entries;
   const fs::path folder = fs::path(path).parent_path();
   for (int i = 0; i < collection->GetNumberOfNestedElements(); ++i)
   {
@@ -222,30 +224,48 @@ std::unique_ptr<FrameSource> OpenPvd(const std::string& path)
       throw std::runtime_error(path + ": DataSet " + std::to_string(i) + " has no file attribute");
     }
     const char* part = dataSet->GetAttribute("part");
-    parts.insert(part ? part : "0");
     double time = static_cast<double>(entries.size());
     dataSet->GetScalarAttribute("timestep", time);
     const fs::path relative(file);
-    entries.push_back(
-      { time, relative.is_absolute() ? relative.string() : (folder / relative).string() });
+    entries.push_back({ time,
+      relative.is_absolute() ? relative.string() : (folder / relative).string(),
+      part ? part : "0" });
   }
-  if (parts.size() > 1)
+  if (entries.empty())
   {
-    throw std::runtime_error(
-      path + ": multi-part collections are not supported (one mesh per time step)");
+    throw std::runtime_error(path + ": empty input: the collection lists no data sets");
   }
-  std::stable_sort(
-    entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.Time < b.Time; });
+  return entries;
+}
+
+/// The series of one part of a .pvd collection, in time order.
+std::unique_ptr<FrameSource> OpenPvd(const std::string& path, const std::string* part)
+{
+  std::vector<PvdEntry> entries = ReadPvd(path);
+  const bool multiPart = std::any_of(entries.begin(),
+    entries.end(),
+    [&](const PvdEntry& entry) { return entry.Part != entries.front().Part; });
+  if (!part && multiPart)
+  {
+    throw std::runtime_error(path + ": a multi-part collection is one mesh series per part " +
+      "(encode it to a piece index)");
+  }
+  std::stable_sort(entries.begin(),
+    entries.end(),
+    [](const PvdEntry& a, const PvdEntry& b) { return a.Time < b.Time; });
   std::vector<std::string> files;
   std::vector<double> times;
-  for (const Entry& entry : entries)
+  for (const PvdEntry& entry : entries)
   {
-    files.push_back(entry.File);
-    times.push_back(entry.Time);
+    if (!part || entry.Part == *part)
+    {
+      files.push_back(entry.File);
+      times.push_back(entry.Time);
+    }
   }
   if (files.empty())
   {
-    throw std::runtime_error(path + ": empty input: the collection lists no data sets");
+    throw std::runtime_error(path + ": no data set of part " + (part ? *part : "0"));
   }
   return std::make_unique<FileSeriesSource>(std::move(files), std::move(times));
 }
@@ -305,12 +325,34 @@ std::vector<std::string> ExpandPattern(const std::string& pattern)
 }
 } // namespace
 
+std::vector<std::string> PvdParts(const std::string& path)
+{
+  std::vector<std::string> parts;
+  if (ExtensionOf(path) != ".pvd")
+  {
+    return parts;
+  }
+  for (const PvdEntry& entry : ReadPvd(path))
+  {
+    if (std::find(parts.begin(), parts.end(), entry.Part) == parts.end())
+    {
+      parts.push_back(entry.Part);
+    }
+  }
+  return parts;
+}
+
+std::unique_ptr<FrameSource> OpenPvdPart(const std::string& path, const std::string& part)
+{
+  return OpenPvd(path, &part);
+}
+
 std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input)
 {
   const std::string extension = ExtensionOf(input);
   if (extension == ".pvd")
   {
-    return OpenPvd(input);
+    return OpenPvd(input, nullptr);
   }
   std::vector<std::string> files;
   std::error_code error;

@@ -4,6 +4,8 @@
 #include "FileInfo.h"
 #include "JsonWriter.h"
 #include "MeshSequence.h"
+#include "PartsCommand.h"
+#include "PieceIndex.h"
 #include "ProgressMeter.h"
 #include "SequenceFile.h"
 
@@ -36,6 +38,8 @@ const char* const Usage =
   "      --max-error ME: fraction of the root cube, 1e-6 to 1; 0 (or --lossless) keeps every\n"
   "             float bit for bit (predictive mode)\n"
   "      INPUT: .npz (positions [F,V,3], faces [T,3]), .pvd, a series pattern (mesh_%04d.vtp),\n"
+  "             (a multi-part .pvd gives a piece index OUTPUT.aoc and one .aoc per part in\n"
+  "             the folder of the same name beside it),\n"
   "             a folder or a quoted glob of numbered .vtp/.vtk/.obj/.ply files; .npz arrays of\n"
   "             any dtype and byte order, C or Fortran order, stored or compressed, ZIP64\n"
   "      --mode predictive (default): position-space quantization tied to ME, predicted\n"
@@ -45,7 +49,7 @@ const char* const Usage =
   "                 [--repeat R] [--compress] [--quiet]\n"
   "      .pvd: a folder of .vtp files beside it (raw appended binary), written in parallel\n"
   "      --compress: deflated .npz members (numpy.savez_compressed); default stored (savez)\n"
-  "  aoctree info INPUT.aoc [--quiet]\n"
+  "  aoctree info INPUT.aoc [--quiet]   (of a piece index: its pieces)\n"
   "  --threads N: threads per frame, 0 = all hardware threads (default), 1 = single thread;\n"
   "             the output is the same whatever N\n"
   "  --quiet: no progress line (it is shown only when stderr is a terminal)\n"
@@ -289,6 +293,11 @@ double SecondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+int EncodeSequence(const Options& options,
+  const std::string& input,
+  const std::function<std::unique_ptr<aoctree::FrameSource>()>& open,
+  const std::string& output);
+
 int Encode(int argc, char** argv)
 {
   const Options options = ParseOptions(argc,
@@ -312,6 +321,35 @@ int Encode(int argc, char** argv)
   const std::string& output = options.Positional[1];
   RequireExtension(output, { ".aoc" }, "OUTPUT");
   RefuseExistingOutput(output, options.Force);
+  const std::vector<std::string> parts = aoctree::PvdParts(input);
+  if (parts.size() > 1)
+  {
+    aoctree::EncodeParts(input,
+      parts,
+      output,
+      [&](const std::string& part, const std::string& pieceFile)
+      {
+        Options partOptions = options;
+        if (!options.StatsJson.empty())
+        {
+          partOptions.StatsJson = aoctree::PartStatsPath(options.StatsJson, part);
+        }
+        EncodeSequence(
+          partOptions, input, [&] { return aoctree::OpenPvdPart(input, part); }, pieceFile);
+      });
+    return 0;
+  }
+  return EncodeSequence(
+    options, input, [&] { return aoctree::OpenFrameSource(input); }, output);
+}
+
+/// Encodes the frames `open` gives (each call starts them again) into `output`, then prints the
+/// summary and writes --stats-json.
+int EncodeSequence(const Options& options,
+  const std::string& input,
+  const std::function<std::unique_ptr<aoctree::FrameSource>()>& open,
+  const std::string& output)
+{
   const aoc::CodecParameters& parameters = options.Parameters;
 
   struct FrameRow
@@ -325,7 +363,7 @@ int Encode(int argc, char** argv)
   for (int repeat = 0; repeat < options.Repeat; ++repeat)
   {
     const bool first = repeat == 0;
-    std::unique_ptr<aoctree::FrameSource> source = aoctree::OpenFrameSource(input);
+    std::unique_ptr<aoctree::FrameSource> source = open();
     const std::size_t frames = options.Frames ? std::min(options.Frames, source->NumberOfFrames())
                                               : source->NumberOfFrames();
     aoc::FrameEncoder encoder(parameters);
@@ -476,6 +514,11 @@ int Decode(int argc, char** argv)
   const std::string& output = options.Positional[1];
   RequireExtension(input, { ".aoc" }, "INPUT");
   RequireExtension(output, { ".pvd", ".npz" }, "OUTPUT");
+  if (aoc::IsPieceIndexFile(input))
+  {
+    throw std::runtime_error(input + " is a piece index (see `aoctree info " + input +
+      "`): decode its piece files one by one, or open the index in ParaView");
+  }
   if (options.Compress && aoctree::ExtensionOf(output) != ".npz")
   {
     throw UsageError("--compress applies to .npz output only");
@@ -555,6 +598,11 @@ int Info(int argc, char** argv)
   }
   const std::string& input = options.Positional[0];
   RequireExtension(input, { ".aoc" }, "INPUT");
+  if (aoc::IsPieceIndexFile(input))
+  {
+    std::printf("%s\n", aoctree::DescribePieceIndex(input).c_str());
+    return 0;
+  }
   std::unique_ptr<aoctree::ProgressMeter> progress;
   const std::string report = aoc::DescribeFile(input,
     options.Parameters.Threads,

@@ -1,0 +1,64 @@
+"""The meshes of the piece tests: strips of a rippling sheet, written as a partitioned series (a
+.pvd of .pvtp files, 5 pieces a step) and as a multi-part .pvd (3 parts a step)."""
+import os
+
+import numpy as np
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+
+def strip(frame, first_row, rows, columns=12):
+    """Rows [first_row, first_row + rows] of a rippling sheet: strips that share their edge rows
+    stitch into one sheet, as a simulation's partitions do."""
+    points = vtkPoints()
+    points.SetDataTypeToFloat()
+    for r in range(first_row, first_row + rows + 1):
+        for c in range(columns):
+            x, y = 0.1 * c, 0.1 * r
+            points.InsertNextPoint(x + 0.02 * frame, y, 0.1 * np.sin(2.0 * x + 0.4 * frame + y))
+    cells = vtkCellArray()
+    for r in range(rows):
+        for c in range(columns - 1):
+            a = r * columns + c
+            cells.InsertNextCell(3, (a, a + 1, a + columns + 1))
+            cells.InsertNextCell(3, (a, a + columns + 1, a + columns))
+    mesh = vtkPolyData()
+    mesh.SetPoints(points)
+    mesh.SetPolys(cells)
+    return mesh
+
+
+def write_inputs(folder, times):
+    """The partitioned series (pvd of pvtp) and the multi-part pvd; returns both .pvd paths."""
+    os.makedirs(folder, exist_ok=True)
+    writer = vtkXMLPolyDataWriter()
+    partitioned, parts = [], []
+    for f, t in enumerate(times):
+        pieces = []
+        for p in range(5):
+            name = "strip_%d_%d.vtp" % (f, p)
+            writer.SetInputData(strip(f, 3 * p, 3))
+            writer.SetFileName(os.path.join(folder, name))
+            writer.Write()
+            pieces.append('<Piece Source="%s"/>' % name)
+        pvtp = "strips_%d.pvtp" % f
+        with open(os.path.join(folder, pvtp), "w") as stream:
+            stream.write('<?xml version="1.0"?>\n<VTKFile type="PPolyData" version="0.1">\n'
+                         '<PPolyData GhostLevel="0"><PPoints><PDataArray type="Float32" '
+                         'NumberOfComponents="3"/></PPoints>\n%s\n</PPolyData></VTKFile>\n'
+                         % "\n".join(pieces))
+        partitioned.append('<DataSet timestep="%r" part="0" file="%s"/>' % (t, pvtp))
+        for p in range(3):
+            name = "part_%d_%d.vtp" % (f, p)
+            writer.SetInputData(strip(f, 10 * p, 2 + 3 * p, columns=8 + p))
+            writer.SetFileName(os.path.join(folder, name))
+            writer.Write()
+            parts.append('<DataSet timestep="%r" part="%d" file="%s"/>' % (t, p, name))
+    paths = []
+    for name, entries in (("partitioned.pvd", partitioned), ("parts.pvd", parts)):
+        paths.append(os.path.join(folder, name))
+        with open(paths[-1], "w") as stream:
+            stream.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
+                         '<Collection>\n%s\n</Collection>\n</VTKFile>\n' % "\n".join(entries))
+    return paths
