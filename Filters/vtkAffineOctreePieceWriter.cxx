@@ -100,11 +100,7 @@ bool vtkAffineOctreePieceWriter::WriteFrame(int frame, double time, vtkDataObjec
       piece.Writer = vtkSmartPointer<vtkAffineOctreeWriter>::New();
       piece.Writer->SetFileName(
         aoc::PieceFilePath(this->FileName, aoc::PieceEntry{ piece.FileName, {}, 0, 0 }).c_str());
-      piece.Writer->MaximumError = this->MaximumError;
-      piece.Writer->QuantizationBits = this->QuantizationBits;
-      piece.Writer->KeyframeInterval = this->KeyframeInterval;
-      piece.Writer->Mode = this->Mode;
-      piece.Writer->NumberOfThreads = this->NumberOfThreads;
+      this->CopyCodecProperties(piece.Writer);
       pieces.Local.push_back(piece);
     }
     if (!leaves.empty())

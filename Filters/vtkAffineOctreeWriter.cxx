@@ -199,6 +199,16 @@ catch (...)
 }
 
 //------------------------------------------------------------------------------
+void vtkAffineOctreeWriter::CopyCodecProperties(vtkAffineOctreeWriter* target) const
+{
+  target->MaximumError = this->MaximumError;
+  target->QuantizationBits = this->QuantizationBits;
+  target->KeyframeInterval = this->KeyframeInterval;
+  target->Mode = this->Mode;
+  target->NumberOfThreads = this->NumberOfThreads;
+}
+
+//------------------------------------------------------------------------------
 bool vtkAffineOctreeWriter::WritesOnThisRank()
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();

@@ -145,6 +145,8 @@ private:
   friend class vtkAffineOctreePieceWriter;
   /// Completes the file written frame by frame; false after reporting an error.
   bool CommitFile();
+  /// Gives `target` this writer's codec properties (every property that shapes the packets).
+  void CopyCodecProperties(vtkAffineOctreeWriter* target) const;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

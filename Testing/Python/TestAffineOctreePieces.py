@@ -90,6 +90,22 @@ def within_bound(decoded, original, previous, label):
           "%s: error %g within ME of its own root cube (%g)" % (label, error, MAXIMUM_ERROR * edge))
 
 
+def ghosts_come_back(original, decoded, frame):
+    """vtkGhostType of points and cells, exactly: once the codec carries arrays (issue 11); a
+    build whose reader gives no arrays back skips this, saying so."""
+    name = "vtkGhostType"
+    check(original.GetPointData().GetArray(name) is not None and original.GetCellData().GetArray(name) is not None,
+          "frame %d: the partitioned input has its ghost arrays" % frame)
+    if decoded.GetPointData().GetNumberOfArrays() == 0 and decoded.GetCellData().GetNumberOfArrays() == 0:
+        if frame == 0:
+            print("SKIPPED (rank %d): ghost arrays: this build's codec carries point coordinates only" % rank)
+        return
+    for kind in ("GetPointData", "GetCellData"):
+        expected, got = getattr(original, kind)().GetArray(name), getattr(decoded, kind)().GetArray(name)
+        check(got is not None and np.array_equal(vtk_to_numpy(expected), vtk_to_numpy(got)),
+              "frame %d: %s vtkGhostType comes back exactly" % (frame, kind[3:]))
+
+
 def partitioned_round_trip(pvd, folder):
     source = simple.OpenDataFile(pvd)
     index = os.path.join(folder, "partitioned.aoc")
@@ -127,6 +143,7 @@ def partitioned_round_trip(pvd, folder):
               "frame %d: piece %d equals the serial decode bit for bit" % (f, rank))
         within_bound(decoded, original, previous, "partitioned frame %d piece %d" % (f, rank))
         previous = decoded
+        ghosts_come_back(source.GetClientSideObject().GetOutputDataObject(0), local[0][1], f)
     simple.Delete(reader)
     simple.Delete(writer)
     return index

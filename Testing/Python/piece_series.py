@@ -1,10 +1,11 @@
 """The meshes of the piece tests: strips of a rippling sheet, written as a partitioned series (a
-.pvd of .pvtp files, 5 pieces a step) and as a multi-part .pvd (3 parts a step)."""
+.pvd of .pvtp files, 5 pieces a step, with vtkGhostType point and cell arrays) and as a multi-part
+.pvd (3 parts a step)."""
 import os
 
 import numpy as np
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonCore import vtkPoints, vtkUnsignedCharArray
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataSetAttributes, vtkPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 
@@ -29,6 +30,22 @@ def strip(frame, first_row, rows, columns=12):
     return mesh
 
 
+def with_ghosts(mesh, columns=12):
+    """Marks the strip's first row as duplicates of the strip before it (vtkGhostType points) and
+    its first cell as hidden (a cell ghost value the pipeline keeps): pieces stitch by them."""
+    points = vtkUnsignedCharArray()
+    points.SetName(vtkDataSetAttributes.GhostArrayName())
+    for i in range(mesh.GetNumberOfPoints()):
+        points.InsertNextValue(vtkDataSetAttributes.DUPLICATEPOINT if i < columns else 0)
+    cells = vtkUnsignedCharArray()
+    cells.SetName(vtkDataSetAttributes.GhostArrayName())
+    for i in range(mesh.GetNumberOfCells()):
+        cells.InsertNextValue(vtkDataSetAttributes.HIDDENCELL if i == 0 else 0)
+    mesh.GetPointData().AddArray(points)
+    mesh.GetCellData().AddArray(cells)
+    return mesh
+
+
 def write_inputs(folder, times):
     """The partitioned series (pvd of pvtp) and the multi-part pvd; returns both .pvd paths."""
     os.makedirs(folder, exist_ok=True)
@@ -38,14 +55,16 @@ def write_inputs(folder, times):
         pieces = []
         for p in range(5):
             name = "strip_%d_%d.vtp" % (f, p)
-            writer.SetInputData(strip(f, 3 * p, 3))
+            writer.SetInputData(with_ghosts(strip(f, 3 * p, 3)))
             writer.SetFileName(os.path.join(folder, name))
             writer.Write()
             pieces.append('<Piece Source="%s"/>' % name)
         pvtp = "strips_%d.pvtp" % f
         with open(os.path.join(folder, pvtp), "w") as stream:
             stream.write('<?xml version="1.0"?>\n<VTKFile type="PPolyData" version="0.1">\n'
-                         '<PPolyData GhostLevel="0"><PPoints><PDataArray type="Float32" '
+                         '<PPolyData GhostLevel="0"><PPointData><PDataArray type="UInt8" '
+                         'Name="vtkGhostType"/></PPointData><PCellData><PDataArray type="UInt8" '
+                         'Name="vtkGhostType"/></PCellData><PPoints><PDataArray type="Float32" '
                          'NumberOfComponents="3"/></PPoints>\n%s\n</PPolyData></VTKFile>\n'
                          % "\n".join(pieces))
         partitioned.append('<DataSet timestep="%r" part="0" file="%s"/>' % (t, pvtp))
