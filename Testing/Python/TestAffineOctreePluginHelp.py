@@ -51,7 +51,8 @@ for xml_file in sorted(glob.glob(os.path.join(xml_folder, "*.xml"))):
                     properties += 1
                     check(words(prop_documentation.text or "") in text,
                           "%s's page documents %s" % (proxy.get("name"), prop.get("name")))
-check(pages == 4, "help pages for the encoder, decoder, reader and writer (%d)" % pages)
+check(pages == 6, "help pages for the encoder, decoder, reader, writer, piece reader and piece writer (%d)"
+      % pages)
 
 # ProcessXML stores the .qch in the library as base64 text; the first bytes start its first line.
 with open(os.path.join(help_folder, "AffineOctree.qch"), "rb") as stream:
