@@ -5,8 +5,10 @@ import os
 
 import numpy as np
 from vtkmodules.vtkCommonCore import vtkPoints, vtkUnsignedCharArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataSetAttributes, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkDataSetAttributes, vtkPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+from animated_sheet import sheet  # Examples/Python
 
 
 def strip(frame, first_row, rows, columns=12):
@@ -18,15 +20,9 @@ def strip(frame, first_row, rows, columns=12):
         for c in range(columns):
             x, y = 0.1 * c, 0.1 * r
             points.InsertNextPoint(x + 0.02 * frame, y, 0.1 * np.sin(2.0 * x + 0.4 * frame + y))
-    cells = vtkCellArray()
-    for r in range(rows):
-        for c in range(columns - 1):
-            a = r * columns + c
-            cells.InsertNextCell(3, (a, a + 1, a + columns + 1))
-            cells.InsertNextCell(3, (a, a + columns + 1, a + columns))
     mesh = vtkPolyData()
     mesh.SetPoints(points)
-    mesh.SetPolys(cells)
+    mesh.SetPolys(sheet(0, rows + 1, columns).GetPolys())  # the same grid of triangles
     return mesh
 
 
