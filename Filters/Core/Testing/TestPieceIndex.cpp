@@ -1,5 +1,6 @@
 // The piece index of data-parallel files: exact header bytes, a lossless round trip, every damage
 // found with its byte offset, unsafe entries refused, piece files checked, shares of the ranks.
+#include "AffineOctreeContainer.h"
 #include "AocTestSupport.h"
 #include "PieceIndex.h"
 
@@ -73,6 +74,52 @@ void TestEveryDamageIsFound()
   newer[8] = 7;
   AOC_CHECK_THROWS(aoc::ParsePieceIndex(newer.data(), newer.size(), "newer.aoc"),
     "piece index newer.aoc: version 7.0 (this reader reads 6.x) at byte offset 8");
+}
+
+/// `bytes` with field `at` (little-endian, `width` bytes) set to `value` and the CRC made valid
+/// again: damage the checksum cannot catch, as a broken writer would make it.
+std::vector<std::uint8_t> Resealed(std::vector<std::uint8_t> bytes,
+  std::size_t at,
+  std::uint64_t value,
+  int width)
+{
+  for (int i = 0; i < width; ++i)
+  {
+    bytes[at + i] = static_cast<std::uint8_t>(value >> (8 * i));
+  }
+  const std::uint32_t crc = aoc::Crc32(bytes.data(), bytes.size() - 4);
+  for (int i = 0; i < 4; ++i)
+  {
+    bytes[bytes.size() - 4 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
+  }
+  return bytes;
+}
+
+void TestSealedNonsenseIsRefused()
+{
+  const std::vector<std::uint8_t> bytes = aoc::SerializePieceIndex(SampleIndex());
+  const std::size_t firstPiece = 24 + 3 * 8; // fixed fields, then 3 time values
+  const auto parse = [](const std::vector<std::uint8_t>& input)
+  { aoc::ParsePieceIndex(input.data(), input.size(), "sealed.aoc"); };
+  AOC_CHECK_THROWS(parse(Resealed(bytes, 12, 3, 1)),
+    "piece index sealed.aoc: unknown hierarchy kind 3 at byte offset 12");
+  AOC_CHECK_THROWS(parse(Resealed(bytes, 16, 0xFFFFFFFFu, 4)),
+    "piece index sealed.aoc: the frame count 4294967295 exceeds the file at byte offset 16");
+  AOC_CHECK_THROWS(parse(Resealed(bytes, 20, 1u << 30, 4)),
+    "piece index sealed.aoc: the piece count 1073741824 exceeds the file at byte offset 20");
+  AOC_CHECK_THROWS(parse(Resealed(bytes, firstPiece, 1u << 20, 4)),
+    "piece index sealed.aoc: piece 0's file name declares 1048576 bytes at byte offset " +
+      std::to_string(firstPiece));
+  AOC_CHECK_THROWS(parse(Resealed(bytes, firstPiece, 200, 4)),
+    "piece index sealed.aoc: truncated in piece 0's file name at byte offset " +
+      std::to_string(firstPiece + 4));
+  const std::size_t depthAt = firstPiece + 4 + std::string("run/run_0_0.aoc").size() + 4 + 8;
+  AOC_CHECK_THROWS(parse(Resealed(bytes, depthAt, 65, 4)), "piece 0's path depth");
+  AOC_CHECK_THROWS(parse(Resealed(bytes, 20, 2, 4)),
+    "piece index sealed.aoc: ",
+    "bytes after the last piece at byte offset ");
+  AOC_CHECK_THROWS(parse(Resealed(bytes, firstPiece + 4 + 15, 2, 4)),
+    "piece index sealed.aoc: piece 0 (\"run/run_0_0.aoc\") has 2 frames, the index 3");
 }
 
 void TestUnsafeEntriesAreRefused()
@@ -160,6 +207,7 @@ int main()
 {
   TestRoundTripAndLayout();
   TestEveryDamageIsFound();
+  TestSealedNonsenseIsRefused();
   TestUnsafeEntriesAreRefused();
   TestFilesOnDisk();
   TestSharesOfRanks();
