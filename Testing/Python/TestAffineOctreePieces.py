@@ -12,7 +12,8 @@ Usage: [mpiexec -np N] pvbatch --symmetric TestAffineOctreePieces.py PLUGIN.so O
    with 3 pieces, N = 2 and 4 are M < P and M > P. Block hierarchy and names come back.
 3. On the first rank, the standalone reader asked for piece r of M, for M = 1..7, decodes exactly
    the share the index gives that rank, and together the shares are the serial decode.
-4. A replaced piece file is an error naming the piece.
+4. Rank r of 2 decodes its share from a copy of the index beside its own piece files alone, and a
+   replaced piece file is an error naming the piece.
 5. Serially: block names and the hierarchy of a named multiblock and of a partitioned data set
    collection come back.
 """
@@ -222,6 +223,30 @@ def shares_of_any_number_of_ranks(index, pieces):
               "%d ranks together decode the serial result bit for bit" % m)
 
 
+def reads_only_its_pieces(index, pieces, folder):
+    """Rank r of 2 opens only the files of its share: beside a copy of the index that holds no
+    other piece file, its share still decodes, bit for bit as the serial read."""
+    import shutil
+    full, _, _ = serial_decode(index, TIMES[2])
+    reference = dict(leaves(full))
+    for r in range(2):
+        copy = os.path.join(folder, "share%d" % r)
+        shutil.rmtree(copy, ignore_errors=True)
+        os.makedirs(os.path.join(copy, "parts"))
+        shutil.copy(index, copy)
+        # Piece p is leaf p % 3 of writer rank p // 3 (every writer rank held 3 leaves).
+        for p in share_of(r, 2, pieces):
+            name = os.path.join("parts", "parts_%d_%d.aoc" % (p // 3, p % 3))
+            shutil.copy(os.path.join(folder, name), os.path.join(copy, name))
+        check(len(os.listdir(os.path.join(copy, "parts"))) == len(share_of(r, 2, pieces)),
+              "share %d of 2: the copy holds its own piece files only" % r)
+        output, local, _ = serial_decode(os.path.join(copy, os.path.basename(index)), TIMES[2], r, 2)
+        decoded = leaves(output)
+        check(local == len(share_of(r, 2, pieces)) and len(decoded) == local and
+              all(np.array_equal(points_of(leaf), points_of(reference[flat])) for flat, leaf in decoded),
+              "share %d of 2 decodes from its own piece files alone (%d pieces)" % (r, local))
+
+
 def replaced_piece_is_named(index, folder):
     piece = os.path.join(folder, "parts", "parts_0_1.aoc")
     with open(piece, "ab") as stream:
@@ -299,6 +324,7 @@ parts_index, parts_pieces = multipart_round_trip(parts_pvd, folder)
 barrier()
 if rank == 0:
     shares_of_any_number_of_ranks(parts_index, parts_pieces)
+    reads_only_its_pieces(parts_index, parts_pieces, folder)
     replaced_piece_is_named(parts_index, folder)
 if ranks == 1:
     named_hierarchies(folder)
