@@ -31,6 +31,7 @@ add_library(AffineOctreeCore STATIC
   ModeCoder.cpp
   OctreePartition.cpp
   PaperModeCoder.cpp
+  PieceIndex.cpp
   PositionCoder.cpp
   PredictiveModeCoder.cpp
   RecordChain.cpp

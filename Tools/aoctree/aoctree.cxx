@@ -5,6 +5,8 @@
 #include "FileInfo.h"
 #include "JsonWriter.h"
 #include "MeshSequence.h"
+#include "PartsCommand.h"
+#include "PieceIndex.h"
 #include "ProgressMeter.h"
 #include "SequenceFile.h"
 #include "vtkAffineOctreeData.h"
@@ -44,6 +46,8 @@ const char* const Usage =
   "             [F,N,C]), .pvd of .vtp/.vtu, a series pattern (mesh_%04d.vtu), a folder or a\n"
   "             quoted glob of numbered .vtp/.vtu/.vtk/.obj/.ply files; .npz arrays of any\n"
   "             dtype and byte order, C or Fortran order, stored or compressed, ZIP64\n"
+  "      A multi-part .pvd (several DataSets a time step, with part=) gives a piece index\n"
+  "             OUTPUT.aoc and one .aoc per part in the folder of the same name beside it\n"
   "      Every point, cell and field array is encoded: integer, bit and string arrays\n"
   "             exactly, float arrays within a bound per value:\n"
   "      --field-error REL: default bound of float arrays, a fraction of each component's\n"
@@ -60,7 +64,7 @@ const char* const Usage =
   "      .pvd: a folder of .vtp (.vtu for unstructured grids) files beside it (raw appended\n"
   "             binary), written in parallel; .npz: the input layout, every array included\n"
   "      --compress: deflated .npz members (numpy.savez_compressed); default stored (savez)\n"
-  "  aoctree info INPUT.aoc [--quiet]\n"
+  "  aoctree info INPUT.aoc [--quiet]   (of a piece index: its pieces)\n"
   "      a JSON report: parameters, sizes, the bytes of the points, the connectivity and each\n"
   "             array, and per array its bound, bytes and ratio\n"
   "  --threads N: threads per frame, 0 = all hardware threads (default), 1 = single thread;\n"
@@ -384,6 +388,11 @@ double SecondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+int EncodeSequence(const Options& options,
+  const std::string& input,
+  const std::function<std::unique_ptr<aoctree::FrameSource>()>& open,
+  const std::string& output);
+
 int Encode(int argc, char** argv)
 {
   const Options options = ParseOptions(argc,
@@ -411,6 +420,38 @@ int Encode(int argc, char** argv)
   const std::string& output = options.Positional[1];
   RequireExtension(output, { ".aoc" }, "OUTPUT");
   RefuseExistingOutput(output, options.Force);
+  const std::vector<std::string> parts = aoctree::PvdParts(input);
+  if (parts.size() > 1)
+  {
+    aoctree::EncodeParts(input,
+      parts,
+      output,
+      [&](const std::string& part, const std::string& pieceFile)
+      {
+        Options partOptions = options;
+        if (!options.StatsJson.empty())
+        {
+          partOptions.StatsJson = aoctree::PartStatsPath(options.StatsJson, part);
+        }
+        EncodeSequence(
+          partOptions,
+          input,
+          [&] { return aoctree::OpenPvdPart(input, part, options.Source); },
+          pieceFile);
+      });
+    return 0;
+  }
+  return EncodeSequence(
+    options, input, [&] { return aoctree::OpenFrameSource(input, options.Source); }, output);
+}
+
+/// Encodes the frames `open` gives (each call starts them again) into `output`, then prints the
+/// summary and writes --stats-json.
+int EncodeSequence(const Options& options,
+  const std::string& input,
+  const std::function<std::unique_ptr<aoctree::FrameSource>()>& open,
+  const std::string& output)
+{
   const aoc::CodecParameters& parameters = options.Parameters;
 
   struct FrameRow
@@ -425,7 +466,7 @@ int Encode(int argc, char** argv)
   for (int repeat = 0; repeat < options.Repeat; ++repeat)
   {
     const bool first = repeat == 0;
-    std::unique_ptr<aoctree::FrameSource> source = aoctree::OpenFrameSource(input, options.Source);
+    std::unique_ptr<aoctree::FrameSource> source = open();
     const std::size_t frames = options.Frames ? std::min(options.Frames, source->NumberOfFrames())
                                               : source->NumberOfFrames();
     aoc::FrameEncoder encoder(parameters);
@@ -616,6 +657,11 @@ int Decode(int argc, char** argv)
   const std::string& output = options.Positional[1];
   RequireExtension(input, { ".aoc" }, "INPUT");
   RequireExtension(output, { ".pvd", ".npz" }, "OUTPUT");
+  if (aoc::IsPieceIndexFile(input))
+  {
+    throw std::runtime_error(input + " is a piece index (see `aoctree info " + input +
+      "`): decode its piece files one by one, or open the index in ParaView");
+  }
   if (options.Compress && aoctree::ExtensionOf(output) != ".npz")
   {
     throw UsageError("--compress applies to .npz output only");
@@ -696,6 +742,11 @@ int Info(int argc, char** argv)
   }
   const std::string& input = options.Positional[0];
   RequireExtension(input, { ".aoc" }, "INPUT");
+  if (aoc::IsPieceIndexFile(input))
+  {
+    std::printf("%s\n", aoctree::DescribePieceIndex(input).c_str());
+    return 0;
+  }
   std::unique_ptr<aoctree::ProgressMeter> progress;
   const std::string report = aoc::DescribeFile(input,
     options.Parameters.Threads,
