@@ -210,6 +210,8 @@ void vtkAffineOctreeWriter::CopyCodecProperties(vtkAffineOctreeWriter* target) c
   target->KeyframeInterval = this->KeyframeInterval;
   target->Mode = this->Mode;
   target->NumberOfThreads = this->NumberOfThreads;
+  target->FieldError = this->FieldError;
+  target->Internal->ArrayBounds = this->Internal->ArrayBounds;
 }
 
 //------------------------------------------------------------------------------

@@ -73,6 +73,25 @@
           one per hardware thread, 1 = single thread). The file is identical whatever the value.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FieldError" label="Field Error" command="SetFieldError"
+                            number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Used only when the input is not already encoded: the bound of every floating-point array
+          without an Array Bounds entry, relative to the range of each of its components over the
+          time steps coded so far, per piece. Integer, bit, string and ghost arrays are always exact.
+        </Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="ArrayBounds" label="Array Bounds" command="AddArrayBound"
+                            clean_command="RemoveAllArrayBounds" repeat_command="1"
+                            number_of_elements_per_command="3" element_types="2 2 1"
+                            number_of_elements="0">
+        <Documentation>
+          Used only when the input is not already encoded: per-array bounds replacing Field Error,
+          one row per array: name, kind (absolute, relative or lossless) and value, as in the
+          Affine-Octree Encoder. Every piece takes the same table.
+        </Documentation>
+      </StringVectorProperty>
       <Hints>
         <Property name="Input" show="0"/>
         <WriterFactory extensions="aoc" file_description="Affine-Octree Piece Index"/>
