@@ -6,7 +6,11 @@ Usage: [mpiexec -np N] pvbatch --symmetric TestAffineOctreePieces.py PLUGIN.so O
 1. A partitioned polydata series (a .pvd of .pvtp files, 5 pieces per step, which ParaView's
    parallel reader shares among the ranks) is written by the piece writer: every rank writes the
    mesh it holds as one piece. Read back on the same ranks (M = P), each rank's piece equals the
-   serial decode of the index bit for bit and keeps the guarantee against its own root cube.
+   serial decode of the index bit for bit and keeps the guarantee against its own root cube;
+   its vtkGhostType point and cell arrays come back exactly.
+   The same for a partitioned unstructured grid (a .pvd of .pvtu files, 5 pieces a step) with
+   point, cell and field arrays, written with a Field Error and an Array Bounds table: every array
+   of each rank's piece is there, within its bound or exact, and byte for byte the serial decode.
 2. A multi-part .pvd (3 parts, a multiblock in ParaView, all of it on the first rank) is saved with
    SaveData (the factory picks the piece writer for composite data) and read back on N ranks:
    with 3 pieces, N = 2 and 4 are M < P and M > P. Block hierarchy and names come back.
@@ -30,7 +34,8 @@ from vtkmodules.vtkCommonCore import vtkIntArray  # noqa: E402
 from vtkmodules.vtkParallelCore import vtkMultiProcessController  # noqa: E402
 
 import affineoctree  # noqa: E402
-from piece_series import strip, write_inputs  # noqa: E402
+from array_checks import check_frame, track_ranges, values  # noqa: E402
+from piece_series import UNSTRUCTURED_PIECES, strip, write_inputs, write_unstructured_inputs  # noqa: E402
 from vtk_messages import Messages  # noqa: E402
 
 controller = vtkMultiProcessController.GetGlobalController()
@@ -38,6 +43,8 @@ rank = controller.GetLocalProcessId() if controller else 0
 ranks = controller.GetNumberOfProcesses() if controller else 1
 failures = []
 MAXIMUM_ERROR = 0.01
+FIELD_ERROR = 1e-4
+PRESSURE_BOUND = 0.5
 FRAMES = 6
 TIMES = [0.25 * f for f in range(FRAMES)]
 
@@ -92,18 +99,12 @@ def within_bound(decoded, original, previous, label):
 
 
 def ghosts_come_back(original, decoded, frame):
-    """vtkGhostType of points and cells, exactly: once the codec carries arrays (issue 11); a
-    build whose reader gives no arrays back skips this, saying so."""
+    """vtkGhostType of points and cells, exactly."""
     name = "vtkGhostType"
-    check(original.GetPointData().GetArray(name) is not None and original.GetCellData().GetArray(name) is not None,
-          "frame %d: the partitioned input has its ghost arrays" % frame)
-    if decoded.GetPointData().GetNumberOfArrays() == 0 and decoded.GetCellData().GetNumberOfArrays() == 0:
-        if frame == 0:
-            print("SKIPPED (rank %d): ghost arrays: this build's codec carries point coordinates only" % rank)
-        return
     for kind in ("GetPointData", "GetCellData"):
         expected, got = getattr(original, kind)().GetArray(name), getattr(decoded, kind)().GetArray(name)
-        check(got is not None and np.array_equal(vtk_to_numpy(expected), vtk_to_numpy(got)),
+        check(expected is not None, "frame %d: the partitioned input has its %s ghost array" % (frame, kind[3:]))
+        check(expected is not None and got is not None and np.array_equal(vtk_to_numpy(expected), vtk_to_numpy(got)),
               "frame %d: %s vtkGhostType comes back exactly" % (frame, kind[3:]))
 
 
@@ -148,6 +149,75 @@ def partitioned_round_trip(pvd, folder):
     simple.Delete(reader)
     simple.Delete(writer)
     return index
+
+
+def array_names(mesh):
+    """The point, cell and field arrays, leaving out the field arrays the reader adds of its own
+    (AffineOctreeFrame, AffineOctreePacket, ...)."""
+    names = [[data.GetAbstractArray(a).GetName() for a in range(data.GetNumberOfArrays())]
+             for data in (mesh.GetPointData(), mesh.GetCellData(), mesh.GetFieldData())]
+    names[2] = [name for name in names[2] if not name.startswith("AffineOctree")]
+    return [sorted(location) for location in names]
+
+
+def same_bytes(first, second):
+    """Points, cells and every array of two unstructured grids, byte for byte."""
+    if array_names(first) != array_names(second) or not np.array_equal(points_of(first), points_of(second)):
+        return False
+    for data in ((first.GetPointData(), second.GetPointData()), (first.GetCellData(), second.GetCellData()),
+                 (first.GetFieldData(), second.GetFieldData())):
+        for a in range(data[0].GetNumberOfArrays()):
+            name = data[0].GetAbstractArray(a).GetName()
+            want, got = values(data[0].GetAbstractArray(name)), values(data[1].GetAbstractArray(name))
+            if want.shape != got.shape or not (np.array_equal(want, got) if want.dtype == object
+                                               else np.array_equal(want.view(np.uint8), got.view(np.uint8))):
+                return False
+    return all(np.array_equal(vtk_to_numpy(a), vtk_to_numpy(b)) for a, b in
+               ((first.GetCells().GetOffsetsArray(), second.GetCells().GetOffsetsArray()),
+                (first.GetCells().GetConnectivityArray(), second.GetCells().GetConnectivityArray()),
+                (first.GetCellTypesArray(), second.GetCellTypesArray())))
+
+
+def unstructured_round_trip(pvd, folder):
+    """A partitioned unstructured grid with point, cell and field arrays (a .pvd of .pvtu files, 5
+    pieces a step) through the piece writer with a Field Error and an Array Bounds table: every
+    rank's piece has every array of what it holds, within its bound (exact for integer, bit,
+    string, ghost and lossless arrays), and equals the serial decode byte for byte."""
+    source = simple.OpenDataFile(pvd)
+    index = os.path.join(folder, "unstructured.aoc")
+    writer = servermanager.writers.AffineOctreePieceWriter(
+        Input=source, FileName=index, MaximumError=MAXIMUM_ERROR, FieldError=FIELD_ERROR,
+        ArrayBounds=["pressure", "absolute", str(PRESSURE_BOUND), "von_mises", "lossless", "0"])
+    writer.UpdatePipeline()
+    check(writer.GetClientSideObject().GetNumberOfPieces() == min(ranks, UNSTRUCTURED_PIECES),
+          "unstructured: one piece per rank")
+    barrier()
+    reader = simple.OpenDataFile(index)
+    ranges, previous = {}, None
+    for f, t in enumerate(TIMES):
+        source.UpdatePipeline(t)
+        original = source.GetClientSideObject().GetOutputDataObject(0)
+        track_ranges(ranges, original)
+        reader.UpdatePipeline(t)
+        local = leaves(reader.GetClientSideObject().GetOutputDataObject(0))
+        check(len(local) == 1 and local[0][0] == rank + 1,
+              "unstructured frame %d: rank %d decodes its own piece only" % (f, rank))
+        if len(local) != 1:
+            continue
+        decoded = local[0][1]
+        label = "unstructured frame %d piece %d" % (f, rank)
+        check(array_names(decoded) == array_names(original),
+              "%s: every array of the piece and no other (%s)" % (label, array_names(decoded)))
+        check_frame(check, original, decoded, ranges, FIELD_ERROR, absolute={"pressure": PRESSURE_BOUND},
+                    lossless=("von_mises",), what=label)
+        ghosts_come_back(original, decoded, f)
+        serial, _, _ = serial_decode(index, t)
+        check(same_bytes(decoded, serial.GetPartition(rank)), "%s equals the serial decode byte for byte" % label)
+        points = points_of(decoded)
+        within_bound(points, points_of(original).astype(np.float64), previous, label)
+        previous = points
+    simple.Delete(reader)
+    simple.Delete(writer)
 
 
 def share_of(rank, ranks, pieces):
@@ -316,9 +386,12 @@ folder = os.path.join(directory, "np%d" % ranks)
 inputs = os.path.join(folder, "inputs")
 if rank == 0:
     write_inputs(inputs, TIMES)
+    write_unstructured_inputs(inputs, TIMES)
 barrier()
 partitioned_pvd, parts_pvd = os.path.join(inputs, "partitioned.pvd"), os.path.join(inputs, "parts.pvd")
 partitioned_round_trip(partitioned_pvd, folder)
+barrier()
+unstructured_round_trip(os.path.join(inputs, "unstructured.pvd"), folder)
 barrier()
 parts_index, parts_pieces = multipart_round_trip(parts_pvd, folder)
 barrier()
