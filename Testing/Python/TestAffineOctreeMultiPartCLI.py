@@ -1,7 +1,9 @@
 """The command-line tool on a multi-part .pvd: `aoctree encode parts.pvd parts.aoc` writes one
 piece file per part and a piece index, `aoctree info` lists the pieces, the VTK piece reader opens
 the index as the multiblock ParaView's .pvd reader gives, every part within ME of its own root
-cube; `decode` of an index and parts with different time steps are clear errors.
+cube; `decode` of the index writes a multi-part .pvd whose parts are the piece reader's blocks
+bit for bit; decode of an index to .npz, a missing piece file and parts with different time
+steps are clear errors.
 
 Usage: python3 TestAffineOctreeMultiPartCLI.py AOCTREE OUTPUT_DIRECTORY (PYTHONPATH: the build's
 Python package folder)."""
@@ -67,8 +69,48 @@ for f, t in enumerate(TIMES):
               % (t, b, error, MAXIMUM_ERROR * edge))
         previous[b] = decoded
 
-decoded = run("decode", index, os.path.join(directory, "x.pvd"))
-check(decoded.returncode == 1 and "is a piece index" in decoded.stderr, "decode of an index says why not (%s)" % decoded.stderr)
+
+
+def multi_part_collection(pvd):
+    """{(time, part): the points of its file} of a .pvd collection, read with VTK's XML reader."""
+    import xml.etree.ElementTree as ElementTree
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    frames = {}
+    for entry in ElementTree.parse(pvd).getroot().iter("DataSet"):
+        mesh_reader = vtkXMLPolyDataReader()
+        mesh_reader.SetFileName(os.path.join(os.path.dirname(pvd), entry.get("file")))
+        mesh_reader.Update()
+        frames[(float(entry.get("timestep")), entry.get("part"))] = points_of(mesh_reader.GetOutput())
+    return frames
+
+
+decoded_pvd = os.path.join(directory, "decoded.pvd")
+decoded = run("decode", index, decoded_pvd, "--stats-json", os.path.join(directory, "decode.json"))
+check(decoded.returncode == 0 and "wrote %s: 3 pieces as parts" % decoded_pvd in decoded.stdout,
+      "decode of an index to .pvd exits 0 and says so (%s %s)" % (decoded.stdout, decoded.stderr))
+frames = multi_part_collection(decoded_pvd) if decoded.returncode == 0 else {}
+check(sorted(frames) == sorted((t, str(p)) for t in TIMES for p in range(3)),
+      "the decoded .pvd lists every time step of every piece as its part (%s)" % sorted(frames))
+for t in TIMES:
+    reader.UpdateTimeStep(t)
+    output = reader.GetOutputDataObject(0)
+    for p in range(3):
+        check((t, str(p)) in frames and
+              np.array_equal(frames[(t, str(p))], points_of(output.GetBlock(p).GetBlock(0))),
+              "time %g: part %d of the decoded .pvd is the piece reader's block bit for bit" % (t, p))
+check(all(os.path.exists(os.path.join(directory, "decode_part%d.json" % p)) for p in range(3)),
+      "--stats-json of an index decode writes one report a piece")
+
+to_npz = run("decode", index, os.path.join(directory, "x.npz"))
+check(to_npz.returncode == 1 and "is a piece index: it decodes to a multi-part .pvd" in to_npz.stderr,
+      "decode of an index to .npz says why not (%s)" % to_npz.stderr)
+alone = os.path.join(directory, "alone")
+os.makedirs(alone)
+shutil.copy(index, alone)  # without its piece files
+missing = run("decode", os.path.join(alone, "parts.aoc"), os.path.join(alone, "parts.pvd"))
+check(missing.returncode == 1 and 'piece 0 ("parts/parts_0_0.aoc") cannot be read' in missing.stderr and
+      not os.path.exists(os.path.join(alone, "parts.pvd")),
+      "decode of an index whose piece file is missing names the piece, no .pvd written (%s)" % missing.stderr)
 
 uneven = os.path.join(directory, "inputs", "uneven.pvd")
 with open(parts_pvd) as source, open(uneven, "w") as target:

@@ -52,6 +52,18 @@ std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input,
 /// data set without one is part "0"); empty if INPUT is not a .pvd. A multi-part collection (the
 /// parts a parallel run wrote) holds one mesh series per part.
 std::vector<std::string> PvdParts(const std::string& input);
+/// One DataSet of a .pvd collection; a data set without a `part` attribute is part "0".
+struct PvdEntry
+{
+  double Time;
+  std::string File;
+  std::string Part;
+};
+/// Every DataSet of a .pvd collection in the order listed, with file paths resolved against its
+/// folder. Throws std::runtime_error if PATH is not a .pvd collection or lists no data set.
+std::vector<PvdEntry> ReadPvd(const std::string& path);
+/// The text of a .pvd collection listing `entries` (their File as written, relative to it).
+std::string PvdCollectionText(const std::vector<PvdEntry>& entries);
 /// The series of one part of a .pvd collection.
 std::unique_ptr<FrameSource> OpenPvdPart(const std::string& path,
   const std::string& part,

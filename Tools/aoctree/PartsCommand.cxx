@@ -2,8 +2,11 @@
 
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
+#include "MeshSequence.h"
+#include "OutputFiles.h"
 #include "PieceIndex.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -52,6 +55,40 @@ void EncodeParts(const std::string& input,
     output.c_str(),
     parts.size(),
     (fs::path(output).parent_path() / fs::path(output).stem()).string().c_str());
+}
+
+void DecodePieces(const std::string& input, const std::string& output, const PieceDecoder& decode)
+{
+  const aoc::PieceIndex index = aoc::ReadPieceIndex(input);
+  const fs::path folder = fs::path(output).parent_path();
+  const std::string stem = fs::path(output).stem().string();
+  std::vector<PvdEntry> collection;
+  for (std::size_t piece = 0; piece < index.Pieces.size(); ++piece)
+  {
+    aoc::CheckPieceFile(input, index, piece);
+    const fs::path pieceOutput = folder / stem / (stem + "_" + std::to_string(piece) + ".pvd");
+    fs::create_directories(pieceOutput.parent_path());
+    std::printf("piece %zu: ", piece);
+    decode(piece, aoc::PieceFilePath(input, index.Pieces[piece]), pieceOutput.string());
+    for (PvdEntry entry : ReadPvd(pieceOutput.string()))
+    {
+      entry.File = fs::path(entry.File).lexically_relative(folder.empty() ? "." : folder).string();
+      entry.Part = std::to_string(piece);
+      collection.push_back(entry);
+    }
+  }
+  std::stable_sort(collection.begin(),
+    collection.end(),
+    [](const PvdEntry& a, const PvdEntry& b) { return a.Time < b.Time; });
+  const std::string text = PvdCollectionText(collection);
+  TemporaryOutput temporary(output, TemporaryOutput::Kind::File);
+  WriteAll(temporary.Descriptor(), text.data(), text.size(), temporary.Path());
+  temporary.Close();
+  temporary.MoveOnto(output);
+  std::printf("wrote %s: %zu pieces as parts, their frames in %s/\n",
+    output.c_str(),
+    index.Pieces.size(),
+    (folder / stem).string().c_str());
 }
 
 std::string PartStatsPath(const std::string& statsJson, const std::string& part)

@@ -5,6 +5,7 @@
 #ifndef PartsCommand_h
 #define PartsCommand_h
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -22,6 +23,16 @@ void EncodeParts(const std::string& input,
   const std::vector<std::string>& parts,
   const std::string& output,
   const PartEncoder& encode);
+
+/// Decodes piece `piece`'s file into a single-part .pvd.
+using PieceDecoder = std::function<
+  void(std::size_t piece, const std::string& pieceFile, const std::string& pieceOutput)>;
+
+/// Decodes every piece of the piece index INPUT through `decode` into `<stem>/<stem>_<k>.pvd`
+/// beside OUTPUT (a .pvd), then writes OUTPUT: a multi-part collection, piece k's frames as part
+/// k, which ParaView's .pvd reader opens as a multiblock of one block a piece. Throws
+/// aoc::CodecError naming the piece if a piece file is missing or not the one the index recorded.
+void DecodePieces(const std::string& input, const std::string& output, const PieceDecoder& decode);
 
 /// --stats-json FILE for one part: FILE with "_part<part>" before its extension.
 std::string PartStatsPath(const std::string& statsJson, const std::string& part);

@@ -326,17 +326,13 @@ public:
     {
       throw std::runtime_error(this->FirstError);
     }
-    std::string collection = "<?xml version=\"1.0\"?>\n"
-                             "<VTKFile type=\"Collection\" version=\"0.1\" "
-                             "byte_order=\"LittleEndian\">\n  <Collection>\n";
-    char time[64];
+    std::vector<PvdEntry> entries;
     for (const auto& entry : this->Entries)
     {
-      std::snprintf(time, sizeof(time), "%.17g", entry.first);
-      collection += std::string("    <DataSet timestep=\"") + time + "\" part=\"0\" file=\"" +
-        this->Folder.filename().string() + "/" + entry.second + "\"/>\n";
+      entries.push_back(
+        { entry.first, this->Folder.filename().string() + "/" + entry.second, "0" });
     }
-    collection += "  </Collection>\n</VTKFile>\n";
+    const std::string collection = PvdCollectionText(entries);
     TemporaryOutput temporaryCollection(this->TargetPath, TemporaryOutput::Kind::File);
     WriteAll(temporaryCollection.Descriptor(),
       collection.data(),
@@ -431,6 +427,21 @@ std::unique_ptr<FrameSink> CreatePvdSink(const std::string& path,
   RemoveStaleTemporaries(path);
   RemoveStaleTemporaries(fs::path(path).replace_extension().string());
   return std::make_unique<PvdFrameSink>(path, numberOfFrames, options);
+}
+
+std::string PvdCollectionText(const std::vector<PvdEntry>& entries)
+{
+  std::string collection = "<?xml version=\"1.0\"?>\n"
+                           "<VTKFile type=\"Collection\" version=\"0.1\" "
+                           "byte_order=\"LittleEndian\">\n  <Collection>\n";
+  char time[64];
+  for (const PvdEntry& entry : entries)
+  {
+    std::snprintf(time, sizeof(time), "%.17g", entry.Time);
+    collection += std::string("    <DataSet timestep=\"") + time + "\" part=\"" + entry.Part +
+      "\" file=\"" + entry.File + "\"/>\n";
+  }
+  return collection + "  </Collection>\n</VTKFile>\n";
 }
 
 } // namespace aoctree

@@ -201,14 +201,8 @@ private:
   std::size_t Next = 0;
 };
 
-struct PvdEntry
-{
-  double Time;
-  std::string File;
-  std::string Part;
-};
+} // namespace
 
-/// Every DataSet of a .pvd collection, with file paths resolved against its folder.
 std::vector<PvdEntry> ReadPvd(const std::string& path)
 {
   std::error_code error;
@@ -257,6 +251,9 @@ std::vector<PvdEntry> ReadPvd(const std::string& path)
   }
   return entries;
 }
+
+namespace
+{
 
 /// The series of one part of a .pvd collection, in time order.
 std::unique_ptr<FrameSource> OpenPvd(const std::string& path,

@@ -64,6 +64,8 @@ const char* const Usage =
   "      .pvd: a folder of .vtp (.vtu for unstructured grids) files beside it (raw appended\n"
   "             binary), written in parallel; .npz: the input layout, every array included\n"
   "      --compress: deflated .npz members (numpy.savez_compressed); default stored (savez)\n"
+  "      of a piece index: a multi-part .pvd, piece K's frames as part K in OUTPUT/OUTPUT_K/\n"
+  "             (--stats-json FILE: FILE_partK per piece)\n"
   "  aoctree info INPUT.aoc [--quiet]   (of a piece index: its pieces)\n"
   "      a JSON report: parameters, sizes, the bytes of the points, the connectivity and each\n"
   "             array, and per array its bound, bytes and ratio\n"
@@ -645,6 +647,8 @@ int EncodeSequence(const Options& options,
   return 0;
 }
 
+int DecodeSequence(const Options& options, const std::string& input, const std::string& output);
+
 int Decode(int argc, char** argv)
 {
   const Options options = ParseOptions(
@@ -657,16 +661,37 @@ int Decode(int argc, char** argv)
   const std::string& output = options.Positional[1];
   RequireExtension(input, { ".aoc" }, "INPUT");
   RequireExtension(output, { ".pvd", ".npz" }, "OUTPUT");
-  if (aoc::IsPieceIndexFile(input))
-  {
-    throw std::runtime_error(input + " is a piece index (see `aoctree info " + input +
-      "`): decode its piece files one by one, or open the index in ParaView");
-  }
   if (options.Compress && aoctree::ExtensionOf(output) != ".npz")
   {
     throw UsageError("--compress applies to .npz output only");
   }
   RefuseExistingOutput(output, options.Force);
+  if (aoc::IsPieceIndexFile(input))
+  {
+    if (aoctree::ExtensionOf(output) != ".pvd")
+    {
+      throw std::runtime_error(
+        input + " is a piece index: it decodes to a multi-part .pvd (OUTPUT.pvd), not to .npz");
+    }
+    aoctree::DecodePieces(input,
+      output,
+      [&](std::size_t piece, const std::string& pieceFile, const std::string& pieceOutput)
+      {
+        Options pieceOptions = options;
+        if (!options.StatsJson.empty())
+        {
+          pieceOptions.StatsJson = aoctree::PartStatsPath(options.StatsJson, std::to_string(piece));
+        }
+        DecodeSequence(pieceOptions, pieceFile, pieceOutput);
+      });
+    return 0;
+  }
+  return DecodeSequence(options, input, output);
+}
+
+/// Decodes the .aoc `input` into `output`, then prints the summary and writes --stats-json.
+int DecodeSequence(const Options& options, const std::string& input, const std::string& output)
+{
   aoctree::SinkOptions sinkOptions;
   sinkOptions.Threads = options.Parameters.Threads;
   sinkOptions.Compress = options.Compress;
