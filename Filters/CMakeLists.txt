@@ -1,6 +1,8 @@
 set(classes
   vtkAffineOctreeDecoder
   vtkAffineOctreeEncoder
+  vtkAffineOctreePieceReader
+  vtkAffineOctreePieceWriter
   vtkAffineOctreeReader
   vtkAffineOctreeTemporalAlgorithm
   vtkAffineOctreeWriter)
@@ -8,7 +10,8 @@ set(classes
 vtk_module_add_module(AffineOctree::Filters
   CLASSES ${classes}
   SOURCES vtkAffineOctreeArrays.cxx vtkAffineOctreeBoundary.cxx vtkAffineOctreeData.cxx
-    vtkAffineOctreeWalkExecutive.cxx
+    vtkAffineOctreePieces.cxx vtkAffineOctreeWalkExecutive.cxx
   PRIVATE_HEADERS vtkAffineOctreeArrays.h vtkAffineOctreeBoundary.h vtkAffineOctreeData.h
+    vtkAffineOctreePieces.h
     vtkAffineOctreeWalkExecutive.h)
 vtk_module_link(AffineOctree::Filters PRIVATE AffineOctreeCore)

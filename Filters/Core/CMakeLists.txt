@@ -16,7 +16,6 @@ add_library(AffineOctreeCore STATIC
   CellCoder.cpp
   CellEdges.cpp
   CellTypeTable.cpp
-  LaggedCellIds.cpp
   CodecParameters.cpp
   Container.cpp
   Crc32.cpp
@@ -27,10 +26,12 @@ add_library(AffineOctreeCore STATIC
   FileInfo.cpp
   FrameDecoder.cpp
   FrameEncoder.cpp
+  LaggedCellIds.cpp
   MeshNeighbours.cpp
-  OctreePartition.cpp
   ModeCoder.cpp
+  OctreePartition.cpp
   PaperModeCoder.cpp
+  PieceIndex.cpp
   PositionCoder.cpp
   PredictiveModeCoder.cpp
   RecordChain.cpp

@@ -20,6 +20,7 @@ add_executable(aoctree
   NpzFrameStream.cxx
   NpzSequence.cxx
   OutputFiles.cxx
+  PartsCommand.cxx
   ProgressMeter.cxx
   PvdFrameSink.cxx
   VtkMessages.cxx
