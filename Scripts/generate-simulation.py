@@ -22,7 +22,7 @@ reader does):
   Scripts/generate-simulation.py OUTPUT.npz                 the small instance (Data/)
   Scripts/generate-simulation.py --size large OUTPUT.npz    about 60k points, for the benchmark
   ... --element hex, --frames N, --pvd FOLDER (also a .pvd of .vtu, needs VTK's Python)
-Needs scikit-fem (pip install scikit-fem) and SciPy.
+Needs scikit-fem and PyAMG (pip install scikit-fem pyamg) and SciPy.
 """
 
 import argparse
@@ -105,7 +105,26 @@ def von_mises(basis, displacement, lame_mu, lame_lambda):
     return value.mean(axis=1)
 
 
+def rigid_body_modes(basis, dofs):
+    """The three translations and three rotations of the body, at `dofs`, as columns."""
+    component = np.empty(basis.N, dtype=int)
+    for axis in range(3):
+        component[basis.nodal_dofs[axis]] = axis
+    component = component[dofs]
+    x, y, z = basis.doflocs[:, dofs]
+    modes = np.zeros((len(dofs), 6))
+    for axis in range(3):
+        modes[component == axis, axis] = 1.0
+    # Rotations about z, x and y: (-y, x, 0), (0, -z, y), (z, 0, -x).
+    for mode, (first, second, first_coordinate, second_coordinate) in enumerate(
+            ((0, 1, -y, x), (1, 2, -z, y), (2, 0, -x, z)), start=3):
+        modes[component == first, mode] = first_coordinate[component == first]
+        modes[component == second, mode] = second_coordinate[component == second]
+    return modes
+
+
 def simulate(element_name, divisions, frames, steps_per_frame):
+    import pyamg
     import scipy.sparse.linalg
 
     mesh, element, vtk_type = build_mesh(element_name, divisions)
@@ -129,16 +148,17 @@ def simulate(element_name, divisions, frames, steps_per_frame):
     damping = 0.02 / first_mode * stiffness
     beta, gamma = 0.25, 0.5
     effective = (mass + gamma * dt * damping + beta * dt * dt * stiffness)[free][:, free].tocsr()
-    # At this time step the mass dominates the effective matrix: conjugate gradients with a
-    # diagonal preconditioner converge in tens of iterations, where a direct factorization of a
-    # large 3D mesh fills in gigabytes.
-    inverse_diagonal = scipy.sparse.diags(1.0 / effective.diagonal())
-    # SciPy 1.12 renamed cg's tol to rtol (Debian 12 has 1.10).
+    # Conjugate gradients preconditioned by smoothed-aggregation multigrid with the rigid-body
+    # modes as near null space: a few tens of iterations at any mesh size, where a direct
+    # factorization of a large 3D mesh fills in gigabytes and a diagonal preconditioner stalls.
     cg = scipy.sparse.linalg.cg
-    tolerance = {"rtol" if "rtol" in inspect.signature(cg).parameters else "tol": 1e-12}
+    preconditioner = pyamg.smoothed_aggregation_solver(
+        effective, B=rigid_body_modes(basis, free), max_coarse=500).aspreconditioner(cycle="V")
+    # SciPy 1.12 renamed cg's tol to rtol (Debian 12 has 1.10).
+    tolerance = {"rtol" if "rtol" in inspect.signature(cg).parameters else "tol": 1e-10}
 
     def solve(rhs, start):
-        solution, info = cg(effective, rhs, x0=start, atol=0.0, maxiter=10000, M=inverse_diagonal,
+        solution, info = cg(effective, rhs, x0=start, atol=0.0, maxiter=2000, M=preconditioner,
                             **tolerance)
         if info != 0:
             sys.exit(f"generate-simulation: the solver did not converge (cg info {info})")
@@ -248,9 +268,10 @@ def main():
     if options.frames < 1 or options.steps_per_frame < 1:
         sys.exit("generate-simulation: --frames and --steps-per-frame must be at least 1")
     try:
+        import pyamg  # noqa: F401
         import skfem  # noqa: F401
-    except ImportError:
-        sys.exit("generate-simulation: needs scikit-fem (pip install scikit-fem)")
+    except ImportError as missing:
+        sys.exit(f"generate-simulation: needs scikit-fem and pyamg (pip install scikit-fem pyamg): {missing}")
     arrays = simulate(options.element, DIVISIONS[options.size], options.frames, options.steps_per_frame)
     np.savez_compressed(options.output, **arrays)
     points, cells = arrays["positions"].shape[1], len(arrays["types"])

@@ -26,9 +26,9 @@ if ((${#missing[@]})); then
   "${sudo[@]}" apt-get install -y "${missing[@]}"
 fi
 
-# PyPI packages for /usr/bin/python3 that Debian does not package: scikit-fem, the solver of
-# Scripts/generate-simulation.py.
-pip_packages=(scikit-fem)
+# PyPI packages for /usr/bin/python3 that Debian does not package: scikit-fem and pyamg, the
+# solver of Scripts/generate-simulation.py.
+pip_packages=(scikit-fem pyamg)
 pip_missing=()
 for package in "${pip_packages[@]}"; do
   if ! /usr/bin/python3 -m pip show --quiet "$package" >/dev/null 2>&1; then
