@@ -27,11 +27,13 @@ if ((${#missing[@]})); then
 fi
 
 # PyPI packages for /usr/bin/python3 that Debian does not package: scikit-fem and pyamg, the
-# solver of Scripts/generate-simulation.py.
-pip_packages=(scikit-fem pyamg)
+# solver of Scripts/generate-simulation.py. Without their dependencies, which Debian's numpy and
+# scipy provide (pip would otherwise put newer ones in front of them for every script); pyamg
+# 5.0 is the last release that runs on Debian 12's SciPy 1.10.
+pip_packages=(scikit-fem pyamg==5.0.1)
 pip_missing=()
 for package in "${pip_packages[@]}"; do
-  if ! /usr/bin/python3 -m pip show --quiet "$package" >/dev/null 2>&1; then
+  if ! /usr/bin/python3 -m pip show --quiet "${package%%==*}" >/dev/null 2>&1; then
     pip_missing+=("$package")
   fi
 done
@@ -41,7 +43,7 @@ if ((${#pip_missing[@]})); then
   if ((EUID != 0)); then
     pip_sudo=(sudo)
   fi
-  "${pip_sudo[@]}" /usr/bin/python3 -m pip install --break-system-packages "${pip_missing[@]}"
+  "${pip_sudo[@]}" /usr/bin/python3 -m pip install --break-system-packages --no-deps "${pip_missing[@]}"
 fi
 
 # /usr/bin/python3 is the interpreter that has Debian's vtkmodules and paraview packages.
