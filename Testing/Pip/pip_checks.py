@@ -276,11 +276,7 @@ def shared(aoctree, name, me, work):
                          if key.startswith(location + "_")} for location in ("point", "cell")}
     data = check_roundtrip(name, positions, faces, me, point_data=fields["point"], cell_data=fields["cell"])
     compressed = os.path.join(work, name + ".aoc")
-    # compress() above got the positions and faces alone: the CLI leaves the data set's arrays out
-    # too (it encodes every point_/cell_/field_ array of a .npz by default).
-    drops = [flag for key in arrays.files if key.startswith(("point_", "cell_", "field_"))
-             for flag in ("--drop-array", key.split("_", 1)[1])]
-    run = run_cli(aoctree, "encode", original, compressed, "--force", "--max-error", str(me), *drops)
+    run = run_cli(aoctree, "encode", original, compressed, "--force", "--max-error", str(me))
     if run.returncode != 0:
         fail(f"aoctree encode failed: {run.stderr.strip()}")
     with open(compressed, "rb") as file:
