@@ -56,7 +56,8 @@ sys.exit(0 if path.startswith('/usr/lib/') else 'affineoctree imported from ' + 
 /usr/bin/python3 "$root/Examples/Python/encode_with_vtk.py" "$work/python3.aoc"
 
 echo "test-deb: ParaView GUI"
-AOC_GUI_RESULT="$work/gui/result.txt" AOC_GUI_OUTPUT="$work/gui" PYTHONPATH="$root/Scripts" \
+AOC_GUI_RESULT="$work/gui/result.txt" AOC_GUI_OUTPUT="$work/gui" \
+  PYTHONPATH="$root/Scripts:$root/Examples/Python:$root/Testing/Python" \
   cmake -DXVFB_RUN="$(command -v xvfb-run)" -DPARAVIEW="$(command -v paraview)" \
   -DPARAVIEW_VERSION="$(pvpython -c 'from paraview.servermanager import vtkSMProxyManager as m
 print("%d.%d.%d" % (m.GetVersionMajor(), m.GetVersionMinor(), m.GetVersionPatch()))' | tail -n 1)" \
