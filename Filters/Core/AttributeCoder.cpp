@@ -17,25 +17,37 @@ void AppendString(std::vector<std::uint8_t>& bytes, const std::string& value)
   bytes.insert(bytes.end(), value.begin(), value.end());
 }
 
-std::uint64_t ReadBounded(ByteSpan bytes,
-  std::size_t& position,
-  std::uint64_t limit,
-  const char* what)
+void RequireAtMost(std::uint64_t value, std::uint64_t limit, const char* what, std::size_t position)
 {
-  const std::uint64_t value = ReadVarint(bytes, position);
   if (value > limit)
   {
     throw CodecError(std::string("attribute section declares ") + std::to_string(value) + " " +
       what + " at byte " + std::to_string(position) + " (at most " + std::to_string(limit) +
       " fit)");
   }
+}
+
+std::uint64_t ReadBounded(ByteSpan bytes,
+  std::size_t& position,
+  std::uint64_t limit,
+  const char* what)
+{
+  const std::uint64_t value = ReadVarint(bytes, position);
+  RequireAtMost(value, limit, what, position);
+  return value;
+}
+
+/// A size in bytes of what follows the size field: at most the bytes left after the field.
+std::uint64_t ReadByteCount(ByteSpan bytes, std::size_t& position, const char* what)
+{
+  const std::uint64_t value = ReadVarint(bytes, position);
+  RequireAtMost(value, bytes.Size - std::min(position, bytes.Size), what, position);
   return value;
 }
 
 std::string ReadString(ByteSpan bytes, std::size_t& position)
 {
-  const std::uint64_t length =
-    ReadBounded(bytes, position, bytes.Size - std::min(position, bytes.Size), "name bytes");
+  const std::uint64_t length = ReadByteCount(bytes, position, "name bytes");
   std::string value(reinterpret_cast<const char*>(bytes.Data + position), length);
   position += length;
   return value;
@@ -337,8 +349,7 @@ void AttributeCoder::DecodeArray(std::size_t index, ByteSpan section, std::size_
   {
     tuples = ReadVarint(section, position);
   }
-  const std::uint64_t size =
-    ReadBounded(section, position, section.Size - position, "stream bytes");
+  const std::uint64_t size = ReadByteCount(section, position, "stream bytes");
   // Every value costs its stream at least one modelled symbol.
   const std::uint64_t symbols = MaximumSymbols(size);
   if (tuples > symbols / array.Components)
