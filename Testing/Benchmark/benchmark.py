@@ -822,6 +822,11 @@ def markdown(report):
     if report.get("peer_processes_at_once", 1) > 1:
         lines += [f"Quick run: the peers ran {report['peer_processes_at_once']} at a time (one per core), so "
                   "their throughput figures are indicative only; a full run times each peer alone.", ""]
+    reused = sorted({r["reused_from"] for row in report["rows"] for r in row["results"] if "reused_from" in r})
+    if reused:
+        lines += ["Peer results marked *(earlier run)* were taken from " + "; ".join(reused) + " (`--reuse-peers`): "
+                  "the peers are deterministic, so their ratios and errors are what a new run gives; their "
+                  "timings are that run's.", ""]
     lines.append("Peers: " + "; ".join(
         f"{PEER_LABELS[p]} ({a['module']} {a.get('version', '')})" if a["ok"] else
         f"{PEER_LABELS[p]} MISSING ({a['reason']})" for p, a in report["peers"].items()))
@@ -833,7 +838,7 @@ def markdown(report):
     for row in report["rows"]:
         paper = PAPER.get(row["folder"], {}).get(row["me_percent"], {})
         for result in row["results"]:
-            label = PEER_LABELS[result["codec"]]
+            label = PEER_LABELS[result["codec"]] + (" *(earlier run)*" if "reused_from" in result else "")
             prefix = f"| {row['label']} | {row['frames']} x {row['vertices']} | {me_label(row['me_percent'])} | {label} |"
             if "error" in result:
                 lines.append(prefix + f" failed: {result['error'].replace('|', '/')} |" + " |" * 15)
@@ -984,6 +989,13 @@ def parse_arguments():
     parser.add_argument("--any-me", action="store_true", help="run the --me values on every sequence")
     parser.add_argument("--sweep", action="store_true", help="the bound sweep on every selected sequence: ME "
                         + ", ".join(me_label(m) for m in SWEEP_ME_PERCENT))
+    parser.add_argument("--with-sweep", action="store_true", help="each sequence's own rows and the bound sweep "
+                        "in one report (the README's two tables)")
+    parser.add_argument("--reuse-peers", action="append", default=[], metavar="REPORT.json",
+                        help="take a peer's result from an earlier report (latest.json) where it has the same "
+                        "sequence, frame count and ME, instead of running the peer again; the peers are "
+                        "deterministic, so their ratios and errors are the same, and their timings are those of "
+                        "that run (repeatable; the first report that has the row wins)")
     parser.add_argument("--aoctree", default=os.path.join(PROJECT_ROOT, "build", "bin", "aoctree"),
                         help="the aoctree executable (default: build/bin/aoctree)")
     parser.add_argument("--codec-args", default="", help="extra arguments for `aoctree encode`, e.g. '--mode paper'")
@@ -1034,7 +1046,9 @@ def select_rows(arguments):
         for dataset in DATASETS:
             if wanted is not None and dataset[0] not in wanted:
                 continue
-            if arguments.sweep:
+            if arguments.with_sweep and mes is None:
+                values = sorted(set(dataset[3]) | set(SWEEP_ME_PERCENT), reverse=True)
+            elif arguments.sweep:
                 values = SWEEP_ME_PERCENT
             else:
                 values = dataset[3] if mes is None else (mes if arguments.any_me else [m for m in dataset[3] if m in mes])
@@ -1080,6 +1094,7 @@ def main():
                           "threads_note": aoctree_note},
               "notes": {"psnr": PSNR_NOTE, "paper": PAPER_NOTE}, "rows": []}
     lossless_results = {}  # a lossless peer gives the same output at every ME: run once per sequence
+    earlier_peers = earlier_peer_results(arguments.reuse_peers)
     peer_workers = min(2, os.cpu_count() or 1) if arguments.quick else 1
     report["peer_processes_at_once"] = peer_workers
     for (folder, label, frames, _), mes in select_rows(arguments):
@@ -1107,6 +1122,9 @@ def main():
             def peer_result(peer):
                 if not availability[peer]["ok"]:
                     return {"codec": peer, "error": "missing: " + availability[peer]["reason"]}
+                earlier = earlier_peers.get((folder, row["frames"], me_percent, peer))
+                if earlier is not None:
+                    return earlier
                 if peer in LOSSLESS_PEERS and (folder, peer) in lossless_results:
                     result = dict(lossless_results[(folder, peer)], reused_from_first_me_of_sequence=True)
                     result["held"] = (result["bit_exact"] if row["me"] == 0 else
@@ -1154,6 +1172,21 @@ def main():
         print("aoctree failed or broke the guarantee on: " + "; ".join(broken))
         return 1
     return 0
+
+
+def earlier_peer_results(report_paths):
+    """(folder, frames, ME %, peer) -> that peer's result in the first of the earlier reports that has it."""
+    found = {}
+    for path in report_paths:
+        with open(path) as handle:
+            report = json.load(handle)
+        origin = f"{path} ({report.get('started', 'unknown time')})"
+        for row in report.get("rows", []):
+            for result in row["results"]:
+                key = (row["folder"], row["frames"], row["me_percent"], result["codec"])
+                if result["codec"] in PEERS and "error" not in result and key not in found:
+                    found[key] = dict(result, reused_from=origin)
+    return found
 
 
 def paper_mode_result(paper_codec, row, positions, scratch):

@@ -18,6 +18,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 PROJECT_ROOT = os.path.dirname(os.path.dirname(HERE))
 BEGIN_MARK = "<!-- results table: Testing/Benchmark/readme_table.py --write -->"
 END_MARK = "<!-- end of results table -->"
+SWEEP_BEGIN_MARK = "<!-- tight-bound table: Testing/Benchmark/readme_table.py --write -->"
+SWEEP_END_MARK = "<!-- end of tight-bound table -->"
+# issue 10: a multiple of the best lossy peer below ME 1% (by ME in percent), and of fpzip and zstd-19 lossless
+TIGHT_BOUND_TARGETS = {0.1: 2.0, 0.01: 2.0, 0.001: 1.5, 0.0001: 1.5}
+LOSSLESS_TARGETS = {"fpzip": 1.3, "zstd19": 2.0}
+TIGHT_BOUND_PEERS = ["sz3", "zfp", "qdelta_zstd19"]
 TARGET_OVER_PAPER = 4  # issue 4: four times the paper's ratio
 PAPER_MODE_TOLERANCE = 0.25  # issue 13: the paper mode within 25% of each table ratio
 
@@ -62,8 +68,8 @@ def table(report):
                "enc / SZ3", "dec / SZ3", "2T / 1T enc / dec", "dec / copy", "peak B/vertex"])
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for row in report["rows"]:
-        if row["me_percent"] == 0:
-            continue  # the lossless rows have a table of their own
+        if row["me_percent"] < 1:
+            continue  # the tight bounds and lossless have a table of their own
         results = {r["codec"]: r for r in row["results"] if "error" not in r}
         failed = {r["codec"]: r["error"] for r in row["results"] if "error" in r}
         mine = results.get("aoctree")
@@ -107,6 +113,48 @@ def table(report):
     return "\n".join(lines) + "\n"
 
 
+def me_cell(me_percent):
+    return "lossless" if me_percent == 0 else f"{me_percent / 100:g}"
+
+
+def tight_bound_table(report):
+    """The rows below ME 1% and the lossless rows, each against issue 10's target."""
+    header = ["sequence", "ME", "aoctree", "SZ3", "ZFP", "quant+delta+zstd", "fpzip", "zstd-19",
+              "x best peer (target)", "met", "enc / dec Mvf/s 1T"]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for row in report["rows"]:
+        if row["me_percent"] >= 1:
+            continue
+        results = {r["codec"]: r for r in row["results"] if "error" not in r}
+        mine = results.get("aoctree")
+        if mine is None:
+            continue
+        frames, vertices = row["frames"], row["vertices"]
+
+        def ratio_of(codec):
+            result = results.get(codec)
+            return "" if result is None else number(result["ratio"]) + ("" if result["held"] else " (broke ME)")
+
+        if row["me_percent"] == 0:
+            against = [(codec, target) for codec, target in LOSSLESS_TARGETS.items() if codec in results]
+        else:
+            held = [results[c] for c in TIGHT_BOUND_PEERS if c in results and results[c]["held"]]
+            best = max(held, key=lambda r: r["ratio"], default=None)
+            target = TIGHT_BOUND_TARGETS.get(row["me_percent"])
+            against = [(best["codec"], target)] if best and target else []
+        multiples = [(codec, mine["ratio"] / results[codec]["ratio"], target) for codec, target in against]
+        met = all(multiple >= target for _, multiple, target in multiples) and mine["held"]
+        speeds = [median_mvfs(mine, kind, "1t", frames, vertices) for kind in ("encode", "decode")]
+        cells = [f"{row['label'].replace(' (generated)', '')} ({frames})", me_cell(row["me_percent"]),
+                 ratio_of("aoctree"), ratio_of("sz3"), ratio_of("zfp"), ratio_of("qdelta_zstd19"),
+                 ratio_of("fpzip"), ratio_of("zstd19"),
+                 "; ".join(f"{multiple:.2f} {PEER_NAMES[codec]} ({target:g})" for codec, multiple, target in multiples),
+                 ("yes" if met else "**no**") if multiples else "",
+                 pair(*speeds)]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def paper_mode_notes(report):
     """One line per paper row where the paper mode is more than 25% from the table's ratio."""
     notes = []
@@ -119,11 +167,11 @@ def paper_mode_notes(report):
     return notes
 
 
-def replace_between_marks(text, table_text):
-    begin, end = text.find(BEGIN_MARK), text.find(END_MARK)
+def replace_between_marks(text, table_text, begin_mark=BEGIN_MARK, end_mark=END_MARK):
+    begin, end = text.find(begin_mark), text.find(end_mark)
     if begin < 0 or end < begin:
-        raise ValueError(f"the README has no '{BEGIN_MARK}' ... '{END_MARK}' section")
-    return text[:begin + len(BEGIN_MARK)] + "\n" + table_text + text[end:]
+        raise ValueError(f"the README has no '{begin_mark}' ... '{end_mark}' section")
+    return text[:begin + len(begin_mark)] + "\n" + table_text + text[end:]
 
 
 def main():
@@ -138,13 +186,15 @@ def main():
     outside = paper_mode_notes(report)
     if outside:
         table_text += "\nPaper mode more than 25% from the paper: " + "; ".join(outside) + ".\n"
+    sweep_text = tight_bound_table(report)
     if not arguments.write:
-        sys.stdout.write(table_text)
+        sys.stdout.write(table_text + "\n" + sweep_text)
         return 0
     with open(arguments.readme) as handle:
         text = handle.read()
     try:
         text = replace_between_marks(text, table_text)
+        text = replace_between_marks(text, sweep_text, SWEEP_BEGIN_MARK, SWEEP_END_MARK)
     except ValueError as error:
         sys.exit(f"{arguments.readme}: {error}")
     with open(arguments.readme, "w") as handle:

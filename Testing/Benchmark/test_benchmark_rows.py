@@ -135,6 +135,29 @@ class DracoPermutationTest(unittest.TestCase):
         self.assertTrue(benchmark.holds(positions, decoded, 0.01))
 
 
+class ReusedPeersTest(unittest.TestCase):
+    def test_first_report_with_the_row_wins_and_is_named(self):
+        import benchmark
+
+        def report(started, sz3_ratio):
+            return {"started": started, "rows": [
+                {"folder": "dance", "frames": 190, "me_percent": 0.01, "results": [
+                    {"codec": "aoctree", "ratio": 13.1, "held": True},
+                    {"codec": "sz3", "ratio": sz3_ratio, "held": True},
+                    {"codec": "zfp", "error": "timed out"}]}]}
+
+        with tempfile.TemporaryDirectory() as folder:
+            paths = [os.path.join(folder, name) for name in ("first.json", "second.json")]
+            for path, (started, ratio) in zip(paths, [("run one", 3.7), ("run two", 9.9)]):
+                with open(path, "w") as handle:
+                    json.dump(report(started, ratio), handle)
+            found = benchmark.earlier_peer_results(paths)
+        # aoctree is never reused, nor a peer that failed
+        self.assertEqual(list(found), [("dance", 190, 0.01, "sz3")])
+        self.assertEqual(found[("dance", 190, 0.01, "sz3")]["ratio"], 3.7)
+        self.assertEqual(found[("dance", 190, 0.01, "sz3")]["reused_from"], f"{paths[0]} (run one)")
+
+
 class ReadmeTableTest(unittest.TestCase):
     REPORT = {"rows": [{
         "label": "Chicken", "frames": 400, "vertices": 3030, "me_percent": 1, "paper": {"ratio": 20.5},
@@ -164,6 +187,33 @@ class ReadmeTableTest(unittest.TestCase):
         report["rows"][0]["results"][1]["ratio"] = 30.0
         self.assertEqual(readme_table.paper_mode_notes(report), ["Chicken 1%: 1.46x the paper"])
         self.assertEqual(readme_table.paper_mode_notes(self.REPORT), [])
+
+    def test_tight_bounds_are_judged_against_their_target(self):
+        def row(me_percent, results):
+            return {"label": "Cow", "frames": 193, "vertices": 2904, "me_percent": me_percent, "results": results}
+
+        def aoctree(ratio):
+            return {"codec": "aoctree", "ratio": ratio, "held": True, "encode_seconds_1t": [0.56],
+                    "decode_seconds_1t": [0.28]}
+
+        report = {"rows": [
+            row(1, [aoctree(70.0)]),  # the main table's
+            row(0.001, [aoctree(9.0), {"codec": "sz3", "ratio": 3.0, "held": True},
+                        {"codec": "qdelta_zstd19", "ratio": 8.0, "held": False},
+                        {"codec": "zfp", "ratio": 4.0, "held": True}]),
+            row(0.0001, [aoctree(5.0), {"codec": "qdelta_zstd19", "ratio": 3.5, "held": True}]),
+            row(0, [aoctree(2.0), {"codec": "fpzip", "ratio": 1.5, "held": True},
+                    {"codec": "zstd19", "ratio": 1.0, "held": True}])]}
+        lines = readme_table.tight_bound_table(report).splitlines()
+        self.assertEqual(len(lines), 5)
+        cells = [[cell.strip() for cell in line.strip("|").split("|")] for line in lines[2:]]
+        # quant+delta+zstd broke the bound, so ZFP is the best peer that held it
+        self.assertEqual(cells[0][:3], ["Cow (193)", "1e-05", "9.00"])
+        self.assertEqual(cells[0][5], "8.00 (broke ME)")
+        self.assertEqual(cells[0][8:11], ["2.25 ZFP (1.5)", "yes", "1.0 / 2.0"])
+        self.assertEqual(cells[1][8:10], ["1.43 quant+delta+zstd (1.5)", "**no**"])
+        self.assertEqual(cells[2][1], "lossless")
+        self.assertEqual(cells[2][8:10], ["1.33 fpzip (1.3); 2.00 zstd-19 (2)", "yes"])
 
     def test_readme_section_is_replaced_between_its_marks(self):
         text = f"before\n{readme_table.BEGIN_MARK}\nold table\n{readme_table.END_MARK}\nafter\n"
