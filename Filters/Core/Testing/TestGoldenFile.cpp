@@ -1,8 +1,8 @@
 // Guards the .aoc format against silent changes. Data/ holds golden files written by an earlier
 // build (golden-vMAJOR.MINOR-MODE.aoc) and, per format version, a manifest
 // (golden-vMAJOR.MINOR.txt) of what they decode to: the header, then per frame its time, kind,
-// sizes and a hash of the decoded points and cells. The test decodes every file a manifest lists
-// and compares the report line by line, so a codec change that makes an existing file decode
+// sizes and a hash of the decoded points, cells and arrays. The test decodes every file a manifest
+// lists and compares the report line by line, so a codec change that makes an existing file decode
 // differently fails here even when every round-trip test still passes.
 //
 //   TestGoldenFile DATA_FOLDER               check every manifest in DATA_FOLDER
@@ -16,6 +16,8 @@
 #include "AffineOctreeContainer.h"
 
 #include "AocTestSupport.h"
+#include "FieldTestSupport.h"
+#include "UnstructuredGrids.h"
 
 #include <algorithm>
 #include <cinttypes>
@@ -25,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <regex>
 #include <string>
 #include <utility>
@@ -75,6 +78,43 @@ public:
       this->Unsigned(static_cast<std::uint64_t>(id), 8);
     }
   }
+  void Bytes(const void* data, std::size_t size)
+  {
+    const auto* bytes = static_cast<const std::uint8_t*>(data);
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      this->Unsigned(bytes[i], 1);
+    }
+  }
+  void Text(const std::string& text)
+  {
+    this->Unsigned(text.size(), 8);
+    this->Bytes(text.data(), text.size());
+  }
+  /// Everything a decoder gives back of an array: its description and its values' bytes (the
+  /// values are stored little-endian in the codec, as the file holds them).
+  void Array(const aoc::DataArray& array)
+  {
+    this->Text(array.Name);
+    this->Unsigned(static_cast<std::uint64_t>(array.Location), 1);
+    this->Unsigned(static_cast<std::uint64_t>(array.Type), 1);
+    this->Unsigned(static_cast<std::uint64_t>(array.SourceType), 4);
+    this->Unsigned(array.Components, 4);
+    this->Unsigned(array.Tuples, 8);
+    this->Unsigned(array.Roles, 4);
+    this->Unsigned(array.ComponentNames.size(), 8);
+    for (const std::string& name : array.ComponentNames)
+    {
+      this->Text(name);
+    }
+    this->Unsigned(array.Values.size(), 8);
+    this->Bytes(array.Values.data(), array.Values.size());
+    this->Unsigned(array.Strings.size(), 8);
+    for (const std::string& text : array.Strings)
+    {
+      this->Text(text);
+    }
+  }
   std::uint64_t Value() const { return this->State; }
 
 private:
@@ -82,7 +122,8 @@ private:
 };
 
 /// The hash of one decoded frame: point count, float32 coordinates, then the four cell arrays
-/// (offsets and connectivity) in the order verts, lines, polys, strips.
+/// (offsets and connectivity) in the order verts, lines, polys, strips, and for an unstructured
+/// grid its cells, cell types and polyhedron face streams.
 std::uint64_t FrameHash(const std::vector<float>& positions, const aoc::Topology& topology)
 {
   Fnv1a64 hash;
@@ -95,6 +136,22 @@ std::uint64_t FrameHash(const std::vector<float>& positions, const aoc::Topology
     { &topology.Verts, &topology.Lines, &topology.Polys, &topology.Strips })
   {
     hash.Cells(*cells);
+  }
+  if (topology.Kind == aoc::MeshKind::UnstructuredGrid)
+  {
+    hash.Cells(topology.Cells);
+    hash.Bytes(topology.CellTypes.data(), topology.CellTypes.size());
+    hash.Cells(topology.PolyhedronFaces);
+  }
+  return hash.Value();
+}
+
+std::uint64_t ArraysHash(const aoc::AttributeSet& attributes)
+{
+  Fnv1a64 hash;
+  for (const aoc::DataArray& array : attributes.Arrays)
+  {
+    hash.Array(array);
   }
   return hash.Value();
 }
@@ -114,12 +171,14 @@ std::string FrameLine(const std::string& name,
   std::size_t frame,
   const aoc::FrameRecord& record,
   const std::vector<float>& positions,
-  const aoc::Topology& topology)
+  const aoc::Topology& topology,
+  const aoc::AttributeSet& attributes)
 {
   const std::size_t cells = topology.Verts.NumberOfCells() + topology.Lines.NumberOfCells() +
-    topology.Polys.NumberOfCells() + topology.Strips.NumberOfCells();
-  return Format("%s frame %zu: time %.17g, %s, %" PRIu32 " bytes, %" PRIu64
-                " points, %zu cells, fnv1a64 %016" PRIx64,
+    topology.Polys.NumberOfCells() + topology.Strips.NumberOfCells() +
+    topology.Cells.NumberOfCells();
+  std::string line = Format("%s frame %zu: time %.17g, %s, %" PRIu32 " bytes, %" PRIu64
+                            " points, %zu cells, fnv1a64 %016" PRIx64,
     name.c_str(),
     frame,
     record.Time,
@@ -128,6 +187,12 @@ std::string FrameLine(const std::string& name,
     topology.NumberOfPoints,
     cells,
     FrameHash(positions, topology));
+  if (!attributes.Arrays.empty())
+  {
+    line +=
+      Format(", %zu arrays fnv1a64 %016" PRIx64, attributes.Arrays.size(), ArraysHash(attributes));
+  }
+  return line;
 }
 
 /// What the golden file `name` in `folder` decodes to, one line for the header and one per frame.
@@ -157,8 +222,12 @@ std::vector<std::string> DecodeReport(const std::string& folder, const std::stri
     {
       const std::vector<std::uint8_t> packet = reader.ReadPacket(frame);
       const std::vector<float>& positions = decoder.Decode(packet.data(), packet.size());
-      report.push_back(
-        FrameLine(name, frame, reader.Frame(frame), positions, decoder.CurrentTopology()));
+      report.push_back(FrameLine(name,
+        frame,
+        reader.Frame(frame),
+        positions,
+        decoder.CurrentTopology(),
+        decoder.Attributes()));
     }
   }
   catch (const aoc::CodecError& error)
@@ -267,10 +336,106 @@ double GoldenTime(int f)
   return 0.25 * f + (f >= 5 ? 1.0 : 0.0);
 }
 
+// ---- The golden grid: an unstructured grid with arrays of every kind -------------------------
+
+constexpr int GridCellsX = 3, GridCellsY = 2, GridCellsZ = 2, GridFrames = 7, DamageFrame = 5;
+
+/// Hexahedra of a 4 x 3 x 3 lattice and one tetrahedron over four of its corners.
+aoc::Topology GoldenGridTopology()
+{
+  aoc::Topology topology = aoctest::HexBlock(GridCellsX, GridCellsY, GridCellsZ);
+  aoctest::AddCell(topology, 10, { 0, 1, GridCellsX + 1, (GridCellsX + 1) * (GridCellsY + 1) });
+  return topology;
+}
+
+/// The lattice place of point p (x fastest), before any motion.
+void RestPlace(std::uint64_t p, double& x, double& y, double& z)
+{
+  x = static_cast<double>(p % (GridCellsX + 1));
+  y = static_cast<double>((p / (GridCellsX + 1)) % (GridCellsY + 1));
+  z = static_cast<double>(p / ((GridCellsX + 1) * (GridCellsY + 1)));
+}
+
+/// Frame f: the block bends along x and shears in y, faster than the error bound.
+std::vector<float> GoldenGridFrame(int f, const aoc::Topology& topology)
+{
+  std::vector<float> positions;
+  for (std::uint64_t p = 0; p < topology.NumberOfPoints; ++p)
+  {
+    double x, y, z;
+    RestPlace(p, x, y, z);
+    positions.push_back(static_cast<float>(x + 0.01 * f * y));
+    positions.push_back(static_cast<float>(y + 0.02 * f * x * x / 3));
+    positions.push_back(static_cast<float>(z + 0.05 * f * x));
+  }
+  return positions;
+}
+
+/// What a solver writes beside the grid: a displacement (the default relative bound), a
+/// temperature with NaN and infinity values (an absolute bound), a stress kept lossless, an
+/// unchanging material id, a step counter and a label; from DamageFrame on a damage array too
+/// (a change of arrays: an intra frame).
+aoc::AttributeSet GoldenGridArrays(int f, const aoc::Topology& topology, const float* positions)
+{
+  using aoc::ArrayLocation;
+  using aoc::ValueType;
+  const std::uint64_t points = topology.NumberOfPoints;
+  const std::size_t cells = topology.Cells.NumberOfCells();
+  std::vector<float> displacement, damage;
+  std::vector<double> temperature;
+  for (std::uint64_t p = 0; p < points; ++p)
+  {
+    double x, y, z;
+    RestPlace(p, x, y, z);
+    displacement.push_back(static_cast<float>(positions[3 * p] - x));
+    displacement.push_back(static_cast<float>(positions[3 * p + 1] - y));
+    displacement.push_back(static_cast<float>(positions[3 * p + 2] - z));
+    temperature.push_back(p == 5 ? std::numeric_limits<double>::quiet_NaN()
+        : p == 7                 ? std::numeric_limits<double>::infinity()
+                                 : 20 + 0.5 * f * x + y / 3);
+    damage.push_back(static_cast<float>(f * x * z / 40));
+  }
+  std::vector<float> stress;
+  std::vector<std::int32_t> material;
+  for (std::size_t c = 0; c < cells; ++c)
+  {
+    stress.push_back(static_cast<float>(f * (c % 5 + 1)) / 7);
+    material.push_back(c < cells / 2 ? 1 : 2);
+  }
+  aoc::AttributeSet attributes;
+  attributes.Arrays.push_back(
+    aoctest::MakeArray("displacement", ArrayLocation::Point, ValueType::Float32, 3, displacement));
+  attributes.Arrays.back().ComponentNames = { "dx", "dy", "dz" };
+  attributes.Arrays.back().Roles = aoc::ArrayRole::Vectors;
+  attributes.Arrays.push_back(
+    aoctest::MakeArray("temperature", ArrayLocation::Point, ValueType::Float64, 1, temperature));
+  attributes.Arrays.back().Roles = aoc::ArrayRole::Scalars;
+  attributes.Arrays.push_back(
+    aoctest::MakeArray("stress", ArrayLocation::Cell, ValueType::Float32, 1, stress));
+  attributes.Arrays.push_back(
+    aoctest::MakeArray("material", ArrayLocation::Cell, ValueType::Int32, 1, material));
+  attributes.Arrays.push_back(aoctest::MakeArray(
+    "step", ArrayLocation::Field, ValueType::Int64, 1, std::vector<std::int64_t>{ f }));
+  aoc::DataArray label;
+  label.Name = "label";
+  label.Location = ArrayLocation::Field;
+  label.Type = ValueType::String;
+  label.Tuples = 1;
+  label.Strings = { f < 3 ? "loading" : "ringing" };
+  attributes.Arrays.push_back(label);
+  if (f >= DamageFrame)
+  {
+    attributes.Arrays.push_back(
+      aoctest::MakeArray("damage", ArrayLocation::Point, ValueType::Float32, 1, damage));
+  }
+  return attributes;
+}
+
 struct GoldenVariant
 {
   const char* Name;
   aoc::CodecParameters Parameters;
+  bool Grid;
 };
 
 std::vector<GoldenVariant> GoldenVariants()
@@ -284,27 +449,39 @@ std::vector<GoldenVariant> GoldenVariants()
   paper.Mode = aoc::CodingMode::Paper;
   paper.MaximumError = 0.005;
   paper.QuantizationBits = 12;
-  return { { "predictive", predictive }, { "paper", paper } };
+  aoc::CodecParameters grid = predictive;
+  grid.MaximumError = 0.001;
+  grid.Fields.Overrides["temperature"] = { aoc::ArrayBound::Kind::Absolute, 0.01 };
+  grid.Fields.Overrides["stress"] = { aoc::ArrayBound::Kind::Lossless, 0.0 };
+  return {
+    { "predictive", predictive, false }, { "paper", paper, false }, { "grid-arrays", grid, true }
+  };
 }
 
-/// Encodes the golden sequence into `path`; checks on the way that the decoder reproduces the
+/// Encodes a golden sequence into `path`; checks on the way that the decoder reproduces the
 /// encoder's reconstruction, so a manifest is never written for a broken file.
-void WriteGoldenFile(const std::string& path, const aoc::CodecParameters& parameters)
+void WriteGoldenFile(const std::string& path, const GoldenVariant& variant)
 {
+  const aoc::CodecParameters& parameters = variant.Parameters;
   aoc::FrameEncoder encoder(parameters);
   aoc::FrameDecoder decoder(parameters);
   aoc::FileWriter writer;
   writer.Open(path, parameters);
-  for (int f = 0; f < GoldenFrames; ++f)
+  const int frames = variant.Grid ? GridFrames : GoldenFrames;
+  for (int f = 0; f < frames; ++f)
   {
-    const aoc::Topology topology = GoldenTopology(f >= 6);
-    const std::vector<float> positions = GoldenFrame(f, topology);
+    const aoc::Topology topology = variant.Grid ? GoldenGridTopology() : GoldenTopology(f >= 6);
+    const std::vector<float> positions =
+      variant.Grid ? GoldenGridFrame(f, topology) : GoldenFrame(f, topology);
+    const aoc::AttributeSet attributes =
+      variant.Grid ? GoldenGridArrays(f, topology, positions.data()) : aoc::AttributeSet();
     const bool keyframe = f % parameters.KeyframeInterval == 0;
     aoc::FrameStatistics statistics;
     const std::vector<std::uint8_t> packet =
-      encoder.Encode(positions.data(), topology, keyframe, &statistics);
+      encoder.Encode(positions.data(), topology, attributes, keyframe, &statistics);
     const std::vector<float>& decoded = decoder.Decode(packet.data(), packet.size());
-    AOC_CHECK_MSG(decoded == encoder.Reconstruction() && decoder.CurrentTopology() == topology,
+    AOC_CHECK_MSG(decoded == encoder.Reconstruction() && decoder.CurrentTopology() == topology &&
+        decoder.Attributes() == encoder.ReconstructedAttributes(),
       "frame " + std::to_string(f) + " of " + path);
     writer.WriteFrame(GoldenTime(f), packet, statistics.Intra);
   }
@@ -384,7 +561,7 @@ int Regenerate(const std::string& folder)
   for (const GoldenVariant& variant : GoldenVariants())
   {
     const std::string name = "golden-v" + CurrentVersion() + "-" + variant.Name + ".aoc";
-    WriteGoldenFile(folder + "/" + name, variant.Parameters);
+    WriteGoldenFile(folder + "/" + name, variant);
     for (const std::string& line : DecodeReport(folder, name))
     {
       manifest << line << "\n";
