@@ -125,12 +125,20 @@ GENERATED = {"struck_sheet": struck_sheet}
 
 
 def sequence_path(folder, scratch):
-    """The .npz of a row: a shared sequence, or a generated one (written afresh by every run)."""
+    """The .npz of a row: a shared sequence, or a generated one (written afresh by every run). A
+    mesh row compares the positions alone, as the peers get them: a shared sequence that carries
+    arrays (the simulation's fields, which the field rows measure) is copied without them, since
+    `aoctree encode` keeps every array of its input."""
     if folder not in GENERATED:
-        return os.path.join(shared_data_dir(), folder, folder + ".npz")
+        shared = os.path.join(shared_data_dir(), folder, folder + ".npz")
+        with np.load(shared) as archive:
+            if set(archive.files) <= {"positions", "faces", "frame_files"}:
+                return shared
+            positions, faces = archive["positions"], archive["faces"]
+    else:
+        positions, faces = GENERATED[folder]()
     path = os.path.join(scratch, "generated", folder + ".npz")
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    positions, faces = GENERATED[folder]()
     np.savez(path, positions=positions, faces=faces)
     return path
 
