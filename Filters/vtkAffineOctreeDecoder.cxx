@@ -11,24 +11,61 @@
 #include "vtkPointSet.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
+#include <vector>
+
 struct vtkAffineOctreeDecoder::Internals
 {
-  std::unique_ptr<aoc::FrameDecoder> Decoder;
-  aoc::CodecParameters Parameters;
-  /// From the parameters of the last packet seen; until then only frame 0 is known to be intra.
-  int KeyframeInterval = 0;
+  /// The codec state of one leaf (the whole input when it is not composite).
+  struct Leaf
+  {
+    std::unique_ptr<aoc::FrameDecoder> Decoder;
+    aoc::CodecParameters Parameters;
+  };
+  std::vector<Leaf> Leaves;
+  /// Per leaf, from the parameters of the last packet seen; until then only frame 0 is known to
+  /// be intra.
+  std::vector<int> KeyframeIntervals;
+
+  Leaf& LeafAt(int leaf)
+  {
+    if (static_cast<std::size_t>(leaf) >= this->Leaves.size())
+    {
+      this->Leaves.resize(static_cast<std::size_t>(leaf) + 1);
+    }
+    return this->Leaves[leaf];
+  }
+
+  /// The interval every leaf's packets give; 0 (only frame 0 is intra for all) when they differ.
+  int CommonKeyframeInterval() const
+  {
+    for (int interval : this->KeyframeIntervals)
+    {
+      if (interval != this->KeyframeIntervals.front())
+      {
+        return 0;
+      }
+    }
+    return this->KeyframeIntervals.empty() ? 0 : this->KeyframeIntervals.front();
+  }
 
   struct Checkpoint : CodecCheckpoint
   {
-    Checkpoint(const Internals& from)
-      : Decoder(*from.Decoder)
-      , Parameters(from.Parameters)
-      , KeyframeInterval(from.KeyframeInterval)
+    struct LeafCopy
     {
+      aoc::FrameDecoder Decoder;
+      aoc::CodecParameters Parameters;
+    };
+    Checkpoint(const Internals& from)
+      : KeyframeIntervals(from.KeyframeIntervals)
+    {
+      for (const Leaf& leaf : from.Leaves)
+      {
+        this->Leaves.push_back(LeafCopy{ *leaf.Decoder, leaf.Parameters });
+      }
     }
-    aoc::FrameDecoder Decoder;
-    aoc::CodecParameters Parameters;
-    int KeyframeInterval;
+    std::vector<LeafCopy> Leaves;
+    std::vector<int> KeyframeIntervals;
   };
 };
 
@@ -60,24 +97,29 @@ int vtkAffineOctreeDecoder::OutputDataType(vtkDataObject* input)
 //------------------------------------------------------------------------------
 int vtkAffineOctreeDecoder::ScheduledKeyframeAtOrBefore(int frame) const
 {
-  return vtkAffineOctreeData::ScheduledKeyframeAtOrBefore(frame, this->Internal->KeyframeInterval);
+  return vtkAffineOctreeData::ScheduledKeyframeAtOrBefore(
+    frame, this->Internal->CommonKeyframeInterval());
 }
 
 //------------------------------------------------------------------------------
 void vtkAffineOctreeDecoder::ResetCodec(bool inputChanged)
 {
-  this->Internal->Decoder.reset();
+  this->Internal->Leaves.clear();
   if (inputChanged)
   {
-    this->Internal->KeyframeInterval = 0;
+    this->Internal->KeyframeIntervals.clear();
   }
 }
 
 //------------------------------------------------------------------------------
-bool vtkAffineOctreeDecoder::ProcessFrame(vtkDataObject* input, int frame, bool& intra)
+bool vtkAffineOctreeDecoder::ProcessFrame(vtkDataObject* input,
+  int leafIndex,
+  int frame,
+  bool& intra)
 try
 {
   Internals& internal = *this->Internal;
+  Internals::Leaf& leaf = internal.LeafAt(leafIndex);
   vtkFieldData* fieldData = input ? input->GetFieldData() : nullptr;
   const std::uint8_t* packet = nullptr;
   std::size_t size = 0;
@@ -85,48 +127,54 @@ try
   if (!vtkAffineOctreeData::FindPacket(fieldData, packet, size) ||
     !vtkAffineOctreeData::FindParameters(fieldData, parameters))
   {
-    vtkErrorMacro("Frame " << frame << ": the input has no \""
-                           << vtkAffineOctreeData::PacketArrayName << "\" and \""
-                           << vtkAffineOctreeData::ParametersArrayName
-                           << "\" field data (is it the output of an AffineOctree encoder?)");
+    vtkErrorMacro(<< this->FrameLabel(leafIndex, frame) << ": the input has no \""
+                  << vtkAffineOctreeData::PacketArrayName << "\" and \""
+                  << vtkAffineOctreeData::ParametersArrayName
+                  << "\" field data (is it the output of an AffineOctree encoder?)");
     return false;
   }
   try
   {
     parameters.Validate();
     intra = aoc::FrameDecoder::IsIntraPacket(packet, size);
-    const bool sameParameters = parameters.MaximumError == internal.Parameters.MaximumError &&
-      parameters.QuantizationBits == internal.Parameters.QuantizationBits &&
-      parameters.Mode == internal.Parameters.Mode;
-    if (!internal.Decoder || !sameParameters)
+    const bool sameParameters = parameters.MaximumError == leaf.Parameters.MaximumError &&
+      parameters.QuantizationBits == leaf.Parameters.QuantizationBits &&
+      parameters.Mode == leaf.Parameters.Mode;
+    if (!leaf.Decoder || !sameParameters)
     {
-      internal.Parameters = parameters;
-      internal.Decoder.reset(new aoc::FrameDecoder(parameters));
+      leaf.Parameters = parameters;
+      leaf.Decoder.reset(new aoc::FrameDecoder(parameters));
     }
-    internal.KeyframeInterval = parameters.KeyframeInterval;
-    internal.Decoder->Decode(packet, size);
+    internal.KeyframeIntervals.resize(
+      std::max(internal.KeyframeIntervals.size(), internal.Leaves.size()));
+    internal.KeyframeIntervals[leafIndex] = parameters.KeyframeInterval;
+    leaf.Decoder->Decode(packet, size);
   }
   catch (const aoc::CodecError& error)
   {
-    vtkErrorMacro("Frame " << frame << " (packet of " << size << " bytes): " << error.what());
+    vtkErrorMacro(<< this->FrameLabel(leafIndex, frame) << " (packet of " << size
+                  << " bytes): " << error.what());
     return false;
   }
   return true;
 }
 catch (...)
 {
-  vtkAffineOctreeBoundary::ReportCurrentException(this, "Frame " + std::to_string(frame));
+  vtkAffineOctreeBoundary::ReportCurrentException(this, this->FrameLabel(leafIndex, frame));
   return false;
 }
 
 //------------------------------------------------------------------------------
-bool vtkAffineOctreeDecoder::BuildOutput(vtkDataObject* input, int frame, vtkPointSet* output)
+bool vtkAffineOctreeDecoder::BuildOutput(vtkDataObject* input,
+  int leafIndex,
+  int frame,
+  vtkPointSet* output)
 try
 {
-  const aoc::FrameDecoder* decoder = this->Internal->Decoder.get();
+  const aoc::FrameDecoder* decoder = this->Internal->LeafAt(leafIndex).Decoder.get();
   if (!decoder || !decoder->HasReference())
   {
-    vtkErrorMacro("Frame " << frame << ": nothing was decoded");
+    vtkErrorMacro(<< this->FrameLabel(leafIndex, frame) << ": nothing was decoded");
     return false;
   }
   try
@@ -136,7 +184,7 @@ try
   }
   catch (const aoc::CodecError& error)
   {
-    vtkErrorMacro("Frame " << frame << ": " << error.what());
+    vtkErrorMacro(<< this->FrameLabel(leafIndex, frame) << ": " << error.what());
     return false;
   }
   vtkAffineOctreeData::AssignPoints(decoder->Reconstruction(), output);
@@ -145,14 +193,19 @@ try
 }
 catch (...)
 {
-  vtkAffineOctreeBoundary::ReportCurrentException(this, "Frame " + std::to_string(frame));
+  vtkAffineOctreeBoundary::ReportCurrentException(this, this->FrameLabel(leafIndex, frame));
   return false;
 }
 
 //------------------------------------------------------------------------------
 std::size_t vtkAffineOctreeDecoder::CodecStateBytes() const
 {
-  return this->Internal->Decoder ? this->Internal->Decoder->StateBytes() : 0;
+  std::size_t bytes = 0;
+  for (const Internals::Leaf& leaf : this->Internal->Leaves)
+  {
+    bytes += leaf.Decoder ? leaf.Decoder->StateBytes() : 0;
+  }
+  return bytes;
 }
 
 //------------------------------------------------------------------------------
@@ -166,22 +219,28 @@ void vtkAffineOctreeDecoder::RestoreCheckpoint(const CodecCheckpoint& saved)
 {
   Internals& internal = *this->Internal;
   const auto& checkpoint = static_cast<const Internals::Checkpoint&>(saved);
-  if (internal.Decoder)
+  internal.Leaves.resize(checkpoint.Leaves.size());
+  for (std::size_t index = 0; index < checkpoint.Leaves.size(); ++index)
   {
-    *internal.Decoder = checkpoint.Decoder;
+    Internals::Leaf& leaf = internal.Leaves[index];
+    const Internals::Checkpoint::LeafCopy& copy = checkpoint.Leaves[index];
+    if (leaf.Decoder)
+    {
+      *leaf.Decoder = copy.Decoder;
+    }
+    else
+    {
+      leaf.Decoder.reset(new aoc::FrameDecoder(copy.Decoder));
+    }
+    leaf.Parameters = copy.Parameters;
   }
-  else
-  {
-    internal.Decoder.reset(new aoc::FrameDecoder(checkpoint.Decoder));
-  }
-  internal.Parameters = checkpoint.Parameters;
-  internal.KeyframeInterval = checkpoint.KeyframeInterval;
+  internal.KeyframeIntervals = checkpoint.KeyframeIntervals;
 }
 
 //------------------------------------------------------------------------------
 void vtkAffineOctreeDecoder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "KeyframeInterval (from the packets): " << this->Internal->KeyframeInterval
-     << "\n";
+  os << indent
+     << "KeyframeInterval (from the packets): " << this->Internal->CommonKeyframeInterval() << "\n";
 }

@@ -11,6 +11,10 @@
  * back as such), a vtkPolyData otherwise; a stream of the other kind is an error. The codec's
  * field data (packet, parameters, statistics) is passed through.
  *
+ * A composite input (the encoder's output for a composite input) gives an output of the same
+ * class, hierarchy and block names, each leaf that holds points decoded from its own packets, bit
+ * for bit the encoder's leaf. See vtkAffineOctreeTemporalAlgorithm.
+ *
  * Random access decodes from the nearest intra frame at or before the request (known from the
  * keyframe interval once a packet has been seen, frame 0 otherwise); sequential requests decode
  * one packet each.
@@ -41,8 +45,8 @@ protected:
   int OutputDataType(vtkDataObject* input) override;
   int ScheduledKeyframeAtOrBefore(int frame) const override;
   void ResetCodec(bool inputChanged) override;
-  bool ProcessFrame(vtkDataObject* input, int frame, bool& intra) override;
-  bool BuildOutput(vtkDataObject* input, int frame, vtkPointSet* output) override;
+  bool ProcessFrame(vtkDataObject* input, int leaf, int frame, bool& intra) override;
+  bool BuildOutput(vtkDataObject* input, int leaf, int frame, vtkPointSet* output) override;
   std::size_t CodecStateBytes() const override;
   std::unique_ptr<CodecCheckpoint> SaveCheckpoint() const override;
   void RestoreCheckpoint(const CodecCheckpoint& checkpoint) override;

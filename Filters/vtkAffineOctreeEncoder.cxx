@@ -4,10 +4,12 @@
 #include "vtkAffineOctreeArrays.h"
 #include "vtkAffineOctreeBoundary.h"
 #include "vtkAffineOctreeData.h"
+#include "vtkAffineOctreePieces.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArraySelection.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -25,9 +27,15 @@
 
 struct vtkAffineOctreeEncoder::Internals
 {
-  std::unique_ptr<aoc::FrameEncoder> Encoder;
-  std::vector<std::uint8_t> Packet;
-  aoc::FrameStatistics Statistics;
+  /// The codec state of one leaf (the whole input when it is not composite).
+  struct Leaf
+  {
+    std::unique_ptr<aoc::FrameEncoder> Encoder;
+    /// The last frame's packet and statistics, for BuildOutput.
+    std::vector<std::uint8_t> Packet;
+    aoc::FrameStatistics Statistics;
+  };
+  std::vector<Leaf> Leaves;
   std::vector<float> Scratch;
   std::set<std::string> WarnedArrays;
   std::map<std::string, aoc::ArrayBound> ArrayBounds;
@@ -37,18 +45,32 @@ struct vtkAffineOctreeEncoder::Internals
   /// Set while the encoder itself lists new arrays in the selections (not a user's change).
   bool RegisteringNames = false;
 
-  /// The encoder after a frame, with that frame's packet and statistics for BuildOutput.
+  Leaf& LeafAt(int leaf)
+  {
+    if (static_cast<std::size_t>(leaf) >= this->Leaves.size())
+    {
+      this->Leaves.resize(static_cast<std::size_t>(leaf) + 1);
+    }
+    return this->Leaves[leaf];
+  }
+
+  /// Every leaf's encoder after a frame, with that frame's packet and statistics.
   struct Checkpoint : CodecCheckpoint
   {
-    Checkpoint(const Internals& from)
-      : Encoder(*from.Encoder)
-      , Packet(from.Packet)
-      , Statistics(from.Statistics)
+    struct LeafCopy
     {
+      aoc::FrameEncoder Encoder;
+      std::vector<std::uint8_t> Packet;
+      aoc::FrameStatistics Statistics;
+    };
+    Checkpoint(const Internals& from)
+    {
+      for (const Leaf& leaf : from.Leaves)
+      {
+        this->Leaves.push_back(LeafCopy{ *leaf.Encoder, leaf.Packet, leaf.Statistics });
+      }
     }
-    aoc::FrameEncoder Encoder;
-    std::vector<std::uint8_t> Packet;
-    aoc::FrameStatistics Statistics;
+    std::vector<LeafCopy> Leaves;
   };
 };
 
@@ -110,15 +132,21 @@ void vtkAffineOctreeEncoder::SelectionModified(vtkObject*, unsigned long, void* 
 //------------------------------------------------------------------------------
 void vtkAffineOctreeEncoder::RegisterArrayNames(vtkDataObject* mesh)
 {
-  auto* dataSet = vtkDataSet::SafeDownCast(mesh);
-  if (!dataSet)
-  {
-    return;
-  }
   Internals& internal = *this->Internal;
   internal.RegisteringNames = true;
-  vtkAffineOctreeArrays::RegisterArrayNames(
-    dataSet, internal.PointSelection, internal.CellSelection);
+  if (auto* dataSet = vtkDataSet::SafeDownCast(mesh))
+  {
+    vtkAffineOctreeArrays::RegisterArrayNames(
+      dataSet, internal.PointSelection, internal.CellSelection);
+  }
+  else if (vtkCompositeDataSet::SafeDownCast(mesh))
+  {
+    for (const vtkAffineOctreePieces::Leaf& leaf : vtkAffineOctreePieces::NonEmptyLeaves(mesh))
+    {
+      vtkAffineOctreeArrays::RegisterArrayNames(
+        leaf.Data, internal.PointSelection, internal.CellSelection);
+    }
+  }
   internal.RegisteringNames = false;
 }
 
@@ -150,28 +178,31 @@ int vtkAffineOctreeEncoder::ScheduledKeyframeAtOrBefore(int frame) const
 //------------------------------------------------------------------------------
 void vtkAffineOctreeEncoder::ResetCodec(bool)
 {
-  // Dropping the encoder (rather than Reset()) picks up changed properties.
-  this->Internal->Encoder.reset();
-  this->Internal->Packet.clear();
+  // Dropping the encoders (rather than Reset()) picks up changed properties.
+  this->Internal->Leaves.clear();
 }
 
 //------------------------------------------------------------------------------
-bool vtkAffineOctreeEncoder::ProcessFrame(vtkDataObject* inputObject, int frame, bool& intra)
+bool vtkAffineOctreeEncoder::ProcessFrame(vtkDataObject* inputObject,
+  int leafIndex,
+  int frame,
+  bool& intra)
 try
 {
   Internals& internal = *this->Internal;
+  Internals::Leaf& leaf = internal.LeafAt(leafIndex);
   auto* input = vtkPointSet::SafeDownCast(inputObject);
   if (!input)
   {
-    vtkErrorMacro("Frame " << frame << ": the input is a "
-                           << (inputObject ? inputObject->GetClassName() : "null data object")
-                           << ", the encoder needs a vtkPolyData or vtkUnstructuredGrid (a "
-                              "vtkPointSet)");
+    vtkErrorMacro(<< this->FrameLabel(leafIndex, frame) << ": the input is a "
+                  << (inputObject ? inputObject->GetClassName() : "null data object")
+                  << ", the encoder needs a vtkPolyData or vtkUnstructuredGrid (a "
+                     "vtkPointSet)");
     return false;
   }
   if (input->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro("Frame " << frame << ": the input has no points");
+    vtkErrorMacro(<< this->FrameLabel(leafIndex, frame) << ": the input has no points");
     return false;
   }
 
@@ -187,7 +218,7 @@ try
   }
   catch (const aoc::CodecError& error)
   {
-    vtkErrorMacro("Frame " << frame << ": " << error.what());
+    vtkErrorMacro(<< this->FrameLabel(leafIndex, frame) << ": " << error.what());
     return false;
   }
   std::string newlyDropped;
@@ -200,11 +231,11 @@ try
   }
   if (!newlyDropped.empty())
   {
-    vtkWarningMacro(
-      "Frame " << frame << ": these arrays are not selected and are dropped: " << newlyDropped);
+    vtkWarningMacro(<< this->FrameLabel(leafIndex, frame)
+                    << ": these arrays are not selected and are dropped: " << newlyDropped);
   }
 
-  const bool firstOfWalk = !internal.Encoder;
+  const bool firstOfWalk = !leaf.Encoder;
   if (firstOfWalk)
   {
     aoc::CodecParameters parameters = vtkAffineOctreeData::MakeParameters(this->MaximumError,
@@ -214,22 +245,21 @@ try
       this->NumberOfThreads);
     parameters.Fields.FieldError = this->FieldError;
     parameters.Fields.Overrides = internal.ArrayBounds;
-    internal.Encoder.reset(new aoc::FrameEncoder(parameters));
-    internal.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
+    leaf.Encoder.reset(new aoc::FrameEncoder(parameters));
+    leaf.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
   }
   const bool scheduledIntra = this->ScheduledKeyframeAtOrBefore(frame) == frame;
   const std::string intraCause = firstOfWalk
     ? ""
-    : vtkAffineOctreeData::DescribeIntraCause(
-        *internal.Encoder, topology.NumberOfPoints, attributes);
+    : vtkAffineOctreeData::DescribeIntraCause(*leaf.Encoder, topology.NumberOfPoints, attributes);
   try
   {
-    internal.Packet =
-      internal.Encoder->Encode(vtkAffineOctreeData::PointCoordinates(input, internal.Scratch),
+    leaf.Packet =
+      leaf.Encoder->Encode(vtkAffineOctreeData::PointCoordinates(input, internal.Scratch),
         topology,
         attributes,
         scheduledIntra || firstOfWalk,
-        &internal.Statistics);
+        &leaf.Statistics);
   }
   catch (const aoc::CodecCancelled&)
   {
@@ -237,33 +267,38 @@ try
   }
   catch (const aoc::CodecError& error)
   {
-    vtkErrorMacro("Frame " << frame << ": " << error.what());
+    vtkErrorMacro(<< this->FrameLabel(leafIndex, frame) << ": " << error.what());
     return false;
   }
-  intra = internal.Statistics.Intra;
+  intra = leaf.Statistics.Intra;
   if (intra && !scheduledIntra && !firstOfWalk)
   {
-    vtkWarningMacro("Frame " << frame << ": " << intraCause);
+    vtkWarningMacro(<< this->FrameLabel(leafIndex, frame) << ": " << intraCause);
   }
   return true;
 }
 catch (...)
 {
-  vtkAffineOctreeBoundary::ReportCurrentException(this, "Frame " + std::to_string(frame));
+  vtkAffineOctreeBoundary::ReportCurrentException(this, this->FrameLabel(leafIndex, frame));
   return false;
 }
 
 //------------------------------------------------------------------------------
-bool vtkAffineOctreeEncoder::BuildOutput(vtkDataObject* inputObject, int frame, vtkPointSet* output)
+bool vtkAffineOctreeEncoder::BuildOutput(vtkDataObject* inputObject,
+  int leafIndex,
+  int frame,
+  vtkPointSet* output)
 try
 {
   Internals& internal = *this->Internal;
+  const Internals::Leaf& leaf = internal.LeafAt(leafIndex);
   auto* input = vtkPointSet::SafeDownCast(inputObject);
-  if (!input || !internal.Encoder ||
+  if (!input || !leaf.Encoder ||
     input->GetNumberOfPoints() !=
-      static_cast<vtkIdType>(internal.Encoder->CurrentTopology().NumberOfPoints))
+      static_cast<vtkIdType>(leaf.Encoder->CurrentTopology().NumberOfPoints))
   {
-    vtkErrorMacro("Frame " << frame << ": the input changed during the time walk");
+    vtkErrorMacro(<< this->FrameLabel(leafIndex, frame)
+                  << ": the input changed during the time walk");
     return false;
   }
   if (input->GetDataObjectType() == output->GetDataObjectType())
@@ -272,10 +307,10 @@ try
   }
   else
   {
-    vtkAffineOctreeData::AssignTopology(internal.Encoder->CurrentTopology(), output);
+    vtkAffineOctreeData::AssignTopology(leaf.Encoder->CurrentTopology(), output);
   }
-  vtkAffineOctreeData::AssignPoints(internal.Encoder->Reconstruction(), output);
-  const aoc::AttributeSet& reconstructed = internal.Encoder->ReconstructedAttributes();
+  vtkAffineOctreeData::AssignPoints(leaf.Encoder->Reconstruction(), output);
+  const aoc::AttributeSet& reconstructed = leaf.Encoder->ReconstructedAttributes();
   vtkAffineOctreeArrays::AssignAttributes(reconstructed, output);
 
   bool hasActiveScalars = false;
@@ -298,7 +333,7 @@ try
     }
   }
 
-  const std::vector<float>& errors = internal.Encoder->ReconstructionError();
+  const std::vector<float>& errors = leaf.Encoder->ReconstructionError();
   vtkNew<vtkFloatArray> errorArray;
   errorArray->SetName(vtkAffineOctreeData::ReconstructionErrorArrayName);
   errorArray->SetNumberOfValues(static_cast<vtkIdType>(errors.size()));
@@ -314,22 +349,26 @@ try
   }
 
   vtkFieldData* fieldData = output->GetFieldData();
-  vtkAffineOctreeData::AddPacket(internal.Packet, fieldData);
-  vtkAffineOctreeData::AddParameters(internal.Encoder->Parameters(), fieldData);
-  vtkAffineOctreeData::AddStatistics(frame, internal.Statistics, reconstructed, fieldData);
+  vtkAffineOctreeData::AddPacket(leaf.Packet, fieldData);
+  vtkAffineOctreeData::AddParameters(leaf.Encoder->Parameters(), fieldData);
+  vtkAffineOctreeData::AddStatistics(frame, leaf.Statistics, reconstructed, fieldData);
   return true;
 }
 catch (...)
 {
-  vtkAffineOctreeBoundary::ReportCurrentException(this, "Frame " + std::to_string(frame));
+  vtkAffineOctreeBoundary::ReportCurrentException(this, this->FrameLabel(leafIndex, frame));
   return false;
 }
 
 //------------------------------------------------------------------------------
 std::size_t vtkAffineOctreeEncoder::CodecStateBytes() const
 {
-  const Internals& internal = *this->Internal;
-  return internal.Encoder ? internal.Encoder->StateBytes() + internal.Packet.size() : 0;
+  std::size_t bytes = 0;
+  for (const Internals::Leaf& leaf : this->Internal->Leaves)
+  {
+    bytes += leaf.Encoder ? leaf.Encoder->StateBytes() + leaf.Packet.size() : 0;
+  }
+  return bytes;
 }
 
 //------------------------------------------------------------------------------
@@ -343,17 +382,23 @@ void vtkAffineOctreeEncoder::RestoreCheckpoint(const CodecCheckpoint& saved)
 {
   Internals& internal = *this->Internal;
   const auto& checkpoint = static_cast<const Internals::Checkpoint&>(saved);
-  if (internal.Encoder)
+  internal.Leaves.resize(checkpoint.Leaves.size());
+  for (std::size_t index = 0; index < checkpoint.Leaves.size(); ++index)
   {
-    *internal.Encoder = checkpoint.Encoder;
+    Internals::Leaf& leaf = internal.Leaves[index];
+    const Internals::Checkpoint::LeafCopy& copy = checkpoint.Leaves[index];
+    if (leaf.Encoder)
+    {
+      *leaf.Encoder = copy.Encoder;
+    }
+    else
+    {
+      leaf.Encoder.reset(new aoc::FrameEncoder(copy.Encoder));
+      leaf.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
+    }
+    leaf.Packet = copy.Packet;
+    leaf.Statistics = copy.Statistics;
   }
-  else
-  {
-    internal.Encoder.reset(new aoc::FrameEncoder(checkpoint.Encoder));
-    internal.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
-  }
-  internal.Packet = checkpoint.Packet;
-  internal.Statistics = checkpoint.Statistics;
 }
 
 //------------------------------------------------------------------------------

@@ -22,6 +22,12 @@
  * "AffineOctreeTopologyBytes", "AffineOctreePositionBytes", and per array "AffineOctreeArrayBytes"
  * in the order of "AffineOctreeArrayNames", e.g. "point pressure").
  *
+ * A composite input (vtkMultiBlockDataSet, vtkPartitionedDataSet,
+ * vtkPartitionedDataSetCollection, a multi-part .pvd) gives an output of the same class, hierarchy
+ * and block names, each leaf that holds points encoded on its own as described above (its own
+ * packets, root cube and statistics, as a piece of vtkAffineOctreePieceWriter); the array
+ * selections list the arrays of every leaf. See vtkAffineOctreeTemporalAlgorithm.
+ *
  * Any time may be requested in any order; the result equals a sequential encode. Only the frames
  * needed are encoded (see vtkAffineOctreeTemporalAlgorithm). Every array is encoded: integer,
  * bit and string arrays exactly, floating-point arrays within FieldError or their entry in the
@@ -160,8 +166,8 @@ protected:
   int OutputDataType(vtkDataObject* input) override;
   int ScheduledKeyframeAtOrBefore(int frame) const override;
   void ResetCodec(bool inputChanged) override;
-  bool ProcessFrame(vtkDataObject* input, int frame, bool& intra) override;
-  bool BuildOutput(vtkDataObject* input, int frame, vtkPointSet* output) override;
+  bool ProcessFrame(vtkDataObject* input, int leaf, int frame, bool& intra) override;
+  bool BuildOutput(vtkDataObject* input, int leaf, int frame, vtkPointSet* output) override;
   std::size_t CodecStateBytes() const override;
   std::unique_ptr<CodecCheckpoint> SaveCheckpoint() const override;
   void RestoreCheckpoint(const CodecCheckpoint& checkpoint) override;

@@ -302,4 +302,46 @@ void Place(vtkDataObject* root,
     partitioned->SetPartition(path.back().ChildIndex, leaf);
   }
 }
+
+void PlaceInCopy(vtkDataObject* copy,
+  const std::vector<aoc::HierarchyLevel>& path,
+  vtkDataObject* leaf)
+{
+  vtkDataObject* node = copy;
+  for (std::size_t level = 0; node && level < path.size(); ++level)
+  {
+    const unsigned int child = path[level].ChildIndex;
+    const bool last = level + 1 == path.size();
+    if (auto* collection = vtkPartitionedDataSetCollection::SafeDownCast(node))
+    {
+      node = !last && child < collection->GetNumberOfPartitionedDataSets()
+        ? collection->GetPartitionedDataSet(child)
+        : nullptr;
+    }
+    else if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(node))
+    {
+      if (last && child < blocks->GetNumberOfBlocks())
+      {
+        blocks->SetBlock(child, leaf);
+        return;
+      }
+      node = child < blocks->GetNumberOfBlocks() ? blocks->GetBlock(child) : nullptr;
+    }
+    else if (auto* partitioned = vtkPartitionedDataSet::SafeDownCast(node))
+    {
+      if (last && child < partitioned->GetNumberOfPartitions())
+      {
+        partitioned->SetPartition(child, leaf);
+        return;
+      }
+      node = nullptr;
+    }
+    else
+    {
+      node = nullptr;
+    }
+  }
+  throw aoc::CodecError("the block path " + PathText(path) + " does not fit the " +
+    (copy ? copy->GetClassName() : "null data object") + " it was found in");
+}
 }

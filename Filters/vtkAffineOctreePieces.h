@@ -1,7 +1,8 @@
 // Between composite VTK data (vtkMultiBlockDataSet, vtkPartitionedDataSet(Collection), or a plain
 // data set that is one piece of a distributed one) and the pieces of a piece index: which leaves
 // a rank holds, with their place in the hierarchy, and the same hierarchy rebuilt around decoded
-// leaves. Not wrapped: an implementation detail of the piece writer and reader.
+// leaves. Not wrapped: an implementation detail of the piece writer and reader, and of the
+// encoder and decoder filters on composite input.
 #ifndef vtkAffineOctreePieces_h
 #define vtkAffineOctreePieces_h
 
@@ -45,6 +46,12 @@ void LayOut(const aoc::PieceIndex& index, vtkDataObject* root);
 /// Sets `leaf` at `path` in `root` (laid out by LayOut).
 void Place(vtkDataObject* root,
   aoc::PieceHierarchy hierarchy,
+  const std::vector<aoc::HierarchyLevel>& path,
+  vtkDataObject* leaf);
+/// Sets `leaf` at `path` (found by NonEmptyLeaves) in `copy`, a copy of the structure of the
+/// composite the path was found in (vtkCompositeDataSet::CopyStructure), whatever its mix of
+/// multiblocks and multi-piece data sets. Throws aoc::CodecError if the path does not fit.
+void PlaceInCopy(vtkDataObject* copy,
   const std::vector<aoc::HierarchyLevel>& path,
   vtkDataObject* leaf);
 }

@@ -2,14 +2,18 @@
 
 #include "CheckpointCache.h"
 #include "vtkAffineOctreeData.h"
+#include "vtkAffineOctreeLeafSet.h"
 #include "vtkAffineOctreeWalkExecutive.h"
 
+#include "vtkCompositeDataSet.h"
 #include "vtkDataObject.h"
+#include "vtkDataObjectTypes.h"
 #include "vtkDataSet.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPointSet.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -19,6 +23,8 @@ struct vtkAffineOctreeTemporalAlgorithm::Internals
 {
   vtkAffineOctreeData::TimeSteps InputTimeSteps;
   vtkAffineOctreeData::FrameCheck InputCheck;
+  /// The leaves of the input being coded, each with its codec state (one for a plain input).
+  vtkAffineOctreeLeafSet Leaves;
   /// Frames seen to be intra besides the scheduled ones (e.g. a topology change).
   std::set<int> KnownIntraFrames;
   aoc::CheckpointCache<std::unique_ptr<CodecCheckpoint>> Checkpoints;
@@ -70,7 +76,17 @@ void vtkAffineOctreeTemporalAlgorithm::AbortWalk()
 int vtkAffineOctreeTemporalAlgorithm::FillInputPortInformation(int, vtkInformation* info)
 {
   // Any dataset is accepted so that a wrong type gets an explanation rather than a type error.
+  // Accepting composite data sets keeps the executive from running this one filter (one codec
+  // state) over each leaf in turn: the leaves are coded here, each with its own state.
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAffineOctreeTemporalAlgorithm::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
   return 1;
 }
 
@@ -79,9 +95,17 @@ int vtkAffineOctreeTemporalAlgorithm::RequestDataObject(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  const int type = this->OutputDataType(vtkDataObject::GetData(inputVector[0], 0));
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  const int type = vtkCompositeDataSet::SafeDownCast(input) ? input->GetDataObjectType()
+                                                            : this->OutputDataType(input);
   vtkAffineOctreeData::EnsureOutputType(outputVector->GetInformationObject(0), type);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAffineOctreeTemporalAlgorithm::FrameLabel(int leaf, int frame) const
+{
+  return this->Internal->Leaves.FrameLabel(static_cast<std::size_t>(leaf), frame);
 }
 
 //------------------------------------------------------------------------------
@@ -90,6 +114,7 @@ void vtkAffineOctreeTemporalAlgorithm::Invalidate()
   Internals& internal = *this->Internal;
   internal.LastFrame = -1;
   internal.KnownIntraFrames.clear();
+  internal.Leaves.Forget();
   internal.Checkpoints.Configure(static_cast<std::size_t>(this->CheckpointMemoryBudget) << 20,
     internal.InputTimeSteps.NumberOfFrames());
   this->ResetCodec(true);
@@ -254,13 +279,101 @@ int vtkAffineOctreeTemporalAlgorithm::RequestUpdateExtent(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
+bool vtkAffineOctreeTemporalAlgorithm::ProcessLeaves(vtkInformation* request,
+  vtkDataObject* output,
+  int& result)
+{
+  Internals& internal = *this->Internal;
+  const vtkAffineOctreeLeafSet& leaves = internal.Leaves;
+  const int frame = internal.NextFrame;
+  const double span = internal.TargetFrame - internal.FirstFrame + 1;
+  bool intra = true;
+  for (std::size_t leaf = 0; leaf < leaves.Size(); ++leaf)
+  {
+    bool leafIntra = false;
+    const bool abortedBefore = leaf > 0 && this->CheckAbort();
+    if (abortedBefore ||
+      !this->ProcessFrame(leaves.DataOf(leaf), static_cast<int>(leaf), frame, leafIntra))
+    {
+      result = 1;
+      if (abortedBefore || this->GetAbortOutput())
+      {
+        this->StopAbortedWalk(request, output);
+      }
+      else
+      {
+        this->StopWalk(request);
+        result = 0;
+      }
+      // Leaves before this one have coded the frame already: their states are no longer those of
+      // the last frame, which an aborted walk would continue from.
+      if (result == 0 || leaf > 0)
+      {
+        this->Invalidate();
+      }
+      return false;
+    }
+    intra = intra && leafIntra;
+    if (leaf + 1 < leaves.Size())
+    {
+      this->UpdateProgress((frame - internal.FirstFrame + (leaf + 1.0) / leaves.Size()) / span);
+    }
+  }
+  ++this->NumberOfProcessedFrames;
+  if (intra)
+  {
+    internal.KnownIntraFrames.insert(frame);
+  }
+  internal.LastFrame = internal.NextFrame++;
+  this->KeepCheckpoint(internal.LastFrame);
+  // Reported once the frame counts as processed: an observer may abort on it.
+  this->UpdateProgress((internal.NextFrame - internal.FirstFrame) / span);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAffineOctreeTemporalAlgorithm::BuildLeafOutputs(vtkDataObject* input, vtkDataObject* output)
+{
+  const vtkAffineOctreeLeafSet& leaves = this->Internal->Leaves;
+  const int frame = this->Internal->TargetFrame;
+  if (!leaves.IsComposite())
+  {
+    auto* mesh = vtkPointSet::SafeDownCast(output);
+    return mesh && this->BuildOutput(input, 0, frame, mesh);
+  }
+  leaves.CopyStructure(input, output);
+  for (std::size_t leaf = 0; leaf < leaves.Size(); ++leaf)
+  {
+    vtkSmartPointer<vtkDataObject> made;
+    made.TakeReference(
+      vtkDataObjectTypes::NewDataObject(this->OutputDataType(leaves.DataOf(leaf))));
+    auto* leafOutput = vtkPointSet::SafeDownCast(made);
+    if (!leafOutput ||
+      !this->BuildOutput(leaves.DataOf(leaf), static_cast<int>(leaf), frame, leafOutput))
+    {
+      return false;
+    }
+    try
+    {
+      leaves.Place(leaf, leafOutput, output);
+    }
+    catch (const aoc::CodecError& error)
+    {
+      vtkErrorMacro(<< leaves.FrameLabel(leaf, frame) << ": " << error.what());
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkAffineOctreeTemporalAlgorithm::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
+  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
   if (!internal.Walking)
   {
     // Executed without an update-extent pass (cannot happen through an executive).
@@ -268,18 +381,40 @@ int vtkAffineOctreeTemporalAlgorithm::RequestData(vtkInformation* request,
     return 0;
   }
 
+  const int deliveredFrame = std::min(internal.NextFrame, internal.TargetFrame);
+  std::string problem;
+  if (!internal.Leaves.Take(input, deliveredFrame, problem))
+  {
+    vtkErrorMacro(<< problem);
+    this->StopWalk(request);
+    return 0;
+  }
+  const bool composite = internal.Leaves.IsComposite();
+
   // In a parallel run the ranks without a piece of the mesh get empty data: nothing to code.
   auto* inputMesh = vtkDataSet::SafeDownCast(input);
   const bool parallel = outputVector->GetInformationObject(0)->Get(
                           vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
-  if (inputMesh && inputMesh->GetNumberOfPoints() == 0 && parallel)
+  const bool nothingToCode =
+    composite ? internal.Leaves.Size() == 0 : (inputMesh && inputMesh->GetNumberOfPoints() == 0);
+  if (nothingToCode && (parallel || composite))
   {
     this->StopWalk(request);
-    output->Initialize();
+    if (!composite)
+    {
+      output->Initialize();
+      return 1;
+    }
+    internal.Leaves.CopyStructure(input, output);
+    if (!parallel)
+    {
+      vtkErrorMacro("Frame " << deliveredFrame << ": no leaf of the " << input->GetClassName()
+                             << " holds points");
+      return 0;
+    }
     return 1;
   }
 
-  const int deliveredFrame = std::min(internal.NextFrame, internal.TargetFrame);
   // Readers asked for a piece they do not hold may keep stale time stamps: check serial runs only.
   if (!parallel && !internal.InputCheck.Accept(internal.InputTimeSteps, deliveredFrame, input))
   {
@@ -300,27 +435,11 @@ int vtkAffineOctreeTemporalAlgorithm::RequestData(vtkInformation* request,
       this->StopAbortedWalk(request, output);
       return 1;
     }
-    bool intra = false;
-    if (!this->ProcessFrame(input, internal.NextFrame, intra))
+    int result = 1;
+    if (!this->ProcessLeaves(request, output, result))
     {
-      if (this->GetAbortOutput())
-      {
-        this->StopAbortedWalk(request, output);
-        return 1;
-      }
-      this->StopWalk(request);
-      this->Invalidate();
-      return 0;
+      return result;
     }
-    ++this->NumberOfProcessedFrames;
-    if (intra)
-    {
-      internal.KnownIntraFrames.insert(internal.NextFrame);
-    }
-    internal.LastFrame = internal.NextFrame++;
-    this->KeepCheckpoint(internal.LastFrame);
-    const int span = internal.TargetFrame - internal.FirstFrame + 1;
-    this->UpdateProgress(static_cast<double>(internal.NextFrame - internal.FirstFrame) / span);
     if (internal.LastFrame < internal.TargetFrame && this->CheckAbort())
     {
       this->StopAbortedWalk(request, output);
@@ -335,7 +454,7 @@ int vtkAffineOctreeTemporalAlgorithm::RequestData(vtkInformation* request,
     return 1;
   }
   this->StopWalk(request);
-  if (!this->BuildOutput(input, internal.TargetFrame, output))
+  if (!this->BuildLeafOutputs(input, output))
   {
     return 0;
   }

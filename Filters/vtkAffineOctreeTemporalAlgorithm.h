@@ -23,6 +23,16 @@
  * TIME_STEPS is a one-frame sequence. In a parallel run, a rank whose piece of the input is empty
  * produces an empty output. Subclasses provide the codec step, the output and its data set type
  * (vtkPolyData or vtkUnstructuredGrid).
+ *
+ * A composite input (vtkMultiBlockDataSet, vtkPartitionedDataSet, vtkPartitionedDataSetCollection,
+ * e.g. a multi-part .pvd) is coded leaf by leaf: each leaf that holds points has a codec state of
+ * its own (its frames are coded against its own earlier frames, within its own root cube), all of
+ * them stepped together through the same walk and kept in the same checkpoints. The output has the
+ * input's class, hierarchy and block names, each leaf its leaf's output. The leaves must be the
+ * same at every time step (an error names the frame where they differ); a frame is a restart
+ * point only when every leaf coded it intra. Progress is reported leaf by leaf. An abort within
+ * a frame of a composite input, once some of its leaves have been coded, discards the walk (the
+ * leaves would be at different frames). In a parallel run each rank codes the leaves it holds.
  */
 
 #ifndef vtkAffineOctreeTemporalAlgorithm_h
@@ -33,6 +43,7 @@
 
 #include <cstddef> // for std::size_t
 #include <memory>  // for std::unique_ptr
+#include <string>  // for std::string
 
 class vtkPointSet;
 
@@ -80,8 +91,13 @@ protected:
   ~vtkAffineOctreeTemporalAlgorithm() override;
 
   vtkExecutive* CreateDefaultExecutive() override;
+  /** A data set or a composite data set (whose leaves are coded one by one). */
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  /** Creates the output of the type OutputDataType() names for the input. */
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  /**
+   * Creates the output of the type OutputDataType() names for the input, or of the input's class
+   * for a composite input.
+   */
   int RequestDataObject(vtkInformation* request,
     vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
@@ -96,8 +112,8 @@ protected:
     vtkInformationVector* outputVector) override;
 
   /**
-   * The data set type of the output for `input` (the input's data object, possibly not yet
-   * updated): VTK_POLY_DATA or VTK_UNSTRUCTURED_GRID.
+   * The data set type of the output for `input` (the input's data object or a leaf of it,
+   * possibly not yet updated): VTK_POLY_DATA or VTK_UNSTRUCTURED_GRID.
    */
   virtual int OutputDataType(vtkDataObject* input) = 0;
   /**
@@ -105,21 +121,28 @@ protected:
    */
   virtual int ScheduledKeyframeAtOrBefore(int frame) const = 0;
   /**
-   * Discards the codec state; `inputChanged` also discards what was learned about the input.
+   * Discards the codec state of every leaf; `inputChanged` also discards what was learned about
+   * the input.
    */
   virtual void ResetCodec(bool inputChanged) = 0;
   /**
-   * Runs the codec over `frame` of `input`; sets `intra` if that frame turned out to be intra.
-   * On failure reports the error (naming the frame) and returns false. A codec that polls
+   * Runs the codec of leaf `leaf` (0 for a plain input; see the class description) over `frame`
+   * of `input`, that leaf's data; sets `intra` if that frame turned out to be intra. On failure
+   * reports the error (naming it with FrameLabel()) and returns false. A codec that polls
    * CheckAbort() within the frame returns false without an error when it gave the frame up, its
    * state left on the previous frame.
    */
-  virtual bool ProcessFrame(vtkDataObject* input, int frame, bool& intra) = 0;
+  virtual bool ProcessFrame(vtkDataObject* input, int leaf, int frame, bool& intra) = 0;
   /**
-   * Fills `output` (of OutputDataType()) from the codec state after `frame`; `input` is that
-   * frame's input.
+   * Fills `output` (of OutputDataType()) from the codec state of `leaf` after `frame`; `input`
+   * is that leaf's data of that frame.
    */
-  virtual bool BuildOutput(vtkDataObject* input, int frame, vtkPointSet* output) = 0;
+  virtual bool BuildOutput(vtkDataObject* input, int leaf, int frame, vtkPointSet* output) = 0;
+  /**
+   * "Frame 3", or "Frame 3, block /fluid/[2]" for a leaf of a composite input: how the messages
+   * of ProcessFrame() and BuildOutput() name the frame.
+   */
+  std::string FrameLabel(int leaf, int frame) const;
 
   /// A copy of a subclass's codec state after a frame, and what BuildOutput needs of it.
   struct CodecCheckpoint
@@ -154,6 +177,10 @@ private:
   bool RestoreNearestCheckpoint(int target, int restart, int firstFrameOfPlan);
   /// Called by the executive when the input failed during a walk.
   void AbortWalk();
+  /// Runs the codec of every leaf over the next frame; false when it failed or was aborted.
+  bool ProcessLeaves(vtkInformation* request, vtkDataObject* output, int& result);
+  /// Fills `output` from every leaf's codec state after the target frame.
+  bool BuildLeafOutputs(vtkDataObject* input, vtkDataObject* output);
   friend class vtkAffineOctreeWalkExecutive;
 
   struct Internals;

@@ -18,6 +18,12 @@ add_test(NAME AffineOctree.Python.Boundary
 set_tests_properties(AffineOctree.Python.Boundary PROPERTIES
   ENVIRONMENT "${affineoctree_python_environment}")
 
+# Encoder and decoder filters on multiblock, partitioned and partitioned collection inputs.
+add_test(NAME AffineOctree.Python.Composite
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreeComposite.py")
+set_tests_properties(AffineOctree.Python.Composite PROPERTIES
+  ENVIRONMENT "${affineoctree_python_environment}")
+
 add_test(NAME AffineOctree.ParaView.PluginRoundTrip
   COMMAND "$<TARGET_FILE:ParaView::pvpython>"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreePlugin.py"
