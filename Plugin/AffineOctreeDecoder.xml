@@ -6,7 +6,9 @@
         long_help="Decodes the AffineOctreePacket field data of each time step, ignoring the input's points and cells.">
         The input is the output of the Affine-Octree Encoder (or of the .aoc reader): each time
         step carries one encoded frame in its field data. The output is rebuilt from those packets
-        alone and is bit-identical to the encoder's reconstruction.
+        alone and is bit-identical to the encoder's reconstruction. The encoder's output for a
+        composite input (a multiblock, partitioned dataset or collection) is decoded block by
+        block, into the same hierarchy with the same block names.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -17,7 +19,8 @@
           <DataType value="vtkDataObject"/>
         </DataTypeDomain>
         <Documentation>
-          Temporal data whose field data holds AffineOctreePacket and AffineOctreeParameters.
+          Temporal data whose field data holds AffineOctreePacket and AffineOctreeParameters, or a
+          composite dataset whose blocks do (the encoder's output for a composite input).
         </Documentation>
       </InputProperty>
       <IntVectorProperty name="CheckpointMemoryBudget" label="Checkpoint Memory Budget"

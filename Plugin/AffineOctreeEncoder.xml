@@ -14,6 +14,10 @@
         parameters and statistics (bytes, affine matrices, directly coded vertices, maximum error
         as a fraction of the root cube). Arrays unchecked in Point Arrays or Cell Arrays are
         dropped with a warning naming them. Save the result with File > Save Data as an .aoc file.
+        A composite input (a multiblock, such as a multi-part .pvd, a partitioned data set or a
+        partitioned data set collection) gives an output of the same kind, with the same
+        hierarchy and block names, each block that holds points encoded on its own (its own
+        root cube, packets and statistics); saved, it is written as one .aoc piece per block.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -25,7 +29,10 @@
         </DataTypeDomain>
         <Documentation>
           An animated mesh or simulation time series: a temporal polygonal dataset or unstructured
-          grid (any point set) whose points move while its cells stay the same.
+          grid (any point set) whose points move while its cells stay the same, or a composite
+          dataset of them (multiblock, multi-part .pvd, partitioned dataset or collection), each
+          block encoded on its own. The blocks holding points must be the same at every time
+          step. In a parallel run each rank encodes the blocks it holds.
         </Documentation>
       </InputProperty>
       <DoubleVectorProperty name="MaximumError" label="Maximum Error" command="SetMaximumError"

@@ -3,7 +3,9 @@ loads in the real GUI, the encoder runs over an original (not yet compressed) se
 animation of Scripts/make_sample.py, as the README's GUI walk does, and renders colored by
 ReconstructionError while the animation scene steps through the time steps; File > Save Data
 writes .aoc and the reader shows it; a multi-part .pvd goes through the piece writer and reader
-(File > Save Data, File > Open). Then the same for a simulation, a .pvd of .vtu (an unstructured
+(File > Save Data, File > Open), and the encoder and decoder filters applied to that
+multi-part .pvd keep its two parts (shown colored by ReconstructionError, the decoder's parts equal
+to the encoder's bit for bit). Then the same for a simulation, a .pvd of .vtu (an unstructured
 grid with point, cell and field arrays): encoder with a Field Error and an Array Bounds row,
 colored by a point array, saved as .aoc and read back as an unstructured grid with every array,
 exact or within its bound (array_checks). The GUI's exit status does not reflect script errors, so
@@ -71,7 +73,8 @@ def run():
     assert points == series.GetDataInformation().GetNumberOfPoints(), points
     simple.SaveScreenshot(os.path.join(output, "reader.png"), view, ImageResolution=[400, 300])
     simple.Hide(reader, view)
-    multipart_round_trip(simple, original, view)
+    parts = multipart_round_trip(simple, original, view)
+    multipart_encoder(simple, parts, view)
     simulation(view, scene)
 
 
@@ -141,6 +144,39 @@ def multipart_round_trip(simple, original, view):
         information.GetNumberOfPoints()
     assert information.DataInformation.GetNumberOfDataSets() == 2, information.DataInformation.GetNumberOfDataSets()
     simple.SaveScreenshot(os.path.join(output, "pieces.png"), view, ImageResolution=[400, 300])
+    simple.Hide(reader, view)
+    return parts
+
+
+def multipart_encoder(simple, parts, view):
+    """Filters > Affine-Octree Encoder on the multi-part .pvd, then the decoder on the encoder:
+    both give the two parts, each encoded on its own, the decoder's equal to the encoder's."""
+    import numpy as np
+    from composite_series import leaves
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    encoder = AffineOctreeEncoder(Input=parts, MaximumError=0.02)  # noqa: F821
+    display = simple.Show(encoder, view)
+    simple.ColorBy(display, ("POINTS", "ReconstructionError"))
+    decoder = AffineOctreeDecoder(Input=encoder)  # noqa: F821
+    scene = simple.GetAnimationScene()
+    for t in parts.TimestepValues:
+        scene.AnimationTime = t
+        simple.Render(view)
+        encoder.UpdatePipeline(t)
+        decoder.UpdatePipeline(t)
+        encoded = encoder.GetClientSideObject().GetOutputDataObject(0)
+        assert encoded.GetClassName() == "vtkMultiBlockDataSet", encoded.GetClassName()
+        mine, theirs = leaves(encoded), leaves(decoder.GetClientSideObject().GetOutputDataObject(0))
+        assert len(mine) == 2 and [p for p, _ in mine] == [p for p, _ in theirs], (mine, theirs)
+        for (_, a), (_, b) in zip(mine, theirs):
+            assert np.array_equal(vtk_to_numpy(a.GetPoints().GetData()), vtk_to_numpy(b.GetPoints().GetData()))
+            assert a.GetPointData().GetArray("ReconstructionError") is not None
+    information = encoder.GetDataInformation()
+    assert information.GetNumberOfPoints() == parts.GetDataInformation().GetNumberOfPoints(), \
+        information.GetNumberOfPoints()
+    simple.SaveScreenshot(os.path.join(output, "parts_encoder.png"), view, ImageResolution=[400, 300])
+    simple.Hide(encoder, view)
 
 
 try:

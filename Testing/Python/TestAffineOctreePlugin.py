@@ -6,7 +6,11 @@ is refused with an error and leaves the session running (it used to abort it), o
 being clamped with a warning that says so; and a .pvd of .vtu (an unstructured grid with point,
 cell and field arrays) through the encoder's properties by name (FieldError, ArrayBounds,
 CellArrays), SaveData and OpenDataFile: every array there, exact or within its bound
-(array_checks), the deselected one dropped.
+(array_checks), the deselected one dropped; and a multi-part .pvd (a multiblock from ParaView's
+PVD reader) through the encoder and decoder by property name: the multiblock's hierarchy kept,
+every part within Maximum Error of its own root cube, the decoder equal to the encoder bit for
+bit, and SaveData of the encoder (the piece writer, writing the encoder's packets) read back bit
+for bit (serial runs only: in parallel the serial PVD reader gives every part to the first rank).
 
 Usage: pvpython TestAffineOctreePlugin.py PLUGIN.so OUTPUT_DIRECTORY (PYTHONPATH: the build's
 Python package folder and Examples/Python). Also runs as `mpiexec -np 2 pvbatch ...`: the serial
@@ -29,6 +33,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 import affineoctree  # noqa: E402  (client-side objects get their real class)
 from animated_sheet import write_pvd_series  # noqa: E402
 from array_checks import check_frame, track_ranges  # noqa: E402
+from composite_series import leaves, structure  # noqa: E402
+from piece_series import write_inputs  # noqa: E402
 from simulation_grid import grid, write_pvd_series as write_grid_series  # noqa: E402
 from vtk_messages import Messages  # noqa: E402
 
@@ -186,8 +192,53 @@ def unstructured_round_trip():
         simple.Delete(proxy)
 
 
+def multipart_encoder():
+    """A multi-part .pvd: encoder and decoder by property name, SaveData and OpenDataFile."""
+    parts = simple.OpenDataFile(write_inputs(os.path.join(directory, "parts_series"), [0.0, 0.5, 1.0, 1.5])[1])
+    times = list(parts.TimestepValues)
+    encoder = AffineOctreeEncoder(Input=parts, MaximumError=0.01, KeyframeInterval=3)  # noqa: F821
+    decoder = AffineOctreeDecoder(Input=encoder)  # noqa: F821
+    previous, encoded = {}, []
+    for f, t in enumerate(times):
+        original = output_at(parts, t)
+        output = output_at(encoder, t)
+        check(output.GetClassName() == "vtkMultiBlockDataSet" and structure(output) == structure(original),
+              "multi-part frame %d: the encoder keeps the PVD reader's hierarchy (%s)" % (f, structure(output)))
+        found = leaves(output)
+        check(len(found) == 3, "multi-part frame %d: three parts encoded (%d)" % (f, len(found)))
+        encoded.append(found)
+        for (path, leaf), (_, part) in zip(found, leaves(original)):
+            got = vtk_to_numpy(leaf.GetPoints().GetData()).astype(np.float64)
+            error = np.linalg.norm(got - vtk_to_numpy(part.GetPoints().GetData()), axis=1).max()
+            cube = previous.get(path, got)
+            edge = (cube.max(axis=0) - cube.min(axis=0)).max()
+            check(error <= 0.01 * edge * (1 + 1e-5),
+                  "multi-part frame %d part %s: error %g within ME of its own root cube" % (f, path, error))
+            previous[path] = got
+        decoded = leaves(output_at(decoder, t))
+        check([path for path, _ in decoded] == [path for path, _ in found] and
+              all(np.array_equal(vtk_to_numpy(a.GetPoints().GetData()), vtk_to_numpy(b.GetPoints().GetData()))
+                  for (_, a), (_, b) in zip(found, decoded)),
+              "multi-part frame %d: the decoder equals the encoder bit for bit" % f)
+        encoded[-1] = [(path, vtk_to_numpy(leaf.GetPoints().GetData()).copy()) for path, leaf in found]
+    aoc = os.path.join(directory, "plugin_parts.aoc")
+    simple.SaveData(aoc, proxy=encoder)
+    reader = simple.OpenDataFile(aoc)
+    check(reader.GetXMLName() == "AffineOctreePieceReader", "the encoder's parts are saved as pieces")
+    for f, t in enumerate(times):
+        read = leaves(output_at(reader, t))
+        check(len(read) == 3 and all(np.array_equal(vtk_to_numpy(leaf.GetPoints().GetData()), points)
+                                     for (_, leaf), (_, points) in zip(read, encoded[f])),
+              "multi-part frame %d: the saved pieces read back as the encoder's parts bit for bit" % f)
+    print("pvpython multi-part .pvd: %d parts, %d time steps, %d bytes" % (len(encoded[0]), len(times), os.path.getsize(aoc)))
+    for proxy in (reader, decoder, encoder, parts):
+        simple.Delete(proxy)
+
+
 nan_maximum_error()
 unstructured_round_trip()
+if servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions() == 1:
+    multipart_encoder()
 sizes = {mode: round_trip(mode) for mode in MODE_VALUES}
 check(sizes["Predictive"] < sizes["Paper"], "Predictive files are smaller than Paper ones (%s)" % sizes)
 # Ending normally (not through sys.exit(0)) lets pvbatch shut its MPI ranks down cleanly.
