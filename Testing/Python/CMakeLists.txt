@@ -69,6 +69,19 @@ if(AFFINEOCTREE_MPIEXEC)
   endforeach()
 endif()
 
+# The encoder filter on a partitioned input on 2 and 3 ranks (5 partitions): each rank encodes its
+# own partitions, bit for bit those of a serial encode.
+if(AFFINEOCTREE_MPIEXEC)
+  foreach(ranks 2 3)
+    add_test(NAME AffineOctree.ParaView.CompositeMPI${ranks}
+      COMMAND "${AFFINEOCTREE_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}
+        "$<TARGET_FILE:ParaView::pvbatch>" --symmetric
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreeCompositeMPI.py")
+    set_tests_properties(AffineOctree.ParaView.CompositeMPI${ranks} PROPERTIES
+      ENVIRONMENT "${affineoctree_python_environment}")
+  endforeach()
+endif()
+
 # The command-line tool on a multi-part .pvd, read back with the VTK piece reader.
 if(TARGET aoctree)
   add_test(NAME AffineOctree.Python.MultiPartCLI

@@ -8,7 +8,7 @@ from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.vtkCommonDataModel import (vtkCompositeDataSet, vtkDataObject, vtkMultiBlockDataSet,
                                            vtkMultiPieceDataSet, vtkPartitionedDataSet,
                                            vtkPartitionedDataSetCollection)
-from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkStreamingDemandDrivenPipeline
 
 from animated_sheet import sheet  # Examples/Python
 from piece_series import strip
@@ -100,7 +100,7 @@ class CompositeSource(VTKPythonAlgorithmBase):
         info.Set(vtkStreamingDemandDrivenPipeline.TIME_STEPS(), self.times, len(self.times))
         info.Set(vtkStreamingDemandDrivenPipeline.TIME_RANGE(), [self.times[0], self.times[-1]], 2)
         if self.piece_aware:
-            info.Set(vtkStreamingDemandDrivenPipeline.CAN_HANDLE_PIECE_REQUEST(), 1)
+            info.Set(vtkAlgorithm.CAN_HANDLE_PIECE_REQUEST(), 1)
         return 1
 
     def RequestData(self, request, in_info, out_info):
