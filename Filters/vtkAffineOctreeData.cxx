@@ -20,6 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -32,6 +33,29 @@ namespace vtkAffineOctreeData
 {
 namespace
 {
+/// The values of a cell array's offsets or connectivity (32- or 64-bit storage), without an
+/// intermediate copy.
+void CopyIds(vtkDataArray* ids, std::vector<std::int64_t>& result)
+{
+  const vtkIdType count = ids->GetNumberOfValues();
+  if (auto* wide = vtkTypeInt64Array::FastDownCast(ids))
+  {
+    result.assign(wide->GetPointer(0), wide->GetPointer(0) + count);
+  }
+  else if (auto* narrow = vtkTypeInt32Array::FastDownCast(ids))
+  {
+    result.assign(narrow->GetPointer(0), narrow->GetPointer(0) + count);
+  }
+  else
+  {
+    result.resize(static_cast<std::size_t>(count));
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      result[i] = static_cast<std::int64_t>(ids->GetComponent(i, 0));
+    }
+  }
+}
+
 void ExtractCells(vtkCellArray* cells, aoc::CellArray& result)
 {
   result.Offsets.assign(1, 0);
@@ -40,23 +64,36 @@ void ExtractCells(vtkCellArray* cells, aoc::CellArray& result)
   {
     return;
   }
-  vtkNew<vtkTypeInt64Array> offsets;
-  vtkNew<vtkTypeInt64Array> connectivity;
-  offsets->DeepCopy(cells->GetOffsetsArray());
-  connectivity->DeepCopy(cells->GetConnectivityArray());
-  result.Offsets.assign(
-    offsets->GetPointer(0), offsets->GetPointer(0) + offsets->GetNumberOfValues());
-  result.Connectivity.assign(
-    connectivity->GetPointer(0), connectivity->GetPointer(0) + connectivity->GetNumberOfValues());
+  CopyIds(cells->GetOffsetsArray(), result.Offsets);
+  CopyIds(cells->GetConnectivityArray(), result.Connectivity);
 }
 
-vtkSmartPointer<vtkCellArray> MakeCells(const aoc::CellArray& cells)
+const std::vector<std::int64_t>& OffsetsOf(const aoc::CellArray& cells)
 {
+  static const std::vector<std::int64_t> emptyOffsets{ 0 };
+  return cells.Offsets.empty() ? emptyOffsets : cells.Offsets;
+}
+
+/// Whether `array` is an ArrayType holding exactly `values`.
+template<typename ArrayType, typename Values>
+bool SameValues(vtkDataArray* array, const Values& values)
+{
+  auto* typed = ArrayType::FastDownCast(array);
+  return typed && typed->GetNumberOfValues() == static_cast<vtkIdType>(values.size()) &&
+    std::equal(values.begin(), values.end(), typed->GetPointer(0));
+}
+
+/// `previous` if it holds exactly `cells`, else new arrays holding them.
+vtkSmartPointer<vtkCellArray> MakeCells(const aoc::CellArray& cells, vtkCellArray* previous)
+{
+  const std::vector<std::int64_t>& offsetValues = OffsetsOf(cells);
+  if (previous && SameValues<vtkTypeInt64Array>(previous->GetOffsetsArray(), offsetValues) &&
+    SameValues<vtkTypeInt64Array>(previous->GetConnectivityArray(), cells.Connectivity))
+  {
+    return previous;
+  }
   vtkNew<vtkTypeInt64Array> offsets;
   vtkNew<vtkTypeInt64Array> connectivity;
-  const std::vector<std::int64_t> emptyOffsets{ 0 };
-  const std::vector<std::int64_t>& offsetValues =
-    cells.Offsets.empty() ? emptyOffsets : cells.Offsets;
   offsets->SetNumberOfValues(static_cast<vtkIdType>(offsetValues.size()));
   std::copy(offsetValues.begin(), offsetValues.end(), offsets->GetPointer(0));
   connectivity->SetNumberOfValues(static_cast<vtkIdType>(cells.Connectivity.size()));
@@ -64,6 +101,21 @@ vtkSmartPointer<vtkCellArray> MakeCells(const aoc::CellArray& cells)
   auto result = vtkSmartPointer<vtkCellArray>::New();
   result->SetData(offsets, connectivity);
   return result;
+}
+
+/// Whether ExtractCells() would give `values` for `cells`, compared in place.
+bool SameCells(vtkCellArray* cells, const aoc::CellArray& values)
+{
+  if (!cells || cells->GetNumberOfCells() == 0)
+  {
+    return values.NumberOfCells() == 0 && values.Connectivity.empty();
+  }
+  const std::vector<std::int64_t>& offsets = OffsetsOf(values);
+  return cells->IsStorage64Bit()
+    ? SameValues<vtkTypeInt64Array>(cells->GetOffsetsArray(), offsets) &&
+      SameValues<vtkTypeInt64Array>(cells->GetConnectivityArray(), values.Connectivity)
+    : SameValues<vtkTypeInt32Array>(cells->GetOffsetsArray(), offsets) &&
+      SameValues<vtkTypeInt32Array>(cells->GetConnectivityArray(), values.Connectivity);
 }
 
 void ExtractCellTypes(vtkUnstructuredGrid* grid, std::vector<std::uint8_t>& types)
@@ -112,12 +164,18 @@ void ExtractPolyhedronFaces(vtkUnstructuredGrid* grid, aoc::CellArray& result)
   }
 }
 
-void AssignGridCells(const aoc::Topology& topology, vtkUnstructuredGrid* grid)
+void AssignGridCells(const aoc::Topology& topology,
+  vtkUnstructuredGrid* grid,
+  vtkSmartPointer<vtkCellArray>& cells,
+  vtkSmartPointer<vtkUnsignedCharArray>& types)
 {
-  vtkNew<vtkUnsignedCharArray> types;
-  types->SetNumberOfValues(static_cast<vtkIdType>(topology.CellTypes.size()));
-  std::copy(topology.CellTypes.begin(), topology.CellTypes.end(), types->GetPointer(0));
-  vtkSmartPointer<vtkCellArray> cells = MakeCells(topology.Cells);
+  if (!types || !SameValues<vtkUnsignedCharArray>(types, topology.CellTypes))
+  {
+    types = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    types->SetNumberOfValues(static_cast<vtkIdType>(topology.CellTypes.size()));
+    std::copy(topology.CellTypes.begin(), topology.CellTypes.end(), types->GetPointer(0));
+  }
+  cells = MakeCells(topology.Cells, cells);
   if (topology.PolyhedronFaces.NumberOfCells() == 0)
   {
     grid->SetCells(types, cells, nullptr, nullptr);
@@ -149,6 +207,29 @@ void AddValue(const char* name, ValueType value, vtkFieldData* fieldData)
   array->SetValue(0, value);
   fieldData->AddArray(array);
 }
+}
+
+bool SameTopology(vtkPointSet* mesh, const aoc::Topology& topology)
+{
+  if (!mesh || static_cast<std::uint64_t>(mesh->GetNumberOfPoints()) != topology.NumberOfPoints ||
+    MeshKindOf(mesh) != topology.Kind)
+  {
+    return false;
+  }
+  if (auto* polyData = vtkPolyData::SafeDownCast(mesh))
+  {
+    return SameCells(polyData->GetVerts(), topology.Verts) &&
+      SameCells(polyData->GetLines(), topology.Lines) &&
+      SameCells(polyData->GetPolys(), topology.Polys) &&
+      SameCells(polyData->GetStrips(), topology.Strips);
+  }
+  // Polyhedra (face streams) and point sets converted to cells are left to ExtractTopology().
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(mesh);
+  return grid && topology.PolyhedronFaces.NumberOfCells() == 0 &&
+    std::find(topology.CellTypes.begin(), topology.CellTypes.end(), VTK_POLYHEDRON) ==
+    topology.CellTypes.end() &&
+    SameValues<vtkUnsignedCharArray>(grid->GetCellTypesArray(), topology.CellTypes) &&
+    SameCells(grid->GetCells(), topology.Cells);
 }
 
 aoc::Topology ExtractTopology(vtkPointSet* mesh)
@@ -211,6 +292,11 @@ vtkSmartPointer<vtkPointSet> NewMesh(aoc::MeshKind kind)
 
 void AssignTopology(const aoc::Topology& topology, vtkPointSet* mesh)
 {
+  TopologyAssigner().Assign(topology, mesh);
+}
+
+void TopologyAssigner::Assign(const aoc::Topology& topology, vtkPointSet* mesh)
+{
   if (!mesh || mesh->GetDataObjectType() != DataSetTypeOf(topology.Kind))
   {
     throw aoc::CodecError(std::string("the stream holds ") +
@@ -220,13 +306,17 @@ void AssignTopology(const aoc::Topology& topology, vtkPointSet* mesh)
   }
   if (auto* polyData = vtkPolyData::SafeDownCast(mesh))
   {
-    polyData->SetVerts(MakeCells(topology.Verts));
-    polyData->SetLines(MakeCells(topology.Lines));
-    polyData->SetPolys(MakeCells(topology.Polys));
-    polyData->SetStrips(MakeCells(topology.Strips));
+    this->Verts = MakeCells(topology.Verts, this->Verts);
+    this->Lines = MakeCells(topology.Lines, this->Lines);
+    this->Polys = MakeCells(topology.Polys, this->Polys);
+    this->Strips = MakeCells(topology.Strips, this->Strips);
+    polyData->SetVerts(this->Verts);
+    polyData->SetLines(this->Lines);
+    polyData->SetPolys(this->Polys);
+    polyData->SetStrips(this->Strips);
     return;
   }
-  AssignGridCells(topology, vtkUnstructuredGrid::SafeDownCast(mesh));
+  AssignGridCells(topology, vtkUnstructuredGrid::SafeDownCast(mesh), this->Cells, this->Types);
 }
 
 const float* PointCoordinates(vtkPointSet* mesh, std::vector<float>& scratch)

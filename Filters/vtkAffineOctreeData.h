@@ -16,10 +16,12 @@
 #include <string>
 #include <vector>
 
+class vtkCellArray;
 class vtkDataObject;
 class vtkFieldData;
 class vtkInformation;
 class vtkPointSet;
+class vtkUnsignedCharArray;
 
 namespace vtkAffineOctreeData
 {
@@ -44,6 +46,10 @@ constexpr const char* ReconstructionErrorArrayName = "ReconstructionError";
 /// types and polyhedron face streams of a vtkUnstructuredGrid, and those of any other point set
 /// (vtkStructuredGrid, ...) as an unstructured grid's. Throws aoc::CodecError for a null mesh.
 AFFINEOCTREEFILTERS_EXPORT aoc::Topology ExtractTopology(vtkPointSet* mesh);
+/// Whether ExtractTopology(mesh) would equal `topology`, checked in place (no copy of the cells);
+/// false for meshes it does not check that way (polyhedra, point sets other than vtkPolyData and
+/// vtkUnstructuredGrid).
+bool SameTopology(vtkPointSet* mesh, const aoc::Topology& topology);
 /// The kind of data set a stream of `kind` is given back as: VTK_POLY_DATA or
 /// VTK_UNSTRUCTURED_GRID.
 AFFINEOCTREEFILTERS_EXPORT int DataSetTypeOf(aoc::MeshKind kind);
@@ -55,6 +61,21 @@ AFFINEOCTREEFILTERS_EXPORT vtkSmartPointer<vtkPointSet> NewMesh(aoc::MeshKind ki
 /// Replaces the cells of `mesh` by `topology`. Throws aoc::CodecError if `mesh` is not of
 /// DataSetTypeOf(topology.Kind).
 AFFINEOCTREEFILTERS_EXPORT void AssignTopology(const aoc::Topology& topology, vtkPointSet* mesh);
+
+/// AssignTopology() for a series of frames: gives each mesh the VTK cell arrays (and cell types)
+/// made for the frame before when the topology holds the same cells, checked value by value.
+/// A decoder's topology changes at intra frames only; remaking the arrays every frame cost a
+/// second copy of the connectivity (64 bytes a vertex for a triangle mesh) and its page faults.
+class AFFINEOCTREEFILTERS_EXPORT TopologyAssigner
+{
+public:
+  /// As AssignTopology().
+  void Assign(const aoc::Topology& topology, vtkPointSet* mesh);
+
+private:
+  vtkSmartPointer<vtkCellArray> Verts, Lines, Polys, Strips, Cells;
+  vtkSmartPointer<vtkUnsignedCharArray> Types;
+};
 /// The point coordinates of `mesh` as float triples; `scratch` holds a converted copy when the
 /// points are not stored as float.
 AFFINEOCTREEFILTERS_EXPORT const float* PointCoordinates(vtkPointSet* mesh,

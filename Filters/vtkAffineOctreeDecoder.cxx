@@ -21,6 +21,8 @@ struct vtkAffineOctreeDecoder::Internals
   {
     std::unique_ptr<aoc::FrameDecoder> Decoder;
     aoc::CodecParameters Parameters;
+    /// The cells of the leaf's last output, given again to the next one while they stay the same.
+    vtkAffineOctreeData::TopologyAssigner Topology;
   };
   std::vector<Leaf> Leaves;
   /// Per leaf, from the parameters of the last packet seen; until then only frame 0 is known to
@@ -171,7 +173,8 @@ bool vtkAffineOctreeDecoder::BuildOutput(vtkDataObject* input,
   vtkPointSet* output)
 try
 {
-  const aoc::FrameDecoder* decoder = this->Internal->LeafAt(leafIndex).Decoder.get();
+  Internals::Leaf& leaf = this->Internal->LeafAt(leafIndex);
+  const aoc::FrameDecoder* decoder = leaf.Decoder.get();
   if (!decoder || !decoder->HasReference())
   {
     vtkErrorMacro(<< this->FrameLabel(leafIndex, frame) << ": nothing was decoded");
@@ -179,7 +182,7 @@ try
   }
   try
   {
-    vtkAffineOctreeData::AssignTopology(decoder->CurrentTopology(), output);
+    leaf.Topology.Assign(decoder->CurrentTopology(), output);
     vtkAffineOctreeArrays::AssignAttributes(decoder->Attributes(), output);
   }
   catch (const aoc::CodecError& error)

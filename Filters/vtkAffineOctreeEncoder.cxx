@@ -209,12 +209,18 @@ try
   this->RegisterArrayNames(input);
   std::vector<std::string> dropped;
   aoc::AttributeSet attributes;
-  aoc::Topology topology;
+  aoc::Topology extracted;
+  // Cells that did not change are not copied again: the encoder's own copy stands for them.
+  const bool sameCells = leaf.Encoder && leaf.Encoder->HasReference() &&
+    vtkAffineOctreeData::SameTopology(input, leaf.Encoder->CurrentTopology());
   try
   {
     attributes = vtkAffineOctreeArrays::ExtractAttributes(
       input, internal.PointSelection, internal.CellSelection, &dropped);
-    topology = vtkAffineOctreeData::ExtractTopology(input);
+    if (!sameCells)
+    {
+      extracted = vtkAffineOctreeData::ExtractTopology(input);
+    }
   }
   catch (const aoc::CodecError& error)
   {
@@ -235,6 +241,7 @@ try
                     << ": these arrays are not selected and are dropped: " << newlyDropped);
   }
 
+  const aoc::Topology& topology = sameCells ? leaf.Encoder->CurrentTopology() : extracted;
   const bool firstOfWalk = !leaf.Encoder;
   if (firstOfWalk)
   {

@@ -21,6 +21,8 @@
 
 struct vtkAffineOctreeReader::Internals
 {
+  /// The cells of the last output, given again to the next one while they stay the same.
+  vtkAffineOctreeData::TopologyAssigner Topology;
   std::unique_ptr<aoc::FileReader> File;
   /// What was opened: a request after any property change keeps the decoder state and the
   /// checkpoints unless the file is another one or was rewritten.
@@ -326,7 +328,7 @@ try
       return 0;
     }
   }
-  vtkAffineOctreeData::AssignTopology(internal.Decoder->CurrentTopology(), output);
+  internal.Topology.Assign(internal.Decoder->CurrentTopology(), output);
   vtkAffineOctreeData::AssignPoints(internal.Decoder->Reconstruction(), output);
   vtkAffineOctreeArrays::AssignAttributes(internal.Decoder->Attributes(), output);
   vtkFieldData* fieldData = output->GetFieldData();

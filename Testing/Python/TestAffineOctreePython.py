@@ -1,7 +1,8 @@
 """/usr/bin/python3 test of the wrapped package: `from affineoctree import ...` works next to the
 distribution's vtkmodules, and an encode -> write -> read -> decode round trip through Python is
 bit-identical in both coding modes, with the encoder running each frame once when played forward;
-the Mode and NumberOfThreads properties and their defaults; an unstructured grid with point, cell
+the Mode and NumberOfThreads properties and their defaults; the reader and the decoder give every
+frame of a fixed topology the same cell arrays (no new copy of the cells a frame); an unstructured grid with point, cell
 and field arrays through the encoder, writer and reader (array_checks: every array there, exact or
 within its bound), with an array left out of the selection dropped.
 
@@ -86,10 +87,18 @@ def round_trip(directory, mode):
     check(reader.GetNumberOfFrames() == len(source.times), "frames in the file")
     decoder = vtkAffineOctreeDecoder()
     decoder.SetInputConnection(reader.GetOutputPort())
+    connectivity = {"reader": set(), "decoder": set()}
     for f, t in enumerate(source.times):
         check(np.array_equal(points(reader, t), encoded[f]), "mode %d: reader frame %d is bit-identical" % (mode, f))
         check(mode_of(reader) == mode, "mode %d: the reader reports the encoder's mode" % mode)
         check(np.array_equal(points(decoder, t), encoded[f]), "mode %d: decoder frame %d is bit-identical" % (mode, f))
+        for name, algorithm in (("reader", reader), ("decoder", decoder)):
+            # Held (not only its address), so that a freed array's address cannot come back.
+            array = algorithm.GetOutputDataObject(0).GetPolys().GetConnectivityArray()
+            connectivity[name].add((array.__this__, array))
+    for name, arrays in connectivity.items():
+        check(len(arrays) == 1, "mode %d: the %s gives every frame the same cells, not a copy a frame (%d arrays)"
+              % (mode, name, len(arrays)))
         packet = vtk_to_numpy(reader.GetOutputDataObject(0).GetFieldData().GetArray("AffineOctreePacket"))
         check(np.array_equal(packet, packets[f]), "mode %d: reader packet %d" % (mode, f))
 
@@ -128,6 +137,7 @@ def check_unstructured(directory):
     reader = vtkAffineOctreeReader()
     reader.SetFileName(path)
     ranges = {}
+    cells = set()
     for f, t in enumerate(source.times):
         expected = grid(f)
         track_ranges(ranges, expected)
@@ -136,9 +146,13 @@ def check_unstructured(directory):
             check_frame(check, expected, algorithm.GetOutputDataObject(0), ranges, 1e-4,
                         absolute={"pressure": 0.5}, lossless=("von_mises",), dropped=("label",),
                         what="python %s frame %d" % (name, f))
+        read = reader.GetOutputDataObject(0)
+        held = (read.GetCells().GetConnectivityArray(), read.GetCellTypesArray())
+        cells.add((held[0].__this__, held[1].__this__, held))
         errors = encoder.GetOutputDataObject(0).GetPointData().GetArray("displacementReconstructionError")
         check(errors is not None and errors.GetNumberOfTuples() == expected.GetNumberOfPoints(),
               "frame %d: the encoder shows displacementReconstructionError" % f)
+    check(len(cells) == 1, "the reader gives every frame of the grid the same cells and cell types (%d)" % len(cells))
     print("python unstructured grid: %d frames, %d bytes" % (len(source.times), os.path.getsize(path)))
 
 
