@@ -44,6 +44,16 @@ struct vtkAffineOctreeReader::Internals
   /// RequestInformation of the same update does not report it a second time.
   bool OpenFailureReported = false;
 
+  /// Stores the decoder's state as the checkpoint of LastFrame if the cache wants it.
+  void KeepCheckpoint()
+  {
+    const std::size_t stateBytes = this->Decoder ? this->Decoder->StateBytes() : 0;
+    if (this->LastFrame >= 0 && this->Checkpoints.Wants(this->LastFrame, stateBytes))
+    {
+      this->Checkpoints.Store(this->LastFrame, *this->Decoder, stateBytes);
+    }
+  }
+
   void Close()
   {
     this->DataType = 0;
@@ -158,11 +168,22 @@ int vtkAffineOctreeReader::FileDataType()
   Internals& internal = *this->Internal;
   if (internal.DataType == 0)
   {
-    // A decoder of its own: what it decodes is not the state of any request, nor counted.
-    aoc::FrameDecoder probe(internal.File->Parameters());
-    const std::vector<std::uint8_t> packet = internal.File->ReadPacket(0);
-    probe.Decode(packet.data(), packet.size());
-    internal.DataType = vtkAffineOctreeData::DataSetTypeOf(probe.CurrentTopology().Kind);
+    // Only decoding frame 0 tells the kind of mesh. Its decoder becomes the reader's state at
+    // frame 0, rather than being dropped: decoding the intra frame again for the first request
+    // took as long as decoding a dozen predicted frames (and a second decoder's memory).
+    auto probe =
+      std::unique_ptr<aoc::FrameDecoder>(new aoc::FrameDecoder(internal.File->Parameters()));
+    std::vector<std::uint8_t> packet = internal.File->ReadPacket(0);
+    probe->Decode(packet.data(), packet.size());
+    internal.DataType = vtkAffineOctreeData::DataSetTypeOf(probe->CurrentTopology().Kind);
+    if (!internal.Decoder)
+    {
+      internal.Decoder = std::move(probe);
+      internal.LastFrame = 0;
+      internal.LastPacket = std::move(packet);
+      internal.LastPacketFrame = 0;
+      ++this->NumberOfDecodedFrames;
+    }
   }
   return internal.DataType;
 }
@@ -222,6 +243,8 @@ try
     internal.CheckpointBudget = this->CheckpointMemoryBudget;
     internal.Checkpoints.Configure(static_cast<std::size_t>(this->CheckpointMemoryBudget) << 20,
       static_cast<int>(internal.File->NumberOfFrames()));
+    // The state decoded already (frame 0, by FileDataType()) is offered as any decoded frame is.
+    internal.KeepCheckpoint();
   }
 
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -304,11 +327,7 @@ try
     }
     internal.LastFrame = frame;
     ++this->NumberOfDecodedFrames;
-    const std::size_t stateBytes = internal.Decoder->StateBytes();
-    if (internal.Checkpoints.Wants(frame, stateBytes))
-    {
-      internal.Checkpoints.Store(frame, *internal.Decoder, stateBytes);
-    }
+    internal.KeepCheckpoint();
     this->UpdateProgress(
       static_cast<double>(frame - plan.FirstFrame + 1) / (target - plan.FirstFrame + 1));
   }

@@ -2,7 +2,8 @@
 distribution's vtkmodules, and an encode -> write -> read -> decode round trip through Python is
 bit-identical in both coding modes, with the encoder running each frame once when played forward;
 the Mode and NumberOfThreads properties and their defaults; the reader and the decoder give every
-frame of a fixed topology the same cell arrays (no new copy of the cells a frame); an unstructured grid with point, cell
+frame of a fixed topology the same cell arrays (no new copy of the cells a frame), and the reader
+decodes frame 0 once (on opening, kept for the first request); an unstructured grid with point, cell
 and field arrays through the encoder, writer and reader (array_checks: every array there, exact or
 within its bound), with an array left out of the selection dropped.
 
@@ -85,6 +86,12 @@ def round_trip(directory, mode):
     reader.SetFileName(path)
     reader.UpdateInformation()
     check(reader.GetNumberOfFrames() == len(source.times), "frames in the file")
+    # Opening decodes frame 0 (to learn the kind of mesh) and keeps it as the reader's state.
+    opened = reader.GetNumberOfDecodedFrames()
+    reader.UpdateTimeStep(source.times[0])
+    check(opened == 1 and reader.GetNumberOfDecodedFrames() == 1,
+          "mode %d: frame 0 is decoded once, on opening, not again for the first request (%d, then %d)"
+          % (mode, opened, reader.GetNumberOfDecodedFrames()))
     decoder = vtkAffineOctreeDecoder()
     decoder.SetInputConnection(reader.GetOutputPort())
     connectivity = {"reader": set(), "decoder": set()}
