@@ -58,7 +58,9 @@ public:
   /**
    * Memory, in MiB, the decoder checkpoints may take (0: keep none); the spacing is chosen from
    * it, the decoder state's size and the number of frames, so one pass fills it at most.
-   * Default 1024 (a 1M-point mesh's decoder state is about 30 MB, its topology shared by all).
+   * Default 1024 (a 1M-vertex triangle mesh's decoder state is about 50 MB, its topology shared by
+   * all). A script that walks time forward only (pvpython, pvbatch) never uses them: 0 saves
+   * that memory (about 0.5 GB for a 1M-vertex mesh of 10 frames).
    */
   vtkSetClampMacro(CheckpointMemoryBudget, int, 0, VTK_INT_MAX);
   vtkGetMacro(CheckpointMemoryBudget, int);

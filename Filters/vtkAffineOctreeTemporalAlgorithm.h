@@ -63,7 +63,9 @@ public:
   /**
    * Memory, in MiB, the checkpoints may take (0: keep none). The checkpoint spacing is chosen from
    * it, the size of the codec state and the number of input frames, so that one pass over the
-   * whole series fills it at most. Default 1024 (a 1M-point mesh's codec state is about 30 MB).
+   * whole series fills it at most. Default 1024 (a 1M-vertex triangle mesh's encoder state is about
+   * 70 MB). A script that walks time forward only (pvpython, pvbatch) never uses them: 0 saves
+   * that memory (0.7 GB for the encoder of a 1M-vertex mesh of 10 frames).
    */
   vtkSetClampMacro(CheckpointMemoryBudget, int, 0, VTK_INT_MAX);
   vtkGetMacro(CheckpointMemoryBudget, int);

@@ -88,8 +88,9 @@
           Memory, in MiB, for copies of the encoder state kept while walking through time
           (0: none). Stepping back to a time step already passed then encodes at most one
           checkpoint spacing, chosen from this budget, the state's size and the number of time
-          steps, instead of everything since the last keyframe. A 1M-point mesh's state is about
-          30 MB.
+          steps, instead of everything since the last keyframe. A 1M-vertex triangle mesh's
+          state is about 70 MB. A script that steps through time forward only (pvpython, pvbatch,
+          Save Data) never uses the copies: 0 saves their memory.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads"
