@@ -227,14 +227,7 @@ void vtkAffineOctreeDecoder::RestoreCheckpoint(const CodecCheckpoint& saved)
   {
     Internals::Leaf& leaf = internal.Leaves[index];
     const Internals::Checkpoint::LeafCopy& copy = checkpoint.Leaves[index];
-    if (leaf.Decoder)
-    {
-      *leaf.Decoder = copy.Decoder;
-    }
-    else
-    {
-      leaf.Decoder.reset(new aoc::FrameDecoder(copy.Decoder));
-    }
+    RestoreState(leaf.Decoder, copy.Decoder);
     leaf.Parameters = copy.Parameters;
   }
   internal.KeyframeIntervals = checkpoint.KeyframeIntervals;

@@ -394,13 +394,8 @@ void vtkAffineOctreeEncoder::RestoreCheckpoint(const CodecCheckpoint& saved)
   {
     Internals::Leaf& leaf = internal.Leaves[index];
     const Internals::Checkpoint::LeafCopy& copy = checkpoint.Leaves[index];
-    if (leaf.Encoder)
+    if (RestoreState(leaf.Encoder, copy.Encoder))
     {
-      *leaf.Encoder = copy.Encoder;
-    }
-    else
-    {
-      leaf.Encoder.reset(new aoc::FrameEncoder(copy.Encoder));
       leaf.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
     }
     leaf.Packet = copy.Packet;

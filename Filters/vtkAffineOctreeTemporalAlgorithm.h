@@ -157,6 +157,21 @@ protected:
   /** Puts the codec in the state `checkpoint` was saved from (the caller keeps `checkpoint`). */
   virtual void RestoreCheckpoint(const CodecCheckpoint& checkpoint) = 0;
   /**
+   * Makes `state` (a leaf's coder) a copy of `saved`, in place when it exists; true when it was
+   * made anew (so that the caller sets it up).
+   */
+  template<class State>
+  static bool RestoreState(std::unique_ptr<State>& state, const State& saved)
+  {
+    if (state)
+    {
+      *state = saved;
+      return false;
+    }
+    state.reset(new State(saved));
+    return true;
+  }
+  /**
    * For the codec's cancel check, between the stages of a long frame: reports the progress again
    * (ParaView handles its abort button while it shows progress), then CheckAbort().
    */
