@@ -18,6 +18,12 @@ add_test(NAME AffineOctree.Python.Boundary
 set_tests_properties(AffineOctree.Python.Boundary PROPERTIES
   ENVIRONMENT "${affineoctree_python_environment}")
 
+# Encoder and decoder filters on multiblock, partitioned and partitioned collection inputs.
+add_test(NAME AffineOctree.Python.Composite
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreeComposite.py")
+set_tests_properties(AffineOctree.Python.Composite PROPERTIES
+  ENVIRONMENT "${affineoctree_python_environment}")
+
 add_test(NAME AffineOctree.ParaView.PluginRoundTrip
   COMMAND "$<TARGET_FILE:ParaView::pvpython>"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreePlugin.py"
@@ -59,6 +65,19 @@ if(AFFINEOCTREE_MPIEXEC)
         "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreePieces.py"
         "${AFFINEOCTREE_PLUGIN_FILE}" "${affineoctree_python_test_output}/pieces")
     set_tests_properties(AffineOctree.ParaView.Pieces.MPI${ranks} PROPERTIES
+      ENVIRONMENT "${affineoctree_python_environment}")
+  endforeach()
+endif()
+
+# The encoder filter on a partitioned input on 2 and 3 ranks (5 partitions): each rank encodes its
+# own partitions, bit for bit those of a serial encode.
+if(AFFINEOCTREE_MPIEXEC)
+  foreach(ranks 2 3)
+    add_test(NAME AffineOctree.ParaView.CompositeMPI${ranks}
+      COMMAND "${AFFINEOCTREE_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}
+        "$<TARGET_FILE:ParaView::pvbatch>" --symmetric
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestAffineOctreeCompositeMPI.py")
+    set_tests_properties(AffineOctree.ParaView.CompositeMPI${ranks} PROPERTIES
       ENVIRONMENT "${affineoctree_python_environment}")
   endforeach()
 endif()
