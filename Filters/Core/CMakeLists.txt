@@ -34,6 +34,7 @@ add_library(AffineOctreeCore STATIC
   PieceIndex.cpp
   PositionCoder.cpp
   PredictiveModeCoder.cpp
+  RawPositions.cpp
   RecordChain.cpp
   ResidualCoder.cpp
   SequenceFile.cpp

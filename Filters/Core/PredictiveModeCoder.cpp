@@ -4,6 +4,7 @@
 #include "FiniteCheck.h"
 #include "PacketLayout.h"
 #include "RangeCoder.h"
+#include "RawPositions.h"
 #include "WorkerPool.h"
 
 #include <Eigen/Dense>
@@ -373,7 +374,6 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
 void BuildClusters(const float* positions, std::size_t count, SequenceState& state)
 {
   const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
-  state.CorrectedLastFrame.assign(numberOfPoints, 0);
   if (numberOfPoints == 0)
   {
     return;
@@ -562,8 +562,6 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
       std::sqrt(squaredRadius[c] / static_cast<double>(state.Tables->ClusterSize[c]));
     state.Tables->ClusterRadius[c] = radius > 0.0 ? radius : fallbackRadius;
   }
-  state.ClusterMotion.assign(clusters, Motion{});
-  state.LastUpdate.assign(clusters, MotionUpdate::Keep);
 }
 
 std::uint32_t FloatBits(float value)
@@ -733,6 +731,23 @@ std::size_t BlockStart(std::size_t block, std::size_t blocks, std::size_t number
   return block * numberOfPoints / blocks;
 }
 
+/// What the predicted frames of a period learn as they go, as an intra frame leaves it: zero
+/// motions last kept, no corrections, no deviations, fresh models.
+void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
+{
+  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t clusters = state.Tables->ClusterSize.size();
+  state.ClusterMotion.assign(clusters, Motion{});
+  state.LastUpdate.assign(clusters, MotionUpdate::Keep);
+  state.CorrectedLastFrame.assign(numberOfPoints, 0);
+  state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
+  state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
+  state.LastCodeMagnitudes.assign(3 * numberOfPoints, 0);
+  state.LastDeviation.assign(3 * numberOfPoints, 0.0);
+  state.MotionContexts = PredictiveModeCoder::MotionModels{};
+  state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
+}
+
 /// The groups of every block (counting sort by cluster, vertex order kept) and fresh models. A
 /// block's groups list its vertices in coding order, so the coding ranks of block [begin, end)
 /// are [begin, end) too: a neighbour is in the block and coded before a vertex of rank r when
@@ -766,16 +781,12 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
       ->GroupMembers[next[blockOfVertex[i] * clusters + state.Tables->ClusterOfVertex[i]]++] =
       static_cast<std::uint32_t>(i);
   }
-  state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
-  state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
   state.CodingRank.resize(numberOfPoints);
   for (std::size_t k = 0; k < numberOfPoints; ++k)
   {
     state.CodingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
   }
-  state.LastCodeMagnitudes.assign(3 * numberOfPoints, 0);
-  state.LastDeviation.assign(3 * numberOfPoints, 0.0);
-  state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
+  ResetPeriodHistory(state, blocks);
 }
 
 /// The correction flag's neighbour context: how many of a vertex's neighbours in the same block
@@ -1313,6 +1324,19 @@ void MeasureReference(WorkerPool& pool, BlockGeometry& geometry, SequenceState& 
     CombineBlockGeometry(geometry, state.Tables->ClusterSize, numberOfPoints, state.LastCentroids);
 }
 
+/// A predicted frame stored raw (RawPositions.h) becomes the reference as it is, and the period
+/// starts learning afresh from it: whatever the frame's coding would have taught the encoder's
+/// models, the decoder never saw.
+void AdoptRawFrame(WorkerPool& pool,
+  BlockGeometry& geometry,
+  const std::vector<float>& positions,
+  SequenceState& state)
+{
+  state.LastReconstruction = positions;
+  ResetPeriodHistory(state, BlockCount(state.Tables->ClusterOfVertex.size()));
+  MeasureReference(pool, geometry, state);
+}
+
 /// Whether floats [begin, end) of two frames are bit for bit the same.
 bool SameRange(const float* a, const float* b, std::size_t begin, std::size_t end)
 {
@@ -1407,6 +1431,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
     }
   }
 
+  std::vector<std::uint8_t> payload = coder.Finish();
+  if (PrefersRawPositions(payload.size(), numberOfPoints))
+  {
+    payload = StoreRawPositions(positions, numberOfPoints);
+    reconstruction.assign(positions, positions + 3 * numberOfPoints);
+  }
   // Released before the cluster tables are built, which is when an intra frame peaks.
   std::vector<std::int64_t>().swap(codes);
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
@@ -1418,7 +1448,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   statistics.Matrices = 0;
   statistics.OctreeNodes = this->State.Tables->ClusterSize.size();
   statistics.RootCubeEdge = this->State.LastRootCubeEdge;
-  return coder.Finish();
+  return payload;
 }
 
 void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
@@ -1429,11 +1459,16 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   RangeDecoder coder(payload.Data, payload.Size);
   IntraModels models;
   // Every coordinate costs at least one coded symbol, which FrameDecoder has bounded the points by.
-  const bool lossless = coder.Decode(models.Lossless) == 1;
+  const bool raw = IsRawPositions(payload, numberOfPoints);
+  const bool lossless = !raw && coder.Decode(models.Lossless) == 1;
   SequenceState state;
   BuildNeighbours(topology, state);
   std::vector<float> decoded(3 * numberOfPoints);
-  if (!lossless)
+  if (raw)
+  {
+    LoadRawPositions(payload, decoded);
+  }
+  else if (!lossless)
   {
     IntraGrid grid;
     for (int axis = 0; axis < 3; ++axis)
@@ -1994,6 +2029,14 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   statistics.DirectVertices = correctedVertices;
   statistics.OctreeNodes = clusters;
   statistics.RootCubeEdge = edge;
+  if (PrefersRawPositions(payload.size(), numberOfPoints))
+  {
+    reconstruction.assign(positions, positions + 3 * numberOfPoints);
+    AdoptRawFrame(work.Pool, work.Geometry, reconstruction, state);
+    statistics.Matrices = 0;
+    statistics.DirectVertices = numberOfPoints;
+    return StoreRawPositions(positions, numberOfPoints);
+  }
   return payload;
 }
 
@@ -2011,6 +2054,17 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     state.VertexContexts.size() != blocks)
   {
     throw CodecError(wrongReference);
+  }
+  if (IsRawPositions(payload, numberOfPoints))
+  {
+    std::vector<float> decoded;
+    LoadRawPositions(payload, decoded);
+    RequireFiniteDecoded(decoded, "predictive raw");
+    AdoptRawFrame(work.Pool, work.Geometry, decoded, state);
+    reconstruction = std::move(decoded);
+    this->Decoded = FrameStatistics();
+    this->Decoded.DirectVertices = numberOfPoints;
+    return;
   }
 
   // Substream spans: every block's but the last one's length, then the streams back to back.

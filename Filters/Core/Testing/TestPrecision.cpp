@@ -1,11 +1,13 @@
 // Tests of the tight bounds and the lossless mode: round trips at ME 1e-5 and 1e-6 within the
 // bound in both coding modes, lossless sequences (odd floats included: denormals, -0.0, huge
 // values) decoded bit for bit, with and without keyframes, through a written and read file; the
-// paper mode refusing ME 0; and the residual coder's float map and contexts on their own.
+// paper mode refusing ME 0; the raw fallback keeping incompressible frames at their float size;
+// and the residual coder's float map and contexts on their own.
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
+#include "RawPositions.h"
 #include "ResidualCoder.h"
 #include "SyntheticSequences.h"
 
@@ -136,6 +138,67 @@ void TestLossless()
   CheckLossless(frames, cloud, 0, "random point cloud", false);
 }
 
+/// Frames of uniform noise: no predictor, in space or in time, says anything about them.
+std::vector<std::vector<float>> NoiseFrames(std::size_t numberOfPoints, int count)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> jitter(-1.0f, 1.0f);
+  std::vector<std::vector<float>> frames(count, std::vector<float>(3 * numberOfPoints));
+  for (std::vector<float>& frame : frames)
+  {
+    for (float& value : frame)
+    {
+      value = 1000.0f * jitter(random);
+    }
+  }
+  return frames;
+}
+
+/// Incompressible positions are stored raw: every lossless frame's positions take exactly its
+/// float32 bytes (the coded residuals took about 1.4 times that before the fallback), no frame's
+/// more, the round trip holds, and the frames after a raw one decode as the encoder rebuilt them.
+void TestRawFallback()
+{
+  aoc::Topology cloud;
+  cloud.NumberOfPoints = 40;
+  const aoctest::SphereMesh sphere(14, 20);
+  const aoc::Topology* const topologies[] = { &cloud, &sphere.Mesh };
+  for (const aoc::Topology* topology : topologies)
+  {
+    const std::size_t raw = aoc::RawPositionBytes(topology->NumberOfPoints);
+    const std::vector<std::vector<float>> frames = NoiseFrames(topology->NumberOfPoints, 7);
+    for (const double maximumError : { 0.0, 1e-6 })
+    {
+      for (const int keyframeInterval : { 0, 3 })
+      {
+        const std::string label = std::to_string(topology->NumberOfPoints) + " noise points ME " +
+          std::to_string(maximumError) + " keyframes " + std::to_string(keyframeInterval);
+        const aoc::CodecParameters parameters =
+          aoctest::CodecSettings(aoc::CodingMode::Predictive, maximumError, keyframeInterval);
+        const std::string broken = aoctest::VerifyRoundTrip(parameters, frames, { *topology });
+        AOC_CHECK_MSG(broken.empty(), label + ": " + broken);
+        const aoctest::EncodedSequence encoded =
+          aoctest::EncodeSequence(parameters, frames, { *topology });
+        for (std::size_t f = 0; f < frames.size(); ++f)
+        {
+          const aoc::FrameStatistics& frame = encoded.Statistics[f];
+          // Lossless noise is all fallback; a lossy bound drops low bits, which may pay.
+          const std::size_t lengthField = encoded.Intra[f] ? 2 : 0;
+          AOC_CHECK_MSG(maximumError == 0.0 ? frame.PositionBytes == raw + lengthField
+                                            : frame.PositionBytes <= raw + lengthField,
+            label + ": frame " + std::to_string(f) + " positions take " +
+              std::to_string(frame.PositionBytes) + " bytes, raw floats " + std::to_string(raw));
+          // The kind byte, and for intra frames the topology and the two length fields.
+          AOC_CHECK_MSG(encoded.Packets[f].size() <= raw + 3 + frame.TopologyBytes,
+            label + ": frame " + std::to_string(f) + " packet of " +
+              std::to_string(encoded.Packets[f].size()) + " bytes");
+        }
+      }
+    }
+    CheckLossless(frames, *topology, 0, "noise", false);
+  }
+}
+
 void TestPaperRefusesLossless()
 {
   AOC_CHECK_THROWS(aoctest::CodecSettings(aoc::CodingMode::Paper, 0.0, 0).Validate(),
@@ -226,6 +289,7 @@ int main()
 {
   TestTightBounds();
   TestLossless();
+  TestRawFallback();
   TestPaperRefusesLossless();
   TestOrderedFloats();
   TestResidualModels();
