@@ -30,6 +30,7 @@ using Point = std::array<double, 3>;
 /// Motion entries move in steps of this fraction of the error bound (measured on the shared
 /// sequences: 0.1 spends too much on the motion, 0.35 too much on vertex corrections).
 constexpr double MotionStepFraction = 0.2;
+constexpr double LosslessMotionBoundFraction = 1e-4;
 /// Encoder-side guess of what one corrected vertex costs beyond its residual, for choosing updates:
 /// more than its flag, since an update that leaves a group without corrections also saves the
 /// flags of the group's other vertices (10 measured best over the shared sequences).
@@ -195,6 +196,15 @@ struct VertexMap
     return mapped;
   }
 };
+
+/// The bound the motion steps scale with: the error bound, or for lossless frames (whose bound is
+/// 0) a fraction of the root cube, so that lossless frames code the clusters' motion too and
+/// predict each vertex's deviation from it (Dance lossless 2.14 -> 2.35, Cow 1.82 -> 1.89; steps
+/// of 1e-6 and 1e-3 of the cube did worse, 3e-5 the same).
+double MotionBound(double bound, double edge)
+{
+  return bound > 0.0 ? bound : LosslessMotionBoundFraction * edge;
+}
 
 /// Steps of the 12 motion entries of a cluster: translation in world units, D per unit radius.
 Motion MotionSteps(double bound, double clusterRadius)
@@ -1521,6 +1531,39 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   std::vector<float>& reconstruction,
   FrameStatistics& statistics)
 {
+  if (this->Parameters.MaximumError > 0.0)
+  {
+    return this->EncodePredictedFrame(positions, reconstruction, statistics, false);
+  }
+  // A lossless frame is coded twice, with the fitted motion and with every cluster still (each
+  // vertex then predicted from its own last positions and its neighbours' motion), and keeps the
+  // smaller: the fitted motion pays on articulated and cloth motion (Dance 2.14 -> 2.35), still
+  // clusters on the small smooth vibrations of a simulation, which the temporal predictor then
+  // extrapolates (skfem_plate_impact 3.39 with the motion alone, 3.64 without).
+  SequenceState before = this->State;
+  std::vector<float> stillReconstruction = reconstruction;
+  FrameStatistics stillStatistics = statistics;
+  std::vector<std::uint8_t> still =
+    this->EncodePredictedFrame(positions, stillReconstruction, stillStatistics, true);
+  SequenceState afterStill = std::move(this->State);
+  this->State = std::move(before);
+  std::vector<std::uint8_t> fitted =
+    this->EncodePredictedFrame(positions, reconstruction, statistics, false);
+  if (still.size() < fitted.size())
+  {
+    this->State = std::move(afterStill);
+    reconstruction.swap(stillReconstruction);
+    statistics = stillStatistics;
+    return still;
+  }
+  return fitted;
+}
+
+std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float* positions,
+  std::vector<float>& reconstruction,
+  FrameStatistics& statistics,
+  bool allStill)
+{
   SequenceState& state = this->State;
   PredictedWorkspace& work = this->Work();
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
@@ -1602,7 +1645,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
           }
         }
         const Motion& kept = state.ClusterMotion[c];
-        const Motion steps = MotionSteps(bound, state.Tables->ClusterRadius[c]);
+        const Motion steps = MotionSteps(MotionBound(bound, edge), state.Tables->ClusterRadius[c]);
         Motion translated = kept;
         for (int axis = 0; axis < 3; ++axis)
         {
@@ -1757,7 +1800,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
         bits[update] += work.BlockBits[MotionUpdateKinds * (clusters * b + c) + update];
       }
     }
-    const int best = static_cast<int>(std::min_element(bits.begin(), bits.end()) - bits.begin());
+    const int best = allStill
+      ? StillIndex
+      : static_cast<int>(std::min_element(bits.begin(), bits.end()) - bits.begin());
     const auto last = static_cast<int>(state.LastUpdate[c]);
     work.Updates[c] = static_cast<MotionUpdate>(best);
     work.ChosenMotion[c] = work.CandidateMotion[c][best];
@@ -2121,8 +2166,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     work.Updates[c] = update;
     work.ChosenMotion[c] = update == MotionUpdate::Still
       ? Motion{}
-      : ApplyMotionCodes(
-          state.ClusterMotion[c], codes, MotionSteps(bound, state.Tables->ClusterRadius[c]));
+      : ApplyMotionCodes(state.ClusterMotion[c],
+          codes,
+          MotionSteps(MotionBound(bound, state.LastRootCubeEdge), state.Tables->ClusterRadius[c]));
   }
 
   work.Current.resize(3 * numberOfPoints);

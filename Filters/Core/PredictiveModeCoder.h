@@ -136,6 +136,12 @@ public:
   };
 
 private:
+  /// EncodePredicted with the motion fitted, or with every cluster's update forced to still.
+  std::vector<std::uint8_t> EncodePredictedFrame(const float* positions,
+    std::vector<float>& reconstruction,
+    FrameStatistics& statistics,
+    bool allStill);
+
   struct PredictedWorkspace;
   /// Made on first use, so that clones kept as checkpoints hold neither buffers nor threads.
   PredictedWorkspace& Work();
