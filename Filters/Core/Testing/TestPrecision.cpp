@@ -1,8 +1,9 @@
 // Tests of the tight bounds and the lossless mode: round trips at ME 1e-5 and 1e-6 within the
 // bound in both coding modes, lossless sequences (odd floats included: denormals, -0.0, huge
 // values) decoded bit for bit, with and without keyframes, through a written and read file; the
-// paper mode refusing ME 0; the raw fallback keeping incompressible frames at their float size;
-// and the residual coder's float map and contexts on their own.
+// paper mode refusing ME 0; lossless frames following a turning mesh with the clusters' motion;
+// the raw fallback keeping incompressible frames at their float size; and the residual coder's
+// float map and contexts on their own.
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
 #include "AocCodecTestSupport.h"
@@ -11,6 +12,7 @@
 #include "ResidualCoder.h"
 #include "SyntheticSequences.h"
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -136,6 +138,49 @@ void TestLossless()
     }
   }
   CheckLossless(frames, cloud, 0, "random point cloud", false);
+}
+
+/// The sphere frames turned about the z axis, by an angle that grows faster and faster (no
+/// extrapolation of a vertex's own path follows it; the clusters' rotation does).
+std::vector<std::vector<float>> TurningFrames(const aoctest::SphereMesh& sphere, int count)
+{
+  std::vector<std::vector<float>> frames;
+  for (int f = 0; f < count; ++f)
+  {
+    const double angle = 0.02 * f * f;
+    const double c = std::cos(angle), s = std::sin(angle);
+    std::vector<float> frame(sphere.Rest.size());
+    for (std::size_t i = 0; i < frame.size(); i += 3)
+    {
+      const double x = 10.0 * sphere.Rest[i], y = 10.0 * sphere.Rest[i + 1];
+      frame[i] = static_cast<float>(c * x - s * y);
+      frame[i + 1] = static_cast<float>(s * x + c * y);
+      frame[i + 2] = static_cast<float>(10.0 * sphere.Rest[i + 2]);
+    }
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+/// Lossless frames code the clusters' motion: the predicted frames of a turning sphere cost well
+/// under what they did when lossless frames kept the motion at zero (123,978 bytes then, 66,168
+/// with the motion; the raw floats 316,800).
+void TestLosslessMotion()
+{
+  const aoctest::SphereMesh sphere(40, 60);
+  const std::vector<std::vector<float>> frames = TurningFrames(sphere, 12);
+  CheckLossless(frames, sphere.Mesh, 0, "turning sphere");
+  const aoctest::EncodedSequence encoded = aoctest::EncodeSequence(
+    aoctest::CodecSettings(aoc::CodingMode::Predictive, aoc::CodecParameters::Lossless, 0),
+    frames,
+    { sphere.Mesh });
+  std::size_t predicted = 0;
+  for (std::size_t f = 1; f < frames.size(); ++f)
+  {
+    predicted += encoded.Packets[f].size();
+  }
+  AOC_CHECK_MSG(predicted < 90000,
+    "turning sphere: " + std::to_string(predicted) + " bytes of lossless predicted packets");
 }
 
 /// Frames of uniform noise: no predictor, in space or in time, says anything about them.
@@ -290,6 +335,7 @@ int main()
   TestTightBounds();
   TestLossless();
   TestRawFallback();
+  TestLosslessMotion();
   TestPaperRefusesLossless();
   TestOrderedFloats();
   TestResidualModels();
