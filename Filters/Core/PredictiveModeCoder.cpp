@@ -1579,6 +1579,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   const float* previous = reconstruction.data();
   const float* reference = state.LastReconstruction.data();
   const double edge = state.LastRootCubeEdge;
+  const bool lossless = this->Parameters.MaximumError == 0.0;
   const double bound = this->Parameters.MaximumError * edge;
   const double step = CorrectionStep(bound);
   const double unit = CorrectionUnit(step, edge);
@@ -1760,6 +1761,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               d[FullIndex][axis] = fitted[axis] - x[axis];
               d[StillIndex][axis] = static_cast<double>(p[axis]) - x[axis];
             }
+            const double* lastDeviation = state.LastDeviation.data() + 3 * *i;
             for (int update = 0; update < MotionUpdateKinds; ++update)
             {
               const double* e = d[update];
@@ -1769,6 +1771,20 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
                 for (int axis = 0; axis < 3; ++axis)
                 {
                   residual += estimatedBits.OfRounded(std::fabs(e[axis]) * inverseUnit);
+                }
+                // Every lossless vertex is corrected, and the temporal deviation predictor may
+                // take the vertex's last deviation off its residual: still competes on that too
+                // (Chicken lossless 3.76 -> 3.78).
+                if (lossless)
+                {
+                  double extrapolated = EstimatedCorrectionFlagBits;
+                  for (int axis = 0; axis < 3; ++axis)
+                  {
+                    extrapolated += estimatedBits.OfRounded(
+                      std::fabs(e[axis] + lastDeviation[axis]) * inverseUnit);
+                  }
+                  bits[update] += std::min(residual, extrapolated);
+                  continue;
                 }
                 // Still drops the motion the next frame would go on from: it is for clusters
                 // at rest, which the previous positions hold without a correction.
@@ -1833,7 +1849,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   work.BlockPending.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
-  const bool lossless = this->Parameters.MaximumError == 0.0;
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
