@@ -242,6 +242,32 @@ void TestRawFallback()
     }
     CheckLossless(frames, *topology, 0, "noise", false);
   }
+  // A burst of noise amid smooth frames: the frames after the raw ones are coded again, from the
+  // period's history restarted on both sides alike.
+  std::vector<std::vector<float>> frames = SphereFrames(sphere, 10);
+  const std::vector<std::vector<float>> noise = NoiseFrames(sphere.Mesh.NumberOfPoints, 2);
+  frames[4] = noise[0];
+  frames[5] = noise[1];
+  for (const double maximumError : { 0.0, 1e-6, 1e-3 })
+  {
+    const std::string label = "noise burst ME " + std::to_string(maximumError);
+    const aoc::CodecParameters parameters =
+      aoctest::CodecSettings(aoc::CodingMode::Predictive, maximumError, 0);
+    const std::string broken = aoctest::VerifyRoundTrip(parameters, frames, { sphere.Mesh });
+    AOC_CHECK_MSG(broken.empty(), label + ": " + broken);
+    const aoctest::EncodedSequence encoded =
+      aoctest::EncodeSequence(parameters, frames, { sphere.Mesh });
+    const std::size_t raw = aoc::RawPositionBytes(sphere.Mesh.NumberOfPoints);
+    // Coded, not stored raw: well under the floats before the burst and after it.
+    AOC_CHECK_MSG(encoded.Statistics[3].PositionBytes < raw * 3 / 4 &&
+        encoded.Statistics[8].PositionBytes < raw * 3 / 4,
+      label + ": smooth frames take " + std::to_string(encoded.Statistics[3].PositionBytes) +
+        " and " + std::to_string(encoded.Statistics[8].PositionBytes) + " bytes");
+    AOC_CHECK_MSG(encoded.Statistics[4].PositionBytes == raw || maximumError > 0.0,
+      label + ": the first noise frame takes " +
+        std::to_string(encoded.Statistics[4].PositionBytes));
+  }
+  CheckLossless(frames, sphere.Mesh, 0, "noise burst", false);
 }
 
 void TestPaperRefusesLossless()
