@@ -4,6 +4,7 @@
 #include "FiniteCheck.h"
 #include "PacketLayout.h"
 #include "RangeCoder.h"
+#include "RawPositions.h"
 #include "WorkerPool.h"
 
 #include <Eigen/Dense>
@@ -29,6 +30,7 @@ using Point = std::array<double, 3>;
 /// Motion entries move in steps of this fraction of the error bound (measured on the shared
 /// sequences: 0.1 spends too much on the motion, 0.35 too much on vertex corrections).
 constexpr double MotionStepFraction = 0.2;
+constexpr double LosslessMotionBoundFraction = 1e-4;
 /// Encoder-side guess of what one corrected vertex costs beyond its residual, for choosing updates:
 /// more than its flag, since an update that leaves a group without corrections also saves the
 /// flags of the group's other vertices (10 measured best over the shared sequences).
@@ -194,6 +196,15 @@ struct VertexMap
     return mapped;
   }
 };
+
+/// The bound the motion steps scale with: the error bound, or for lossless frames (whose bound is
+/// 0) a fraction of the root cube, so that lossless frames code the clusters' motion too and
+/// predict each vertex's deviation from it (Dance lossless 2.14 -> 2.35, Cow 1.82 -> 1.89; steps
+/// of 1e-6 and 1e-3 of the cube did worse, 3e-5 the same).
+double MotionBound(double bound, double edge)
+{
+  return bound > 0.0 ? bound : LosslessMotionBoundFraction * edge;
+}
 
 /// Steps of the 12 motion entries of a cluster: translation in world units, D per unit radius.
 Motion MotionSteps(double bound, double clusterRadius)
@@ -373,7 +384,6 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
 void BuildClusters(const float* positions, std::size_t count, SequenceState& state)
 {
   const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
-  state.CorrectedLastFrame.assign(numberOfPoints, 0);
   if (numberOfPoints == 0)
   {
     return;
@@ -562,8 +572,6 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
       std::sqrt(squaredRadius[c] / static_cast<double>(state.Tables->ClusterSize[c]));
     state.Tables->ClusterRadius[c] = radius > 0.0 ? radius : fallbackRadius;
   }
-  state.ClusterMotion.assign(clusters, Motion{});
-  state.LastUpdate.assign(clusters, MotionUpdate::Keep);
 }
 
 std::uint32_t FloatBits(float value)
@@ -733,6 +741,23 @@ std::size_t BlockStart(std::size_t block, std::size_t blocks, std::size_t number
   return block * numberOfPoints / blocks;
 }
 
+/// What the predicted frames of a period learn as they go, as an intra frame leaves it: zero
+/// motions last kept, no corrections, no deviations, fresh models.
+void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
+{
+  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t clusters = state.Tables->ClusterSize.size();
+  state.ClusterMotion.assign(clusters, Motion{});
+  state.LastUpdate.assign(clusters, MotionUpdate::Keep);
+  state.CorrectedLastFrame.assign(numberOfPoints, 0);
+  state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
+  state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
+  state.LastCodeMagnitudes.assign(3 * numberOfPoints, 0);
+  state.LastDeviation.assign(3 * numberOfPoints, 0.0);
+  state.MotionContexts = PredictiveModeCoder::MotionModels{};
+  state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
+}
+
 /// The groups of every block (counting sort by cluster, vertex order kept) and fresh models. A
 /// block's groups list its vertices in coding order, so the coding ranks of block [begin, end)
 /// are [begin, end) too: a neighbour is in the block and coded before a vertex of rank r when
@@ -766,16 +791,12 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
       ->GroupMembers[next[blockOfVertex[i] * clusters + state.Tables->ClusterOfVertex[i]]++] =
       static_cast<std::uint32_t>(i);
   }
-  state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
-  state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
   state.CodingRank.resize(numberOfPoints);
   for (std::size_t k = 0; k < numberOfPoints; ++k)
   {
     state.CodingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
   }
-  state.LastCodeMagnitudes.assign(3 * numberOfPoints, 0);
-  state.LastDeviation.assign(3 * numberOfPoints, 0.0);
-  state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
+  ResetPeriodHistory(state, blocks);
 }
 
 /// The correction flag's neighbour context: how many of a vertex's neighbours in the same block
@@ -1313,6 +1334,19 @@ void MeasureReference(WorkerPool& pool, BlockGeometry& geometry, SequenceState& 
     CombineBlockGeometry(geometry, state.Tables->ClusterSize, numberOfPoints, state.LastCentroids);
 }
 
+/// A predicted frame stored raw (RawPositions.h) becomes the reference as it is, and the period
+/// starts learning afresh from it: whatever the frame's coding would have taught the encoder's
+/// models, the decoder never saw.
+void AdoptRawFrame(WorkerPool& pool,
+  BlockGeometry& geometry,
+  const std::vector<float>& positions,
+  SequenceState& state)
+{
+  state.LastReconstruction = positions;
+  ResetPeriodHistory(state, BlockCount(state.Tables->ClusterOfVertex.size()));
+  MeasureReference(pool, geometry, state);
+}
+
 /// Whether floats [begin, end) of two frames are bit for bit the same.
 bool SameRange(const float* a, const float* b, std::size_t begin, std::size_t end)
 {
@@ -1407,6 +1441,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
     }
   }
 
+  std::vector<std::uint8_t> payload = coder.Finish();
+  if (PrefersRawPositions(payload.size(), numberOfPoints))
+  {
+    payload = StoreRawPositions(positions, numberOfPoints);
+    reconstruction.assign(positions, positions + 3 * numberOfPoints);
+  }
   // Released before the cluster tables are built, which is when an intra frame peaks.
   std::vector<std::int64_t>().swap(codes);
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
@@ -1418,7 +1458,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   statistics.Matrices = 0;
   statistics.OctreeNodes = this->State.Tables->ClusterSize.size();
   statistics.RootCubeEdge = this->State.LastRootCubeEdge;
-  return coder.Finish();
+  return payload;
 }
 
 void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
@@ -1429,11 +1469,16 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   RangeDecoder coder(payload.Data, payload.Size);
   IntraModels models;
   // Every coordinate costs at least one coded symbol, which FrameDecoder has bounded the points by.
-  const bool lossless = coder.Decode(models.Lossless) == 1;
+  const bool raw = IsRawPositions(payload, numberOfPoints);
+  const bool lossless = !raw && coder.Decode(models.Lossless) == 1;
   SequenceState state;
   BuildNeighbours(topology, state);
   std::vector<float> decoded(3 * numberOfPoints);
-  if (!lossless)
+  if (raw)
+  {
+    LoadRawPositions(payload, decoded);
+  }
+  else if (!lossless)
   {
     IntraGrid grid;
     for (int axis = 0; axis < 3; ++axis)
@@ -1486,6 +1531,39 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   std::vector<float>& reconstruction,
   FrameStatistics& statistics)
 {
+  if (this->Parameters.MaximumError > 0.0)
+  {
+    return this->EncodePredictedFrame(positions, reconstruction, statistics, false);
+  }
+  // A lossless frame is coded twice, with the fitted motion and with every cluster still (each
+  // vertex then predicted from its own last positions and its neighbours' motion), and keeps the
+  // smaller: the fitted motion pays on articulated and cloth motion (Dance 2.14 -> 2.35), still
+  // clusters on the small smooth vibrations of a simulation, which the temporal predictor then
+  // extrapolates (skfem_plate_impact 3.39 with the motion alone, 3.64 without).
+  SequenceState before = this->State;
+  std::vector<float> stillReconstruction = reconstruction;
+  FrameStatistics stillStatistics = statistics;
+  std::vector<std::uint8_t> still =
+    this->EncodePredictedFrame(positions, stillReconstruction, stillStatistics, true);
+  SequenceState afterStill = std::move(this->State);
+  this->State = std::move(before);
+  std::vector<std::uint8_t> fitted =
+    this->EncodePredictedFrame(positions, reconstruction, statistics, false);
+  if (still.size() < fitted.size())
+  {
+    this->State = std::move(afterStill);
+    reconstruction.swap(stillReconstruction);
+    statistics = stillStatistics;
+    return still;
+  }
+  return fitted;
+}
+
+std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float* positions,
+  std::vector<float>& reconstruction,
+  FrameStatistics& statistics,
+  bool allStill)
+{
   SequenceState& state = this->State;
   PredictedWorkspace& work = this->Work();
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
@@ -1501,6 +1579,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   const float* previous = reconstruction.data();
   const float* reference = state.LastReconstruction.data();
   const double edge = state.LastRootCubeEdge;
+  const bool lossless = this->Parameters.MaximumError == 0.0;
   const double bound = this->Parameters.MaximumError * edge;
   const double step = CorrectionStep(bound);
   const double unit = CorrectionUnit(step, edge);
@@ -1567,7 +1646,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
           }
         }
         const Motion& kept = state.ClusterMotion[c];
-        const Motion steps = MotionSteps(bound, state.Tables->ClusterRadius[c]);
+        const Motion steps = MotionSteps(MotionBound(bound, edge), state.Tables->ClusterRadius[c]);
         Motion translated = kept;
         for (int axis = 0; axis < 3; ++axis)
         {
@@ -1682,6 +1761,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
               d[FullIndex][axis] = fitted[axis] - x[axis];
               d[StillIndex][axis] = static_cast<double>(p[axis]) - x[axis];
             }
+            const double* lastDeviation = state.LastDeviation.data() + 3 * *i;
             for (int update = 0; update < MotionUpdateKinds; ++update)
             {
               const double* e = d[update];
@@ -1691,6 +1771,20 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
                 for (int axis = 0; axis < 3; ++axis)
                 {
                   residual += estimatedBits.OfRounded(std::fabs(e[axis]) * inverseUnit);
+                }
+                // Every lossless vertex is corrected, and the temporal deviation predictor may
+                // take the vertex's last deviation off its residual: still competes on that too
+                // (Chicken lossless 3.76 -> 3.78).
+                if (lossless)
+                {
+                  double extrapolated = EstimatedCorrectionFlagBits;
+                  for (int axis = 0; axis < 3; ++axis)
+                  {
+                    extrapolated += estimatedBits.OfRounded(
+                      std::fabs(e[axis] + lastDeviation[axis]) * inverseUnit);
+                  }
+                  bits[update] += std::min(residual, extrapolated);
+                  continue;
                 }
                 // Still drops the motion the next frame would go on from: it is for clusters
                 // at rest, which the previous positions hold without a correction.
@@ -1722,7 +1816,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
         bits[update] += work.BlockBits[MotionUpdateKinds * (clusters * b + c) + update];
       }
     }
-    const int best = static_cast<int>(std::min_element(bits.begin(), bits.end()) - bits.begin());
+    const int best = allStill
+      ? StillIndex
+      : static_cast<int>(std::min_element(bits.begin(), bits.end()) - bits.begin());
     const auto last = static_cast<int>(state.LastUpdate[c]);
     work.Updates[c] = static_cast<MotionUpdate>(best);
     work.ChosenMotion[c] = work.CandidateMotion[c][best];
@@ -1753,7 +1849,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   work.BlockPending.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
-  const bool lossless = this->Parameters.MaximumError == 0.0;
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
@@ -1994,6 +2089,14 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   statistics.DirectVertices = correctedVertices;
   statistics.OctreeNodes = clusters;
   statistics.RootCubeEdge = edge;
+  if (PrefersRawPositions(payload.size(), numberOfPoints))
+  {
+    reconstruction.assign(positions, positions + 3 * numberOfPoints);
+    AdoptRawFrame(work.Pool, work.Geometry, reconstruction, state);
+    statistics.Matrices = 0;
+    statistics.DirectVertices = numberOfPoints;
+    return StoreRawPositions(positions, numberOfPoints);
+  }
   return payload;
 }
 
@@ -2011,6 +2114,17 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     state.VertexContexts.size() != blocks)
   {
     throw CodecError(wrongReference);
+  }
+  if (IsRawPositions(payload, numberOfPoints))
+  {
+    std::vector<float> decoded;
+    LoadRawPositions(payload, decoded);
+    RequireFiniteDecoded(decoded, "predictive raw");
+    AdoptRawFrame(work.Pool, work.Geometry, decoded, state);
+    reconstruction = std::move(decoded);
+    this->Decoded = FrameStatistics();
+    this->Decoded.DirectVertices = numberOfPoints;
+    return;
   }
 
   // Substream spans: every block's but the last one's length, then the streams back to back.
@@ -2067,8 +2181,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     work.Updates[c] = update;
     work.ChosenMotion[c] = update == MotionUpdate::Still
       ? Motion{}
-      : ApplyMotionCodes(
-          state.ClusterMotion[c], codes, MotionSteps(bound, state.Tables->ClusterRadius[c]));
+      : ApplyMotionCodes(state.ClusterMotion[c],
+          codes,
+          MotionSteps(MotionBound(bound, state.LastRootCubeEdge), state.Tables->ClusterRadius[c]));
   }
 
   work.Current.resize(3 * numberOfPoints);

@@ -1,14 +1,18 @@
 // Tests of the tight bounds and the lossless mode: round trips at ME 1e-5 and 1e-6 within the
 // bound in both coding modes, lossless sequences (odd floats included: denormals, -0.0, huge
 // values) decoded bit for bit, with and without keyframes, through a written and read file; the
-// paper mode refusing ME 0; and the residual coder's float map and contexts on their own.
+// paper mode refusing ME 0; lossless frames following a turning mesh with the clusters' motion;
+// the raw fallback keeping incompressible frames at their float size; and the residual coder's
+// float map and contexts on their own.
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
+#include "RawPositions.h"
 #include "ResidualCoder.h"
 #include "SyntheticSequences.h"
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -136,6 +140,136 @@ void TestLossless()
   CheckLossless(frames, cloud, 0, "random point cloud", false);
 }
 
+/// The sphere frames turned about the z axis, by an angle that grows faster and faster (no
+/// extrapolation of a vertex's own path follows it; the clusters' rotation does).
+std::vector<std::vector<float>> TurningFrames(const aoctest::SphereMesh& sphere, int count)
+{
+  std::vector<std::vector<float>> frames;
+  for (int f = 0; f < count; ++f)
+  {
+    const double angle = 0.02 * f * f;
+    const double c = std::cos(angle), s = std::sin(angle);
+    std::vector<float> frame(sphere.Rest.size());
+    for (std::size_t i = 0; i < frame.size(); i += 3)
+    {
+      const double x = 10.0 * sphere.Rest[i], y = 10.0 * sphere.Rest[i + 1];
+      frame[i] = static_cast<float>(c * x - s * y);
+      frame[i + 1] = static_cast<float>(s * x + c * y);
+      frame[i + 2] = static_cast<float>(10.0 * sphere.Rest[i + 2]);
+    }
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+/// Lossless frames code the clusters' motion: the predicted frames of a turning sphere cost well
+/// under what they did when lossless frames kept the motion at zero (123,978 bytes then, 66,168
+/// with the motion; the raw floats 316,800).
+void TestLosslessMotion()
+{
+  const aoctest::SphereMesh sphere(40, 60);
+  const std::vector<std::vector<float>> frames = TurningFrames(sphere, 12);
+  CheckLossless(frames, sphere.Mesh, 0, "turning sphere");
+  const aoctest::EncodedSequence encoded = aoctest::EncodeSequence(
+    aoctest::CodecSettings(aoc::CodingMode::Predictive, aoc::CodecParameters::Lossless, 0),
+    frames,
+    { sphere.Mesh });
+  std::size_t predicted = 0;
+  for (std::size_t f = 1; f < frames.size(); ++f)
+  {
+    predicted += encoded.Packets[f].size();
+  }
+  AOC_CHECK_MSG(predicted < 90000,
+    "turning sphere: " + std::to_string(predicted) + " bytes of lossless predicted packets");
+}
+
+/// Frames of uniform noise: no predictor, in space or in time, says anything about them.
+std::vector<std::vector<float>> NoiseFrames(std::size_t numberOfPoints, int count)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> jitter(-1.0f, 1.0f);
+  std::vector<std::vector<float>> frames(count, std::vector<float>(3 * numberOfPoints));
+  for (std::vector<float>& frame : frames)
+  {
+    for (float& value : frame)
+    {
+      value = 1000.0f * jitter(random);
+    }
+  }
+  return frames;
+}
+
+/// Incompressible positions are stored raw: every lossless frame's positions take exactly its
+/// float32 bytes (the coded residuals took about 1.4 times that before the fallback), no frame's
+/// more, the round trip holds, and the frames after a raw one decode as the encoder rebuilt them.
+void TestRawFallback()
+{
+  aoc::Topology cloud;
+  cloud.NumberOfPoints = 40;
+  const aoctest::SphereMesh sphere(14, 20);
+  const aoc::Topology* const topologies[] = { &cloud, &sphere.Mesh };
+  for (const aoc::Topology* topology : topologies)
+  {
+    const std::size_t raw = aoc::RawPositionBytes(topology->NumberOfPoints);
+    const std::vector<std::vector<float>> frames = NoiseFrames(topology->NumberOfPoints, 7);
+    for (const double maximumError : { 0.0, 1e-6 })
+    {
+      for (const int keyframeInterval : { 0, 3 })
+      {
+        const std::string label = std::to_string(topology->NumberOfPoints) + " noise points ME " +
+          std::to_string(maximumError) + " keyframes " + std::to_string(keyframeInterval);
+        const aoc::CodecParameters parameters =
+          aoctest::CodecSettings(aoc::CodingMode::Predictive, maximumError, keyframeInterval);
+        const std::string broken = aoctest::VerifyRoundTrip(parameters, frames, { *topology });
+        AOC_CHECK_MSG(broken.empty(), label + ": " + broken);
+        const aoctest::EncodedSequence encoded =
+          aoctest::EncodeSequence(parameters, frames, { *topology });
+        for (std::size_t f = 0; f < frames.size(); ++f)
+        {
+          const aoc::FrameStatistics& frame = encoded.Statistics[f];
+          // Lossless noise is all fallback; a lossy bound drops low bits, which may pay.
+          const std::size_t lengthField = encoded.Intra[f] ? 2 : 0;
+          AOC_CHECK_MSG(maximumError == 0.0 ? frame.PositionBytes == raw + lengthField
+                                            : frame.PositionBytes <= raw + lengthField,
+            label + ": frame " + std::to_string(f) + " positions take " +
+              std::to_string(frame.PositionBytes) + " bytes, raw floats " + std::to_string(raw));
+          // The kind byte, and for intra frames the topology and the two length fields.
+          AOC_CHECK_MSG(encoded.Packets[f].size() <= raw + 3 + frame.TopologyBytes,
+            label + ": frame " + std::to_string(f) + " packet of " +
+              std::to_string(encoded.Packets[f].size()) + " bytes");
+        }
+      }
+    }
+    CheckLossless(frames, *topology, 0, "noise", false);
+  }
+  // A burst of noise amid smooth frames: the frames after the raw ones are coded again, from the
+  // period's history restarted on both sides alike.
+  std::vector<std::vector<float>> frames = SphereFrames(sphere, 10);
+  const std::vector<std::vector<float>> noise = NoiseFrames(sphere.Mesh.NumberOfPoints, 2);
+  frames[4] = noise[0];
+  frames[5] = noise[1];
+  for (const double maximumError : { 0.0, 1e-6, 1e-3 })
+  {
+    const std::string label = "noise burst ME " + std::to_string(maximumError);
+    const aoc::CodecParameters parameters =
+      aoctest::CodecSettings(aoc::CodingMode::Predictive, maximumError, 0);
+    const std::string broken = aoctest::VerifyRoundTrip(parameters, frames, { sphere.Mesh });
+    AOC_CHECK_MSG(broken.empty(), label + ": " + broken);
+    const aoctest::EncodedSequence encoded =
+      aoctest::EncodeSequence(parameters, frames, { sphere.Mesh });
+    const std::size_t raw = aoc::RawPositionBytes(sphere.Mesh.NumberOfPoints);
+    // Coded, not stored raw: well under the floats before the burst and after it.
+    AOC_CHECK_MSG(encoded.Statistics[3].PositionBytes < raw * 3 / 4 &&
+        encoded.Statistics[8].PositionBytes < raw * 3 / 4,
+      label + ": smooth frames take " + std::to_string(encoded.Statistics[3].PositionBytes) +
+        " and " + std::to_string(encoded.Statistics[8].PositionBytes) + " bytes");
+    AOC_CHECK_MSG(encoded.Statistics[4].PositionBytes == raw || maximumError > 0.0,
+      label + ": the first noise frame takes " +
+        std::to_string(encoded.Statistics[4].PositionBytes));
+  }
+  CheckLossless(frames, sphere.Mesh, 0, "noise burst", false);
+}
+
 void TestPaperRefusesLossless()
 {
   AOC_CHECK_THROWS(aoctest::CodecSettings(aoc::CodingMode::Paper, 0.0, 0).Validate(),
@@ -226,6 +360,8 @@ int main()
 {
   TestTightBounds();
   TestLossless();
+  TestRawFallback();
+  TestLosslessMotion();
   TestPaperRefusesLossless();
   TestOrderedFloats();
   TestResidualModels();
