@@ -232,6 +232,28 @@ int PopCount(std::uint64_t word)
   return static_cast<int>((ByteCounts(word) * 0x0101010101010101ull) >> 56);
 }
 
+/// The bits of `magnitude` up to its highest set one (0 for 0).
+int BitWidth(std::uint64_t magnitude)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  return magnitude == 0 ? 0 : 64 - __builtin_clzll(magnitude);
+#else
+  int width = 0;
+  for (; magnitude != 0; magnitude >>= 1)
+  {
+    ++width;
+  }
+  return width;
+#endif
+}
+
+/// BitWidth of |value|.
+std::int64_t BitLength(std::int64_t value)
+{
+  return BitWidth(
+    value < 0 ? 0 - static_cast<std::uint64_t>(value) : static_cast<std::uint64_t>(value));
+}
+
 /// For byte b and rank r < PopCount(b), entry 8 b + r: the position of the set bit of b with r
 /// set bits below it.
 constexpr std::array<std::uint8_t, 256 * 8> MakeByteSelect()
@@ -371,7 +393,10 @@ public:
     const std::uint32_t last = (end - 1) / 64;
     if (last - first >= NearWords)
     {
-      return this->Below(end, present) - this->Below(begin, present);
+      // Up to the end (open-edge ranks are counted from the newest edge) the total is known.
+      const std::uint32_t upToEnd =
+        end == this->Length ? this->Members(present) : this->Below(end, present);
+      return upToEnd - this->Below(begin, present);
     }
     std::uint32_t count = 0;
     for (std::uint32_t word = first; word <= last; ++word)
@@ -715,8 +740,24 @@ private:
   /// Calls visit(chunk, i) for up to MaximumScan entries of the list from chunk `head`, newest
   /// first, until it returns true; returns whether it did.
   template<typename Visit>
-  static bool Walk(const std::vector<Chunk>& chunks, std::int32_t head, Visit&& visit)
+  bool Walk(const std::vector<Chunk>& chunks, std::int32_t head, Visit&& visit) const
   {
+    if (!this->Wide)
+    {
+      // Not wide: every list fits in MaximumScan entries, so walk it whole without counting down.
+      for (std::int32_t c = head; c >= 0; c = chunks[c].Next)
+      {
+        const Chunk& chunk = chunks[c];
+        for (int i = chunk.Fill - 1; i >= 0; --i)
+        {
+          if (visit(chunk, i))
+          {
+            return true;
+          }
+        }
+      }
+      return false;
+    }
     int remaining = MaximumScan;
     for (std::int32_t c = head; c >= 0 && remaining > 0; c = chunks[c].Next)
     {
@@ -1198,16 +1239,6 @@ std::int64_t ApexAt(const AdjacencyState& state,
     static_cast<std::uint32_t>(cell[1]), static_cast<std::uint32_t>(cell[0]));
 }
 
-std::int64_t BitLength(std::int64_t value)
-{
-  std::int64_t length = 0;
-  for (std::uint64_t magnitude = value < 0 ? -value : value; magnitude != 0; magnitude >>= 1)
-  {
-    ++length;
-  }
-  return length;
-}
-
 /// The point a new or escaped id at `position` is counted from.
 std::int64_t Reference(const AdjacencyState& state,
   const std::int64_t* cell,
@@ -1374,11 +1405,8 @@ struct CostMeter
   void Unsigned(const AdaptiveGolombModel& model, std::uint64_t value)
   {
     const std::uint64_t shifted = value + 1;
-    int length = 0;
-    while ((shifted >> (length + 1)) != 0)
-    {
-      ++length;
-    }
+    // The Golomb length (shifted is 0 only for the largest value, whose length is 0).
+    const int length = std::max(BitWidth(shifted) - 1, 0);
     for (int i = 0; i < length; ++i)
     {
       this->Bit(model.Length[i], 1);
@@ -1497,7 +1525,10 @@ void EncodeId(RangeEncoder& coder,
 /// A triangle's ids from `start` on: (c[start], c[start + 1], c[start + 2]) (mod 3).
 std::array<std::int64_t, 3> Rotated(const std::int64_t* cell, int start)
 {
-  return { cell[start], cell[(start + 1) % 3], cell[(start + 2) % 3] };
+  // Without the divisions of (start + k) % 3: this runs seven times per triangle priced.
+  const int second = start == 2 ? 0 : start + 1;
+  const int third = second == 2 ? 0 : second + 1;
+  return { cell[start], cell[second], cell[third] };
 }
 
 template<typename Sink>
@@ -1643,6 +1674,8 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   // Costs only grow symbol by symbol, so a coding is given up once it costs (or its next id is
   // bound to make it cost) as much as the cheapest so far (the gates, priced first, are cheap to
   // price and often cheap).
+  // Filled anew by every start that is priced to the end (initialized once: it is a hot loop).
+  std::array<IdCoding, 3> ids;
   for (int r = 0; r < 3; ++r)
   {
     CostMeter meter;
@@ -1650,7 +1683,6 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
     CodeRotation(meter, models.StartRotation[models.LastRotation], r);
     const auto rotated = Rotated(cell, r);
     // The later ids are priced with the state before the first: an estimate.
-    std::array<IdCoding, 3> ids;
     int k = 0;
     for (; k < 3 &&
          meter.Cost + meter.LeastIdCost(models.Ids, state, rotated.data(), k) < cheapestCost;
