@@ -585,14 +585,20 @@ class Adjacency
 public:
   /// `numberOfIds`, the ids of all cells, bounds the edges; the per-edge tables are reserved for
   /// that many (untouched until used, so an inflated count in a corrupt stream costs only address
-  /// space).
-  Adjacency(std::uint32_t numberOfPoints, std::uint32_t numberOfIds)
+  /// space). Only the decoder finds edges by rank (OpenEdgeAt), so only it needs `keepsEnds`:
+  /// the encoder saves 8 bytes an edge, 48 a vertex of a closed triangle mesh, at its peak.
+  Adjacency(std::uint32_t numberOfPoints, std::uint32_t numberOfIds, bool keepsEnds)
     : OutHead(numberOfPoints, -1)
     , InHead(numberOfPoints, -1)
     , OpenEdges(numberOfPoints, 0)
+    , KeepsEnds(keepsEnds)
     , OpenTree(0, false)
   {
-    this->Edges.reserve(numberOfIds);
+    this->Apexes.reserve(numberOfIds);
+    if (keepsEnds)
+    {
+      this->Ends.reserve(numberOfIds);
+    }
     this->OpenTree.Reserve(numberOfIds);
     // As many chunks as the edges can fill: within a small multiple of the per-point tables.
     const std::uint32_t chunks =
@@ -637,8 +643,12 @@ public:
     const std::int32_t change = reverse >= 0 ? -1 : 1;
     this->OpenEdges[from] += change;
     this->OpenEdges[to] += change;
-    const auto index = static_cast<std::int32_t>(this->Edges.size());
-    this->Edges.emplace_back(from, to, static_cast<std::int32_t>(apex));
+    const auto index = static_cast<std::int32_t>(this->Apexes.size());
+    this->Apexes.push_back(static_cast<std::int32_t>(apex));
+    if (this->KeepsEnds)
+    {
+      this->Ends.emplace_back(from, to);
+    }
     Chunk& out = this->Push(this->OutChunks, this->OutHead[from]);
     out.End[out.Fill] = to;
     out.Edge[out.Fill++] = index;
@@ -668,18 +678,19 @@ public:
     return this->OpenTree.Between(static_cast<std::uint32_t>(e) + 1, this->OpenTree.Size());
   }
 
-  /// The open edge of recency `rank` (< OpenEdgeCount()): its ends and apex.
+  /// The open edge of recency `rank` (< OpenEdgeCount()): its ends and apex. Needs the ends kept.
   std::array<std::int64_t, 3> OpenEdgeAt(std::uint32_t rank) const
   {
-    const Edge& edge = this->Edges[this->OpenTree.SelectBelow(this->OpenTree.Size(), rank)];
-    return { edge.From, edge.To, edge.Apex };
+    const auto e =
+      static_cast<std::size_t>(this->OpenTree.SelectBelow(this->OpenTree.Size(), rank));
+    return { this->Ends[e].From, this->Ends[e].To, this->Apexes[e] };
   }
 
   /// The apex of edge from -> to, -1 if none or no such edge.
   std::int64_t ApexOf(std::uint32_t from, std::uint32_t to) const
   {
     const std::int32_t e = this->FindEdge(from, to);
-    return e < 0 ? -1 : this->Edges[e].Apex;
+    return e < 0 ? -1 : this->Apexes[e];
   }
 
   /// Whether a list may have grown past MaximumScan entries (else every walk sees a whole list).
@@ -710,20 +721,17 @@ public:
   }
 
 private:
-  struct Edge
+  struct EdgeEnds
   {
     // For emplace_back: a braced temporary, stored field by field and copied as wider words,
     // stalls store forwarding.
-    Edge(std::uint32_t from, std::uint32_t to, std::int32_t apex)
+    EdgeEnds(std::uint32_t from, std::uint32_t to)
       : From(from)
       , To(to)
-      , Apex(apex)
     {
     }
     std::uint32_t From;
     std::uint32_t To;
-    /// -1: none.
-    std::int32_t Apex;
   };
   /// A point's edges one way, in cache-line chunks (a list walk reads a line or two, where links
   /// scattered over the edges would miss on each): the far ends and the edges' indices, oldest
@@ -801,8 +809,10 @@ private:
   /// edges are open.
   std::vector<std::int32_t> OutHead, InHead, OpenEdges;
   std::vector<Chunk> OutChunks, InChunks;
-  /// By index, in the order added.
-  std::vector<Edge> Edges;
+  /// By edge index, in the order added: the apex (-1: none), and if kept the ends.
+  std::vector<std::int32_t> Apexes;
+  std::vector<EdgeEnds> Ends;
+  bool KeepsEnds;
   /// Which edges are open.
   CountingTree OpenTree;
   bool Wide = false;
@@ -844,14 +854,21 @@ struct AdjacencyModels
   int LastRotation = 0;
 };
 
+/// The decoder names a triangle's gate by its rank, so it alone looks edges up by index.
+enum class CodingSide
+{
+  Encoder,
+  Decoder
+};
+
 /// Everything both sides learn from the cells coded so far.
 class AdjacencyState
 {
 public:
-  AdjacencyState(std::uint32_t numberOfPoints, std::uint32_t numberOfIds)
+  AdjacencyState(std::uint32_t numberOfPoints, std::uint32_t numberOfIds, CodingSide side)
     : Unseen(numberOfPoints, true)
     , Seen(numberOfPoints, 0)
-    , Edges(numberOfPoints, numberOfIds)
+    , Edges(numberOfPoints, numberOfIds, side == CodingSide::Decoder)
     , Stamps(numberOfPoints)
     , CacheSlot(numberOfPoints, -1)
   {
@@ -1886,8 +1903,9 @@ void EncodePolyDataCells(RangeEncoder& coder, AdaptiveGolombModel& header, const
   header.Encode(coder, totalIds);
   if (UsesAdjacencyCoding(topology.NumberOfPoints, totalIds))
   {
-    AdjacencyState state(
-      static_cast<std::uint32_t>(topology.NumberOfPoints), static_cast<std::uint32_t>(totalIds));
+    AdjacencyState state(static_cast<std::uint32_t>(topology.NumberOfPoints),
+      static_cast<std::uint32_t>(totalIds),
+      CodingSide::Encoder);
     for (int kind = 0; kind < 4; ++kind)
     {
       AdjacencyModels models;
@@ -1922,8 +1940,9 @@ void DecodePolyDataCells(RangeDecoder& coder,
   std::uint64_t decodedIds = 0;
   if (UsesAdjacencyCoding(topology.NumberOfPoints, totalIds))
   {
-    AdjacencyState state(
-      static_cast<std::uint32_t>(topology.NumberOfPoints), static_cast<std::uint32_t>(totalIds));
+    AdjacencyState state(static_cast<std::uint32_t>(topology.NumberOfPoints),
+      static_cast<std::uint32_t>(totalIds),
+      CodingSide::Decoder);
     for (int kind = 0; kind < 4; ++kind)
     {
       AdjacencyModels models;
@@ -1959,8 +1978,9 @@ void EncodeCellIds(RangeEncoder& coder,
   const std::uint64_t totalIds = cells.Connectivity.size();
   if (UsesAdjacencyCoding(numberOfPoints, totalIds))
   {
-    AdjacencyState state(
-      static_cast<std::uint32_t>(numberOfPoints), static_cast<std::uint32_t>(totalIds));
+    AdjacencyState state(static_cast<std::uint32_t>(numberOfPoints),
+      static_cast<std::uint32_t>(totalIds),
+      CodingSide::Encoder);
     AdjacencyModels models;
     EncodeAdjacencyCells(coder, models, state, cells, CellsKind, CellSizes::Known, edgeTypes);
   }
@@ -1979,8 +1999,9 @@ void DecodeCellIds(RangeDecoder& coder,
   const auto totalIds = static_cast<std::uint64_t>(cells.Offsets.back());
   if (UsesAdjacencyCoding(numberOfPoints, totalIds))
   {
-    AdjacencyState state(
-      static_cast<std::uint32_t>(numberOfPoints), static_cast<std::uint32_t>(totalIds));
+    AdjacencyState state(static_cast<std::uint32_t>(numberOfPoints),
+      static_cast<std::uint32_t>(totalIds),
+      CodingSide::Decoder);
     AdjacencyModels models;
     DecodeAdjacencyCells(coder,
       models,
