@@ -192,6 +192,15 @@ public:
     const AttributeSet& attributes,
     bool intra,
     FrameStatistics* statistics = nullptr);
+  /// As above, but a topology that becomes the current one is shared rather than copied, and
+  /// the current one passed again is known unchanged without comparing: a caller that holds one
+  /// mesh for every frame holds it once (64 bytes a vertex of a triangle mesh) and compares it
+  /// never. `topology` must not be null, nor be changed once passed (pass a new one instead).
+  std::vector<std::uint8_t> Encode(const float* positions,
+    std::shared_ptr<const Topology> topology,
+    const AttributeSet& attributes,
+    bool intra,
+    FrameStatistics* statistics = nullptr);
   /// The arrays of the last coded frame, exactly as a decoder will produce them.
   const AttributeSet& ReconstructedAttributes() const;
 
@@ -212,6 +221,14 @@ public:
 private:
   struct Internals;
   std::unique_ptr<Internals> State;
+
+  /// Encode() of `topology`, which `shared` holds if not null.
+  std::vector<std::uint8_t> EncodeFrame(const float* positions,
+    const Topology& topology,
+    std::shared_ptr<const Topology> shared,
+    const AttributeSet& attributes,
+    bool intra,
+    FrameStatistics* statistics);
 };
 
 /// Decoder of one sequence. Copies are checkpoints, as FrameEncoder's are: a copy decodes the

@@ -120,9 +120,34 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
   bool intra,
   FrameStatistics* statistics)
 {
+  return this->EncodeFrame(positions, topology, nullptr, attributes, intra, statistics);
+}
+
+std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
+  std::shared_ptr<const Topology> topology,
+  const AttributeSet& attributes,
+  bool intra,
+  FrameStatistics* statistics)
+{
+  if (!topology)
+  {
+    throw CodecError("FrameEncoder::Encode: no topology (a null pointer)");
+  }
+  const Topology& mesh = *topology;
+  return this->EncodeFrame(positions, mesh, std::move(topology), attributes, intra, statistics);
+}
+
+std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
+  const Topology& topology,
+  std::shared_ptr<const Topology> shared,
+  const AttributeSet& attributes,
+  bool intra,
+  FrameStatistics* statistics)
+{
   Internals& state = *this->State;
   RequireFinite(positions, topology.NumberOfPoints);
-  const bool topologyChanged = !state.HasReference || topology != *state.CurrentTopology;
+  const bool topologyChanged = !state.HasReference ||
+    (&topology != state.CurrentTopology.get() && topology != *state.CurrentTopology);
   if (topologyChanged)
   {
     topology.Validate();
@@ -168,7 +193,8 @@ std::vector<std::uint8_t> FrameEncoder::Encode(const float* positions,
     packet.insert(packet.end(), section.begin(), section.end());
     if (topologyChanged)
     {
-      state.CurrentTopology = std::make_shared<const Topology>(topology);
+      state.CurrentTopology =
+        shared ? std::move(shared) : std::make_shared<const Topology>(topology);
     }
   }
   else

@@ -19,7 +19,9 @@ struct MeshFrame
   double Time = 0.0;
   /// NumberOfPoints x,y,z triples.
   std::vector<float> Positions;
-  aoc::Topology Topology;
+  /// Shared with the encoder, which keeps the current topology: never changed in place (a source
+  /// whose connectivity changes gives the frame a new one).
+  std::shared_ptr<const aoc::Topology> Topology = std::make_shared<const aoc::Topology>();
   /// The point, cell and field arrays of the frame, in the order of the input.
   aoc::AttributeSet Attributes;
 };

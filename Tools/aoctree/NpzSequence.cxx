@@ -174,7 +174,7 @@ public:
     if (this->Next == 0)
     {
       // Moved, not copied: one mesh serves every frame, and the source never reads it again.
-      frame.Topology = std::move(this->Topology);
+      frame.Topology = std::make_shared<const aoc::Topology>(std::move(this->Topology));
     }
     frame.Time = this->Times.empty() ? static_cast<double>(this->Next) : this->Times[this->Next];
     frame.Positions.resize(this->Vertices * 3);

@@ -181,7 +181,8 @@ public:
       std::vector<float> converted;
       const float* points = vtkAffineOctreeData::PointCoordinates(mesh, converted);
       frame.Positions.assign(points, points + 3 * mesh->GetNumberOfPoints());
-      frame.Topology = vtkAffineOctreeData::ExtractTopology(mesh);
+      frame.Topology =
+        std::make_shared<const aoc::Topology>(vtkAffineOctreeData::ExtractTopology(mesh));
       frame.Attributes = vtkAffineOctreeArrays::ExtractAttributes(mesh, nullptr, nullptr, nullptr);
     }
     catch (const aoc::CodecError& error)

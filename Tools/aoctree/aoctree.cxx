@@ -487,13 +487,15 @@ int EncodeSequence(const Options& options,
       {
         throw std::runtime_error(source->FrameName(f) + ": empty mesh (no points)");
       }
-      if (first && encoder.HasReference() && frame.Topology != encoder.CurrentTopology())
+      // The encoder shares the source's mesh while it lasts: then the pointers alone tell.
+      if (first && encoder.HasReference() && frame.Topology.get() != &encoder.CurrentTopology() &&
+        *frame.Topology != encoder.CurrentTopology())
       {
         const std::uint64_t before = encoder.CurrentTopology().NumberOfPoints;
         aoctree::Warn(source->FrameName(f) + ": " +
-          (before != frame.Topology.NumberOfPoints ? "vertex count changes from " +
-                std::to_string(before) + " to " + std::to_string(frame.Topology.NumberOfPoints)
-                                                   : std::string("connectivity changes")) +
+          (before != frame.Topology->NumberOfPoints ? "vertex count changes from " +
+                std::to_string(before) + " to " + std::to_string(frame.Topology->NumberOfPoints)
+                                                    : std::string("connectivity changes")) +
           "; coded as an intra frame");
       }
       else if (first && encoder.HasReference())
@@ -522,8 +524,8 @@ int EncodeSequence(const Options& options,
       if (first)
       {
         writer.WriteFrame(frame.Time, packet, statistics.Intra);
-        rows.push_back({ statistics, frame.Topology.NumberOfPoints });
-        cells = std::max(cells, aoc::CellCount(frame.Topology));
+        rows.push_back({ statistics, frame.Topology->NumberOfPoints });
+        cells = std::max(cells, aoc::CellCount(*frame.Topology));
         topologyBytes += statistics.TopologyBytes;
         positionBytes += statistics.PositionBytes;
         arrays.AddFrame(frame.Attributes, statistics.Arrays);
@@ -532,7 +534,7 @@ int EncodeSequence(const Options& options,
           WarnUnmatchedOverrides(parameters.Fields, frame.Attributes);
         }
       }
-      progress.FrameDone(frame.Topology.NumberOfPoints);
+      progress.FrameDone(frame.Topology->NumberOfPoints);
     }
     if (first)
     {

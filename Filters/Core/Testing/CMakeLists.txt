@@ -14,6 +14,7 @@ add_aoc_core_test(TestCorruptionSweep TestCorruptionSweep.cpp)
 add_aoc_core_test(TestCodecGuarantees TestCodecGuarantees.cpp)
 add_aoc_core_test(TestEdgeCases TestEdgeCases.cpp)
 add_aoc_core_test(TestCheckpoints TestCheckpoints.cpp)
+add_aoc_core_test(TestSharedTopology TestSharedTopology.cpp)
 # Crafted packets declaring 1e8 and 1e9 points, decoded in capped child processes.
 add_aoc_core_test(TestDecodeMemoryBounds TestDecodeMemoryBounds.cpp)
 # Decodes the golden files in Data/ (Scripts/regenerate-golden.sh rewrites them).
