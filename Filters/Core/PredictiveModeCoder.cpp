@@ -362,6 +362,9 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
     state.Tables->NeighbourOffsets[i + 1] = kept;
   }
   buckets.resize(kept);
+  // The buckets held every edge twice: without the duplicates' room the lists keep half of it
+  // (24 bytes a vertex of a closed triangle mesh) for the whole sequence.
+  buckets.shrink_to_fit();
   state.Tables->Neighbours = std::move(buckets);
 }
 
@@ -743,29 +746,28 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
   const std::size_t clusters = state.Tables->ClusterSize.size();
   std::vector<std::uint32_t>& offsets = state.Tables->GroupOffsets;
   offsets.assign(blocks * clusters + 1, 0);
-  std::vector<std::size_t> blockOfVertex(numberOfPoints);
-  for (std::size_t b = 0; b < blocks; ++b)
+  // Both passes walk the blocks' vertex ranges, so no table of each vertex's block is needed.
+  auto forEachVertex = [&](auto&& visit)
   {
-    for (std::size_t i = BlockStart(b, blocks, numberOfPoints);
-         i < BlockStart(b + 1, blocks, numberOfPoints);
-         ++i)
+    for (std::size_t b = 0; b < blocks; ++b)
     {
-      blockOfVertex[i] = b;
-      ++offsets[b * clusters + state.Tables->ClusterOfVertex[i] + 1];
+      for (std::size_t i = BlockStart(b, blocks, numberOfPoints);
+           i < BlockStart(b + 1, blocks, numberOfPoints);
+           ++i)
+      {
+        visit(b * clusters + state.Tables->ClusterOfVertex[i], i);
+      }
     }
-  }
+  };
+  forEachVertex([&offsets](std::size_t group, std::size_t) { ++offsets[group + 1]; });
   for (std::size_t g = 0; g < blocks * clusters; ++g)
   {
     offsets[g + 1] += offsets[g];
   }
   std::vector<std::uint32_t> next(offsets.begin(), offsets.end() - 1);
   state.Tables->GroupMembers.resize(numberOfPoints);
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
-  {
-    state.Tables
-      ->GroupMembers[next[blockOfVertex[i] * clusters + state.Tables->ClusterOfVertex[i]]++] =
-      static_cast<std::uint32_t>(i);
-  }
+  forEachVertex([&](std::size_t group, std::size_t i)
+    { state.Tables->GroupMembers[next[group]++] = static_cast<std::uint32_t>(i); });
   state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
   state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
   state.CodingRank.resize(numberOfPoints);
