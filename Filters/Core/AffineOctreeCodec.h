@@ -249,6 +249,9 @@ public:
 
   const std::vector<float>& Reconstruction() const;
   const Topology& CurrentTopology() const;
+  /// The current topology itself, for a consumer that keeps it across frames (a frame sink):
+  /// the same pointer for as long as the topology does not change.
+  std::shared_ptr<const Topology> SharedTopology() const;
   /// The arrays of the last decoded frame (empty if the stream carries none).
   const AttributeSet& Attributes() const;
   /// The last decoded frame's Intra, Bytes, Matrices and DirectVertices, equal to the encoder's

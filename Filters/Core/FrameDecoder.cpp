@@ -196,6 +196,11 @@ const Topology& FrameDecoder::CurrentTopology() const
   return *this->State->CurrentTopology;
 }
 
+std::shared_ptr<const Topology> FrameDecoder::SharedTopology() const
+{
+  return this->State->CurrentTopology;
+}
+
 bool FrameDecoder::HasReference() const
 {
   return this->State->HasReference;

@@ -77,9 +77,11 @@ class FrameSink
 {
 public:
   virtual ~FrameSink() = default;
+  /// `topology` is kept rather than copied: it must not change once passed (a new connectivity
+  /// comes as a new one, as FrameDecoder::SharedTopology gives it).
   virtual void WriteFrame(double time,
     const std::vector<float>& positions,
-    const aoc::Topology& topology,
+    const std::shared_ptr<const aoc::Topology>& topology,
     const aoc::AttributeSet& attributes) = 0;
   virtual void Commit() = 0;
 };

@@ -333,22 +333,23 @@ public:
 
   void WriteFrame(double time,
     const std::vector<float>& positions,
-    const aoc::Topology& topology,
+    const std::shared_ptr<const aoc::Topology>& shared,
     const aoc::AttributeSet& attributes) override
   {
+    const aoc::Topology& topology = *shared;
     if (this->Written == 0)
     {
-      this->Topology = topology;
+      this->Shared = shared;
       this->Writer.BeginArray(
         PositionsArray, NpyFloat32Header({ this->Frames, topology.NumberOfPoints, 3 }));
     }
-    else if (topology != this->Topology)
+    else if (shared != this->Shared && topology != *this->Shared)
     {
       throw std::runtime_error(this->TargetPath + ": frame " + std::to_string(this->Written) +
         " has " +
-        (topology.NumberOfPoints != this->Topology.NumberOfPoints
+        (topology.NumberOfPoints != this->Shared->NumberOfPoints
             ? std::to_string(topology.NumberOfPoints) + " vertices instead of " +
-              std::to_string(this->Topology.NumberOfPoints)
+              std::to_string(this->Shared->NumberOfPoints)
             : std::string("a different connectivity")) +
         ": .npz holds one mesh for all frames, decode to .pvd instead");
     }
@@ -384,7 +385,8 @@ private:
   TemporaryOutput Temporary;
   NpzWriter Writer;
   NpzAttributeWriter Attributes;
-  aoc::Topology Topology;
+  /// The first frame's mesh, which every frame has (held, not copied).
+  std::shared_ptr<const aoc::Topology> Shared = std::make_shared<const aoc::Topology>();
   std::vector<double> Times;
   std::uint64_t Written = 0;
 
@@ -399,12 +401,12 @@ private:
 
   void WriteGridConnectivity()
   {
-    this->WriteCells(GridCells, this->Topology.Cells);
-    const std::vector<std::uint8_t>& types = this->Topology.CellTypes;
+    this->WriteCells(GridCells, this->Shared->Cells);
+    const std::vector<std::uint8_t>& types = this->Shared->CellTypes;
     this->Writer.WriteArray(CellTypesArray, NpyHeaderOf('u', 1, { types.size() }), types.data());
-    if (this->Topology.PolyhedronFaces.NumberOfCells() > 0)
+    if (this->Shared->PolyhedronFaces.NumberOfCells() > 0)
     {
-      this->WriteCells(PolyhedronFaces, this->Topology.PolyhedronFaces);
+      this->WriteCells(PolyhedronFaces, this->Shared->PolyhedronFaces);
     }
   }
 
@@ -413,11 +415,11 @@ private:
   // arrays.
   void WriteConnectivity()
   {
-    const aoc::CellArray& polys = this->Topology.Polys;
+    const aoc::CellArray& polys = this->Shared->Polys;
     const bool triangles = AllTriangles(polys);
     const std::vector<std::int64_t> none;
     const std::vector<std::int64_t>& ids = triangles ? polys.Connectivity : none;
-    if (this->Topology.NumberOfPoints <= static_cast<std::uint64_t>(INT32_MAX))
+    if (this->Shared->NumberOfPoints <= static_cast<std::uint64_t>(INT32_MAX))
     {
       const std::vector<std::int32_t> faces(ids.begin(), ids.end());
       this->Writer.WriteArray(FacesArray, NpyInt32Header({ faces.size() / 3, 3 }), faces.data());
@@ -426,14 +428,14 @@ private:
     {
       this->Writer.WriteArray(FacesArray, NpyInt64Header({ ids.size() / 3, 3 }), ids.data());
     }
-    if (this->Topology.Kind == aoc::MeshKind::UnstructuredGrid)
+    if (this->Shared->Kind == aoc::MeshKind::UnstructuredGrid)
     {
       this->WriteGridConnectivity();
       return;
     }
     for (const CellKind& kind : CellKinds)
     {
-      const aoc::CellArray& cells = this->Topology.*kind.Cells;
+      const aoc::CellArray& cells = (*this->Shared).*kind.Cells;
       if (cells.NumberOfCells() > 0 && !(kind.Cells == &aoc::Topology::Polys && triangles))
       {
         this->WriteCells(kind, cells);

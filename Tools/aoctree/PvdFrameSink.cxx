@@ -284,13 +284,16 @@ public:
 
   void WriteFrame(double time,
     const std::vector<float>& positions,
-    const aoc::Topology& topology,
+    const std::shared_ptr<const aoc::Topology>& shared,
     const aoc::AttributeSet& attributes) override
   {
-    if (!this->Topology || *this->Topology != topology)
+    // The writers' meshes are built once per topology (MeshCache), so an equal one passed anew
+    // keeps the one held.
+    if (!this->Topology || (this->Topology != shared && *this->Topology != *shared))
     {
-      this->Topology = std::make_shared<const aoc::Topology>(topology);
+      this->Topology = shared;
     }
+    const aoc::Topology& topology = *this->Topology;
     char name[64];
     std::snprintf(name,
       sizeof(name),

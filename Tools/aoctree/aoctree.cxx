@@ -720,7 +720,7 @@ int DecodeSequence(const Options& options, const std::string& input, const std::
         if (sink)
         {
           sink->WriteFrame(
-            times[f], decoder.Reconstruction(), decoder.CurrentTopology(), decoder.Attributes());
+            times[f], decoder.Reconstruction(), decoder.SharedTopology(), decoder.Attributes());
           const std::uint64_t points = decoder.CurrentTopology().NumberOfPoints;
           vertexFrames += static_cast<double>(points);
           vertices = f == 0 ? points : vertices;
