@@ -232,6 +232,28 @@ int PopCount(std::uint64_t word)
   return static_cast<int>((ByteCounts(word) * 0x0101010101010101ull) >> 56);
 }
 
+/// The bits of `magnitude` up to its highest set one (0 for 0).
+int BitWidth(std::uint64_t magnitude)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  return magnitude == 0 ? 0 : 64 - __builtin_clzll(magnitude);
+#else
+  int width = 0;
+  for (; magnitude != 0; magnitude >>= 1)
+  {
+    ++width;
+  }
+  return width;
+#endif
+}
+
+/// BitWidth of |value|.
+std::int64_t BitLength(std::int64_t value)
+{
+  return BitWidth(
+    value < 0 ? 0 - static_cast<std::uint64_t>(value) : static_cast<std::uint64_t>(value));
+}
+
 /// For byte b and rank r < PopCount(b), entry 8 b + r: the position of the set bit of b with r
 /// set bits below it.
 constexpr std::array<std::uint8_t, 256 * 8> MakeByteSelect()
@@ -371,7 +393,10 @@ public:
     const std::uint32_t last = (end - 1) / 64;
     if (last - first >= NearWords)
     {
-      return this->Below(end, present) - this->Below(begin, present);
+      // Up to the end (open-edge ranks are counted from the newest edge) the total is known.
+      const std::uint32_t upToEnd =
+        end == this->Length ? this->Members(present) : this->Below(end, present);
+      return upToEnd - this->Below(begin, present);
     }
     std::uint32_t count = 0;
     for (std::uint32_t word = first; word <= last; ++word)
@@ -560,14 +585,20 @@ class Adjacency
 public:
   /// `numberOfIds`, the ids of all cells, bounds the edges; the per-edge tables are reserved for
   /// that many (untouched until used, so an inflated count in a corrupt stream costs only address
-  /// space).
-  Adjacency(std::uint32_t numberOfPoints, std::uint32_t numberOfIds)
+  /// space). Only the decoder finds edges by rank (OpenEdgeAt), so only it needs `keepsEnds`:
+  /// the encoder saves 8 bytes an edge, 48 a vertex of a closed triangle mesh, at its peak.
+  Adjacency(std::uint32_t numberOfPoints, std::uint32_t numberOfIds, bool keepsEnds)
     : OutHead(numberOfPoints, -1)
     , InHead(numberOfPoints, -1)
     , OpenEdges(numberOfPoints, 0)
+    , KeepsEnds(keepsEnds)
     , OpenTree(0, false)
   {
-    this->Edges.reserve(numberOfIds);
+    this->Apexes.reserve(numberOfIds);
+    if (keepsEnds)
+    {
+      this->Ends.reserve(numberOfIds);
+    }
     this->OpenTree.Reserve(numberOfIds);
     // As many chunks as the edges can fill: within a small multiple of the per-point tables.
     const std::uint32_t chunks =
@@ -612,8 +643,12 @@ public:
     const std::int32_t change = reverse >= 0 ? -1 : 1;
     this->OpenEdges[from] += change;
     this->OpenEdges[to] += change;
-    const auto index = static_cast<std::int32_t>(this->Edges.size());
-    this->Edges.emplace_back(from, to, static_cast<std::int32_t>(apex));
+    const auto index = static_cast<std::int32_t>(this->Apexes.size());
+    this->Apexes.push_back(static_cast<std::int32_t>(apex));
+    if (this->KeepsEnds)
+    {
+      this->Ends.emplace_back(from, to);
+    }
     Chunk& out = this->Push(this->OutChunks, this->OutHead[from]);
     out.End[out.Fill] = to;
     out.Edge[out.Fill++] = index;
@@ -643,18 +678,19 @@ public:
     return this->OpenTree.Between(static_cast<std::uint32_t>(e) + 1, this->OpenTree.Size());
   }
 
-  /// The open edge of recency `rank` (< OpenEdgeCount()): its ends and apex.
+  /// The open edge of recency `rank` (< OpenEdgeCount()): its ends and apex. Needs the ends kept.
   std::array<std::int64_t, 3> OpenEdgeAt(std::uint32_t rank) const
   {
-    const Edge& edge = this->Edges[this->OpenTree.SelectBelow(this->OpenTree.Size(), rank)];
-    return { edge.From, edge.To, edge.Apex };
+    const auto e =
+      static_cast<std::size_t>(this->OpenTree.SelectBelow(this->OpenTree.Size(), rank));
+    return { this->Ends[e].From, this->Ends[e].To, this->Apexes[e] };
   }
 
   /// The apex of edge from -> to, -1 if none or no such edge.
   std::int64_t ApexOf(std::uint32_t from, std::uint32_t to) const
   {
     const std::int32_t e = this->FindEdge(from, to);
-    return e < 0 ? -1 : this->Edges[e].Apex;
+    return e < 0 ? -1 : this->Apexes[e];
   }
 
   /// Whether a list may have grown past MaximumScan entries (else every walk sees a whole list).
@@ -685,20 +721,17 @@ public:
   }
 
 private:
-  struct Edge
+  struct EdgeEnds
   {
     // For emplace_back: a braced temporary, stored field by field and copied as wider words,
     // stalls store forwarding.
-    Edge(std::uint32_t from, std::uint32_t to, std::int32_t apex)
+    EdgeEnds(std::uint32_t from, std::uint32_t to)
       : From(from)
       , To(to)
-      , Apex(apex)
     {
     }
     std::uint32_t From;
     std::uint32_t To;
-    /// -1: none.
-    std::int32_t Apex;
   };
   /// A point's edges one way, in cache-line chunks (a list walk reads a line or two, where links
   /// scattered over the edges would miss on each): the far ends and the edges' indices, oldest
@@ -715,8 +748,24 @@ private:
   /// Calls visit(chunk, i) for up to MaximumScan entries of the list from chunk `head`, newest
   /// first, until it returns true; returns whether it did.
   template<typename Visit>
-  static bool Walk(const std::vector<Chunk>& chunks, std::int32_t head, Visit&& visit)
+  bool Walk(const std::vector<Chunk>& chunks, std::int32_t head, Visit&& visit) const
   {
+    if (!this->Wide)
+    {
+      // Not wide: every list fits in MaximumScan entries, so walk it whole without counting down.
+      for (std::int32_t c = head; c >= 0; c = chunks[c].Next)
+      {
+        const Chunk& chunk = chunks[c];
+        for (int i = chunk.Fill - 1; i >= 0; --i)
+        {
+          if (visit(chunk, i))
+          {
+            return true;
+          }
+        }
+      }
+      return false;
+    }
     int remaining = MaximumScan;
     for (std::int32_t c = head; c >= 0 && remaining > 0; c = chunks[c].Next)
     {
@@ -760,8 +809,10 @@ private:
   /// edges are open.
   std::vector<std::int32_t> OutHead, InHead, OpenEdges;
   std::vector<Chunk> OutChunks, InChunks;
-  /// By index, in the order added.
-  std::vector<Edge> Edges;
+  /// By edge index, in the order added: the apex (-1: none), and if kept the ends.
+  std::vector<std::int32_t> Apexes;
+  std::vector<EdgeEnds> Ends;
+  bool KeepsEnds;
   /// Which edges are open.
   CountingTree OpenTree;
   bool Wide = false;
@@ -803,14 +854,21 @@ struct AdjacencyModels
   int LastRotation = 0;
 };
 
+/// The decoder names a triangle's gate by its rank, so it alone looks edges up by index.
+enum class CodingSide
+{
+  Encoder,
+  Decoder
+};
+
 /// Everything both sides learn from the cells coded so far.
 class AdjacencyState
 {
 public:
-  AdjacencyState(std::uint32_t numberOfPoints, std::uint32_t numberOfIds)
+  AdjacencyState(std::uint32_t numberOfPoints, std::uint32_t numberOfIds, CodingSide side)
     : Unseen(numberOfPoints, true)
     , Seen(numberOfPoints, 0)
-    , Edges(numberOfPoints, numberOfIds)
+    , Edges(numberOfPoints, numberOfIds, side == CodingSide::Decoder)
     , Stamps(numberOfPoints)
     , CacheSlot(numberOfPoints, -1)
   {
@@ -1198,16 +1256,6 @@ std::int64_t ApexAt(const AdjacencyState& state,
     static_cast<std::uint32_t>(cell[1]), static_cast<std::uint32_t>(cell[0]));
 }
 
-std::int64_t BitLength(std::int64_t value)
-{
-  std::int64_t length = 0;
-  for (std::uint64_t magnitude = value < 0 ? -value : value; magnitude != 0; magnitude >>= 1)
-  {
-    ++length;
-  }
-  return length;
-}
-
 /// The point a new or escaped id at `position` is counted from.
 std::int64_t Reference(const AdjacencyState& state,
   const std::int64_t* cell,
@@ -1374,11 +1422,8 @@ struct CostMeter
   void Unsigned(const AdaptiveGolombModel& model, std::uint64_t value)
   {
     const std::uint64_t shifted = value + 1;
-    int length = 0;
-    while ((shifted >> (length + 1)) != 0)
-    {
-      ++length;
-    }
+    // The Golomb length (shifted is 0 only for the largest value, whose length is 0).
+    const int length = std::max(BitWidth(shifted) - 1, 0);
     for (int i = 0; i < length; ++i)
     {
       this->Bit(model.Length[i], 1);
@@ -1497,7 +1542,10 @@ void EncodeId(RangeEncoder& coder,
 /// A triangle's ids from `start` on: (c[start], c[start + 1], c[start + 2]) (mod 3).
 std::array<std::int64_t, 3> Rotated(const std::int64_t* cell, int start)
 {
-  return { cell[start], cell[(start + 1) % 3], cell[(start + 2) % 3] };
+  // Without the divisions of (start + k) % 3: this runs seven times per triangle priced.
+  const int second = start == 2 ? 0 : start + 1;
+  const int third = second == 2 ? 0 : second + 1;
+  return { cell[start], cell[second], cell[third] };
 }
 
 template<typename Sink>
@@ -1643,6 +1691,8 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   // Costs only grow symbol by symbol, so a coding is given up once it costs (or its next id is
   // bound to make it cost) as much as the cheapest so far (the gates, priced first, are cheap to
   // price and often cheap).
+  // Filled anew by every start that is priced to the end (initialized once: it is a hot loop).
+  std::array<IdCoding, 3> ids;
   for (int r = 0; r < 3; ++r)
   {
     CostMeter meter;
@@ -1650,7 +1700,6 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
     CodeRotation(meter, models.StartRotation[models.LastRotation], r);
     const auto rotated = Rotated(cell, r);
     // The later ids are priced with the state before the first: an estimate.
-    std::array<IdCoding, 3> ids;
     int k = 0;
     for (; k < 3 &&
          meter.Cost + meter.LeastIdCost(models.Ids, state, rotated.data(), k) < cheapestCost;
@@ -1854,8 +1903,9 @@ void EncodePolyDataCells(RangeEncoder& coder, AdaptiveGolombModel& header, const
   header.Encode(coder, totalIds);
   if (UsesAdjacencyCoding(topology.NumberOfPoints, totalIds))
   {
-    AdjacencyState state(
-      static_cast<std::uint32_t>(topology.NumberOfPoints), static_cast<std::uint32_t>(totalIds));
+    AdjacencyState state(static_cast<std::uint32_t>(topology.NumberOfPoints),
+      static_cast<std::uint32_t>(totalIds),
+      CodingSide::Encoder);
     for (int kind = 0; kind < 4; ++kind)
     {
       AdjacencyModels models;
@@ -1890,8 +1940,9 @@ void DecodePolyDataCells(RangeDecoder& coder,
   std::uint64_t decodedIds = 0;
   if (UsesAdjacencyCoding(topology.NumberOfPoints, totalIds))
   {
-    AdjacencyState state(
-      static_cast<std::uint32_t>(topology.NumberOfPoints), static_cast<std::uint32_t>(totalIds));
+    AdjacencyState state(static_cast<std::uint32_t>(topology.NumberOfPoints),
+      static_cast<std::uint32_t>(totalIds),
+      CodingSide::Decoder);
     for (int kind = 0; kind < 4; ++kind)
     {
       AdjacencyModels models;
@@ -1927,8 +1978,9 @@ void EncodeCellIds(RangeEncoder& coder,
   const std::uint64_t totalIds = cells.Connectivity.size();
   if (UsesAdjacencyCoding(numberOfPoints, totalIds))
   {
-    AdjacencyState state(
-      static_cast<std::uint32_t>(numberOfPoints), static_cast<std::uint32_t>(totalIds));
+    AdjacencyState state(static_cast<std::uint32_t>(numberOfPoints),
+      static_cast<std::uint32_t>(totalIds),
+      CodingSide::Encoder);
     AdjacencyModels models;
     EncodeAdjacencyCells(coder, models, state, cells, CellsKind, CellSizes::Known, edgeTypes);
   }
@@ -1947,8 +1999,9 @@ void DecodeCellIds(RangeDecoder& coder,
   const auto totalIds = static_cast<std::uint64_t>(cells.Offsets.back());
   if (UsesAdjacencyCoding(numberOfPoints, totalIds))
   {
-    AdjacencyState state(
-      static_cast<std::uint32_t>(numberOfPoints), static_cast<std::uint32_t>(totalIds));
+    AdjacencyState state(static_cast<std::uint32_t>(numberOfPoints),
+      static_cast<std::uint32_t>(totalIds),
+      CodingSide::Decoder);
     AdjacencyModels models;
     DecodeAdjacencyCells(coder,
       models,
