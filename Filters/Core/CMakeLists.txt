@@ -23,6 +23,7 @@ add_library(AffineOctreeCore STATIC
   DeviationPredictor.cpp
   ExactArrayCoder.cpp
   FieldCoder.cpp
+  FieldHistory.cpp
   FileInfo.cpp
   FrameDecoder.cpp
   FrameEncoder.cpp

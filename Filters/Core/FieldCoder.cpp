@@ -1,5 +1,6 @@
 #include "FieldCoder.h"
 
+#include "FloatValues.h"
 #include "ModeCoder.h"
 
 #include <algorithm>
@@ -22,42 +23,15 @@ constexpr double LargestStep = 2147483647.0;
 /// The predictor choice estimates the bits of every this-many-th tuple only.
 constexpr std::size_t ChoiceStride = 4;
 constexpr std::size_t SampleBlock = 256;
-
-bool IsFloat32(const DataArray& array)
-{
-  return array.Type == ValueType::Float32;
-}
-
-double ValueAt(const DataArray& array, std::size_t index)
-{
-  if (IsFloat32(array))
-  {
-    float value;
-    std::memcpy(&value, array.Values.data() + 4 * index, 4);
-    return value;
-  }
-  double value;
-  std::memcpy(&value, array.Values.data() + 8 * index, 8);
-  return value;
-}
+/// The recurrence orders the predictor choice fits (two, three and four modes beyond order 3).
+constexpr std::uint32_t FittedOrders[] = { 3, 4, 6, 8 };
+/// Bits a fitted recurrence adds to a frame's component besides its residuals (order, weights).
+constexpr double WeightBits = 32.0;
 
 /// What `value` becomes once stored in the array's type.
 double Stored(const DataArray& array, double value)
 {
   return IsFloat32(array) ? static_cast<double>(static_cast<float>(value)) : value;
-}
-
-void SetValue(DataArray& array, std::size_t index, double value)
-{
-  if (IsFloat32(array))
-  {
-    const auto single = static_cast<float>(value);
-    std::memcpy(array.Values.data() + 4 * index, &single, 4);
-  }
-  else
-  {
-    std::memcpy(array.Values.data() + 8 * index, &value, 8);
-  }
 }
 
 std::int64_t OrderedAt(const DataArray& array, std::size_t index)
@@ -140,24 +114,21 @@ float StorableBound(double bound)
 }
 
 /// One pass over one component, shared by the encoder, the decoder and the predictor choice:
-/// `visit` (index of the value, its prediction) returns the value's reconstruction. The choice
-/// samples the first of every `stride` blocks of SampleBlock tuples (whole blocks, so that the
-/// samples' neighbours are mostly samples too).
-template<class Temporal, class Visit>
+/// `visit` (index of the value, its prediction) returns the value's reconstruction. `temporal`
+/// holds each tuple's temporal prediction. The choice samples the first of every `stride` blocks
+/// of SampleBlock tuples (whole blocks, so that the samples' neighbours are mostly samples too).
+template<class Visit>
 void PredictComponent(std::uint32_t component,
   std::uint32_t components,
   FieldCoder::Correction spatial,
   const MeshNeighbours& neighbours,
   std::vector<double>& current,
-  const Temporal& temporal,
+  const std::vector<double>& temporal,
   const Visit& visit,
   std::size_t stride = 1)
 {
   const auto errorAt = [&](std::uint32_t tuple)
-  {
-    const std::size_t index = std::size_t{ tuple } * components + component;
-    return current[index] - temporal(index);
-  };
+  { return current[std::size_t{ tuple } * components + component] - temporal[tuple]; };
   const bool parallelograms =
     spatial == FieldCoder::Correction::Parallelogram && neighbours.HasParallelograms();
   const std::size_t tuples = neighbours.Tuples();
@@ -168,7 +139,7 @@ void PredictComponent(std::uint32_t component,
       continue;
     }
     const std::size_t index = tuple * components + component;
-    double prediction = temporal(index);
+    double prediction = temporal[tuple];
     const std::uint32_t first = parallelograms ? neighbours.ParallelogramOffsets[tuple] : 0;
     const std::uint32_t last = parallelograms ? neighbours.ParallelogramOffsets[tuple + 1] : 0;
     if (last > first)
@@ -252,7 +223,7 @@ void FieldCoder::Observe(const DataArray& input)
   const std::size_t values = input.Tuples * input.Components;
   for (std::size_t i = 0; i < values; ++i)
   {
-    const double value = ValueAt(input, i);
+    const double value = FloatValueAt(input, i);
     if (std::isfinite(value))
     {
       const std::size_t component = i % input.Components;
@@ -291,7 +262,7 @@ bool FieldCoder::Holds(const DataArray& input,
   const std::size_t values = input.Tuples * input.Components;
   for (std::size_t i = 0; i < values; ++i)
   {
-    const double value = ValueAt(input, i), kept = ValueAt(previous, i);
+    const double value = FloatValueAt(input, i), kept = FloatValueAt(previous, i);
     const double bound = allowed[i % input.Components];
     if (bound > 0.0 && std::isfinite(value) && std::isfinite(kept))
     {
@@ -315,7 +286,7 @@ std::vector<double> FieldCoder::LargestErrors(const DataArray& input,
   const std::size_t values = input.Tuples * input.Components;
   for (std::size_t i = 0; i < values; ++i)
   {
-    const double error = std::fabs(ValueAt(reconstruction, i) - ValueAt(input, i));
+    const double error = std::fabs(FloatValueAt(reconstruction, i) - FloatValueAt(input, i));
     if (std::isfinite(error))
     {
       double& component = largest[i % input.Components];
@@ -336,20 +307,17 @@ void FieldCoder::BeginFrame(const DataArray& layout, const DataArray* companion)
       double squares = 0.0;
       for (std::uint32_t c = 0; c < companion->Components; ++c)
       {
-        const double value = Finite(ValueAt(*companion, tuple * companion->Components + c));
+        const double value = Finite(FloatValueAt(*companion, tuple * companion->Components + c));
         squares += value * value;
       }
       this->CompanionNorms[tuple] = std::sqrt(squares);
     }
   }
   const std::size_t values = layout.Tuples * layout.Components;
-  if (this->Last.size() != values)
+  if (this->Past.Values() != values)
   {
     // A field array whose tuple count changed has no earlier frame to predict from.
-    this->Frames = 0;
-    this->Last.assign(values, 0.0);
-    this->BeforeLast.clear();
-    this->ThirdLast.clear();
+    this->Past.Reset(values);
     this->LastResidual.assign(values, 0);
   }
   this->Bound.resize(layout.Components, -1.0f);
@@ -357,42 +325,55 @@ void FieldCoder::BeginFrame(const DataArray& layout, const DataArray* companion)
 
 void FieldCoder::EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals)
 {
-  this->ThirdLast = std::move(this->BeforeLast);
-  this->BeforeLast = std::move(this->Last);
-  this->Last = std::move(current);
+  this->Past.Push(std::move(current));
   this->LastResidual = std::move(residuals);
-  ++this->Frames;
 }
 
 void FieldCoder::Repeat()
 {
-  this->ThirdLast = this->BeforeLast;
-  this->BeforeLast = this->Last;
+  this->Past.Repeat();
   std::fill(this->LastResidual.begin(), this->LastResidual.end(), 0);
-  ++this->Frames;
 }
 
-double FieldCoder::Temporal(const Prediction& prediction, std::size_t value) const
+void FieldCoder::PredictInTime(const Prediction& prediction,
+  std::uint32_t component,
+  std::uint32_t components,
+  std::vector<double>& predictions) const
 {
+  const std::size_t tuples = predictions.size();
   if (prediction.Temporal == History::Norm)
   {
-    return this->CompanionNorms[value];
+    std::copy(this->CompanionNorms.begin(), this->CompanionNorms.end(), predictions.begin());
+    return;
   }
-  if (this->Frames == 0)
+  const std::vector<double>& last = this->Past.Before(0);
+  if (prediction.Temporal == History::Extrapolated && this->Past.Frames() >= 2)
   {
-    return 0.0;
+    const std::vector<double>& beforeLast = this->Past.Before(1);
+    for (std::size_t tuple = 0, i = component; tuple < tuples; ++tuple, i += components)
+    {
+      predictions[tuple] = 2.0 * last[i] - beforeLast[i];
+    }
+    return;
   }
-  if (prediction.Temporal == History::Extrapolated && this->Frames >= 2)
+  if (prediction.Temporal == History::Fitted)
   {
-    return 2.0 * this->Last[value] - this->BeforeLast[value];
+    std::fill(predictions.begin(), predictions.end(), 0.0);
+    for (std::uint32_t k = 0; k < prediction.Order; ++k)
+    {
+      const double weight = prediction.Weights[k];
+      const std::vector<double>& frame = this->Past.Before(k);
+      for (std::size_t tuple = 0, i = component; tuple < tuples; ++tuple, i += components)
+      {
+        predictions[tuple] += weight * frame[i];
+      }
+    }
+    return;
   }
-  if (prediction.Temporal == History::Fitted && this->Frames >= 3)
+  for (std::size_t tuple = 0, i = component; tuple < tuples; ++tuple, i += components)
   {
-    return static_cast<double>(prediction.Weights[0]) * this->Last[value] +
-      static_cast<double>(prediction.Weights[1]) * this->BeforeLast[value] +
-      static_cast<double>(prediction.Weights[2]) * this->ThirdLast[value];
+    predictions[tuple] = last[i];
   }
-  return this->Last[value];
 }
 
 template<class Visit>
@@ -404,79 +385,38 @@ void FieldCoder::Pass(std::uint32_t component,
   const Visit& visit,
   std::size_t stride) const
 {
+  std::vector<double> temporal(neighbours.Tuples());
+  this->PredictInTime(prediction, component, components, temporal);
   PredictComponent(
-    component,
-    components,
-    prediction.Spatial,
-    neighbours,
-    current,
-    [&](std::size_t i) { return this->Temporal(prediction, i); },
-    visit,
-    stride);
+    component, components, prediction.Spatial, neighbours, current, temporal, visit, stride);
 }
 
-FieldCoder::Prediction FieldCoder::Fit(const DataArray& input, std::uint32_t component) const
+std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
+  const std::vector<double>& targets,
+  std::uint32_t component,
+  std::uint32_t components) const
 {
-  // Normal equations of x ~ w0 L + w1 L' + w2 L'', solved by Gaussian elimination with partial
-  // pivoting; a small ridge keeps a history without variety (a field at rest) solvable.
-  double normal[3][4] = {};
-  const std::vector<double>* history[3] = { &this->Last, &this->BeforeLast, &this->ThirdLast };
-  for (std::size_t i = component; i < this->Last.size(); i += input.Components)
+  std::vector<Prediction> candidates(1);
+  if (this->Past.Frames() >= 2)
   {
-    const double value = ValueAt(input, i);
-    if (!std::isfinite(value))
+    candidates.emplace_back().Temporal = History::Extrapolated;
+  }
+  for (const std::uint32_t order : FittedOrders)
+  {
+    Prediction fitted;
+    fitted.Temporal = History::Fitted;
+    fitted.Order = order;
+    if (order <= this->Past.Frames() &&
+      this->Past.Fit(order, component, components, targets, fitted.Weights))
     {
-      continue;
-    }
-    const double row[4] = { (*history[0])[i], (*history[1])[i], (*history[2])[i], value };
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int k = 0; k < 4; ++k)
-      {
-        normal[r][k] += row[r] * row[k];
-      }
+      candidates.push_back(fitted);
     }
   }
-  const double ridge = 1e-9 * (normal[0][0] + normal[1][1] + normal[2][2]) + 1e-300;
-  for (int r = 0; r < 3; ++r)
+  if (!this->CompanionNorms.empty())
   {
-    normal[r][r] += ridge;
+    candidates.emplace_back().Temporal = History::Norm;
   }
-  for (int column = 0; column < 3; ++column)
-  {
-    int pivot = column;
-    for (int r = column + 1; r < 3; ++r)
-    {
-      if (std::fabs(normal[r][column]) > std::fabs(normal[pivot][column]))
-      {
-        pivot = r;
-      }
-    }
-    std::swap(normal[column], normal[pivot]);
-    for (int r = 0; r < 3; ++r)
-    {
-      if (r != column)
-      {
-        const double factor = normal[r][column] / normal[column][column];
-        for (int k = column; k < 4; ++k)
-        {
-          normal[r][k] -= factor * normal[column][k];
-        }
-      }
-    }
-  }
-  Prediction fitted;
-  fitted.Temporal = History::Fitted;
-  for (int r = 0; r < 3; ++r)
-  {
-    const double weight = normal[r][3] / normal[r][r];
-    if (!std::isfinite(weight) || std::fabs(weight) > 1e6)
-    {
-      return Prediction();
-    }
-    fitted.Weights[r] = static_cast<float>(weight);
-  }
-  return fitted;
+  return candidates;
 }
 
 FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
@@ -486,29 +426,14 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
 {
   // The neighbours a sample does not reach keep their inputs: the estimate only has to rank the
   // predictors.
-  std::vector<double> inputs(this->Last.size());
+  std::vector<double> targets(this->Past.Values()), inputs(this->Past.Values());
   for (std::size_t i = component; i < inputs.size(); i += input.Components)
   {
-    inputs[i] = Finite(ValueAt(input, i));
+    targets[i] = FloatValueAt(input, i);
+    inputs[i] = Finite(targets[i]);
   }
-  std::vector<Prediction> candidates;
-  Prediction previous, extrapolated;
-  extrapolated.Temporal = History::Extrapolated;
-  candidates.push_back(previous);
-  if (this->Frames >= 2)
-  {
-    candidates.push_back(extrapolated);
-  }
-  if (this->Frames >= 3)
-  {
-    candidates.push_back(this->Fit(input, component));
-  }
-  if (!this->CompanionNorms.empty())
-  {
-    Prediction norm;
-    norm.Temporal = History::Norm;
-    candidates.push_back(norm);
-  }
+  std::vector<Prediction> candidates =
+    this->TemporalCandidates(targets, component, input.Components);
   const std::size_t temporalOnly = candidates.size();
   for (const Correction spatial : { Correction::Mean, Correction::Parallelogram })
   {
@@ -528,6 +453,7 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   {
     std::vector<double> current = inputs;
     double cost = 0.0;
+    std::size_t sampled = 0;
     this->Pass(
       component,
       input.Components,
@@ -536,7 +462,8 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
       current,
       [&](std::size_t i, double prediction)
       {
-        const double value = Finite(ValueAt(input, i));
+        const double value = inputs[i];
+        ++sampled;
         if (step == 0.0)
         {
           cost += std::log2(1.0 +
@@ -551,6 +478,11 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
         return prediction + steps * step;
       },
       ChoiceStride);
+    if (sampled > 0)
+    {
+      cost *= static_cast<double>(neighbours.Tuples()) / static_cast<double>(sampled);
+    }
+    cost += WeightBits * candidate.Order;
     if (cost < bestCost)
     {
       bestCost = cost;
@@ -597,8 +529,10 @@ void FieldCoder::Encode(RangeEncoder& coder,
     this->HistoryModel.Encode(coder, static_cast<std::uint32_t>(predictor.Temporal));
     if (predictor.Temporal == History::Fitted)
     {
-      for (const float weight : predictor.Weights)
+      this->OrderModel.Encode(coder, predictor.Order - 1);
+      for (std::uint32_t k = 0; k < predictor.Order; ++k)
       {
+        const float weight = predictor.Weights[k];
         std::uint32_t bits;
         std::memcpy(&bits, &weight, 4);
         coder.EncodeDirect(bits, 32);
@@ -619,7 +553,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
       [&](std::size_t i, double prediction)
       {
         const std::size_t tuple = i / components;
-        const double value = ValueAt(input, i);
+        const double value = FloatValueAt(input, i);
         exceptions[tuple] = 0;
         if (step == 0.0)
         {
@@ -639,7 +573,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
           if (std::fabs(rebuilt - value) <= bound)
           {
             coded[i] = Saturated(residuals[tuple]);
-            SetValue(reconstruction, i, rebuilt);
+            SetFloatValue(reconstruction, i, rebuilt);
             return rebuilt;
           }
         }
@@ -665,8 +599,8 @@ void FieldCoder::Encode(RangeEncoder& coder,
           continue;
         }
       }
-      const ResidualContext context =
-        ContextOf(tuple, i, c, components, neighbours, coded, this->LastResidual, this->Frames > 0);
+      const ResidualContext context = ContextOf(
+        tuple, i, c, components, neighbours, coded, this->LastResidual, this->Past.Frames() > 0);
       this->Models.EncodeWide(coder, context.Oriented(residuals[tuple]), context.Evidence);
     }
   }
@@ -714,8 +648,16 @@ void FieldCoder::Decode(RangeDecoder& coder,
     predictor.Temporal = static_cast<History>(history);
     if (predictor.Temporal == History::Fitted)
     {
-      for (float& weight : predictor.Weights)
+      predictor.Order = this->OrderModel.Decode(coder) + 1;
+      if (predictor.Order > this->Past.Frames())
       {
+        throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +
+          " is predicted from " + std::to_string(predictor.Order) + " frames, " +
+          std::to_string(this->Past.Frames()) + " decoded");
+      }
+      for (std::uint32_t k = 0; k < predictor.Order; ++k)
+      {
+        float& weight = predictor.Weights[k];
         const std::uint32_t bits = coder.DecodeDirect(32);
         std::memcpy(&weight, &bits, 4);
         if (!std::isfinite(weight))
@@ -748,10 +690,10 @@ void FieldCoder::Decode(RangeDecoder& coder,
           }
           bits |= coder.DecodeDirect(32);
           SetOrdered(reconstruction, i, static_cast<std::int64_t>(bits));
-          return Finite(ValueAt(reconstruction, i));
+          return Finite(FloatValueAt(reconstruction, i));
         }
         const ResidualContext context = ContextOf(
-          tuple, i, c, components, neighbours, coded, this->LastResidual, this->Frames > 0);
+          tuple, i, c, components, neighbours, coded, this->LastResidual, this->Past.Frames() > 0);
         const std::int64_t residual =
           context.Oriented(this->Models.DecodeWide(coder, context.Evidence));
         coded[i] = Saturated(residual);
@@ -760,11 +702,11 @@ void FieldCoder::Decode(RangeDecoder& coder,
           SetOrdered(reconstruction,
             i,
             AddOrdered(OrderedOfPrediction(reconstruction, prediction), residual));
-          return Finite(ValueAt(reconstruction, i));
+          return Finite(FloatValueAt(reconstruction, i));
         }
         const double rebuilt =
           Stored(reconstruction, prediction + static_cast<double>(residual) * step);
-        SetValue(reconstruction, i, rebuilt);
+        SetFloatValue(reconstruction, i, rebuilt);
         return Finite(rebuilt);
       });
   }
@@ -773,8 +715,7 @@ void FieldCoder::Decode(RangeDecoder& coder,
 
 std::size_t FieldCoder::StateBytes() const
 {
-  return sizeof(*this) + ElementBytes(this->Last) + ElementBytes(this->BeforeLast) +
-    ElementBytes(this->ThirdLast) + ElementBytes(this->CompanionNorms) +
+  return sizeof(*this) + this->Past.Bytes() + ElementBytes(this->CompanionNorms) +
     ElementBytes(this->LastResidual) + ElementBytes(this->Minimum) + ElementBytes(this->Maximum) +
     ElementBytes(this->Bound);
 }

@@ -1,6 +1,7 @@
 // One floating-point array (float32 or float64, any number of components) over the frames of an
 // intra period. Each component of each frame is predicted from the array's earlier
-// reconstructions (previous frame, or linear extrapolation from the two before) corrected by the
+// reconstructions (previous frame, linear extrapolation from the two before, or a linear
+// recurrence over up to eight fitted to the frame: FieldHistory.h) corrected by the
 // same prediction's error at the value's already-decoded neighbours (space-time prediction, as in
 // Dynapack), the predictor chosen per component and frame by the bits it would cost. The residual
 // is quantized under the component's absolute bound B (steps of 2B, so every value is within B),
@@ -11,6 +12,7 @@
 #define AffineOctreeFieldCoder_h
 
 #include "AffineOctreeCodec.h"
+#include "FieldHistory.h"
 #include "MeshNeighbours.h"
 #include "RangeCoder.h"
 #include "ResidualCoder.h"
@@ -80,25 +82,27 @@ private:
   {
     Previous = 0,
     Extrapolated = 1,
-    /// Weights of the last three frames fitted to the frame by least squares (an order-3 linear
-    /// predictor, which follows vibrations: a single mode is exactly x_f = w x_f-1 - x_f-2).
+    /// Weights of the last frames (an order-1 to order-8 linear recurrence) fitted to the frame by
+    /// least squares, which follows vibrations: a single mode is exactly x_f = w x_f-1 - x_f-2.
     Fitted = 2,
     /// Instead of a history, the norm of the tuple in the companion array (a magnitude array
     /// after its vector array).
     Norm = 3,
   };
   static constexpr int HistoryBits = 2;
+  /// The recurrence's order less one.
+  static constexpr int OrderBits = 3;
   struct Prediction
   {
     History Temporal = History::Previous;
     Correction Spatial = Correction::None;
-    float Weights[3] = { 1.0f, 0.0f, 0.0f };
+    std::uint32_t Order = 0;
+    float Weights[FieldHistory::LongestOrder] = {};
   };
 
-  /// Reconstructions of the three frames before, as doubles with non-finite values as 0 (so they
-  /// can always serve a prediction), value after value in the array's order.
-  std::vector<double> Last, BeforeLast, ThirdLast;
-  int Frames = 0;
+  /// Reconstructions of the frames before, as doubles with non-finite values as 0 (so they can
+  /// always serve a prediction), value after value in the array's order.
+  FieldHistory Past;
   /// Each value's residual in the last frame (saturated), evidence for the same value's next.
   std::vector<std::int32_t> LastResidual;
   std::vector<double> Minimum, Maximum;
@@ -109,6 +113,7 @@ private:
   BitModel HasExceptions;
   BitModel IsException;
   BitTreeModel HistoryModel{ HistoryBits };
+  BitTreeModel OrderModel{ OrderBits };
   BitModel CorrectedModel;
   BitModel ParallelogramModel;
 
@@ -117,7 +122,11 @@ private:
 
   void BeginFrame(const DataArray& layout, const DataArray* companion);
   void EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals);
-  double Temporal(const Prediction& prediction, std::size_t value) const;
+  /// The temporal part of `prediction` for each tuple of `component`.
+  void PredictInTime(const Prediction& prediction,
+    std::uint32_t component,
+    std::uint32_t components,
+    std::vector<double>& predictions) const;
   /// One pass of `prediction` over `component` (PredictComponent in FieldCoder.cpp).
   template<class Visit>
   void Pass(std::uint32_t component,
@@ -127,8 +136,10 @@ private:
     std::vector<double>& current,
     const Visit& visit,
     std::size_t stride = 1) const;
-  /// The least-squares weights of the last three frames for `component` of `input`.
-  Prediction Fit(const DataArray& input, std::uint32_t component) const;
+  /// The temporal predictions worth trying on `component`, whose values are `targets`.
+  std::vector<Prediction> TemporalCandidates(const std::vector<double>& targets,
+    std::uint32_t component,
+    std::uint32_t components) const;
   Prediction Choose(const DataArray& input,
     std::uint32_t component,
     double step,

@@ -1,0 +1,107 @@
+#include "FieldHistory.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace aoc
+{
+
+void FieldHistory::Reset(std::size_t values)
+{
+  this->Values_ = values;
+  this->Kept.clear();
+  this->Zeros.assign(values, 0.0);
+}
+
+const std::vector<double>& FieldHistory::Before(std::uint32_t back) const
+{
+  return back < this->Kept.size() ? this->Kept[back] : this->Zeros;
+}
+
+void FieldHistory::Push(std::vector<double>&& frame)
+{
+  if (this->Kept.size() < LongestOrder)
+  {
+    this->Kept.emplace_back();
+  }
+  // The oldest frame's storage is reused for the newest.
+  std::rotate(this->Kept.rbegin(), this->Kept.rbegin() + 1, this->Kept.rend());
+  this->Kept.front() = std::move(frame);
+}
+
+void FieldHistory::Repeat()
+{
+  std::vector<double> last = this->Before(0);
+  this->Push(std::move(last));
+}
+
+bool FieldHistory::Fit(std::uint32_t order,
+  std::uint32_t component,
+  std::uint32_t components,
+  const std::vector<double>& target,
+  float* weights) const
+{
+  // Normal equations, a small ridge keeping a history without variety (a field at rest)
+  // solvable.
+  double normal[LongestOrder][LongestOrder] = {}, right[LongestOrder] = {};
+  const double* frames[LongestOrder];
+  for (std::uint32_t k = 0; k < order; ++k)
+  {
+    frames[k] = this->Before(k).data();
+  }
+  for (std::size_t i = component; i < this->Values_; i += components)
+  {
+    const double value = target[i];
+    if (!std::isfinite(value))
+    {
+      continue;
+    }
+    double row[LongestOrder];
+    for (std::uint32_t r = 0; r < order; ++r)
+    {
+      row[r] = frames[r][i];
+      for (std::uint32_t k = 0; k <= r; ++k)
+      {
+        normal[r][k] += row[r] * row[k];
+      }
+      right[r] += value * row[r];
+    }
+  }
+  Eigen::MatrixXd matrix(order, order);
+  Eigen::VectorXd vector(order);
+  double trace = 0.0;
+  for (std::uint32_t r = 0; r < order; ++r)
+  {
+    for (std::uint32_t k = 0; k <= r; ++k)
+    {
+      matrix(r, k) = matrix(k, r) = normal[r][k];
+    }
+    vector[r] = right[r];
+    trace += normal[r][r];
+  }
+  matrix.diagonal().array() += 1e-9 * trace + 1e-300;
+  const Eigen::VectorXd solution = matrix.ldlt().solve(vector);
+  for (std::uint32_t k = 0; k < order; ++k)
+  {
+    if (!std::isfinite(solution[k]) || std::fabs(solution[k]) > 1e6)
+    {
+      return false;
+    }
+    weights[k] = static_cast<float>(solution[k]);
+  }
+  return true;
+}
+
+std::size_t FieldHistory::Bytes() const
+{
+  std::size_t bytes = sizeof(*this) + this->Zeros.capacity() * sizeof(double);
+  for (const std::vector<double>& frame : this->Kept)
+  {
+    bytes += frame.capacity() * sizeof(double);
+  }
+  return bytes;
+}
+
+} // namespace aoc

@@ -1,0 +1,54 @@
+// The last reconstructions of one float array (up to LongestOrder frames) and the linear
+// predictors fitted over them. A vibrating field is a sum of damped modes, and m modes follow an
+// order-2m linear recurrence x_f = w_1 x_f-1 + ... + w_2m x_f-2m exactly; the weights, fitted by
+// least squares to the frame being coded and sent with it, follow a plate's or a beam's
+// vibration where one- or two-frame extrapolation cannot.
+#ifndef AffineOctreeFieldHistory_h
+#define AffineOctreeFieldHistory_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace aoc
+{
+
+class FieldHistory
+{
+public:
+  /// The longest recurrence a frame may be predicted with (the frames kept).
+  static constexpr std::uint32_t LongestOrder = 8;
+
+  /// No frame yet, `values` values a frame.
+  void Reset(std::size_t values);
+  std::size_t Values() const { return this->Values_; }
+  /// The frames kept (at most LongestOrder).
+  std::uint32_t Frames() const { return static_cast<std::uint32_t>(this->Kept.size()); }
+  /// The reconstruction `back` frames before the current one (0: the last), finite values only
+  /// (non-finite ones as 0); the zeros before the first frame.
+  const std::vector<double>& Before(std::uint32_t back) const;
+  void Push(std::vector<double>&& frame);
+  /// The frame repeated the last one.
+  void Repeat();
+
+  /// The least-squares weights of the last `order` frames (at most Frames()) predicting component
+  /// `component` of `target` (`components` values a tuple; non-finite targets are left out).
+  /// False when the fit is degenerate (weights not finite or beyond 1e6).
+  bool Fit(std::uint32_t order,
+    std::uint32_t component,
+    std::uint32_t components,
+    const std::vector<double>& target,
+    float* weights) const;
+
+  std::size_t Bytes() const;
+
+private:
+  std::size_t Values_ = 0;
+  /// Newest first.
+  std::vector<std::vector<double>> Kept;
+  std::vector<double> Zeros;
+};
+
+} // namespace aoc
+
+#endif
