@@ -4,6 +4,7 @@
 #define AocFieldTestSupport_h
 
 #include "AffineOctreeCodec.h"
+#include "FloatValues.h"
 
 #include <cmath>
 #include <cstring>
@@ -38,18 +39,7 @@ aoc::DataArray MakeArray(const std::string& name,
   return array;
 }
 
-inline double FloatValueAt(const aoc::DataArray& array, std::size_t i)
-{
-  if (array.Type == aoc::ValueType::Float32)
-  {
-    float value;
-    std::memcpy(&value, array.Values.data() + 4 * i, 4);
-    return value;
-  }
-  double value;
-  std::memcpy(&value, array.Values.data() + 8 * i, 8);
-  return value;
-}
+using aoc::FloatValueAt;
 
 /// Checks the field guarantee frame by frame: feed it each frame's input and decoded arrays.
 /// Float arrays: every value within the bound settings give it (relative: of the component's
