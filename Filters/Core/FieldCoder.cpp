@@ -23,8 +23,8 @@ constexpr double LargestStep = 2147483647.0;
 /// The predictor choice estimates the bits of every this-many-th tuple only.
 constexpr std::size_t ChoiceStride = 4;
 constexpr std::size_t SampleBlock = 256;
-/// The recurrence orders the predictor choice fits (two, three and four modes beyond order 3).
-constexpr std::uint32_t FittedOrders[] = { 3, 4, 6, 8 };
+/// The recurrence orders the predictor choice fits (one to eight modes).
+constexpr std::uint32_t FittedOrders[] = { 3, 4, 6, 8, 12, 16 };
 /// Bits a fitted recurrence adds to a frame's component besides its residuals (order, weights).
 constexpr double WeightBits = 32.0;
 
@@ -319,7 +319,9 @@ void FieldCoder::BeginFrame(const DataArray& layout, const DataArray* companion)
     // A field array whose tuple count changed has no earlier frame to predict from.
     this->Past.Reset(values);
     this->LastResidual.assign(values, 0);
+    this->LastFitted.clear();
   }
+  this->LastFitted.resize(layout.Components);
   this->Bound.resize(layout.Components, -1.0f);
 }
 
@@ -412,6 +414,12 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
       candidates.push_back(fitted);
     }
   }
+  const Prediction& last = this->LastFitted[component];
+  if (last.Order > 0 && last.Order <= this->Past.Frames())
+  {
+    candidates.push_back(last);
+    candidates.back().Reused = true;
+  }
   if (!this->CompanionNorms.empty())
   {
     candidates.emplace_back().Temporal = History::Norm;
@@ -482,7 +490,7 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     {
       cost *= static_cast<double>(neighbours.Tuples()) / static_cast<double>(sampled);
     }
-    cost += WeightBits * candidate.Order;
+    cost += candidate.Reused ? 0.0 : WeightBits * candidate.Order;
     if (cost < bestCost)
     {
       bestCost = cost;
@@ -529,14 +537,19 @@ void FieldCoder::Encode(RangeEncoder& coder,
     this->HistoryModel.Encode(coder, static_cast<std::uint32_t>(predictor.Temporal));
     if (predictor.Temporal == History::Fitted)
     {
-      this->OrderModel.Encode(coder, predictor.Order - 1);
-      for (std::uint32_t k = 0; k < predictor.Order; ++k)
+      coder.Encode(this->ReusedModel, predictor.Reused ? 1 : 0);
+      if (!predictor.Reused)
       {
-        const float weight = predictor.Weights[k];
-        std::uint32_t bits;
-        std::memcpy(&bits, &weight, 4);
-        coder.EncodeDirect(bits, 32);
+        this->OrderModel.Encode(coder, predictor.Order - 1);
+        for (std::uint32_t k = 0; k < predictor.Order; ++k)
+        {
+          const float weight = predictor.Weights[k];
+          std::uint32_t bits;
+          std::memcpy(&bits, &weight, 4);
+          coder.EncodeDirect(bits, 32);
+        }
       }
+      this->LastFitted[c] = predictor;
     }
     coder.Encode(this->CorrectedModel, predictor.Spatial == Correction::None ? 0 : 1);
     if (predictor.Spatial != Correction::None)
@@ -648,24 +661,7 @@ void FieldCoder::Decode(RangeDecoder& coder,
     predictor.Temporal = static_cast<History>(history);
     if (predictor.Temporal == History::Fitted)
     {
-      predictor.Order = this->OrderModel.Decode(coder) + 1;
-      if (predictor.Order > this->Past.Frames())
-      {
-        throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +
-          " is predicted from " + std::to_string(predictor.Order) + " frames, " +
-          std::to_string(this->Past.Frames()) + " decoded");
-      }
-      for (std::uint32_t k = 0; k < predictor.Order; ++k)
-      {
-        float& weight = predictor.Weights[k];
-        const std::uint32_t bits = coder.DecodeDirect(32);
-        std::memcpy(&weight, &bits, 4);
-        if (!std::isfinite(weight))
-        {
-          throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +
-            " has a non-finite predictor weight");
-        }
-      }
+      this->DecodeFitted(coder, reconstruction.Name, c, predictor);
     }
     if (coder.Decode(this->CorrectedModel) == 1)
     {
@@ -713,11 +709,47 @@ void FieldCoder::Decode(RangeDecoder& coder,
   this->EndFrame(std::move(current), std::move(coded));
 }
 
+void FieldCoder::DecodeFitted(RangeDecoder& coder,
+  const std::string& name,
+  std::uint32_t component,
+  Prediction& predictor)
+{
+  const std::string where = "array '" + name + "' component " + std::to_string(component);
+  if (coder.Decode(this->ReusedModel) == 1)
+  {
+    if (this->LastFitted[component].Order == 0)
+    {
+      throw CodecError(where + " reuses fitted weights it has none of");
+    }
+    predictor = this->LastFitted[component];
+    predictor.Reused = true;
+  }
+  else
+  {
+    predictor.Order = this->OrderModel.Decode(coder) + 1;
+    for (std::uint32_t k = 0; k < predictor.Order; ++k)
+    {
+      const std::uint32_t bits = coder.DecodeDirect(32);
+      std::memcpy(&predictor.Weights[k], &bits, 4);
+      if (!std::isfinite(predictor.Weights[k]))
+      {
+        throw CodecError(where + " has a non-finite predictor weight");
+      }
+    }
+  }
+  if (predictor.Order > this->Past.Frames())
+  {
+    throw CodecError(where + " is predicted from " + std::to_string(predictor.Order) + " frames, " +
+      std::to_string(this->Past.Frames()) + " decoded");
+  }
+  this->LastFitted[component] = predictor;
+}
+
 std::size_t FieldCoder::StateBytes() const
 {
-  return sizeof(*this) + this->Past.Bytes() + ElementBytes(this->CompanionNorms) +
-    ElementBytes(this->LastResidual) + ElementBytes(this->Minimum) + ElementBytes(this->Maximum) +
-    ElementBytes(this->Bound);
+  return sizeof(*this) + this->Past.Bytes() + ElementBytes(this->LastFitted) +
+    ElementBytes(this->CompanionNorms) + ElementBytes(this->LastResidual) +
+    ElementBytes(this->Minimum) + ElementBytes(this->Maximum) + ElementBytes(this->Bound);
 }
 
 } // namespace aoc

@@ -18,6 +18,7 @@
 #include "ResidualCoder.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace aoc
@@ -82,8 +83,10 @@ private:
   {
     Previous = 0,
     Extrapolated = 1,
-    /// Weights of the last frames (an order-1 to order-8 linear recurrence) fitted to the frame by
-    /// least squares, which follows vibrations: a single mode is exactly x_f = w x_f-1 - x_f-2.
+    /// Weights of the last frames (an order-1 to order-16 linear recurrence) fitted to the frame
+    /// by least squares, which follows vibrations: a single mode is exactly x_f = w x_f-1 - x_f-2.
+    /// The weights are sent, or reused from the component's last fitted frame (a linear system's
+    /// recurrence does not change over time).
     Fitted = 2,
     /// Instead of a history, the norm of the tuple in the companion array (a magnitude array
     /// after its vector array).
@@ -91,18 +94,22 @@ private:
   };
   static constexpr int HistoryBits = 2;
   /// The recurrence's order less one.
-  static constexpr int OrderBits = 3;
+  static constexpr int OrderBits = 4;
   struct Prediction
   {
     History Temporal = History::Previous;
     Correction Spatial = Correction::None;
     std::uint32_t Order = 0;
+    /// The weights are the component's last fitted ones, not sent again.
+    bool Reused = false;
     float Weights[FieldHistory::LongestOrder] = {};
   };
 
   /// Reconstructions of the frames before, as doubles with non-finite values as 0 (so they can
   /// always serve a prediction), value after value in the array's order.
   FieldHistory Past;
+  /// Per component, the last fitted prediction coded (Order 0: none yet).
+  std::vector<Prediction> LastFitted;
   /// Each value's residual in the last frame (saturated), evidence for the same value's next.
   std::vector<std::int32_t> LastResidual;
   std::vector<double> Minimum, Maximum;
@@ -114,6 +121,7 @@ private:
   BitModel IsException;
   BitTreeModel HistoryModel{ HistoryBits };
   BitTreeModel OrderModel{ OrderBits };
+  BitModel ReusedModel;
   BitModel CorrectedModel;
   BitModel ParallelogramModel;
 
@@ -140,6 +148,11 @@ private:
   std::vector<Prediction> TemporalCandidates(const std::vector<double>& targets,
     std::uint32_t component,
     std::uint32_t components) const;
+  /// The recurrence of a Fitted prediction: reused or read, checked against the frames decoded.
+  void DecodeFitted(RangeDecoder& coder,
+    const std::string& name,
+    std::uint32_t component,
+    Prediction& predictor);
   Prediction Choose(const DataArray& input,
     std::uint32_t component,
     double step,

@@ -17,7 +17,7 @@ class FieldHistory
 {
 public:
   /// The longest recurrence a frame may be predicted with (the frames kept).
-  static constexpr std::uint32_t LongestOrder = 8;
+  static constexpr std::uint32_t LongestOrder = 16;
 
   /// No frame yet, `values` values a frame.
   void Reset(std::size_t values);
