@@ -113,10 +113,16 @@ float StorableBound(double bound)
   return stored;
 }
 
+/// Whether the predictor choice, sampling the first of every `stride` blocks of SampleBlock
+/// tuples, samples `tuple` (whole blocks, so that the samples' neighbours are mostly samples too).
+bool IsSampled(std::size_t tuple, std::size_t stride)
+{
+  return (tuple / SampleBlock) % stride == 0;
+}
+
 /// One pass over one component, shared by the encoder, the decoder and the predictor choice:
 /// `visit` (index of the value, its prediction) returns the value's reconstruction. `temporal`
-/// holds each tuple's temporal prediction. The choice samples the first of every `stride` blocks
-/// of SampleBlock tuples (whole blocks, so that the samples' neighbours are mostly samples too).
+/// holds each tuple's temporal prediction. The choice samples the tuples IsSampled at `stride`.
 template<class Visit>
 void PredictComponent(std::uint32_t component,
   std::uint32_t components,
@@ -134,7 +140,7 @@ void PredictComponent(std::uint32_t component,
   const std::size_t tuples = neighbours.Tuples();
   for (std::size_t tuple = 0; tuple < tuples; ++tuple)
   {
-    if ((tuple / SampleBlock) % stride != 0)
+    if (!IsSampled(tuple, stride))
     {
       continue;
     }
@@ -365,10 +371,24 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
     {
       const double weight = prediction.Weights[k];
       const std::vector<double>& frame = this->Past.Before(k);
-      for (std::size_t tuple = 0, i = component; tuple < tuples; ++tuple, i += components)
+      if (prediction.Squares)
       {
-        predictions[tuple] += weight * frame[i];
+        for (std::size_t tuple = 0, i = component; tuple < tuples; ++tuple, i += components)
+        {
+          predictions[tuple] += weight * SignedSquare(frame[i]);
+        }
       }
+      else
+      {
+        for (std::size_t tuple = 0, i = component; tuple < tuples; ++tuple, i += components)
+        {
+          predictions[tuple] += weight * frame[i];
+        }
+      }
+    }
+    if (prediction.Squares)
+    {
+      std::transform(predictions.begin(), predictions.end(), predictions.begin(), SignedRoot);
     }
     return;
   }
@@ -403,15 +423,29 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
   {
     candidates.emplace_back().Temporal = History::Extrapolated;
   }
+  std::uint32_t longest = 0;
   for (const std::uint32_t order : FittedOrders)
   {
-    Prediction fitted;
-    fitted.Temporal = History::Fitted;
-    fitted.Order = order;
-    if (order <= this->Past.Frames() &&
-      this->Past.Fit(order, component, components, targets, fitted.Weights))
+    if (order <= this->Past.Frames())
     {
-      candidates.push_back(fitted);
+      longest = order;
+    }
+  }
+  for (const bool squares : { false, true })
+  {
+    const FieldHistory::NormalEquations equations = longest > 0
+      ? this->Past.Fit(longest, component, components, targets, squares)
+      : FieldHistory::NormalEquations();
+    for (const std::uint32_t order : FittedOrders)
+    {
+      Prediction fitted;
+      fitted.Temporal = History::Fitted;
+      fitted.Order = order;
+      fitted.Squares = squares;
+      if (order <= longest && equations.Solve(order, fitted.Weights))
+      {
+        candidates.push_back(fitted);
+      }
     }
   }
   const Prediction& last = this->LastFitted[component];
@@ -432,69 +466,84 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   double step,
   const MeshNeighbours& neighbours) const
 {
-  // The neighbours a sample does not reach keep their inputs: the estimate only has to rank the
-  // predictors.
-  std::vector<double> targets(this->Past.Values()), inputs(this->Past.Values());
-  for (std::size_t i = component; i < inputs.size(); i += input.Components)
+  // The predictors are ranked by the bits they would cost on a sample of the tuples: first every
+  // temporal prediction, then the neighbours' corrections of the best one. The values are the
+  // component's alone (one a tuple), and the neighbours a sample does not reach keep their
+  // inputs: the estimate only has to rank the predictors.
+  const std::size_t tuples = neighbours.Tuples();
+  const std::uint32_t components = input.Components;
+  std::vector<double> targets(tuples), inputs(tuples);
+  for (std::size_t tuple = 0; tuple < tuples; ++tuple)
   {
-    targets[i] = FloatValueAt(input, i);
-    inputs[i] = Finite(targets[i]);
+    targets[tuple] = FloatValueAt(input, tuple * components + component);
+    inputs[tuple] = Finite(targets[tuple]);
   }
-  std::vector<Prediction> candidates =
-    this->TemporalCandidates(targets, component, input.Components);
-  const std::size_t temporalOnly = candidates.size();
+  double cost = 0.0;
+  std::size_t sampled = 0;
+  const auto costOf = [&](std::size_t tuple, double prediction)
+  {
+    const double value = inputs[tuple];
+    ++sampled;
+    if (step == 0.0)
+    {
+      const std::size_t i = tuple * components + component;
+      cost += std::log2(1.0 +
+        std::fabs(static_cast<double>(
+          OrderedResidual(input, OrderedAt(input, i), OrderedOfPrediction(input, prediction)))));
+      return value;
+    }
+    // Closed loop, as the coder will quantize: the neighbours' quantization noise is what sets a
+    // correction's worth at coarse bounds.
+    const double steps = std::nearbyint((value - prediction) / step);
+    cost += steps == 0.0 ? 0.0 : 1.0 + 2.0 * std::log2(std::fabs(steps));
+    return prediction + steps * step;
+  };
+  const auto totalCost = [&](const Prediction& candidate)
+  {
+    const double all =
+      sampled > 0 ? cost * static_cast<double>(tuples) / static_cast<double>(sampled) : 0.0;
+    cost = 0.0;
+    sampled = 0;
+    return all + (candidate.Reused ? 0.0 : WeightBits * candidate.Order);
+  };
+
+  Prediction best;
+  double bestCost = std::numeric_limits<double>::infinity();
+  std::vector<double> temporal(tuples), bestTemporal(tuples);
+  for (const Prediction& candidate : this->TemporalCandidates(targets, component, components))
+  {
+    this->PredictInTime(candidate, component, components, temporal);
+    for (std::size_t tuple = 0; tuple < tuples; ++tuple)
+    {
+      if (IsSampled(tuple, ChoiceStride))
+      {
+        costOf(tuple, Finite(temporal[tuple]));
+      }
+    }
+    const double candidateCost = totalCost(candidate);
+    if (candidateCost < bestCost)
+    {
+      bestCost = candidateCost;
+      best = candidate;
+      std::swap(temporal, bestTemporal);
+    }
+  }
+  const Prediction temporalBest = best;
   for (const Correction spatial : { Correction::Mean, Correction::Parallelogram })
   {
     if (spatial == Correction::Parallelogram && !neighbours.HasParallelograms())
     {
       continue;
     }
-    for (std::size_t k = 0; k < temporalOnly; ++k)
-    {
-      candidates.push_back(candidates[k]);
-      candidates.back().Spatial = spatial;
-    }
-  }
-  Prediction best;
-  double bestCost = std::numeric_limits<double>::infinity();
-  for (const Prediction& candidate : candidates)
-  {
     std::vector<double> current = inputs;
-    double cost = 0.0;
-    std::size_t sampled = 0;
-    this->Pass(
-      component,
-      input.Components,
-      candidate,
-      neighbours,
-      current,
-      [&](std::size_t i, double prediction)
-      {
-        const double value = inputs[i];
-        ++sampled;
-        if (step == 0.0)
-        {
-          cost += std::log2(1.0 +
-            std::fabs(static_cast<double>(OrderedResidual(
-              input, OrderedAt(input, i), OrderedOfPrediction(input, prediction)))));
-          return value;
-        }
-        // Closed loop, as the coder will quantize: the neighbours' quantization noise is what
-        // sets a correction's worth at coarse bounds.
-        const double steps = std::nearbyint((value - prediction) / step);
-        cost += steps == 0.0 ? 0.0 : 1.0 + 2.0 * std::log2(std::fabs(steps));
-        return prediction + steps * step;
-      },
-      ChoiceStride);
-    if (sampled > 0)
+    PredictComponent(0, 1, spatial, neighbours, current, bestTemporal, costOf, ChoiceStride);
+    Prediction corrected = temporalBest;
+    corrected.Spatial = spatial;
+    const double correctedCost = totalCost(corrected);
+    if (correctedCost < bestCost)
     {
-      cost *= static_cast<double>(neighbours.Tuples()) / static_cast<double>(sampled);
-    }
-    cost += candidate.Reused ? 0.0 : WeightBits * candidate.Order;
-    if (cost < bestCost)
-    {
-      bestCost = cost;
-      best = candidate;
+      bestCost = correctedCost;
+      best = corrected;
     }
   }
   return best;
@@ -540,6 +589,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
       coder.Encode(this->ReusedModel, predictor.Reused ? 1 : 0);
       if (!predictor.Reused)
       {
+        coder.Encode(this->SquaresModel, predictor.Squares ? 1 : 0);
         this->OrderModel.Encode(coder, predictor.Order - 1);
         for (std::uint32_t k = 0; k < predictor.Order; ++k)
         {
@@ -726,6 +776,7 @@ void FieldCoder::DecodeFitted(RangeDecoder& coder,
   }
   else
   {
+    predictor.Squares = coder.Decode(this->SquaresModel) == 1;
     predictor.Order = this->OrderModel.Decode(coder) + 1;
     for (std::uint32_t k = 0; k < predictor.Order; ++k)
     {

@@ -102,6 +102,8 @@ private:
     std::uint32_t Order = 0;
     /// The weights are the component's last fitted ones, not sent again.
     bool Reused = false;
+    /// The recurrence is over the values' SignedSquare images (FieldHistory.h).
+    bool Squares = false;
     float Weights[FieldHistory::LongestOrder] = {};
   };
 
@@ -122,6 +124,7 @@ private:
   BitTreeModel HistoryModel{ HistoryBits };
   BitTreeModel OrderModel{ OrderBits };
   BitModel ReusedModel;
+  BitModel SquaresModel;
   BitModel CorrectedModel;
   BitModel ParallelogramModel;
 
@@ -144,7 +147,8 @@ private:
     std::vector<double>& current,
     const Visit& visit,
     std::size_t stride = 1) const;
-  /// The temporal predictions worth trying on `component`, whose values are `targets`.
+  /// The temporal predictions worth trying on `component`, whose values are `targets` (one a
+  /// tuple).
   std::vector<Prediction> TemporalCandidates(const std::vector<double>& targets,
     std::uint32_t component,
     std::uint32_t components) const;

@@ -37,52 +37,57 @@ void FieldHistory::Repeat()
   this->Push(std::move(last));
 }
 
-bool FieldHistory::Fit(std::uint32_t order,
+FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
   std::uint32_t component,
   std::uint32_t components,
   const std::vector<double>& target,
-  float* weights) const
+  bool squares) const
 {
-  // Normal equations, a small ridge keeping a history without variety (a field at rest)
-  // solvable.
-  double normal[LongestOrder][LongestOrder] = {}, right[LongestOrder] = {};
+  NormalEquations equations;
+  equations.Longest = longest;
   const double* frames[LongestOrder];
-  for (std::uint32_t k = 0; k < order; ++k)
+  for (std::uint32_t k = 0; k < longest; ++k)
   {
     frames[k] = this->Before(k).data();
   }
-  for (std::size_t i = component; i < this->Values_; i += components)
+  for (std::size_t tuple = 0, i = component; tuple < target.size(); ++tuple, i += components)
   {
-    const double value = target[i];
+    const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
     if (!std::isfinite(value))
     {
       continue;
     }
     double row[LongestOrder];
-    for (std::uint32_t r = 0; r < order; ++r)
+    for (std::uint32_t r = 0; r < longest; ++r)
     {
-      row[r] = frames[r][i];
+      row[r] = squares ? SignedSquare(frames[r][i]) : frames[r][i];
       for (std::uint32_t k = 0; k <= r; ++k)
       {
-        normal[r][k] += row[r] * row[k];
+        equations.Matrix[r][k] += row[r] * row[k];
       }
-      right[r] += value * row[r];
+      equations.Right[r] += value * row[r];
     }
   }
+  return equations;
+}
+
+bool FieldHistory::NormalEquations::Solve(std::uint32_t order, float* weights) const
+{
+  // A small ridge keeps a history without variety (a field at rest) solvable.
   Eigen::MatrixXd matrix(order, order);
-  Eigen::VectorXd vector(order);
+  Eigen::VectorXd right(order);
   double trace = 0.0;
   for (std::uint32_t r = 0; r < order; ++r)
   {
     for (std::uint32_t k = 0; k <= r; ++k)
     {
-      matrix(r, k) = matrix(k, r) = normal[r][k];
+      matrix(r, k) = matrix(k, r) = this->Matrix[r][k];
     }
-    vector[r] = right[r];
-    trace += normal[r][r];
+    right[r] = this->Right[r];
+    trace += this->Matrix[r][r];
   }
   matrix.diagonal().array() += 1e-9 * trace + 1e-300;
-  const Eigen::VectorXd solution = matrix.ldlt().solve(vector);
+  const Eigen::VectorXd solution = matrix.ldlt().solve(right);
   for (std::uint32_t k = 0; k < order; ++k)
   {
     if (!std::isfinite(solution[k]) || std::fabs(solution[k]) > 1e6)

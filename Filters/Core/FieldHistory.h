@@ -2,16 +2,31 @@
 // predictors fitted over them. A vibrating field is a sum of damped modes, and m modes follow an
 // order-2m linear recurrence x_f = w_1 x_f-1 + ... + w_2m x_f-2m exactly; the weights, fitted by
 // least squares to the frame being coded and sent with it, follow a plate's or a beam's
-// vibration where one- or two-frame extrapolation cannot.
+// vibration where one- or two-frame extrapolation cannot. A quadratic quantity of the modes (von
+// Mises stress) follows a recurrence of its squares.
 #ifndef AffineOctreeFieldHistory_h
 #define AffineOctreeFieldHistory_h
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace aoc
 {
+
+/// x |x|: a recurrence over these follows a quadratic quantity of the modes (a von Mises stress,
+/// an energy), whose squares are again a sum of damped modes.
+inline double SignedSquare(double value)
+{
+  return value * std::fabs(value);
+}
+
+/// The inverse of SignedSquare.
+inline double SignedRoot(double value)
+{
+  return value < 0.0 ? -std::sqrt(-value) : std::sqrt(value);
+}
 
 class FieldHistory
 {
@@ -31,14 +46,26 @@ public:
   /// The frame repeated the last one.
   void Repeat();
 
-  /// The least-squares weights of the last `order` frames (at most Frames()) predicting component
-  /// `component` of `target` (`components` values a tuple; non-finite targets are left out).
-  /// False when the fit is degenerate (weights not finite or beyond 1e6).
-  bool Fit(std::uint32_t order,
+  /// The normal equations of the least-squares recurrences over the last `longest` frames (at
+  /// most Frames()) predicting `target` (one value a tuple; non-finite ones are left out) from
+  /// component `component` of the kept frames (`components` values a tuple), or their
+  /// SignedSquare images from the target's with `squares`. Every shorter
+  /// recurrence's equations are their leading part, so one pass serves every order.
+  struct NormalEquations
+  {
+    std::uint32_t Longest = 0;
+    double Matrix[LongestOrder][LongestOrder] = {};
+    double Right[LongestOrder] = {};
+
+    /// The weights of the order-`order` recurrence (order <= Longest); false when the fit is
+    /// degenerate (weights not finite or beyond 1e6).
+    bool Solve(std::uint32_t order, float* weights) const;
+  };
+  NormalEquations Fit(std::uint32_t longest,
     std::uint32_t component,
     std::uint32_t components,
     const std::vector<double>& target,
-    float* weights) const;
+    bool squares) const;
 
   std::size_t Bytes() const;
 
