@@ -23,6 +23,9 @@ constexpr double LargestStep = 2147483647.0;
 /// The predictor choice estimates the bits of every this-many-th tuple only.
 constexpr std::size_t ChoiceStride = 4;
 constexpr std::size_t SampleBlock = 256;
+/// The recurrences are fitted on every this-many-th tuple (spread over the whole array: the
+/// weights of a vibration are global).
+constexpr std::size_t FitSpacing = 4;
 /// The recurrence orders the predictor choice fits (one to eight modes).
 constexpr std::uint32_t FittedOrders[] = { 3, 4, 6, 8, 12, 16 };
 /// Bits a fitted recurrence adds to a frame's component besides its residuals (order, weights).
@@ -118,6 +121,17 @@ float StorableBound(double bound)
 bool IsSampled(std::size_t tuple, std::size_t stride)
 {
   return (tuple / SampleBlock) % stride == 0;
+}
+
+/// The tuples IsSampled at `stride`, as ranges.
+std::vector<FieldHistory::TupleRange> SampledRanges(std::size_t tuples, std::size_t stride)
+{
+  std::vector<FieldHistory::TupleRange> ranges;
+  for (std::size_t first = 0; first < tuples; first += SampleBlock * stride)
+  {
+    ranges.emplace_back(first, std::min(first + SampleBlock, tuples));
+  }
+  return ranges;
 }
 
 /// One pass over one component, shared by the encoder, the decoder and the predictor choice:
@@ -346,55 +360,71 @@ void FieldCoder::Repeat()
 void FieldCoder::PredictInTime(const Prediction& prediction,
   std::uint32_t component,
   std::uint32_t components,
+  const std::vector<TupleRange>& ranges,
   std::vector<double>& predictions) const
 {
-  const std::size_t tuples = predictions.size();
+  // Each prediction reads the kept frames at the tuples' values of the component.
+  const auto forEach = [&](const auto& predict)
+  {
+    for (const TupleRange& range : ranges)
+    {
+      for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
+      {
+        predict(tuple, tuple * components + component);
+      }
+    }
+  };
+  const std::vector<double>& last = this->Past.Before(0);
   if (prediction.Temporal == History::Norm)
   {
-    std::copy(this->CompanionNorms.begin(), this->CompanionNorms.end(), predictions.begin());
-    return;
+    forEach(
+      [&](std::size_t tuple, std::size_t) { predictions[tuple] = this->CompanionNorms[tuple]; });
   }
-  const std::vector<double>& last = this->Past.Before(0);
-  if (prediction.Temporal == History::Extrapolated && this->Past.Frames() >= 2)
+  else if (prediction.Temporal == History::Extrapolated && this->Past.Frames() >= 2)
   {
     const std::vector<double>& beforeLast = this->Past.Before(1);
-    for (std::size_t tuple = 0, i = component; tuple < tuples; ++tuple, i += components)
-    {
-      predictions[tuple] = 2.0 * last[i] - beforeLast[i];
-    }
-    return;
+    forEach([&](std::size_t tuple, std::size_t i)
+      { predictions[tuple] = 2.0 * last[i] - beforeLast[i]; });
   }
-  if (prediction.Temporal == History::Fitted)
+  else if (prediction.Temporal == History::Fitted)
   {
-    std::fill(predictions.begin(), predictions.end(), 0.0);
+    const double* frames[FieldHistory::LongestOrder];
     for (std::uint32_t k = 0; k < prediction.Order; ++k)
     {
-      const double weight = prediction.Weights[k];
-      const std::vector<double>& frame = this->Past.Before(k);
-      if (prediction.Squares)
-      {
-        for (std::size_t tuple = 0, i = component; tuple < tuples; ++tuple, i += components)
-        {
-          predictions[tuple] += weight * SignedSquare(frame[i]);
-        }
-      }
-      else
-      {
-        for (std::size_t tuple = 0, i = component; tuple < tuples; ++tuple, i += components)
-        {
-          predictions[tuple] += weight * frame[i];
-        }
-      }
+      frames[k] = this->Past.Before(k).data();
     }
+    const std::uint32_t order = prediction.Order;
+    const float* weights = prediction.Weights;
     if (prediction.Squares)
     {
-      std::transform(predictions.begin(), predictions.end(), predictions.begin(), SignedRoot);
+      forEach(
+        [&](std::size_t tuple, std::size_t i)
+        {
+          double sum = 0.0;
+          for (std::uint32_t k = 0; k < order; ++k)
+          {
+            sum += static_cast<double>(weights[k]) * SignedSquare(frames[k][i]);
+          }
+          predictions[tuple] = SignedRoot(sum);
+        });
     }
-    return;
+    else
+    {
+      forEach(
+        [&](std::size_t tuple, std::size_t i)
+        {
+          double sum = 0.0;
+          for (std::uint32_t k = 0; k < order; ++k)
+          {
+            sum += static_cast<double>(weights[k]) * frames[k][i];
+          }
+          predictions[tuple] = sum;
+        });
+    }
   }
-  for (std::size_t tuple = 0, i = component; tuple < tuples; ++tuple, i += components)
+  else
   {
-    predictions[tuple] = last[i];
+    forEach([&](std::size_t tuple, std::size_t i) { predictions[tuple] = last[i]; });
   }
 }
 
@@ -408,7 +438,7 @@ void FieldCoder::Pass(std::uint32_t component,
   std::size_t stride) const
 {
   std::vector<double> temporal(neighbours.Tuples());
-  this->PredictInTime(prediction, component, components, temporal);
+  this->PredictInTime(prediction, component, components, { { 0, temporal.size() } }, temporal);
   PredictComponent(
     component, components, prediction.Spatial, neighbours, current, temporal, visit, stride);
 }
@@ -434,7 +464,7 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
   for (const bool squares : { false, true })
   {
     const FieldHistory::NormalEquations equations = longest > 0
-      ? this->Past.Fit(longest, component, components, targets, squares)
+      ? this->Past.Fit(longest, component, components, targets, FitSpacing, squares)
       : FieldHistory::NormalEquations();
     for (const std::uint32_t order : FittedOrders)
     {
@@ -479,11 +509,11 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     inputs[tuple] = Finite(targets[tuple]);
   }
   double cost = 0.0;
-  std::size_t sampled = 0;
+  std::size_t costed = 0;
   const auto costOf = [&](std::size_t tuple, double prediction)
   {
     const double value = inputs[tuple];
-    ++sampled;
+    ++costed;
     if (step == 0.0)
     {
       const std::size_t i = tuple * components + component;
@@ -501,21 +531,22 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   const auto totalCost = [&](const Prediction& candidate)
   {
     const double all =
-      sampled > 0 ? cost * static_cast<double>(tuples) / static_cast<double>(sampled) : 0.0;
+      costed > 0 ? cost * static_cast<double>(tuples) / static_cast<double>(costed) : 0.0;
     cost = 0.0;
-    sampled = 0;
+    costed = 0;
     return all + (candidate.Reused ? 0.0 : WeightBits * candidate.Order);
   };
 
+  const std::vector<TupleRange> sampled = SampledRanges(tuples, ChoiceStride);
   Prediction best;
   double bestCost = std::numeric_limits<double>::infinity();
-  std::vector<double> temporal(tuples), bestTemporal(tuples);
+  std::vector<double> temporal(tuples);
   for (const Prediction& candidate : this->TemporalCandidates(targets, component, components))
   {
-    this->PredictInTime(candidate, component, components, temporal);
-    for (std::size_t tuple = 0; tuple < tuples; ++tuple)
+    this->PredictInTime(candidate, component, components, sampled, temporal);
+    for (const TupleRange& range : sampled)
     {
-      if (IsSampled(tuple, ChoiceStride))
+      for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
       {
         costOf(tuple, Finite(temporal[tuple]));
       }
@@ -525,9 +556,10 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     {
       bestCost = candidateCost;
       best = candidate;
-      std::swap(temporal, bestTemporal);
     }
   }
+  // The corrections reach the samples' neighbours: the best prediction at every tuple.
+  this->PredictInTime(best, component, components, { { 0, tuples } }, temporal);
   const Prediction temporalBest = best;
   for (const Correction spatial : { Correction::Mean, Correction::Parallelogram })
   {
@@ -536,7 +568,7 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
       continue;
     }
     std::vector<double> current = inputs;
-    PredictComponent(0, 1, spatial, neighbours, current, bestTemporal, costOf, ChoiceStride);
+    PredictComponent(0, 1, spatial, neighbours, current, temporal, costOf, ChoiceStride);
     Prediction corrected = temporalBest;
     corrected.Spatial = spatial;
     const double correctedCost = totalCost(corrected);

@@ -133,10 +133,12 @@ private:
 
   void BeginFrame(const DataArray& layout, const DataArray* companion);
   void EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals);
-  /// The temporal part of `prediction` for each tuple of `component`.
+  using TupleRange = FieldHistory::TupleRange;
+  /// The temporal part of `prediction` for the tuples in `ranges` of `component`.
   void PredictInTime(const Prediction& prediction,
     std::uint32_t component,
     std::uint32_t components,
+    const std::vector<TupleRange>& ranges,
     std::vector<double>& predictions) const;
   /// One pass of `prediction` over `component` (PredictComponent in FieldCoder.cpp).
   template<class Visit>

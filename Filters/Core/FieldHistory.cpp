@@ -41,6 +41,7 @@ FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
   std::uint32_t component,
   std::uint32_t components,
   const std::vector<double>& target,
+  std::size_t spacing,
   bool squares) const
 {
   NormalEquations equations;
@@ -50,8 +51,9 @@ FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
   {
     frames[k] = this->Before(k).data();
   }
-  for (std::size_t tuple = 0, i = component; tuple < target.size(); ++tuple, i += components)
+  for (std::size_t tuple = 0; tuple < target.size(); tuple += spacing)
   {
+    const std::size_t i = tuple * components + component;
     const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
     if (!std::isfinite(value))
     {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace aoc
@@ -46,8 +47,11 @@ public:
   /// The frame repeated the last one.
   void Repeat();
 
+  /// Tuples [first, second) of an array.
+  using TupleRange = std::pair<std::size_t, std::size_t>;
   /// The normal equations of the least-squares recurrences over the last `longest` frames (at
-  /// most Frames()) predicting `target` (one value a tuple; non-finite ones are left out) from
+  /// most Frames()) predicting `target` (one value a tuple, every `spacing`-th; non-finite ones
+  /// are left out) from
   /// component `component` of the kept frames (`components` values a tuple), or their
   /// SignedSquare images from the target's with `squares`. Every shorter
   /// recurrence's equations are their leading part, so one pass serves every order.
@@ -65,6 +69,7 @@ public:
     std::uint32_t component,
     std::uint32_t components,
     const std::vector<double>& target,
+    std::size_t spacing,
     bool squares) const;
 
   std::size_t Bytes() const;
