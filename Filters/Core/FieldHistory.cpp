@@ -12,29 +12,33 @@ void FieldHistory::Reset(std::size_t values)
 {
   this->Values_ = values;
   this->Kept.clear();
-  this->Zeros.assign(values, 0.0);
+  this->Zeros = std::make_shared<const std::vector<double>>(values, 0.0);
 }
 
 const std::vector<double>& FieldHistory::Before(std::uint32_t back) const
 {
-  return back < this->Kept.size() ? this->Kept[back] : this->Zeros;
+  static const std::vector<double> none;
+  const Frame& frame = back < this->Kept.size() ? this->Kept[back] : this->Zeros;
+  return frame ? *frame : none;
 }
 
 void FieldHistory::Push(std::vector<double>&& frame)
 {
-  if (this->Kept.size() < LongestOrder)
+  this->Push(std::make_shared<const std::vector<double>>(std::move(frame)));
+}
+
+void FieldHistory::Push(Frame frame)
+{
+  if (this->Kept.size() == LongestOrder)
   {
-    this->Kept.emplace_back();
+    this->Kept.pop_back();
   }
-  // The oldest frame's storage is reused for the newest.
-  std::rotate(this->Kept.rbegin(), this->Kept.rbegin() + 1, this->Kept.rend());
-  this->Kept.front() = std::move(frame);
+  this->Kept.insert(this->Kept.begin(), std::move(frame));
 }
 
 void FieldHistory::Repeat()
 {
-  std::vector<double> last = this->Before(0);
-  this->Push(std::move(last));
+  this->Push(this->Kept.empty() ? this->Zeros : this->Kept.front());
 }
 
 FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
@@ -103,10 +107,18 @@ bool FieldHistory::NormalEquations::Solve(std::uint32_t order, float* weights) c
 
 std::size_t FieldHistory::Bytes() const
 {
-  std::size_t bytes = sizeof(*this) + this->Zeros.capacity() * sizeof(double);
-  for (const std::vector<double>& frame : this->Kept)
+  // A repeated frame is held once.
+  std::vector<const std::vector<double>*> frames{ this->Zeros.get() };
+  for (const Frame& frame : this->Kept)
   {
-    bytes += frame.capacity() * sizeof(double);
+    frames.push_back(frame.get());
+  }
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  std::size_t bytes = sizeof(*this) + this->Kept.capacity() * sizeof(Frame);
+  for (const std::vector<double>* frame : frames)
+  {
+    bytes += frame ? sizeof(*frame) + frame->capacity() * sizeof(double) : 0;
   }
   return bytes;
 }

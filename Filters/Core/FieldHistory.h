@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -75,10 +76,14 @@ public:
   std::size_t Bytes() const;
 
 private:
+  using Frame = std::shared_ptr<const std::vector<double>>;
   std::size_t Values_ = 0;
-  /// Newest first.
-  std::vector<std::vector<double>> Kept;
-  std::vector<double> Zeros;
+  /// Newest first. A kept frame never changes, so copies of the history (decoders decode into a
+  /// copy of their state) and repeated frames share it.
+  std::vector<Frame> Kept;
+  Frame Zeros;
+
+  void Push(Frame frame);
 };
 
 } // namespace aoc
