@@ -1007,6 +1007,9 @@ def parse_arguments():
     parser.add_argument("--plugin", default=os.path.join(PROJECT_ROOT, "build", "lib", "paraview-5.11", "plugins",
                                                          "AffineOctree", "AffineOctree.so"),
                         help="the plugin pvpython loads for the --huge run")
+    parser.add_argument("--no-generate", action="store_true",
+                        help="skip the simulation rows whose sequence is solved rather than shared (the large "
+                        "beam: about 10 minutes, once; kept under --scratch)")
     parser.add_argument("--fields", choices=["yes", "no", "only"], default="yes",
                         help="the simulation rows (point/cell/field arrays against SZ3, ZFP, fpzip; "
                         "field_benchmark.py): with the others (default; --quick: one bound on the first "
@@ -1131,7 +1134,8 @@ def main():
         report["rows"] += large_rows(arguments, codec, availability, requested)
     if codec and arguments.fields != "no":
         report["field_rows"] = field_benchmark.run_field_rows(
-            arguments.aoctree, data, arguments.scratch, arguments.quick, arguments.repeat, availability)
+            arguments.aoctree, data, arguments.scratch, arguments.quick, arguments.repeat, availability,
+            generate=not arguments.no_generate)
     report["wall_seconds"] = time.perf_counter() - wall_start
 
     table = markdown(report)
@@ -1149,7 +1153,7 @@ def main():
     broken = [f"{r['label']} {me_label(r['me_percent'])} {res['codec']}" for r in report["rows"] for res in r["results"]
               if res["codec"].startswith("aoctree") and ("error" in res or not res["held"])]
     broken += [f"{r['label']} REL {r.get('field_error')}" for r in report.get("field_rows", [])
-               if "error" in r or any(a["aoctree_max_error_over_bound"] > 1 for a in r["arrays"])]
+               if "error" in r or any(a["aoctree_max_error_over_bound"] > 1 for a in r.get("arrays", []))]
     if broken:
         print("aoctree failed or broke the guarantee on: " + "; ".join(broken))
         return 1

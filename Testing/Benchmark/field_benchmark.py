@@ -18,6 +18,7 @@ info` and the peers' blobs, errors from the decoded values against the original.
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -28,17 +29,15 @@ FIELD_BOUNDS = [1e-2, 1e-3, 1e-4, 1e-5]
 QUICK_BOUNDS = [1e-3]
 QUICK_FRAMES = 60
 PROJECT_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-# (name, label, how to get it): a shared sequence, or the arguments of a repository script that
-# writes it (to the path given last).
+# (name, label, how to get it, in --quick): a shared sequence, one of the repository's Data/, or
+# the arguments of a repository script that writes it (to the path given last; solving the large
+# beam takes minutes, so it is made once under the scratch folder, and skipped with --no-generate).
 FIELD_SEQUENCES = [
-    ("skfem_plate_impact", "skfem_plate_impact (scikit-fem plate impact, surface)", "shared"),
+    ("skfem_plate_impact", "skfem_plate_impact (scikit-fem plate impact, surface)", "shared", True),
+    ("beam_strike", "beam_strike small (Data/, tetrahedra)", "repo:Data/beam_strike.npz", True),
     ("beam_strike_large", "beam_strike large (scikit-fem beam, tetrahedra)",
-     [os.path.join(PROJECT_ROOT, "Scripts", "generate-simulation.py"), "--size", "large"]),
+     [os.path.join(PROJECT_ROOT, "Scripts", "generate-simulation.py"), "--size", "large"], False),
 ]
-# --quick: the small instance of the beam that Data/ holds instead of the generated large one
-# (solving that takes minutes).
-QUICK_SEQUENCES = {"beam_strike_large": ("beam_strike", "beam_strike small (Data/, tetrahedra)",
-                                         "repo:Data/beam_strike.npz")}
 ZFP_TOLERANCE_STEPS = 6
 
 
@@ -188,6 +187,46 @@ def fpzip_lossless(values):
     return {"bytes": len(blob), "compress_seconds": compress_seconds, "decompress_seconds": decompress_seconds}
 
 
+def xml_frames(archive, frames):
+    """The sequence's frames as VTK data sets (vtkPolyData with `faces`, else vtkUnstructuredGrid
+    from `offsets` / `connectivity` / `types`) carrying every point_ and cell_ array, as aoctree
+    codes them."""
+    import paraview_xml
+    point_arrays = {key[len("point_"):]: archive[key] for key in archive.files if key.startswith("point_")}
+    cell_arrays = {key[len("cell_"):]: archive[key] for key in archive.files if key.startswith("cell_")}
+    positions = archive["positions"]
+    for f in range(frames):
+        point_frame = {name: values[f] for name, values in point_arrays.items()}
+        cell_frame = {name: values[f] for name, values in cell_arrays.items()}
+        if "faces" in archive.files:
+            yield paraview_xml.polydata_frame(positions[f], archive["faces"], point_frame, cell_frame)
+        else:
+            yield paraview_xml.unstructured_grid_frame(positions[f], archive["offsets"], archive["connectivity"],
+                                                       archive["types"], point_frame, cell_frame)
+
+
+def paraview_xml_bytes(source, frames, folder):
+    """{compressor: bytes of the .pvd and its files} as ParaView's XML writers save the sequence
+    (paraview_xml.py), or None without VTK's Python. The files are removed once measured."""
+    try:
+        import paraview_xml
+    except ImportError:
+        return None
+    sizes = {}
+    with np.load(source) as archive:
+        frames = min(frames or archive["positions"].shape[0], archive["positions"].shape[0])
+        for compressor in paraview_xml.COMPRESSORS:
+            target = os.path.join(folder, compressor)
+            try:
+                sizes[compressor] = paraview_xml.write_series(target, xml_frames(archive, frames),
+                                                              compressor).total_bytes
+            except ImportError:
+                return None
+            finally:
+                shutil.rmtree(target, ignore_errors=True)
+    return sizes
+
+
 def run_aoctree(aoctree, source, stem, rel, frames, repeat):
     container, decoded = stem + ".aoc", stem + ".decoded.npz"
     encode_json, decode_json = stem + ".encode.json", stem + ".decode.json"
@@ -208,7 +247,7 @@ def run_aoctree(aoctree, source, stem, rel, frames, repeat):
     return container, decoded, info, encode, decode
 
 
-def field_row(aoctree, name, label, source, rel, frames, repeat, stem, peers):
+def field_row(aoctree, name, label, source, rel, frames, repeat, stem, peers, xml_bytes=None):
     with np.load(source) as archive:
         total_frames = archive["positions"].shape[0]
         frames = min(frames or total_frames, total_frames)
@@ -222,7 +261,8 @@ def field_row(aoctree, name, label, source, rel, frames, repeat, stem, peers):
            "whole_file_ratio": raw_total / size, "points_ratio": info.get("points_ratio"),
            "part_bytes": info.get("part_bytes"),
            "encode_mb_per_s": raw_total / 1e6 / encode["encode_seconds_median"],
-           "decode_mb_per_s": raw_total / 1e6 / decode["decode_seconds_median"], "arrays": []}
+           "decode_mb_per_s": raw_total / 1e6 / decode["decode_seconds_median"], "arrays": [],
+           "paraview_xml_bytes": xml_bytes}
     with np.load(decoded_path) as decoded_archive:
         decoded_arrays = float_arrays(decoded_archive, frames)
     for key, values in arrays.items():
@@ -256,16 +296,18 @@ def field_row(aoctree, name, label, source, rel, frames, repeat, stem, peers):
     return row
 
 
-def run_field_rows(aoctree, shared_data, scratch, quick, repeat, available_peers, only=None):
-    """Every (sequence, bound) row; a failure is reported in its row, never dropped."""
+def run_field_rows(aoctree, shared_data, scratch, quick, repeat, available_peers, only=None, generate=True):
+    """Every (sequence, bound) row; a failure or a skipped sequence is reported in its row, never
+    dropped."""
     rows = []
     bounds = QUICK_BOUNDS if quick else FIELD_BOUNDS
     frames = QUICK_FRAMES if quick else None
     peers = {peer for peer in ("sz3", "zfp", "fpzip") if available_peers.get(peer, {}).get("ok")}
-    for name, label, origin in FIELD_SEQUENCES:
-        if quick:
-            name, label, origin = QUICK_SEQUENCES.get(name, (name, label, origin))
-        if only and name not in only:
+    for name, label, origin, in_quick in FIELD_SEQUENCES:
+        if (quick and not in_quick) or (only and name not in only):
+            continue
+        if isinstance(origin, list) and not generate:
+            rows.append({"sequence": name, "label": label, "skipped": "--no-generate (it is solved, not shared)"})
             continue
         try:
             source = sequence_file(name, origin, shared_data, scratch)
@@ -275,11 +317,13 @@ def run_field_rows(aoctree, shared_data, scratch, quick, repeat, available_peers
         if not os.path.exists(source):
             rows.append({"sequence": name, "label": label, "error": f"{source} is absent"})
             continue
+        # The XML writers are lossless: one measure serves every bound.
+        xml_bytes = paraview_xml_bytes(source, frames, os.path.join(scratch, f"fields_{name}_xml"))
         for rel in bounds:
             print(f"== fields: {label} REL {rel:g}", flush=True)
             stem = os.path.join(scratch, f"fields_{name}_rel{rel:g}")
             try:
-                row = field_row(aoctree, name, label, source, rel, frames, repeat, stem, peers)
+                row = field_row(aoctree, name, label, source, rel, frames, repeat, stem, peers, xml_bytes)
             except Exception as error:  # reported in the table
                 row = {"sequence": name, "label": label, "field_error": rel, "error": f"{type(error).__name__}: {error}"}
             rows.append(row)
@@ -288,6 +332,8 @@ def run_field_rows(aoctree, shared_data, scratch, quick, repeat, available_peers
 
 
 def short_field_row(row):
+    if "skipped" in row:
+        return "skipped: " + row["skipped"]
     if "error" in row:
         return "FAILED " + row["error"]
     parts = [f"whole {row['whole_file_ratio']:.2f}", f"points {row['points_ratio']:.2f}"]
@@ -317,9 +363,9 @@ def field_markdown(rows):
              "aoctree max err / bound |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
-        if "error" in row:
-            lines.append(f"| {row['label']} | {row.get('field_error', '')} | FAILED: {row['error']} |"
-                         + " |" * 9)
+        if "error" in row or "skipped" in row:
+            outcome = f"FAILED: {row['error']}" if "error" in row else f"skipped: {row['skipped']}"
+            lines.append(f"| {row['label']} | {row.get('field_error', '')} | {outcome} |" + " |" * 9)
             continue
         parts = row.get("part_bytes") or {}
         head = (f"| {row['label']} | {row['field_error']:g} | {row['whole_file_ratio']:.2f} | "
@@ -332,10 +378,20 @@ def field_markdown(rows):
             cells += (f" {ratio_cell(array.get('zfp'))} | {ratio_cell(array.get('fpzip'))} | "
                       f"{array['aoctree_max_error_over_bound']:.3f} |")
             lines.append((head if index == 0 else "| | | | | |") + cells)
+    lines += ["", "Whole file against what a ParaView user saves today: the same frames as a .pvd of .vtp/.vtu "
+              "files from ParaView's XML writers (every point and cell array, appended raw data, the "
+              "writers' default level), bytes and how many times larger than the .aoc.", "",
+              "| sequence | REL | .aoc bytes | XML ZLib | XML LZ4 | XML LZMA |", "|---|---|---|---|---|---|"]
+    for row in rows:
+        if "error" in row or "skipped" in row:
+            continue
+        xml = row.get("paraview_xml_bytes") or {}
+        cells = [f"{xml[c]} ({xml[c] / row['bytes']:.1f}x)" if c in xml else "n/a" for c in ("zlib", "lz4", "lzma")]
+        lines.append(f"| {row['label']} | {row['field_error']:g} | {row['bytes']} | " + " | ".join(cells) + " |")
     lines += ["", "| sequence | REL | aoctree encode MB/s | aoctree decode MB/s | SZ3 compress / decompress MB/s | "
               "ZFP compress / decompress MB/s |", "|---|---|---|---|---|---|"]
     for row in rows:
-        if "error" in row:
+        if "error" in row or "skipped" in row:
             continue
 
         def peer_speed(peer):

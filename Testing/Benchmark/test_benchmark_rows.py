@@ -14,6 +14,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import bandwidth  # noqa: E402
+import field_benchmark  # noqa: E402
 import large_meshes  # noqa: E402
 import readme_table  # noqa: E402
 
@@ -104,6 +105,29 @@ class ParaViewXmlTest(unittest.TestCase):
         self.assertEqual(read[0].GetNumberOfCells(), 2)
         self.assertEqual(read[0].GetCellType(1), 10)
         np.testing.assert_array_equal(numpy_support.vtk_to_numpy(read[0].GetCellData().GetArray("stress")), [1.5, 2.5])
+
+    def test_simulation_frames_carry_every_point_and_cell_array(self):
+        import field_benchmark
+        from vtkmodules.util import numpy_support
+        rng = np.random.default_rng(2)
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "grid.npz")
+            np.savez(path, positions=rng.random((2, 5, 3), dtype=np.float32), offsets=np.array([0, 4, 8]),
+                     connectivity=np.array([0, 1, 2, 3, 1, 2, 3, 4]), types=np.array([10, 10], np.uint8),
+                     point_velocity=rng.random((2, 5, 3), dtype=np.float32),
+                     cell_material_id=np.array([[1, 2], [1, 2]], np.int32))
+            with np.load(path) as archive:
+                frames = list(field_benchmark.xml_frames(archive, 2))
+            self.assertTrue(frames[1].IsA("vtkUnstructuredGrid"))
+            np.testing.assert_array_equal(
+                numpy_support.vtk_to_numpy(frames[1].GetPointData().GetArray("velocity")),
+                np.load(path)["point_velocity"][1])
+            np.testing.assert_array_equal(
+                numpy_support.vtk_to_numpy(frames[0].GetCellData().GetArray("material_id")), [1, 2])
+            sizes = field_benchmark.paraview_xml_bytes(path, None, os.path.join(folder, "xml"))
+            self.assertEqual(sorted(sizes), ["lz4", "lzma", "zlib"])
+            self.assertTrue(all(size > 0 for size in sizes.values()))
+            self.assertFalse(os.path.exists(os.path.join(folder, "xml", "zlib")))
 
     def test_unknown_compressor_is_refused(self):
         import paraview_xml
