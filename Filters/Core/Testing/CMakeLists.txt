@@ -33,6 +33,8 @@ add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
 add_aoc_core_test(TestFieldArrays TestFieldArrays.cpp)
 # skfem_plate_impact's fields, from the shared data beside the repository (skipped if absent).
 add_aoc_core_test(TestPlateFields TestPlateFields.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/data")
+# Vibrating fields: a synthetic sphere and Data/beam_strike.npz's fields, in both modes.
+add_aoc_core_test(TestFieldRecurrences TestFieldRecurrences.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
 add_aoc_core_test(TestPieceIndex TestPieceIndex.cpp)
 # Read the shared .npz sequences with the command-line tool's reader (AffineOctreeNpz).
 target_link_libraries(TestPredictiveMode PRIVATE AffineOctreeNpz)
@@ -42,6 +44,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 target_link_libraries(TestCellCompression PRIVATE AffineOctreeNpz PkgConfig::ZSTD)
 target_link_libraries(TestPlateFields PRIVATE AffineOctreeNpz)
+target_link_libraries(TestFieldRecurrences PRIVATE AffineOctreeNpz)
 
 option(AOC_BUILD_FUZZERS "Build the libFuzzer target (needs clang and -fsanitize=fuzzer)" OFF)
 if(AOC_BUILD_FUZZERS)
