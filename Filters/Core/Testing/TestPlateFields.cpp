@@ -1,7 +1,7 @@
 // The fields of a real finite-element simulation (skfem_plate_impact: a plate struck at a corner,
-// vibrating) through the codec at relative bounds 1e-2 to 1e-5 and lossless: every value within
-// its bound in every frame and component (lossless: bit for bit), the decoder equal to the
-// encoder. Prints the bytes of each field, the figures compared with SZ3 in the benchmark notes.
+// vibrating) through the codec at relative bounds 1e-2 to 1e-5 and lossless (and at 1e-3 in the
+// paper mode): every value within its bound in every frame and component (lossless: bit for
+// bit), the decoder equal to the encoder. Prints the bytes of each field, the figures compared with SZ3 in the benchmark notes.
 // Skips, saying why, when the shared data are absent.
 #include "AocTestSupport.h"
 #include "FieldTestSupport.h"
@@ -70,9 +70,13 @@ Plate ReadPlate(const std::filesystem::path& path, std::size_t frameLimit)
   return plate;
 }
 
-void CodePlate(const Plate& plate, const aoc::FieldSettings& fields, const std::string& label)
+void CodePlate(const Plate& plate,
+  const aoc::FieldSettings& fields,
+  const std::string& label,
+  aoc::CodingMode mode = aoc::CodingMode::Predictive)
 {
   aoc::CodecParameters parameters;
+  parameters.Mode = mode;
   parameters.Fields = fields;
   aoc::FrameEncoder encoder(parameters);
   aoc::FrameDecoder decoder(parameters);
@@ -146,6 +150,10 @@ int main(int argc, char* argv[])
     label << "rel " << bound;
     CodePlate(plate, fields, label.str());
   }
+  // The arrays' coding does not depend on the points' mode; the paper mode's frames carry them too.
+  aoc::FieldSettings paper;
+  paper.FieldError = 1e-3;
+  CodePlate(plate, paper, "paper 0.001", aoc::CodingMode::Paper);
   aoc::FieldSettings lossless;
   for (const std::string name : { "displacement", "displacement_magnitude", "von_mises" })
   {
