@@ -1,8 +1,8 @@
 // The fields of a real finite-element simulation (skfem_plate_impact: a plate struck at a corner,
 // vibrating) through the codec at relative bounds 1e-2 to 1e-5 and lossless (and at 1e-3 in the
 // paper mode): every value within its bound in every frame and component (lossless: bit for
-// bit), the decoder equal to the encoder. Prints the bytes of each field, the figures compared with SZ3 in the benchmark notes.
-// Skips, saying why, when the shared data are absent.
+// bit), the decoder equal to the encoder. Prints the bytes of each field, the figures compared with
+// SZ3 in the benchmark notes. Skips, saying why, when the shared data are absent.
 #include "AocTestSupport.h"
 #include "FieldTestSupport.h"
 #include "NpzArchive.h"
