@@ -461,8 +461,15 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
       longest = order;
     }
   }
+  // Squares serve quantities that are never negative (a stress, an energy, a magnitude): a
+  // component that went below zero is not tried on them.
+  const bool nonNegative = component < this->Minimum.size() && this->Minimum[component] >= 0.0;
   for (const bool squares : { false, true })
   {
+    if (squares && !nonNegative)
+    {
+      continue;
+    }
     const FieldHistory::NormalEquations equations = longest > 0
       ? this->Past.Fit(longest, component, components, targets, FitSpacing, squares)
       : FieldHistory::NormalEquations();
