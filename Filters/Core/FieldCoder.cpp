@@ -488,8 +488,10 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
   const Prediction& last = this->LastFitted[component];
   if (last.Order > 0 && last.Order <= this->Past.Frames())
   {
+    // The recurrence alone: the neighbours' correction is chosen afresh.
     candidates.push_back(last);
     candidates.back().Reused = true;
+    candidates.back().Spatial = Correction::None;
   }
   if (!this->CompanionNorms.empty())
   {

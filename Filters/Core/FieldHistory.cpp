@@ -1,7 +1,5 @@
 #include "FieldHistory.h"
 
-#include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 
@@ -79,21 +77,59 @@ FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
 
 bool FieldHistory::NormalEquations::Solve(std::uint32_t order, float* weights) const
 {
-  // A small ridge keeps a history without variety (a field at rest) solvable.
-  Eigen::MatrixXd matrix(order, order);
-  Eigen::VectorXd right(order);
+  // Cholesky, written out rather than left to a linear-algebra library: the weights decide the
+  // bytes, which must not depend on the library version or its vector code (the command-line
+  // tool and the pip package, built against different Eigens, write the same file). A small
+  // ridge keeps a history without variety (a field at rest) positive definite.
   double trace = 0.0;
+  for (std::uint32_t r = 0; r < order; ++r)
+  {
+    trace += this->Matrix[r][r];
+  }
+  const double ridge = 1e-9 * trace + 1e-300;
+  double factor[LongestOrder][LongestOrder] = {};
   for (std::uint32_t r = 0; r < order; ++r)
   {
     for (std::uint32_t k = 0; k <= r; ++k)
     {
-      matrix(r, k) = matrix(k, r) = this->Matrix[r][k];
+      double sum = this->Matrix[r][k] + (r == k ? ridge : 0.0);
+      for (std::uint32_t m = 0; m < k; ++m)
+      {
+        sum -= factor[r][m] * factor[k][m];
+      }
+      if (r == k)
+      {
+        if (!(sum > 0.0))
+        {
+          return false;
+        }
+        factor[r][r] = std::sqrt(sum);
+      }
+      else
+      {
+        factor[r][k] = sum / factor[k][k];
+      }
     }
-    right[r] = this->Right[r];
-    trace += this->Matrix[r][r];
   }
-  matrix.diagonal().array() += 1e-9 * trace + 1e-300;
-  const Eigen::VectorXd solution = matrix.ldlt().solve(right);
+  double solution[LongestOrder];
+  for (std::uint32_t r = 0; r < order; ++r)
+  {
+    double sum = this->Right[r];
+    for (std::uint32_t m = 0; m < r; ++m)
+    {
+      sum -= factor[r][m] * solution[m];
+    }
+    solution[r] = sum / factor[r][r];
+  }
+  for (std::uint32_t r = order; r-- > 0;)
+  {
+    double sum = solution[r];
+    for (std::uint32_t m = r + 1; m < order; ++m)
+    {
+      sum -= factor[m][r] * solution[m];
+    }
+    solution[r] = sum / factor[r][r];
+  }
   for (std::uint32_t k = 0; k < order; ++k)
   {
     if (!std::isfinite(solution[k]) || std::fabs(solution[k]) > 1e6)
