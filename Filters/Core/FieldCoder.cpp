@@ -533,8 +533,9 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     }
     // Closed loop, as the coder will quantize: the neighbours' quantization noise is what sets a
     // correction's worth at coarse bounds.
+    // An Exp-Golomb code's length: the bit length twice, from the exponent (no logarithm).
     const double steps = std::nearbyint((value - prediction) / step);
-    cost += steps == 0.0 ? 0.0 : 1.0 + 2.0 * std::log2(std::fabs(steps));
+    cost += steps == 0.0 ? 0.0 : 3.0 + 2.0 * std::ilogb(steps);
     return prediction + steps * step;
   };
   const auto totalCost = [&](const Prediction& candidate)

@@ -146,7 +146,7 @@ void TestVibrationsFollowTheirRecurrences()
   for (const aoc::CodingMode mode : { aoc::CodingMode::Predictive, aoc::CodingMode::Paper })
   {
     const std::string label = std::string("sphere, ") + aoc::CodingModeName(mode) + ", rel 1e-4";
-    // The order-3 fit took 8872 bytes here, the recurrences 1819.
+    // The order-3 fit took 8872 bytes here, the recurrences 1485.
     AOC_CHECK_MSG(CodeFields(sphere, mode, 1e-4, 20, label) < 3500, label);
   }
 }
@@ -154,8 +154,8 @@ void TestVibrationsFollowTheirRecurrences()
 void TestBeamFields(const std::filesystem::path& data)
 {
   const FieldSequence beam = ReadBeam(data / "beam_strike.npz");
-  // The order-3 fit took 64804 bytes at 1e-3 and 193488 at 1e-5; the recurrences take 46249
-  // and 131137.
+  // The order-3 fit took 64804 bytes at 1e-3 and 193488 at 1e-5; the recurrences take 45089
+  // and 130678.
   const std::pair<double, std::size_t> limits[] = { { 1e-3, 52000 }, { 1e-5, 145000 } };
   for (const aoc::CodingMode mode : { aoc::CodingMode::Predictive, aoc::CodingMode::Paper })
   {
