@@ -1,5 +1,6 @@
 #include "FieldCoder.h"
 
+#include "FloatValues.h"
 #include "ModeCoder.h"
 
 #include <algorithm>
@@ -22,42 +23,18 @@ constexpr double LargestStep = 2147483647.0;
 /// The predictor choice estimates the bits of every this-many-th tuple only.
 constexpr std::size_t ChoiceStride = 4;
 constexpr std::size_t SampleBlock = 256;
-
-bool IsFloat32(const DataArray& array)
-{
-  return array.Type == ValueType::Float32;
-}
-
-double ValueAt(const DataArray& array, std::size_t index)
-{
-  if (IsFloat32(array))
-  {
-    float value;
-    std::memcpy(&value, array.Values.data() + 4 * index, 4);
-    return value;
-  }
-  double value;
-  std::memcpy(&value, array.Values.data() + 8 * index, 8);
-  return value;
-}
+/// The recurrences are fitted on every this-many-th tuple (spread over the whole array: the
+/// weights of a vibration are global).
+constexpr std::size_t FitSpacing = 4;
+/// The recurrence orders the predictor choice fits (one to eight modes).
+constexpr std::uint32_t FittedOrders[] = { 3, 4, 6, 8, 12, 16 };
+/// Bits a fitted recurrence adds to a frame's component besides its residuals (order, weights).
+constexpr double WeightBits = 32.0;
 
 /// What `value` becomes once stored in the array's type.
 double Stored(const DataArray& array, double value)
 {
   return IsFloat32(array) ? static_cast<double>(static_cast<float>(value)) : value;
-}
-
-void SetValue(DataArray& array, std::size_t index, double value)
-{
-  if (IsFloat32(array))
-  {
-    const auto single = static_cast<float>(value);
-    std::memcpy(array.Values.data() + 4 * index, &single, 4);
-  }
-  else
-  {
-    std::memcpy(array.Values.data() + 8 * index, &value, 8);
-  }
 }
 
 std::int64_t OrderedAt(const DataArray& array, std::size_t index)
@@ -139,36 +116,50 @@ float StorableBound(double bound)
   return stored;
 }
 
+/// Whether the predictor choice, sampling the first of every `stride` blocks of SampleBlock
+/// tuples, samples `tuple` (whole blocks, so that the samples' neighbours are mostly samples too).
+bool IsSampled(std::size_t tuple, std::size_t stride)
+{
+  return (tuple / SampleBlock) % stride == 0;
+}
+
+/// The tuples IsSampled at `stride`, as ranges.
+std::vector<FieldHistory::TupleRange> SampledRanges(std::size_t tuples, std::size_t stride)
+{
+  std::vector<FieldHistory::TupleRange> ranges;
+  for (std::size_t first = 0; first < tuples; first += SampleBlock * stride)
+  {
+    ranges.emplace_back(first, std::min(first + SampleBlock, tuples));
+  }
+  return ranges;
+}
+
 /// One pass over one component, shared by the encoder, the decoder and the predictor choice:
-/// `visit` (index of the value, its prediction) returns the value's reconstruction. The choice
-/// samples the first of every `stride` blocks of SampleBlock tuples (whole blocks, so that the
-/// samples' neighbours are mostly samples too).
-template<class Temporal, class Visit>
+/// `visit` (index of the value, its prediction) returns the value's reconstruction. `temporal`
+/// holds each tuple's temporal prediction. The choice samples the tuples IsSampled at `stride`.
+template<class Visit>
 void PredictComponent(std::uint32_t component,
   std::uint32_t components,
   FieldCoder::Correction spatial,
   const MeshNeighbours& neighbours,
   std::vector<double>& current,
-  const Temporal& temporal,
+  const std::vector<double>& temporal,
   const Visit& visit,
   std::size_t stride = 1)
 {
   const auto errorAt = [&](std::uint32_t tuple)
-  {
-    const std::size_t index = std::size_t{ tuple } * components + component;
-    return current[index] - temporal(index);
-  };
+  { return current[std::size_t{ tuple } * components + component] - temporal[tuple]; };
   const bool parallelograms =
     spatial == FieldCoder::Correction::Parallelogram && neighbours.HasParallelograms();
   const std::size_t tuples = neighbours.Tuples();
   for (std::size_t tuple = 0; tuple < tuples; ++tuple)
   {
-    if ((tuple / SampleBlock) % stride != 0)
+    if (!IsSampled(tuple, stride))
     {
       continue;
     }
     const std::size_t index = tuple * components + component;
-    double prediction = temporal(index);
+    double prediction = temporal[tuple];
     const std::uint32_t first = parallelograms ? neighbours.ParallelogramOffsets[tuple] : 0;
     const std::uint32_t last = parallelograms ? neighbours.ParallelogramOffsets[tuple + 1] : 0;
     if (last > first)
@@ -252,7 +243,7 @@ void FieldCoder::Observe(const DataArray& input)
   const std::size_t values = input.Tuples * input.Components;
   for (std::size_t i = 0; i < values; ++i)
   {
-    const double value = ValueAt(input, i);
+    const double value = FloatValueAt(input, i);
     if (std::isfinite(value))
     {
       const std::size_t component = i % input.Components;
@@ -291,7 +282,7 @@ bool FieldCoder::Holds(const DataArray& input,
   const std::size_t values = input.Tuples * input.Components;
   for (std::size_t i = 0; i < values; ++i)
   {
-    const double value = ValueAt(input, i), kept = ValueAt(previous, i);
+    const double value = FloatValueAt(input, i), kept = FloatValueAt(previous, i);
     const double bound = allowed[i % input.Components];
     if (bound > 0.0 && std::isfinite(value) && std::isfinite(kept))
     {
@@ -315,7 +306,7 @@ std::vector<double> FieldCoder::LargestErrors(const DataArray& input,
   const std::size_t values = input.Tuples * input.Components;
   for (std::size_t i = 0; i < values; ++i)
   {
-    const double error = std::fabs(ValueAt(reconstruction, i) - ValueAt(input, i));
+    const double error = std::fabs(FloatValueAt(reconstruction, i) - FloatValueAt(input, i));
     if (std::isfinite(error))
     {
       double& component = largest[i % input.Components];
@@ -336,63 +327,105 @@ void FieldCoder::BeginFrame(const DataArray& layout, const DataArray* companion)
       double squares = 0.0;
       for (std::uint32_t c = 0; c < companion->Components; ++c)
       {
-        const double value = Finite(ValueAt(*companion, tuple * companion->Components + c));
+        const double value = Finite(FloatValueAt(*companion, tuple * companion->Components + c));
         squares += value * value;
       }
       this->CompanionNorms[tuple] = std::sqrt(squares);
     }
   }
   const std::size_t values = layout.Tuples * layout.Components;
-  if (this->Last.size() != values)
+  if (this->Past.Values() != values)
   {
     // A field array whose tuple count changed has no earlier frame to predict from.
-    this->Frames = 0;
-    this->Last.assign(values, 0.0);
-    this->BeforeLast.clear();
-    this->ThirdLast.clear();
+    this->Past.Reset(values);
     this->LastResidual.assign(values, 0);
+    this->LastFitted.clear();
   }
+  this->LastFitted.resize(layout.Components);
   this->Bound.resize(layout.Components, -1.0f);
 }
 
 void FieldCoder::EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals)
 {
-  this->ThirdLast = std::move(this->BeforeLast);
-  this->BeforeLast = std::move(this->Last);
-  this->Last = std::move(current);
+  this->Past.Push(std::move(current));
   this->LastResidual = std::move(residuals);
-  ++this->Frames;
 }
 
 void FieldCoder::Repeat()
 {
-  this->ThirdLast = this->BeforeLast;
-  this->BeforeLast = this->Last;
+  this->Past.Repeat();
   std::fill(this->LastResidual.begin(), this->LastResidual.end(), 0);
-  ++this->Frames;
 }
 
-double FieldCoder::Temporal(const Prediction& prediction, std::size_t value) const
+void FieldCoder::PredictInTime(const Prediction& prediction,
+  std::uint32_t component,
+  std::uint32_t components,
+  const std::vector<TupleRange>& ranges,
+  std::vector<double>& predictions) const
 {
+  // Each prediction reads the kept frames at the tuples' values of the component.
+  const auto forEach = [&](const auto& predict)
+  {
+    for (const TupleRange& range : ranges)
+    {
+      for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
+      {
+        predict(tuple, tuple * components + component);
+      }
+    }
+  };
+  const std::vector<double>& last = this->Past.Before(0);
   if (prediction.Temporal == History::Norm)
   {
-    return this->CompanionNorms[value];
+    forEach(
+      [&](std::size_t tuple, std::size_t) { predictions[tuple] = this->CompanionNorms[tuple]; });
   }
-  if (this->Frames == 0)
+  else if (prediction.Temporal == History::Extrapolated && this->Past.Frames() >= 2)
   {
-    return 0.0;
+    const std::vector<double>& beforeLast = this->Past.Before(1);
+    forEach([&](std::size_t tuple, std::size_t i)
+      { predictions[tuple] = 2.0 * last[i] - beforeLast[i]; });
   }
-  if (prediction.Temporal == History::Extrapolated && this->Frames >= 2)
+  else if (prediction.Temporal == History::Fitted)
   {
-    return 2.0 * this->Last[value] - this->BeforeLast[value];
+    const double* frames[FieldHistory::LongestOrder];
+    for (std::uint32_t k = 0; k < prediction.Order; ++k)
+    {
+      frames[k] = this->Past.Before(k).data();
+    }
+    const std::uint32_t order = prediction.Order;
+    const float* weights = prediction.Weights;
+    if (prediction.Squares)
+    {
+      forEach(
+        [&](std::size_t tuple, std::size_t i)
+        {
+          double sum = 0.0;
+          for (std::uint32_t k = 0; k < order; ++k)
+          {
+            sum += static_cast<double>(weights[k]) * SignedSquare(frames[k][i]);
+          }
+          predictions[tuple] = SignedRoot(sum);
+        });
+    }
+    else
+    {
+      forEach(
+        [&](std::size_t tuple, std::size_t i)
+        {
+          double sum = 0.0;
+          for (std::uint32_t k = 0; k < order; ++k)
+          {
+            sum += static_cast<double>(weights[k]) * frames[k][i];
+          }
+          predictions[tuple] = sum;
+        });
+    }
   }
-  if (prediction.Temporal == History::Fitted && this->Frames >= 3)
+  else
   {
-    return static_cast<double>(prediction.Weights[0]) * this->Last[value] +
-      static_cast<double>(prediction.Weights[1]) * this->BeforeLast[value] +
-      static_cast<double>(prediction.Weights[2]) * this->ThirdLast[value];
+    forEach([&](std::size_t tuple, std::size_t i) { predictions[tuple] = last[i]; });
   }
-  return this->Last[value];
 }
 
 template<class Visit>
@@ -404,79 +437,67 @@ void FieldCoder::Pass(std::uint32_t component,
   const Visit& visit,
   std::size_t stride) const
 {
+  std::vector<double> temporal(neighbours.Tuples());
+  this->PredictInTime(prediction, component, components, { { 0, temporal.size() } }, temporal);
   PredictComponent(
-    component,
-    components,
-    prediction.Spatial,
-    neighbours,
-    current,
-    [&](std::size_t i) { return this->Temporal(prediction, i); },
-    visit,
-    stride);
+    component, components, prediction.Spatial, neighbours, current, temporal, visit, stride);
 }
 
-FieldCoder::Prediction FieldCoder::Fit(const DataArray& input, std::uint32_t component) const
+std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
+  const std::vector<double>& targets,
+  std::uint32_t component,
+  std::uint32_t components) const
 {
-  // Normal equations of x ~ w0 L + w1 L' + w2 L'', solved by Gaussian elimination with partial
-  // pivoting; a small ridge keeps a history without variety (a field at rest) solvable.
-  double normal[3][4] = {};
-  const std::vector<double>* history[3] = { &this->Last, &this->BeforeLast, &this->ThirdLast };
-  for (std::size_t i = component; i < this->Last.size(); i += input.Components)
+  std::vector<Prediction> candidates(1);
+  if (this->Past.Frames() >= 2)
   {
-    const double value = ValueAt(input, i);
-    if (!std::isfinite(value))
+    candidates.emplace_back().Temporal = History::Extrapolated;
+  }
+  std::uint32_t longest = 0;
+  for (const std::uint32_t order : FittedOrders)
+  {
+    if (order <= this->Past.Frames())
+    {
+      longest = order;
+    }
+  }
+  // Squares serve quantities that are never negative (a stress, an energy, a magnitude): a
+  // component that went below zero is not tried on them.
+  const bool nonNegative = component < this->Minimum.size() && this->Minimum[component] >= 0.0;
+  for (const bool squares : { false, true })
+  {
+    if (squares && !nonNegative)
     {
       continue;
     }
-    const double row[4] = { (*history[0])[i], (*history[1])[i], (*history[2])[i], value };
-    for (int r = 0; r < 3; ++r)
+    const FieldHistory::NormalEquations equations = longest > 0
+      ? this->Past.Fit(longest, component, components, targets, FitSpacing, squares)
+      : FieldHistory::NormalEquations();
+    for (const std::uint32_t order : FittedOrders)
     {
-      for (int k = 0; k < 4; ++k)
+      Prediction fitted;
+      fitted.Temporal = History::Fitted;
+      fitted.Order = order;
+      fitted.Squares = squares;
+      if (order <= longest && equations.Solve(order, fitted.Weights))
       {
-        normal[r][k] += row[r] * row[k];
+        candidates.push_back(fitted);
       }
     }
   }
-  const double ridge = 1e-9 * (normal[0][0] + normal[1][1] + normal[2][2]) + 1e-300;
-  for (int r = 0; r < 3; ++r)
+  const Prediction& last = this->LastFitted[component];
+  if (last.Order > 0 && last.Order <= this->Past.Frames())
   {
-    normal[r][r] += ridge;
+    // The recurrence alone: the neighbours' correction is chosen afresh.
+    candidates.push_back(last);
+    candidates.back().Reused = true;
+    candidates.back().Spatial = Correction::None;
   }
-  for (int column = 0; column < 3; ++column)
+  if (!this->CompanionNorms.empty())
   {
-    int pivot = column;
-    for (int r = column + 1; r < 3; ++r)
-    {
-      if (std::fabs(normal[r][column]) > std::fabs(normal[pivot][column]))
-      {
-        pivot = r;
-      }
-    }
-    std::swap(normal[column], normal[pivot]);
-    for (int r = 0; r < 3; ++r)
-    {
-      if (r != column)
-      {
-        const double factor = normal[r][column] / normal[column][column];
-        for (int k = column; k < 4; ++k)
-        {
-          normal[r][k] -= factor * normal[column][k];
-        }
-      }
-    }
+    candidates.emplace_back().Temporal = History::Norm;
   }
-  Prediction fitted;
-  fitted.Temporal = History::Fitted;
-  for (int r = 0; r < 3; ++r)
-  {
-    const double weight = normal[r][3] / normal[r][r];
-    if (!std::isfinite(weight) || std::fabs(weight) > 1e6)
-    {
-      return Prediction();
-    }
-    fitted.Weights[r] = static_cast<float>(weight);
-  }
-  return fitted;
+  return candidates;
 }
 
 FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
@@ -484,77 +505,87 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   double step,
   const MeshNeighbours& neighbours) const
 {
-  // The neighbours a sample does not reach keep their inputs: the estimate only has to rank the
-  // predictors.
-  std::vector<double> inputs(this->Last.size());
-  for (std::size_t i = component; i < inputs.size(); i += input.Components)
+  // The predictors are ranked by the bits they would cost on a sample of the tuples: first every
+  // temporal prediction, then the neighbours' corrections of the best one. The values are the
+  // component's alone (one a tuple), and the neighbours a sample does not reach keep their
+  // inputs: the estimate only has to rank the predictors.
+  const std::size_t tuples = neighbours.Tuples();
+  const std::uint32_t components = input.Components;
+  std::vector<double> targets(tuples), inputs(tuples);
+  for (std::size_t tuple = 0; tuple < tuples; ++tuple)
   {
-    inputs[i] = Finite(ValueAt(input, i));
+    targets[tuple] = FloatValueAt(input, tuple * components + component);
+    inputs[tuple] = Finite(targets[tuple]);
   }
-  std::vector<Prediction> candidates;
-  Prediction previous, extrapolated;
-  extrapolated.Temporal = History::Extrapolated;
-  candidates.push_back(previous);
-  if (this->Frames >= 2)
+  double cost = 0.0;
+  std::size_t costed = 0;
+  const auto costOf = [&](std::size_t tuple, double prediction)
   {
-    candidates.push_back(extrapolated);
-  }
-  if (this->Frames >= 3)
+    const double value = inputs[tuple];
+    ++costed;
+    if (step == 0.0)
+    {
+      const std::size_t i = tuple * components + component;
+      cost += std::log2(1.0 +
+        std::fabs(static_cast<double>(
+          OrderedResidual(input, OrderedAt(input, i), OrderedOfPrediction(input, prediction)))));
+      return value;
+    }
+    // Closed loop, as the coder will quantize: the neighbours' quantization noise is what sets a
+    // correction's worth at coarse bounds.
+    // An Exp-Golomb code's length: the bit length twice, from the exponent (no logarithm).
+    const double steps = std::nearbyint((value - prediction) / step);
+    cost += steps == 0.0 ? 0.0 : 3.0 + 2.0 * std::ilogb(steps);
+    return prediction + steps * step;
+  };
+  const auto totalCost = [&](const Prediction& candidate)
   {
-    candidates.push_back(this->Fit(input, component));
-  }
-  if (!this->CompanionNorms.empty())
+    const double all =
+      costed > 0 ? cost * static_cast<double>(tuples) / static_cast<double>(costed) : 0.0;
+    cost = 0.0;
+    costed = 0;
+    return all + (candidate.Reused ? 0.0 : WeightBits * candidate.Order);
+  };
+
+  const std::vector<TupleRange> sampled = SampledRanges(tuples, ChoiceStride);
+  Prediction best;
+  double bestCost = std::numeric_limits<double>::infinity();
+  std::vector<double> temporal(tuples);
+  for (const Prediction& candidate : this->TemporalCandidates(targets, component, components))
   {
-    Prediction norm;
-    norm.Temporal = History::Norm;
-    candidates.push_back(norm);
+    this->PredictInTime(candidate, component, components, sampled, temporal);
+    for (const TupleRange& range : sampled)
+    {
+      for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
+      {
+        costOf(tuple, Finite(temporal[tuple]));
+      }
+    }
+    const double candidateCost = totalCost(candidate);
+    if (candidateCost < bestCost)
+    {
+      bestCost = candidateCost;
+      best = candidate;
+    }
   }
-  const std::size_t temporalOnly = candidates.size();
+  // The corrections reach the samples' neighbours: the best prediction at every tuple.
+  this->PredictInTime(best, component, components, { { 0, tuples } }, temporal);
+  const Prediction temporalBest = best;
   for (const Correction spatial : { Correction::Mean, Correction::Parallelogram })
   {
     if (spatial == Correction::Parallelogram && !neighbours.HasParallelograms())
     {
       continue;
     }
-    for (std::size_t k = 0; k < temporalOnly; ++k)
-    {
-      candidates.push_back(candidates[k]);
-      candidates.back().Spatial = spatial;
-    }
-  }
-  Prediction best;
-  double bestCost = std::numeric_limits<double>::infinity();
-  for (const Prediction& candidate : candidates)
-  {
     std::vector<double> current = inputs;
-    double cost = 0.0;
-    this->Pass(
-      component,
-      input.Components,
-      candidate,
-      neighbours,
-      current,
-      [&](std::size_t i, double prediction)
-      {
-        const double value = Finite(ValueAt(input, i));
-        if (step == 0.0)
-        {
-          cost += std::log2(1.0 +
-            std::fabs(static_cast<double>(OrderedResidual(
-              input, OrderedAt(input, i), OrderedOfPrediction(input, prediction)))));
-          return value;
-        }
-        // Closed loop, as the coder will quantize: the neighbours' quantization noise is what
-        // sets a correction's worth at coarse bounds.
-        const double steps = std::nearbyint((value - prediction) / step);
-        cost += steps == 0.0 ? 0.0 : 1.0 + 2.0 * std::log2(std::fabs(steps));
-        return prediction + steps * step;
-      },
-      ChoiceStride);
-    if (cost < bestCost)
+    PredictComponent(0, 1, spatial, neighbours, current, temporal, costOf, ChoiceStride);
+    Prediction corrected = temporalBest;
+    corrected.Spatial = spatial;
+    const double correctedCost = totalCost(corrected);
+    if (correctedCost < bestCost)
     {
-      bestCost = cost;
-      best = candidate;
+      bestCost = correctedCost;
+      best = corrected;
     }
   }
   return best;
@@ -597,12 +628,20 @@ void FieldCoder::Encode(RangeEncoder& coder,
     this->HistoryModel.Encode(coder, static_cast<std::uint32_t>(predictor.Temporal));
     if (predictor.Temporal == History::Fitted)
     {
-      for (const float weight : predictor.Weights)
+      coder.Encode(this->ReusedModel, predictor.Reused ? 1 : 0);
+      if (!predictor.Reused)
       {
-        std::uint32_t bits;
-        std::memcpy(&bits, &weight, 4);
-        coder.EncodeDirect(bits, 32);
+        coder.Encode(this->SquaresModel, predictor.Squares ? 1 : 0);
+        this->OrderModel.Encode(coder, predictor.Order - 1);
+        for (std::uint32_t k = 0; k < predictor.Order; ++k)
+        {
+          const float weight = predictor.Weights[k];
+          std::uint32_t bits;
+          std::memcpy(&bits, &weight, 4);
+          coder.EncodeDirect(bits, 32);
+        }
       }
+      this->LastFitted[c] = predictor;
     }
     coder.Encode(this->CorrectedModel, predictor.Spatial == Correction::None ? 0 : 1);
     if (predictor.Spatial != Correction::None)
@@ -619,7 +658,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
       [&](std::size_t i, double prediction)
       {
         const std::size_t tuple = i / components;
-        const double value = ValueAt(input, i);
+        const double value = FloatValueAt(input, i);
         exceptions[tuple] = 0;
         if (step == 0.0)
         {
@@ -639,7 +678,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
           if (std::fabs(rebuilt - value) <= bound)
           {
             coded[i] = Saturated(residuals[tuple]);
-            SetValue(reconstruction, i, rebuilt);
+            SetFloatValue(reconstruction, i, rebuilt);
             return rebuilt;
           }
         }
@@ -665,8 +704,8 @@ void FieldCoder::Encode(RangeEncoder& coder,
           continue;
         }
       }
-      const ResidualContext context =
-        ContextOf(tuple, i, c, components, neighbours, coded, this->LastResidual, this->Frames > 0);
+      const ResidualContext context = ContextOf(
+        tuple, i, c, components, neighbours, coded, this->LastResidual, this->Past.Frames() > 0);
       this->Models.EncodeWide(coder, context.Oriented(residuals[tuple]), context.Evidence);
     }
   }
@@ -714,16 +753,7 @@ void FieldCoder::Decode(RangeDecoder& coder,
     predictor.Temporal = static_cast<History>(history);
     if (predictor.Temporal == History::Fitted)
     {
-      for (float& weight : predictor.Weights)
-      {
-        const std::uint32_t bits = coder.DecodeDirect(32);
-        std::memcpy(&weight, &bits, 4);
-        if (!std::isfinite(weight))
-        {
-          throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +
-            " has a non-finite predictor weight");
-        }
-      }
+      this->DecodeFitted(coder, reconstruction.Name, c, predictor);
     }
     if (coder.Decode(this->CorrectedModel) == 1)
     {
@@ -748,10 +778,10 @@ void FieldCoder::Decode(RangeDecoder& coder,
           }
           bits |= coder.DecodeDirect(32);
           SetOrdered(reconstruction, i, static_cast<std::int64_t>(bits));
-          return Finite(ValueAt(reconstruction, i));
+          return Finite(FloatValueAt(reconstruction, i));
         }
         const ResidualContext context = ContextOf(
-          tuple, i, c, components, neighbours, coded, this->LastResidual, this->Frames > 0);
+          tuple, i, c, components, neighbours, coded, this->LastResidual, this->Past.Frames() > 0);
         const std::int64_t residual =
           context.Oriented(this->Models.DecodeWide(coder, context.Evidence));
         coded[i] = Saturated(residual);
@@ -760,23 +790,59 @@ void FieldCoder::Decode(RangeDecoder& coder,
           SetOrdered(reconstruction,
             i,
             AddOrdered(OrderedOfPrediction(reconstruction, prediction), residual));
-          return Finite(ValueAt(reconstruction, i));
+          return Finite(FloatValueAt(reconstruction, i));
         }
         const double rebuilt =
           Stored(reconstruction, prediction + static_cast<double>(residual) * step);
-        SetValue(reconstruction, i, rebuilt);
+        SetFloatValue(reconstruction, i, rebuilt);
         return Finite(rebuilt);
       });
   }
   this->EndFrame(std::move(current), std::move(coded));
 }
 
+void FieldCoder::DecodeFitted(RangeDecoder& coder,
+  const std::string& name,
+  std::uint32_t component,
+  Prediction& predictor)
+{
+  const std::string where = "array '" + name + "' component " + std::to_string(component);
+  if (coder.Decode(this->ReusedModel) == 1)
+  {
+    if (this->LastFitted[component].Order == 0)
+    {
+      throw CodecError(where + " reuses fitted weights it has none of");
+    }
+    predictor = this->LastFitted[component];
+    predictor.Reused = true;
+  }
+  else
+  {
+    predictor.Squares = coder.Decode(this->SquaresModel) == 1;
+    predictor.Order = this->OrderModel.Decode(coder) + 1;
+    for (std::uint32_t k = 0; k < predictor.Order; ++k)
+    {
+      const std::uint32_t bits = coder.DecodeDirect(32);
+      std::memcpy(&predictor.Weights[k], &bits, 4);
+      if (!std::isfinite(predictor.Weights[k]))
+      {
+        throw CodecError(where + " has a non-finite predictor weight");
+      }
+    }
+  }
+  if (predictor.Order > this->Past.Frames())
+  {
+    throw CodecError(where + " is predicted from " + std::to_string(predictor.Order) + " frames, " +
+      std::to_string(this->Past.Frames()) + " decoded");
+  }
+  this->LastFitted[component] = predictor;
+}
+
 std::size_t FieldCoder::StateBytes() const
 {
-  return sizeof(*this) + ElementBytes(this->Last) + ElementBytes(this->BeforeLast) +
-    ElementBytes(this->ThirdLast) + ElementBytes(this->CompanionNorms) +
-    ElementBytes(this->LastResidual) + ElementBytes(this->Minimum) + ElementBytes(this->Maximum) +
-    ElementBytes(this->Bound);
+  return sizeof(*this) + this->Past.Bytes() + ElementBytes(this->LastFitted) +
+    ElementBytes(this->CompanionNorms) + ElementBytes(this->LastResidual) +
+    ElementBytes(this->Minimum) + ElementBytes(this->Maximum) + ElementBytes(this->Bound);
 }
 
 } // namespace aoc

@@ -1,0 +1,162 @@
+#include "FieldHistory.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace aoc
+{
+
+void FieldHistory::Reset(std::size_t values)
+{
+  this->Values_ = values;
+  this->Kept.clear();
+  this->Zeros = std::make_shared<const std::vector<double>>(values, 0.0);
+}
+
+const std::vector<double>& FieldHistory::Before(std::uint32_t back) const
+{
+  static const std::vector<double> none;
+  const Frame& frame = back < this->Kept.size() ? this->Kept[back] : this->Zeros;
+  return frame ? *frame : none;
+}
+
+void FieldHistory::Push(std::vector<double>&& frame)
+{
+  this->Push(std::make_shared<const std::vector<double>>(std::move(frame)));
+}
+
+void FieldHistory::Push(Frame frame)
+{
+  if (this->Kept.size() == LongestOrder)
+  {
+    this->Kept.pop_back();
+  }
+  this->Kept.insert(this->Kept.begin(), std::move(frame));
+}
+
+void FieldHistory::Repeat()
+{
+  this->Push(this->Kept.empty() ? this->Zeros : this->Kept.front());
+}
+
+FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
+  std::uint32_t component,
+  std::uint32_t components,
+  const std::vector<double>& target,
+  std::size_t spacing,
+  bool squares) const
+{
+  NormalEquations equations;
+  equations.Longest = longest;
+  const double* frames[LongestOrder];
+  for (std::uint32_t k = 0; k < longest; ++k)
+  {
+    frames[k] = this->Before(k).data();
+  }
+  for (std::size_t tuple = 0; tuple < target.size(); tuple += spacing)
+  {
+    const std::size_t i = tuple * components + component;
+    const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
+    if (!std::isfinite(value))
+    {
+      continue;
+    }
+    double row[LongestOrder];
+    for (std::uint32_t r = 0; r < longest; ++r)
+    {
+      row[r] = squares ? SignedSquare(frames[r][i]) : frames[r][i];
+      for (std::uint32_t k = 0; k <= r; ++k)
+      {
+        equations.Matrix[r][k] += row[r] * row[k];
+      }
+      equations.Right[r] += value * row[r];
+    }
+  }
+  return equations;
+}
+
+bool FieldHistory::NormalEquations::Solve(std::uint32_t order, float* weights) const
+{
+  // Cholesky, written out rather than left to a linear-algebra library: the weights decide the
+  // bytes, which must not depend on the library version or its vector code (the command-line
+  // tool and the pip package, built against different Eigens, write the same file). A small
+  // ridge keeps a history without variety (a field at rest) positive definite.
+  double trace = 0.0;
+  for (std::uint32_t r = 0; r < order; ++r)
+  {
+    trace += this->Matrix[r][r];
+  }
+  const double ridge = 1e-9 * trace + 1e-300;
+  double factor[LongestOrder][LongestOrder] = {};
+  for (std::uint32_t r = 0; r < order; ++r)
+  {
+    for (std::uint32_t k = 0; k <= r; ++k)
+    {
+      double sum = this->Matrix[r][k] + (r == k ? ridge : 0.0);
+      for (std::uint32_t m = 0; m < k; ++m)
+      {
+        sum -= factor[r][m] * factor[k][m];
+      }
+      if (r == k)
+      {
+        if (!(sum > 0.0))
+        {
+          return false;
+        }
+        factor[r][r] = std::sqrt(sum);
+      }
+      else
+      {
+        factor[r][k] = sum / factor[k][k];
+      }
+    }
+  }
+  double solution[LongestOrder];
+  for (std::uint32_t r = 0; r < order; ++r)
+  {
+    double sum = this->Right[r];
+    for (std::uint32_t m = 0; m < r; ++m)
+    {
+      sum -= factor[r][m] * solution[m];
+    }
+    solution[r] = sum / factor[r][r];
+  }
+  for (std::uint32_t r = order; r-- > 0;)
+  {
+    double sum = solution[r];
+    for (std::uint32_t m = r + 1; m < order; ++m)
+    {
+      sum -= factor[m][r] * solution[m];
+    }
+    solution[r] = sum / factor[r][r];
+  }
+  for (std::uint32_t k = 0; k < order; ++k)
+  {
+    if (!std::isfinite(solution[k]) || std::fabs(solution[k]) > 1e6)
+    {
+      return false;
+    }
+    weights[k] = static_cast<float>(solution[k]);
+  }
+  return true;
+}
+
+std::size_t FieldHistory::Bytes() const
+{
+  // A repeated frame is held once.
+  std::vector<const std::vector<double>*> frames{ this->Zeros.get() };
+  for (const Frame& frame : this->Kept)
+  {
+    frames.push_back(frame.get());
+  }
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  std::size_t bytes = sizeof(*this) + this->Kept.capacity() * sizeof(Frame);
+  for (const std::vector<double>* frame : frames)
+  {
+    bytes += frame ? sizeof(*frame) + frame->capacity() * sizeof(double) : 0;
+  }
+  return bytes;
+}
+
+} // namespace aoc

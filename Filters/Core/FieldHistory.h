@@ -1,0 +1,91 @@
+// The last reconstructions of one float array (up to LongestOrder frames) and the linear
+// predictors fitted over them. A vibrating field is a sum of damped modes, and m modes follow an
+// order-2m linear recurrence x_f = w_1 x_f-1 + ... + w_2m x_f-2m exactly; the weights, fitted by
+// least squares to the frame being coded and sent with it, follow a plate's or a beam's
+// vibration where one- or two-frame extrapolation cannot. A quadratic quantity of the modes (von
+// Mises stress) follows a recurrence of its squares.
+#ifndef AffineOctreeFieldHistory_h
+#define AffineOctreeFieldHistory_h
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace aoc
+{
+
+/// x |x|: a recurrence over these follows a quadratic quantity of the modes (a von Mises stress,
+/// an energy), whose squares are again a sum of damped modes.
+inline double SignedSquare(double value)
+{
+  return value * std::fabs(value);
+}
+
+/// The inverse of SignedSquare.
+inline double SignedRoot(double value)
+{
+  return value < 0.0 ? -std::sqrt(-value) : std::sqrt(value);
+}
+
+class FieldHistory
+{
+public:
+  /// The longest recurrence a frame may be predicted with (the frames kept).
+  static constexpr std::uint32_t LongestOrder = 16;
+
+  /// No frame yet, `values` values a frame.
+  void Reset(std::size_t values);
+  std::size_t Values() const { return this->Values_; }
+  /// The frames kept (at most LongestOrder).
+  std::uint32_t Frames() const { return static_cast<std::uint32_t>(this->Kept.size()); }
+  /// The reconstruction `back` frames before the current one (0: the last), finite values only
+  /// (non-finite ones as 0); the zeros before the first frame.
+  const std::vector<double>& Before(std::uint32_t back) const;
+  void Push(std::vector<double>&& frame);
+  /// The frame repeated the last one.
+  void Repeat();
+
+  /// Tuples [first, second) of an array.
+  using TupleRange = std::pair<std::size_t, std::size_t>;
+  /// The normal equations of the least-squares recurrences over the last `longest` frames (at
+  /// most Frames()) predicting `target` (one value a tuple, every `spacing`-th; non-finite ones
+  /// are left out) from
+  /// component `component` of the kept frames (`components` values a tuple), or their
+  /// SignedSquare images from the target's with `squares`. Every shorter
+  /// recurrence's equations are their leading part, so one pass serves every order.
+  struct NormalEquations
+  {
+    std::uint32_t Longest = 0;
+    double Matrix[LongestOrder][LongestOrder] = {};
+    double Right[LongestOrder] = {};
+
+    /// The weights of the order-`order` recurrence (order <= Longest); false when the fit is
+    /// degenerate (weights not finite or beyond 1e6).
+    bool Solve(std::uint32_t order, float* weights) const;
+  };
+  NormalEquations Fit(std::uint32_t longest,
+    std::uint32_t component,
+    std::uint32_t components,
+    const std::vector<double>& target,
+    std::size_t spacing,
+    bool squares) const;
+
+  std::size_t Bytes() const;
+
+private:
+  using Frame = std::shared_ptr<const std::vector<double>>;
+  std::size_t Values_ = 0;
+  /// Newest first. A kept frame never changes, so copies of the history (decoders decode into a
+  /// copy of their state) and repeated frames share it.
+  std::vector<Frame> Kept;
+  Frame Zeros;
+
+  void Push(Frame frame);
+};
+
+} // namespace aoc
+
+#endif
