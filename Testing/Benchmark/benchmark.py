@@ -1058,7 +1058,7 @@ def select_rows(arguments):
             if wanted is not None and dataset[0] not in wanted:
                 continue
             if arguments.with_sweep and mes is None:
-                values = sorted(set(dataset[3]) | set(SWEEP_ME_PERCENT), reverse=True)
+                values = dataset[3] + [m for m in SWEEP_ME_PERCENT if m not in dataset[3]]
             elif arguments.sweep:
                 values = SWEEP_ME_PERCENT
             else:
