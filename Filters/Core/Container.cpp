@@ -2,6 +2,7 @@
 // little-endian order, so the format does not depend on the compiler's struct layout or the host's
 // byte order.
 #include "AffineOctreeContainer.h"
+#include "ByteOrder.h"
 #include "PacketLayout.h"
 #include "RecordChain.h"
 
@@ -59,38 +60,6 @@ void PutU8(std::vector<std::uint8_t>& out, std::uint8_t value)
   out.push_back(value);
 }
 
-void PutU16(std::vector<std::uint8_t>& out, std::uint16_t value)
-{
-  for (int shift = 0; shift < 16; shift += 8)
-  {
-    out.push_back(static_cast<std::uint8_t>(value >> shift));
-  }
-}
-
-void PutU32(std::vector<std::uint8_t>& out, std::uint32_t value)
-{
-  for (int shift = 0; shift < 32; shift += 8)
-  {
-    out.push_back(static_cast<std::uint8_t>(value >> shift));
-  }
-}
-
-void PutU64(std::vector<std::uint8_t>& out, std::uint64_t value)
-{
-  for (int shift = 0; shift < 64; shift += 8)
-  {
-    out.push_back(static_cast<std::uint8_t>(value >> shift));
-  }
-}
-
-void PutF64(std::vector<std::uint8_t>& out, double value)
-{
-  std::uint64_t bits;
-  static_assert(sizeof(bits) == sizeof(value), "IEEE 754 binary64 expected");
-  std::memcpy(&bits, &value, sizeof(bits));
-  PutU64(out, bits);
-}
-
 void PutBytes(std::vector<std::uint8_t>& out, const char* bytes, std::size_t size)
 {
   out.insert(out.end(), bytes, bytes + size);
@@ -115,40 +84,6 @@ std::uint32_t TaggedCrc(const char (&tag)[4], const std::uint8_t* data, std::siz
 void PutTaggedCrc(const char (&tag)[4], std::vector<std::uint8_t>& out)
 {
   PutU32(out, TaggedCrc(tag, out.data(), out.size()));
-}
-
-// The getters read fixed-size fields whose extent the caller has already checked.
-std::uint16_t GetU16(const std::uint8_t* bytes)
-{
-  return static_cast<std::uint16_t>(bytes[0] | (bytes[1] << 8));
-}
-
-std::uint32_t GetU32(const std::uint8_t* bytes)
-{
-  std::uint32_t value = 0;
-  for (int i = 3; i >= 0; --i)
-  {
-    value = (value << 8) | bytes[i];
-  }
-  return value;
-}
-
-std::uint64_t GetU64(const std::uint8_t* bytes)
-{
-  std::uint64_t value = 0;
-  for (int i = 7; i >= 0; --i)
-  {
-    value = (value << 8) | bytes[i];
-  }
-  return value;
-}
-
-double GetF64(const std::uint8_t* bytes)
-{
-  const std::uint64_t bits = GetU64(bytes);
-  double value;
-  std::memcpy(&value, &bits, sizeof(value));
-  return value;
 }
 
 bool HasTag(const std::uint8_t* bytes, const char* tag, std::size_t size)
