@@ -3,6 +3,9 @@
 #ifndef AffineOctreeRangeCoder_h
 #define AffineOctreeRangeCoder_h
 
+#include "BitWidth.h"
+
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -265,11 +268,7 @@ struct AdaptiveGolombModel
   void Encode(RangeEncoder& coder, std::uint64_t value)
   {
     const std::uint64_t shifted = value + 1;
-    int length = 0;
-    while ((shifted >> (length + 1)) != 0)
-    {
-      ++length;
-    }
+    const int length = std::max(BitWidth(shifted) - 1, 0);
     for (int i = 0; i < length; ++i)
     {
       coder.Encode(this->Length[i], 1);

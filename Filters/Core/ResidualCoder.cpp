@@ -1,5 +1,7 @@
 #include "ResidualCoder.h"
 
+#include "BitWidth.h"
+
 #include <algorithm>
 #include <cstring>
 
@@ -64,11 +66,7 @@ int ResidualModels::ClassOf(const ResidualEvidence& evidence)
   {
     return 0;
   }
-  int octave = 63;
-  while ((scaled >> octave) == 0)
-  {
-    --octave;
-  }
+  const int octave = BitWidth(scaled) - 1;
   const int half = octave > 0 ? static_cast<int>((scaled >> (octave - 1)) & 1u) : 0;
   return std::min(1 + 2 * octave + half, Classes - 2);
 }
