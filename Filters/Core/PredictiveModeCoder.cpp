@@ -3,6 +3,7 @@
 #include "CellEdges.h"
 #include "FiniteCheck.h"
 #include "PacketLayout.h"
+#include "Quantizer.h"
 #include "RangeCoder.h"
 #include "RawPositions.h"
 #include "WorkerPool.h"
@@ -928,16 +929,15 @@ std::uint32_t CodeMagnitude(std::int64_t code)
     std::min<std::uint64_t>(magnitude, std::numeric_limits<std::uint32_t>::max()));
 }
 
-/// The evidence on the size of a vertex's correction code along `axis`: the code magnitudes along
+/// The evidence on the size of a vertex's correction codes, per axis: the code magnitudes along
 /// that axis of its block neighbours coded before it this frame (0 where uncorrected), and its own
 /// in the previous frame.
-ResidualEvidence CorrectionEvidence(const SequenceState& state,
+std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
   const std::uint32_t* codeMagnitudes,
   std::size_t blockBegin,
-  std::uint32_t vertex,
-  int axis)
+  std::uint32_t vertex)
 {
-  ResidualEvidence evidence;
+  std::array<ResidualEvidence, 3> evidence;
   const std::uint32_t rank = state.CodingRank[vertex];
   const std::uint32_t* neighbours = state.Tables->Neighbours.data();
   for (std::uint32_t k = state.Tables->NeighbourOffsets[vertex];
@@ -947,10 +947,16 @@ ResidualEvidence CorrectionEvidence(const SequenceState& state,
     if (BlockCodedBefore(
           state.CodingRank[neighbours[k]], rank, static_cast<std::uint32_t>(blockBegin)))
     {
-      evidence.Add(codeMagnitudes[3 * neighbours[k] + axis]);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        evidence[axis].Add(codeMagnitudes[3 * neighbours[k] + axis]);
+      }
     }
   }
-  evidence.Add(state.LastCodeMagnitudes[3 * vertex + axis]);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    evidence[axis].Add(state.LastCodeMagnitudes[3 * vertex + axis]);
+  }
   return evidence;
 }
 
@@ -1391,7 +1397,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
     gridHolds = true;
     for (std::size_t i = 0; i < 3 * numberOfPoints && gridHolds; ++i)
     {
-      const double code = std::round((positions[i] - grid.Origin[i % 3]) / grid.Step);
+      const double code = RoundHalfAwayFromZero((positions[i] - grid.Origin[i % 3]) / grid.Step);
       gridHolds = std::fabs(code) < MaximumResidualCode;
       codes[i] = gridHolds ? static_cast<std::int64_t>(code) : 0;
     }
@@ -1664,8 +1670,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           double bits = 2.0;
           for (int entry = 0; entry < CodedEntries(static_cast<MotionUpdate>(update)); ++entry)
           {
-            const double code =
-              steps[entry] > 0.0 ? std::round((target[entry] - kept[entry]) / steps[entry]) : 0.0;
+            const double code = steps[entry] > 0.0
+              ? RoundHalfAwayFromZero((target[entry] - kept[entry]) / steps[entry])
+              : 0.0;
             codes[entry] =
               std::fabs(code) < MaximumResidualCode ? static_cast<std::int64_t>(code) : 0;
             bits += work.EstimatedBits.OfInteger(codes[entry]);
@@ -1926,7 +1933,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               bool representable = step > 0.0;
               for (int axis = 0; axis < 3 && representable; ++axis)
               {
-                const double scaled = std::round((x[axis] - refined[axis]) / step);
+                const double scaled = RoundHalfAwayFromZero((x[axis] - refined[axis]) / step);
                 representable = std::fabs(scaled) < MaximumResidualCode;
                 correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
               }
@@ -2038,17 +2045,19 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           }
           neighbours.AddCorrected(i);
           coder.Encode(models.Escape, correction->Escaped ? 1 : 0);
-          for (int axis = 0; axis < 3; ++axis)
+          if (correction->Escaped)
           {
-            if (correction->Escaped)
+            for (int axis = 0; axis < 3; ++axis)
             {
               coder.EncodeDirect(FloatBits(positions[3 * i + axis]), 32);
             }
-            else
+          }
+          else
+          {
+            const auto evidence = CorrectionEvidence(state, codeMagnitudes, begin, i);
+            for (int axis = 0; axis < 3; ++axis)
             {
-              models.Residual[axis].Encode(coder,
-                correction->Code[axis],
-                CorrectionEvidence(state, codeMagnitudes, begin, i, axis));
+              models.Residual[axis].Encode(coder, correction->Code[axis], evidence[axis]);
             }
           }
           ++correction;
@@ -2252,16 +2261,19 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           }
           neighbours.AddCorrected(i);
           Correction correction{ { 0, 0, 0 }, coder.Decode(models.Escape) == 1 };
-          for (int axis = 0; axis < 3; ++axis)
+          if (correction.Escaped)
           {
-            if (correction.Escaped)
+            for (int axis = 0; axis < 3; ++axis)
             {
               correction.Code[axis] = coder.DecodeDirect(32);
             }
-            else
+          }
+          else
+          {
+            const auto evidence = CorrectionEvidence(state, codeMagnitudes, begin, i);
+            for (int axis = 0; axis < 3; ++axis)
             {
-              correction.Code[axis] = models.Residual[axis].Decode(
-                coder, CorrectionEvidence(state, codeMagnitudes, begin, i, axis));
+              correction.Code[axis] = models.Residual[axis].Decode(coder, evidence[axis]);
               codeMagnitudes[3 * i + axis] = CodeMagnitude(correction.Code[axis]);
             }
           }

@@ -8,6 +8,28 @@
 namespace aoc
 {
 
+/// std::round (halves away from zero, the sign of zero kept) without its library call: the
+/// predictive coder rounds every coordinate it codes. The same result for every double.
+inline double RoundHalfAwayFromZero(double value)
+{
+  // 2^52: from there on every double is an integer (and NaN fails the test: it stays NaN).
+  if (!(std::fabs(value) < 4503599627370496.0))
+  {
+    return value;
+  }
+  double whole = static_cast<double>(static_cast<std::int64_t>(value));
+  const double fraction = value - whole; // exact: whole is value with its fraction bits cleared
+  if (fraction >= 0.5)
+  {
+    whole += 1.0;
+  }
+  else if (fraction <= -0.5)
+  {
+    whole -= 1.0;
+  }
+  return std::copysign(whole, value);
+}
+
 /// k-bit codes over [Minimum, Maximum]; values outside are clamped to the nearest end.
 class RangeQuantizer
 {
