@@ -13,6 +13,8 @@ add_aoc_core_test(TestPaperCodec TestPaperCodec.cpp)
 add_aoc_core_test(TestCorruptionSweep TestCorruptionSweep.cpp)
 add_aoc_core_test(TestCodecGuarantees TestCodecGuarantees.cpp)
 add_aoc_core_test(TestEdgeCases TestEdgeCases.cpp)
+# The coders' own rounding and bit counting against the standard library's.
+add_aoc_core_test(TestArithmetic TestArithmetic.cpp)
 add_aoc_core_test(TestCheckpoints TestCheckpoints.cpp)
 add_aoc_core_test(TestSharedTopology TestSharedTopology.cpp)
 # Crafted packets declaring 1e8 and 1e9 points, decoded in capped child processes.

@@ -1,0 +1,116 @@
+// The coders' shortcuts for library arithmetic must give the library's results exactly: the bytes
+// of every file depend on them. RoundHalfAwayFromZero against std::round (bit for bit, the sign of
+// zero and NaN included) and BitWidth against a bit-by-bit count.
+#include "AocTestSupport.h"
+
+#include "BitWidth.h"
+#include "Quantizer.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+
+namespace
+{
+
+bool SameDouble(double a, double b)
+{
+  return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+int RoundingMismatches(double value)
+{
+  const double expected = std::round(value);
+  const double got = aoc::RoundHalfAwayFromZero(value);
+  if (SameDouble(expected, got))
+  {
+    return 0;
+  }
+  AOC_CHECK_MSG(SameDouble(expected, got), "round(" + std::to_string(value) + ")");
+  return 1;
+}
+
+void TestRoundingEdgeCases()
+{
+  const double maximum = std::numeric_limits<double>::max();
+  const double values[] = { 0.0,
+    -0.0,
+    0.5,
+    -0.5,
+    1.5,
+    -1.5,
+    2.5,
+    -2.5,
+    0.49999999999999994,
+    -0.49999999999999994,
+    0.2,
+    -0.2,
+    4503599627370495.5,
+    -4503599627370495.5,
+    4503599627370496.0,
+    9007199254740993.0,
+    1e300,
+    -1e300,
+    maximum,
+    -maximum,
+    std::numeric_limits<double>::denorm_min(),
+    -std::numeric_limits<double>::denorm_min(),
+    std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::quiet_NaN() };
+  for (const double value : values)
+  {
+    RoundingMismatches(value);
+  }
+}
+
+void TestRoundingRandom()
+{
+  std::mt19937_64 random(20261217);
+  int mismatches = 0;
+  for (int i = 0; i < 1000000 && mismatches < 10; ++i)
+  {
+    const std::uint64_t bits = random();
+    double anyDouble;
+    std::memcpy(&anyDouble, &bits, sizeof anyDouble);
+    mismatches += RoundingMismatches(anyDouble);
+    // Values of the size the coders round (a few steps to 2^31), and the halves between them.
+    const double scaled =
+      std::ldexp(static_cast<double>(static_cast<std::int64_t>(random()) >> 20), -(i % 60));
+    const double half = std::floor(scaled) + 0.5;
+    for (const double value : { scaled, -scaled, half, -half, std::nextafter(half, 0.0) })
+    {
+      mismatches += RoundingMismatches(value);
+    }
+  }
+  AOC_CHECK(mismatches == 0);
+}
+
+void TestBitWidth()
+{
+  AOC_CHECK(aoc::BitWidth(0) == 0);
+  AOC_CHECK(aoc::BitWidth(1) == 1);
+  AOC_CHECK(aoc::BitWidth(~std::uint64_t{ 0 }) == 64);
+  for (int bit = 0; bit < 64; ++bit)
+  {
+    const std::uint64_t power = std::uint64_t{ 1 } << bit;
+    AOC_CHECK(aoc::BitWidth(power) == bit + 1);
+    AOC_CHECK(aoc::BitWidth(power | (power - 1)) == bit + 1);
+    if (bit > 0)
+    {
+      AOC_CHECK(aoc::BitWidth(power - 1) == bit);
+    }
+  }
+}
+
+} // namespace
+
+int main()
+{
+  TestRoundingEdgeCases();
+  TestRoundingRandom();
+  TestBitWidth();
+  return aoctest::Finish("TestArithmetic");
+}
