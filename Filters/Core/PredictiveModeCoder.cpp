@@ -1954,37 +1954,42 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             }
             return rebuilt;
           };
-          // The deviation predictor whose corrections cost the fewest estimated bits, each tried
-          // on the group's corrected vertices in coding order, as the decoder will rebuild them
-          // (an uncorrected vertex's deviation does not depend on the predictor). The best
-          // trial's vertices are kept rather than rebuilt.
-          DeviationPredictor predictor = DeviationPredictor::Motion;
+          // The deviation predictor whose corrections cost the fewest estimated bits (the first
+          // of equals), each tried on the group's corrected vertices in coding order, as the
+          // decoder will rebuild them (an uncorrected vertex's deviation does not depend on the
+          // predictor). The best trial's vertices are kept rather than rebuilt. The group's last
+          // choice goes first: it usually wins, and a trial stops once it cannot.
           std::vector<RebuiltVertex>& best = work.BlockBestTrial[b];
           std::vector<RebuiltVertex>& trial = work.BlockTrial[b];
           if (!pending.empty())
           {
+            const int lastChoice = static_cast<int>(work.GroupPredictor[g]);
+            int chosen = NumberOfDeviationPredictors;
             double fewestBits = Infinity;
-            for (int k = 0; k < NumberOfDeviationPredictors; ++k)
+            for (int order = 0; order < NumberOfDeviationPredictors; ++order)
             {
+              const int k = order == 0 ? lastChoice : (order <= lastChoice ? order - 1 : order);
+              const auto beaten = [&](double bits)
+              { return bits > fewestBits || (bits == fewestBits && k > chosen); };
               trial.clear();
               double bits = 0.0;
-              for (const PendingVertex& vertex : pending)
+              for (std::size_t v = 0; v < pending.size() && !beaten(bits); ++v)
               {
-                trial.push_back(reconstruct(vertex, static_cast<DeviationPredictor>(k)));
+                trial.push_back(reconstruct(pending[v], static_cast<DeviationPredictor>(k)));
                 const Correction& correction = trial.back().Coded;
                 bits += correction.Escaped ? 96.0
                                            : estimatedBits.OfInteger(correction.Code[0]) +
                     estimatedBits.OfInteger(correction.Code[1]) +
                     estimatedBits.OfInteger(correction.Code[2]);
               }
-              if (bits < fewestBits)
+              if (trial.size() == pending.size() && !beaten(bits))
               {
                 fewestBits = bits;
-                predictor = static_cast<DeviationPredictor>(k);
+                chosen = k;
                 best.swap(trial);
               }
             }
-            work.GroupPredictor[g] = predictor;
+            work.GroupPredictor[g] = static_cast<DeviationPredictor>(chosen);
           }
           for (std::size_t k = 0; k < pending.size(); ++k)
           {
