@@ -10,28 +10,28 @@
 namespace aoc
 {
 
+/// The low `width` bytes of `value`, lowest first.
+inline void PutUnsigned(std::vector<std::uint8_t>& out, std::uint64_t value, int width)
+{
+  for (int i = 0; i < width; ++i)
+  {
+    out.push_back(static_cast<std::uint8_t>(value >> (8 * i)));
+  }
+}
+
 inline void PutU16(std::vector<std::uint8_t>& out, std::uint16_t value)
 {
-  for (int shift = 0; shift < 16; shift += 8)
-  {
-    out.push_back(static_cast<std::uint8_t>(value >> shift));
-  }
+  PutUnsigned(out, value, 2);
 }
 
 inline void PutU32(std::vector<std::uint8_t>& out, std::uint32_t value)
 {
-  for (int shift = 0; shift < 32; shift += 8)
-  {
-    out.push_back(static_cast<std::uint8_t>(value >> shift));
-  }
+  PutUnsigned(out, value, 4);
 }
 
 inline void PutU64(std::vector<std::uint8_t>& out, std::uint64_t value)
 {
-  for (int shift = 0; shift < 64; shift += 8)
-  {
-    out.push_back(static_cast<std::uint8_t>(value >> shift));
-  }
+  PutUnsigned(out, value, 8);
 }
 
 inline void PutF32(std::vector<std::uint8_t>& out, float value)
@@ -50,29 +50,30 @@ inline void PutF64(std::vector<std::uint8_t>& out, double value)
   PutU64(out, bits);
 }
 
+/// The unsigned integer of `width` bytes, lowest first.
+inline std::uint64_t GetUnsigned(const std::uint8_t* bytes, int width)
+{
+  std::uint64_t value = 0;
+  for (int i = width - 1; i >= 0; --i)
+  {
+    value = (value << 8) | bytes[i];
+  }
+  return value;
+}
+
 inline std::uint16_t GetU16(const std::uint8_t* bytes)
 {
-  return static_cast<std::uint16_t>(bytes[0] | (bytes[1] << 8));
+  return static_cast<std::uint16_t>(GetUnsigned(bytes, 2));
 }
 
 inline std::uint32_t GetU32(const std::uint8_t* bytes)
 {
-  std::uint32_t value = 0;
-  for (int i = 3; i >= 0; --i)
-  {
-    value = (value << 8) | bytes[i];
-  }
-  return value;
+  return static_cast<std::uint32_t>(GetUnsigned(bytes, 4));
 }
 
 inline std::uint64_t GetU64(const std::uint8_t* bytes)
 {
-  std::uint64_t value = 0;
-  for (int i = 7; i >= 0; --i)
-  {
-    value = (value << 8) | bytes[i];
-  }
-  return value;
+  return GetUnsigned(bytes, 8);
 }
 
 inline float GetF32(const std::uint8_t* bytes)

@@ -4,6 +4,7 @@
 
 #include "AffineOctreeCodec.h"
 #include "AffineOctreeContainer.h"
+#include "ByteOrder.h"
 
 #include <cerrno>
 #include <cstring>
@@ -26,19 +27,8 @@ class ByteSink
 {
 public:
   std::vector<std::uint8_t> Bytes;
-  void Unsigned(std::uint64_t value, int bytes)
-  {
-    for (int i = 0; i < bytes; ++i)
-    {
-      this->Bytes.push_back(static_cast<std::uint8_t>(value >> (8 * i)));
-    }
-  }
-  void Double(double value)
-  {
-    std::uint64_t bits;
-    std::memcpy(&bits, &value, sizeof(bits));
-    this->Unsigned(bits, 8);
-  }
+  void Unsigned(std::uint64_t value, int bytes) { PutUnsigned(this->Bytes, value, bytes); }
+  void Double(double value) { PutF64(this->Bytes, value); }
   void Text(const std::string& text)
   {
     this->Unsigned(text.size(), 4);
@@ -75,21 +65,9 @@ public:
   }
   std::uint64_t Unsigned(int bytes, const std::string& what)
   {
-    const std::uint8_t* start = this->Take(bytes, what);
-    std::uint64_t value = 0;
-    for (int i = bytes - 1; i >= 0; --i)
-    {
-      value = (value << 8) | start[i];
-    }
-    return value;
+    return GetUnsigned(this->Take(bytes, what), bytes);
   }
-  double Double(const std::string& what)
-  {
-    const std::uint64_t bits = this->Unsigned(8, what);
-    double value;
-    std::memcpy(&value, &bits, sizeof(value));
-    return value;
-  }
+  double Double(const std::string& what) { return GetF64(this->Take(8, what)); }
   std::string Text(const std::string& what)
   {
     const std::size_t at = this->Offset;
