@@ -124,7 +124,8 @@ const std::vector<float>& FrameDecoder::Decode(const std::uint8_t* packet, std::
     // Both modes code every point as at least three symbols (one per coordinate), so the
     // positions bound the points before the topology decoder and the mode allocate and loop for
     // them.
-    topology = DecodeTopology(topologyStream, MaximumSymbols(positions.Size) / 3);
+    topology =
+      DecodeTopology(topologyStream, MaximumSymbols(positions.Size) / 3, state.Parameters.Threads);
     attributes.DecodeIntra({ packet + position, size - position }, topology);
     state.Coder->DecodeIntra(positions, topology, state.Reconstruction);
   }

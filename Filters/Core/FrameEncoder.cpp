@@ -169,8 +169,9 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
       // its own (it is the long part), while the arrays and the positions are coded here. All
       // start only if not cancelled.
       StopIfCancelled(state.Cancel);
-      std::future<std::vector<std::uint8_t>> connectivity =
-        std::async(std::launch::async, [&topology] { return EncodeTopology(topology); });
+      std::future<std::vector<std::uint8_t>> connectivity = std::async(std::launch::async,
+        [&topology, threads = state.Parameters.Threads]
+        { return EncodeTopology(topology, threads); });
       section =
         nextAttributes.EncodeIntra(attributes, topology, state.Parameters.Fields, frame.Arrays);
       payload = state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);

@@ -2,10 +2,12 @@
 
 #include "CellCoder.h"
 #include "CellEdges.h"
+#include "TopologyParts.h"
 
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -1723,18 +1725,14 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
   AdjacencyModels& models,
   AdjacencyState& state,
   const CellArray& cells,
+  CellSpan span,
   int kind,
   CellSizes sizes = CellSizes::Coded,
   const std::uint8_t* edgeTypes = nullptr)
 {
-  const std::size_t numberOfCells = cells.NumberOfCells();
-  if (sizes == CellSizes::Coded)
-  {
-    models.CellCount.Encode(coder, numberOfCells);
-  }
   std::int64_t previousSize = 3;
   int gateContext = 1;
-  for (std::size_t c = 0; c < numberOfCells; ++c)
+  for (std::size_t c = span.First; c < span.End; ++c)
   {
     const std::int64_t begin = cells.Offsets[c];
     const std::int64_t size = cells.Offsets[c + 1] - begin;
@@ -1790,26 +1788,29 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
   }
 }
 
-/// With CellSizes::Known, as DecodeDeltaCells; `edgeTypes` as EncodeAdjacencyCells.
+/// Decodes the cells `span` of a kind into `cells`: with CellSizes::Coded, `cells` gets them as
+/// its cells from 0 on, their sizes (within `maximumIds` ids) read from the stream; with
+/// CellSizes::Known, `cells` holds all the kind's cells' offsets (as DecodeDeltaCells) and gets
+/// their ids. `edgeTypes` as EncodeAdjacencyCells. Errors name cells by their index in the kind.
 void DecodeAdjacencyCells(RangeDecoder& coder,
   AdjacencyModels& models,
   AdjacencyState& state,
   CellArray& cells,
+  CellSpan span,
   std::uint64_t numberOfPoints,
-  std::uint64_t totalIds,
+  std::uint64_t maximumIds,
   int kind,
   CellSizes sizes = CellSizes::Coded,
   const std::uint8_t* edgeTypes = nullptr)
 {
-  std::uint64_t numberOfCells = cells.NumberOfCells();
+  const std::uint64_t numberOfCells = span.End - span.First;
   cells.Connectivity.clear();
   if (sizes == CellSizes::Coded)
   {
-    numberOfCells = DecodeCellCount(coder, models.CellCount, totalIds, kind);
     cells.Offsets.assign(1, 0);
     // Room for as many triangles (a vertex each for verts), within the ids left.
     cells.Offsets.reserve(numberOfCells + 1);
-    cells.Connectivity.reserve(std::min(numberOfCells * (kind == VertsKind ? 1 : 3), totalIds));
+    cells.Connectivity.reserve(std::min(numberOfCells * (kind == VertsKind ? 1 : 3), maximumIds));
   }
   else
   {
@@ -1817,12 +1818,13 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
   }
   std::int64_t previousSize = 3;
   int gateContext = 1;
-  for (std::uint64_t c = 0; c < numberOfCells; ++c)
+  for (std::uint64_t local = 0; local < numberOfCells; ++local)
   {
+    const std::uint64_t c = span.First + local;
     const std::int64_t size = sizes == CellSizes::Coded
       ? DecodeCellSize(
-          coder, models.CellSize, previousSize, cells.Connectivity.size(), totalIds, kind, c)
-      : cells.Offsets[c + 1] - cells.Offsets[c];
+          coder, models.CellSize, previousSize, cells.Connectivity.size(), maximumIds, kind, c)
+      : cells.Offsets[local + 1] - cells.Offsets[local];
     const std::size_t begin = cells.Connectivity.size();
     cells.Connectivity.resize(begin + size);
     std::int64_t* cell = cells.Connectivity.data() + begin;
@@ -1892,24 +1894,55 @@ const CellArray& CellsOf(const Topology& topology, int kind)
   return *kinds[kind];
 }
 
-/// The four polydata cell kinds after the point count, `header` carrying on from it.
-void EncodePolyDataCells(RangeEncoder& coder, AdaptiveGolombModel& header, const Topology& topology)
+std::uint64_t TotalIds(const Topology& topology)
 {
   std::uint64_t totalIds = 0;
   for (int kind = 0; kind < 4; ++kind)
   {
     totalIds += CellsOf(topology, kind).Connectivity.size();
   }
+  return totalIds;
+}
+
+/// How many parts the polys of polygonal data `topology` are coded in (1: not split).
+std::size_t PolysPartsOf(const Topology& topology)
+{
+  return topology.Kind == MeshKind::PolyData &&
+      UsesAdjacencyCoding(topology.NumberOfPoints, TotalIds(topology))
+    ? PolysPartCount(topology.Polys.NumberOfCells())
+    : 1;
+}
+
+/// The four polydata cell kinds after the point count, `header` carrying on from it. With the
+/// polys in `polysParts` > 1 parts, only their count is coded here (EncodePolysPart codes them),
+/// and the other kinds share an adjacency state of their own.
+void EncodePolyDataCells(RangeEncoder& coder,
+  AdaptiveGolombModel& header,
+  const Topology& topology,
+  std::size_t polysParts)
+{
+  const std::uint64_t totalIds = TotalIds(topology);
   header.Encode(coder, totalIds);
   if (UsesAdjacencyCoding(topology.NumberOfPoints, totalIds))
   {
-    AdjacencyState state(static_cast<std::uint32_t>(topology.NumberOfPoints),
-      static_cast<std::uint32_t>(totalIds),
-      CodingSide::Encoder);
+    const bool split = polysParts > 1;
+    // Made for the first cells it codes: split, the other kinds often have none.
+    std::optional<AdjacencyState> state;
     for (int kind = 0; kind < 4; ++kind)
     {
       AdjacencyModels models;
-      EncodeAdjacencyCells(coder, models, state, CellsOf(topology, kind), kind);
+      const CellArray& cells = CellsOf(topology, kind);
+      models.CellCount.Encode(coder, cells.NumberOfCells());
+      if (!(split && kind == PolysKind) && cells.NumberOfCells() > 0)
+      {
+        if (!state)
+        {
+          state.emplace(static_cast<std::uint32_t>(topology.NumberOfPoints),
+            static_cast<std::uint32_t>(totalIds),
+            CodingSide::Encoder);
+        }
+        EncodeAdjacencyCells(coder, models, *state, cells, { 0, cells.NumberOfCells() }, kind);
+      }
     }
   }
   else
@@ -1922,9 +1955,74 @@ void EncodePolyDataCells(RangeEncoder& coder, AdaptiveGolombModel& header, const
   }
 }
 
+/// Part `part` of `parts` of the polys, a range-coded stream with models and state of its own.
+std::vector<std::uint8_t> EncodePolysPart(const Topology& topology,
+  std::size_t part,
+  std::size_t parts)
+{
+  const CellArray& polys = topology.Polys;
+  const CellSpan span = PolysPart(polys.NumberOfCells(), part, parts);
+  RangeEncoder coder;
+  AdjacencyState state(static_cast<std::uint32_t>(topology.NumberOfPoints),
+    static_cast<std::uint32_t>(polys.Offsets[span.End] - polys.Offsets[span.First]),
+    CodingSide::Encoder);
+  AdjacencyModels models;
+  EncodeAdjacencyCells(coder, models, state, polys, span, PolysKind);
+  return coder.Finish();
+}
+
+/// Decodes part `part` of `parts` of `numberOfPolys` polys from `stream` into `cells` (as its
+/// cells from 0 on), within `maximumIds` ids.
+void DecodePolysPart(ByteSpan stream,
+  std::uint64_t numberOfPoints,
+  std::uint64_t numberOfPolys,
+  std::uint64_t maximumIds,
+  std::size_t part,
+  std::size_t parts,
+  CellArray& cells)
+{
+  const CellSpan span = PolysPart(numberOfPolys, part, parts);
+  RangeDecoder coder(stream.Data, stream.Size);
+  const std::uint64_t partIds = std::min(maximumIds, MaximumSymbols(stream.Size));
+  AdjacencyState state(static_cast<std::uint32_t>(numberOfPoints),
+    static_cast<std::uint32_t>(partIds),
+    CodingSide::Decoder);
+  AdjacencyModels models;
+  DecodeAdjacencyCells(coder, models, state, cells, span, numberOfPoints, partIds, PolysKind);
+}
+
+/// Appends the polys decoded part by part to `polys` (part 0), releasing each part once moved.
+void JoinPolysParts(CellArray& polys, std::vector<CellArray>& parts)
+{
+  std::size_t cells = polys.NumberOfCells();
+  std::size_t ids = polys.Connectivity.size();
+  for (const CellArray& part : parts)
+  {
+    cells += part.NumberOfCells();
+    ids += part.Connectivity.size();
+  }
+  polys.Offsets.reserve(cells + 1);
+  polys.Connectivity.reserve(ids);
+  for (CellArray& part : parts)
+  {
+    const std::int64_t base = polys.Offsets.back();
+    for (std::size_t c = 1; c < part.Offsets.size(); ++c)
+    {
+      polys.Offsets.push_back(base + part.Offsets[c]);
+    }
+    polys.Connectivity.insert(
+      polys.Connectivity.end(), part.Connectivity.begin(), part.Connectivity.end());
+    part = CellArray();
+  }
+}
+
+/// `streams`: the main stream (whose decoder `coder` has read the point count) and, if the polys
+/// are split, one stream per part, decoded on up to `threads` threads.
 void DecodePolyDataCells(RangeDecoder& coder,
   AdaptiveGolombModel& header,
+  const std::vector<ByteSpan>& streams,
   std::size_t streamBytes,
+  int threads,
   Topology& topology)
 {
   const std::uint64_t totalIds = header.Decode(coder);
@@ -1937,17 +2035,50 @@ void DecodePolyDataCells(RangeDecoder& coder,
   CellArray* const kinds[4] = {
     &topology.Verts, &topology.Lines, &topology.Polys, &topology.Strips
   };
-  std::uint64_t decodedIds = 0;
-  if (UsesAdjacencyCoding(topology.NumberOfPoints, totalIds))
+  const std::size_t polysParts = streams.size() - 1;
+  const bool split = polysParts > 1;
+  const bool adjacency = UsesAdjacencyCoding(topology.NumberOfPoints, totalIds);
+  if (polysParts == 1 || (split && !adjacency))
   {
-    AdjacencyState state(static_cast<std::uint32_t>(topology.NumberOfPoints),
-      static_cast<std::uint32_t>(totalIds),
-      CodingSide::Decoder);
+    throw CodecError("topology stream splits its polys into " + std::to_string(polysParts) +
+      " parts; " + (adjacency ? "at least 2 are needed" : "only adjacency coding splits them"));
+  }
+  std::uint64_t decodedIds = 0;
+  std::uint64_t numberOfPolys = 0;
+  if (adjacency)
+  {
+    // Made for the first cells it decodes, as the encoder's.
+    std::optional<AdjacencyState> state;
     for (int kind = 0; kind < 4; ++kind)
     {
       AdjacencyModels models;
-      DecodeAdjacencyCells(
-        coder, models, state, *kinds[kind], topology.NumberOfPoints, totalIds - decodedIds, kind);
+      const std::uint64_t numberOfCells =
+        DecodeCellCount(coder, models.CellCount, totalIds - decodedIds, kind);
+      if (split && kind == PolysKind)
+      {
+        numberOfPolys = numberOfCells;
+        continue;
+      }
+      if (!state && numberOfCells > 0)
+      {
+        state.emplace(static_cast<std::uint32_t>(topology.NumberOfPoints),
+          static_cast<std::uint32_t>(totalIds),
+          CodingSide::Decoder);
+      }
+      if (!state)
+      {
+        kinds[kind]->Offsets.assign(1, 0);
+        kinds[kind]->Connectivity.clear();
+        continue;
+      }
+      DecodeAdjacencyCells(coder,
+        models,
+        *state,
+        *kinds[kind],
+        { 0, numberOfCells },
+        topology.NumberOfPoints,
+        totalIds - decodedIds,
+        kind);
       decodedIds += kinds[kind]->Connectivity.size();
     }
   }
@@ -1960,6 +2091,25 @@ void DecodePolyDataCells(RangeDecoder& coder,
         coder, models, *kinds[kind], topology.NumberOfPoints, totalIds - decodedIds, kind);
       decodedIds += kinds[kind]->Connectivity.size();
     }
+  }
+  if (split)
+  {
+    std::vector<CellArray> parts(polysParts - 1);
+    const std::uint64_t maximumIds = totalIds - decodedIds;
+    ForEachTopologyStream(polysParts,
+      threads,
+      [&](std::size_t part)
+      {
+        DecodePolysPart(streams[part + 1],
+          topology.NumberOfPoints,
+          numberOfPolys,
+          maximumIds,
+          part,
+          polysParts,
+          part == 0 ? topology.Polys : parts[part - 1]);
+      });
+    JoinPolysParts(topology.Polys, parts);
+    decodedIds += topology.Polys.Connectivity.size();
   }
   if (decodedIds != totalIds)
   {
@@ -1982,7 +2132,14 @@ void EncodeCellIds(RangeEncoder& coder,
       static_cast<std::uint32_t>(totalIds),
       CodingSide::Encoder);
     AdjacencyModels models;
-    EncodeAdjacencyCells(coder, models, state, cells, CellsKind, CellSizes::Known, edgeTypes);
+    EncodeAdjacencyCells(coder,
+      models,
+      state,
+      cells,
+      { 0, cells.NumberOfCells() },
+      CellsKind,
+      CellSizes::Known,
+      edgeTypes);
   }
   else
   {
@@ -2007,6 +2164,7 @@ void DecodeCellIds(RangeDecoder& coder,
       models,
       state,
       cells,
+      { 0, cells.NumberOfCells() },
       numberOfPoints,
       totalIds,
       CellsKind,
@@ -2020,31 +2178,45 @@ void DecodeCellIds(RangeDecoder& coder,
   }
 }
 
-std::vector<std::uint8_t> EncodeTopology(const Topology& topology)
+std::vector<std::uint8_t> EncodeTopology(const Topology& topology, int threads)
 {
   if (topology.NumberOfPoints > MaximumPoints)
   {
     throw CodecError("meshes of more than 2^32-1 points are not supported");
   }
-  RangeEncoder coder;
-  AdaptiveGolombModel kindModel;
-  kindModel.Encode(coder, static_cast<std::uint64_t>(topology.Kind));
-  AdaptiveGolombModel header;
-  header.Encode(coder, topology.NumberOfPoints);
-  if (topology.Kind == MeshKind::UnstructuredGrid)
-  {
-    EncodeUnstructuredCells(coder, topology);
-  }
-  else
-  {
-    EncodePolyDataCells(coder, header, topology);
-  }
-  return coder.Finish();
+  const std::size_t polysParts = PolysPartsOf(topology);
+  std::vector<std::vector<std::uint8_t>> streams(polysParts > 1 ? polysParts + 1 : 1);
+  ForEachTopologyStream(streams.size(),
+    threads,
+    [&](std::size_t stream)
+    {
+      if (stream > 0)
+      {
+        streams[stream] = EncodePolysPart(topology, stream - 1, polysParts);
+        return;
+      }
+      RangeEncoder coder;
+      AdaptiveGolombModel kindModel;
+      kindModel.Encode(coder, static_cast<std::uint64_t>(topology.Kind));
+      AdaptiveGolombModel header;
+      header.Encode(coder, topology.NumberOfPoints);
+      if (topology.Kind == MeshKind::UnstructuredGrid)
+      {
+        EncodeUnstructuredCells(coder, topology);
+      }
+      else
+      {
+        EncodePolyDataCells(coder, header, topology, polysParts);
+      }
+      streams[0] = coder.Finish();
+    });
+  return JoinTopologyStreams(streams);
 }
 
-Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints)
+Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints, int threads)
 {
-  RangeDecoder coder(bytes.Data, bytes.Size);
+  const std::vector<ByteSpan> streams = SplitTopologyStreams(bytes);
+  RangeDecoder coder(streams[0].Data, streams[0].Size);
   Topology topology;
   AdaptiveGolombModel kindModel;
   const std::uint64_t kind = kindModel.Decode(coder);
@@ -2069,11 +2241,16 @@ Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints)
   }
   if (topology.Kind == MeshKind::UnstructuredGrid)
   {
-    DecodeUnstructuredCells(coder, bytes.Size, topology);
+    if (streams.size() > 1)
+    {
+      throw CodecError("topology stream of an unstructured grid declares " +
+        std::to_string(streams.size()) + " streams; its cells are coded in one");
+    }
+    DecodeUnstructuredCells(coder, streams[0].Size, topology);
   }
   else
   {
-    DecodePolyDataCells(coder, header, bytes.Size, topology);
+    DecodePolyDataCells(coder, header, streams, bytes.Size, threads, topology);
   }
   if (coder.IsOverrun())
   {

@@ -27,6 +27,8 @@ target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
 add_aoc_core_test(TestPrecision TestPrecision.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
+# Large meshes: their polys coded in parts, the same bytes on any thread count.
+add_aoc_core_test(TestTopologyParts TestTopologyParts.cpp)
 add_aoc_core_test(TestCellCoder TestCellCoder.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
 # Against zstd-19 on the raw VTK arrays of Data/beam_strike.npz and a hexahedral block.
 add_aoc_core_test(TestCellCompression TestCellCompression.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")

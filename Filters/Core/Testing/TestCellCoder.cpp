@@ -9,6 +9,7 @@
 #include "SimulationGrid.h"
 #include "TopologyCoder.h"
 #include "TopologyCorruption.h"
+#include "TopologyParts.h"
 #include "UnstructuredGrids.h"
 
 #include <algorithm>
@@ -305,7 +306,7 @@ void TestCorruptStreamsAreRefused()
     header.Encode(coder, 10);
     counts.Encode(coder, 1000000000ull);
     counts.Encode(coder, 0);
-    const std::vector<std::uint8_t> stream = coder.Finish();
+    const std::vector<std::uint8_t> stream = aoc::JoinTopologyStreams({ coder.Finish() });
     AOC_CHECK_THROWS(aoc::DecodeTopology({ stream.data(), stream.size() }),
       "topology stream declares 1000000000 cells of 0 point ids, more than its size can hold");
   }
@@ -327,7 +328,7 @@ void TestCorruptStreamsAreRefused()
     aoc::SignedIntegerModel size;
     size.Encode(coder, 30000);
     idCoding.Encode(coder, 0);
-    const std::vector<std::uint8_t> stream = coder.Finish();
+    const std::vector<std::uint8_t> stream = aoc::JoinTopologyStreams({ coder.Finish() });
     AOC_CHECK_THROWS(aoc::DecodeTopology({ stream.data(), stream.size() }),
       "topology stream declares 30000 point ids, more than its size can hold");
   }
@@ -336,7 +337,7 @@ void TestCorruptStreamsAreRefused()
   aoc::RangeEncoder coder;
   aoc::AdaptiveGolombModel kind;
   kind.Encode(coder, 2);
-  const std::vector<std::uint8_t> unknownKind = coder.Finish();
+  const std::vector<std::uint8_t> unknownKind = aoc::JoinTopologyStreams({ coder.Finish() });
   AOC_CHECK_THROWS(aoc::DecodeTopology({ unknownKind.data(), unknownKind.size() }),
     "topology stream declares mesh kind 2");
 }

@@ -14,6 +14,7 @@
 #include "AocTestSupport.h"
 #include "RangeCoder.h"
 #include "TopologyCoder.h"
+#include "TopologyParts.h"
 
 #include <cstdio>
 #include <cstring>
@@ -98,7 +99,7 @@ std::vector<std::uint8_t> AdjacencyTables(std::uint64_t points, aoc::MeshKind ki
   }
   std::vector<std::uint8_t> topology = coder.Finish();
   topology.resize((ids + 799) / 800 - 8, 0);
-  return IntraPacket(topology, 16);
+  return IntraPacket(aoc::JoinTopologyStreams({ topology }), 16);
 }
 
 std::uint64_t VirtualMemorySize()

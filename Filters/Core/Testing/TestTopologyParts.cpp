@@ -1,0 +1,178 @@
+// The split of a large mesh's polys into independently coded parts: the part count the format
+// documents, bytes that do not depend on the thread count, exact round trips, and clean refusal of
+// malformed framing.
+#include "AffineOctreeCodec.h"
+#include "AocTestSupport.h"
+#include "PacketLayout.h"
+#include "TopologyCoder.h"
+#include "TopologyParts.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+/// A closed torus of nu x nv points, two consistently oriented triangles per grid quad, the quads
+/// row by row (as the benchmark's large meshes).
+aoc::Topology Torus(int nu, int nv)
+{
+  aoc::Topology topology;
+  topology.NumberOfPoints = static_cast<std::uint64_t>(nu) * nv;
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      const std::int64_t a = static_cast<std::int64_t>(i) * nv + j;
+      const std::int64_t b = static_cast<std::int64_t>((i + 1) % nu) * nv + j;
+      const std::int64_t c = static_cast<std::int64_t>(i) * nv + (j + 1) % nv;
+      const std::int64_t d = static_cast<std::int64_t>((i + 1) % nu) * nv + (j + 1) % nv;
+      for (const std::int64_t id : { a, b, d, a, d, c })
+      {
+        topology.Polys.Connectivity.push_back(id);
+      }
+      topology.Polys.Offsets.push_back(topology.Polys.Offsets.back() + 3);
+      topology.Polys.Offsets.push_back(topology.Polys.Offsets.back() + 3);
+    }
+  }
+  return topology;
+}
+
+/// The stream count a topology stream starts with.
+std::uint64_t StreamCount(const std::vector<std::uint8_t>& bytes)
+{
+  std::size_t position = 0;
+  return aoc::ReadVarint({ bytes.data(), bytes.size() }, position);
+}
+
+void TestPartCount()
+{
+  AOC_CHECK(aoc::PolysPartCount(0) == 1);
+  AOC_CHECK(aoc::PolysPartCount(131071) == 1);
+  AOC_CHECK(aoc::PolysPartCount(131072) == 2);
+  AOC_CHECK(aoc::PolysPartCount(200000) == 3);
+  AOC_CHECK(aoc::PolysPartCount(2000000) == 8);
+  AOC_CHECK(aoc::PolysPartCount(1ull << 30) == 8);
+  // The parts cover the cells in order, without gaps.
+  const aoc::CellSpan first = aoc::PolysPart(200000, 0, 3);
+  const aoc::CellSpan second = aoc::PolysPart(200000, 1, 3);
+  const aoc::CellSpan last = aoc::PolysPart(200000, 2, 3);
+  AOC_CHECK(first.First == 0 && first.End == 66666);
+  AOC_CHECK(second.First == 66666 && second.End == 133333);
+  AOC_CHECK(last.First == 133333 && last.End == 200000);
+}
+
+void TestSmallMeshKeepsOneStream()
+{
+  // 130,572 triangles (just below 2 x 65,536): one part, so the 7.0 stream after a stream count
+  // of 1.
+  const aoc::Topology topology = Torus(351, 186);
+  AOC_CHECK(topology.Polys.NumberOfCells() == 130572);
+  const std::vector<std::uint8_t> bytes = aoc::EncodeTopology(topology, 2);
+  AOC_CHECK(StreamCount(bytes) == 1);
+  AOC_CHECK(aoc::DecodeTopology({ bytes.data(), bytes.size() }, aoc::MaximumPoints, 2) == topology);
+}
+
+void TestSplitMesh()
+{
+  // 200,000 triangles: 3 parts.
+  const aoc::Topology topology = Torus(400, 250);
+  const std::vector<std::uint8_t> one = aoc::EncodeTopology(topology, 1);
+  const std::vector<std::uint8_t> two = aoc::EncodeTopology(topology, 2);
+  const std::vector<std::uint8_t> all = aoc::EncodeTopology(topology, 0);
+  AOC_CHECK(one == two);
+  AOC_CHECK(one == all);
+  AOC_CHECK_MSG(StreamCount(one) == 4, "the main stream and 3 parts");
+  const aoc::ByteSpan span{ one.data(), one.size() };
+  const std::vector<aoc::ByteSpan> streams = aoc::SplitTopologyStreams(span);
+  AOC_CHECK(streams.size() == 4);
+  std::size_t total = 0;
+  for (const aoc::ByteSpan& stream : streams)
+  {
+    total += stream.Size;
+    AOC_CHECK(stream.Size > 0);
+  }
+  AOC_CHECK(streams.back().Data + streams.back().Size == one.data() + one.size());
+  AOC_CHECK(total < one.size());
+  for (const int threads : { 1, 2 })
+  {
+    AOC_CHECK_MSG(aoc::DecodeTopology(span, aoc::MaximumPoints, threads) == topology,
+      "threads " + std::to_string(threads));
+  }
+
+  // Other kinds beside split polys stay in the main stream.
+  aoc::Topology mixed = topology;
+  mixed.Verts.Connectivity = { 5, 7 };
+  mixed.Verts.Offsets = { 0, 1, 2 };
+  mixed.Lines.Connectivity = { 1, 2, 3, 4 };
+  mixed.Lines.Offsets = { 0, 4 };
+  const std::vector<std::uint8_t> mixedBytes = aoc::EncodeTopology(mixed, 2);
+  AOC_CHECK(StreamCount(mixedBytes) == 4);
+  AOC_CHECK(
+    aoc::DecodeTopology({ mixedBytes.data(), mixedBytes.size() }, aoc::MaximumPoints, 2) == mixed);
+}
+
+/// `bytes` with its framing replaced: `count` streams of which the first `sizes` are given.
+std::vector<std::uint8_t> Reframed(const std::vector<aoc::ByteSpan>& streams,
+  std::uint64_t count,
+  const std::vector<std::uint64_t>& sizes)
+{
+  std::vector<std::uint8_t> bytes;
+  aoc::AppendVarint(bytes, count);
+  for (const std::uint64_t size : sizes)
+  {
+    aoc::AppendVarint(bytes, size);
+  }
+  for (const aoc::ByteSpan& stream : streams)
+  {
+    bytes.insert(bytes.end(), stream.Data, stream.Data + stream.Size);
+  }
+  return bytes;
+}
+
+void TestMalformedFraming()
+{
+  const aoc::Topology topology = Torus(400, 250);
+  const std::vector<std::uint8_t> bytes = aoc::EncodeTopology(topology, 2);
+  const std::vector<aoc::ByteSpan> streams =
+    aoc::SplitTopologyStreams({ bytes.data(), bytes.size() });
+  auto decode = [](const std::vector<std::uint8_t>& stream) {
+    return aoc::DecodeTopology({ stream.data(), stream.size() }, aoc::MaximumPoints, 2);
+  };
+  AOC_CHECK_THROWS(decode(Reframed(streams, 0, {})), "topology stream declares 0 streams");
+  AOC_CHECK_THROWS(decode(Reframed(streams, 66, {})), "declares 66 streams; 1 to 65");
+  AOC_CHECK_THROWS(
+    decode(Reframed(streams, 2, { bytes.size() })), "topology stream 0 declares", "follow");
+  // The main stream and a single part: a split needs at least two.
+  const std::vector<std::uint8_t> onePart =
+    Reframed({ streams[0], streams[1] }, 2, { streams[0].Size });
+  AOC_CHECK_THROWS(decode(onePart), "splits its polys into 1 parts; at least 2 are needed");
+  // Parts swapped: each decodes, but the cells differ from the encoded ones or are refused.
+  const std::vector<std::uint8_t> swapped =
+    Reframed({ streams[0], streams[2], streams[1], streams[3] },
+      4,
+      { streams[0].Size, streams[2].Size, streams[1].Size });
+  try
+  {
+    AOC_CHECK(!(decode(swapped) == topology));
+  }
+  catch (const aoc::CodecError&)
+  {
+  }
+  // A part cut short.
+  std::vector<std::uint8_t> truncated = bytes;
+  truncated.resize(bytes.size() - streams[3].Size / 2);
+  AOC_CHECK_THROWS(decode(truncated), "topology");
+}
+
+} // namespace
+
+int main()
+{
+  TestPartCount();
+  TestSmallMeshKeepsOneStream();
+  TestSplitMesh();
+  TestMalformedFraming();
+  return aoctest::Finish("TestTopologyParts");
+}

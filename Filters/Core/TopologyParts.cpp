@@ -1,0 +1,95 @@
+#include "TopologyParts.h"
+
+#include "PacketLayout.h"
+#include "WorkerPool.h"
+
+#include <algorithm>
+#include <string>
+
+namespace aoc
+{
+
+std::size_t PolysPartCount(std::uint64_t numberOfPolys)
+{
+  return static_cast<std::size_t>(
+    std::clamp<std::uint64_t>(numberOfPolys / PolysPerPart, 1, MaximumPolysParts));
+}
+
+CellSpan PolysPart(std::uint64_t numberOfPolys, std::size_t part, std::size_t parts)
+{
+  // numberOfPolys is below 2^31 (adjacency coding), parts at most 64: no overflow.
+  return { numberOfPolys * part / parts, numberOfPolys * (part + 1) / parts };
+}
+
+std::vector<std::uint8_t> JoinTopologyStreams(const std::vector<std::vector<std::uint8_t>>& streams)
+{
+  std::vector<std::uint8_t> bytes;
+  AppendVarint(bytes, streams.size());
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < streams.size(); ++k)
+  {
+    total += streams[k].size();
+    if (k + 1 < streams.size())
+    {
+      AppendVarint(bytes, streams[k].size());
+    }
+  }
+  bytes.reserve(bytes.size() + total);
+  for (const std::vector<std::uint8_t>& stream : streams)
+  {
+    bytes.insert(bytes.end(), stream.begin(), stream.end());
+  }
+  return bytes;
+}
+
+std::vector<ByteSpan> SplitTopologyStreams(ByteSpan bytes)
+{
+  std::size_t position = 0;
+  auto readSize = [&bytes, &position]
+  {
+    try
+    {
+      return ReadVarint(bytes, position);
+    }
+    catch (const CodecError& error)
+    {
+      throw CodecError(std::string("topology stream framing: ") + error.what());
+    }
+  };
+  const std::uint64_t count = readSize();
+  if (count == 0 || count > MaximumTopologyParts + 1)
+  {
+    throw CodecError("topology stream declares " + std::to_string(count) + " streams; 1 to " +
+      std::to_string(MaximumTopologyParts + 1) + " are allowed");
+  }
+  std::vector<std::uint64_t> sizes(count - 1);
+  for (std::uint64_t& size : sizes)
+  {
+    size = readSize();
+  }
+  std::vector<ByteSpan> streams;
+  streams.reserve(count);
+  for (const std::uint64_t size : sizes)
+  {
+    if (size > bytes.Size - position)
+    {
+      throw CodecError("topology stream " + std::to_string(streams.size()) + " declares " +
+        std::to_string(size) + " bytes at byte " + std::to_string(position) + " but only " +
+        std::to_string(bytes.Size - position) + " follow");
+    }
+    streams.push_back({ bytes.Data + position, static_cast<std::size_t>(size) });
+    position += static_cast<std::size_t>(size);
+  }
+  streams.push_back({ bytes.Data + position, bytes.Size - position });
+  return streams;
+}
+
+void ForEachTopologyStream(std::size_t count,
+  int threads,
+  const std::function<void(std::size_t)>& code)
+{
+  WorkerPool pool(threads);
+  pool.ForEach(count, code);
+}
+
+} // namespace aoc
