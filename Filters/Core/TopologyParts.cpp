@@ -11,8 +11,8 @@ namespace aoc
 
 std::size_t PolysPartCount(std::uint64_t numberOfPolys)
 {
-  return static_cast<std::size_t>(
-    std::clamp<std::uint64_t>(numberOfPolys / PolysPerPart, 1, MaximumPolysParts));
+  const std::uint64_t pairs = numberOfPolys / (2 * PolysPerPart);
+  return pairs == 0 ? 1 : static_cast<std::size_t>(std::min(2 * pairs, MaximumPolysParts));
 }
 
 CellSpan PolysPart(std::uint64_t numberOfPolys, std::size_t part, std::size_t parts)

@@ -30,8 +30,9 @@ constexpr std::uint64_t MaximumTopologyParts = 64;
 constexpr std::uint64_t PolysPerPart = 65536;
 constexpr std::uint64_t MaximumPolysParts = 8;
 
-/// How many parts the encoder splits `numberOfPolys` polys into: PolysPerPart a part, at least
-/// one, at most MaximumPolysParts.
+/// How many parts the encoder splits `numberOfPolys` polys into: an even number (two threads
+/// share them evenly) of about PolysPerPart polys each, at most MaximumPolysParts; 1 below
+/// 2 x PolysPerPart.
 std::size_t PolysPartCount(std::uint64_t numberOfPolys);
 
 /// The polys of part `part` of `parts`: [floor(part N / parts), floor((part + 1) N / parts)).

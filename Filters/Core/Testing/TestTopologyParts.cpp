@@ -7,6 +7,8 @@
 #include "TopologyCoder.h"
 #include "TopologyParts.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -51,7 +53,9 @@ void TestPartCount()
   AOC_CHECK(aoc::PolysPartCount(0) == 1);
   AOC_CHECK(aoc::PolysPartCount(131071) == 1);
   AOC_CHECK(aoc::PolysPartCount(131072) == 2);
-  AOC_CHECK(aoc::PolysPartCount(200000) == 3);
+  AOC_CHECK(aoc::PolysPartCount(262143) == 2);
+  AOC_CHECK(aoc::PolysPartCount(262144) == 4);
+  AOC_CHECK(aoc::PolysPartCount(400000) == 6);
   AOC_CHECK(aoc::PolysPartCount(2000000) == 8);
   AOC_CHECK(aoc::PolysPartCount(1ull << 30) == 8);
   // The parts cover the cells in order, without gaps.
@@ -76,17 +80,17 @@ void TestSmallMeshKeepsOneStream()
 
 void TestSplitMesh()
 {
-  // 200,000 triangles: 3 parts.
-  const aoc::Topology topology = Torus(400, 250);
+  // 300,000 triangles: 4 parts.
+  const aoc::Topology topology = Torus(500, 300);
   const std::vector<std::uint8_t> one = aoc::EncodeTopology(topology, 1);
   const std::vector<std::uint8_t> two = aoc::EncodeTopology(topology, 2);
   const std::vector<std::uint8_t> all = aoc::EncodeTopology(topology, 0);
   AOC_CHECK(one == two);
   AOC_CHECK(one == all);
-  AOC_CHECK_MSG(StreamCount(one) == 4, "the main stream and 3 parts");
+  AOC_CHECK_MSG(StreamCount(one) == 5, "the main stream and 4 parts");
   const aoc::ByteSpan span{ one.data(), one.size() };
   const std::vector<aoc::ByteSpan> streams = aoc::SplitTopologyStreams(span);
-  AOC_CHECK(streams.size() == 4);
+  AOC_CHECK(streams.size() == 5);
   std::size_t total = 0;
   for (const aoc::ByteSpan& stream : streams)
   {
@@ -108,7 +112,7 @@ void TestSplitMesh()
   mixed.Lines.Connectivity = { 1, 2, 3, 4 };
   mixed.Lines.Offsets = { 0, 4 };
   const std::vector<std::uint8_t> mixedBytes = aoc::EncodeTopology(mixed, 2);
-  AOC_CHECK(StreamCount(mixedBytes) == 4);
+  AOC_CHECK(StreamCount(mixedBytes) == 5);
   AOC_CHECK(
     aoc::DecodeTopology({ mixedBytes.data(), mixedBytes.size() }, aoc::MaximumPoints, 2) == mixed);
 }
@@ -133,7 +137,7 @@ std::vector<std::uint8_t> Reframed(const std::vector<aoc::ByteSpan>& streams,
 
 void TestMalformedFraming()
 {
-  const aoc::Topology topology = Torus(400, 250);
+  const aoc::Topology topology = Torus(500, 300);
   const std::vector<std::uint8_t> bytes = aoc::EncodeTopology(topology, 2);
   const std::vector<aoc::ByteSpan> streams =
     aoc::SplitTopologyStreams({ bytes.data(), bytes.size() });
@@ -148,21 +152,23 @@ void TestMalformedFraming()
   const std::vector<std::uint8_t> onePart =
     Reframed({ streams[0], streams[1] }, 2, { streams[0].Size });
   AOC_CHECK_THROWS(decode(onePart), "splits its polys into 1 parts; at least 2 are needed");
-  // Parts swapped: each decodes, but the cells differ from the encoded ones or are refused.
+  // The parts are independent: with the first two exchanged (equal cell counts), each decodes
+  // to the other's cells.
   const std::vector<std::uint8_t> swapped =
-    Reframed({ streams[0], streams[2], streams[1], streams[3] },
-      4,
-      { streams[0].Size, streams[2].Size, streams[1].Size });
-  try
-  {
-    AOC_CHECK(!(decode(swapped) == topology));
-  }
-  catch (const aoc::CodecError&)
-  {
-  }
+    Reframed({ streams[0], streams[2], streams[1], streams[3], streams[4] },
+      5,
+      { streams[0].Size, streams[2].Size, streams[1].Size, streams[3].Size });
+  const aoc::Topology exchanged = decode(swapped);
+  const auto& ids = topology.Polys.Connectivity;
+  const auto& exchangedIds = exchanged.Polys.Connectivity;
+  const std::ptrdiff_t partIds = 3 * 75000;
+  AOC_CHECK(exchangedIds.size() == ids.size());
+  AOC_CHECK(std::equal(ids.begin(), ids.begin() + partIds, exchangedIds.begin() + partIds));
+  AOC_CHECK(std::equal(ids.begin() + partIds, ids.begin() + 2 * partIds, exchangedIds.begin()));
+  AOC_CHECK(std::equal(ids.begin() + 2 * partIds, ids.end(), exchangedIds.begin() + 2 * partIds));
   // A part cut short.
   std::vector<std::uint8_t> truncated = bytes;
-  truncated.resize(bytes.size() - streams[3].Size / 2);
+  truncated.resize(bytes.size() - streams[4].Size / 2);
   AOC_CHECK_THROWS(decode(truncated), "topology");
 }
 
