@@ -2059,17 +2059,16 @@ void DecodePolyDataCells(RangeDecoder& coder,
         numberOfPolys = numberOfCells;
         continue;
       }
-      if (!state && numberOfCells > 0)
+      if (numberOfCells == 0)
+      {
+        // The topology being filled starts with every kind empty.
+        continue;
+      }
+      if (!state)
       {
         state.emplace(static_cast<std::uint32_t>(topology.NumberOfPoints),
           static_cast<std::uint32_t>(totalIds),
           CodingSide::Decoder);
-      }
-      if (!state)
-      {
-        kinds[kind]->Offsets.assign(1, 0);
-        kinds[kind]->Connectivity.clear();
-        continue;
       }
       DecodeAdjacencyCells(coder,
         models,
