@@ -1,4 +1,5 @@
 #include "TopologyCoder.h"
+#include "BitWidth.h"
 
 #include "CellCoder.h"
 #include "CellEdges.h"
@@ -232,21 +233,6 @@ std::uint64_t ByteCounts(std::uint64_t word)
 int PopCount(std::uint64_t word)
 {
   return static_cast<int>((ByteCounts(word) * 0x0101010101010101ull) >> 56);
-}
-
-/// The bits of `magnitude` up to its highest set one (0 for 0).
-int BitWidth(std::uint64_t magnitude)
-{
-#if defined(__GNUC__) || defined(__clang__)
-  return magnitude == 0 ? 0 : 64 - __builtin_clzll(magnitude);
-#else
-  int width = 0;
-  for (; magnitude != 0; magnitude >>= 1)
-  {
-    ++width;
-  }
-  return width;
-#endif
 }
 
 /// BitWidth of |value|.
