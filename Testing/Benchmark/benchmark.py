@@ -996,7 +996,7 @@ def parse_arguments():
                         "(or all given values for a sequence with --any-me)")
     parser.add_argument("--any-me", action="store_true", help="run the --me values on every sequence")
     parser.add_argument("--sweep", action="store_true", help="the bound sweep on every selected sequence: ME "
-                        + ", ".join(me_label(m) for m in SWEEP_ME_PERCENT))
+                        + ", ".join(me_label(m) for m in SWEEP_ME_PERCENT).replace("%", "%%"))
     parser.add_argument("--with-sweep", action="store_true", help="each sequence's own rows and the bound sweep "
                         "in one report (the README's two tables)")
     parser.add_argument("--reuse-peers", action="append", default=[], metavar="REPORT.json",

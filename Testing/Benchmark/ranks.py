@@ -11,7 +11,9 @@ the piece writer's Write() (encode + write, after the frames were generated) and
 reader decoding every frame of its share, each between two barriers (the slowest rank counts).
 The decoded points of every piece and frame are hashed; the rows say whether the hashes agree.
 The busiest rank's processor time is reported too: on a machine shared with other work the wall
-clock of 2 ranks on 2 cores says more about the neighbours than about the code.
+clock of 2 ranks on 2 cores says more about the neighbours than about the code. Last, the
+machine's own ceiling: what two processes get over one on kernels sharing nothing
+(machine_scaling.py: compute, random gathers, streaming copies).
 Writes results/ranks.json and results/ranks.md and prints the table.
 """
 import argparse
@@ -202,11 +204,17 @@ def main():
             base["encode_cpu_seconds"] / run["encode_cpu_seconds"], base["decode_cpu_seconds"] / run["decode_cpu_seconds"],
             "yes" if run["digests"] == base["digests"] and run["ok"] else "NO"))
     table = "\n".join(lines)
+    import machine_scaling  # beside this script; not needed by the pvbatch workers
+    machine = machine_scaling.measure()
+    table += "\n\nThis machine, two processes sharing nothing against one (machine_scaling.py):\n\n"
+    table += machine_scaling.table(machine)
     print(table)
     with open(os.path.join(arguments.output, "ranks.md"), "w") as stream:
         stream.write(table + "\n")
     with open(os.path.join(arguments.output, "ranks.json"), "w") as stream:
-        json.dump([{key: value for key, value in run.items() if key != "digests"} for run in runs], stream, indent=1)
+        json.dump({"runs": [{key: value for key, value in run.items() if key != "digests"} for run in runs],
+                   "machine_two_process_speedup": {name: row[2] for name, row in machine.items()}},
+                  stream, indent=1)
     return 0 if all(run["digests"] == base["digests"] and run["ok"] for run in runs) else 1
 
 

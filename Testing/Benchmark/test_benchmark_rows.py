@@ -182,6 +182,17 @@ class ReusedPeersTest(unittest.TestCase):
         self.assertEqual(found[("dance", 190, 0.01, "sz3")]["reused_from"], f"{paths[0]} (run one)")
 
 
+class HelpTest(unittest.TestCase):
+    def test_every_script_prints_its_help(self):
+        import subprocess
+        here = os.path.dirname(os.path.abspath(__file__))
+        for script in ("benchmark.py", "ranks.py", "readme_table.py", "machine_scaling.py"):
+            result = subprocess.run([sys.executable, os.path.join(here, script), "--help"],
+                                    capture_output=True, text=True)
+            self.assertEqual(result.returncode, 0, f"{script} --help: {result.stderr}")
+            self.assertIn("usage:", result.stdout, script)
+
+
 class ReadmeTableTest(unittest.TestCase):
     REPORT = {"rows": [{
         "label": "Chicken", "frames": 400, "vertices": 3030, "me_percent": 1, "paper": {"ratio": 20.5},
