@@ -36,6 +36,7 @@ add_library(AffineOctreeCore STATIC
   PositionCoder.cpp
   PredictiveModeCoder.cpp
   RawPositions.cpp
+  ReferenceWindow.cpp
   RecordChain.cpp
   ResidualCoder.cpp
   SequenceFile.cpp

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace aoc
@@ -35,6 +36,9 @@ constexpr double LosslessMotionBoundFraction = 1e-4;
 /// more than its flag, since an update that leaves a group without corrections also saves the
 /// flags of the group's other vertices (10 measured best over the shared sequences).
 constexpr double EstimatedCorrectionFlagBits = 10.0;
+/// The encoder tries a long-term reference when the screen's summed squared distance to it is
+/// below this fraction of the previous frame's (its RMS distance below half).
+constexpr double LongTermScreenFraction = 0.25;
 /// Residual magnitudes beyond this escape to exact floats rather than risk integer overflow.
 constexpr double MaximumResidualCode = 2147483647.0;
 
@@ -1301,7 +1305,7 @@ std::size_t PredictiveModeCoder::StateBytes() const
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
     ElementBytes(state.LastCodeMagnitudes) + ElementBytes(state.LastDeviation) +
     ElementBytes(state.CodingRank) + ElementBytes(state.GroupPredictorLastFrame) +
-    sizeof(state.MotionContexts) + ElementBytes(state.VertexContexts);
+    sizeof(state.MotionContexts) + ElementBytes(state.VertexContexts) + state.Window.StateBytes();
 }
 
 namespace
@@ -1347,6 +1351,48 @@ void AdoptRawFrame(WorkerPool& pool,
   state.LastReconstruction = positions;
   ResetPeriodHistory(state, BlockCount(state.Tables->ClusterOfVertex.size()));
   MeasureReference(pool, geometry, state);
+}
+
+/// Makes entry `back` of the window the frame the next predicted frame is predicted from: its
+/// positions and centroids. The bound stays the previous frame's root cube, which the guarantee
+/// is stated against. The rest of the state stays the previous frame's too: its motion and
+/// deviations, measured against its own reference, are the temporal history (a frame of a
+/// repeating period moves from a period ago as the frame before it did; measured on horse_gallop,
+/// keeping them gives 0.2 to 0.4% fewer bytes at 1e-4 to ME 0 than restarting them from zero,
+/// 0.1% more at 1e-3).
+void AdoptLongTermReference(WorkerPool& pool,
+  BlockGeometry& geometry,
+  std::size_t back,
+  SequenceState& state)
+{
+  const double previousEdge = state.LastRootCubeEdge;
+  state.LastReconstruction = state.Window.Frame(back);
+  MeasureReference(pool, geometry, state);
+  state.LastRootCubeEdge = previousEdge;
+}
+
+/// The reference field that opens the motion stream: one adaptive bit, and for a long-term
+/// reference its entry in the window less one as direct bits.
+constexpr int ReferenceBackBits = 5;
+static_assert(MaximumReferenceFrames <= (1u << ReferenceBackBits) + 1,
+  "the reference field must name every earlier entry of the window");
+
+void EncodeReferenceChoice(RangeEncoder& coder,
+  PredictiveModeCoder::MotionModels& models,
+  std::size_t back)
+{
+  coder.Encode(models.LongTermReference, back > 0 ? 1 : 0);
+  if (back > 0)
+  {
+    coder.EncodeDirect(static_cast<std::uint32_t>(back - 1), ReferenceBackBits);
+  }
+}
+
+std::size_t DecodeReferenceChoice(RangeDecoder& coder, PredictiveModeCoder::MotionModels& models)
+{
+  return coder.Decode(models.LongTermReference) == 1
+    ? static_cast<std::size_t>(coder.DecodeDirect(ReferenceBackBits)) + 1
+    : 0;
 }
 
 /// Whether floats [begin, end) of two frames are bit for bit the same.
@@ -1455,6 +1501,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   BuildGroups(state, BlockCount(numberOfPoints));
   state.LastReconstruction = reconstruction;
   MeasureReference(this->Work().Pool, this->Work().Geometry, state);
+  state.Window.Reset(numberOfPoints);
+  state.Window.Add(reconstruction);
   this->State = std::move(state);
   statistics.DirectVertices = numberOfPoints;
   statistics.Matrices = 0;
@@ -1523,6 +1571,8 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   BuildGroups(state, BlockCount(numberOfPoints));
   state.LastReconstruction = decoded;
   MeasureReference(this->Work().Pool, this->Work().Geometry, state);
+  state.Window.Reset(numberOfPoints);
+  state.Window.Add(decoded);
   reconstruction = std::move(decoded);
   this->State = std::move(state);
   this->Decoded = FrameStatistics();
@@ -1533,9 +1583,56 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   std::vector<float>& reconstruction,
   FrameStatistics& statistics)
 {
+  // An earlier frame of the window is tried only when the screen finds it clearly closer than
+  // the previous one (periodic motion: horse_gallop's frames 24..47 repeat 0..23 within 1e-4 of
+  // the cube, and move 0.1 to 0.6 of it from frame to frame); the smaller coding is kept.
+  const std::size_t candidate =
+    this->State.Window.ClearlyCloserEntry(positions, LongTermScreenFraction);
+  std::vector<std::uint8_t> payload;
+  if (candidate == 0)
+  {
+    payload = this->EncodeAgainstReference(positions, reconstruction, statistics, 0);
+  }
+  else
+  {
+    SequenceState before = this->State;
+    std::vector<float> longTermReconstruction = this->State.Window.Frame(candidate);
+    FrameStatistics longTermStatistics = statistics;
+    std::vector<std::uint8_t> longTerm;
+    try
+    {
+      AdoptLongTermReference(this->Work().Pool, this->Work().Geometry, candidate, this->State);
+      longTerm = this->EncodeAgainstReference(
+        positions, longTermReconstruction, longTermStatistics, candidate);
+    }
+    catch (...)
+    {
+      this->State = std::move(before);
+      throw;
+    }
+    SequenceState afterLongTerm = std::move(this->State);
+    this->State = std::move(before);
+    payload = this->EncodeAgainstReference(positions, reconstruction, statistics, 0);
+    if (longTerm.size() < payload.size())
+    {
+      this->State = std::move(afterLongTerm);
+      reconstruction.swap(longTermReconstruction);
+      statistics = longTermStatistics;
+      payload.swap(longTerm);
+    }
+  }
+  this->State.Window.Add(reconstruction);
+  return payload;
+}
+
+std::vector<std::uint8_t> PredictiveModeCoder::EncodeAgainstReference(const float* positions,
+  std::vector<float>& reconstruction,
+  FrameStatistics& statistics,
+  std::size_t referenceBack)
+{
   if (this->Parameters.MaximumError > 0.0)
   {
-    return this->EncodePredictedFrame(positions, reconstruction, statistics, false);
+    return this->EncodePredictedFrame(positions, reconstruction, statistics, referenceBack, false);
   }
   // A lossless frame is coded twice, with the fitted motion and with every cluster still (each
   // vertex then predicted from its own last positions and its neighbours' motion), and keeps the
@@ -1545,12 +1642,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   SequenceState before = this->State;
   std::vector<float> stillReconstruction = reconstruction;
   FrameStatistics stillStatistics = statistics;
-  std::vector<std::uint8_t> still =
-    this->EncodePredictedFrame(positions, stillReconstruction, stillStatistics, true);
+  std::vector<std::uint8_t> still = this->EncodePredictedFrame(
+    positions, stillReconstruction, stillStatistics, referenceBack, true);
   SequenceState afterStill = std::move(this->State);
   this->State = std::move(before);
   std::vector<std::uint8_t> fitted =
-    this->EncodePredictedFrame(positions, reconstruction, statistics, false);
+    this->EncodePredictedFrame(positions, reconstruction, statistics, referenceBack, false);
   if (still.size() < fitted.size())
   {
     this->State = std::move(afterStill);
@@ -1564,6 +1661,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
 std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float* positions,
   std::vector<float>& reconstruction,
   FrameStatistics& statistics,
+  std::size_t referenceBack,
   bool allStill)
 {
   SequenceState& state = this->State;
@@ -1805,6 +1903,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   // The motion stream opens block 0's substream: block 0's coder goes on where it ends.
   MotionModels& motionModels = state.MotionContexts;
   RangeEncoder motionCoder;
+  EncodeReferenceChoice(motionCoder, motionModels, referenceBack);
   work.ChosenMotion.resize(clusters);
   work.Updates.resize(clusters);
   std::size_t updatedClusters = 0;
@@ -2123,6 +2222,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     LoadRawPositions(payload, decoded);
     RequireFiniteDecoded(decoded, "predictive raw");
     AdoptRawFrame(work.Pool, work.Geometry, decoded, state);
+    state.Window.Add(decoded);
     reconstruction = std::move(decoded);
     this->Decoded = FrameStatistics();
     this->Decoded.DirectVertices = numberOfPoints;
@@ -2152,14 +2252,46 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   }
   spans[blocks - 1] = { payload.Data + position, payload.Size - position };
 
-  const float* previous = reconstruction.data();
+  RangeDecoder motionCoder(spans[0].Data, spans[0].Size);
+  MotionModels motionModels = state.MotionContexts;
+  const std::size_t referenceBack = DecodeReferenceChoice(motionCoder, motionModels);
+  // A refused packet leaves the decoder on its last good frame: the state as it was before the
+  // switch to a long-term reference comes back unless the frame decodes.
+  std::optional<SequenceState> beforeSwitch;
+  const struct RestoreOnFailure
+  {
+    SequenceState& State;
+    std::optional<SequenceState>& Before;
+    ~RestoreOnFailure()
+    {
+      if (this->Before)
+      {
+        this->State = std::move(*this->Before);
+      }
+    }
+  } restore{ state, beforeSwitch };
+  if (referenceBack > 0)
+  {
+    if (referenceBack >= state.Window.Size())
+    {
+      throw CodecError("predictive predicted packet is predicted from the frame " +
+        std::to_string(referenceBack) + " frames back, but the window holds " +
+        std::to_string(state.Window.Size()) + " frames");
+    }
+    if (!SameRange(
+          reconstruction.data(), state.LastReconstruction.data(), 0, reconstruction.size()))
+    {
+      throw CodecError(wrongReference);
+    }
+    beforeSwitch = state;
+    AdoptLongTermReference(work.Pool, work.Geometry, referenceBack, state);
+  }
+  const float* previous =
+    referenceBack > 0 ? state.LastReconstruction.data() : reconstruction.data();
   const float* reference = state.LastReconstruction.data();
   const double bound = this->Parameters.MaximumError * state.LastRootCubeEdge;
   const double step = CorrectionStep(bound);
   const Point* centroids = state.LastCentroids.data();
-
-  RangeDecoder motionCoder(spans[0].Data, spans[0].Size);
-  MotionModels motionModels = state.MotionContexts;
   work.ChosenMotion.resize(clusters);
   work.Updates.resize(clusters);
   for (std::size_t c = 0; c < clusters; ++c)
@@ -2366,6 +2498,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
+  state.Window.Add(reconstruction);
+  beforeSwitch.reset();
   this->Decoded = FrameStatistics();
   this->Decoded.Matrices = static_cast<std::size_t>(std::count_if(state.LastUpdate.begin(),
     state.LastUpdate.end(),

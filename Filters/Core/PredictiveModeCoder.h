@@ -25,6 +25,7 @@
 #include "DeviationPredictor.h"
 #include "ModeCoder.h"
 #include "RangeCoder.h"
+#include "ReferenceWindow.h"
 #include "ResidualCoder.h"
 
 #include <array>
@@ -72,6 +73,8 @@ public:
   /// period (each intra frame starts them afresh).
   struct MotionModels
   {
+    /// Whether the frame is predicted from an earlier frame of the window than the previous one.
+    BitModel LongTermReference;
     BitModel Updated[MotionUpdateKinds];
     BitModel FullUpdate[MotionUpdateKinds];
     SignedIntegerModel Entry[12];
@@ -133,13 +136,23 @@ public:
     std::vector<std::uint8_t> GroupCorrectedLastFrame;
     MotionModels MotionContexts;
     std::vector<VertexModels> VertexContexts;
+    /// The period's latest reconstructions, which a predicted frame may be predicted from.
+    ReferenceWindow Window;
   };
 
 private:
-  /// EncodePredicted with the motion fitted, or with every cluster's update forced to still.
+  /// EncodePredicted against the state's reference, entry `referenceBack` of the window (which
+  /// `reconstruction` holds): at ME 0 both with the fitted motion and with every cluster still.
+  std::vector<std::uint8_t> EncodeAgainstReference(const float* positions,
+    std::vector<float>& reconstruction,
+    FrameStatistics& statistics,
+    std::size_t referenceBack);
+  /// One coding of the frame, with the motion fitted or with every cluster's update forced to
+  /// still.
   std::vector<std::uint8_t> EncodePredictedFrame(const float* positions,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics,
+    std::size_t referenceBack,
     bool allStill);
 
   struct PredictedWorkspace;

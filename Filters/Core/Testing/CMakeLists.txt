@@ -26,6 +26,7 @@ add_aoc_core_test(TestFuzzCorpus Fuzz/ReplayFuzzInputs.cpp "${CMAKE_CURRENT_SOUR
 target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
 add_aoc_core_test(TestPrecision TestPrecision.cpp)
+add_aoc_core_test(TestLongTermReference TestLongTermReference.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
 add_aoc_core_test(TestCellCoder TestCellCoder.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
 # Against zstd-19 on the raw VTK arrays of Data/beam_strike.npz and a hexahedral block.
