@@ -1366,7 +1366,7 @@ void AdoptLongTermReference(WorkerPool& pool,
   SequenceState& state)
 {
   const double previousEdge = state.LastRootCubeEdge;
-  state.LastReconstruction = state.Window.Frame(back);
+  state.LastReconstruction = state.Window.Earlier(back);
   MeasureReference(pool, geometry, state);
   state.LastRootCubeEdge = previousEdge;
 }
@@ -1374,7 +1374,7 @@ void AdoptLongTermReference(WorkerPool& pool,
 /// The reference field that opens the motion stream: one adaptive bit, and for a long-term
 /// reference its entry in the window less one as direct bits.
 constexpr int ReferenceBackBits = 5;
-static_assert(MaximumReferenceFrames <= (1u << ReferenceBackBits) + 1,
+static_assert(MaximumEarlierFrames <= (1u << ReferenceBackBits),
   "the reference field must name every earlier entry of the window");
 
 void EncodeReferenceChoice(RangeEncoder& coder,
@@ -1502,7 +1502,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   state.LastReconstruction = reconstruction;
   MeasureReference(this->Work().Pool, this->Work().Geometry, state);
   state.Window.Reset(numberOfPoints);
-  state.Window.Add(reconstruction);
   this->State = std::move(state);
   statistics.DirectVertices = numberOfPoints;
   statistics.Matrices = 0;
@@ -1572,7 +1571,6 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   state.LastReconstruction = decoded;
   MeasureReference(this->Work().Pool, this->Work().Geometry, state);
   state.Window.Reset(numberOfPoints);
-  state.Window.Add(decoded);
   reconstruction = std::move(decoded);
   this->State = std::move(state);
   this->Decoded = FrameStatistics();
@@ -1587,7 +1585,10 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   // the previous one (periodic motion: horse_gallop's frames 24..47 repeat 0..23 within 1e-4 of
   // the cube, and move 0.1 to 0.6 of it from frame to frame); the smaller coding is kept.
   const std::size_t candidate =
-    this->State.Window.ClearlyCloserEntry(positions, LongTermScreenFraction);
+    this->State.Window.ClearlyCloserEntry(positions, reconstruction.data(), LongTermScreenFraction);
+  const std::shared_ptr<const std::vector<float>> previousFrame = this->State.Window.Stores()
+    ? std::make_shared<const std::vector<float>>(reconstruction)
+    : nullptr;
   std::vector<std::uint8_t> payload;
   if (candidate == 0)
   {
@@ -1596,7 +1597,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   else
   {
     SequenceState before = this->State;
-    std::vector<float> longTermReconstruction = this->State.Window.Frame(candidate);
+    std::vector<float> longTermReconstruction = this->State.Window.Earlier(candidate);
     FrameStatistics longTermStatistics = statistics;
     std::vector<std::uint8_t> longTerm;
     try
@@ -1621,7 +1622,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       payload.swap(longTerm);
     }
   }
-  this->State.Window.Add(reconstruction);
+  this->State.Window.Push(previousFrame);
   return payload;
 }
 
@@ -2216,13 +2217,16 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   {
     throw CodecError(wrongReference);
   }
+  // Entry 1 of the window once this frame has decoded.
+  const std::shared_ptr<const std::vector<float>> previousFrame =
+    state.Window.Stores() ? std::make_shared<const std::vector<float>>(reconstruction) : nullptr;
   if (IsRawPositions(payload, numberOfPoints))
   {
     std::vector<float> decoded;
     LoadRawPositions(payload, decoded);
     RequireFiniteDecoded(decoded, "predictive raw");
     AdoptRawFrame(work.Pool, work.Geometry, decoded, state);
-    state.Window.Add(decoded);
+    state.Window.Push(previousFrame);
     reconstruction = std::move(decoded);
     this->Decoded = FrameStatistics();
     this->Decoded.DirectVertices = numberOfPoints;
@@ -2272,11 +2276,11 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   } restore{ state, beforeSwitch };
   if (referenceBack > 0)
   {
-    if (referenceBack >= state.Window.Size())
+    if (referenceBack >= state.Window.Entries())
     {
       throw CodecError("predictive predicted packet is predicted from the frame " +
         std::to_string(referenceBack) + " frames back, but the window holds " +
-        std::to_string(state.Window.Size()) + " frames");
+        std::to_string(state.Window.Entries()) + " frames");
     }
     if (!SameRange(
           reconstruction.data(), state.LastReconstruction.data(), 0, reconstruction.size()))
@@ -2498,7 +2502,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
-  state.Window.Add(reconstruction);
+  state.Window.Push(previousFrame);
   beforeSwitch.reset();
   this->Decoded = FrameStatistics();
   this->Decoded.Matrices = static_cast<std::size_t>(std::count_if(state.LastUpdate.begin(),

@@ -10,13 +10,16 @@ void ReferenceWindow::Reset(std::size_t numberOfPoints)
   this->Frames.clear();
   this->NumberOfPoints = numberOfPoints;
   const std::size_t frameBytes = 3 * sizeof(float) * std::max<std::size_t>(numberOfPoints, 1);
-  this->FrameCapacity =
-    std::clamp<std::size_t>(ReferenceWindowBytes / frameBytes, 1, MaximumReferenceFrames);
+  this->FrameCapacity = std::min(ReferenceWindowBytes / frameBytes, MaximumEarlierFrames);
 }
 
-void ReferenceWindow::Add(const std::vector<float>& reconstruction)
+void ReferenceWindow::Push(std::shared_ptr<const std::vector<float>> frame)
 {
-  this->Frames.push_front(std::make_shared<const std::vector<float>>(reconstruction));
+  if (this->FrameCapacity == 0)
+  {
+    return;
+  }
+  this->Frames.push_front(std::move(frame));
   if (this->Frames.size() > this->FrameCapacity)
   {
     this->Frames.pop_back();
@@ -28,9 +31,8 @@ std::size_t ReferenceWindow::StateBytes() const
   return this->Frames.size() * 3 * sizeof(float) * this->NumberOfPoints;
 }
 
-double ReferenceWindow::SampledSquaredDistance(const float* positions, std::size_t back) const
+double ReferenceWindow::SampledSquaredDistance(const float* positions, const float* frame) const
 {
-  const float* frame = this->Frames[back]->data();
   const std::size_t stride = std::max<std::size_t>(this->NumberOfPoints / SampledVertices, 1);
   double sum = 0.0;
   for (std::size_t i = 0; i < this->NumberOfPoints; i += stride)
@@ -44,17 +46,19 @@ double ReferenceWindow::SampledSquaredDistance(const float* positions, std::size
   return sum;
 }
 
-std::size_t ReferenceWindow::ClearlyCloserEntry(const float* positions, double fraction) const
+std::size_t ReferenceWindow::ClearlyCloserEntry(const float* positions,
+  const float* previous,
+  double fraction) const
 {
-  if (this->Frames.size() < 2)
+  if (this->Frames.empty())
   {
     return 0;
   }
   std::size_t best = 0;
-  double bestDistance = fraction * this->SampledSquaredDistance(positions, 0);
-  for (std::size_t back = 1; back < this->Frames.size(); ++back)
+  double bestDistance = fraction * this->SampledSquaredDistance(positions, previous);
+  for (std::size_t back = 1; back < this->Entries(); ++back)
   {
-    const double distance = this->SampledSquaredDistance(positions, back);
+    const double distance = this->SampledSquaredDistance(positions, this->Earlier(back).data());
     if (distance < bestDistance)
     {
       best = back;

@@ -1,15 +1,16 @@
-// The long-term references of the predictive mode: the reconstructions of the latest frames of
-// an intra period, which a predicted frame may name instead of the previous frame as the frame it
-// is predicted from. Periodic motion (a gait, a rotating part) comes back to where it was a period
-// ago, far from where it was a frame ago.
+// The long-term references of the predictive mode: the reconstructions of the frames of an intra
+// period before the previous one, which a predicted frame may name instead of the previous frame
+// as the frame it is predicted from. Periodic motion (a gait, a rotating part) comes back to where
+// it was a period ago, far from where it was a frame ago.
 //
-// Both sides keep the same window: the intra frame empties it, and every frame whose packet
-// carries positions (intra, predicted, raw) adds its reconstruction as entry 0, the previous
-// frame; entry k is the k-th such frame before it. It keeps at most
-// min(MaximumReferenceFrames, ReferenceWindowBytes / (12 V)) frames (at least the previous one),
-// so a decoder never holds more than ReferenceWindowBytes of them whatever the mesh or the length
-// of the period (Docs/FORMAT.md, "Predictive mode, predicted frame"). References never reach
-// before the intra frame, so a seek still decodes from the keyframe.
+// Both sides keep the same window. Entry 0 is the previous frame (the coder's own reference, not
+// stored here); entry k is the k-th frame with positions before it, back to the period's intra
+// frame at most: the intra frame empties the window, and every predicted frame whose packet
+// carries positions (raw ones included) pushes the frame before it into the window as entry 1.
+// It stores at most min(MaximumEarlierFrames, ReferenceWindowBytes / (12 V)) frames, so a decoder
+// never holds more than ReferenceWindowBytes of them whatever the mesh or the length of the period
+// (Docs/FORMAT.md, "Predictive mode, predicted frame"), and none for the largest meshes. References
+// never reach before the intra frame, so a seek still decodes from the keyframe.
 #ifndef AffineOctreeReferenceWindow_h
 #define AffineOctreeReferenceWindow_h
 
@@ -21,9 +22,9 @@
 namespace aoc
 {
 
-/// The window's limits, fixed by the format: the frame count fits the 5-bit reference field.
-constexpr std::size_t MaximumReferenceFrames = 32;
-constexpr std::size_t ReferenceWindowBytes = std::size_t{ 64 } << 20;
+/// The window's limits, fixed by the format; entries 1 .. 31 fit the 5-bit reference field.
+constexpr std::size_t MaximumEarlierFrames = 31;
+constexpr std::size_t ReferenceWindowBytes = std::size_t{ 32 } << 20;
 
 class ReferenceWindow
 {
@@ -31,31 +32,36 @@ public:
   /// Empties the window for a period of `numberOfPoints` vertices.
   void Reset(std::size_t numberOfPoints);
 
-  /// Makes `reconstruction` entry 0, dropping the oldest entry past the capacity.
-  void Add(const std::vector<float>& reconstruction);
+  /// Whether the window stores any frame: when not, Push needs no copy of the previous frame.
+  bool Stores() const { return this->FrameCapacity > 0; }
+  /// Makes `frame` (the previous frame, once the current one has decoded) entry 1, dropping the
+  /// oldest past the capacity.
+  void Push(std::shared_ptr<const std::vector<float>> frame);
 
-  std::size_t Size() const { return this->Frames.size(); }
-  std::size_t Capacity() const { return this->FrameCapacity; }
-  /// Entry `back` (0: the previous frame); `back` < Size().
-  const std::vector<float>& Frame(std::size_t back) const { return *this->Frames[back]; }
-  /// The bytes of the frames held (copies of the window share them, but each counts them).
+  /// Entries the window names: the previous frame and the stored ones.
+  std::size_t Entries() const { return this->Frames.size() + 1; }
+  std::size_t StoredCapacity() const { return this->FrameCapacity; }
+  /// Entry `back`, 1 <= `back` < Entries().
+  const std::vector<float>& Earlier(std::size_t back) const { return *this->Frames[back - 1]; }
+  /// The bytes of the frames stored (copies of the window share them, but each counts them).
   std::size_t StateBytes() const;
 
-  /// The cheap screen of the encoder: the earlier entry (back >= 1) nearest to `positions` on a
-  /// sample of about SampledVertices vertices, if its summed squared distance there is below
-  /// `fraction` of the previous frame's; 0 (the previous frame) otherwise.
-  std::size_t ClearlyCloserEntry(const float* positions, double fraction) const;
+  /// The cheap screen of the encoder: the stored entry nearest to `positions` on a sample of about
+  /// SampledVertices vertices, if its summed squared distance there is below `fraction` of
+  /// `previous`'s (entry 0); 0 otherwise.
+  std::size_t ClearlyCloserEntry(const float* positions,
+    const float* previous,
+    double fraction) const;
 
   static constexpr std::size_t SampledVertices = 1024;
 
 private:
-  /// Sum of squared distances of `positions` to entry `back` over the sampled vertices.
-  double SampledSquaredDistance(const float* positions, std::size_t back) const;
+  double SampledSquaredDistance(const float* positions, const float* frame) const;
 
-  /// Shared by the coder's copies (checkpoints): a frame, once added, never changes.
+  /// Shared by the coder's copies (checkpoints): a frame, once pushed, never changes.
   std::deque<std::shared_ptr<const std::vector<float>>> Frames;
   std::size_t NumberOfPoints = 0;
-  std::size_t FrameCapacity = 1;
+  std::size_t FrameCapacity = 0;
 };
 
 } // namespace aoc

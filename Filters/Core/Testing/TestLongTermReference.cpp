@@ -10,6 +10,7 @@
 #include "ReferenceWindow.h"
 
 #include <iostream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -233,29 +234,32 @@ void TestReferenceOutsideWindow()
     "after the refused packet the decoder no longer decodes frame 3 as the encoder coded it");
 }
 
-/// The window's capacity: 32 frames, fewer where they would pass 64 MiB.
+/// The window's capacity: 31 frames besides the previous one, fewer where they would pass 32 MiB.
 void TestWindowCapacity()
 {
   aoc::ReferenceWindow window;
   window.Reset(2400);
-  AOC_CHECK(window.Capacity() == aoc::MaximumReferenceFrames);
-  window.Reset(2000000);
-  AOC_CHECK_MSG(window.Capacity() == 2, std::to_string(window.Capacity()));
-  window.Reset(100000000);
-  AOC_CHECK_MSG(window.Capacity() == 1, std::to_string(window.Capacity()));
+  AOC_CHECK(window.StoredCapacity() == aoc::MaximumEarlierFrames && window.Stores());
+  window.Reset(1000000);
+  AOC_CHECK_MSG(window.StoredCapacity() == 2, std::to_string(window.StoredCapacity()));
+  window.Reset(3000000);
+  AOC_CHECK_MSG(!window.Stores(), std::to_string(window.StoredCapacity()));
+  window.Push(std::make_shared<const std::vector<float>>(9000000, 1.0f));
+  AOC_CHECK(window.Entries() == 1 && window.StateBytes() == 0);
   window.Reset(3);
   for (int f = 0; f < 40; ++f)
   {
-    window.Add(std::vector<float>(9, static_cast<float>(f)));
+    window.Push(std::make_shared<const std::vector<float>>(9, static_cast<float>(f)));
   }
-  AOC_CHECK(window.Size() == aoc::MaximumReferenceFrames);
-  AOC_CHECK(window.Frame(0)[0] == 39.0f && window.Frame(31)[0] == 8.0f);
-  AOC_CHECK(window.StateBytes() == 32 * 36);
+  AOC_CHECK(window.Entries() == 32);
+  AOC_CHECK(window.Earlier(1)[0] == 39.0f && window.Earlier(31)[0] == 9.0f);
+  AOC_CHECK(window.StateBytes() == 31 * 36);
+  const std::vector<float> previous(9, 40.0f);
   const std::vector<float> nearFrame20(9, 20.1f);
-  AOC_CHECK_MSG(window.ClearlyCloserEntry(nearFrame20.data(), 0.25) == 19,
-    std::to_string(window.ClearlyCloserEntry(nearFrame20.data(), 0.25)));
-  const std::vector<float> nearLatest(9, 38.6f);
-  AOC_CHECK(window.ClearlyCloserEntry(nearLatest.data(), 0.25) == 0);
+  AOC_CHECK_MSG(window.ClearlyCloserEntry(nearFrame20.data(), previous.data(), 0.25) == 20,
+    std::to_string(window.ClearlyCloserEntry(nearFrame20.data(), previous.data(), 0.25)));
+  const std::vector<float> nearPrevious(9, 39.6f);
+  AOC_CHECK(window.ClearlyCloserEntry(nearPrevious.data(), previous.data(), 0.25) == 0);
 }
 
 } // namespace
