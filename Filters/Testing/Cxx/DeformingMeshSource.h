@@ -45,6 +45,8 @@ public:
   /// The sheet's size in points (default 12 x 15); tests of memory budgets want larger ones.
   vtkSetMacro(Rows, int);
   vtkSetMacro(Columns, int);
+  /// Frame f shows the pose of frame f mod MotionPeriod, a periodic motion (0: none).
+  vtkSetMacro(MotionPeriod, int);
   double TimeOf(int frame) const override { return this->TimeOffset + frame * this->TimeSpacing; }
 
   /// The mesh of one frame, as the pipeline produces it.
@@ -53,7 +55,8 @@ public:
     const int rows = (this->TopologyChangeFrame >= 0 && frame >= this->TopologyChangeFrame)
       ? this->Rows - 1
       : this->Rows;
-    const double angle = 0.05 * frame;
+    const int pose = this->MotionPeriod > 0 ? frame % this->MotionPeriod : frame;
+    const double angle = 0.05 * pose;
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();
     for (int r = 0; r < rows; ++r)
@@ -61,10 +64,10 @@ public:
       for (int c = 0; c < this->Columns; ++c)
       {
         const double x = 0.1 * c, y = 0.1 * r;
-        const double z = 0.15 * std::sin(2.0 * x + 0.3 * frame) * std::cos(1.5 * y);
-        points->InsertNextPoint(std::cos(angle) * x - std::sin(angle) * y + 0.02 * frame,
+        const double z = 0.15 * std::sin(2.0 * x + 0.3 * pose) * std::cos(1.5 * y);
+        points->InsertNextPoint(std::cos(angle) * x - std::sin(angle) * y + 0.02 * pose,
           std::sin(angle) * x + std::cos(angle) * y,
-          z + 0.01 * frame * x);
+          z + 0.01 * pose * x);
       }
     }
     if (frame == this->NaNFrame)
@@ -135,6 +138,7 @@ private:
   int ExecutionCount = 0;
   int Rows = 12;
   int Columns = 15;
+  int MotionPeriod = 0;
 };
 vtkStandardNewMacro(DeformingMeshSource);
 

@@ -4,7 +4,8 @@
 // checkpoint spacing their memory budget chose. An abort asked for mid-walk (from a progress
 // observer, as ParaView's abort button does) stops the walk early with an empty output marked
 // ABORTED, does not mark the filter modified, and the next request continues from the frames
-// already walked.
+// already walked. A periodic motion, whose frames the codec predicts from a period back, scrubs
+// the same.
 #include "DeformingMeshSource.h"
 #include "PipelineTestSupport.h"
 
@@ -187,6 +188,31 @@ void TestReaderAndDecoderScrubbing(DeformingMeshSource* source, const std::strin
       << reader->GetNumberOfDecodedFrames() - before);
 }
 
+/// The sheet's motion repeating every 5 frames: the frames of the second period, predicted from a
+/// period back (the codec's long-term references), cost a fraction of the first period's, and
+/// the encoder, the reader and the decoder scrub them as they do any sequence.
+void TestPeriodicScrubbing(DeformingMeshSource* source, const std::string& directory)
+{
+  constexpr int Period = 5;
+  source->SetMotionPeriod(Period);
+  vtkNew<vtkAffineOctreeEncoder> encoder;
+  encoder->SetInputConnection(source->GetOutputPort());
+  encoder->SetMode(vtkAffineOctreeEncoder::PREDICTIVE);
+  const std::vector<Frame> frames = Sequential(encoder, source);
+  std::size_t first = 0, repeated = 0;
+  for (int f = 1; f < Period; ++f)
+  {
+    first += frames[f].Packet.size();
+    repeated += frames[f + Period].Packet.size();
+  }
+  CHECK(10 * repeated < first,
+    "periodic: frames " << Period + 1 << ".." << 2 * Period - 1 << " take " << repeated
+                        << " bytes, frames 1.." << Period - 1 << " " << first);
+  TestEncoderScrubbing(source, vtkAffineOctreeEncoder::PREDICTIVE);
+  TestReaderAndDecoderScrubbing(source, directory);
+  source->SetMotionPeriod(0);
+}
+
 /// Aborts its subject from a progress event once Frames() reaches AbortAt, as ParaView's abort
 /// button does (its click is handled while the progress is shown).
 class AbortAtProgress : public vtkCommand
@@ -284,6 +310,7 @@ int main(int argc, char* argv[])
     TestEncoderScrubbing(source, mode);
   }
   TestReaderAndDecoderScrubbing(source, directory);
+  TestPeriodicScrubbing(source, directory);
   TestAbort(source, directory);
   if (Failures)
   {
