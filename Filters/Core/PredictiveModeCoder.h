@@ -74,7 +74,10 @@ public:
   struct MotionModels
   {
     /// Whether the frame is predicted from an earlier frame of the window than the previous one.
-    BitModel LongTermReference;
+    /// It starts as sure of 0 as a model can be (P0 = 4065, where adaptation stops): most
+    /// sequences never use a long-term reference, and learning that from 1/2 cost cow_elastic 15
+    /// bytes at 1e-2 (9 from 4065).
+    BitModel LongTermReference{ (1u << ProbabilityBits) - (1u << AdaptationShift) + 1 };
     BitModel Updated[MotionUpdateKinds];
     BitModel FullUpdate[MotionUpdateKinds];
     SignedIntegerModel Entry[12];

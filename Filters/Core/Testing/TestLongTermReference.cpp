@@ -211,7 +211,7 @@ void TestSeeks()
 }
 
 /// A packet predicted from a period ago, given out of order to a decoder whose window does not
-/// reach that far (its models, two frames behind, read the field as 10 frames back).
+/// reach that far (its models, five frames behind, read the field as some entry past 2).
 void TestReferenceOutsideWindow()
 {
   const aoctest::SphereMesh sphere(40, 60);
@@ -226,8 +226,8 @@ void TestReferenceOutsideWindow()
   }
   const std::vector<std::uint8_t>& late = encoded.Packets[Period];
   AOC_CHECK_THROWS(decoder.Decode(late.data(), late.size()),
-    "predictive predicted packet is predicted from the frame 10 frames back, but the window "
-    "holds 3 frames");
+    "predictive predicted packet is predicted from the frame ",
+    " frames back, but the window holds 3 frames");
   const std::vector<float>& next =
     decoder.Decode(encoded.Packets[3].data(), encoded.Packets[3].size());
   AOC_CHECK_MSG(aoctest::SameBits(next, encoded.Reconstructions[3]),
