@@ -10,10 +10,12 @@
 // Predicted frame: every cluster either keeps its previous frame's motion (t, D), updates only the
 // translation t, updates all 12 entries, or stands still (its motion becomes zero, which keeps
 // its previous positions); entries are coded as integer steps from the previous frame's values
-// (motion is smooth in time). A vertex is predicted as
-// r + t + D (r - centroid), r its previous reconstruction; where the prediction is already within
-// the bound nothing more is coded, elsewhere a residual on a grid of step 2 ME E / sqrt(3) (or, if
-// float rounding still misses the bound, the exact float32 coordinates). The encoder checks every
+// (motion is smooth in time). A vertex is predicted as r + t + D (r - centroid), r its
+// reconstruction in the frame's reference: the previous frame, or an earlier one of the period
+// (ReferenceWindow.h) where the encoder finds it closer, as in periodic motion. Where the
+// prediction is already within the bound nothing more is coded, elsewhere a residual on a grid
+// of step 2 ME E / sqrt(3) (or, if float rounding still misses the bound, the exact float32
+// coordinates). The encoder checks every
 // reconstructed float against the bound, so the guarantee holds by construction. The vertices of a
 // predicted frame are coded as a few independent index-ordered blocks (substreams), which threads
 // code in parallel, and within a block group by group (a group: one cluster's vertices in that
