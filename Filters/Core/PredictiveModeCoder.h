@@ -10,10 +10,12 @@
 // Predicted frame: every cluster either keeps its previous frame's motion (t, D), updates only the
 // translation t, updates all 12 entries, or stands still (its motion becomes zero, which keeps
 // its previous positions); entries are coded as integer steps from the previous frame's values
-// (motion is smooth in time). A vertex is predicted as
-// r + t + D (r - centroid), r its previous reconstruction; where the prediction is already within
-// the bound nothing more is coded, elsewhere a residual on a grid of step 2 ME E / sqrt(3) (or, if
-// float rounding still misses the bound, the exact float32 coordinates). The encoder checks every
+// (motion is smooth in time). A vertex is predicted as r + t + D (r - centroid), r its
+// reconstruction in the frame's reference: the previous frame, or an earlier one of the period
+// (ReferenceWindow.h) where the encoder finds it closer, as in periodic motion. Where the
+// prediction is already within the bound nothing more is coded, elsewhere a residual on a grid
+// of step 2 ME E / sqrt(3) (or, if float rounding still misses the bound, the exact float32
+// coordinates). The encoder checks every
 // reconstructed float against the bound, so the guarantee holds by construction. The vertices of a
 // predicted frame are coded as a few independent index-ordered blocks (substreams), which threads
 // code in parallel, and within a block group by group (a group: one cluster's vertices in that
@@ -25,6 +27,7 @@
 #include "DeviationPredictor.h"
 #include "ModeCoder.h"
 #include "RangeCoder.h"
+#include "ReferenceWindow.h"
 #include "ResidualCoder.h"
 
 #include <array>
@@ -72,6 +75,11 @@ public:
   /// period (each intra frame starts them afresh).
   struct MotionModels
   {
+    /// Whether the frame is predicted from an earlier frame of the window than the previous one.
+    /// It starts as sure of 0 as a model can be (P0 = 4065, where adaptation stops): most
+    /// sequences never use a long-term reference, and learning that from 1/2 cost cow_elastic 15
+    /// bytes at 1e-2 (9 from 4065).
+    BitModel LongTermReference{ (1u << ProbabilityBits) - (1u << AdaptationShift) + 1 };
     BitModel Updated[MotionUpdateKinds];
     BitModel FullUpdate[MotionUpdateKinds];
     SignedIntegerModel Entry[12];
@@ -133,13 +141,23 @@ public:
     std::vector<std::uint8_t> GroupCorrectedLastFrame;
     MotionModels MotionContexts;
     std::vector<VertexModels> VertexContexts;
+    /// The period's latest reconstructions, which a predicted frame may be predicted from.
+    ReferenceWindow Window;
   };
 
 private:
-  /// EncodePredicted with the motion fitted, or with every cluster's update forced to still.
+  /// EncodePredicted against the state's reference, entry `referenceBack` of the window (which
+  /// `reconstruction` holds): at ME 0 both with the fitted motion and with every cluster still.
+  std::vector<std::uint8_t> EncodeAgainstReference(const float* positions,
+    std::vector<float>& reconstruction,
+    FrameStatistics& statistics,
+    std::size_t referenceBack);
+  /// One coding of the frame, with the motion fitted or with every cluster's update forced to
+  /// still.
   std::vector<std::uint8_t> EncodePredictedFrame(const float* positions,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics,
+    std::size_t referenceBack,
     bool allStill);
 
   struct PredictedWorkspace;

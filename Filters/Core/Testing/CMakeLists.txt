@@ -28,6 +28,7 @@ add_aoc_core_test(TestFuzzCorpus Fuzz/ReplayFuzzInputs.cpp "${CMAKE_CURRENT_SOUR
 target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
 add_aoc_core_test(TestPrecision TestPrecision.cpp)
+add_aoc_core_test(TestLongTermReference TestLongTermReference.cpp)
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
 # Large meshes: their polys coded in parts, the same bytes on any thread count.
 add_aoc_core_test(TestTopologyParts TestTopologyParts.cpp)
