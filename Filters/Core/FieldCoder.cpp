@@ -337,7 +337,7 @@ void FieldCoder::BeginFrame(const DataArray& layout, const DataArray* companion)
   if (this->Past.Values() != values)
   {
     // A field array whose tuple count changed has no earlier frame to predict from.
-    this->Past.Reset(values);
+    this->Past.Reset(values, IsFloat32(layout));
     this->LastResidual.assign(values, 0);
     this->LastFitted.clear();
   }
@@ -347,7 +347,7 @@ void FieldCoder::BeginFrame(const DataArray& layout, const DataArray* companion)
 
 void FieldCoder::EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals)
 {
-  this->Past.Push(std::move(current));
+  this->Past.Push(current);
   this->LastResidual = std::move(residuals);
 }
 
@@ -374,58 +374,55 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
       }
     }
   };
-  const std::vector<double>& last = this->Past.Before(0);
   if (prediction.Temporal == History::Norm)
   {
     forEach(
       [&](std::size_t tuple, std::size_t) { predictions[tuple] = this->CompanionNorms[tuple]; });
+    return;
   }
-  else if (prediction.Temporal == History::Extrapolated && this->Past.Frames() >= 2)
-  {
-    const std::vector<double>& beforeLast = this->Past.Before(1);
-    forEach([&](std::size_t tuple, std::size_t i)
-      { predictions[tuple] = 2.0 * last[i] - beforeLast[i]; });
-  }
-  else if (prediction.Temporal == History::Fitted)
-  {
-    const double* frames[FieldHistory::LongestOrder];
-    for (std::uint32_t k = 0; k < prediction.Order; ++k)
+  const bool extrapolated =
+    prediction.Temporal == History::Extrapolated && this->Past.Frames() >= 2;
+  const bool fitted = prediction.Temporal == History::Fitted;
+  const std::uint32_t order = fitted ? prediction.Order : extrapolated ? 2 : 1;
+  this->Past.WithFrames(order,
+    [&](const auto* frames)
     {
-      frames[k] = this->Past.Before(k).data();
-    }
-    const std::uint32_t order = prediction.Order;
-    const float* weights = prediction.Weights;
-    if (prediction.Squares)
-    {
-      forEach(
-        [&](std::size_t tuple, std::size_t i)
-        {
-          double sum = 0.0;
-          for (std::uint32_t k = 0; k < order; ++k)
+      if (extrapolated)
+      {
+        forEach([&](std::size_t tuple, std::size_t i)
+          { predictions[tuple] = 2.0 * frames[0][i] - static_cast<double>(frames[1][i]); });
+      }
+      else if (fitted && prediction.Squares)
+      {
+        forEach(
+          [&](std::size_t tuple, std::size_t i)
           {
-            sum += static_cast<double>(weights[k]) * SignedSquare(frames[k][i]);
-          }
-          predictions[tuple] = SignedRoot(sum);
-        });
-    }
-    else
-    {
-      forEach(
-        [&](std::size_t tuple, std::size_t i)
-        {
-          double sum = 0.0;
-          for (std::uint32_t k = 0; k < order; ++k)
+            double sum = 0.0;
+            for (std::uint32_t k = 0; k < order; ++k)
+            {
+              sum += static_cast<double>(prediction.Weights[k]) * SignedSquare(frames[k][i]);
+            }
+            predictions[tuple] = SignedRoot(sum);
+          });
+      }
+      else if (fitted)
+      {
+        forEach(
+          [&](std::size_t tuple, std::size_t i)
           {
-            sum += static_cast<double>(weights[k]) * frames[k][i];
-          }
-          predictions[tuple] = sum;
-        });
-    }
-  }
-  else
-  {
-    forEach([&](std::size_t tuple, std::size_t i) { predictions[tuple] = last[i]; });
-  }
+            double sum = 0.0;
+            for (std::uint32_t k = 0; k < order; ++k)
+            {
+              sum += static_cast<double>(prediction.Weights[k]) * frames[k][i];
+            }
+            predictions[tuple] = sum;
+          });
+      }
+      else
+      {
+        forEach([&](std::size_t tuple, std::size_t i) { predictions[tuple] = frames[0][i]; });
+      }
+    });
 }
 
 template<class Visit>

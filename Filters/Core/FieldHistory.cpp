@@ -6,23 +6,35 @@
 namespace aoc
 {
 
-void FieldHistory::Reset(std::size_t values)
+namespace
+{
+std::shared_ptr<const FieldHistory::FrameValues> StoredFrame(const std::vector<double>& values,
+  bool single)
+{
+  auto frame = std::make_shared<FieldHistory::FrameValues>();
+  if (single)
+  {
+    frame->Single.assign(values.begin(), values.end());
+  }
+  else
+  {
+    frame->Double = values;
+  }
+  return frame;
+}
+}
+
+void FieldHistory::Reset(std::size_t values, bool single)
 {
   this->Values_ = values;
+  this->SinglePrecision = single;
   this->Kept.clear();
-  this->Zeros = std::make_shared<const std::vector<double>>(values, 0.0);
+  this->Zeros = StoredFrame(std::vector<double>(values, 0.0), single);
 }
 
-const std::vector<double>& FieldHistory::Before(std::uint32_t back) const
+void FieldHistory::Push(const std::vector<double>& frame)
 {
-  static const std::vector<double> none;
-  const Frame& frame = back < this->Kept.size() ? this->Kept[back] : this->Zeros;
-  return frame ? *frame : none;
-}
-
-void FieldHistory::Push(std::vector<double>&& frame)
-{
-  this->Push(std::make_shared<const std::vector<double>>(std::move(frame)));
+  this->Push(StoredFrame(frame, this->SinglePrecision));
 }
 
 void FieldHistory::Push(Frame frame)
@@ -48,30 +60,30 @@ FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
 {
   NormalEquations equations;
   equations.Longest = longest;
-  const double* frames[LongestOrder];
-  for (std::uint32_t k = 0; k < longest; ++k)
-  {
-    frames[k] = this->Before(k).data();
-  }
-  for (std::size_t tuple = 0; tuple < target.size(); tuple += spacing)
-  {
-    const std::size_t i = tuple * components + component;
-    const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
-    if (!std::isfinite(value))
+  this->WithFrames(longest,
+    [&](const auto* frames)
     {
-      continue;
-    }
-    double row[LongestOrder];
-    for (std::uint32_t r = 0; r < longest; ++r)
-    {
-      row[r] = squares ? SignedSquare(frames[r][i]) : frames[r][i];
-      for (std::uint32_t k = 0; k <= r; ++k)
+      for (std::size_t tuple = 0; tuple < target.size(); tuple += spacing)
       {
-        equations.Matrix[r][k] += row[r] * row[k];
+        const std::size_t i = tuple * components + component;
+        const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
+        if (!std::isfinite(value))
+        {
+          continue;
+        }
+        double row[LongestOrder];
+        for (std::uint32_t r = 0; r < longest; ++r)
+        {
+          const double past = frames[r][i];
+          row[r] = squares ? SignedSquare(past) : past;
+          for (std::uint32_t k = 0; k <= r; ++k)
+          {
+            equations.Matrix[r][k] += row[r] * row[k];
+          }
+          equations.Right[r] += value * row[r];
+        }
       }
-      equations.Right[r] += value * row[r];
-    }
-  }
+    });
   return equations;
 }
 
@@ -144,7 +156,7 @@ bool FieldHistory::NormalEquations::Solve(std::uint32_t order, float* weights) c
 std::size_t FieldHistory::Bytes() const
 {
   // A repeated frame is held once.
-  std::vector<const std::vector<double>*> frames{ this->Zeros.get() };
+  std::vector<const FrameValues*> frames{ this->Zeros.get() };
   for (const Frame& frame : this->Kept)
   {
     frames.push_back(frame.get());
@@ -152,9 +164,11 @@ std::size_t FieldHistory::Bytes() const
   std::sort(frames.begin(), frames.end());
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   std::size_t bytes = sizeof(*this) + this->Kept.capacity() * sizeof(Frame);
-  for (const std::vector<double>* frame : frames)
+  for (const FrameValues* frame : frames)
   {
-    bytes += frame ? sizeof(*frame) + frame->capacity() * sizeof(double) : 0;
+    bytes += frame ? sizeof(*frame) + frame->Single.capacity() * sizeof(float) +
+        frame->Double.capacity() * sizeof(double)
+                   : 0;
   }
   return bytes;
 }

@@ -36,15 +36,21 @@ public:
   /// The longest recurrence a frame may be predicted with (the frames kept).
   static constexpr std::uint32_t LongestOrder = 16;
 
-  /// No frame yet, `values` values a frame.
-  void Reset(std::size_t values);
+  /// No frame yet, `values` values a frame. `single`: every value pushed is a float32 (the
+  /// reconstruction of a float32 array), so the frames are kept as floats, exactly and in half
+  /// the memory.
+  void Reset(std::size_t values, bool single);
   std::size_t Values() const { return this->Values_; }
   /// The frames kept (at most LongestOrder).
   std::uint32_t Frames() const { return static_cast<std::uint32_t>(this->Kept.size()); }
-  /// The reconstruction `back` frames before the current one (0: the last), finite values only
-  /// (non-finite ones as 0); the zeros before the first frame.
-  const std::vector<double>& Before(std::uint32_t back) const;
-  void Push(std::vector<double>&& frame);
+  /// Calls `visit(frames)` with `frames[k]` the values of the reconstruction k frames before the
+  /// current one (0: the last), k < `count`: finite values only (non-finite ones as 0), zeros
+  /// before the first frame; a `const float*` or a `const double*` array as the history keeps
+  /// them.
+  template<class Visit>
+  void WithFrames(std::uint32_t count, const Visit& visit) const;
+  /// Values must be float32 values when the history is single (Reset).
+  void Push(const std::vector<double>& frame);
   /// The frame repeated the last one.
   void Repeat();
 
@@ -75,16 +81,51 @@ public:
 
   std::size_t Bytes() const;
 
+  /// One frame's values, in the precision of the history.
+  struct FrameValues
+  {
+    std::vector<float> Single;
+    std::vector<double> Double;
+  };
+
 private:
-  using Frame = std::shared_ptr<const std::vector<double>>;
+  using Frame = std::shared_ptr<const FrameValues>;
   std::size_t Values_ = 0;
+  bool SinglePrecision = false;
   /// Newest first. A kept frame never changes, so copies of the history (decoders decode into a
   /// copy of their state) and repeated frames share it.
   std::vector<Frame> Kept;
-  Frame Zeros;
+  Frame Zeros = std::make_shared<const FrameValues>();
 
+  const Frame& Before(std::uint32_t back) const
+  {
+    return back < this->Kept.size() ? this->Kept[back] : this->Zeros;
+  }
   void Push(Frame frame);
 };
+
+template<class Visit>
+void FieldHistory::WithFrames(std::uint32_t count, const Visit& visit) const
+{
+  if (this->SinglePrecision)
+  {
+    const float* frames[LongestOrder];
+    for (std::uint32_t k = 0; k < count; ++k)
+    {
+      frames[k] = this->Before(k)->Single.data();
+    }
+    visit(frames);
+  }
+  else
+  {
+    const double* frames[LongestOrder];
+    for (std::uint32_t k = 0; k < count; ++k)
+    {
+      frames[k] = this->Before(k)->Double.data();
+    }
+    visit(frames);
+  }
+}
 
 } // namespace aoc
 

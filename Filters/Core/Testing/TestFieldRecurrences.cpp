@@ -6,6 +6,7 @@
 // of the longer recurrences, of the reused weights or of the squares shows.
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
+#include "FieldCoder.h"
 #include "FieldTestSupport.h"
 #include "NpzArchive.h"
 #include "SimulationGrid.h"
@@ -168,6 +169,36 @@ void TestBeamFields(const std::filesystem::path& data)
   }
 }
 
+/// The history of a float32 array keeps its LongestOrder frames as floats: a float32
+/// reconstruction is exact in them, so the bytes are the same as with doubles.
+void TestFloat32HistoryMemory()
+{
+  const std::size_t tuples = 1000;
+  const std::uint32_t components = 3;
+  const aoc::MeshNeighbours neighbours = aoc::MeshNeighbours::Chain(tuples);
+  aoc::FieldCoder coder;
+  aoc::DataArray reconstruction;
+  for (int f = 0; f < 20; ++f)
+  {
+    std::vector<float> values(tuples * components);
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      values[i] = static_cast<float>(std::sin(0.01 * static_cast<double>(i) + 0.3 * f));
+    }
+    const aoc::DataArray input = aoctest::MakeArray(
+      "displacement", ArrayLocation::Point, ValueType::Float32, components, values);
+    aoc::RangeEncoder stream;
+    coder.Encode(stream, input, { 1e-4, 1e-4, 1e-4 }, neighbours, nullptr, reconstruction);
+  }
+  const double perValue =
+    static_cast<double>(coder.StateBytes()) / static_cast<double>(tuples * components);
+  std::cout << "float32 field coder state: " << perValue << " bytes a value\n";
+  // The frames as doubles took 148.4 bytes a value (16 frames and the zeros before the first at
+  // 8 bytes, the last residuals, the models); as floats 80.6.
+  AOC_CHECK_MSG(perValue < 100.0,
+    "the float32 field history takes " + std::to_string(perValue) + " bytes a value");
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -177,6 +208,7 @@ int main(int argc, char* argv[])
     std::cerr << "usage: TestFieldRecurrences DATA_FOLDER\n";
     return 2;
   }
+  TestFloat32HistoryMemory();
   TestVibrationsFollowTheirRecurrences();
   TestBeamFields(argv[1]);
   return aoctest::Finish("TestFieldRecurrences");
