@@ -170,6 +170,25 @@ void AttributeCoder::Start(const AttributeSet& schema, const Topology& topology)
   this->Cells = NumberOfCells(topology);
   this->PointNeighbours.reset();
   this->CellChain.reset();
+  this->Incidence.reset();
+  this->CodingOrder.clear();
+  for (const bool cells : { true, false })
+  {
+    for (std::size_t i = 0; i < schema.Arrays.size(); ++i)
+    {
+      if ((schema.Arrays[i].Location == ArrayLocation::Cell) == cells)
+      {
+        this->CodingOrder.push_back(i);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < schema.Arrays.size(); ++i)
+  {
+    if (this->CellArrayOf(i) && !this->Incidence)
+    {
+      this->Incidence = std::make_shared<const PointCells>(PointCells::Of(topology));
+    }
+  }
   for (const DataArray& array : schema.Arrays)
   {
     if (!IsFloatingPoint(array.Type))
@@ -205,19 +224,45 @@ std::shared_ptr<const MeshNeighbours> AttributeCoder::NeighboursOf(const DataArr
   return std::make_shared<const MeshNeighbours>(MeshNeighbours::Chain(array.Tuples));
 }
 
-const DataArray* AttributeCoder::CompanionOf(std::size_t index) const
+const DataArray* AttributeCoder::CellArrayOf(std::size_t index) const
 {
   const DataArray& array = this->Reconstructed.Arrays[index];
+  if (array.Location != ArrayLocation::Point || !IsFloatingPoint(array.Type))
+  {
+    return nullptr;
+  }
+  for (const DataArray& candidate : this->Reconstructed.Arrays)
+  {
+    if (candidate.Location == ArrayLocation::Cell && IsFloatingPoint(candidate.Type) &&
+      candidate.Name == array.Name && candidate.Components == array.Components)
+    {
+      return &candidate;
+    }
+  }
+  return nullptr;
+}
+
+std::vector<double> AttributeCoder::CompanionOf(std::size_t index) const
+{
+  if (const DataArray* cells = this->CellArrayOf(index))
+  {
+    return cells->Tuples == this->Cells ? this->Incidence->Means(*cells) : std::vector<double>();
+  }
+  const DataArray& array = this->Reconstructed.Arrays[index];
+  if (array.Components != 1)
+  {
+    return {};
+  }
   for (std::size_t before = index; before-- > 0;)
   {
     const DataArray& candidate = this->Reconstructed.Arrays[before];
     if (IsFloatingPoint(candidate.Type) && candidate.Location == array.Location &&
       candidate.Components > 1)
     {
-      return &candidate;
+      return TupleNorms(candidate);
     }
   }
-  return nullptr;
+  return {};
 }
 
 std::size_t AttributeCoder::EncodeArray(std::size_t index,
@@ -266,7 +311,8 @@ std::vector<std::uint8_t> AttributeCoder::EncodeIntra(const AttributeSet& attrib
   {
     AppendSchema(section, array);
   }
-  for (std::size_t i = 0; i < attributes.Arrays.size(); ++i)
+  statistics.resize(attributes.Arrays.size());
+  for (const std::size_t i : this->CodingOrder)
   {
     const DataArray& input = attributes.Arrays[i];
     std::vector<double> bounds;
@@ -285,8 +331,8 @@ std::vector<std::uint8_t> AttributeCoder::EncodeIntra(const AttributeSet& attrib
     {
       bounds = field->Bounds();
     }
-    statistics.push_back(
-      StatisticsOf(input, this->Reconstructed.Arrays[i], settings, std::move(bounds), bytes));
+    statistics[i] =
+      StatisticsOf(input, this->Reconstructed.Arrays[i], settings, std::move(bounds), bytes);
   }
   return section;
 }
@@ -298,9 +344,9 @@ std::vector<std::uint8_t> AttributeCoder::EncodePredicted(const AttributeSet& at
 {
   const std::size_t count = attributes.Arrays.size();
   std::vector<std::uint8_t> section((count + 7) / 8, 0);
-  statistics.clear();
+  statistics.assign(count, ArrayStatistics());
   repeated = true;
-  for (std::size_t i = 0; i < count; ++i)
+  for (const std::size_t i : this->CodingOrder)
   {
     const DataArray& input = attributes.Arrays[i];
     std::vector<double> bounds;
@@ -334,8 +380,8 @@ std::vector<std::uint8_t> AttributeCoder::EncodePredicted(const AttributeSet& at
         bounds = field->Bounds();
       }
     }
-    statistics.push_back(
-      StatisticsOf(input, this->Reconstructed.Arrays[i], settings, std::move(bounds), bytes));
+    statistics[i] =
+      StatisticsOf(input, this->Reconstructed.Arrays[i], settings, std::move(bounds), bytes);
   }
   return section;
 }
@@ -399,7 +445,7 @@ void AttributeCoder::DecodeIntra(ByteSpan section, const Topology& topology)
     }
   }
   this->Start(schema, topology);
-  for (std::size_t i = 0; i < schema.Arrays.size(); ++i)
+  for (const std::size_t i : this->CodingOrder)
   {
     this->DecodeArray(i, section, position);
   }
@@ -419,7 +465,7 @@ void AttributeCoder::DecodePredicted(ByteSpan section)
     throw CodecError("attribute section of " + std::to_string(section.Size) +
       " bytes is shorter than its flags of " + std::to_string(count) + " arrays");
   }
-  for (std::size_t i = 0; i < count; ++i)
+  for (const std::size_t i : this->CodingOrder)
   {
     this->Bytes[i] = 0;
     if ((section.Data[i / 8] >> (i % 8)) & 1u)

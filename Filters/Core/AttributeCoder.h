@@ -8,6 +8,7 @@
 #define AffineOctreeAttributeCoder_h
 
 #include "AffineOctreeCodec.h"
+#include "ArrayCompanion.h"
 #include "ExactArrayCoder.h"
 #include "FieldCoder.h"
 #include "MeshNeighbours.h"
@@ -63,14 +64,22 @@ private:
   std::vector<ArrayCoder> Coders;
   AttributeSet Reconstructed;
   std::shared_ptr<const MeshNeighbours> PointNeighbours, CellChain;
+  /// Set when a point array has a cell array of the same quantity (CompanionOf).
+  std::shared_ptr<const PointCells> Incidence;
   std::uint64_t Points = 0, Cells = 0;
   std::vector<std::size_t> Bytes;
+  /// The arrays' indices in the order their streams are coded: the cell arrays first (so a
+  /// point array can be predicted from its cell array), then the others, each in schema order.
+  std::vector<std::size_t> CodingOrder;
 
   void Start(const AttributeSet& schema, const Topology& topology);
   std::shared_ptr<const MeshNeighbours> NeighboursOf(const DataArray& array) const;
-  /// The last float array before array `index` at its location with more than one component,
-  /// whose norms may predict it (FieldCoder), or null.
-  const DataArray* CompanionOf(std::size_t index) const;
+  /// The float cell array of the same name and components as point array `index`, or null.
+  const DataArray* CellArrayOf(std::size_t index) const;
+  /// This frame's companion prediction of float array `index` (FieldCoder): the means of its cell
+  /// array over each point's cells (CellArrayOf), else for a one-component array the norms of the
+  /// last float array before it at its location with more than one component; else empty.
+  std::vector<double> CompanionOf(std::size_t index) const;
   std::size_t EncodeArray(std::size_t index,
     const DataArray& input,
     const std::vector<double>& allowed,

@@ -11,6 +11,7 @@ find_package(Threads REQUIRED)
 
 add_library(AffineOctreeCore STATIC
   AffineFit.cpp
+  ArrayCompanion.cpp
   ArrayReport.cpp
   AttributeCoder.cpp
   CellCoder.cpp

@@ -316,24 +316,10 @@ std::vector<double> FieldCoder::LargestErrors(const DataArray& input,
   return largest;
 }
 
-void FieldCoder::BeginFrame(const DataArray& layout, const DataArray* companion)
+void FieldCoder::BeginFrame(const DataArray& layout, std::vector<double>&& companion)
 {
-  this->CompanionNorms.clear();
-  if (companion && layout.Components == 1 && companion->Tuples == layout.Tuples)
-  {
-    this->CompanionNorms.resize(companion->Tuples);
-    for (std::size_t tuple = 0; tuple < companion->Tuples; ++tuple)
-    {
-      double squares = 0.0;
-      for (std::uint32_t c = 0; c < companion->Components; ++c)
-      {
-        const double value = Finite(FloatValueAt(*companion, tuple * companion->Components + c));
-        squares += value * value;
-      }
-      this->CompanionNorms[tuple] = std::sqrt(squares);
-    }
-  }
   const std::size_t values = layout.Tuples * layout.Components;
+  this->Companion = companion.size() == values ? std::move(companion) : std::vector<double>();
   if (this->Past.Values() != values)
   {
     // A field array whose tuple count changed has no earlier frame to predict from.
@@ -349,6 +335,8 @@ void FieldCoder::EndFrame(std::vector<double>&& current, std::vector<std::int32_
 {
   this->Past.Push(current);
   this->LastResidual = std::move(residuals);
+  // Only this frame's arrays predict it.
+  this->Companion = std::vector<double>();
 }
 
 void FieldCoder::Repeat()
@@ -374,10 +362,9 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
       }
     }
   };
-  if (prediction.Temporal == History::Norm)
+  if (prediction.Temporal == History::Companion)
   {
-    forEach(
-      [&](std::size_t tuple, std::size_t) { predictions[tuple] = this->CompanionNorms[tuple]; });
+    forEach([&](std::size_t tuple, std::size_t i) { predictions[tuple] = this->Companion[i]; });
     return;
   }
   const bool extrapolated =
@@ -490,9 +477,9 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
     candidates.back().Reused = true;
     candidates.back().Spatial = Correction::None;
   }
-  if (!this->CompanionNorms.empty())
+  if (!this->Companion.empty())
   {
-    candidates.emplace_back().Temporal = History::Norm;
+    candidates.emplace_back().Temporal = History::Companion;
   }
   return candidates;
 }
@@ -592,10 +579,10 @@ void FieldCoder::Encode(RangeEncoder& coder,
   const DataArray& input,
   const std::vector<double>& allowed,
   const MeshNeighbours& neighbours,
-  const DataArray* companion,
+  std::vector<double> companion,
   DataArray& reconstruction)
 {
-  this->BeginFrame(input, companion);
+  this->BeginFrame(input, std::move(companion));
   const std::uint32_t components = input.Components;
   const std::size_t values = input.Tuples * components;
   reconstruction = input;
@@ -711,10 +698,10 @@ void FieldCoder::Encode(RangeEncoder& coder,
 
 void FieldCoder::Decode(RangeDecoder& coder,
   const MeshNeighbours& neighbours,
-  const DataArray* companion,
+  std::vector<double> companion,
   DataArray& reconstruction)
 {
-  this->BeginFrame(reconstruction, companion);
+  this->BeginFrame(reconstruction, std::move(companion));
   const std::uint32_t components = reconstruction.Components;
   const std::size_t values = reconstruction.Tuples * components;
   std::vector<double> current(values, 0.0);
@@ -742,10 +729,10 @@ void FieldCoder::Decode(RangeDecoder& coder,
     const double step = 2.0 * bound;
     Prediction predictor;
     const std::uint32_t history = this->HistoryModel.Decode(coder);
-    if (history == static_cast<std::uint32_t>(History::Norm) && this->CompanionNorms.empty())
+    if (history == static_cast<std::uint32_t>(History::Companion) && this->Companion.empty())
     {
       throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +
-        " is predicted from the norms of an array it has none of");
+        " is predicted from a companion array it has none of");
     }
     predictor.Temporal = static_cast<History>(history);
     if (predictor.Temporal == History::Fitted)
@@ -838,8 +825,8 @@ void FieldCoder::DecodeFitted(RangeDecoder& coder,
 std::size_t FieldCoder::StateBytes() const
 {
   return sizeof(*this) + this->Past.Bytes() + ElementBytes(this->LastFitted) +
-    ElementBytes(this->CompanionNorms) + ElementBytes(this->LastResidual) +
-    ElementBytes(this->Minimum) + ElementBytes(this->Maximum) + ElementBytes(this->Bound);
+    ElementBytes(this->Companion) + ElementBytes(this->LastResidual) + ElementBytes(this->Minimum) +
+    ElementBytes(this->Maximum) + ElementBytes(this->Bound);
 }
 
 } // namespace aoc

@@ -56,19 +56,19 @@ public:
   /// Codes `input` under `allowed`; `reconstruction` (of the same layout) receives what the
   /// decoder rebuilds. Returns the bound each component was coded under (at most `allowed`).
   ///
-  /// `companion` (may be null) is this frame's reconstruction of an array with as many tuples,
-  /// whose norms may predict a one-component array.
+  /// `companion` (may be empty) predicts every value of the array from this frame's arrays coded
+  /// before it (ArrayCompanion.h), one value a value.
   void Encode(RangeEncoder& coder,
     const DataArray& input,
     const std::vector<double>& allowed,
     const MeshNeighbours& neighbours,
-    const DataArray* companion,
+    std::vector<double> companion,
     DataArray& reconstruction);
   /// Decodes into `reconstruction`, whose layout and tuple count are set; throws CodecError on an
   /// invalid bound.
   void Decode(RangeDecoder& coder,
     const MeshNeighbours& neighbours,
-    const DataArray* companion,
+    std::vector<double> companion,
     DataArray& reconstruction);
   /// The frame repeated the previous reconstruction.
   void Repeat();
@@ -88,9 +88,10 @@ private:
     /// The weights are sent, or reused from the component's last fitted frame (a linear system's
     /// recurrence does not change over time).
     Fitted = 2,
-    /// Instead of a history, the norm of the tuple in the companion array (a magnitude array
-    /// after its vector array).
-    Norm = 3,
+    /// Instead of a history, the companion prediction from this frame's arrays coded before
+    /// (the mean of the point's cells in the cell array of the same quantity, or the norm of the
+    /// tuple in the vector array of a magnitude).
+    Companion = 3,
   };
   static constexpr int HistoryBits = 2;
   /// The recurrence's order less one.
@@ -128,10 +129,10 @@ private:
   BitModel CorrectedModel;
   BitModel ParallelogramModel;
 
-  /// The norms of the companion's tuples in this frame (empty without a companion).
-  std::vector<double> CompanionNorms;
+  /// This frame's companion prediction, one value a value (empty without a companion).
+  std::vector<double> Companion;
 
-  void BeginFrame(const DataArray& layout, const DataArray* companion);
+  void BeginFrame(const DataArray& layout, std::vector<double>&& companion);
   void EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals);
   using TupleRange = FieldHistory::TupleRange;
   /// The temporal part of `prediction` for the tuples in `ranges` of `component`.

@@ -3,7 +3,8 @@
 // of Data/beam_strike.npz (tetrahedra; displacement, velocity, point and cell von Mises). In both
 // coding modes: every value within its bound in every frame and component, the decoder equal to
 // the encoder, and the arrays' bytes below what the order-3 fit they replaced reached, so a loss
-// of the longer recurrences, of the reused weights or of the squares shows.
+// of the longer recurrences, of the reused weights, of the squares or of the point array's
+// prediction from its cell array shows.
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
 #include "FieldCoder.h"
@@ -31,12 +32,13 @@ struct FieldSequence
 };
 
 /// Codes the sequence; checks the guarantee and the decoder frame by frame. Returns the bytes
-/// of the arrays from frame `from` on.
+/// of the arrays from frame `from` on; `perArray` (if given) gets each array's.
 std::size_t CodeFields(const FieldSequence& sequence,
   aoc::CodingMode mode,
   double relative,
   std::size_t from,
-  const std::string& label)
+  const std::string& label,
+  std::vector<std::size_t>* perArray = nullptr)
 {
   aoc::CodecParameters parameters = aoctest::CodecSettings(mode, 0.01);
   parameters.Fields.FieldError = relative;
@@ -56,9 +58,18 @@ std::size_t CodeFields(const FieldSequence& sequence,
     const std::string broken =
       guarantee.Check(sequence.Fields[f], decoder.Attributes(), static_cast<int>(f));
     AOC_CHECK_MSG(broken.empty(), label + " " + broken);
-    for (const aoc::ArrayStatistics& array : statistics.Arrays)
+    if (perArray)
     {
-      bytes += f >= from ? array.Bytes : 0;
+      perArray->resize(statistics.Arrays.size());
+    }
+    for (std::size_t a = 0; a < statistics.Arrays.size(); ++a)
+    {
+      const std::size_t arrayBytes = f >= from ? statistics.Arrays[a].Bytes : 0;
+      bytes += arrayBytes;
+      if (perArray)
+      {
+        (*perArray)[a] += arrayBytes;
+      }
     }
   }
   std::cout << label << ": " << bytes << " bytes of arrays from frame " << from
@@ -155,16 +166,22 @@ void TestVibrationsFollowTheirRecurrences()
 void TestBeamFields(const std::filesystem::path& data)
 {
   const FieldSequence beam = ReadBeam(data / "beam_strike.npz");
-  // The order-3 fit took 64804 bytes at 1e-3 and 193488 at 1e-5; the recurrences take 45089
-  // and 130678.
-  const std::pair<double, std::size_t> limits[] = { { 1e-3, 52000 }, { 1e-5, 145000 } };
+  // The order-3 fit took 64804 bytes at 1e-3 and 193488 at 1e-5; the recurrences 45089 and
+  // 130678; with the point von Mises predicted from the mean of its cells' (the solver averages
+  // the element stresses to the points) 39349 and 112848.
+  const std::pair<double, std::size_t> limits[] = { { 1e-3, 42000 }, { 1e-5, 120000 } };
   for (const aoc::CodingMode mode : { aoc::CodingMode::Predictive, aoc::CodingMode::Paper })
   {
     for (const auto& [relative, limit] : limits)
     {
       const std::string label =
         std::string("beam, ") + aoc::CodingModeName(mode) + ", rel " + std::to_string(relative);
-      AOC_CHECK_MSG(CodeFields(beam, mode, relative, 0, label) < limit, label);
+      std::vector<std::size_t> arrays;
+      AOC_CHECK_MSG(CodeFields(beam, mode, relative, 0, label, &arrays) < limit, label);
+      // The point von Mises (array 2) from its cells: 218 and 221 bytes (5958 and 18051 from
+      // its own history).
+      AOC_CHECK_MSG(arrays.size() == 4 && arrays[2] < 1000,
+        label + ": point von Mises takes " + std::to_string(arrays.size() == 4 ? arrays[2] : 0));
     }
   }
 }
@@ -188,7 +205,7 @@ void TestFloat32HistoryMemory()
     const aoc::DataArray input = aoctest::MakeArray(
       "displacement", ArrayLocation::Point, ValueType::Float32, components, values);
     aoc::RangeEncoder stream;
-    coder.Encode(stream, input, { 1e-4, 1e-4, 1e-4 }, neighbours, nullptr, reconstruction);
+    coder.Encode(stream, input, { 1e-4, 1e-4, 1e-4 }, neighbours, {}, reconstruction);
   }
   const double perValue =
     static_cast<double>(coder.StateBytes()) / static_cast<double>(tuples * components);
