@@ -23,6 +23,11 @@ constexpr double LargestStep = 2147483647.0;
 /// The predictor choice estimates the bits of every this-many-th tuple only.
 constexpr std::size_t ChoiceStride = 4;
 constexpr std::size_t SampleBlock = 256;
+/// The temporal candidates are first ranked on every this-many-th block, and only this many
+/// ranked again on the choice's sample: the plate's file 0.9% smaller at REL 1e-3 and 0.01%
+/// larger at 1e-5, the beam's the same, for about a third of the choice's predictions.
+constexpr std::size_t ScreeningStride = 16;
+constexpr std::size_t Finalists = 4;
 /// The recurrences are fitted on every this-many-th tuple (spread over the whole array: the
 /// weights of a vibration are global).
 constexpr std::size_t FitSpacing = 4;
@@ -379,31 +384,39 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
         forEach([&](std::size_t tuple, std::size_t i)
           { predictions[tuple] = 2.0 * frames[0][i] - static_cast<double>(frames[1][i]); });
       }
-      else if (fitted && prediction.Squares)
-      {
-        forEach(
-          [&](std::size_t tuple, std::size_t i)
-          {
-            double sum = 0.0;
-            for (std::uint32_t k = 0; k < order; ++k)
-            {
-              sum += static_cast<double>(prediction.Weights[k]) * SignedSquare(frames[k][i]);
-            }
-            predictions[tuple] = SignedRoot(sum);
-          });
-      }
       else if (fitted)
       {
-        forEach(
-          [&](std::size_t tuple, std::size_t i)
+        // Frame after frame over the tuples rather than tuple after tuple over the frames: each
+        // sum adds the same terms in the same order (the same bits), in loops that vectorize.
+        for (const TupleRange& range : ranges)
+        {
+          double* sums = predictions.data() + range.first;
+          const std::size_t count = range.second - range.first;
+          std::fill(sums, sums + count, 0.0);
+          for (std::uint32_t k = 0; k < order; ++k)
           {
-            double sum = 0.0;
-            for (std::uint32_t k = 0; k < order; ++k)
+            const double weight = prediction.Weights[k];
+            const auto* past = frames[k] + range.first * components + component;
+            if (prediction.Squares)
             {
-              sum += static_cast<double>(prediction.Weights[k]) * frames[k][i];
+              for (std::size_t t = 0; t < count; ++t)
+              {
+                sums[t] += weight * SignedSquare(past[t * components]);
+              }
             }
-            predictions[tuple] = sum;
-          });
+            else
+            {
+              for (std::size_t t = 0; t < count; ++t)
+              {
+                sums[t] += weight * past[t * components];
+              }
+            }
+          }
+          if (prediction.Squares)
+          {
+            std::transform(sums, sums + count, sums, SignedRoot);
+          }
+        }
       }
       else
       {
@@ -487,7 +500,8 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
 FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   std::uint32_t component,
   double step,
-  const MeshNeighbours& neighbours) const
+  const MeshNeighbours& neighbours,
+  std::vector<double>& temporal) const
 {
   // The predictors are ranked by the bits they would cost on a sample of the tuples: first every
   // temporal prediction, then the neighbours' corrections of the best one. The values are the
@@ -531,21 +545,45 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     return all + (candidate.Reused ? 0.0 : WeightBits * candidate.Order);
   };
 
-  const std::vector<TupleRange> sampled = SampledRanges(tuples, ChoiceStride);
-  Prediction best;
-  double bestCost = std::numeric_limits<double>::infinity();
-  std::vector<double> temporal(tuples);
-  for (const Prediction& candidate : this->TemporalCandidates(targets, component, components))
+  temporal.resize(tuples);
+  const auto temporalCost = [&](const Prediction& candidate, const std::vector<TupleRange>& ranges)
   {
-    this->PredictInTime(candidate, component, components, sampled, temporal);
-    for (const TupleRange& range : sampled)
+    this->PredictInTime(candidate, component, components, ranges, temporal);
+    for (const TupleRange& range : ranges)
     {
       for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
       {
         costOf(tuple, Finite(temporal[tuple]));
       }
     }
-    const double candidateCost = totalCost(candidate);
+    return totalCost(candidate);
+  };
+  std::vector<Prediction> candidates = this->TemporalCandidates(targets, component, components);
+  if (candidates.size() > Finalists)
+  {
+    // Screened on a sparser sample first (the same one when the array has few tuples): ties
+    // keep the candidates' order, so the choice is the full ranking's whenever the winner is a
+    // finalist.
+    const std::vector<TupleRange> screened = SampledRanges(tuples, ScreeningStride);
+    std::vector<std::pair<double, std::size_t>> ranked;
+    for (std::size_t k = 0; k < candidates.size(); ++k)
+    {
+      ranked.emplace_back(temporalCost(candidates[k], screened), k);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    std::vector<Prediction> finalists;
+    for (std::size_t k = 0; k < Finalists; ++k)
+    {
+      finalists.push_back(candidates[ranked[k].second]);
+    }
+    candidates = std::move(finalists);
+  }
+  const std::vector<TupleRange> sampled = SampledRanges(tuples, ChoiceStride);
+  Prediction best;
+  double bestCost = std::numeric_limits<double>::infinity();
+  for (const Prediction& candidate : candidates)
+  {
+    const double candidateCost = temporalCost(candidate, sampled);
     if (candidateCost < bestCost)
     {
       bestCost = candidateCost;
@@ -591,6 +629,8 @@ void FieldCoder::Encode(RangeEncoder& coder,
   // Per value of a component: the residual, or an exception (kept bit for bit).
   std::vector<std::int64_t> residuals(neighbours.Tuples());
   std::vector<std::uint8_t> exceptions(neighbours.Tuples());
+  // The chosen prediction's temporal part at every tuple, as the choice computed it.
+  std::vector<double> temporal;
   for (std::uint32_t c = 0; c < components; ++c)
   {
     const float candidate = StorableBound(allowed[c]);
@@ -608,7 +648,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
     }
     const double bound = this->Bound[c];
     const double step = 2.0 * bound;
-    const Prediction predictor = this->Choose(input, c, step, neighbours);
+    const Prediction predictor = this->Choose(input, c, step, neighbours, temporal);
     this->HistoryModel.Encode(coder, static_cast<std::uint32_t>(predictor.Temporal));
     if (predictor.Temporal == History::Fitted)
     {
@@ -634,11 +674,12 @@ void FieldCoder::Encode(RangeEncoder& coder,
         this->ParallelogramModel, predictor.Spatial == Correction::Parallelogram ? 1 : 0);
     }
     bool anyException = false;
-    this->Pass(c,
+    PredictComponent(c,
       components,
-      predictor,
+      predictor.Spatial,
       neighbours,
       current,
+      temporal,
       [&](std::size_t i, double prediction)
       {
         const std::size_t tuple = i / components;

@@ -160,10 +160,13 @@ private:
     const std::string& name,
     std::uint32_t component,
     Prediction& predictor);
+  /// The prediction of `component` costing the fewest bits on a sample of the tuples;
+  /// `temporal` receives its temporal part at every tuple.
   Prediction Choose(const DataArray& input,
     std::uint32_t component,
     double step,
-    const MeshNeighbours& neighbours) const;
+    const MeshNeighbours& neighbours,
+    std::vector<double>& temporal) const;
 };
 
 } // namespace aoc
