@@ -1,7 +1,8 @@
 // One floating-point array (float32 or float64, any number of components) over the frames of an
 // intra period. Each component of each frame is predicted from the array's earlier
 // reconstructions (previous frame, linear extrapolation from the two before, or a linear
-// recurrence over up to eight fitted to the frame: FieldHistory.h) corrected by the
+// recurrence over up to sixteen fitted to the frame: FieldHistory.h), or from the frame's arrays
+// coded before it (ArrayCompanion.h), corrected by the
 // same prediction's error at the value's already-decoded neighbours (space-time prediction, as in
 // Dynapack), the predictor chosen per component and frame by the bits it would cost. The residual
 // is quantized under the component's absolute bound B (steps of 2B, so every value is within B),
