@@ -23,6 +23,11 @@ constexpr double LargestStep = 2147483647.0;
 /// The predictor choice estimates the bits of every this-many-th tuple only.
 constexpr std::size_t ChoiceStride = 4;
 constexpr std::size_t SampleBlock = 256;
+/// The temporal candidates are first ranked on every this-many-th block, and only this many
+/// ranked again on the choice's sample: the plate's file 0.9% smaller at REL 1e-3 and 0.01%
+/// larger at 1e-5, the beam's the same, for about a third of the choice's predictions.
+constexpr std::size_t ScreeningStride = 16;
+constexpr std::size_t Finalists = 4;
 /// The recurrences are fitted on every this-many-th tuple (spread over the whole array: the
 /// weights of a vibration are global).
 constexpr std::size_t FitSpacing = 4;
@@ -316,28 +321,14 @@ std::vector<double> FieldCoder::LargestErrors(const DataArray& input,
   return largest;
 }
 
-void FieldCoder::BeginFrame(const DataArray& layout, const DataArray* companion)
+void FieldCoder::BeginFrame(const DataArray& layout, std::vector<double>&& companion)
 {
-  this->CompanionNorms.clear();
-  if (companion && layout.Components == 1 && companion->Tuples == layout.Tuples)
-  {
-    this->CompanionNorms.resize(companion->Tuples);
-    for (std::size_t tuple = 0; tuple < companion->Tuples; ++tuple)
-    {
-      double squares = 0.0;
-      for (std::uint32_t c = 0; c < companion->Components; ++c)
-      {
-        const double value = Finite(FloatValueAt(*companion, tuple * companion->Components + c));
-        squares += value * value;
-      }
-      this->CompanionNorms[tuple] = std::sqrt(squares);
-    }
-  }
   const std::size_t values = layout.Tuples * layout.Components;
+  this->Companion = companion.size() == values ? std::move(companion) : std::vector<double>();
   if (this->Past.Values() != values)
   {
     // A field array whose tuple count changed has no earlier frame to predict from.
-    this->Past.Reset(values);
+    this->Past.Reset(values, IsFloat32(layout));
     this->LastResidual.assign(values, 0);
     this->LastFitted.clear();
   }
@@ -347,8 +338,10 @@ void FieldCoder::BeginFrame(const DataArray& layout, const DataArray* companion)
 
 void FieldCoder::EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals)
 {
-  this->Past.Push(std::move(current));
+  this->Past.Push(current);
   this->LastResidual = std::move(residuals);
+  // Only this frame's arrays predict it.
+  this->Companion = std::vector<double>();
 }
 
 void FieldCoder::Repeat()
@@ -374,58 +367,62 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
       }
     }
   };
-  const std::vector<double>& last = this->Past.Before(0);
-  if (prediction.Temporal == History::Norm)
+  if (prediction.Temporal == History::Companion)
   {
-    forEach(
-      [&](std::size_t tuple, std::size_t) { predictions[tuple] = this->CompanionNorms[tuple]; });
+    forEach([&](std::size_t tuple, std::size_t i) { predictions[tuple] = this->Companion[i]; });
+    return;
   }
-  else if (prediction.Temporal == History::Extrapolated && this->Past.Frames() >= 2)
-  {
-    const std::vector<double>& beforeLast = this->Past.Before(1);
-    forEach([&](std::size_t tuple, std::size_t i)
-      { predictions[tuple] = 2.0 * last[i] - beforeLast[i]; });
-  }
-  else if (prediction.Temporal == History::Fitted)
-  {
-    const double* frames[FieldHistory::LongestOrder];
-    for (std::uint32_t k = 0; k < prediction.Order; ++k)
+  const bool extrapolated =
+    prediction.Temporal == History::Extrapolated && this->Past.Frames() >= 2;
+  const bool fitted = prediction.Temporal == History::Fitted;
+  const std::uint32_t order = fitted ? prediction.Order : extrapolated ? 2 : 1;
+  this->Past.WithFrames(order,
+    [&](const auto* frames)
     {
-      frames[k] = this->Past.Before(k).data();
-    }
-    const std::uint32_t order = prediction.Order;
-    const float* weights = prediction.Weights;
-    if (prediction.Squares)
-    {
-      forEach(
-        [&](std::size_t tuple, std::size_t i)
+      if (extrapolated)
+      {
+        forEach([&](std::size_t tuple, std::size_t i)
+          { predictions[tuple] = 2.0 * frames[0][i] - static_cast<double>(frames[1][i]); });
+      }
+      else if (fitted)
+      {
+        // Frame after frame over the tuples rather than tuple after tuple over the frames: each
+        // sum adds the same terms in the same order (the same bits), in loops that vectorize.
+        for (const TupleRange& range : ranges)
         {
-          double sum = 0.0;
+          double* sums = predictions.data() + range.first;
+          const std::size_t count = range.second - range.first;
+          std::fill(sums, sums + count, 0.0);
           for (std::uint32_t k = 0; k < order; ++k)
           {
-            sum += static_cast<double>(weights[k]) * SignedSquare(frames[k][i]);
+            const double weight = prediction.Weights[k];
+            const auto* past = frames[k] + range.first * components + component;
+            if (prediction.Squares)
+            {
+              for (std::size_t t = 0; t < count; ++t)
+              {
+                sums[t] += weight * SignedSquare(past[t * components]);
+              }
+            }
+            else
+            {
+              for (std::size_t t = 0; t < count; ++t)
+              {
+                sums[t] += weight * past[t * components];
+              }
+            }
           }
-          predictions[tuple] = SignedRoot(sum);
-        });
-    }
-    else
-    {
-      forEach(
-        [&](std::size_t tuple, std::size_t i)
-        {
-          double sum = 0.0;
-          for (std::uint32_t k = 0; k < order; ++k)
+          if (prediction.Squares)
           {
-            sum += static_cast<double>(weights[k]) * frames[k][i];
+            std::transform(sums, sums + count, sums, SignedRoot);
           }
-          predictions[tuple] = sum;
-        });
-    }
-  }
-  else
-  {
-    forEach([&](std::size_t tuple, std::size_t i) { predictions[tuple] = last[i]; });
-  }
+        }
+      }
+      else
+      {
+        forEach([&](std::size_t tuple, std::size_t i) { predictions[tuple] = frames[0][i]; });
+      }
+    });
 }
 
 template<class Visit>
@@ -493,9 +490,9 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
     candidates.back().Reused = true;
     candidates.back().Spatial = Correction::None;
   }
-  if (!this->CompanionNorms.empty())
+  if (!this->Companion.empty())
   {
-    candidates.emplace_back().Temporal = History::Norm;
+    candidates.emplace_back().Temporal = History::Companion;
   }
   return candidates;
 }
@@ -503,7 +500,8 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
 FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   std::uint32_t component,
   double step,
-  const MeshNeighbours& neighbours) const
+  const MeshNeighbours& neighbours,
+  std::vector<double>& temporal) const
 {
   // The predictors are ranked by the bits they would cost on a sample of the tuples: first every
   // temporal prediction, then the neighbours' corrections of the best one. The values are the
@@ -547,21 +545,45 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     return all + (candidate.Reused ? 0.0 : WeightBits * candidate.Order);
   };
 
-  const std::vector<TupleRange> sampled = SampledRanges(tuples, ChoiceStride);
-  Prediction best;
-  double bestCost = std::numeric_limits<double>::infinity();
-  std::vector<double> temporal(tuples);
-  for (const Prediction& candidate : this->TemporalCandidates(targets, component, components))
+  temporal.resize(tuples);
+  const auto temporalCost = [&](const Prediction& candidate, const std::vector<TupleRange>& ranges)
   {
-    this->PredictInTime(candidate, component, components, sampled, temporal);
-    for (const TupleRange& range : sampled)
+    this->PredictInTime(candidate, component, components, ranges, temporal);
+    for (const TupleRange& range : ranges)
     {
       for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
       {
         costOf(tuple, Finite(temporal[tuple]));
       }
     }
-    const double candidateCost = totalCost(candidate);
+    return totalCost(candidate);
+  };
+  std::vector<Prediction> candidates = this->TemporalCandidates(targets, component, components);
+  if (candidates.size() > Finalists)
+  {
+    // Screened on a sparser sample first (the same one when the array has few tuples): ties
+    // keep the candidates' order, so the choice is the full ranking's whenever the winner is a
+    // finalist.
+    const std::vector<TupleRange> screened = SampledRanges(tuples, ScreeningStride);
+    std::vector<std::pair<double, std::size_t>> ranked;
+    for (std::size_t k = 0; k < candidates.size(); ++k)
+    {
+      ranked.emplace_back(temporalCost(candidates[k], screened), k);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    std::vector<Prediction> finalists;
+    for (std::size_t k = 0; k < Finalists; ++k)
+    {
+      finalists.push_back(candidates[ranked[k].second]);
+    }
+    candidates = std::move(finalists);
+  }
+  const std::vector<TupleRange> sampled = SampledRanges(tuples, ChoiceStride);
+  Prediction best;
+  double bestCost = std::numeric_limits<double>::infinity();
+  for (const Prediction& candidate : candidates)
+  {
+    const double candidateCost = temporalCost(candidate, sampled);
     if (candidateCost < bestCost)
     {
       bestCost = candidateCost;
@@ -595,10 +617,10 @@ void FieldCoder::Encode(RangeEncoder& coder,
   const DataArray& input,
   const std::vector<double>& allowed,
   const MeshNeighbours& neighbours,
-  const DataArray* companion,
+  std::vector<double> companion,
   DataArray& reconstruction)
 {
-  this->BeginFrame(input, companion);
+  this->BeginFrame(input, std::move(companion));
   const std::uint32_t components = input.Components;
   const std::size_t values = input.Tuples * components;
   reconstruction = input;
@@ -607,6 +629,8 @@ void FieldCoder::Encode(RangeEncoder& coder,
   // Per value of a component: the residual, or an exception (kept bit for bit).
   std::vector<std::int64_t> residuals(neighbours.Tuples());
   std::vector<std::uint8_t> exceptions(neighbours.Tuples());
+  // The chosen prediction's temporal part at every tuple, as the choice computed it.
+  std::vector<double> temporal;
   for (std::uint32_t c = 0; c < components; ++c)
   {
     const float candidate = StorableBound(allowed[c]);
@@ -624,7 +648,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
     }
     const double bound = this->Bound[c];
     const double step = 2.0 * bound;
-    const Prediction predictor = this->Choose(input, c, step, neighbours);
+    const Prediction predictor = this->Choose(input, c, step, neighbours, temporal);
     this->HistoryModel.Encode(coder, static_cast<std::uint32_t>(predictor.Temporal));
     if (predictor.Temporal == History::Fitted)
     {
@@ -650,11 +674,12 @@ void FieldCoder::Encode(RangeEncoder& coder,
         this->ParallelogramModel, predictor.Spatial == Correction::Parallelogram ? 1 : 0);
     }
     bool anyException = false;
-    this->Pass(c,
+    PredictComponent(c,
       components,
-      predictor,
+      predictor.Spatial,
       neighbours,
       current,
+      temporal,
       [&](std::size_t i, double prediction)
       {
         const std::size_t tuple = i / components;
@@ -714,10 +739,10 @@ void FieldCoder::Encode(RangeEncoder& coder,
 
 void FieldCoder::Decode(RangeDecoder& coder,
   const MeshNeighbours& neighbours,
-  const DataArray* companion,
+  std::vector<double> companion,
   DataArray& reconstruction)
 {
-  this->BeginFrame(reconstruction, companion);
+  this->BeginFrame(reconstruction, std::move(companion));
   const std::uint32_t components = reconstruction.Components;
   const std::size_t values = reconstruction.Tuples * components;
   std::vector<double> current(values, 0.0);
@@ -745,10 +770,10 @@ void FieldCoder::Decode(RangeDecoder& coder,
     const double step = 2.0 * bound;
     Prediction predictor;
     const std::uint32_t history = this->HistoryModel.Decode(coder);
-    if (history == static_cast<std::uint32_t>(History::Norm) && this->CompanionNorms.empty())
+    if (history == static_cast<std::uint32_t>(History::Companion) && this->Companion.empty())
     {
       throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +
-        " is predicted from the norms of an array it has none of");
+        " is predicted from a companion array it has none of");
     }
     predictor.Temporal = static_cast<History>(history);
     if (predictor.Temporal == History::Fitted)
@@ -841,8 +866,8 @@ void FieldCoder::DecodeFitted(RangeDecoder& coder,
 std::size_t FieldCoder::StateBytes() const
 {
   return sizeof(*this) + this->Past.Bytes() + ElementBytes(this->LastFitted) +
-    ElementBytes(this->CompanionNorms) + ElementBytes(this->LastResidual) +
-    ElementBytes(this->Minimum) + ElementBytes(this->Maximum) + ElementBytes(this->Bound);
+    ElementBytes(this->Companion) + ElementBytes(this->LastResidual) + ElementBytes(this->Minimum) +
+    ElementBytes(this->Maximum) + ElementBytes(this->Bound);
 }
 
 } // namespace aoc
