@@ -1187,7 +1187,8 @@ def main():
 
 
 def earlier_peer_results(report_paths):
-    """(folder, frames, ME %, peer) -> that peer's result in the first of the earlier reports that has it."""
+    """(folder, frames, ME %, peer) -> that peer's result in the first of the earlier reports that has it
+    (named by the run that measured it: a result that report had reused keeps its own origin)."""
     found = {}
     for path in report_paths:
         with open(path) as handle:
@@ -1197,7 +1198,7 @@ def earlier_peer_results(report_paths):
             for result in row["results"]:
                 key = (row["folder"], row["frames"], row["me_percent"], result["codec"])
                 if result["codec"] in PEERS and "error" not in result and key not in found:
-                    found[key] = dict(result, reused_from=origin)
+                    found[key] = dict(result, reused_from=result.get("reused_from", origin))
     return found
 
 

@@ -168,7 +168,8 @@ class ReusedPeersTest(unittest.TestCase):
                 {"folder": "dance", "frames": 190, "me_percent": 0.01, "results": [
                     {"codec": "aoctree", "ratio": 13.1, "held": True},
                     {"codec": "sz3", "ratio": sz3_ratio, "held": True},
-                    {"codec": "zfp", "error": "timed out"}]}]}
+                    {"codec": "zfp", "error": "timed out"},
+                    {"codec": "fpzip", "ratio": 2.4, "held": True, "reused_from": "the run before (run zero)"}]}]}
 
         with tempfile.TemporaryDirectory() as folder:
             paths = [os.path.join(folder, name) for name in ("first.json", "second.json")]
@@ -177,7 +178,9 @@ class ReusedPeersTest(unittest.TestCase):
                     json.dump(report(started, ratio), handle)
             found = benchmark.earlier_peer_results(paths)
         # aoctree is never reused, nor a peer that failed
-        self.assertEqual(list(found), [("dance", 190, 0.01, "sz3")])
+        self.assertEqual(list(found), [("dance", 190, 0.01, "sz3"), ("dance", 190, 0.01, "fpzip")])
+        # a result the report had reused itself is named by the run that measured it
+        self.assertEqual(found[("dance", 190, 0.01, "fpzip")]["reused_from"], "the run before (run zero)")
         self.assertEqual(found[("dance", 190, 0.01, "sz3")]["ratio"], 3.7)
         self.assertEqual(found[("dance", 190, 0.01, "sz3")]["reused_from"], f"{paths[0]} (run one)")
 
