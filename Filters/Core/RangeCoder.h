@@ -71,6 +71,9 @@ public:
     }
   }
 
+  /// The bytes emitted so far (a few more are pending).
+  std::size_t ByteCount() const { return this->Bytes.size(); }
+
   /// Flushes and returns the coded bytes. The first byte this coder emits is always 0 and is
   /// dropped; the decoder reads zeros past the end, so up to MaximumOverrun trailing zeros are
   /// dropped too (a bounded count, so a decoder reading further than that knows it is lost).

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace aoc
 {
@@ -489,6 +490,17 @@ public:
       this->Tree[i] -= 1;
     }
     --this->Count;
+  }
+
+  /// Undoes Remove(index).
+  void Restore(std::uint32_t index)
+  {
+    this->Words[index / 64] |= std::uint64_t{ 1 } << (index % 64);
+    for (std::uint32_t i = index / 64 + 1; i < this->Tree.size(); i += i & (0u - i))
+    {
+      this->Tree[i] += 1;
+    }
+    ++this->Count;
   }
 
   /// Present indices.
@@ -1006,6 +1018,17 @@ public:
       this->Seen[point] = 1;
       this->Unseen.Remove(point);
       this->LastNew = point;
+    }
+  }
+
+  /// Undoes MarkSeen(point) (LastNew aside), so that another coding of a cell starts from the
+  /// state before it.
+  void UnmarkSeen(std::uint32_t point)
+  {
+    if (this->Seen[point])
+    {
+      this->Seen[point] = 0;
+      this->Unseen.Restore(point);
     }
   }
 
@@ -1645,11 +1668,13 @@ int NextGateContext(std::int64_t rank)
 }
 
 /// The cheapest coding of a triangle, by the costs its symbols would have with the models as
-/// they are (on a tie the first of: the gates by rotation, then the starts by rotation).
+/// they are (on a tie the first of: the gates by rotation, then the starts by rotation), a gate
+/// whose remaining id is not new costing `seenThirdPenalty` more.
 TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   AdjacencyState& state,
   int gateContext,
-  const std::int64_t* cell)
+  const std::int64_t* cell,
+  std::uint64_t seenThirdPenalty)
 {
   TriangleCoding cheapest;
   std::uint64_t cheapestCost = std::numeric_limits<std::uint64_t>::max();
@@ -1669,6 +1694,7 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
       }
       const IdCoding third = AnalyzeId(models.ThirdId, state, PolysKind, rotated.data(), 2, 3);
       EmitId(meter, models.ThirdId, third);
+      meter.Cost += third.IsNew ? 0 : seenThirdPenalty;
       if (meter.Cost < cheapestCost)
       {
         cheapest = { rank, r, { IdCoding{}, IdCoding{}, third } };
@@ -1705,8 +1731,96 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   return cheapest;
 }
 
+/// One history of coding choices: its stream, its models and what it learnt from its own
+/// choices (the rest of AdjacencyState is the same whatever the choices).
+struct CodingLane
+{
+  RangeEncoder& Coder;
+  AdjacencyModels& Models;
+  /// ChooseTriangleCoding's seenThirdPenalty.
+  std::uint64_t SeenThirdPenalty = 0;
+  std::int64_t PreviousSize = 3;
+  int GateContext = 1;
+  std::int64_t LastNew;
+};
+
+/// Codes `cell` (of `size` ids) in `lane`, adding its ids to the points seen (FinishCell aside).
+void EncodeAdjacencyCell(CodingLane& lane,
+  AdjacencyState& state,
+  const std::int64_t* cell,
+  std::int64_t size,
+  int kind,
+  CellSizes sizes)
+{
+  RangeEncoder& coder = lane.Coder;
+  AdjacencyModels& models = lane.Models;
+  state.LastNew = lane.LastNew;
+  if (sizes == CellSizes::Coded)
+  {
+    models.CellSize.Encode(coder, size - lane.PreviousSize);
+  }
+  lane.PreviousSize = size;
+  if (IsTriangle(kind, size))
+  {
+    const TriangleCoding coding =
+      ChooseTriangleCoding(models, state, lane.GateContext, cell, lane.SeenThirdPenalty);
+    models.Gate[lane.GateContext].Encode(coder, static_cast<std::uint64_t>(coding.GateRank + 1));
+    lane.GateContext = NextGateContext(coding.GateRank);
+    StreamSink sink{ coder };
+    const auto rotated = Rotated(cell, coding.Rotation);
+    const int rotationContext = models.LastRotation;
+    models.LastRotation = coding.Rotation;
+    if (coding.GateRank >= 0)
+    {
+      CodeRotation(sink, models.Rotation[rotationContext], coding.Rotation);
+      // Neither the state nor the id's models changed since the pricing.
+      EmitId(sink, models.ThirdId, coding.Ids[2]);
+      AcceptId(models.ThirdId, state, rotated.data(), 2, coding.Ids[2], rotated[2]);
+    }
+    else
+    {
+      CodeRotation(sink, models.StartRotation[rotationContext], coding.Rotation);
+      // An id is coded as priced unless accepting the ids before it changed what its coding
+      // depends on: the second id's ranks are counted away from the first, which they never
+      // span; the third's may span either, so it is priced anew if one of them was new.
+      const bool priced[3] = { true,
+        rotated[1] != rotated[0],
+        rotated[2] != rotated[0] && rotated[2] != rotated[1] && state.Seen[rotated[0]] &&
+          state.Seen[rotated[1]] };
+      for (int k = 0; k < 3; ++k)
+      {
+        const IdCoding id =
+          priced[k] ? coding.Ids[k] : AnalyzeId(models.Ids, state, kind, rotated.data(), k, 3);
+        EmitId(sink, models.Ids, id);
+        AcceptId(models.Ids, state, rotated.data(), k, id, rotated[k]);
+      }
+    }
+  }
+  else
+  {
+    for (std::int64_t k = 0; k < size; ++k)
+    {
+      EncodeId(coder, models.Ids, state, kind, cell, k, size);
+    }
+  }
+  lane.LastNew = state.LastNew;
+}
+
+/// How many cells a span's first cells are coded in two lanes for, and what the second lane's
+/// gates with a remaining id not new cost more (8 bits) while it is on trial.
+constexpr std::size_t TrialCells = 16384;
+constexpr std::uint64_t TrialSeenThirdPenalty = std::uint64_t{ 8 } << CostFractionBits;
+
 /// `edgeTypes` (if not null): each cell's type, whose edge table (CellEdges.h) gives the edges
 /// that cell adds.
+///
+/// The per-triangle choice of coding is greedy, and the models learn from it: on regular meshes
+/// it can settle in a costlier pattern (e.g. on rows of quads: gates whose remaining id is
+/// alternately new and not, a flag the models cannot predict, about 1 bit a triangle instead of
+/// 0.2), depending only on where the cell list starts. So the first cells are coded twice, as
+/// is and with gates whose remaining id is not new made dearer (steering the models to the
+/// other pattern), and the cheaper stream goes on, greedy again: where the first wins, the
+/// bytes are those of the greedy coding alone.
 void EncodeAdjacencyCells(RangeEncoder& coder,
   AdjacencyModels& models,
   AdjacencyState& state,
@@ -1716,62 +1830,48 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
   CellSizes sizes = CellSizes::Coded,
   const std::uint8_t* edgeTypes = nullptr)
 {
-  std::int64_t previousSize = 3;
-  int gateContext = 1;
+  CodingLane greedy{ coder, models };
+  greedy.LastNew = state.LastNew;
+  RangeEncoder trialCoder = coder;
+  AdjacencyModels trialModels = models;
+  CodingLane trial{ trialCoder, trialModels, TrialSeenThirdPenalty };
+  trial.LastNew = state.LastNew;
+  const std::size_t trialEnd = IsPolygonal(kind) ? std::min(span.End, span.First + TrialCells) : 0;
+  // The points a cell saw first, to code it again from the state before it.
+  std::vector<std::uint32_t> firstSeen;
   for (std::size_t c = span.First; c < span.End; ++c)
   {
     const std::int64_t begin = cells.Offsets[c];
     const std::int64_t size = cells.Offsets[c + 1] - begin;
     const std::int64_t* cell = cells.Connectivity.data() + begin;
-    if (sizes == CellSizes::Coded)
+    if (c < trialEnd)
     {
-      models.CellSize.Encode(coder, size - previousSize);
-    }
-    previousSize = size;
-    if (IsTriangle(kind, size))
-    {
-      const TriangleCoding coding = ChooseTriangleCoding(models, state, gateContext, cell);
-      models.Gate[gateContext].Encode(coder, static_cast<std::uint64_t>(coding.GateRank + 1));
-      gateContext = NextGateContext(coding.GateRank);
-      StreamSink sink{ coder };
-      const auto rotated = Rotated(cell, coding.Rotation);
-      const int rotationContext = models.LastRotation;
-      models.LastRotation = coding.Rotation;
-      if (coding.GateRank >= 0)
-      {
-        CodeRotation(sink, models.Rotation[rotationContext], coding.Rotation);
-        // Neither the state nor the id's models changed since the pricing.
-        EmitId(sink, models.ThirdId, coding.Ids[2]);
-        AcceptId(models.ThirdId, state, rotated.data(), 2, coding.Ids[2], rotated[2]);
-      }
-      else
-      {
-        CodeRotation(sink, models.StartRotation[rotationContext], coding.Rotation);
-        // An id is coded as priced unless accepting the ids before it changed what its coding
-        // depends on: the second id's ranks are counted away from the first, which they never
-        // span; the third's may span either, so it is priced anew if one of them was new.
-        const bool priced[3] = { true,
-          rotated[1] != rotated[0],
-          rotated[2] != rotated[0] && rotated[2] != rotated[1] && state.Seen[rotated[0]] &&
-            state.Seen[rotated[1]] };
-        for (int k = 0; k < 3; ++k)
-        {
-          const IdCoding id =
-            priced[k] ? coding.Ids[k] : AnalyzeId(models.Ids, state, kind, rotated.data(), k, 3);
-          EmitId(sink, models.Ids, id);
-          AcceptId(models.Ids, state, rotated.data(), k, id, rotated[k]);
-        }
-      }
-    }
-    else
-    {
+      firstSeen.clear();
       for (std::int64_t k = 0; k < size; ++k)
       {
-        EncodeId(coder, models.Ids, state, kind, cell, k, size);
+        if (!state.Seen[cell[k]])
+        {
+          firstSeen.push_back(static_cast<std::uint32_t>(cell[k]));
+        }
       }
+      EncodeAdjacencyCell(trial, state, cell, size, kind, sizes);
+      for (const std::uint32_t point : firstSeen)
+      {
+        state.UnmarkSeen(point);
+      }
+    }
+    EncodeAdjacencyCell(greedy, state, cell, size, kind, sizes);
+    if (c + 1 == trialEnd && trialCoder.ByteCount() < coder.ByteCount())
+    {
+      coder = std::move(trialCoder);
+      models = trialModels;
+      greedy.PreviousSize = trial.PreviousSize;
+      greedy.GateContext = trial.GateContext;
+      greedy.LastNew = trial.LastNew;
     }
     state.FinishCell(kind, cell, size, edgeTypes ? &EdgesOfCellType(edgeTypes[c]) : nullptr);
   }
+  state.LastNew = greedy.LastNew;
 }
 
 /// Decodes the cells `span` of a kind into `cells`: with CellSizes::Coded, `cells` gets them as

@@ -195,6 +195,60 @@ void TestSurfacesAndDegenerateCells()
   CheckRoundTrip(sparse, "a few cells over many points");
 }
 
+/// `topology`'s triangles (all of them triangles) with the first `first` moved to the end.
+aoc::Topology StartingAtTriangle(const aoc::Topology& topology, std::size_t first)
+{
+  aoc::Topology rotated = topology;
+  const auto& ids = topology.Polys.Connectivity;
+  std::rotate_copy(ids.begin(),
+    ids.begin() + static_cast<std::ptrdiff_t>(3 * first),
+    ids.end(),
+    rotated.Polys.Connectivity.begin());
+  return rotated;
+}
+
+/// A torus of rows x columns quads (both directions wrapped) as the benchmark numbers it (point
+/// (i, j) is i * columns + j), listed quad by quad, row by row.
+aoc::Topology Torus(int rows, int columns)
+{
+  aoc::Topology topology;
+  topology.NumberOfPoints = static_cast<std::uint64_t>(rows) * columns;
+  for (int i = 0; i < rows; ++i)
+  {
+    for (int j = 0; j < columns; ++j)
+    {
+      const std::int64_t next = (i + 1) % rows;
+      const std::int64_t a = std::int64_t{ i } * columns + j;
+      const std::int64_t b = next * columns + j;
+      const std::int64_t c = next * columns + (j + 1) % columns;
+      const std::int64_t d = std::int64_t{ i } * columns + (j + 1) % columns;
+      AddCell(topology.Polys, { a, b, c });
+      AddCell(topology.Polys, { a, c, d });
+    }
+  }
+  return topology;
+}
+
+void TestListStartingInsideARow()
+{
+  // Rows of 300 quads: starting one triangle into the first row, or inside the second, the
+  // greedy choice of coding had settled in a pattern 5.3x as costly (4,883 -> 25,789 bytes).
+  const aoc::Topology torus = Torus(300, 300);
+  const std::size_t inOrder = CheckRoundTrip(torus, "torus in row order").size();
+  for (const std::size_t first : { 1, 601 })
+  {
+    const std::string what = "torus starting at triangle " + std::to_string(first);
+    const std::size_t bytes = CheckRoundTrip(StartingAtTriangle(torus, first), what.c_str()).size();
+    std::cout << what << ": " << bytes << " bytes, " << inOrder << " in row order\n";
+    AOC_CHECK_MSG(10 * bytes <= 11 * inOrder,
+      what + ": " + std::to_string(bytes) + " bytes, " + std::to_string(inOrder) + " in row order");
+  }
+  // Rows of 2000 quads settled in the costlier pattern even in row order (37,807 bytes).
+  const aoc::Topology longRows = Torus(100, 2000);
+  const double bits = BitsPerTriangle(CheckRoundTrip(longRows, "rows of 2000 quads"), longRows);
+  AOC_CHECK_MSG(bits < 0.2, "rows of 2000 quads: " + std::to_string(bits) + " bits/triangle");
+}
+
 void TestTruncatedAndCorruptStreams()
 {
   aoc::Topology topology = Grid(20, 20);
@@ -262,6 +316,7 @@ int main()
 {
   TestRandomCellsOfAllKinds();
   TestSurfacesAndDegenerateCells();
+  TestListStartingInsideARow();
   TestTruncatedAndCorruptStreams();
   TestSharedMeshes();
   return aoctest::Finish("TestTopologyCoder");
