@@ -1806,7 +1806,8 @@ void EncodeAdjacencyCell(CodingLane& lane,
   lane.LastNew = state.LastNew;
 }
 
-/// How many cells a span's first cells are coded in two lanes for, and what the second lane's
+/// How many of a span's first cells are coded in two lanes (a torus of rows of 2,000 quads, 4,000
+/// triangles, needs 8,192 for the lanes to part: four such rows), and what the second lane's
 /// gates with a remaining id not new cost more (8 bits) while it is on trial.
 constexpr std::size_t TrialCells = 16384;
 constexpr std::uint64_t TrialSeenThirdPenalty = std::uint64_t{ 8 } << CostFractionBits;
