@@ -231,8 +231,9 @@ aoc::Topology Torus(int rows, int columns)
 
 void TestListStartingInsideARow()
 {
-  // Rows of 300 quads: starting one triangle into the first row, or inside the second, the
-  // greedy choice of coding had settled in a pattern 5.3x as costly (4,883 -> 25,789 bytes).
+  // Rows of 300 quads (180,000 triangles: 2 parts, the second starting inside a row as well):
+  // starting one triangle into the first row, or inside the second, the greedy choice of coding
+  // had settled in a pattern 5.3x as costly (4,883 -> 25,789 bytes).
   const aoc::Topology torus = Torus(300, 300);
   const std::size_t inOrder = CheckRoundTrip(torus, "torus in row order").size();
   for (const std::size_t first : { 1, 601 })
