@@ -29,7 +29,8 @@ target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
 add_aoc_core_test(TestPrecision TestPrecision.cpp)
 add_aoc_core_test(TestLongTermReference TestLongTermReference.cpp)
-add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp)
+# The shared meshes' round trips read the data beside the repository (skipped if absent).
+add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/data")
 # Large meshes: their polys coded in parts, the same bytes on any thread count.
 add_aoc_core_test(TestTopologyParts TestTopologyParts.cpp)
 add_aoc_core_test(TestCellCoder TestCellCoder.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")

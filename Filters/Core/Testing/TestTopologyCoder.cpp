@@ -266,18 +266,18 @@ void TestTruncatedAndCorruptStreams()
   AOC_CHECK_THROWS(aoc::DecodeTopology({ huge, sizeof huge }), "topology");
 }
 
-std::filesystem::path SharedDataFolder()
+/// The shared sequences' folder: AOC_SHARED_DATA if set, else the test's argument (CMake passes
+/// the folder beside the source tree).
+std::filesystem::path SharedDataFolder(const char* argument)
 {
   if (const char* configured = std::getenv("AOC_SHARED_DATA"))
   {
     return configured;
   }
-  // This file is <root>/Filters/Core/Testing/TestTopologyCoder.cpp; the data sit beside <root>.
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path() /
-    ".." / "shared" / "data";
+  return argument != nullptr ? std::filesystem::path(argument) : std::filesystem::path();
 }
 
-void TestSharedMeshes()
+void TestSharedMeshes(const std::filesystem::path& folder)
 {
   // Each a little above what the coder reaches, so that a loss of compression shows.
   const std::pair<const char*, double> meshes[] = { { "chicken_crossing", 13.0 },
@@ -288,7 +288,7 @@ void TestSharedMeshes()
     { "elephant_gallop", 7.9 } };
   for (const auto& [name, bitsLimit] : meshes)
   {
-    const std::filesystem::path path = SharedDataFolder() / name / (std::string(name) + ".npz");
+    const std::filesystem::path path = folder / name / (std::string(name) + ".npz");
     if (!std::filesystem::exists(path))
     {
       std::cout << "skipping the " << name << " round trip: " << path << " is absent\n";
@@ -313,12 +313,12 @@ void TestSharedMeshes()
 
 } // namespace
 
-int main()
+int main(int argc, char** argv)
 {
   TestRandomCellsOfAllKinds();
   TestSurfacesAndDegenerateCells();
   TestListStartingInsideARow();
   TestTruncatedAndCorruptStreams();
-  TestSharedMeshes();
+  TestSharedMeshes(SharedDataFolder(argc > 1 ? argv[1] : nullptr));
   return aoctest::Finish("TestTopologyCoder");
 }
