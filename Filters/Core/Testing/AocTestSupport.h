@@ -154,6 +154,17 @@ inline void WriteBytes(const std::string& path, const std::vector<std::uint8_t>&
   WriteBytes(path, bytes.data(), bytes.size());
 }
 
+/// The shared sequences' folder (../shared/data beside the repository): AOC_SHARED_DATA if set,
+/// else the test's first argument (CMake passes the folder), else none (the tests then skip).
+inline std::filesystem::path SharedDataFolder(int argc, char** argv)
+{
+  if (const char* configured = std::getenv("AOC_SHARED_DATA"))
+  {
+    return configured;
+  }
+  return argc > 1 ? std::filesystem::path(argv[1]) : std::filesystem::path();
+}
+
 inline int Finish(const char* testName)
 {
   if (FailureCount() != 0)

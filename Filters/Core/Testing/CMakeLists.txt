@@ -26,7 +26,8 @@ add_aoc_core_test(TestGoldenFile TestGoldenFile.cpp "${CMAKE_CURRENT_SOURCE_DIR}
 add_aoc_core_test(TestFuzzCorpus Fuzz/ReplayFuzzInputs.cpp "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/corpus"
   "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/regressions")
 target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
-add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp)
+# Chicken at ME 1% from the shared data beside the repository (skipped if absent).
+add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/data")
 add_aoc_core_test(TestPrecision TestPrecision.cpp)
 add_aoc_core_test(TestLongTermReference TestLongTermReference.cpp)
 # The shared meshes' round trips read the data beside the repository (skipped if absent).

@@ -210,21 +210,9 @@ void TestClusterCountFollowsMeshSize()
   }
 }
 
-std::filesystem::path SharedDataFolder()
+void TestChickenAtOnePercent(const std::filesystem::path& folder)
 {
-  if (const char* configured = std::getenv("AOC_SHARED_DATA"))
-  {
-    return configured;
-  }
-  // This file is <root>/Filters/Core/Testing/TestPredictiveMode.cpp; the data sit beside <root>.
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path() /
-    ".." / "shared" / "data";
-}
-
-void TestChickenAtOnePercent()
-{
-  const std::filesystem::path path =
-    SharedDataFolder() / "chicken_crossing" / "chicken_crossing.npz";
+  const std::filesystem::path path = folder / "chicken_crossing" / "chicken_crossing.npz";
   if (!std::filesystem::exists(path))
   {
     std::cout << "skipping Chicken at ME 1%: " << path << " is absent\n";
@@ -254,7 +242,7 @@ void TestChickenAtOnePercent()
 
 } // namespace
 
-int main()
+int main(int argc, char** argv)
 {
   AOC_CHECK_MSG(aoc::CodecParameters().Mode == aoc::CodingMode::Predictive,
     "predictive is the default coding mode");
@@ -263,6 +251,6 @@ int main()
   TestRefusesWrongReferenceAndTruncation();
   TestThreadCountDoesNotChangeBytes();
   TestClusterCountFollowsMeshSize();
-  TestChickenAtOnePercent();
+  TestChickenAtOnePercent(aoctest::SharedDataFolder(argc, argv));
   return aoctest::Finish("TestPredictiveMode");
 }

@@ -266,17 +266,6 @@ void TestTruncatedAndCorruptStreams()
   AOC_CHECK_THROWS(aoc::DecodeTopology({ huge, sizeof huge }), "topology");
 }
 
-/// The shared sequences' folder: AOC_SHARED_DATA if set, else the test's argument (CMake passes
-/// the folder beside the source tree).
-std::filesystem::path SharedDataFolder(const char* argument)
-{
-  if (const char* configured = std::getenv("AOC_SHARED_DATA"))
-  {
-    return configured;
-  }
-  return argument != nullptr ? std::filesystem::path(argument) : std::filesystem::path();
-}
-
 void TestSharedMeshes(const std::filesystem::path& folder)
 {
   // Each a little above what the coder reaches, so that a loss of compression shows.
@@ -319,6 +308,6 @@ int main(int argc, char** argv)
   TestSurfacesAndDegenerateCells();
   TestListStartingInsideARow();
   TestTruncatedAndCorruptStreams();
-  TestSharedMeshes(SharedDataFolder(argc > 1 ? argv[1] : nullptr));
+  TestSharedMeshes(aoctest::SharedDataFolder(argc, argv));
   return aoctest::Finish("TestTopologyCoder");
 }
