@@ -10,11 +10,6 @@ namespace aoc
 
 namespace
 {
-double Finite(double value)
-{
-  return std::isfinite(value) ? value : 0.0;
-}
-
 /// Calls visit(cell, point) for every point id of every cell, in cell order.
 template<class Visit>
 void ForEachCellPoint(const Topology& topology, const Visit& visit)

@@ -93,11 +93,6 @@ std::int64_t AddOrdered(std::int64_t prediction, std::int64_t residual)
     static_cast<std::uint64_t>(prediction) + static_cast<std::uint64_t>(residual));
 }
 
-double Finite(double value)
-{
-  return std::isfinite(value) ? value : 0.0;
-}
-
 /// A residual as the evidence keeps it: saturated to 32 bits.
 std::int32_t Saturated(std::int64_t residual)
 {

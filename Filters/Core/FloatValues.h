@@ -5,6 +5,7 @@
 
 #include "AffineOctreeCodec.h"
 
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 
@@ -42,6 +43,13 @@ inline void SetFloatValue(DataArray& array, std::size_t index, double value)
   {
     std::memcpy(array.Values.data() + 8 * index, &value, 8);
   }
+}
+
+/// `value`, or 0 for NaN and infinities: the predictions read a non-finite value (which the field
+/// coder keeps exactly) as 0.
+inline double Finite(double value)
+{
+  return std::isfinite(value) ? value : 0.0;
 }
 
 } // namespace aoc

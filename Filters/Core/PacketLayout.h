@@ -55,6 +55,27 @@ inline std::uint64_t ReadVarint(ByteSpan bytes, std::size_t& position)
   throw CodecError("packet has an overlong length field");
 }
 
+/// Substreams decoded side by side: the varint sizes of all but the last, then the streams back to
+/// back (the last one's size is what remains).
+inline void AppendSizedStreams(std::vector<std::uint8_t>& bytes,
+  const std::vector<std::vector<std::uint8_t>>& streams)
+{
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < streams.size(); ++k)
+  {
+    total += streams[k].size();
+    if (k + 1 < streams.size())
+    {
+      AppendVarint(bytes, streams[k].size());
+    }
+  }
+  bytes.reserve(bytes.size() + total);
+  for (const std::vector<std::uint8_t>& stream : streams)
+  {
+    bytes.insert(bytes.end(), stream.begin(), stream.end());
+  }
+}
+
 } // namespace aoc
 
 #endif

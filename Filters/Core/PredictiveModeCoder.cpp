@@ -2173,20 +2173,10 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
     });
 
   std::vector<std::uint8_t> payload;
-  std::size_t totalBytes = 0;
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    if (b + 1 < blocks)
-    {
-      AppendVarint(payload, work.BlockBytes[b].size());
-    }
-    totalBytes += work.BlockBytes[b].size();
-  }
-  payload.reserve(totalBytes + payload.size());
+  AppendSizedStreams(payload, work.BlockBytes);
   std::size_t correctedVertices = 0;
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    payload.insert(payload.end(), work.BlockBytes[b].begin(), work.BlockBytes[b].end());
     correctedVertices += work.CorrectedPerBlock[b];
   }
 

@@ -25,20 +25,7 @@ std::vector<std::uint8_t> JoinTopologyStreams(const std::vector<std::vector<std:
 {
   std::vector<std::uint8_t> bytes;
   AppendVarint(bytes, streams.size());
-  std::size_t total = 0;
-  for (std::size_t k = 0; k < streams.size(); ++k)
-  {
-    total += streams[k].size();
-    if (k + 1 < streams.size())
-    {
-      AppendVarint(bytes, streams[k].size());
-    }
-  }
-  bytes.reserve(bytes.size() + total);
-  for (const std::vector<std::uint8_t>& stream : streams)
-  {
-    bytes.insert(bytes.end(), stream.begin(), stream.end());
-  }
+  AppendSizedStreams(bytes, streams);
   return bytes;
 }
 
