@@ -485,7 +485,13 @@ def help_text(aoctree):
                    "point_NAME", "cell_NAME", "offsets", ".vtu"):
         if option not in text:
             fail(f"--help does not mention {option!r}")
-    print("--help documents the array options and layouts")
+    for command in ("encode", "decode", "info"):
+        for flag in ("--help", "-h"):
+            asked = subprocess.run([aoctree, command, "input.npz", flag], capture_output=True, text=True)
+            if asked.returncode != 0 or asked.stdout != text or asked.stderr:
+                fail(f"'aoctree {command} ... {flag}' exit {asked.returncode}, stderr {asked.stderr.strip()!r}: "
+                     "should print the usage on stdout and exit 0")
+    print("--help documents the array options and layouts; each command's --help and -h print it too")
 
 
 CHECKS = {"make-fields": make_fields, "make-unsupported": make_unsupported, "make-legacy": make_legacy,

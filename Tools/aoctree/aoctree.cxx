@@ -814,6 +814,15 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "aoctree: unknown command '%s'\n%s", argv[1], Usage);
     return 2;
   }
+  // `aoctree encode --help` is how a user asks about one command's options.
+  for (int i = 2; i < argc; ++i)
+  {
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h")
+    {
+      std::fputs(Usage, stdout);
+      return 0;
+    }
+  }
   try
   {
     return command->second(argc, argv);
