@@ -8,7 +8,9 @@ runs `mpiexec -np R pvbatch --symmetric ranks.py --worker ...` for every R. The 
 same pieces: on 1 rank one process codes both, on 2 ranks each rank codes its own. Each codec runs
 on one thread (NumberOfThreads 1), so the speed-up measures the ranks, not the threads. Timed:
 the piece writer's Write() (encode + write, after the frames were generated) and the piece
-reader decoding every frame of its share, each between two barriers (the slowest rank counts).
+reader decoding every frame of its share, each between two barriers (the slowest rank counts;
+the hashes of the decoded points are left out), each run --repeat times in the same MPI job, the fastest run
+counting.
 The decoded points of every piece and frame are hashed; the rows say whether the hashes agree.
 The busiest rank's processor time is reported too: on a machine shared with other work the wall
 clock of 2 ranks on 2 cores says more about the neighbours than about the code. Last, the
@@ -105,36 +107,50 @@ def worker(arguments):
             return 1
 
     index = os.path.join(arguments.folder, "ranks%d.aoc" % ranks)
-    writer = affineoctree.vtkAffineOctreePieceWriter()
-    source = Pieces()
-    writer.SetInputConnection(source.GetOutputPort())
-    writer.SetFileName(index)
-    writer.SetMaximumError(arguments.me)
-    writer.SetNumberOfThreads(1)
-    controller.Barrier()
-    start, cpu_start = time.perf_counter(), time.process_time()
-    ok = writer.Write()
-    encode_cpu = time.process_time() - cpu_start
-    controller.Barrier()
-    encode_seconds = time.perf_counter() - start
-
-    reader = affineoctree.vtkAffineOctreePieceReader()
-    reader.SetFileName(index)
-    reader.UpdateInformation()
-    digests = {}
-    controller.Barrier()
-    start, cpu_start = time.perf_counter(), time.process_time()
-    for f, t in enumerate(times):
-        reader.UpdateTimeStep(t, rank, ranks, 0)
-        output = reader.GetOutputDataObject(0)
-        for p in range(output.GetNumberOfPartitions()):
-            leaf = output.GetPartition(p)
-            if leaf is not None:
-                points = vtk_to_numpy(leaf.GetPoints().GetData())
-                digests["%d/%d" % (p, f)] = hashlib.sha256(points.tobytes()).hexdigest()
-    decode_cpu = time.process_time() - cpu_start
-    controller.Barrier()
-    decode_seconds = time.perf_counter() - start
+    # Each direction runs `repeat` times and the fastest counts (the busiest rank's time of that
+    # run): on a shared machine the slower runs measure the neighbours, not the code.
+    encode_seconds = encode_cpu = decode_seconds = decode_cpu = float("inf")
+    ok = True
+    for _ in range(arguments.repeat):
+        writer = affineoctree.vtkAffineOctreePieceWriter()
+        source = Pieces()
+        writer.SetInputConnection(source.GetOutputPort())
+        writer.SetFileName(index)
+        writer.SetMaximumError(arguments.me)
+        writer.SetNumberOfThreads(1)
+        controller.Barrier()
+        start, cpu_start = time.perf_counter(), time.process_time()
+        ok = bool(writer.Write()) and ok
+        cpu = time.process_time() - cpu_start
+        controller.Barrier()
+        seconds = time.perf_counter() - start
+        if seconds < encode_seconds:
+            encode_seconds, encode_cpu = seconds, cpu
+    for _ in range(arguments.repeat):
+        reader = affineoctree.vtkAffineOctreePieceReader()
+        reader.SetFileName(index)
+        reader.UpdateInformation()
+        digests = {}
+        controller.Barrier()
+        start, cpu_start = time.perf_counter(), time.process_time()
+        hashing, hashing_cpu = 0.0, 0.0
+        for f, t in enumerate(times):
+            reader.UpdateTimeStep(t, rank, ranks, 0)
+            # The hashes (the check, not the decoding) are left out of the time.
+            hash_start, hash_cpu_start = time.perf_counter(), time.process_time()
+            output = reader.GetOutputDataObject(0)
+            for p in range(output.GetNumberOfPartitions()):
+                leaf = output.GetPartition(p)
+                if leaf is not None:
+                    points = vtk_to_numpy(leaf.GetPoints().GetData())
+                    digests["%d/%d" % (p, f)] = hashlib.sha256(points.tobytes()).hexdigest()
+            hashing += time.perf_counter() - hash_start
+            hashing_cpu += time.process_time() - hash_cpu_start
+        cpu = time.process_time() - cpu_start - hashing_cpu
+        controller.Barrier()
+        seconds = time.perf_counter() - start - hashing
+        if seconds < decode_seconds:
+            decode_seconds, decode_cpu = seconds, cpu
 
     sizes = [os.path.getsize(os.path.join(arguments.folder, name))
              for name in [os.path.basename(index)] +
@@ -166,6 +182,8 @@ def main():
     parser.add_argument("--frames", type=int, default=4)
     parser.add_argument("--me", type=float, default=0.01, help="MaximumError (fraction of the root cube edge)")
     parser.add_argument("--ranks", default="1,2")
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="runs of each direction in one MPI job; the fastest counts (default 3)")
     parser.add_argument("--scratch", default=os.path.join(PROJECT_ROOT, "build", "bench-scratch", "ranks"))
     parser.add_argument("--output", default=os.path.join(HERE, "results"))
     parser.add_argument("--pvbatch", default="pvbatch")
@@ -187,12 +205,14 @@ def main():
         command = ["mpiexec", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), arguments.pvbatch,
                    "--symmetric", os.path.abspath(__file__), "--worker", "--folder", arguments.scratch,
                    "--result", result, "--points-per-piece", str(arguments.points_per_piece),
-                   "--frames", str(arguments.frames), "--me", str(arguments.me)]
+                   "--frames", str(arguments.frames), "--me", str(arguments.me),
+                   "--repeat", str(arguments.repeat)]
         subprocess.run(command, check=True, env=environment)
         with open(result) as stream:
             runs.append(json.load(stream))
     base = runs[0]
-    lines = ["| ranks | points | frames | file bytes | encode s | decode s | encode speed-up | decode speed-up "
+    lines = ["Fastest of %d runs of each direction, one MPI job per rank count.\n" % arguments.repeat,
+             "| ranks | points | frames | file bytes | encode s | decode s | encode speed-up | decode speed-up "
              "| busiest rank's CPU s, encode / decode | CPU-time speed-up, encode / decode "
              "| decoded points identical to %d rank(s) |" % base["ranks"],
              "|---|---|---|---|---|---|---|---|---|---|---|"]
