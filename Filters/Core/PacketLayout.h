@@ -7,6 +7,7 @@
 #include "ModeCoder.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace aoc
@@ -74,6 +75,40 @@ inline void AppendSizedStreams(std::vector<std::uint8_t>& bytes,
   {
     bytes.insert(bytes.end(), stream.begin(), stream.end());
   }
+}
+
+/// The inverse of AppendSizedStreams: fills `streams`, sized by the caller to the stream count (at
+/// least 1), with the substreams from `position` to the end of `bytes`. Throws CodecError naming
+/// `what`, and for a size that runs past the end the stream and its offsets.
+inline void ReadSizedStreams(ByteSpan bytes,
+  std::size_t position,
+  std::vector<ByteSpan>& streams,
+  const std::string& what)
+{
+  const std::size_t last = streams.size() - 1;
+  for (std::size_t k = 0; k < last; ++k)
+  {
+    try
+    {
+      streams[k].Size = static_cast<std::size_t>(ReadVarint(bytes, position));
+    }
+    catch (const CodecError& error)
+    {
+      throw CodecError(what + " framing: " + error.what());
+    }
+  }
+  for (std::size_t k = 0; k < last; ++k)
+  {
+    if (streams[k].Size > bytes.Size - position)
+    {
+      throw CodecError(what + " is truncated: stream " + std::to_string(k) + " declares " +
+        std::to_string(streams[k].Size) + " bytes at byte " + std::to_string(position) +
+        " but only " + std::to_string(bytes.Size - position) + " follow");
+    }
+    streams[k].Data = bytes.Data + position;
+    position += streams[k].Size;
+  }
+  streams[last] = { bytes.Data + position, bytes.Size - position };
 }
 
 } // namespace aoc

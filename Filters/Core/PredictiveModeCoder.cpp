@@ -2237,28 +2237,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     return;
   }
 
-  // Substream spans: every block's but the last one's length, then the streams back to back.
-  std::size_t position = 0;
   std::vector<ByteSpan>& spans = work.Spans;
   spans.assign(blocks, ByteSpan{});
-  std::uint64_t declared = 0;
-  for (std::size_t b = 0; b + 1 < blocks; ++b)
-  {
-    spans[b].Size = ReadVarint(payload, position);
-    declared += spans[b].Size;
-  }
-  if (declared > payload.Size - position)
-  {
-    throw CodecError("predictive predicted payload is truncated: its substreams declare " +
-      std::to_string(declared) + " bytes but " + std::to_string(payload.Size - position) +
-      " follow");
-  }
-  for (std::size_t b = 0; b + 1 < blocks; ++b)
-  {
-    spans[b].Data = payload.Data + position;
-    position += spans[b].Size;
-  }
-  spans[blocks - 1] = { payload.Data + position, payload.Size - position };
+  ReadSizedStreams(payload, 0, spans, "predictive predicted payload");
 
   RangeDecoder motionCoder(spans[0].Data, spans[0].Size);
   MotionModels motionModels = state.MotionContexts;

@@ -1744,13 +1744,22 @@ struct CodingLane
   std::int64_t LastNew;
 };
 
-/// Codes `cell` (of `size` ids) in `lane`, adding its ids to the points seen (FinishCell aside).
+/// The coding `lane` chooses for triangle `cell` with the state as it is.
+TriangleCoding ChooseInLane(CodingLane& lane, AdjacencyState& state, const std::int64_t* cell)
+{
+  state.LastNew = lane.LastNew;
+  return ChooseTriangleCoding(lane.Models, state, lane.GateContext, cell, lane.SeenThirdPenalty);
+}
+
+/// Codes `cell` (of `size` ids) in `lane`, adding its ids to the points seen (FinishCell aside);
+/// a triangle as `triangle`, which ChooseInLane() gave for this lane and cell.
 void EncodeAdjacencyCell(CodingLane& lane,
   AdjacencyState& state,
   const std::int64_t* cell,
   std::int64_t size,
   int kind,
-  CellSizes sizes)
+  CellSizes sizes,
+  const TriangleCoding* triangle)
 {
   RangeEncoder& coder = lane.Coder;
   AdjacencyModels& models = lane.Models;
@@ -1760,10 +1769,9 @@ void EncodeAdjacencyCell(CodingLane& lane,
     models.CellSize.Encode(coder, size - lane.PreviousSize);
   }
   lane.PreviousSize = size;
-  if (IsTriangle(kind, size))
+  if (triangle)
   {
-    const TriangleCoding coding =
-      ChooseTriangleCoding(models, state, lane.GateContext, cell, lane.SeenThirdPenalty);
+    const TriangleCoding& coding = *triangle;
     models.Gate[lane.GateContext].Encode(coder, static_cast<std::uint64_t>(coding.GateRank + 1));
     lane.GateContext = NextGateContext(coding.GateRank);
     StreamSink sink{ coder };
@@ -1833,19 +1841,51 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
 {
   CodingLane greedy{ coder, models };
   greedy.LastNew = state.LastNew;
-  RangeEncoder trialCoder = coder;
-  AdjacencyModels trialModels = models;
-  CodingLane trial{ trialCoder, trialModels, TrialSeenThirdPenalty };
-  trial.LastNew = state.LastNew;
+  // The trial lane is made where its first choice parts from the greedy lane's: until then the
+  // two lanes' streams and models are the same, so the greedy lane codes for both (on most meshes
+  // they never part, and the trial costs one pricing of the few gates whose remaining id is seen).
+  std::optional<RangeEncoder> trialCoder;
+  std::optional<AdjacencyModels> trialModels;
+  std::optional<CodingLane> trial;
   const std::size_t trialEnd = IsPolygonal(kind) ? std::min(span.End, span.First + TrialCells) : 0;
   // The points a cell saw first, to code it again from the state before it.
   std::vector<std::uint32_t> firstSeen;
+  TriangleCoding greedyChoice, trialChoice;
   for (std::size_t c = span.First; c < span.End; ++c)
   {
     const std::int64_t begin = cells.Offsets[c];
     const std::int64_t size = cells.Offsets[c + 1] - begin;
     const std::int64_t* cell = cells.Connectivity.data() + begin;
-    if (c < trialEnd)
+    const bool triangle = IsTriangle(kind, size);
+    if (triangle)
+    {
+      greedyChoice = ChooseInLane(greedy, state, cell);
+    }
+    if (c < trialEnd && triangle && !trial && greedyChoice.GateRank >= 0 &&
+      !greedyChoice.Ids[2].IsNew)
+    {
+      // Only such a gate costs the trial lane more, so only here can the lanes part.
+      CodingLane candidate = greedy;
+      candidate.SeenThirdPenalty = TrialSeenThirdPenalty;
+      trialChoice = ChooseInLane(candidate, state, cell);
+      if (trialChoice.GateRank != greedyChoice.GateRank ||
+        trialChoice.Rotation != greedyChoice.Rotation)
+      {
+        trialCoder.emplace(coder);
+        trialModels.emplace(models);
+        trial.emplace(CodingLane{ *trialCoder,
+          *trialModels,
+          TrialSeenThirdPenalty,
+          greedy.PreviousSize,
+          greedy.GateContext,
+          greedy.LastNew });
+      }
+    }
+    else if (c < trialEnd && triangle && trial)
+    {
+      trialChoice = ChooseInLane(*trial, state, cell);
+    }
+    if (c < trialEnd && trial)
     {
       firstSeen.clear();
       for (std::int64_t k = 0; k < size; ++k)
@@ -1855,20 +1895,21 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
           firstSeen.push_back(static_cast<std::uint32_t>(cell[k]));
         }
       }
-      EncodeAdjacencyCell(trial, state, cell, size, kind, sizes);
+      EncodeAdjacencyCell(
+        *trial, state, cell, size, kind, sizes, triangle ? &trialChoice : nullptr);
       for (const std::uint32_t point : firstSeen)
       {
         state.UnmarkSeen(point);
       }
     }
-    EncodeAdjacencyCell(greedy, state, cell, size, kind, sizes);
-    if (c + 1 == trialEnd && trialCoder.ByteCount() < coder.ByteCount())
+    EncodeAdjacencyCell(greedy, state, cell, size, kind, sizes, triangle ? &greedyChoice : nullptr);
+    if (c + 1 == trialEnd && trial && trialCoder->ByteCount() < coder.ByteCount())
     {
-      coder = std::move(trialCoder);
-      models = trialModels;
-      greedy.PreviousSize = trial.PreviousSize;
-      greedy.GateContext = trial.GateContext;
-      greedy.LastNew = trial.LastNew;
+      coder = std::move(*trialCoder);
+      models = *trialModels;
+      greedy.PreviousSize = trial->PreviousSize;
+      greedy.GateContext = trial->GateContext;
+      greedy.LastNew = trial->LastNew;
     }
     state.FinishCell(kind, cell, size, edgeTypes ? &EdgesOfCellType(edgeTypes[c]) : nullptr);
   }

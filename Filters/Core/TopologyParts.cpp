@@ -32,42 +32,22 @@ std::vector<std::uint8_t> JoinTopologyStreams(const std::vector<std::vector<std:
 std::vector<ByteSpan> SplitTopologyStreams(ByteSpan bytes)
 {
   std::size_t position = 0;
-  auto readSize = [&bytes, &position]
+  std::uint64_t count = 0;
+  try
   {
-    try
-    {
-      return ReadVarint(bytes, position);
-    }
-    catch (const CodecError& error)
-    {
-      throw CodecError(std::string("topology stream framing: ") + error.what());
-    }
-  };
-  const std::uint64_t count = readSize();
+    count = ReadVarint(bytes, position);
+  }
+  catch (const CodecError& error)
+  {
+    throw CodecError(std::string("topology stream framing: ") + error.what());
+  }
   if (count == 0 || count > MaximumTopologyParts + 1)
   {
     throw CodecError("topology stream declares " + std::to_string(count) + " streams; 1 to " +
       std::to_string(MaximumTopologyParts + 1) + " are allowed");
   }
-  std::vector<std::uint64_t> sizes(count - 1);
-  for (std::uint64_t& size : sizes)
-  {
-    size = readSize();
-  }
-  std::vector<ByteSpan> streams;
-  streams.reserve(count);
-  for (const std::uint64_t size : sizes)
-  {
-    if (size > bytes.Size - position)
-    {
-      throw CodecError("topology stream " + std::to_string(streams.size()) + " declares " +
-        std::to_string(size) + " bytes at byte " + std::to_string(position) + " but only " +
-        std::to_string(bytes.Size - position) + " follow");
-    }
-    streams.push_back({ bytes.Data + position, static_cast<std::size_t>(size) });
-    position += static_cast<std::size_t>(size);
-  }
-  streams.push_back({ bytes.Data + position, bytes.Size - position });
+  std::vector<ByteSpan> streams(static_cast<std::size_t>(count));
+  ReadSizedStreams(bytes, position, streams, "topology stream");
   return streams;
 }
 

@@ -146,8 +146,9 @@ void TestMalformedFraming()
   };
   AOC_CHECK_THROWS(decode(Reframed(streams, 0, {})), "topology stream declares 0 streams");
   AOC_CHECK_THROWS(decode(Reframed(streams, 66, {})), "declares 66 streams; 1 to 65");
-  AOC_CHECK_THROWS(
-    decode(Reframed(streams, 2, { bytes.size() })), "topology stream 0 declares", "follow");
+  AOC_CHECK_THROWS(decode(Reframed(streams, 2, { bytes.size() })),
+    "topology stream is truncated: stream 0 declares",
+    "follow");
   // The main stream and a single part: a split needs at least two.
   const std::vector<std::uint8_t> onePart =
     Reframed({ streams[0], streams[1] }, 2, { streams[0].Size });
@@ -172,6 +173,35 @@ void TestMalformedFraming()
   AOC_CHECK_THROWS(decode(truncated), "topology");
 }
 
+/// The one reader of the sized substream framing (the topology parts and the predicted payload's
+/// blocks): exact spans, and a refusal naming the stream and its offsets, also when the declared
+/// sizes add up past 2^64 (their sum wraps to 0: a check of the total would pass them).
+void TestSizedStreamsReader()
+{
+  const std::vector<std::vector<std::uint8_t>> streams = { { 1, 2 }, {}, { 3, 4, 5 } };
+  std::vector<std::uint8_t> bytes = { 9 };
+  aoc::AppendSizedStreams(bytes, streams);
+  std::vector<aoc::ByteSpan> read(3);
+  aoc::ReadSizedStreams({ bytes.data(), bytes.size() }, 1, read, "test stream");
+  for (std::size_t k = 0; k < streams.size(); ++k)
+  {
+    AOC_CHECK(read[k].Size == streams[k].size());
+    AOC_CHECK(std::equal(streams[k].begin(), streams[k].end(), read[k].Data));
+  }
+
+  std::vector<std::uint8_t> wrapping;
+  aoc::AppendVarint(wrapping, std::uint64_t{ 1 } << 63);
+  aoc::AppendVarint(wrapping, std::uint64_t{ 1 } << 63);
+  wrapping.push_back(7);
+  AOC_CHECK_THROWS(
+    aoc::ReadSizedStreams({ wrapping.data(), wrapping.size() }, 0, read, "test stream"),
+    "test stream is truncated: stream 0 declares 9223372036854775808 bytes at byte 20 but only 1 "
+    "follow");
+  const std::uint8_t cut[] = { 0x80 };
+  AOC_CHECK_THROWS(aoc::ReadSizedStreams({ cut, sizeof cut }, 0, read, "test stream"),
+    "test stream framing: packet ends inside a length field");
+}
+
 } // namespace
 
 int main()
@@ -180,5 +210,6 @@ int main()
   TestSmallMeshKeepsOneStream();
   TestSplitMesh();
   TestMalformedFraming();
+  TestSizedStreamsReader();
   return aoctest::Finish("TestTopologyParts");
 }
