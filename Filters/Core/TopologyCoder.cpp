@@ -4,6 +4,7 @@
 #include "CellCoder.h"
 #include "CellEdges.h"
 #include "TopologyParts.h"
+#include "ZeroedArray.h"
 
 #include <algorithm>
 #include <array>
@@ -588,9 +589,9 @@ public:
   /// space). Only the decoder finds edges by rank (OpenEdgeAt), so only it needs `keepsEnds`:
   /// the encoder saves 8 bytes an edge, 48 a vertex of a closed triangle mesh, at its peak.
   Adjacency(std::uint32_t numberOfPoints, std::uint32_t numberOfIds, bool keepsEnds)
-    : OutHead(numberOfPoints, -1)
-    , InHead(numberOfPoints, -1)
-    , OpenEdges(numberOfPoints, 0)
+    : OutHead(numberOfPoints)
+    , InHead(numberOfPoints)
+    , OpenEdges(numberOfPoints)
     , KeepsEnds(keepsEnds)
     , OpenTree(0, false)
   {
@@ -616,12 +617,12 @@ public:
   {
     std::int32_t found = -1;
     // Points new to a cell have no edges yet.
-    if (this->InHead[to] < 0)
+    if (this->InHead[to] == 0)
     {
       return found;
     }
     Walk(this->OutChunks,
-      this->OutHead[from],
+      this->OutHead[from] - 1,
       [to, &found](const Chunk& chunk, int i)
       {
         found = chunk.End[i] == to ? chunk.Edge[i] : -1;
@@ -710,7 +711,7 @@ public:
   bool AnyEdge(std::uint32_t point, bool outgoing, Visit&& visit) const
   {
     return Walk(outgoing ? this->OutChunks : this->InChunks,
-      outgoing ? this->OutHead[point] : this->InHead[point],
+      (outgoing ? this->OutHead[point] : this->InHead[point]) - 1,
       [&visit](const Chunk& chunk, int i) { return visit(chunk.End[i], chunk.Edge[i]); });
   }
 
@@ -783,9 +784,11 @@ private:
     return false;
   }
 
-  /// The chunk of the list headed by `head` with room for one more entry.
-  Chunk& Push(std::vector<Chunk>& chunks, std::int32_t& head)
+  /// The chunk with room for one more entry of the list whose head entry (OutHead, InHead) is
+  /// `slot`.
+  Chunk& Push(std::vector<Chunk>& chunks, std::int32_t& slot)
   {
+    const std::int32_t head = slot - 1;
     if (head < 0 || chunks[head].Fill == Chunk::Capacity)
     {
       // The new chunk may take the list past MaximumScan entries.
@@ -799,15 +802,16 @@ private:
       Chunk& chunk = chunks.emplace_back();
       chunk.Next = head;
       chunk.Fill = 0;
-      head = static_cast<std::int32_t>(chunks.size() - 1);
+      slot = static_cast<std::int32_t>(chunks.size());
       return chunk;
     }
     return chunks[head];
   }
 
-  /// Per point: the newest chunk of the edges out of it and into it (-1: none), how many of its
-  /// edges are open.
-  std::vector<std::int32_t> OutHead, InHead, OpenEdges;
+  /// Per point: one more than the index of the newest chunk of the edges out of it and into it (0:
+  /// none, as the tables start: a part of the polys touches only its points' pages), how many of
+  /// its edges are open.
+  ZeroedArray<std::int32_t> OutHead, InHead, OpenEdges;
   std::vector<Chunk> OutChunks, InChunks;
   /// By edge index, in the order added: the apex (-1: none), and if kept the ends.
   std::vector<std::int32_t> Apexes;
@@ -867,10 +871,10 @@ class AdjacencyState
 public:
   AdjacencyState(std::uint32_t numberOfPoints, std::uint32_t numberOfIds, CodingSide side)
     : Unseen(numberOfPoints, true)
-    , Seen(numberOfPoints, 0)
+    , Seen(numberOfPoints)
     , Edges(numberOfPoints, numberOfIds, side == CodingSide::Decoder)
     , Stamps(numberOfPoints)
-    , CacheSlot(numberOfPoints, -1)
+    , CacheSlot(numberOfPoints)
   {
     this->Candidates.reserve(MaximumCandidates);
   }
@@ -891,7 +895,7 @@ public:
     // generations differently: on wrap-around no stale stamp may survive.
     if (++this->Generation == 0)
     {
-      std::fill(this->Stamps.begin(), this->Stamps.end(), PointStamps{});
+      this->Stamps.Clear();
       this->Generation = 1;
     }
     for (std::int64_t k = std::max<std::int64_t>(position - ExcludedPrevious, 0); k < position; ++k)
@@ -965,7 +969,7 @@ public:
         return;
       }
     }
-    if (sought >= 0 && this->CacheSlot[sought] < 0)
+    if (sought >= 0 && this->SlotOf(static_cast<std::uint32_t>(sought)) < 0)
     {
       return;
     }
@@ -986,7 +990,7 @@ public:
   /// those on the border first), -1 if it is not one.
   std::int64_t StartRank(std::uint32_t point) const
   {
-    if (this->CacheSlot[point] < 0)
+    if (this->SlotOf(point) < 0)
     {
       return -1;
     }
@@ -1075,7 +1079,7 @@ public:
   }
 
   CountingTree Unseen;
-  std::vector<std::uint8_t> Seen;
+  ZeroedArray<std::uint8_t> Seen;
   std::vector<std::uint32_t> Candidates;
   std::int64_t LastNew = -1;
   std::int64_t PreviousFirst = 0;
@@ -1095,7 +1099,7 @@ private:
     std::uint32_t OutOfPrevious = 0;
     std::uint32_t OutOfFirst = 0;
   };
-  std::vector<PointStamps> Stamps;
+  ZeroedArray<PointStamps> Stamps;
   std::uint32_t Generation = 0;
   /// Whether the list holds all its shared-edge candidates.
   bool SharedEdgesListed = true;
@@ -1107,10 +1111,13 @@ private:
   int Newest = -1;
   int Oldest = -1;
   int CacheCount = 0;
-  /// Per point, its slot in the cache, -1 if none (most sought points are not cached: the scan
-  /// is skipped).
-  std::vector<std::int8_t> CacheSlot;
-  static_assert(CacheSize <= 127, "cache slots are stored as std::int8_t");
+  /// Per point, one more than its slot in the cache, 0 if none (most sought points are not cached:
+  /// the scan is skipped).
+  ZeroedArray<std::int8_t> CacheSlot;
+  static_assert(CacheSize < 127, "cache slots are stored as std::int8_t");
+
+  /// The cache slot of `point`, -1 if none.
+  int SlotOf(std::uint32_t point) const { return this->CacheSlot[point] - 1; }
 
   /// Whether the id at `position` of a polygon of `size` ids closes it.
   static bool IsClosing(int kind, std::int64_t position, std::int64_t size)
@@ -1187,7 +1194,7 @@ private:
   /// Moves `point` to the front of the recent-point cache.
   void Touch(std::uint32_t point)
   {
-    int slot = this->CacheSlot[point];
+    int slot = this->SlotOf(point);
     if (slot == this->Newest && slot >= 0)
     {
       return;
@@ -1197,7 +1204,7 @@ private:
       if (slot < 0)
       {
         slot = this->Oldest;
-        this->CacheSlot[this->CachedPoint[slot]] = -1;
+        this->CacheSlot[this->CachedPoint[slot]] = 0;
       }
       // Unlink the slot; it is not the newest, so it has a newer neighbour.
       const int newer = this->Newer[slot];
@@ -1221,7 +1228,7 @@ private:
       }
     }
     this->CachedPoint[slot] = point;
-    this->CacheSlot[point] = static_cast<std::int8_t>(slot);
+    this->CacheSlot[point] = static_cast<std::int8_t>(slot + 1);
     this->Newer[slot] = -1;
     this->Older[slot] = static_cast<std::int8_t>(this->Newest);
     if (this->Newest >= 0)
@@ -1713,11 +1720,16 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
     meter.Unsigned(models.Gate[gateContext], 0);
     CodeRotation(meter, models.StartRotation[models.LastRotation], r);
     const auto rotated = Rotated(cell, r);
-    // The later ids are priced with the state before the first: an estimate.
+    // The later ids are priced with the state before the first: an estimate. So each id's least
+    // cost is known before any is priced, and a start is given up once what it costs so far plus
+    // the least its remaining ids add reaches the cheapest.
+    std::uint64_t leastRest[4] = { 0, 0, 0, 0 };
+    for (int j = 2; j >= 0; --j)
+    {
+      leastRest[j] = leastRest[j + 1] + meter.LeastIdCost(models.Ids, state, rotated.data(), j);
+    }
     int k = 0;
-    for (; k < 3 &&
-         meter.Cost + meter.LeastIdCost(models.Ids, state, rotated.data(), k) < cheapestCost;
-         ++k)
+    for (; k < 3 && meter.Cost + leastRest[k] < cheapestCost; ++k)
     {
       ids[k] = AnalyzeId(models.Ids, state, PolysKind, rotated.data(), k, 3);
       EmitId(meter, models.Ids, ids[k]);

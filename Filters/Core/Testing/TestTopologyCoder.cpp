@@ -1,12 +1,15 @@
 // Lossless connectivity coding: exact round trips of random, adversarial and (when the shared
 // data are present) real meshes, and clean refusal of truncated or corrupt streams.
 #include "AffineOctreeCodec.h"
+#include "AffineOctreeContainer.h"
 #include "AocTestSupport.h"
 #include "NpzArchive.h"
 #include "TopologyCoder.h"
 #include "TopologyCorruption.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -250,6 +253,53 @@ void TestListStartingInsideARow()
   AOC_CHECK_MSG(bits < 0.2, "rows of 2000 quads: " + std::to_string(bits) + " bits/triangle");
 }
 
+/// Checks that `bytes` are the stream pinned as `size` bytes of CRC-32 `crc` (printing them when
+/// not, to pin a new stream).
+void CheckPinned(const std::vector<std::uint8_t>& bytes,
+  std::size_t size,
+  std::uint32_t crc,
+  const std::string& what)
+{
+  const std::uint32_t actual = aoc::Crc32(bytes.data(), bytes.size());
+  char line[96];
+  std::snprintf(line, sizeof line, "%zu bytes, CRC-32 0x%08X", bytes.size(), actual);
+  AOC_CHECK_MSG(bytes.size() == size && actual == crc, what + ": " + line);
+}
+
+/// The streams of format 8.0's reference encoder, pinned: the coder's speed and memory work must
+/// leave every byte as it was. Row order, and starts inside a row where the encoder's two lanes
+/// part (the trial lane wins), rows where they never do, a split mesh (five streams), a mix of
+/// kinds, and column order.
+void TestPinnedBytes()
+{
+  aoc::Topology mixed = Grid(20, 20);
+  AddCell(mixed.Lines, { 0, 5, 9 });
+  AddCell(mixed.Verts, { 7 });
+  AddCell(mixed.Polys, { 3, 4, 25, 24 });
+  const struct
+  {
+    const char* What;
+    aoc::Topology Mesh;
+    std::size_t Size;
+    std::uint32_t Crc;
+  } pinned[] = {
+    { "torus 300 x 300", Torus(300, 300), 4883, 0x4A0E4071 },
+    { "torus 300 x 300 from triangle 1", StartingAtTriangle(Torus(300, 300), 1), 4896, 0xBA9AF03F },
+    { "torus 300 x 300 from triangle 601",
+      StartingAtTriangle(Torus(300, 300), 601),
+      4898,
+      0x70D955DA },
+    { "torus 100 x 2000", Torus(100, 2000), 7151, 0xA62C89E8 },
+    { "torus 500 x 300", Torus(500, 300), 8228, 0xC2001976 },
+    { "grid with lines, verts and a quad", mixed, 163, 0x4E5C7A97 },
+    { "column-major grid", ColumnMajorGrid(40, 30), 352, 0x9BEF1D5C },
+  };
+  for (const auto& mesh : pinned)
+  {
+    CheckPinned(aoc::EncodeTopology(mesh.Mesh, 2), mesh.Size, mesh.Crc, mesh.What);
+  }
+}
+
 void TestTruncatedAndCorruptStreams()
 {
   aoc::Topology topology = Grid(20, 20);
@@ -268,14 +318,21 @@ void TestTruncatedAndCorruptStreams()
 
 void TestSharedMeshes(const std::filesystem::path& folder)
 {
-  // Each a little above what the coder reaches, so that a loss of compression shows.
-  const std::pair<const char*, double> meshes[] = { { "chicken_crossing", 13.0 },
-    { "cow_elastic", 8.9 },
-    { "dance", 5.3 },
-    { "horse_gallop", 8.05 },
-    { "horse_collapse", 7.75 },
-    { "elephant_gallop", 7.9 } };
-  for (const auto& [name, bitsLimit] : meshes)
+  // Each a little above what the coder reaches, so that a loss of compression shows; and the
+  // stream pinned as TestPinnedBytes' are.
+  const struct
+  {
+    const char* Name;
+    double BitsLimit;
+    std::size_t Size;
+    std::uint32_t Crc;
+  } meshes[] = { { "chicken_crossing", 13.0, 9091, 0x9829AFC5 },
+    { "cow_elastic", 8.9, 6352, 0xFFF5E6EA },
+    { "dance", 5.3, 9182, 0xAAD86CC1 },
+    { "horse_gallop", 8.05, 16758, 0xC86199B3 },
+    { "horse_collapse", 7.75, 16149, 0x609E2567 },
+    { "elephant_gallop", 7.9, 82574, 0xD0CDF136 } };
+  for (const auto& [name, bitsLimit, size, crc] : meshes)
   {
     const std::filesystem::path path = folder / name / (std::string(name) + ".npz");
     if (!std::filesystem::exists(path))
@@ -297,6 +354,7 @@ void TestSharedMeshes(const std::filesystem::path& folder)
     std::cout << name << ": " << bytes.size() << " bytes, " << bits << " bits/triangle\n";
     AOC_CHECK_MSG(
       bits < bitsLimit, std::string(name) + ": " + std::to_string(bits) + " bits/triangle");
+    CheckPinned(bytes, size, crc, name);
   }
 }
 
@@ -307,6 +365,7 @@ int main(int argc, char** argv)
   TestRandomCellsOfAllKinds();
   TestSurfacesAndDegenerateCells();
   TestListStartingInsideARow();
+  TestPinnedBytes();
   TestTruncatedAndCorruptStreams();
   TestSharedMeshes(aoctest::SharedDataFolder(argc, argv));
   return aoctest::Finish("TestTopologyCoder");
