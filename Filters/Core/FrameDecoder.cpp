@@ -5,6 +5,7 @@
 #include "PacketLayout.h"
 #include "RangeCoder.h"
 #include "TopologyCoder.h"
+#include "WorkerPool.h"
 
 #include <string>
 
@@ -21,6 +22,8 @@ struct FrameDecoder::Internals
   AttributeCoder Attributes;
   bool HasReference = false;
   FrameStatistics Statistics;
+  /// The connectivity's threads.
+  std::unique_ptr<WorkerPool> TopologyPool;
 };
 
 FrameDecoder::FrameDecoder(const CodecParameters& parameters)
@@ -28,6 +31,7 @@ FrameDecoder::FrameDecoder(const CodecParameters& parameters)
 {
   this->State->Parameters = parameters;
   this->State->Coder = ModeCoder::Create(parameters);
+  this->State->TopologyPool = std::make_unique<WorkerPool>(parameters.Threads);
 }
 
 FrameDecoder::~FrameDecoder() = default;
@@ -48,6 +52,7 @@ FrameDecoder& FrameDecoder::operator=(const FrameDecoder& other)
     Internals& to = *this->State;
     to.Parameters = from.Parameters;
     to.Coder = from.Coder->Clone();
+    to.TopologyPool = std::make_unique<WorkerPool>(from.Parameters.Threads);
     to.CurrentTopology = from.CurrentTopology;
     to.Reconstruction = from.Reconstruction;
     to.Attributes = from.Attributes;
@@ -125,7 +130,7 @@ const std::vector<float>& FrameDecoder::Decode(const std::uint8_t* packet, std::
     // positions bound the points before the topology decoder and the mode allocate and loop for
     // them.
     topology =
-      DecodeTopology(topologyStream, MaximumSymbols(positions.Size) / 3, state.Parameters.Threads);
+      DecodeTopology(topologyStream, MaximumSymbols(positions.Size) / 3, *state.TopologyPool);
     attributes.DecodeIntra({ packet + position, size - position }, topology);
     state.Coder->DecodeIntra(positions, topology, state.Reconstruction);
   }

@@ -6,6 +6,7 @@
 #include "PacketLayout.h"
 #include "StillFrame.h"
 #include "TopologyCoder.h"
+#include "WorkerPool.h"
 
 #include <cmath>
 #include <future>
@@ -26,6 +27,8 @@ struct FrameEncoder::Internals
   AttributeCoder Attributes;
   bool HasReference = false;
   CancelCheck Cancel;
+  /// The connectivity's threads, beside the mode coder's (which code the positions meanwhile).
+  std::unique_ptr<WorkerPool> TopologyPool;
 };
 
 FrameEncoder::FrameEncoder(const CodecParameters& parameters)
@@ -33,6 +36,7 @@ FrameEncoder::FrameEncoder(const CodecParameters& parameters)
 {
   this->State->Parameters = parameters;
   this->State->Coder = ModeCoder::Create(parameters);
+  this->State->TopologyPool = std::make_unique<WorkerPool>(parameters.Threads);
 }
 
 FrameEncoder::~FrameEncoder() = default;
@@ -54,6 +58,7 @@ FrameEncoder& FrameEncoder::operator=(const FrameEncoder& other)
     to.Parameters = from.Parameters;
     to.Coder = from.Coder->Clone();
     to.Coder->SetCancelCheck(to.Cancel);
+    to.TopologyPool = std::make_unique<WorkerPool>(from.Parameters.Threads);
     to.CurrentTopology = from.CurrentTopology;
     to.Reconstruction = from.Reconstruction;
     to.Error = from.Error;
@@ -170,8 +175,7 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
       // start only if not cancelled.
       StopIfCancelled(state.Cancel);
       std::future<std::vector<std::uint8_t>> connectivity = std::async(std::launch::async,
-        [&topology, threads = state.Parameters.Threads]
-        { return EncodeTopology(topology, threads); });
+        [&topology, &pool = *state.TopologyPool] { return EncodeTopology(topology, pool); });
       section =
         nextAttributes.EncodeIntra(attributes, topology, state.Parameters.Fields, frame.Arrays);
       payload = state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);

@@ -4,6 +4,7 @@
 #include "CellCoder.h"
 #include "CellEdges.h"
 #include "TopologyParts.h"
+#include "WorkerPool.h"
 #include "ZeroedArray.h"
 
 #include <algorithm>
@@ -2157,12 +2158,12 @@ void JoinPolysParts(CellArray& polys, std::vector<CellArray>& parts)
 }
 
 /// `streams`: the main stream (whose decoder `coder` has read the point count) and, if the polys
-/// are split, one stream per part, decoded on up to `threads` threads.
+/// are split, one stream per part, decoded on the threads of `pool`.
 void DecodePolyDataCells(RangeDecoder& coder,
   AdaptiveGolombModel& header,
   const std::vector<ByteSpan>& streams,
   std::size_t streamBytes,
-  int threads,
+  WorkerPool& pool,
   Topology& topology)
 {
   const std::uint64_t totalIds = header.Decode(coder);
@@ -2235,8 +2236,7 @@ void DecodePolyDataCells(RangeDecoder& coder,
   {
     std::vector<CellArray> parts(polysParts - 1);
     const std::uint64_t maximumIds = totalIds - decodedIds;
-    ForEachTopologyStream(polysParts,
-      threads,
+    pool.ForEach(polysParts,
       [&](std::size_t part)
       {
         DecodePolysPart(streams[part + 1],
@@ -2317,7 +2317,7 @@ void DecodeCellIds(RangeDecoder& coder,
   }
 }
 
-std::vector<std::uint8_t> EncodeTopology(const Topology& topology, int threads)
+std::vector<std::uint8_t> EncodeTopology(const Topology& topology, WorkerPool& pool)
 {
   if (topology.NumberOfPoints > MaximumPoints)
   {
@@ -2325,8 +2325,7 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology, int threads)
   }
   const std::size_t polysParts = PolysPartsOf(topology);
   std::vector<std::vector<std::uint8_t>> streams(polysParts > 1 ? polysParts + 1 : 1);
-  ForEachTopologyStream(streams.size(),
-    threads,
+  pool.ForEach(streams.size(),
     [&](std::size_t stream)
     {
       if (stream > 0)
@@ -2352,7 +2351,13 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology, int threads)
   return JoinTopologyStreams(streams);
 }
 
-Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints, int threads)
+std::vector<std::uint8_t> EncodeTopology(const Topology& topology)
+{
+  WorkerPool callingThread(1);
+  return EncodeTopology(topology, callingThread);
+}
+
+Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints, WorkerPool& pool)
 {
   const std::vector<ByteSpan> streams = SplitTopologyStreams(bytes);
   RangeDecoder coder(streams[0].Data, streams[0].Size);
@@ -2389,13 +2394,19 @@ Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints, int threads
   }
   else
   {
-    DecodePolyDataCells(coder, header, streams, bytes.Size, threads, topology);
+    DecodePolyDataCells(coder, header, streams, bytes.Size, pool, topology);
   }
   if (coder.IsOverrun())
   {
     throw CodecError("topology stream is truncated");
   }
   return topology;
+}
+
+Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints)
+{
+  WorkerPool callingThread(1);
+  return DecodeTopology(bytes, maximumPoints, callingThread);
 }
 
 } // namespace aoc

@@ -13,18 +13,22 @@
 namespace aoc
 {
 
+class WorkerPool;
+
 /// The most points a topology may have (ids are coded as 32-bit values).
 constexpr std::uint64_t MaximumPoints = 0xFFFFFFFFull;
 
-/// The polys of a large mesh are coded in parts (TopologyParts.h), on up to `threads` threads
-/// (CodecParameters::Threads); the bytes do not depend on `threads`.
-std::vector<std::uint8_t> EncodeTopology(const Topology& topology, int threads = 1);
+/// The polys of a large mesh are coded in parts (TopologyParts.h), on the threads of `pool`; the
+/// bytes do not depend on how many it has.
+std::vector<std::uint8_t> EncodeTopology(const Topology& topology, WorkerPool& pool);
+/// EncodeTopology() on the calling thread.
+std::vector<std::uint8_t> EncodeTopology(const Topology& topology);
 /// Throws CodecError on a malformed stream, or one declaring more than `maximumPoints` points
 /// (what the positions after it can hold: refused before anything is allocated for them); the
-/// result always passes Topology::Validate(). Parts are decoded on up to `threads` threads.
-Topology DecodeTopology(ByteSpan bytes,
-  std::uint64_t maximumPoints = MaximumPoints,
-  int threads = 1);
+/// result always passes Topology::Validate(). Parts are decoded on the threads of `pool`.
+Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints, WorkerPool& pool);
+/// DecodeTopology() on the calling thread.
+Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints = MaximumPoints);
 
 /// The point ids of `cells`, whose offsets the decoder already holds, coded as polys are (the
 /// same adjacency or delta coding, by the same rule), with models of their own. With

@@ -1,7 +1,6 @@
 #include "TopologyParts.h"
 
 #include "PacketLayout.h"
-#include "WorkerPool.h"
 
 #include <algorithm>
 #include <string>
@@ -49,14 +48,6 @@ std::vector<ByteSpan> SplitTopologyStreams(ByteSpan bytes)
   std::vector<ByteSpan> streams(static_cast<std::size_t>(count));
   ReadSizedStreams(bytes, position, streams, "topology stream");
   return streams;
-}
-
-void ForEachTopologyStream(std::size_t count,
-  int threads,
-  const std::function<void(std::size_t)>& code)
-{
-  WorkerPool pool(threads);
-  pool.ForEach(count, code);
 }
 
 } // namespace aoc

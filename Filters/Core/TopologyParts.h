@@ -9,7 +9,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 namespace aoc
@@ -46,12 +45,6 @@ std::vector<std::uint8_t> JoinTopologyStreams(
 /// The streams of a topology stream that JoinTopologyStreams made; throws CodecError if the count
 /// is 0 or above MaximumTopologyParts + 1, or the sizes run past the end.
 std::vector<ByteSpan> SplitTopologyStreams(ByteSpan bytes);
-
-/// Calls code(k) for every k in [0, count) on up to `threads` threads (CodecParameters::Threads);
-/// rethrows the first exception one throws.
-void ForEachTopologyStream(std::size_t count,
-  int threads,
-  const std::function<void(std::size_t)>& code);
 
 } // namespace aoc
 

@@ -6,6 +6,7 @@
 #include "NpzArchive.h"
 #include "TopologyCoder.h"
 #include "TopologyCorruption.h"
+#include "WorkerPool.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -294,9 +295,10 @@ void TestPinnedBytes()
     { "grid with lines, verts and a quad", mixed, 163, 0x4E5C7A97 },
     { "column-major grid", ColumnMajorGrid(40, 30), 352, 0x9BEF1D5C },
   };
+  aoc::WorkerPool pool(2);
   for (const auto& mesh : pinned)
   {
-    CheckPinned(aoc::EncodeTopology(mesh.Mesh, 2), mesh.Size, mesh.Crc, mesh.What);
+    CheckPinned(aoc::EncodeTopology(mesh.Mesh, pool), mesh.Size, mesh.Crc, mesh.What);
   }
 }
 

@@ -6,6 +6,7 @@
 #include "PacketLayout.h"
 #include "TopologyCoder.h"
 #include "TopologyParts.h"
+#include "WorkerPool.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -15,6 +16,19 @@
 
 namespace
 {
+
+/// The topology coded on `threads` threads (the bytes must not depend on them).
+std::vector<std::uint8_t> Encode(const aoc::Topology& topology, int threads)
+{
+  aoc::WorkerPool pool(threads);
+  return aoc::EncodeTopology(topology, pool);
+}
+
+aoc::Topology Decode(aoc::ByteSpan bytes, int threads)
+{
+  aoc::WorkerPool pool(threads);
+  return aoc::DecodeTopology(bytes, aoc::MaximumPoints, pool);
+}
 
 /// A closed torus of nu x nv points, two consistently oriented triangles per grid quad, the quads
 /// row by row (as the benchmark's large meshes).
@@ -73,18 +87,18 @@ void TestSmallMeshKeepsOneStream()
   // of 1.
   const aoc::Topology topology = Torus(351, 186);
   AOC_CHECK(topology.Polys.NumberOfCells() == 130572);
-  const std::vector<std::uint8_t> bytes = aoc::EncodeTopology(topology, 2);
+  const std::vector<std::uint8_t> bytes = Encode(topology, 2);
   AOC_CHECK(StreamCount(bytes) == 1);
-  AOC_CHECK(aoc::DecodeTopology({ bytes.data(), bytes.size() }, aoc::MaximumPoints, 2) == topology);
+  AOC_CHECK(Decode({ bytes.data(), bytes.size() }, 2) == topology);
 }
 
 void TestSplitMesh()
 {
   // 300,000 triangles: 4 parts.
   const aoc::Topology topology = Torus(500, 300);
-  const std::vector<std::uint8_t> one = aoc::EncodeTopology(topology, 1);
-  const std::vector<std::uint8_t> two = aoc::EncodeTopology(topology, 2);
-  const std::vector<std::uint8_t> all = aoc::EncodeTopology(topology, 0);
+  const std::vector<std::uint8_t> one = Encode(topology, 1);
+  const std::vector<std::uint8_t> two = Encode(topology, 2);
+  const std::vector<std::uint8_t> all = Encode(topology, 0);
   AOC_CHECK(one == two);
   AOC_CHECK(one == all);
   AOC_CHECK_MSG(StreamCount(one) == 5, "the main stream and 4 parts");
@@ -101,8 +115,7 @@ void TestSplitMesh()
   AOC_CHECK(total < one.size());
   for (const int threads : { 1, 2 })
   {
-    AOC_CHECK_MSG(aoc::DecodeTopology(span, aoc::MaximumPoints, threads) == topology,
-      "threads " + std::to_string(threads));
+    AOC_CHECK_MSG(Decode(span, threads) == topology, "threads " + std::to_string(threads));
   }
 
   // Other kinds beside split polys stay in the main stream.
@@ -111,10 +124,9 @@ void TestSplitMesh()
   mixed.Verts.Offsets = { 0, 1, 2 };
   mixed.Lines.Connectivity = { 1, 2, 3, 4 };
   mixed.Lines.Offsets = { 0, 4 };
-  const std::vector<std::uint8_t> mixedBytes = aoc::EncodeTopology(mixed, 2);
+  const std::vector<std::uint8_t> mixedBytes = Encode(mixed, 2);
   AOC_CHECK(StreamCount(mixedBytes) == 5);
-  AOC_CHECK(
-    aoc::DecodeTopology({ mixedBytes.data(), mixedBytes.size() }, aoc::MaximumPoints, 2) == mixed);
+  AOC_CHECK(Decode({ mixedBytes.data(), mixedBytes.size() }, 2) == mixed);
 }
 
 /// `bytes` with its framing replaced: `count` streams of which the first `sizes` are given.
@@ -138,11 +150,11 @@ std::vector<std::uint8_t> Reframed(const std::vector<aoc::ByteSpan>& streams,
 void TestMalformedFraming()
 {
   const aoc::Topology topology = Torus(500, 300);
-  const std::vector<std::uint8_t> bytes = aoc::EncodeTopology(topology, 2);
+  const std::vector<std::uint8_t> bytes = Encode(topology, 2);
   const std::vector<aoc::ByteSpan> streams =
     aoc::SplitTopologyStreams({ bytes.data(), bytes.size() });
   auto decode = [](const std::vector<std::uint8_t>& stream) {
-    return aoc::DecodeTopology({ stream.data(), stream.size() }, aoc::MaximumPoints, 2);
+    return Decode({ stream.data(), stream.size() }, 2);
   };
   AOC_CHECK_THROWS(decode(Reframed(streams, 0, {})), "topology stream declares 0 streams");
   AOC_CHECK_THROWS(decode(Reframed(streams, 66, {})), "declares 66 streams; 1 to 65");
