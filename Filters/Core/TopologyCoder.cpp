@@ -268,14 +268,16 @@ constexpr std::array<std::uint8_t, 256 * 8> ByteSelect = MakeByteSelect();
 int SelectBit(std::uint64_t word, int rank)
 {
   // Byte i of `sums`: the bits set in bytes 0..i; the bit is in the first byte whose sum exceeds
-  // `rank` (counted without branches: which byte it is is unpredictable).
-  const std::uint64_t sums = ByteCounts(word) * 0x0101010101010101ull;
-  int byte = 0;
-  for (int i = 0; i < 7; ++i)
-  {
-    byte += static_cast<int>((sums >> (8 * i)) & 0xFF) <= rank ? 1 : 0;
-  }
-  const int before = byte == 0 ? 0 : static_cast<int>((sums >> (8 * byte - 8)) & 0xFF);
+  // `rank`, which is the count of sums not above it. Counted in all bytes at once: byte i of
+  // (rank | 0x80) - sums keeps its top bit exactly when sums_i <= rank (sums_i <= 64, rank < 64,
+  // so no byte borrows), and the multiply adds those bits up in the top byte.
+  constexpr std::uint64_t ones = 0x0101010101010101ull;
+  constexpr std::uint64_t tops = 0x8080808080808080ull;
+  const std::uint64_t sums = ByteCounts(word) * ones;
+  const std::uint64_t notAbove = (((static_cast<std::uint64_t>(rank) * ones) | tops) - sums) & tops;
+  const int byte = static_cast<int>(((notAbove >> 7) * ones) >> 56);
+  // The sum of the bytes below `byte` (0 below byte 0).
+  const int before = static_cast<int>(((sums << 8) >> (8 * byte)) & 0xFF);
   return 8 * byte + ByteSelect[8 * ((word >> (8 * byte)) & 0xFF) + (rank - before)];
 }
 
