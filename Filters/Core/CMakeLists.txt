@@ -43,7 +43,8 @@ add_library(AffineOctreeCore STATIC
   SequenceFile.cpp
   StillFrame.cpp
   TopologyCoder.cpp
-  TopologyParts.cpp)
+  TopologyParts.cpp
+  ZeroedArray.cpp)
 target_compile_features(AffineOctreeCore PUBLIC cxx_std_17)
 set_target_properties(AffineOctreeCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(AffineOctreeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -7,16 +7,17 @@
 #define AffineOctreeZeroedArray_h
 
 #include <cstddef>
-#include <cstdlib>
 #include <cstring>
-#include <new>
 #include <type_traits>
 #include <utility>
 
-#include <sys/mman.h>
-
 namespace aoc
 {
+
+/// `bytes` of zeroes (at least one byte's worth of memory); throws std::bad_alloc.
+void* AllocateZeroed(std::size_t bytes);
+/// Frees what AllocateZeroed(bytes) returned (nothing for null).
+void ReleaseZeroed(void* memory, std::size_t bytes);
 
 template<typename T>
 class ZeroedArray
@@ -28,24 +29,8 @@ public:
   explicit ZeroedArray(std::size_t size)
     : Size(size)
     , Bytes(size * sizeof(T))
-    , Mapped(this->Bytes >= MappedBytes)
+    , Data(static_cast<T*>(AllocateZeroed(this->Bytes)))
   {
-    void* memory = nullptr;
-    if (this->Mapped)
-    {
-      memory =
-        ::mmap(nullptr, this->Bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-      memory = memory == MAP_FAILED ? nullptr : memory;
-    }
-    else
-    {
-      memory = std::calloc(size > 0 ? size : 1, sizeof(T));
-    }
-    if (!memory)
-    {
-      throw std::bad_alloc();
-    }
-    this->Data = static_cast<T*>(memory);
   }
 
   ~ZeroedArray() { this->Release(); }
@@ -55,7 +40,6 @@ public:
   ZeroedArray(ZeroedArray&& other) noexcept
     : Size(std::exchange(other.Size, 0))
     , Bytes(std::exchange(other.Bytes, 0))
-    , Mapped(other.Mapped)
     , Data(std::exchange(other.Data, nullptr))
   {
   }
@@ -66,7 +50,6 @@ public:
       this->Release();
       this->Size = std::exchange(other.Size, 0);
       this->Bytes = std::exchange(other.Bytes, 0);
-      this->Mapped = other.Mapped;
       this->Data = std::exchange(other.Data, nullptr);
     }
     return *this;
@@ -80,28 +63,13 @@ public:
   void Clear() { std::memset(static_cast<void*>(this->Data), 0, this->Bytes); }
 
 private:
-  /// Below this a table is not worth a mapping of its own (whole pages, a system call).
-  static constexpr std::size_t MappedBytes = std::size_t{ 1 } << 16;
-
   std::size_t Size;
   std::size_t Bytes;
-  bool Mapped;
   T* Data = nullptr;
 
   void Release()
   {
-    if (!this->Data)
-    {
-      return;
-    }
-    if (this->Mapped)
-    {
-      ::munmap(this->Data, this->Bytes);
-    }
-    else
-    {
-      std::free(this->Data);
-    }
+    ReleaseZeroed(this->Data, this->Bytes);
     this->Data = nullptr;
   }
 };
