@@ -4,6 +4,8 @@
 #include "CellCoder.h"
 #include "CellEdges.h"
 #include "TopologyParts.h"
+#include "WorkerPool.h"
+#include "ZeroedArray.h"
 
 #include <algorithm>
 #include <array>
@@ -266,14 +268,16 @@ constexpr std::array<std::uint8_t, 256 * 8> ByteSelect = MakeByteSelect();
 int SelectBit(std::uint64_t word, int rank)
 {
   // Byte i of `sums`: the bits set in bytes 0..i; the bit is in the first byte whose sum exceeds
-  // `rank` (counted without branches: which byte it is is unpredictable).
-  const std::uint64_t sums = ByteCounts(word) * 0x0101010101010101ull;
-  int byte = 0;
-  for (int i = 0; i < 7; ++i)
-  {
-    byte += static_cast<int>((sums >> (8 * i)) & 0xFF) <= rank ? 1 : 0;
-  }
-  const int before = byte == 0 ? 0 : static_cast<int>((sums >> (8 * byte - 8)) & 0xFF);
+  // `rank`, which is the count of sums not above it. Counted in all bytes at once: byte i of
+  // (rank | 0x80) - sums keeps its top bit exactly when sums_i <= rank (sums_i <= 64, rank < 64,
+  // so no byte borrows), and the multiply adds those bits up in the top byte.
+  constexpr std::uint64_t ones = 0x0101010101010101ull;
+  constexpr std::uint64_t tops = 0x8080808080808080ull;
+  const std::uint64_t sums = ByteCounts(word) * ones;
+  const std::uint64_t notAbove = (((static_cast<std::uint64_t>(rank) * ones) | tops) - sums) & tops;
+  const int byte = static_cast<int>(((notAbove >> 7) * ones) >> 56);
+  // The sum of the bytes below `byte` (0 below byte 0).
+  const int before = static_cast<int>(((sums << 8) >> (8 * byte)) & 0xFF);
   return 8 * byte + ByteSelect[8 * ((word >> (8 * byte)) & 0xFF) + (rank - before)];
 }
 
@@ -588,9 +592,9 @@ public:
   /// space). Only the decoder finds edges by rank (OpenEdgeAt), so only it needs `keepsEnds`:
   /// the encoder saves 8 bytes an edge, 48 a vertex of a closed triangle mesh, at its peak.
   Adjacency(std::uint32_t numberOfPoints, std::uint32_t numberOfIds, bool keepsEnds)
-    : OutHead(numberOfPoints, -1)
-    , InHead(numberOfPoints, -1)
-    , OpenEdges(numberOfPoints, 0)
+    : OutHead(numberOfPoints)
+    , InHead(numberOfPoints)
+    , OpenEdges(numberOfPoints)
     , KeepsEnds(keepsEnds)
     , OpenTree(0, false)
   {
@@ -616,12 +620,12 @@ public:
   {
     std::int32_t found = -1;
     // Points new to a cell have no edges yet.
-    if (this->InHead[to] < 0)
+    if (this->InHead[to] == 0)
     {
       return found;
     }
     Walk(this->OutChunks,
-      this->OutHead[from],
+      this->OutHead[from] - 1,
       [to, &found](const Chunk& chunk, int i)
       {
         found = chunk.End[i] == to ? chunk.Edge[i] : -1;
@@ -710,7 +714,7 @@ public:
   bool AnyEdge(std::uint32_t point, bool outgoing, Visit&& visit) const
   {
     return Walk(outgoing ? this->OutChunks : this->InChunks,
-      outgoing ? this->OutHead[point] : this->InHead[point],
+      (outgoing ? this->OutHead[point] : this->InHead[point]) - 1,
       [&visit](const Chunk& chunk, int i) { return visit(chunk.End[i], chunk.Edge[i]); });
   }
 
@@ -783,9 +787,11 @@ private:
     return false;
   }
 
-  /// The chunk of the list headed by `head` with room for one more entry.
-  Chunk& Push(std::vector<Chunk>& chunks, std::int32_t& head)
+  /// The chunk with room for one more entry of the list whose head entry (OutHead, InHead) is
+  /// `slot`.
+  Chunk& Push(std::vector<Chunk>& chunks, std::int32_t& slot)
   {
+    const std::int32_t head = slot - 1;
     if (head < 0 || chunks[head].Fill == Chunk::Capacity)
     {
       // The new chunk may take the list past MaximumScan entries.
@@ -799,15 +805,16 @@ private:
       Chunk& chunk = chunks.emplace_back();
       chunk.Next = head;
       chunk.Fill = 0;
-      head = static_cast<std::int32_t>(chunks.size() - 1);
+      slot = static_cast<std::int32_t>(chunks.size());
       return chunk;
     }
     return chunks[head];
   }
 
-  /// Per point: the newest chunk of the edges out of it and into it (-1: none), how many of its
-  /// edges are open.
-  std::vector<std::int32_t> OutHead, InHead, OpenEdges;
+  /// Per point: one more than the index of the newest chunk of the edges out of it and into it (0:
+  /// none, as the tables start: a part of the polys touches only its points' pages), how many of
+  /// its edges are open.
+  ZeroedArray<std::int32_t> OutHead, InHead, OpenEdges;
   std::vector<Chunk> OutChunks, InChunks;
   /// By edge index, in the order added: the apex (-1: none), and if kept the ends.
   std::vector<std::int32_t> Apexes;
@@ -867,10 +874,10 @@ class AdjacencyState
 public:
   AdjacencyState(std::uint32_t numberOfPoints, std::uint32_t numberOfIds, CodingSide side)
     : Unseen(numberOfPoints, true)
-    , Seen(numberOfPoints, 0)
+    , Seen(numberOfPoints)
     , Edges(numberOfPoints, numberOfIds, side == CodingSide::Decoder)
     , Stamps(numberOfPoints)
-    , CacheSlot(numberOfPoints, -1)
+    , CacheSlot(numberOfPoints)
   {
     this->Candidates.reserve(MaximumCandidates);
   }
@@ -891,7 +898,7 @@ public:
     // generations differently: on wrap-around no stale stamp may survive.
     if (++this->Generation == 0)
     {
-      std::fill(this->Stamps.begin(), this->Stamps.end(), PointStamps{});
+      this->Stamps.Clear();
       this->Generation = 1;
     }
     for (std::int64_t k = std::max<std::int64_t>(position - ExcludedPrevious, 0); k < position; ++k)
@@ -965,7 +972,7 @@ public:
         return;
       }
     }
-    if (sought >= 0 && this->CacheSlot[sought] < 0)
+    if (sought >= 0 && this->SlotOf(static_cast<std::uint32_t>(sought)) < 0)
     {
       return;
     }
@@ -986,7 +993,7 @@ public:
   /// those on the border first), -1 if it is not one.
   std::int64_t StartRank(std::uint32_t point) const
   {
-    if (this->CacheSlot[point] < 0)
+    if (this->SlotOf(point) < 0)
     {
       return -1;
     }
@@ -1075,7 +1082,7 @@ public:
   }
 
   CountingTree Unseen;
-  std::vector<std::uint8_t> Seen;
+  ZeroedArray<std::uint8_t> Seen;
   std::vector<std::uint32_t> Candidates;
   std::int64_t LastNew = -1;
   std::int64_t PreviousFirst = 0;
@@ -1095,7 +1102,7 @@ private:
     std::uint32_t OutOfPrevious = 0;
     std::uint32_t OutOfFirst = 0;
   };
-  std::vector<PointStamps> Stamps;
+  ZeroedArray<PointStamps> Stamps;
   std::uint32_t Generation = 0;
   /// Whether the list holds all its shared-edge candidates.
   bool SharedEdgesListed = true;
@@ -1107,10 +1114,13 @@ private:
   int Newest = -1;
   int Oldest = -1;
   int CacheCount = 0;
-  /// Per point, its slot in the cache, -1 if none (most sought points are not cached: the scan
-  /// is skipped).
-  std::vector<std::int8_t> CacheSlot;
-  static_assert(CacheSize <= 127, "cache slots are stored as std::int8_t");
+  /// Per point, one more than its slot in the cache, 0 if none (most sought points are not cached:
+  /// the scan is skipped).
+  ZeroedArray<std::int8_t> CacheSlot;
+  static_assert(CacheSize < 127, "cache slots are stored as std::int8_t");
+
+  /// The cache slot of `point`, -1 if none.
+  int SlotOf(std::uint32_t point) const { return this->CacheSlot[point] - 1; }
 
   /// Whether the id at `position` of a polygon of `size` ids closes it.
   static bool IsClosing(int kind, std::int64_t position, std::int64_t size)
@@ -1187,7 +1197,7 @@ private:
   /// Moves `point` to the front of the recent-point cache.
   void Touch(std::uint32_t point)
   {
-    int slot = this->CacheSlot[point];
+    int slot = this->SlotOf(point);
     if (slot == this->Newest && slot >= 0)
     {
       return;
@@ -1197,7 +1207,7 @@ private:
       if (slot < 0)
       {
         slot = this->Oldest;
-        this->CacheSlot[this->CachedPoint[slot]] = -1;
+        this->CacheSlot[this->CachedPoint[slot]] = 0;
       }
       // Unlink the slot; it is not the newest, so it has a newer neighbour.
       const int newer = this->Newer[slot];
@@ -1221,7 +1231,7 @@ private:
       }
     }
     this->CachedPoint[slot] = point;
-    this->CacheSlot[point] = static_cast<std::int8_t>(slot);
+    this->CacheSlot[point] = static_cast<std::int8_t>(slot + 1);
     this->Newer[slot] = -1;
     this->Older[slot] = static_cast<std::int8_t>(this->Newest);
     if (this->Newest >= 0)
@@ -1713,11 +1723,16 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
     meter.Unsigned(models.Gate[gateContext], 0);
     CodeRotation(meter, models.StartRotation[models.LastRotation], r);
     const auto rotated = Rotated(cell, r);
-    // The later ids are priced with the state before the first: an estimate.
+    // The later ids are priced with the state before the first: an estimate. So each id's least
+    // cost is known before any is priced, and a start is given up once what it costs so far plus
+    // the least its remaining ids add reaches the cheapest.
+    std::uint64_t leastRest[4] = { 0, 0, 0, 0 };
+    for (int j = 2; j >= 0; --j)
+    {
+      leastRest[j] = leastRest[j + 1] + meter.LeastIdCost(models.Ids, state, rotated.data(), j);
+    }
     int k = 0;
-    for (; k < 3 &&
-         meter.Cost + meter.LeastIdCost(models.Ids, state, rotated.data(), k) < cheapestCost;
-         ++k)
+    for (; k < 3 && meter.Cost + leastRest[k] < cheapestCost; ++k)
     {
       ids[k] = AnalyzeId(models.Ids, state, PolysKind, rotated.data(), k, 3);
       EmitId(meter, models.Ids, ids[k]);
@@ -1744,13 +1759,22 @@ struct CodingLane
   std::int64_t LastNew;
 };
 
-/// Codes `cell` (of `size` ids) in `lane`, adding its ids to the points seen (FinishCell aside).
+/// The coding `lane` chooses for triangle `cell` with the state as it is.
+TriangleCoding ChooseInLane(CodingLane& lane, AdjacencyState& state, const std::int64_t* cell)
+{
+  state.LastNew = lane.LastNew;
+  return ChooseTriangleCoding(lane.Models, state, lane.GateContext, cell, lane.SeenThirdPenalty);
+}
+
+/// Codes `cell` (of `size` ids) in `lane`, adding its ids to the points seen (FinishCell aside);
+/// a triangle as `triangle`, which ChooseInLane() gave for this lane and cell.
 void EncodeAdjacencyCell(CodingLane& lane,
   AdjacencyState& state,
   const std::int64_t* cell,
   std::int64_t size,
   int kind,
-  CellSizes sizes)
+  CellSizes sizes,
+  const TriangleCoding* triangle)
 {
   RangeEncoder& coder = lane.Coder;
   AdjacencyModels& models = lane.Models;
@@ -1760,10 +1784,9 @@ void EncodeAdjacencyCell(CodingLane& lane,
     models.CellSize.Encode(coder, size - lane.PreviousSize);
   }
   lane.PreviousSize = size;
-  if (IsTriangle(kind, size))
+  if (triangle)
   {
-    const TriangleCoding coding =
-      ChooseTriangleCoding(models, state, lane.GateContext, cell, lane.SeenThirdPenalty);
+    const TriangleCoding& coding = *triangle;
     models.Gate[lane.GateContext].Encode(coder, static_cast<std::uint64_t>(coding.GateRank + 1));
     lane.GateContext = NextGateContext(coding.GateRank);
     StreamSink sink{ coder };
@@ -1833,19 +1856,51 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
 {
   CodingLane greedy{ coder, models };
   greedy.LastNew = state.LastNew;
-  RangeEncoder trialCoder = coder;
-  AdjacencyModels trialModels = models;
-  CodingLane trial{ trialCoder, trialModels, TrialSeenThirdPenalty };
-  trial.LastNew = state.LastNew;
+  // The trial lane is made where its first choice parts from the greedy lane's: until then the
+  // two lanes' streams and models are the same, so the greedy lane codes for both (on most meshes
+  // they never part, and the trial costs one pricing of the few gates whose remaining id is seen).
+  std::optional<RangeEncoder> trialCoder;
+  std::optional<AdjacencyModels> trialModels;
+  std::optional<CodingLane> trial;
   const std::size_t trialEnd = IsPolygonal(kind) ? std::min(span.End, span.First + TrialCells) : 0;
   // The points a cell saw first, to code it again from the state before it.
   std::vector<std::uint32_t> firstSeen;
+  TriangleCoding greedyChoice, trialChoice;
   for (std::size_t c = span.First; c < span.End; ++c)
   {
     const std::int64_t begin = cells.Offsets[c];
     const std::int64_t size = cells.Offsets[c + 1] - begin;
     const std::int64_t* cell = cells.Connectivity.data() + begin;
-    if (c < trialEnd)
+    const bool triangle = IsTriangle(kind, size);
+    if (triangle)
+    {
+      greedyChoice = ChooseInLane(greedy, state, cell);
+    }
+    if (c < trialEnd && triangle && !trial && greedyChoice.GateRank >= 0 &&
+      !greedyChoice.Ids[2].IsNew)
+    {
+      // Only such a gate costs the trial lane more, so only here can the lanes part.
+      CodingLane candidate = greedy;
+      candidate.SeenThirdPenalty = TrialSeenThirdPenalty;
+      trialChoice = ChooseInLane(candidate, state, cell);
+      if (trialChoice.GateRank != greedyChoice.GateRank ||
+        trialChoice.Rotation != greedyChoice.Rotation)
+      {
+        trialCoder.emplace(coder);
+        trialModels.emplace(models);
+        trial.emplace(CodingLane{ *trialCoder,
+          *trialModels,
+          TrialSeenThirdPenalty,
+          greedy.PreviousSize,
+          greedy.GateContext,
+          greedy.LastNew });
+      }
+    }
+    else if (c < trialEnd && triangle && trial)
+    {
+      trialChoice = ChooseInLane(*trial, state, cell);
+    }
+    if (c < trialEnd && trial)
     {
       firstSeen.clear();
       for (std::int64_t k = 0; k < size; ++k)
@@ -1855,20 +1910,21 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
           firstSeen.push_back(static_cast<std::uint32_t>(cell[k]));
         }
       }
-      EncodeAdjacencyCell(trial, state, cell, size, kind, sizes);
+      EncodeAdjacencyCell(
+        *trial, state, cell, size, kind, sizes, triangle ? &trialChoice : nullptr);
       for (const std::uint32_t point : firstSeen)
       {
         state.UnmarkSeen(point);
       }
     }
-    EncodeAdjacencyCell(greedy, state, cell, size, kind, sizes);
-    if (c + 1 == trialEnd && trialCoder.ByteCount() < coder.ByteCount())
+    EncodeAdjacencyCell(greedy, state, cell, size, kind, sizes, triangle ? &greedyChoice : nullptr);
+    if (c + 1 == trialEnd && trial && trialCoder->ByteCount() < coder.ByteCount())
     {
-      coder = std::move(trialCoder);
-      models = trialModels;
-      greedy.PreviousSize = trial.PreviousSize;
-      greedy.GateContext = trial.GateContext;
-      greedy.LastNew = trial.LastNew;
+      coder = std::move(*trialCoder);
+      models = *trialModels;
+      greedy.PreviousSize = trial->PreviousSize;
+      greedy.GateContext = trial->GateContext;
+      greedy.LastNew = trial->LastNew;
     }
     state.FinishCell(kind, cell, size, edgeTypes ? &EdgesOfCellType(edgeTypes[c]) : nullptr);
   }
@@ -2104,12 +2160,12 @@ void JoinPolysParts(CellArray& polys, std::vector<CellArray>& parts)
 }
 
 /// `streams`: the main stream (whose decoder `coder` has read the point count) and, if the polys
-/// are split, one stream per part, decoded on up to `threads` threads.
+/// are split, one stream per part, decoded on the threads of `pool`.
 void DecodePolyDataCells(RangeDecoder& coder,
   AdaptiveGolombModel& header,
   const std::vector<ByteSpan>& streams,
   std::size_t streamBytes,
-  int threads,
+  WorkerPool& pool,
   Topology& topology)
 {
   const std::uint64_t totalIds = header.Decode(coder);
@@ -2182,8 +2238,7 @@ void DecodePolyDataCells(RangeDecoder& coder,
   {
     std::vector<CellArray> parts(polysParts - 1);
     const std::uint64_t maximumIds = totalIds - decodedIds;
-    ForEachTopologyStream(polysParts,
-      threads,
+    pool.ForEach(polysParts,
       [&](std::size_t part)
       {
         DecodePolysPart(streams[part + 1],
@@ -2264,7 +2319,7 @@ void DecodeCellIds(RangeDecoder& coder,
   }
 }
 
-std::vector<std::uint8_t> EncodeTopology(const Topology& topology, int threads)
+std::vector<std::uint8_t> EncodeTopology(const Topology& topology, WorkerPool& pool)
 {
   if (topology.NumberOfPoints > MaximumPoints)
   {
@@ -2272,8 +2327,7 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology, int threads)
   }
   const std::size_t polysParts = PolysPartsOf(topology);
   std::vector<std::vector<std::uint8_t>> streams(polysParts > 1 ? polysParts + 1 : 1);
-  ForEachTopologyStream(streams.size(),
-    threads,
+  pool.ForEach(streams.size(),
     [&](std::size_t stream)
     {
       if (stream > 0)
@@ -2299,7 +2353,13 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology, int threads)
   return JoinTopologyStreams(streams);
 }
 
-Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints, int threads)
+std::vector<std::uint8_t> EncodeTopology(const Topology& topology)
+{
+  WorkerPool callingThread(1);
+  return EncodeTopology(topology, callingThread);
+}
+
+Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints, WorkerPool& pool)
 {
   const std::vector<ByteSpan> streams = SplitTopologyStreams(bytes);
   RangeDecoder coder(streams[0].Data, streams[0].Size);
@@ -2336,13 +2396,19 @@ Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints, int threads
   }
   else
   {
-    DecodePolyDataCells(coder, header, streams, bytes.Size, threads, topology);
+    DecodePolyDataCells(coder, header, streams, bytes.Size, pool, topology);
   }
   if (coder.IsOverrun())
   {
     throw CodecError("topology stream is truncated");
   }
   return topology;
+}
+
+Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints)
+{
+  WorkerPool callingThread(1);
+  return DecodeTopology(bytes, maximumPoints, callingThread);
 }
 
 } // namespace aoc

@@ -6,6 +6,7 @@
 #include "PacketLayout.h"
 #include "TopologyCoder.h"
 #include "TopologyParts.h"
+#include "WorkerPool.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -15,6 +16,19 @@
 
 namespace
 {
+
+/// The topology coded on `threads` threads (the bytes must not depend on them).
+std::vector<std::uint8_t> Encode(const aoc::Topology& topology, int threads)
+{
+  aoc::WorkerPool pool(threads);
+  return aoc::EncodeTopology(topology, pool);
+}
+
+aoc::Topology Decode(aoc::ByteSpan bytes, int threads)
+{
+  aoc::WorkerPool pool(threads);
+  return aoc::DecodeTopology(bytes, aoc::MaximumPoints, pool);
+}
 
 /// A closed torus of nu x nv points, two consistently oriented triangles per grid quad, the quads
 /// row by row (as the benchmark's large meshes).
@@ -73,18 +87,18 @@ void TestSmallMeshKeepsOneStream()
   // of 1.
   const aoc::Topology topology = Torus(351, 186);
   AOC_CHECK(topology.Polys.NumberOfCells() == 130572);
-  const std::vector<std::uint8_t> bytes = aoc::EncodeTopology(topology, 2);
+  const std::vector<std::uint8_t> bytes = Encode(topology, 2);
   AOC_CHECK(StreamCount(bytes) == 1);
-  AOC_CHECK(aoc::DecodeTopology({ bytes.data(), bytes.size() }, aoc::MaximumPoints, 2) == topology);
+  AOC_CHECK(Decode({ bytes.data(), bytes.size() }, 2) == topology);
 }
 
 void TestSplitMesh()
 {
   // 300,000 triangles: 4 parts.
   const aoc::Topology topology = Torus(500, 300);
-  const std::vector<std::uint8_t> one = aoc::EncodeTopology(topology, 1);
-  const std::vector<std::uint8_t> two = aoc::EncodeTopology(topology, 2);
-  const std::vector<std::uint8_t> all = aoc::EncodeTopology(topology, 0);
+  const std::vector<std::uint8_t> one = Encode(topology, 1);
+  const std::vector<std::uint8_t> two = Encode(topology, 2);
+  const std::vector<std::uint8_t> all = Encode(topology, 0);
   AOC_CHECK(one == two);
   AOC_CHECK(one == all);
   AOC_CHECK_MSG(StreamCount(one) == 5, "the main stream and 4 parts");
@@ -101,8 +115,7 @@ void TestSplitMesh()
   AOC_CHECK(total < one.size());
   for (const int threads : { 1, 2 })
   {
-    AOC_CHECK_MSG(aoc::DecodeTopology(span, aoc::MaximumPoints, threads) == topology,
-      "threads " + std::to_string(threads));
+    AOC_CHECK_MSG(Decode(span, threads) == topology, "threads " + std::to_string(threads));
   }
 
   // Other kinds beside split polys stay in the main stream.
@@ -111,10 +124,9 @@ void TestSplitMesh()
   mixed.Verts.Offsets = { 0, 1, 2 };
   mixed.Lines.Connectivity = { 1, 2, 3, 4 };
   mixed.Lines.Offsets = { 0, 4 };
-  const std::vector<std::uint8_t> mixedBytes = aoc::EncodeTopology(mixed, 2);
+  const std::vector<std::uint8_t> mixedBytes = Encode(mixed, 2);
   AOC_CHECK(StreamCount(mixedBytes) == 5);
-  AOC_CHECK(
-    aoc::DecodeTopology({ mixedBytes.data(), mixedBytes.size() }, aoc::MaximumPoints, 2) == mixed);
+  AOC_CHECK(Decode({ mixedBytes.data(), mixedBytes.size() }, 2) == mixed);
 }
 
 /// `bytes` with its framing replaced: `count` streams of which the first `sizes` are given.
@@ -138,16 +150,17 @@ std::vector<std::uint8_t> Reframed(const std::vector<aoc::ByteSpan>& streams,
 void TestMalformedFraming()
 {
   const aoc::Topology topology = Torus(500, 300);
-  const std::vector<std::uint8_t> bytes = aoc::EncodeTopology(topology, 2);
+  const std::vector<std::uint8_t> bytes = Encode(topology, 2);
   const std::vector<aoc::ByteSpan> streams =
     aoc::SplitTopologyStreams({ bytes.data(), bytes.size() });
   auto decode = [](const std::vector<std::uint8_t>& stream) {
-    return aoc::DecodeTopology({ stream.data(), stream.size() }, aoc::MaximumPoints, 2);
+    return Decode({ stream.data(), stream.size() }, 2);
   };
   AOC_CHECK_THROWS(decode(Reframed(streams, 0, {})), "topology stream declares 0 streams");
   AOC_CHECK_THROWS(decode(Reframed(streams, 66, {})), "declares 66 streams; 1 to 65");
-  AOC_CHECK_THROWS(
-    decode(Reframed(streams, 2, { bytes.size() })), "topology stream 0 declares", "follow");
+  AOC_CHECK_THROWS(decode(Reframed(streams, 2, { bytes.size() })),
+    "topology stream is truncated: stream 0 declares",
+    "follow");
   // The main stream and a single part: a split needs at least two.
   const std::vector<std::uint8_t> onePart =
     Reframed({ streams[0], streams[1] }, 2, { streams[0].Size });
@@ -172,6 +185,35 @@ void TestMalformedFraming()
   AOC_CHECK_THROWS(decode(truncated), "topology");
 }
 
+/// The one reader of the sized substream framing (the topology parts and the predicted payload's
+/// blocks): exact spans, and a refusal naming the stream and its offsets, also when the declared
+/// sizes add up past 2^64 (their sum wraps to 0: a check of the total would pass them).
+void TestSizedStreamsReader()
+{
+  const std::vector<std::vector<std::uint8_t>> streams = { { 1, 2 }, {}, { 3, 4, 5 } };
+  std::vector<std::uint8_t> bytes = { 9 };
+  aoc::AppendSizedStreams(bytes, streams);
+  std::vector<aoc::ByteSpan> read(3);
+  aoc::ReadSizedStreams({ bytes.data(), bytes.size() }, 1, read, "test stream");
+  for (std::size_t k = 0; k < streams.size(); ++k)
+  {
+    AOC_CHECK(read[k].Size == streams[k].size());
+    AOC_CHECK(std::equal(streams[k].begin(), streams[k].end(), read[k].Data));
+  }
+
+  std::vector<std::uint8_t> wrapping;
+  aoc::AppendVarint(wrapping, std::uint64_t{ 1 } << 63);
+  aoc::AppendVarint(wrapping, std::uint64_t{ 1 } << 63);
+  wrapping.push_back(7);
+  AOC_CHECK_THROWS(
+    aoc::ReadSizedStreams({ wrapping.data(), wrapping.size() }, 0, read, "test stream"),
+    "test stream is truncated: stream 0 declares 9223372036854775808 bytes at byte 20 but only 1 "
+    "follow");
+  const std::uint8_t cut[] = { 0x80 };
+  AOC_CHECK_THROWS(aoc::ReadSizedStreams({ cut, sizeof cut }, 0, read, "test stream"),
+    "test stream framing: packet ends inside a length field");
+}
+
 } // namespace
 
 int main()
@@ -180,5 +222,6 @@ int main()
   TestSmallMeshKeepsOneStream();
   TestSplitMesh();
   TestMalformedFraming();
+  TestSizedStreamsReader();
   return aoctest::Finish("TestTopologyParts");
 }
