@@ -37,9 +37,6 @@ constexpr double LosslessMotionBoundFraction = 1e-4;
 /// more than its flag, since an update that leaves a group without corrections also saves the
 /// flags of the group's other vertices (10 measured best over the shared sequences).
 constexpr double EstimatedCorrectionFlagBits = 10.0;
-/// The encoder tries a long-term reference when the screen's summed squared distance to it is
-/// below this fraction of the previous frame's (its RMS distance below half).
-constexpr double LongTermScreenFraction = 0.25;
 /// Residual magnitudes beyond this escape to exact floats rather than risk integer overflow.
 constexpr double MaximumResidualCode = 2147483647.0;
 
@@ -1587,15 +1584,17 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   std::vector<float>& reconstruction,
   FrameStatistics& statistics)
 {
-  // An earlier frame of the window is tried only when the screen finds it clearly closer than
-  // the previous one (periodic motion: horse_gallop's frames 24..47 repeat 0..23 within 1e-4 of
-  // the cube, and move 0.1 to 0.6 of it from frame to frame); the smaller coding is kept.
-  const std::size_t candidate =
-    this->State.Window.ClearlyCloserEntry(positions, reconstruction.data(), LongTermScreenFraction);
+  // An earlier frame of the window is tried only when the screen finds it closer than the
+  // previous one (periodic motion: horse_gallop's frames 24..47 repeat 0..23 within 1e-4 of the
+  // cube, and move 0.1 to 0.6 of it from frame to frame). A stricter screen (a quarter of the
+  // previous frame's squared distance) missed the frames that follow a long-term one at coarse
+  // bounds, whose reconstruction errors hide the repeat from the screen.
+  const std::size_t candidate = this->State.Window.NearerEntry(positions, reconstruction.data());
   const std::shared_ptr<const std::vector<float>> previousFrame = this->State.Window.Stores()
     ? std::make_shared<const std::vector<float>>(reconstruction)
     : nullptr;
   std::vector<std::uint8_t> payload;
+  std::size_t chosen = 0;
   if (candidate == 0)
   {
     payload = this->EncodeAgainstReference(positions, reconstruction, statistics, 0);
@@ -1620,15 +1619,16 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     SequenceState afterLongTerm = std::move(this->State);
     this->State = std::move(before);
     payload = this->EncodeAgainstReference(positions, reconstruction, statistics, 0);
-    if (longTerm.size() < payload.size())
+    if (this->State.Window.KeepsLongTerm(candidate, longTerm.size(), payload.size()))
     {
       this->State = std::move(afterLongTerm);
       reconstruction.swap(longTermReconstruction);
       statistics = longTermStatistics;
       payload.swap(longTerm);
+      chosen = candidate;
     }
   }
-  this->State.Window.Push(previousFrame);
+  this->State.Window.Push(previousFrame, chosen);
   return payload;
 }
 
@@ -2230,7 +2230,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     LoadRawPositions(payload, decoded);
     RequireFiniteDecoded(decoded, "predictive raw");
     AdoptRawFrame(work.Pool, work.Geometry, decoded, state);
-    state.Window.Push(previousFrame);
+    state.Window.Push(previousFrame, 0);
     reconstruction = std::move(decoded);
     this->Decoded = FrameStatistics();
     this->Decoded.DirectVertices = numberOfPoints;
@@ -2509,7 +2509,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
-  state.Window.Push(previousFrame);
+  state.Window.Push(previousFrame, referenceBack);
   beforeSwitch.reset();
   this->Decoded = FrameStatistics();
   this->Decoded.Matrices = static_cast<std::size_t>(std::count_if(state.LastUpdate.begin(),

@@ -8,13 +8,15 @@ namespace aoc
 void ReferenceWindow::Reset(std::size_t numberOfPoints)
 {
   this->Frames.clear();
+  this->LastBack = 0;
   this->NumberOfPoints = numberOfPoints;
   const std::size_t frameBytes = 3 * sizeof(float) * std::max<std::size_t>(numberOfPoints, 1);
   this->FrameCapacity = std::min(ReferenceWindowBytes / frameBytes, MaximumEarlierFrames);
 }
 
-void ReferenceWindow::Push(std::shared_ptr<const std::vector<float>> frame)
+void ReferenceWindow::Push(std::shared_ptr<const std::vector<float>> frame, std::size_t currentBack)
 {
+  this->LastBack = currentBack;
   if (this->FrameCapacity == 0)
   {
     return;
@@ -46,16 +48,14 @@ double ReferenceWindow::SampledSquaredDistance(const float* positions, const flo
   return sum;
 }
 
-std::size_t ReferenceWindow::ClearlyCloserEntry(const float* positions,
-  const float* previous,
-  double fraction) const
+std::size_t ReferenceWindow::NearerEntry(const float* positions, const float* previous) const
 {
   if (this->Frames.empty())
   {
     return 0;
   }
   std::size_t best = 0;
-  double bestDistance = fraction * this->SampledSquaredDistance(positions, previous);
+  double bestDistance = this->SampledSquaredDistance(positions, previous);
   for (std::size_t back = 1; back < this->Entries(); ++back)
   {
     const double distance = this->SampledSquaredDistance(positions, this->Earlier(back).data());
@@ -66,6 +66,21 @@ std::size_t ReferenceWindow::ClearlyCloserEntry(const float* positions,
     }
   }
   return best;
+}
+
+bool ReferenceWindow::KeepsLongTerm(std::size_t back,
+  std::size_t longTermBytes,
+  std::size_t previousBytes) const
+{
+  if (back == this->LastBack)
+  {
+    return longTermBytes < previousBytes + ReferenceChangeMargin;
+  }
+  if (this->LastBack == 0)
+  {
+    return longTermBytes + ReferenceChangeMargin < previousBytes;
+  }
+  return longTermBytes < previousBytes;
 }
 
 } // namespace aoc

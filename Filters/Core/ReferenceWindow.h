@@ -35,8 +35,8 @@ public:
   /// Whether the window stores any frame: when not, Push needs no copy of the previous frame.
   bool Stores() const { return this->FrameCapacity > 0; }
   /// Makes `frame` (the previous frame, once the current one has decoded) entry 1, dropping the
-  /// oldest past the capacity.
-  void Push(std::shared_ptr<const std::vector<float>> frame);
+  /// oldest past the capacity; `currentBack` is the entry the current frame was predicted from.
+  void Push(std::shared_ptr<const std::vector<float>> frame, std::size_t currentBack);
 
   /// Entries the window names: the previous frame and the stored ones.
   std::size_t Entries() const { return this->Frames.size() + 1; }
@@ -46,13 +46,23 @@ public:
   /// The bytes of the frames stored (copies of the window share them, but each counts them).
   std::size_t StateBytes() const;
 
-  /// The cheap screen of the encoder: the stored entry nearest to `positions` on a sample of about
-  /// SampledVertices vertices, if its summed squared distance there is below `fraction` of
-  /// `previous`'s (entry 0); 0 otherwise.
-  std::size_t ClearlyCloserEntry(const float* positions,
-    const float* previous,
-    double fraction) const;
+  /// The entry the last frame pushed's successor was predicted from (0 after Reset): naming the
+  /// same entry again follows the same earlier frames one frame on.
+  std::size_t LastReference() const { return this->LastBack; }
 
+  /// The cheap screen of the encoder: the stored entry nearest to `positions` on a sample of about
+  /// SampledVertices vertices, if it is nearer there than `previous` (entry 0); 0 otherwise.
+  std::size_t NearerEntry(const float* positions, const float* previous) const;
+
+  /// Whether the encoder keeps a frame's coding against entry `back` (`longTermBytes`) rather
+  /// than against the previous frame (`previousBytes`): the smaller, but a change from the entry
+  /// the frame before was predicted from must save more than ReferenceChangeMargin bytes. The
+  /// frames after a change are predicted with motion and deviations learnt against another
+  /// reference, which costs them more than a saving of a few bytes (Chicken at 15%: two frames
+  /// that changed to save 3 and 1 bytes cost the frames after them 240).
+  bool KeepsLongTerm(std::size_t back, std::size_t longTermBytes, std::size_t previousBytes) const;
+
+  static constexpr std::size_t ReferenceChangeMargin = 8;
   static constexpr std::size_t SampledVertices = 1024;
 
 private:
@@ -62,6 +72,7 @@ private:
   std::deque<std::shared_ptr<const std::vector<float>>> Frames;
   std::size_t NumberOfPoints = 0;
   std::size_t FrameCapacity = 0;
+  std::size_t LastBack = 0;
 };
 
 } // namespace aoc

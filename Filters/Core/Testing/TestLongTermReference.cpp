@@ -22,18 +22,19 @@ namespace
 constexpr int Period = 8;
 
 /// Periods x Period frames of a deforming sphere, frame f showing the pose of f mod Period (poses
-/// 3 frames of SphereMesh::Frame apart, so that consecutive frames move far); past the first
+/// `poseStep` frames of SphereMesh::Frame apart: 3 moves consecutive frames far); past the first
 /// period every coordinate gets uniform noise of +-`noise` x the sphere's size.
 std::vector<std::vector<float>> PeriodicFrames(const aoctest::SphereMesh& sphere,
   int periods,
-  double noise)
+  double noise,
+  int poseStep = 3)
 {
   std::mt19937 random(11);
   std::uniform_real_distribution<double> jitter(-1.0, 1.0);
   std::vector<std::vector<float>> frames;
   for (int f = 0; f < periods * Period; ++f)
   {
-    std::vector<float> frame = sphere.Frame(3 * (f % Period));
+    std::vector<float> frame = sphere.Frame(poseStep * (f % Period));
     const double amplitude = f >= Period ? noise * aoctest::RootCubeEdgeOf(frame) : 0.0;
     for (float& value : frame)
     {
@@ -63,15 +64,15 @@ aoc::CodecParameters Settings(double maximumError, int keyframeInterval, int thr
 }
 
 /// The second period's packets cost at most `fraction` of the first period's predicted ones.
-void CheckRepeatedPeriod(double maximumError, double noise, double fraction)
+void CheckRepeatedPeriod(double maximumError, double noise, double fraction, int poseStep = 3)
 {
   const aoctest::SphereMesh sphere(40, 60);
-  const std::vector<std::vector<float>> frames = PeriodicFrames(sphere, 2, noise);
+  const std::vector<std::vector<float>> frames = PeriodicFrames(sphere, 2, noise, poseStep);
   const aoc::CodecParameters parameters = Settings(maximumError, 0);
   const std::string label = [&]
   {
     std::ostringstream text;
-    text << "ME " << maximumError << " noise " << noise;
+    text << "ME " << maximumError << " noise " << noise << " pose step " << poseStep;
     return text.str();
   }();
   double worst = 0.0;
@@ -105,6 +106,12 @@ void CheckRepeatedPeriod(double maximumError, double noise, double fraction)
 
 void TestRepeatedPeriod()
 {
+  // A coarse bound on small motion: the reconstruction errors exceed a frame's motion, so the
+  // frames after the first long-term one are found only by a screen that asks for no more than
+  // nearer than the previous frame (a quarter of its squared distance found none: 498 and 465
+  // bytes of 513).
+  CheckRepeatedPeriod(5e-2, 0.0, 0.15, 1);
+  CheckRepeatedPeriod(5e-2, 1e-3, 0.25, 1);
   CheckRepeatedPeriod(1e-4, 0.0, 0.05);
   CheckRepeatedPeriod(1e-4, 1e-5, 0.25);
   CheckRepeatedPeriod(0.0, 0.0, 0.05);
@@ -244,22 +251,42 @@ void TestWindowCapacity()
   AOC_CHECK_MSG(window.StoredCapacity() == 2, std::to_string(window.StoredCapacity()));
   window.Reset(3000000);
   AOC_CHECK_MSG(!window.Stores(), std::to_string(window.StoredCapacity()));
-  window.Push(std::make_shared<const std::vector<float>>(9000000, 1.0f));
+  window.Push(std::make_shared<const std::vector<float>>(9000000, 1.0f), 0);
   AOC_CHECK(window.Entries() == 1 && window.StateBytes() == 0);
   window.Reset(3);
   for (int f = 0; f < 40; ++f)
   {
-    window.Push(std::make_shared<const std::vector<float>>(9, static_cast<float>(f)));
+    window.Push(std::make_shared<const std::vector<float>>(9, static_cast<float>(f)), 0);
   }
   AOC_CHECK(window.Entries() == 32);
   AOC_CHECK(window.Earlier(1)[0] == 39.0f && window.Earlier(31)[0] == 9.0f);
   AOC_CHECK(window.StateBytes() == 31 * 36);
   const std::vector<float> previous(9, 40.0f);
   const std::vector<float> nearFrame20(9, 20.1f);
-  AOC_CHECK_MSG(window.ClearlyCloserEntry(nearFrame20.data(), previous.data(), 0.25) == 20,
-    std::to_string(window.ClearlyCloserEntry(nearFrame20.data(), previous.data(), 0.25)));
+  AOC_CHECK_MSG(window.NearerEntry(nearFrame20.data(), previous.data()) == 20,
+    std::to_string(window.NearerEntry(nearFrame20.data(), previous.data())));
   const std::vector<float> nearPrevious(9, 39.6f);
-  AOC_CHECK(window.ClearlyCloserEntry(nearPrevious.data(), previous.data(), 0.25) == 0);
+  AOC_CHECK(window.NearerEntry(nearPrevious.data(), previous.data()) == 0);
+}
+
+/// The encoder's choice between a long-term coding and the previous frame's: a change of
+/// reference saves more than the margin, following the last frame's reference needs no saving.
+void TestReferenceChoice()
+{
+  constexpr std::size_t margin = aoc::ReferenceWindow::ReferenceChangeMargin;
+  aoc::ReferenceWindow window;
+  window.Reset(3);
+  window.Push(std::make_shared<const std::vector<float>>(9, 0.0f), 0);
+  AOC_CHECK(window.LastReference() == 0);
+  AOC_CHECK(window.KeepsLongTerm(5, 100 - margin - 1, 100));
+  AOC_CHECK(!window.KeepsLongTerm(5, 100 - margin, 100));
+  window.Push(std::make_shared<const std::vector<float>>(9, 1.0f), 5);
+  AOC_CHECK(window.LastReference() == 5);
+  AOC_CHECK(window.KeepsLongTerm(5, 100 + margin - 1, 100));
+  AOC_CHECK(!window.KeepsLongTerm(5, 100 + margin, 100));
+  AOC_CHECK(window.KeepsLongTerm(3, 99, 100) && !window.KeepsLongTerm(3, 100, 100));
+  window.Reset(3);
+  AOC_CHECK(window.LastReference() == 0);
 }
 
 } // namespace
@@ -267,6 +294,7 @@ void TestWindowCapacity()
 int main()
 {
   TestWindowCapacity();
+  TestReferenceChoice();
   TestRepeatedPeriod();
   TestSeeks();
   TestReferenceOutsideWindow();
