@@ -892,7 +892,9 @@ public:
   double OfRounded(double magnitude) const
   {
     const double rounded = magnitude + 0.5;
-    return rounded < Size ? this->Bits[static_cast<std::size_t>(rounded)]
+    // Through int: below Size it truncates alike, without size_t's conversion of values past
+    // 2^63.
+    return rounded < Size ? this->Bits[static_cast<int>(rounded)]
                           : 3.0 + 2.0 * std::log2(std::floor(rounded));
   }
 
@@ -1875,6 +1877,13 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               const double* e = d[update];
               if (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] > squaredBound)
               {
+                // Still drops the motion the next frame would go on from: it is for clusters
+                // at rest, which the previous positions hold without a correction.
+                if (update == StillIndex && !lossless)
+                {
+                  bits[update] = Infinity;
+                  continue;
+                }
                 double residual = EstimatedCorrectionFlagBits;
                 for (int axis = 0; axis < 3; ++axis)
                 {
@@ -1894,9 +1903,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
                   bits[update] += std::min(residual, extrapolated);
                   continue;
                 }
-                // Still drops the motion the next frame would go on from: it is for clusters
-                // at rest, which the previous positions hold without a correction.
-                bits[update] += update == StillIndex ? Infinity : residual;
+                bits[update] += residual;
               }
             }
           }

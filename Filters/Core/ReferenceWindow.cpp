@@ -1,6 +1,7 @@
 #include "ReferenceWindow.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace aoc
 {
@@ -31,7 +32,9 @@ std::size_t ReferenceWindow::StateBytes() const
   return this->Frames.size() * 3 * sizeof(float) * this->NumberOfPoints;
 }
 
-double ReferenceWindow::SampledSquaredDistance(const float* positions, const float* frame) const
+double ReferenceWindow::SampledSquaredDistance(const float* positions,
+  const float* frame,
+  double limit) const
 {
   const std::size_t stride = std::max<std::size_t>(this->NumberOfPoints / SampledVertices, 1);
   double sum = 0.0;
@@ -41,6 +44,10 @@ double ReferenceWindow::SampledSquaredDistance(const float* positions, const flo
     {
       const double d = static_cast<double>(positions[3 * i + axis]) - frame[3 * i + axis];
       sum += d * d;
+    }
+    if (sum >= limit)
+    {
+      break;
     }
   }
   return sum;
@@ -55,10 +62,12 @@ std::size_t ReferenceWindow::ClearlyCloserEntry(const float* positions,
     return 0;
   }
   std::size_t best = 0;
-  double bestDistance = fraction * this->SampledSquaredDistance(positions, previous);
+  double bestDistance = fraction *
+    this->SampledSquaredDistance(positions, previous, std::numeric_limits<double>::infinity());
   for (std::size_t back = 1; back < this->Entries(); ++back)
   {
-    const double distance = this->SampledSquaredDistance(positions, this->Earlier(back).data());
+    const double distance =
+      this->SampledSquaredDistance(positions, this->Earlier(back).data(), bestDistance);
     if (distance < bestDistance)
     {
       best = back;

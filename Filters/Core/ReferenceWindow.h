@@ -56,7 +56,10 @@ public:
   static constexpr std::size_t SampledVertices = 1024;
 
 private:
-  double SampledSquaredDistance(const float* positions, const float* frame) const;
+  /// The summed squared distance on the sample, or, once its partial sum reaches `limit`, that
+  /// partial sum (not below `limit`): the terms are non-negative, so the sum only grows from
+  /// there, and an entry that far cannot be the nearest.
+  double SampledSquaredDistance(const float* positions, const float* frame, double limit) const;
 
   /// Shared by the coder's copies (checkpoints): a frame, once pushed, never changes.
   std::deque<std::shared_ptr<const std::vector<float>>> Frames;
