@@ -1,5 +1,6 @@
 #include "PredictiveModeCoder.h"
 
+#include "AffineOctreeContainer.h"
 #include "CellEdges.h"
 #include "FiniteCheck.h"
 #include "PacketLayout.h"
@@ -1257,8 +1258,9 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::array<Motion, MotionUpdateKinds>> CandidateMotion;
   std::vector<Motion> ChosenMotion;
   std::vector<MotionUpdate> Updates;
-  /// The new reconstruction, and the copy of it the state keeps as the next reference.
-  std::vector<float> Current, Reference;
+  /// The new reconstruction, and the CRC-32 of each of its blocks (the next reference's).
+  std::vector<float> Current;
+  std::vector<std::uint32_t> BlockCrc;
   /// Per vertex: corrected this frame, and the neighbour context's counts.
   std::vector<std::uint8_t> Corrected, NeighbourCounts;
   std::vector<std::uint8_t> GroupCorrected;
@@ -1309,7 +1311,7 @@ std::size_t PredictiveModeCoder::StateBytes() const
   // The cluster tables are shared with the copies, and not counted.
   const SequenceState& state = this->State;
   return ElementBytes(state.ClusterMotion) + ElementBytes(state.LastUpdate) +
-    ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.LastReconstruction) +
+    ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.ReferenceBlockCrc) +
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
     ElementBytes(state.LastCodeMagnitudes) + ElementBytes(state.LastDeviation) +
     ElementBytes(state.CodingRank) + ElementBytes(state.GroupPredictorLastFrame) +
@@ -1319,18 +1321,32 @@ std::size_t PredictiveModeCoder::StateBytes() const
 namespace
 {
 
-/// The root cube edge and centroids of a whole reconstruction, measured block by block (after an
-/// intra frame; predicted frames accumulate theirs while they reconstruct).
-void MeasureReference(WorkerPool& pool, BlockGeometry& geometry, SequenceState& state)
+/// The CRC-32 of block `block`'s positions in a frame of `numberOfPoints`.
+std::uint32_t BlockCrc(const float* positions, std::size_t block, std::size_t numberOfPoints)
+{
+  const std::size_t blocks = BlockCount(numberOfPoints);
+  const std::size_t begin = BlockStart(block, blocks, numberOfPoints);
+  const std::size_t end = BlockStart(block + 1, blocks, numberOfPoints);
+  return Crc32(positions + 3 * begin, 3 * sizeof(float) * (end - begin));
+}
+
+/// Makes `positions` the reference of the next predicted frame: their root cube edge, cluster
+/// centroids and block checksums, measured block by block (after an intra frame; predicted frames
+/// accumulate theirs while they reconstruct).
+void MeasureReference(WorkerPool& pool,
+  BlockGeometry& geometry,
+  const float* positions,
+  SequenceState& state)
 {
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
   const std::size_t clusters = state.Tables->ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
-  const float* positions = state.LastReconstruction.data();
   geometry.Reset(blocks, clusters);
+  state.ReferenceBlockCrc.resize(blocks);
   pool.ForEach(blocks,
     [&](std::size_t b)
     {
+      state.ReferenceBlockCrc[b] = BlockCrc(positions, b, numberOfPoints);
       BlockGeometryAccumulator accumulator(geometry, b, clusters);
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
@@ -1356,9 +1372,8 @@ void AdoptRawFrame(WorkerPool& pool,
   const std::vector<float>& positions,
   SequenceState& state)
 {
-  state.LastReconstruction = positions;
   ResetPeriodHistory(state, BlockCount(state.Tables->ClusterOfVertex.size()));
-  MeasureReference(pool, geometry, state);
+  MeasureReference(pool, geometry, positions.data(), state);
 }
 
 /// Makes entry `back` of the window the frame the next predicted frame is predicted from: its
@@ -1374,8 +1389,7 @@ void AdoptLongTermReference(WorkerPool& pool,
   SequenceState& state)
 {
   const double previousEdge = state.LastRootCubeEdge;
-  state.LastReconstruction = state.Window.Earlier(back);
-  MeasureReference(pool, geometry, state);
+  MeasureReference(pool, geometry, state.Window.Earlier(back).data(), state);
   state.LastRootCubeEdge = previousEdge;
 }
 
@@ -1401,12 +1415,6 @@ std::size_t DecodeReferenceChoice(RangeDecoder& coder, PredictiveModeCoder::Moti
   return coder.Decode(models.LongTermReference) == 1
     ? static_cast<std::size_t>(coder.DecodeDirect(ReferenceBackBits)) + 1
     : 0;
-}
-
-/// Whether floats [begin, end) of two frames are bit for bit the same.
-bool SameRange(const float* a, const float* b, std::size_t begin, std::size_t end)
-{
-  return end == begin || std::memcmp(a + begin, b + begin, (end - begin) * sizeof(float)) == 0;
 }
 
 } // namespace
@@ -1507,8 +1515,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   std::vector<std::int64_t>().swap(codes);
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
-  state.LastReconstruction = reconstruction;
-  MeasureReference(this->Work().Pool, this->Work().Geometry, state);
+  MeasureReference(this->Work().Pool, this->Work().Geometry, reconstruction.data(), state);
   state.Window.Reset(numberOfPoints);
   this->State = std::move(state);
   statistics.DirectVertices = numberOfPoints;
@@ -1576,8 +1583,7 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
 
   BuildClusters(decoded.data(), ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
-  state.LastReconstruction = decoded;
-  MeasureReference(this->Work().Pool, this->Work().Geometry, state);
+  MeasureReference(this->Work().Pool, this->Work().Geometry, decoded.data(), state);
   state.Window.Reset(numberOfPoints);
   reconstruction = std::move(decoded);
   this->State = std::move(state);
@@ -1680,13 +1686,11 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   const std::size_t blocks = BlockCount(numberOfPoints);
   const char* const wrongReference =
     "predictive mode: the reference is not the frame this encoder coded last";
-  if (reconstruction.size() != state.LastReconstruction.size() ||
-    state.VertexContexts.size() != blocks)
+  if (reconstruction.size() != 3 * numberOfPoints || state.VertexContexts.size() != blocks)
   {
     throw CodecError(wrongReference);
   }
   const float* previous = reconstruction.data();
-  const float* reference = state.LastReconstruction.data();
   const double edge = state.LastRootCubeEdge;
   const bool lossless = this->Parameters.MaximumError == 0.0;
   const double bound = this->Parameters.MaximumError * edge;
@@ -1703,9 +1707,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
-      const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
-      const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
-      work.BlockWrongReference[b] = SameRange(previous, reference, 3 * begin, 3 * end) ? 0 : 1;
+      work.BlockWrongReference[b] =
+        BlockCrc(previous, b, numberOfPoints) == state.ReferenceBlockCrc[b] ? 0 : 1;
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
         FitSums sums{};
@@ -1951,7 +1954,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   }
 
   work.Current.resize(3 * numberOfPoints);
-  work.Reference.resize(3 * numberOfPoints);
+  work.BlockCrc.resize(blocks);
   work.Corrected.resize(numberOfPoints);
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
@@ -1978,7 +1981,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       corrections.clear();
       {
         float* current = work.Current.data();
-        float* nextReference = work.Reference.data();
         double* deviation = work.Deviation.data();
         const DeviationField field = DeviationsOf(state, begin, deviation);
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
@@ -2011,7 +2013,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               codeMagnitudes[3 * i + axis] = 0;
               deviation[3 * i + axis] = out[axis] - prediction[axis];
               current[3 * i + axis] = out[axis];
-              nextReference[3 * i + axis] = out[axis];
             }
           }
           // One corrected vertex as the decoder rebuilds it with `predictor`: its position,
@@ -2109,7 +2110,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
                 rebuilt.Coded.Escaped ? 0 : CodeMagnitude(rebuilt.Coded.Code[axis]);
               deviation[3 * i + axis] = rebuilt.Position[axis] - pending[k].Prediction[axis];
               current[3 * i + axis] = rebuilt.Position[axis];
-              nextReference[3 * i + axis] = rebuilt.Position[axis];
             }
           }
           // Summed in group order, as the decoder sums them.
@@ -2122,6 +2122,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           work.GroupCorrected[g] = pending.empty() ? 0 : 1;
         }
         geometry.Finish();
+        work.BlockCrc[b] = BlockCrc(current, b, numberOfPoints);
       }
 
       RangeEncoder coder = b == 0 ? std::move(motionCoder) : RangeEncoder();
@@ -2193,7 +2194,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   state.LastUpdate.swap(work.Updates);
   state.CorrectedLastFrame.swap(work.Corrected);
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
-  state.LastReconstruction.swap(work.Reference);
+  state.ReferenceBlockCrc.swap(work.BlockCrc);
   state.GroupPredictorLastFrame.swap(work.GroupPredictor);
   state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
@@ -2223,8 +2224,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   const char* const wrongReference = "predictive mode: a predicted packet must follow the frame "
                                      "this decoder decoded last (decode from the previous "
                                      "keyframe)";
-  if (reconstruction.size() != state.LastReconstruction.size() ||
-    state.VertexContexts.size() != blocks)
+  if (reconstruction.size() != 3 * numberOfPoints || state.VertexContexts.size() != blocks)
   {
     throw CodecError(wrongReference);
   }
@@ -2293,17 +2293,18 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
         std::to_string(referenceBack) + " frames back, but the window holds " +
         std::to_string(state.Window.Entries()) + " frames");
     }
-    if (!SameRange(
-          reconstruction.data(), state.LastReconstruction.data(), 0, reconstruction.size()))
+    for (std::size_t b = 0; b < blocks; ++b)
     {
-      throw CodecError(wrongReference);
+      if (BlockCrc(reconstruction.data(), b, numberOfPoints) != state.ReferenceBlockCrc[b])
+      {
+        throw CodecError(wrongReference);
+      }
     }
     beforeSwitch = state;
     AdoptLongTermReference(work.Pool, work.Geometry, referenceBack, state);
   }
   const float* previous =
-    referenceBack > 0 ? state.LastReconstruction.data() : reconstruction.data();
-  const float* reference = state.LastReconstruction.data();
+    referenceBack > 0 ? state.Window.Earlier(referenceBack).data() : reconstruction.data();
   const double bound = this->Parameters.MaximumError * state.LastRootCubeEdge;
   const double step = CorrectionStep(bound);
   const Point* centroids = state.LastCentroids.data();
@@ -2336,7 +2337,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   }
 
   work.Current.resize(3 * numberOfPoints);
-  work.Reference.resize(3 * numberOfPoints);
+  work.BlockCrc.resize(blocks);
   work.Corrected.resize(numberOfPoints);
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
@@ -2356,7 +2357,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     {
       const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
       const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
-      if (!SameRange(previous, reference, 3 * begin, 3 * end))
+      if (BlockCrc(previous, b, numberOfPoints) != state.ReferenceBlockCrc[b])
       {
         work.BlockWrongReference[b] = 1;
         return;
@@ -2422,7 +2423,6 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       work.BlockTruncated[b] = coder.IsOverrun() ? 1 : 0;
 
       float* current = work.Current.data();
-      float* nextReference = work.Reference.data();
       double* deviation = work.Deviation.data();
       const DeviationField field = DeviationsOf(state, begin, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
@@ -2474,13 +2474,13 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           {
             deviation[3 * i + axis] = out[axis] - prediction[axis];
             current[3 * i + axis] = out[axis];
-            nextReference[3 * i + axis] = out[axis];
           }
           geometry.Add(out, sum);
         }
         geometry.FinishGroup(c, sum);
       }
       geometry.Finish();
+      work.BlockCrc[b] = BlockCrc(current, b, numberOfPoints);
       work.BlockNonFinite[b] = geometry.SumsAreFinite() ? 0 : 1;
     });
   for (std::size_t b = 0; b < blocks; ++b)
@@ -2511,7 +2511,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.LastUpdate.swap(work.Updates);
   state.CorrectedLastFrame.swap(work.Corrected);
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
-  state.LastReconstruction.swap(work.Reference);
+  state.ReferenceBlockCrc.swap(work.BlockCrc);
   state.GroupPredictorLastFrame.swap(work.GroupPredictor);
   state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
