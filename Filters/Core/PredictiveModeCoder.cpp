@@ -1393,6 +1393,16 @@ void AdoptLongTermReference(WorkerPool& pool,
   state.LastRootCubeEdge = previousEdge;
 }
 
+/// Makes `previous`, the frame a predicted frame was coded against, entry 1 of the window once
+/// the frame is coded: its buffer is handed over (and left empty), not copied.
+void PushPrevious(ReferenceWindow& window, std::vector<float>& previous)
+{
+  if (window.Stores())
+  {
+    window.Push(std::make_shared<const std::vector<float>>(std::move(previous)));
+  }
+}
+
 /// The reference field that opens the motion stream: one adaptive bit, and for a long-term
 /// reference its entry in the window less one as direct bits.
 constexpr int ReferenceBackBits = 5;
@@ -1600,9 +1610,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   // the cube, and move 0.1 to 0.6 of it from frame to frame); the smaller coding is kept.
   const std::size_t candidate =
     this->State.Window.ClearlyCloserEntry(positions, reconstruction.data(), LongTermScreenFraction);
-  const std::shared_ptr<const std::vector<float>> previousFrame = this->State.Window.Stores()
-    ? std::make_shared<const std::vector<float>>(reconstruction)
-    : nullptr;
   std::vector<std::uint8_t> payload;
   if (candidate == 0)
   {
@@ -1636,7 +1643,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       payload.swap(longTerm);
     }
   }
-  this->State.Window.Push(previousFrame);
+  // The last coding above was against `reconstruction`, whose frame it left in the workspace.
+  PushPrevious(this->State.Window, this->Work().Current);
   return payload;
 }
 
@@ -2228,17 +2236,14 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   {
     throw CodecError(wrongReference);
   }
-  // Entry 1 of the window once this frame has decoded.
-  const std::shared_ptr<const std::vector<float>> previousFrame =
-    state.Window.Stores() ? std::make_shared<const std::vector<float>>(reconstruction) : nullptr;
   if (IsRawPositions(payload, numberOfPoints))
   {
     std::vector<float> decoded;
     LoadRawPositions(payload, decoded);
     RequireFiniteDecoded(decoded, "predictive raw");
     AdoptRawFrame(work.Pool, work.Geometry, decoded, state);
-    state.Window.Push(previousFrame);
-    reconstruction = std::move(decoded);
+    reconstruction.swap(decoded);
+    PushPrevious(state.Window, decoded);
     this->Decoded = FrameStatistics();
     this->Decoded.DirectVertices = numberOfPoints;
     return;
@@ -2516,7 +2521,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
-  state.Window.Push(previousFrame);
+  PushPrevious(state.Window, work.Current);
   beforeSwitch.reset();
   this->Decoded = FrameStatistics();
   this->Decoded.Matrices = static_cast<std::size_t>(std::count_if(state.LastUpdate.begin(),

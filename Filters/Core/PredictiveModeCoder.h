@@ -155,7 +155,7 @@ private:
     FrameStatistics& statistics,
     std::size_t referenceBack);
   /// One coding of the frame, with the motion fitted or with every cluster's update forced to
-  /// still.
+  /// still. The frame `reconstruction` held is left in the workspace's Current buffer.
   std::vector<std::uint8_t> EncodePredictedFrame(const float* positions,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics,
