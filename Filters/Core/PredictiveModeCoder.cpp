@@ -1,9 +1,9 @@
 #include "PredictiveModeCoder.h"
 
-#include "AffineOctreeContainer.h"
 #include "CellEdges.h"
 #include "FiniteCheck.h"
 #include "PacketLayout.h"
+#include "PositionChecksum.h"
 #include "Quantizer.h"
 #include "RangeCoder.h"
 #include "RawPositions.h"
@@ -1258,9 +1258,9 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::array<Motion, MotionUpdateKinds>> CandidateMotion;
   std::vector<Motion> ChosenMotion;
   std::vector<MotionUpdate> Updates;
-  /// The new reconstruction, and the CRC-32 of each of its blocks (the next reference's).
+  /// The new reconstruction, and the checksum of each of its blocks (the next reference's).
   std::vector<float> Current;
-  std::vector<std::uint32_t> BlockCrc;
+  std::vector<std::uint64_t> BlockChecksum;
   /// Per vertex: corrected this frame, and the neighbour context's counts.
   std::vector<std::uint8_t> Corrected, NeighbourCounts;
   std::vector<std::uint8_t> GroupCorrected;
@@ -1311,7 +1311,7 @@ std::size_t PredictiveModeCoder::StateBytes() const
   // The cluster tables are shared with the copies, and not counted.
   const SequenceState& state = this->State;
   return ElementBytes(state.ClusterMotion) + ElementBytes(state.LastUpdate) +
-    ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.ReferenceBlockCrc) +
+    ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.ReferenceBlockChecksum) +
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
     ElementBytes(state.LastCodeMagnitudes) + ElementBytes(state.LastDeviation) +
     ElementBytes(state.CodingRank) + ElementBytes(state.GroupPredictorLastFrame) +
@@ -1321,13 +1321,13 @@ std::size_t PredictiveModeCoder::StateBytes() const
 namespace
 {
 
-/// The CRC-32 of block `block`'s positions in a frame of `numberOfPoints`.
-std::uint32_t BlockCrc(const float* positions, std::size_t block, std::size_t numberOfPoints)
+/// The checksum of block `block`'s positions in a frame of `numberOfPoints`.
+std::uint64_t BlockChecksum(const float* positions, std::size_t block, std::size_t numberOfPoints)
 {
   const std::size_t blocks = BlockCount(numberOfPoints);
   const std::size_t begin = BlockStart(block, blocks, numberOfPoints);
   const std::size_t end = BlockStart(block + 1, blocks, numberOfPoints);
-  return Crc32(positions + 3 * begin, 3 * sizeof(float) * (end - begin));
+  return PositionChecksum(positions + 3 * begin, 3 * (end - begin));
 }
 
 /// Makes `positions` the reference of the next predicted frame: their root cube edge, cluster
@@ -1342,11 +1342,11 @@ void MeasureReference(WorkerPool& pool,
   const std::size_t clusters = state.Tables->ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
   geometry.Reset(blocks, clusters);
-  state.ReferenceBlockCrc.resize(blocks);
+  state.ReferenceBlockChecksum.resize(blocks);
   pool.ForEach(blocks,
     [&](std::size_t b)
     {
-      state.ReferenceBlockCrc[b] = BlockCrc(positions, b, numberOfPoints);
+      state.ReferenceBlockChecksum[b] = BlockChecksum(positions, b, numberOfPoints);
       BlockGeometryAccumulator accumulator(geometry, b, clusters);
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
@@ -1716,7 +1716,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
     [&](std::size_t b)
     {
       work.BlockWrongReference[b] =
-        BlockCrc(previous, b, numberOfPoints) == state.ReferenceBlockCrc[b] ? 0 : 1;
+        BlockChecksum(previous, b, numberOfPoints) == state.ReferenceBlockChecksum[b] ? 0 : 1;
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
         FitSums sums{};
@@ -1962,7 +1962,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   }
 
   work.Current.resize(3 * numberOfPoints);
-  work.BlockCrc.resize(blocks);
+  work.BlockChecksum.resize(blocks);
   work.Corrected.resize(numberOfPoints);
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
@@ -2130,7 +2130,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           work.GroupCorrected[g] = pending.empty() ? 0 : 1;
         }
         geometry.Finish();
-        work.BlockCrc[b] = BlockCrc(current, b, numberOfPoints);
+        work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
       }
 
       RangeEncoder coder = b == 0 ? std::move(motionCoder) : RangeEncoder();
@@ -2202,7 +2202,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   state.LastUpdate.swap(work.Updates);
   state.CorrectedLastFrame.swap(work.Corrected);
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
-  state.ReferenceBlockCrc.swap(work.BlockCrc);
+  state.ReferenceBlockChecksum.swap(work.BlockChecksum);
   state.GroupPredictorLastFrame.swap(work.GroupPredictor);
   state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
@@ -2300,7 +2300,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     }
     for (std::size_t b = 0; b < blocks; ++b)
     {
-      if (BlockCrc(reconstruction.data(), b, numberOfPoints) != state.ReferenceBlockCrc[b])
+      if (BlockChecksum(reconstruction.data(), b, numberOfPoints) !=
+        state.ReferenceBlockChecksum[b])
       {
         throw CodecError(wrongReference);
       }
@@ -2342,7 +2343,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   }
 
   work.Current.resize(3 * numberOfPoints);
-  work.BlockCrc.resize(blocks);
+  work.BlockChecksum.resize(blocks);
   work.Corrected.resize(numberOfPoints);
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
@@ -2362,7 +2363,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     {
       const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
       const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
-      if (BlockCrc(previous, b, numberOfPoints) != state.ReferenceBlockCrc[b])
+      if (BlockChecksum(previous, b, numberOfPoints) != state.ReferenceBlockChecksum[b])
       {
         work.BlockWrongReference[b] = 1;
         return;
@@ -2485,7 +2486,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
         geometry.FinishGroup(c, sum);
       }
       geometry.Finish();
-      work.BlockCrc[b] = BlockCrc(current, b, numberOfPoints);
+      work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
       work.BlockNonFinite[b] = geometry.SumsAreFinite() ? 0 : 1;
     });
   for (std::size_t b = 0; b < blocks; ++b)
@@ -2516,7 +2517,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.LastUpdate.swap(work.Updates);
   state.CorrectedLastFrame.swap(work.Corrected);
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
-  state.ReferenceBlockCrc.swap(work.BlockCrc);
+  state.ReferenceBlockChecksum.swap(work.BlockChecksum);
   state.GroupPredictorLastFrame.swap(work.GroupPredictor);
   state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);

@@ -133,9 +133,9 @@ public:
     /// Per group, the deviation predictor of its last corrected frame.
     std::vector<DeviationPredictor> GroupPredictorLastFrame;
     /// The frame this state belongs to, which a predicted packet must be coded against: per
-    /// vertex block, the CRC-32 of its positions (a checksum, not a copy of the frame, which the
-    /// caller holds anyway: 12 bytes a vertex less on either side).
-    std::vector<std::uint32_t> ReferenceBlockCrc;
+    /// vertex block, the checksum of its positions (PositionChecksum.h; not a copy of the frame,
+    /// which the caller holds anyway: 12 bytes a vertex less on either side).
+    std::vector<std::uint64_t> ReferenceBlockChecksum;
     /// Root cube edge and cluster centroids of that frame (its positions summed group by group,
     /// the blocks added in order), which the next predicted frame's bound and motion use.
     double LastRootCubeEdge = 0.0;

@@ -1,16 +1,21 @@
 // The coders' shortcuts for library arithmetic must give the library's results exactly: the bytes
 // of every file depend on them. RoundHalfAwayFromZero against std::round (bit for bit, the sign of
-// zero and NaN included) and BitWidth against a bit-by-bit count.
+// zero and NaN included) and BitWidth against a bit-by-bit count. PositionChecksum, which stands
+// for a copy of the predictive coder's reference frame, must see every single change and every
+// exchange within a lane.
 #include "AocTestSupport.h"
 
 #include "BitWidth.h"
+#include "PositionChecksum.h"
 #include "Quantizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -105,6 +110,44 @@ void TestBitWidth()
   }
 }
 
+void TestPositionChecksum()
+{
+  // 39 floats: whole lanes of 4 and a tail of 3.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> coordinate(-2.0f, 2.0f);
+  std::vector<float> frame(39);
+  for (float& value : frame)
+  {
+    value = coordinate(random);
+  }
+  const std::uint64_t original = aoc::PositionChecksum(frame.data(), frame.size());
+  int unseen = 0;
+  for (std::size_t k = 0; k < frame.size(); ++k)
+  {
+    for (int bit = 0; bit < 32; ++bit)
+    {
+      std::vector<float> changed = frame;
+      std::uint32_t bits;
+      std::memcpy(&bits, &changed[k], sizeof bits);
+      bits ^= 1u << bit;
+      std::memcpy(&changed[k], &bits, sizeof bits);
+      unseen += aoc::PositionChecksum(changed.data(), changed.size()) == original ? 1 : 0;
+    }
+    for (std::size_t j = k + 4; j < frame.size(); j += 4)
+    {
+      std::vector<float> exchanged = frame;
+      std::swap(exchanged[k], exchanged[j]);
+      unseen += aoc::PositionChecksum(exchanged.data(), exchanged.size()) == original ? 1 : 0;
+    }
+  }
+  AOC_CHECK_MSG(unseen == 0, std::to_string(unseen) + " changes left the checksum as it was");
+  // -0.0 is not +0.0, and every float counts, the tail's too.
+  const float zeros[5] = { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f };
+  const float negativeLast[5] = { 0.0f, 0.0f, 0.0f, 0.0f, -0.0f };
+  AOC_CHECK(aoc::PositionChecksum(zeros, 5) != aoc::PositionChecksum(negativeLast, 5));
+  AOC_CHECK(aoc::PositionChecksum(zeros, 5) == 0);
+}
+
 } // namespace
 
 int main()
@@ -112,5 +155,6 @@ int main()
   TestRoundingEdgeCases();
   TestRoundingRandom();
   TestBitWidth();
+  TestPositionChecksum();
   return aoctest::Finish("TestArithmetic");
 }

@@ -123,13 +123,32 @@ void TestRefusesWrongReferenceAndTruncation()
   const std::vector<std::uint8_t> predicted =
     encoder->EncodePredicted(second.data(), reconstruction, statistics);
 
+  // The coders keep a checksum of their reference, not a copy: a change anywhere in the frame,
+  // an exchange of two coordinates too, is still refused, on either side.
+  const std::vector<float> third = sphere.Frame(2);
+  for (const std::size_t changed : { std::size_t{ 0 }, reconstruction.size() - 1 })
+  {
+    std::vector<float> wrongReference = reconstruction;
+    wrongReference[changed] += 1.0f;
+    AOC_CHECK_THROWS(encoder->EncodePredicted(third.data(), wrongReference, statistics),
+      "the reference is not the frame this encoder coded last");
+  }
+  std::vector<float> exchanged = reconstruction;
+  std::swap(exchanged[1], exchanged[5]);
+  AOC_CHECK_THROWS(encoder->EncodePredicted(third.data(), exchanged, statistics),
+    "the reference is not the frame this encoder coded last");
+
   const std::unique_ptr<aoc::ModeCoder> decoder = aoc::ModeCoder::Create(parameters);
   std::vector<float> decoded;
   decoder->DecodeIntra({ intra.data(), intra.size() }, sphere.Mesh, decoded);
-  std::vector<float> wrongReference = decoded;
-  wrongReference[0] += 1.0f;
-  AOC_CHECK_THROWS(decoder->DecodePredicted({ predicted.data(), predicted.size() }, wrongReference),
-    "must follow the frame this decoder decoded last");
+  for (const std::size_t changed : { std::size_t{ 0 }, decoded.size() - 1 })
+  {
+    std::vector<float> wrongReference = decoded;
+    wrongReference[changed] += 1.0f;
+    AOC_CHECK_THROWS(
+      decoder->DecodePredicted({ predicted.data(), predicted.size() }, wrongReference),
+      "must follow the frame this decoder decoded last");
+  }
   AOC_CHECK_THROWS(
     decoder->DecodePredicted({ predicted.data(), predicted.size() / 2 }, decoded), "truncated");
   // A refused packet leaves the decoder on its last good frame: the intact packet still decodes.
