@@ -7,6 +7,7 @@
 #include "StillFrame.h"
 #include "TopologyCoder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <future>
 #include <string>
@@ -94,6 +95,48 @@ void RequireFinite(const float* positions, std::size_t numberOfPoints)
 bool UsesSecondThread(int threads)
 {
   return threads > 1 || (threads <= 0 && std::thread::hardware_concurrency() > 1);
+}
+
+/// Meshes from this size on measure their reconstruction error on two threads: starting one costs
+/// tens of microseconds, the pass about 5 ns a vertex.
+constexpr std::size_t SplitErrorVertices = 1u << 16;
+
+/// Fills `error` (sized to the vertices) with each vertex's distance from its reconstruction and
+/// returns the largest. A pass over every vertex of every frame after the coder's threads are
+/// done: on one thread it was 7% of a predicted frame of the 1M-vertex torus, which a second
+/// thread could not share.
+double MeasureError(const float* positions,
+  const std::vector<float>& reconstruction,
+  std::vector<float>& error,
+  bool secondThread)
+{
+  const auto measure = [&](std::size_t begin, std::size_t end)
+  {
+    double maximum = 0.0;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      double squared = 0.0;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const double d =
+          static_cast<double>(reconstruction[3 * i + axis]) - positions[3 * i + axis];
+        squared += d * d;
+      }
+      const double distance = std::sqrt(squared);
+      error[i] = static_cast<float>(distance);
+      maximum = std::max(maximum, distance);
+    }
+    return maximum;
+  };
+  const std::size_t numberOfPoints = error.size();
+  if (!secondThread || numberOfPoints < SplitErrorVertices)
+  {
+    return measure(0, numberOfPoints);
+  }
+  const std::size_t half = numberOfPoints / 2;
+  std::future<double> upper = std::async(std::launch::async, measure, half, numberOfPoints);
+  const double lower = measure(0, half);
+  return std::max(lower, upper.get());
 }
 }
 
@@ -241,20 +284,8 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
 
   const std::size_t numberOfPoints = topology.NumberOfPoints;
   state.Error.resize(numberOfPoints);
-  double maximum = 0.0;
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
-  {
-    double squared = 0.0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const double d =
-        static_cast<double>(state.Reconstruction[3 * i + axis]) - positions[3 * i + axis];
-      squared += d * d;
-    }
-    const double distance = std::sqrt(squared);
-    state.Error[i] = static_cast<float>(distance);
-    maximum = std::max(maximum, distance);
-  }
+  const double maximum = MeasureError(
+    positions, state.Reconstruction, state.Error, UsesSecondThread(state.Parameters.Threads));
   frame.MaxError =
     frame.RootCubeEdge > 0.0 ? maximum / frame.RootCubeEdge : (maximum > 0.0 ? INFINITY : 0.0);
   frame.Bytes = packet.size();

@@ -196,6 +196,32 @@ void TestThreadCountDoesNotChangeBytes()
   }
 }
 
+/// From 65,536 vertices on the encoder measures each vertex's error on two threads: the same
+/// per-vertex errors and the same largest as on one.
+void TestErrorMeasureDoesNotDependOnThreads()
+{
+  const aoctest::SphereMesh sphere(300, 250);
+  AOC_CHECK(sphere.Mesh.NumberOfPoints >= 65536);
+  aoc::CodecParameters single = aoctest::CodecSettings(aoc::CodingMode::Predictive, 0.01, 10);
+  single.Threads = 1;
+  aoc::CodecParameters two = single;
+  two.Threads = 2;
+  aoc::FrameEncoder oneThread(single), twoThreads(two);
+  for (int f = 0; f < 3; ++f)
+  {
+    const std::vector<float> frame = sphere.Frame(f);
+    aoc::FrameStatistics one, both;
+    oneThread.Encode(frame.data(), sphere.Mesh, f == 0, &one);
+    twoThreads.Encode(frame.data(), sphere.Mesh, f == 0, &both);
+    const std::string label = "frame " + std::to_string(f);
+    AOC_CHECK_MSG(oneThread.ReconstructionError().size() == sphere.Mesh.NumberOfPoints, label);
+    AOC_CHECK_MSG(
+      aoctest::SameBits(oneThread.ReconstructionError(), twoThreads.ReconstructionError()), label);
+    AOC_CHECK_MSG(one.MaxError == both.MaxError && one.MaxError > 0.0 && one.MaxError <= 0.01,
+      label + ": " + std::to_string(one.MaxError) + " and " + std::to_string(both.MaxError));
+  }
+}
+
 /// The clusters' motion costs ~ K per frame and the corrections it leaves ~ N / K, so the cluster
 /// count grows with the square root of the mesh size beyond the 10,000 vertices its scale was
 /// measured on (48 at ME 1%), and shrinks at larger bounds: a constant count gave a
@@ -269,6 +295,7 @@ int main(int argc, char** argv)
   TestDegenerateInputs();
   TestRefusesWrongReferenceAndTruncation();
   TestThreadCountDoesNotChangeBytes();
+  TestErrorMeasureDoesNotDependOnThreads();
   TestClusterCountFollowsMeshSize();
   TestChickenAtOnePercent(aoctest::SharedDataFolder(argc, argv));
   return aoctest::Finish("TestPredictiveMode");
