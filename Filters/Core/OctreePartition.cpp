@@ -12,7 +12,11 @@ RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints)
   {
     return cube;
   }
-  double lo[3], hi[3];
+  // The box of the floats themselves, widened at the end: float to double is exact and keeps
+  // the order (NaN and the zeros' signs included), so this is the box of the doubles, without a
+  // conversion on every step of the dependency chain (the encoder measures every predicted
+  // frame's reference this way).
+  float lo[3], hi[3];
   for (int axis = 0; axis < 3; ++axis)
   {
     lo[axis] = hi[axis] = positions[axis];
@@ -21,7 +25,7 @@ RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints)
   {
     for (int axis = 0; axis < 3; ++axis)
     {
-      const double value = positions[3 * i + axis];
+      const float value = positions[3 * i + axis];
       lo[axis] = std::min(lo[axis], value);
       hi[axis] = std::max(hi[axis], value);
     }
@@ -29,7 +33,7 @@ RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints)
   for (int axis = 0; axis < 3; ++axis)
   {
     cube.Origin[axis] = lo[axis];
-    cube.Edge = std::max(cube.Edge, hi[axis] - lo[axis]);
+    cube.Edge = std::max(cube.Edge, static_cast<double>(hi[axis]) - lo[axis]);
   }
   return cube;
 }
