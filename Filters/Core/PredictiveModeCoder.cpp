@@ -3,6 +3,7 @@
 #include "CellEdges.h"
 #include "FiniteCheck.h"
 #include "PacketLayout.h"
+#include "PositionChecksum.h"
 #include "Quantizer.h"
 #include "RangeCoder.h"
 #include "RawPositions.h"
@@ -889,7 +890,9 @@ public:
   double OfRounded(double magnitude) const
   {
     const double rounded = magnitude + 0.5;
-    return rounded < Size ? this->Bits[static_cast<std::size_t>(rounded)]
+    // Through int: below Size it truncates alike, without size_t's conversion of values past
+    // 2^63.
+    return rounded < Size ? this->Bits[static_cast<int>(rounded)]
                           : 3.0 + 2.0 * std::log2(std::floor(rounded));
   }
 
@@ -1252,8 +1255,9 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::array<Motion, MotionUpdateKinds>> CandidateMotion;
   std::vector<Motion> ChosenMotion;
   std::vector<MotionUpdate> Updates;
-  /// The new reconstruction, and the copy of it the state keeps as the next reference.
-  std::vector<float> Current, Reference;
+  /// The new reconstruction, and the checksum of each of its blocks (the next reference's).
+  std::vector<float> Current;
+  std::vector<std::uint64_t> BlockChecksum;
   /// Per vertex: corrected this frame, and the neighbour context's counts.
   std::vector<std::uint8_t> Corrected, NeighbourCounts;
   std::vector<std::uint8_t> GroupCorrected;
@@ -1304,7 +1308,7 @@ std::size_t PredictiveModeCoder::StateBytes() const
   // The cluster tables are shared with the copies, and not counted.
   const SequenceState& state = this->State;
   return ElementBytes(state.ClusterMotion) + ElementBytes(state.LastUpdate) +
-    ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.LastReconstruction) +
+    ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.ReferenceBlockChecksum) +
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
     ElementBytes(state.LastCodeMagnitudes) + ElementBytes(state.LastDeviation) +
     ElementBytes(state.CodingRank) + ElementBytes(state.GroupPredictorLastFrame) +
@@ -1314,18 +1318,32 @@ std::size_t PredictiveModeCoder::StateBytes() const
 namespace
 {
 
-/// The root cube edge and centroids of a whole reconstruction, measured block by block (after an
-/// intra frame; predicted frames accumulate theirs while they reconstruct).
-void MeasureReference(WorkerPool& pool, BlockGeometry& geometry, SequenceState& state)
+/// The checksum of block `block`'s positions in a frame of `numberOfPoints`.
+std::uint64_t BlockChecksum(const float* positions, std::size_t block, std::size_t numberOfPoints)
+{
+  const std::size_t blocks = BlockCount(numberOfPoints);
+  const std::size_t begin = BlockStart(block, blocks, numberOfPoints);
+  const std::size_t end = BlockStart(block + 1, blocks, numberOfPoints);
+  return PositionChecksum(positions + 3 * begin, 3 * (end - begin));
+}
+
+/// Makes `positions` the reference of the next predicted frame: their root cube edge, cluster
+/// centroids and block checksums, measured block by block (after an intra frame; predicted frames
+/// accumulate theirs while they reconstruct).
+void MeasureReference(WorkerPool& pool,
+  BlockGeometry& geometry,
+  const float* positions,
+  SequenceState& state)
 {
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
   const std::size_t clusters = state.Tables->ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
-  const float* positions = state.LastReconstruction.data();
   geometry.Reset(blocks, clusters);
+  state.ReferenceBlockChecksum.resize(blocks);
   pool.ForEach(blocks,
     [&](std::size_t b)
     {
+      state.ReferenceBlockChecksum[b] = BlockChecksum(positions, b, numberOfPoints);
       BlockGeometryAccumulator accumulator(geometry, b, clusters);
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
@@ -1351,9 +1369,8 @@ void AdoptRawFrame(WorkerPool& pool,
   const std::vector<float>& positions,
   SequenceState& state)
 {
-  state.LastReconstruction = positions;
   ResetPeriodHistory(state, BlockCount(state.Tables->ClusterOfVertex.size()));
-  MeasureReference(pool, geometry, state);
+  MeasureReference(pool, geometry, positions.data(), state);
 }
 
 /// Makes entry `back` of the window the frame the next predicted frame is predicted from: its
@@ -1369,9 +1386,18 @@ void AdoptLongTermReference(WorkerPool& pool,
   SequenceState& state)
 {
   const double previousEdge = state.LastRootCubeEdge;
-  state.LastReconstruction = state.Window.Earlier(back);
-  MeasureReference(pool, geometry, state);
+  MeasureReference(pool, geometry, state.Window.Earlier(back).data(), state);
   state.LastRootCubeEdge = previousEdge;
+}
+
+/// Makes `previous`, the frame a predicted frame was coded against, entry 1 of the window once
+/// the frame is coded, `currentBack` the entry it was coded against: its buffer is handed over
+/// (and left empty), not copied.
+void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::size_t currentBack)
+{
+  window.Push(
+    window.Stores() ? std::make_shared<const std::vector<float>>(std::move(previous)) : nullptr,
+    currentBack);
 }
 
 /// The reference field that opens the motion stream: one adaptive bit, and for a long-term
@@ -1396,12 +1422,6 @@ std::size_t DecodeReferenceChoice(RangeDecoder& coder, PredictiveModeCoder::Moti
   return coder.Decode(models.LongTermReference) == 1
     ? static_cast<std::size_t>(coder.DecodeDirect(ReferenceBackBits)) + 1
     : 0;
-}
-
-/// Whether floats [begin, end) of two frames are bit for bit the same.
-bool SameRange(const float* a, const float* b, std::size_t begin, std::size_t end)
-{
-  return end == begin || std::memcmp(a + begin, b + begin, (end - begin) * sizeof(float)) == 0;
 }
 
 } // namespace
@@ -1502,8 +1522,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   std::vector<std::int64_t>().swap(codes);
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
-  state.LastReconstruction = reconstruction;
-  MeasureReference(this->Work().Pool, this->Work().Geometry, state);
+  MeasureReference(this->Work().Pool, this->Work().Geometry, reconstruction.data(), state);
   state.Window.Reset(numberOfPoints);
   this->State = std::move(state);
   statistics.DirectVertices = numberOfPoints;
@@ -1571,8 +1590,7 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
 
   BuildClusters(decoded.data(), ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
-  state.LastReconstruction = decoded;
-  MeasureReference(this->Work().Pool, this->Work().Geometry, state);
+  MeasureReference(this->Work().Pool, this->Work().Geometry, decoded.data(), state);
   state.Window.Reset(numberOfPoints);
   reconstruction = std::move(decoded);
   this->State = std::move(state);
@@ -1590,9 +1608,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   // previous frame's squared distance) missed the frames that follow a long-term one at coarse
   // bounds, whose reconstruction errors hide the repeat from the screen.
   const std::size_t candidate = this->State.Window.NearerEntry(positions, reconstruction.data());
-  const std::shared_ptr<const std::vector<float>> previousFrame = this->State.Window.Stores()
-    ? std::make_shared<const std::vector<float>>(reconstruction)
-    : nullptr;
   std::vector<std::uint8_t> payload;
   std::size_t chosen = 0;
   if (candidate == 0)
@@ -1628,7 +1643,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       chosen = candidate;
     }
   }
-  this->State.Window.Push(previousFrame, chosen);
+  // The last coding above was against `reconstruction`, whose frame it left in the workspace.
+  PushPrevious(this->State.Window, this->Work().Current, chosen);
   return payload;
 }
 
@@ -1678,13 +1694,11 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   const std::size_t blocks = BlockCount(numberOfPoints);
   const char* const wrongReference =
     "predictive mode: the reference is not the frame this encoder coded last";
-  if (reconstruction.size() != state.LastReconstruction.size() ||
-    state.VertexContexts.size() != blocks)
+  if (reconstruction.size() != 3 * numberOfPoints || state.VertexContexts.size() != blocks)
   {
     throw CodecError(wrongReference);
   }
   const float* previous = reconstruction.data();
-  const float* reference = state.LastReconstruction.data();
   const double edge = state.LastRootCubeEdge;
   const bool lossless = this->Parameters.MaximumError == 0.0;
   const double bound = this->Parameters.MaximumError * edge;
@@ -1701,9 +1715,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
-      const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
-      const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
-      work.BlockWrongReference[b] = SameRange(previous, reference, 3 * begin, 3 * end) ? 0 : 1;
+      work.BlockWrongReference[b] =
+        BlockChecksum(previous, b, numberOfPoints) == state.ReferenceBlockChecksum[b] ? 0 : 1;
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
         FitSums sums{};
@@ -1875,6 +1888,13 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               const double* e = d[update];
               if (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] > squaredBound)
               {
+                // Still drops the motion the next frame would go on from: it is for clusters
+                // at rest, which the previous positions hold without a correction.
+                if (update == StillIndex && !lossless)
+                {
+                  bits[update] = Infinity;
+                  continue;
+                }
                 double residual = EstimatedCorrectionFlagBits;
                 for (int axis = 0; axis < 3; ++axis)
                 {
@@ -1894,9 +1914,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
                   bits[update] += std::min(residual, extrapolated);
                   continue;
                 }
-                // Still drops the motion the next frame would go on from: it is for clusters
-                // at rest, which the previous positions hold without a correction.
-                bits[update] += update == StillIndex ? Infinity : residual;
+                bits[update] += residual;
               }
             }
           }
@@ -1944,7 +1962,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   }
 
   work.Current.resize(3 * numberOfPoints);
-  work.Reference.resize(3 * numberOfPoints);
+  work.BlockChecksum.resize(blocks);
   work.Corrected.resize(numberOfPoints);
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
@@ -1971,7 +1989,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       corrections.clear();
       {
         float* current = work.Current.data();
-        float* nextReference = work.Reference.data();
         double* deviation = work.Deviation.data();
         const DeviationField field = DeviationsOf(state, begin, deviation);
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
@@ -2004,7 +2021,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               codeMagnitudes[3 * i + axis] = 0;
               deviation[3 * i + axis] = out[axis] - prediction[axis];
               current[3 * i + axis] = out[axis];
-              nextReference[3 * i + axis] = out[axis];
             }
           }
           // One corrected vertex as the decoder rebuilds it with `predictor`: its position,
@@ -2102,7 +2118,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
                 rebuilt.Coded.Escaped ? 0 : CodeMagnitude(rebuilt.Coded.Code[axis]);
               deviation[3 * i + axis] = rebuilt.Position[axis] - pending[k].Prediction[axis];
               current[3 * i + axis] = rebuilt.Position[axis];
-              nextReference[3 * i + axis] = rebuilt.Position[axis];
             }
           }
           // Summed in group order, as the decoder sums them.
@@ -2115,6 +2130,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           work.GroupCorrected[g] = pending.empty() ? 0 : 1;
         }
         geometry.Finish();
+        work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
       }
 
       RangeEncoder coder = b == 0 ? std::move(motionCoder) : RangeEncoder();
@@ -2186,7 +2202,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   state.LastUpdate.swap(work.Updates);
   state.CorrectedLastFrame.swap(work.Corrected);
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
-  state.LastReconstruction.swap(work.Reference);
+  state.ReferenceBlockChecksum.swap(work.BlockChecksum);
   state.GroupPredictorLastFrame.swap(work.GroupPredictor);
   state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
@@ -2216,22 +2232,18 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   const char* const wrongReference = "predictive mode: a predicted packet must follow the frame "
                                      "this decoder decoded last (decode from the previous "
                                      "keyframe)";
-  if (reconstruction.size() != state.LastReconstruction.size() ||
-    state.VertexContexts.size() != blocks)
+  if (reconstruction.size() != 3 * numberOfPoints || state.VertexContexts.size() != blocks)
   {
     throw CodecError(wrongReference);
   }
-  // Entry 1 of the window once this frame has decoded.
-  const std::shared_ptr<const std::vector<float>> previousFrame =
-    state.Window.Stores() ? std::make_shared<const std::vector<float>>(reconstruction) : nullptr;
   if (IsRawPositions(payload, numberOfPoints))
   {
     std::vector<float> decoded;
     LoadRawPositions(payload, decoded);
     RequireFiniteDecoded(decoded, "predictive raw");
     AdoptRawFrame(work.Pool, work.Geometry, decoded, state);
-    state.Window.Push(previousFrame, 0);
-    reconstruction = std::move(decoded);
+    reconstruction.swap(decoded);
+    PushPrevious(state.Window, decoded, 0);
     this->Decoded = FrameStatistics();
     this->Decoded.DirectVertices = numberOfPoints;
     return;
@@ -2267,17 +2279,19 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
         std::to_string(referenceBack) + " frames back, but the window holds " +
         std::to_string(state.Window.Entries()) + " frames");
     }
-    if (!SameRange(
-          reconstruction.data(), state.LastReconstruction.data(), 0, reconstruction.size()))
+    for (std::size_t b = 0; b < blocks; ++b)
     {
-      throw CodecError(wrongReference);
+      if (BlockChecksum(reconstruction.data(), b, numberOfPoints) !=
+        state.ReferenceBlockChecksum[b])
+      {
+        throw CodecError(wrongReference);
+      }
     }
     beforeSwitch = state;
     AdoptLongTermReference(work.Pool, work.Geometry, referenceBack, state);
   }
   const float* previous =
-    referenceBack > 0 ? state.LastReconstruction.data() : reconstruction.data();
-  const float* reference = state.LastReconstruction.data();
+    referenceBack > 0 ? state.Window.Earlier(referenceBack).data() : reconstruction.data();
   const double bound = this->Parameters.MaximumError * state.LastRootCubeEdge;
   const double step = CorrectionStep(bound);
   const Point* centroids = state.LastCentroids.data();
@@ -2310,7 +2324,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   }
 
   work.Current.resize(3 * numberOfPoints);
-  work.Reference.resize(3 * numberOfPoints);
+  work.BlockChecksum.resize(blocks);
   work.Corrected.resize(numberOfPoints);
   work.NeighbourCounts.resize(numberOfPoints);
   work.GroupCorrected.resize(blocks * clusters);
@@ -2330,7 +2344,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     {
       const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
       const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
-      if (!SameRange(previous, reference, 3 * begin, 3 * end))
+      if (BlockChecksum(previous, b, numberOfPoints) != state.ReferenceBlockChecksum[b])
       {
         work.BlockWrongReference[b] = 1;
         return;
@@ -2396,7 +2410,6 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       work.BlockTruncated[b] = coder.IsOverrun() ? 1 : 0;
 
       float* current = work.Current.data();
-      float* nextReference = work.Reference.data();
       double* deviation = work.Deviation.data();
       const DeviationField field = DeviationsOf(state, begin, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
@@ -2448,13 +2461,13 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           {
             deviation[3 * i + axis] = out[axis] - prediction[axis];
             current[3 * i + axis] = out[axis];
-            nextReference[3 * i + axis] = out[axis];
           }
           geometry.Add(out, sum);
         }
         geometry.FinishGroup(c, sum);
       }
       geometry.Finish();
+      work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
       work.BlockNonFinite[b] = geometry.SumsAreFinite() ? 0 : 1;
     });
   for (std::size_t b = 0; b < blocks; ++b)
@@ -2485,12 +2498,12 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.LastUpdate.swap(work.Updates);
   state.CorrectedLastFrame.swap(work.Corrected);
   state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
-  state.LastReconstruction.swap(work.Reference);
+  state.ReferenceBlockChecksum.swap(work.BlockChecksum);
   state.GroupPredictorLastFrame.swap(work.GroupPredictor);
   state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
   state.LastDeviation.swap(work.Deviation);
   reconstruction.swap(work.Current);
-  state.Window.Push(previousFrame, referenceBack);
+  PushPrevious(state.Window, work.Current, referenceBack);
   beforeSwitch.reset();
   this->Decoded = FrameStatistics();
   this->Decoded.Matrices = static_cast<std::size_t>(std::count_if(state.LastUpdate.begin(),

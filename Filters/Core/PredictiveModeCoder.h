@@ -132,10 +132,12 @@ public:
     std::vector<std::uint32_t> CodingRank;
     /// Per group, the deviation predictor of its last corrected frame.
     std::vector<DeviationPredictor> GroupPredictorLastFrame;
-    /// The frame this state belongs to: a predicted packet must be decoded against it.
-    std::vector<float> LastReconstruction;
-    /// Root cube edge and cluster centroids of LastReconstruction (its positions summed group by
-    /// group, the blocks added in order), which the next predicted frame's bound and motion use.
+    /// The frame this state belongs to, which a predicted packet must be coded against: per
+    /// vertex block, the checksum of its positions (PositionChecksum.h; not a copy of the frame,
+    /// which the caller holds anyway: 12 bytes a vertex less on either side).
+    std::vector<std::uint64_t> ReferenceBlockChecksum;
+    /// Root cube edge and cluster centroids of that frame (its positions summed group by group,
+    /// the blocks added in order), which the next predicted frame's bound and motion use.
     double LastRootCubeEdge = 0.0;
     std::vector<std::array<double, 3>> LastCentroids;
     std::vector<std::uint8_t> GroupCorrectedLastFrame;
@@ -153,7 +155,7 @@ private:
     FrameStatistics& statistics,
     std::size_t referenceBack);
   /// One coding of the frame, with the motion fitted or with every cluster's update forced to
-  /// still.
+  /// still. The frame `reconstruction` held is left in the workspace's Current buffer.
   std::vector<std::uint8_t> EncodePredictedFrame(const float* positions,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics,

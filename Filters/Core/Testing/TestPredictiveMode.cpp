@@ -123,13 +123,32 @@ void TestRefusesWrongReferenceAndTruncation()
   const std::vector<std::uint8_t> predicted =
     encoder->EncodePredicted(second.data(), reconstruction, statistics);
 
+  // The coders keep a checksum of their reference, not a copy: a change anywhere in the frame,
+  // an exchange of two coordinates too, is still refused, on either side.
+  const std::vector<float> third = sphere.Frame(2);
+  for (const std::size_t changed : { std::size_t{ 0 }, reconstruction.size() - 1 })
+  {
+    std::vector<float> wrongReference = reconstruction;
+    wrongReference[changed] += 1.0f;
+    AOC_CHECK_THROWS(encoder->EncodePredicted(third.data(), wrongReference, statistics),
+      "the reference is not the frame this encoder coded last");
+  }
+  std::vector<float> exchanged = reconstruction;
+  std::swap(exchanged[1], exchanged[5]);
+  AOC_CHECK_THROWS(encoder->EncodePredicted(third.data(), exchanged, statistics),
+    "the reference is not the frame this encoder coded last");
+
   const std::unique_ptr<aoc::ModeCoder> decoder = aoc::ModeCoder::Create(parameters);
   std::vector<float> decoded;
   decoder->DecodeIntra({ intra.data(), intra.size() }, sphere.Mesh, decoded);
-  std::vector<float> wrongReference = decoded;
-  wrongReference[0] += 1.0f;
-  AOC_CHECK_THROWS(decoder->DecodePredicted({ predicted.data(), predicted.size() }, wrongReference),
-    "must follow the frame this decoder decoded last");
+  for (const std::size_t changed : { std::size_t{ 0 }, decoded.size() - 1 })
+  {
+    std::vector<float> wrongReference = decoded;
+    wrongReference[changed] += 1.0f;
+    AOC_CHECK_THROWS(
+      decoder->DecodePredicted({ predicted.data(), predicted.size() }, wrongReference),
+      "must follow the frame this decoder decoded last");
+  }
   AOC_CHECK_THROWS(
     decoder->DecodePredicted({ predicted.data(), predicted.size() / 2 }, decoded), "truncated");
   // A refused packet leaves the decoder on its last good frame: the intact packet still decodes.
@@ -174,6 +193,32 @@ void TestThreadCountDoesNotChangeBytes()
           run + ": frame " + std::to_string(f) + " decodes differently");
       }
     }
+  }
+}
+
+/// From 65,536 vertices on the encoder measures each vertex's error on two threads: the same
+/// per-vertex errors and the same largest as on one.
+void TestErrorMeasureDoesNotDependOnThreads()
+{
+  const aoctest::SphereMesh sphere(300, 250);
+  AOC_CHECK(sphere.Mesh.NumberOfPoints >= 65536);
+  aoc::CodecParameters single = aoctest::CodecSettings(aoc::CodingMode::Predictive, 0.01, 10);
+  single.Threads = 1;
+  aoc::CodecParameters two = single;
+  two.Threads = 2;
+  aoc::FrameEncoder oneThread(single), twoThreads(two);
+  for (int f = 0; f < 3; ++f)
+  {
+    const std::vector<float> frame = sphere.Frame(f);
+    aoc::FrameStatistics one, both;
+    oneThread.Encode(frame.data(), sphere.Mesh, f == 0, &one);
+    twoThreads.Encode(frame.data(), sphere.Mesh, f == 0, &both);
+    const std::string label = "frame " + std::to_string(f);
+    AOC_CHECK_MSG(oneThread.ReconstructionError().size() == sphere.Mesh.NumberOfPoints, label);
+    AOC_CHECK_MSG(
+      aoctest::SameBits(oneThread.ReconstructionError(), twoThreads.ReconstructionError()), label);
+    AOC_CHECK_MSG(one.MaxError == both.MaxError && one.MaxError > 0.0 && one.MaxError <= 0.01,
+      label + ": " + std::to_string(one.MaxError) + " and " + std::to_string(both.MaxError));
   }
 }
 
@@ -250,6 +295,7 @@ int main(int argc, char** argv)
   TestDegenerateInputs();
   TestRefusesWrongReferenceAndTruncation();
   TestThreadCountDoesNotChangeBytes();
+  TestErrorMeasureDoesNotDependOnThreads();
   TestClusterCountFollowsMeshSize();
   TestChickenAtOnePercent(aoctest::SharedDataFolder(argc, argv));
   return aoctest::Finish("TestPredictiveMode");
