@@ -1277,7 +1277,53 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<VertexModels> DecodedModels;
   std::vector<std::uint8_t> BlockWrongReference, BlockTruncated, BlockNonFinite;
   IntegerBitsTable EstimatedBits;
+
+  /// Sizes the per-vertex and per-block buffers that the encoder and the decoder fill alike, and
+  /// starts the group predictors from the last frame's.
+  void PrepareFrame(const SequenceState& state,
+    std::size_t numberOfPoints,
+    std::size_t blocks,
+    std::size_t clusters);
+  /// Makes the frame just coded the sequence's last: what the next predicted frame is coded against
+  /// (the side-specific contexts are the caller's).
+  void AdoptCodedFrame(SequenceState& state, std::vector<float>& reconstruction);
 };
+
+void PredictiveModeCoder::PredictedWorkspace::PrepareFrame(const SequenceState& state,
+  std::size_t numberOfPoints,
+  std::size_t blocks,
+  std::size_t clusters)
+{
+  this->Current.resize(3 * numberOfPoints);
+  this->BlockChecksum.resize(blocks);
+  this->Corrected.resize(numberOfPoints);
+  this->NeighbourCounts.resize(numberOfPoints);
+  this->GroupCorrected.resize(blocks * clusters);
+  this->GroupPredictor = state.GroupPredictorLastFrame;
+  this->CodeMagnitudes.resize(3 * numberOfPoints);
+  this->Deviation.resize(3 * numberOfPoints);
+  this->BlockCorrections.resize(blocks);
+  this->CorrectedPerBlock.assign(blocks, 0);
+  this->Geometry.Reset(blocks, clusters);
+}
+
+void PredictiveModeCoder::PredictedWorkspace::AdoptCodedFrame(SequenceState& state,
+  std::vector<float>& reconstruction)
+{
+  state.LastRootCubeEdge = CombineBlockGeometry(this->Geometry,
+    state.Tables->ClusterSize,
+    state.Tables->ClusterOfVertex.size(),
+    state.LastCentroids);
+  state.ClusterMotion.swap(this->ChosenMotion);
+  state.LastUpdate.swap(this->Updates);
+  state.CorrectedLastFrame.swap(this->Corrected);
+  state.GroupCorrectedLastFrame.swap(this->GroupCorrected);
+  state.ReferenceBlockChecksum.swap(this->BlockChecksum);
+  state.GroupPredictorLastFrame.swap(this->GroupPredictor);
+  state.LastCodeMagnitudes.swap(this->CodeMagnitudes);
+  state.LastDeviation.swap(this->Deviation);
+  reconstruction.swap(this->Current);
+}
 
 PredictiveModeCoder::PredictiveModeCoder(const CodecParameters& parameters)
   : Parameters(parameters)
@@ -1961,18 +2007,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
     }
   }
 
-  work.Current.resize(3 * numberOfPoints);
-  work.BlockChecksum.resize(blocks);
-  work.Corrected.resize(numberOfPoints);
-  work.NeighbourCounts.resize(numberOfPoints);
-  work.GroupCorrected.resize(blocks * clusters);
-  work.GroupPredictor = state.GroupPredictorLastFrame;
-  work.CodeMagnitudes.resize(3 * numberOfPoints);
-  work.Deviation.resize(3 * numberOfPoints);
+  work.PrepareFrame(state, numberOfPoints, blocks, clusters);
   work.BlockBytes.resize(blocks);
-  work.CorrectedPerBlock.assign(blocks, 0);
-  work.Geometry.Reset(blocks, clusters);
-  work.BlockCorrections.resize(blocks);
   work.BlockPending.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
@@ -2196,17 +2232,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
     correctedVertices += work.CorrectedPerBlock[b];
   }
 
-  state.LastRootCubeEdge = CombineBlockGeometry(
-    work.Geometry, state.Tables->ClusterSize, numberOfPoints, state.LastCentroids);
-  state.ClusterMotion.swap(work.ChosenMotion);
-  state.LastUpdate.swap(work.Updates);
-  state.CorrectedLastFrame.swap(work.Corrected);
-  state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
-  state.ReferenceBlockChecksum.swap(work.BlockChecksum);
-  state.GroupPredictorLastFrame.swap(work.GroupPredictor);
-  state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
-  state.LastDeviation.swap(work.Deviation);
-  reconstruction.swap(work.Current);
+  work.AdoptCodedFrame(state, reconstruction);
   statistics.Matrices = updatedClusters;
   statistics.DirectVertices = correctedVertices;
   statistics.OctreeNodes = clusters;
@@ -2323,21 +2349,11 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           MotionSteps(MotionBound(bound, state.LastRootCubeEdge), state.Tables->ClusterRadius[c]));
   }
 
-  work.Current.resize(3 * numberOfPoints);
-  work.BlockChecksum.resize(blocks);
-  work.Corrected.resize(numberOfPoints);
-  work.NeighbourCounts.resize(numberOfPoints);
-  work.GroupCorrected.resize(blocks * clusters);
-  work.GroupPredictor = state.GroupPredictorLastFrame;
-  work.CodeMagnitudes.resize(3 * numberOfPoints);
-  work.Deviation.resize(3 * numberOfPoints);
+  work.PrepareFrame(state, numberOfPoints, blocks, clusters);
   work.DecodedModels.resize(blocks);
-  work.BlockCorrections.resize(blocks);
-  work.CorrectedPerBlock.assign(blocks, 0);
   work.BlockWrongReference.assign(blocks, 0);
   work.BlockTruncated.assign(blocks, 0);
   work.BlockNonFinite.assign(blocks, 0);
-  work.Geometry.Reset(blocks, clusters);
   const bool lossless = this->Parameters.MaximumError == 0.0;
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
@@ -2490,19 +2506,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     }
   }
 
-  state.LastRootCubeEdge = CombineBlockGeometry(
-    work.Geometry, state.Tables->ClusterSize, numberOfPoints, state.LastCentroids);
   state.MotionContexts = motionModels;
   state.VertexContexts.swap(work.DecodedModels);
-  state.ClusterMotion.swap(work.ChosenMotion);
-  state.LastUpdate.swap(work.Updates);
-  state.CorrectedLastFrame.swap(work.Corrected);
-  state.GroupCorrectedLastFrame.swap(work.GroupCorrected);
-  state.ReferenceBlockChecksum.swap(work.BlockChecksum);
-  state.GroupPredictorLastFrame.swap(work.GroupPredictor);
-  state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
-  state.LastDeviation.swap(work.Deviation);
-  reconstruction.swap(work.Current);
+  work.AdoptCodedFrame(state, reconstruction);
   PushPrevious(state.Window, work.Current, referenceBack);
   beforeSwitch.reset();
   this->Decoded = FrameStatistics();
