@@ -91,7 +91,7 @@ double RootCubeEdge(const float* positions, std::size_t numberOfPoints)
   return std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
 }
 
-double Distance(const float* a, const float* b)
+double SquaredDistance(const float* a, const float* b)
 {
   double squared = 0.0;
   for (int axis = 0; axis < 3; ++axis)
@@ -99,7 +99,12 @@ double Distance(const float* a, const float* b)
     const double d = static_cast<double>(a[axis]) - static_cast<double>(b[axis]);
     squared += d * d;
   }
-  return std::sqrt(squared);
+  return squared;
+}
+
+double Distance(const float* a, const float* b)
+{
+  return std::sqrt(SquaredDistance(a, b));
 }
 
 /// Tells whether Distance(a, b) <= bound with the square root only where the squared distance is
@@ -124,12 +129,7 @@ public:
 
   bool Holds(const float* a, const float* b) const
   {
-    double squared = 0.0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const double d = static_cast<double>(a[axis]) - static_cast<double>(b[axis]);
-      squared += d * d;
-    }
+    const double squared = SquaredDistance(a, b);
     if (squared <= this->SurelyWithin)
     {
       return true;
@@ -976,6 +976,23 @@ DeviationField DeviationsOf(const SequenceState& state,
     state.CodingRank.data(),
     current,
     state.LastDeviation.data() };
+}
+
+/// What a corrected vertex's code is taken against: the motion's prediction moved by the deviation
+/// the group's temporal predictor expects of the vertex (the encoder's trials and the decoder
+/// alike).
+Point RefinedPrediction(const Point& prediction,
+  DeviationPredictor predictor,
+  const DeviationField& field,
+  std::uint32_t vertex)
+{
+  const Point predicted = PredictDeviation(predictor, field, vertex);
+  Point refined;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    refined[axis] = prediction[axis] + predicted[axis];
+  }
+  return refined;
 }
 
 /// The deviation predictor as two binary decisions, in the context of the group's last one.
@@ -2069,12 +2086,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             RebuiltVertex rebuilt{ { { 0, 0, 0 }, false }, {} };
             Correction& correction = rebuilt.Coded;
             float* out = rebuilt.Position;
-            const Point predicted = PredictDeviation(predictor, field, i);
-            Point refined;
-            for (int axis = 0; axis < 3; ++axis)
-            {
-              refined[axis] = prediction[axis] + predicted[axis];
-            }
+            const Point refined = RefinedPrediction(prediction, predictor, field, i);
             if (lossless)
             {
               LosslessCode(refined, x, correction.Code);
@@ -2456,12 +2468,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             }
             else
             {
-              const Point predicted = PredictDeviation(work.GroupPredictor[g], field, i);
-              Point refined;
-              for (int axis = 0; axis < 3; ++axis)
-              {
-                refined[axis] = prediction[axis] + predicted[axis];
-              }
+              const Point refined = RefinedPrediction(prediction, work.GroupPredictor[g], field, i);
               if (lossless)
               {
                 LosslessPosition(refined, correction->Code, out);
