@@ -39,6 +39,7 @@ add_library(AffineOctreeCore STATIC
   RawPositions.cpp
   ReferenceWindow.cpp
   RecordChain.cpp
+  RecurrenceFits.cpp
   ResidualCoder.cpp
   SequenceFile.cpp
   StillFrame.cpp

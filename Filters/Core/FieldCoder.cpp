@@ -438,7 +438,7 @@ void FieldCoder::Pass(std::uint32_t component,
 std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
   const std::vector<double>& targets,
   std::uint32_t component,
-  std::uint32_t components) const
+  std::uint32_t components)
 {
   std::vector<Prediction> candidates(1);
   if (this->Past.Frames() >= 2)
@@ -463,7 +463,7 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
       continue;
     }
     const FieldHistory::NormalEquations equations = longest > 0
-      ? this->Past.Fit(longest, component, components, targets, FitSpacing, squares)
+      ? this->Fits.Fit(this->Past, longest, component, components, targets, FitSpacing, squares)
       : FieldHistory::NormalEquations();
     for (const std::uint32_t order : FittedOrders)
     {
@@ -496,7 +496,7 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   std::uint32_t component,
   double step,
   const MeshNeighbours& neighbours,
-  std::vector<double>& temporal) const
+  std::vector<double>& temporal)
 {
   // The predictors are ranked by the bits they would cost on a sample of the tuples: first every
   // temporal prediction, then the neighbours' corrections of the best one. The values are the
@@ -860,7 +860,7 @@ void FieldCoder::DecodeFitted(RangeDecoder& coder,
 
 std::size_t FieldCoder::StateBytes() const
 {
-  return sizeof(*this) + this->Past.Bytes() + ElementBytes(this->LastFitted) +
+  return sizeof(*this) + this->Past.Bytes() + this->Fits.Bytes() + ElementBytes(this->LastFitted) +
     ElementBytes(this->Companion) + ElementBytes(this->LastResidual) + ElementBytes(this->Minimum) +
     ElementBytes(this->Maximum) + ElementBytes(this->Bound);
 }

@@ -16,6 +16,7 @@
 #include "FieldHistory.h"
 #include "MeshNeighbours.h"
 #include "RangeCoder.h"
+#include "RecurrenceFits.h"
 #include "ResidualCoder.h"
 
 #include <cstdint>
@@ -112,6 +113,8 @@ private:
   /// Reconstructions of the frames before, as doubles with non-finite values as 0 (so they can
   /// always serve a prediction), value after value in the array's order.
   FieldHistory Past;
+  /// The encoder's recurrence fits, each carried to the next frame.
+  RecurrenceFits Fits;
   /// Per component, the last fitted prediction coded (Order 0: none yet).
   std::vector<Prediction> LastFitted;
   /// Each value's residual in the last frame (saturated), evidence for the same value's next.
@@ -155,7 +158,7 @@ private:
   /// tuple).
   std::vector<Prediction> TemporalCandidates(const std::vector<double>& targets,
     std::uint32_t component,
-    std::uint32_t components) const;
+    std::uint32_t components);
   /// The recurrence of a Fitted prediction: reused or read, checked against the frames decoded.
   void DecodeFitted(RangeDecoder& coder,
     const std::string& name,
@@ -167,7 +170,7 @@ private:
     std::uint32_t component,
     double step,
     const MeshNeighbours& neighbours,
-    std::vector<double>& temporal) const;
+    std::vector<double>& temporal);
 };
 
 } // namespace aoc

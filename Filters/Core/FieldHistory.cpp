@@ -27,6 +27,7 @@ std::shared_ptr<const FieldHistory::FrameValues> StoredFrame(const std::vector<d
 void FieldHistory::Reset(std::size_t values, bool single)
 {
   this->Values_ = values;
+  this->Serial_ += 2;
   this->SinglePrecision = single;
   this->Kept.clear();
   this->Zeros = StoredFrame(std::vector<double>(values, 0.0), single);
@@ -39,6 +40,7 @@ void FieldHistory::Push(const std::vector<double>& frame)
 
 void FieldHistory::Push(Frame frame)
 {
+  ++this->Serial_;
   if (this->Kept.size() == LongestOrder)
   {
     this->Kept.pop_back();
@@ -69,6 +71,7 @@ FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
         const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
         if (!std::isfinite(value))
         {
+          equations.Complete = false;
           continue;
         }
         double row[LongestOrder];

@@ -53,6 +53,9 @@ public:
   void Push(const std::vector<double>& frame);
   /// The frame repeated the last one.
   void Repeat();
+  /// Grows by one with every Push or Repeat, by two with a Reset: a serial one above another
+  /// means one frame was pushed since (each kept frame is then one further back).
+  std::uint64_t Serial() const { return this->Serial_; }
 
   /// Tuples [first, second) of an array.
   using TupleRange = std::pair<std::size_t, std::size_t>;
@@ -65,6 +68,8 @@ public:
   struct NormalEquations
   {
     std::uint32_t Longest = 0;
+    /// No sample was left out (every target value was finite).
+    bool Complete = true;
     double Matrix[LongestOrder][LongestOrder] = {};
     double Right[LongestOrder] = {};
 
@@ -91,6 +96,7 @@ public:
 private:
   using Frame = std::shared_ptr<const FrameValues>;
   std::size_t Values_ = 0;
+  std::uint64_t Serial_ = 0;
   bool SinglePrecision = false;
   /// Newest first. A kept frame never changes, so copies of the history (decoders decode into a
   /// copy of their state) and repeated frames share it.

@@ -1,0 +1,93 @@
+#include "RecurrenceFits.h"
+
+#include <cmath>
+
+namespace aoc
+{
+
+FieldHistory::NormalEquations RecurrenceFits::Fit(const FieldHistory& past,
+  std::uint32_t longest,
+  std::uint32_t component,
+  std::uint32_t components,
+  const std::vector<double>& target,
+  std::size_t spacing,
+  bool squares)
+{
+  const std::size_t slot = 2 * std::size_t{ component } + (squares ? 1 : 0);
+  if (this->Last.size() <= slot)
+  {
+    this->Last.resize(slot + 1);
+  }
+  Carried& carried = this->Last[slot];
+  // The carried products reach the frames up to Longest back a frame ago, Longest + 1 now.
+  const bool carries = carried.Serial != 0 && carried.Serial + 1 == past.Serial() &&
+    carried.Tuples == target.size() && carried.Components == components &&
+    carried.Spacing == spacing && carried.Equations.Complete &&
+    longest <= carried.Equations.Longest + 1;
+  FieldHistory::NormalEquations equations;
+  if (!carries || !Shift(past, carried, longest, component, target, squares, equations))
+  {
+    equations = past.Fit(longest, component, components, target, spacing, squares);
+  }
+  carried.Serial = past.Serial();
+  carried.Tuples = target.size();
+  carried.Components = components;
+  carried.Spacing = spacing;
+  carried.Equations = equations;
+  return equations;
+}
+
+bool RecurrenceFits::Shift(const FieldHistory& past,
+  const Carried& carried,
+  std::uint32_t longest,
+  std::uint32_t component,
+  const std::vector<double>& target,
+  bool squares,
+  FieldHistory::NormalEquations& equations)
+{
+  equations = FieldHistory::NormalEquations();
+  equations.Longest = longest;
+  const std::uint32_t components = carried.Components;
+  bool complete = true;
+  past.WithFrames(longest,
+    [&](const auto* frames)
+    {
+      for (std::size_t tuple = 0; tuple < target.size(); tuple += carried.Spacing)
+      {
+        const std::size_t i = tuple * components + component;
+        const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
+        if (!std::isfinite(value))
+        {
+          complete = false;
+          return;
+        }
+        const double newest = squares ? SignedSquare(frames[0][i]) : frames[0][i];
+        for (std::uint32_t r = 0; r < longest; ++r)
+        {
+          const double pastValue = frames[r][i];
+          const double row = squares ? SignedSquare(pastValue) : pastValue;
+          equations.Matrix[r][0] += row * newest;
+          equations.Right[r] += value * row;
+        }
+      }
+    });
+  if (!complete)
+  {
+    return false;
+  }
+  for (std::uint32_t r = 1; r < longest; ++r)
+  {
+    for (std::uint32_t k = 1; k <= r; ++k)
+    {
+      equations.Matrix[r][k] = carried.Equations.Matrix[r - 1][k - 1];
+    }
+  }
+  return true;
+}
+
+std::size_t RecurrenceFits::Bytes() const
+{
+  return sizeof(*this) + this->Last.capacity() * sizeof(Carried);
+}
+
+} // namespace aoc
