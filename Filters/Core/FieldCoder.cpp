@@ -36,6 +36,17 @@ constexpr std::uint32_t FittedOrders[] = { 3, 4, 6, 8, 12, 16 };
 /// Bits a fitted recurrence adds to a frame's component besides its residuals (order, weights).
 constexpr double WeightBits = 32.0;
 
+/// std::ilogb of a nonzero `value`, from its exponent bits: the choice asks it once a sample and
+/// candidate, where the library call costs as much as the rest of the estimate. Subnormal,
+/// infinite and NaN values, whose exponent field does not hold it, go to the library.
+int BinaryExponent(double value)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &value, 8);
+  const int field = static_cast<int>((bits >> 52) & 0x7ff);
+  return field == 0 || field == 0x7ff ? std::ilogb(value) : field - 1023;
+}
+
 /// What `value` becomes once stored in the array's type.
 double Stored(const DataArray& array, double value)
 {
@@ -399,6 +410,14 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
                 sums[t] += weight * SignedSquare(past[t * components]);
               }
             }
+            else if (components == 1)
+            {
+              // Apart, so that the contiguous case vectorizes.
+              for (std::size_t t = 0; t < count; ++t)
+              {
+                sums[t] += weight * past[t];
+              }
+            }
             else
             {
               for (std::size_t t = 0; t < count; ++t)
@@ -528,7 +547,7 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     // correction's worth at coarse bounds.
     // An Exp-Golomb code's length: the bit length twice, from the exponent (no logarithm).
     const double steps = std::nearbyint((value - prediction) / step);
-    cost += steps == 0.0 ? 0.0 : 3.0 + 2.0 * std::ilogb(steps);
+    cost += steps == 0.0 ? 0.0 : 3.0 + 2.0 * BinaryExponent(steps);
     return prediction + steps * step;
   };
   const auto totalCost = [&](const Prediction& candidate)
