@@ -607,13 +607,19 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   // The corrections reach the samples' neighbours: the best prediction at every tuple.
   this->PredictInTime(best, component, components, { { 0, tuples } }, temporal);
   const Prediction temporalBest = best;
+  // A correction's pass rebuilds the sampled tuples only: those are put back before the next.
+  std::vector<double> current = inputs;
   for (const Correction spatial : { Correction::Mean, Correction::Parallelogram })
   {
     if (spatial == Correction::Parallelogram && !neighbours.HasParallelograms())
     {
       continue;
     }
-    std::vector<double> current = inputs;
+    for (const TupleRange& range : sampled)
+    {
+      std::copy(
+        inputs.begin() + range.first, inputs.begin() + range.second, current.begin() + range.first);
+    }
     PredictComponent(0, 1, spatial, neighbours, current, temporal, costOf, ChoiceStride);
     Prediction corrected = temporalBest;
     corrected.Spatial = spatial;
