@@ -46,6 +46,8 @@ add_aoc_core_test(TestPlateFields TestPlateFields.cpp "${CMAKE_CURRENT_SOURCE_DI
 # Vibrating fields: a synthetic sphere and Data/beam_strike.npz's fields, in both modes.
 add_aoc_core_test(TestFieldRecurrences TestFieldRecurrences.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
 add_aoc_core_test(TestPieceIndex TestPieceIndex.cpp)
+# The encoder's carried recurrence fits equal the fits summed afresh, bit for bit.
+add_aoc_core_test(TestRecurrenceFits TestRecurrenceFits.cpp)
 # Read the shared .npz sequences with the command-line tool's reader (AffineOctreeNpz).
 target_link_libraries(TestPredictiveMode PRIVATE AffineOctreeNpz)
 target_link_libraries(TestTopologyCoder PRIVATE AffineOctreeNpz)
