@@ -515,7 +515,8 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   std::uint32_t component,
   double step,
   const MeshNeighbours& neighbours,
-  std::vector<double>& temporal)
+  std::vector<double>& temporal,
+  std::vector<double>& scratch)
 {
   // The predictors are ranked by the bits they would cost on a sample of the tuples: first every
   // temporal prediction, then the neighbours' corrections of the best one. The values are the
@@ -560,14 +561,16 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   };
 
   temporal.resize(tuples);
+  scratch.resize(tuples);
+  // Each candidate is predicted into `scratch`, and the best so far swapped into `temporal`.
   const auto temporalCost = [&](const Prediction& candidate, const std::vector<TupleRange>& ranges)
   {
-    this->PredictInTime(candidate, component, components, ranges, temporal);
+    this->PredictInTime(candidate, component, components, ranges, scratch);
     for (const TupleRange& range : ranges)
     {
       for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
       {
-        costOf(tuple, Finite(temporal[tuple]));
+        costOf(tuple, Finite(scratch[tuple]));
       }
     }
     return totalCost(candidate);
@@ -602,10 +605,30 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     {
       bestCost = candidateCost;
       best = candidate;
+      temporal.swap(scratch);
     }
   }
-  // The corrections reach the samples' neighbours: the best prediction at every tuple.
-  this->PredictInTime(best, component, components, { { 0, tuples } }, temporal);
+  // The corrections reach the samples' neighbours: the best prediction at every tuple, the
+  // sampled ones as ranked (a tuple's prediction does not depend on the ranges asked).
+  std::vector<TupleRange> rest{ { 0, tuples } };
+  if (bestCost < std::numeric_limits<double>::infinity())
+  {
+    rest.clear();
+    std::size_t next = 0;
+    for (const TupleRange& range : sampled)
+    {
+      if (range.first > next)
+      {
+        rest.emplace_back(next, range.first);
+      }
+      next = range.second;
+    }
+    if (next < tuples)
+    {
+      rest.emplace_back(next, tuples);
+    }
+  }
+  this->PredictInTime(best, component, components, rest, temporal);
   const Prediction temporalBest = best;
   // A correction's pass rebuilds the sampled tuples only: those are put back before the next.
   std::vector<double> current = inputs;
@@ -650,7 +673,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
   std::vector<std::int64_t> residuals(neighbours.Tuples());
   std::vector<std::uint8_t> exceptions(neighbours.Tuples());
   // The chosen prediction's temporal part at every tuple, as the choice computed it.
-  std::vector<double> temporal;
+  std::vector<double> temporal, choiceScratch;
   for (std::uint32_t c = 0; c < components; ++c)
   {
     const float candidate = StorableBound(allowed[c]);
@@ -668,7 +691,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
     }
     const double bound = this->Bound[c];
     const double step = 2.0 * bound;
-    const Prediction predictor = this->Choose(input, c, step, neighbours, temporal);
+    const Prediction predictor = this->Choose(input, c, step, neighbours, temporal, choiceScratch);
     this->HistoryModel.Encode(coder, static_cast<std::uint32_t>(predictor.Temporal));
     if (predictor.Temporal == History::Fitted)
     {

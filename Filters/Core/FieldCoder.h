@@ -165,12 +165,13 @@ private:
     std::uint32_t component,
     Prediction& predictor);
   /// The prediction of `component` costing the fewest bits on a sample of the tuples;
-  /// `temporal` receives its temporal part at every tuple.
+  /// `temporal` receives its temporal part at every tuple (`scratch`: a buffer it reuses).
   Prediction Choose(const DataArray& input,
     std::uint32_t component,
     double step,
     const MeshNeighbours& neighbours,
-    std::vector<double>& temporal);
+    std::vector<double>& temporal,
+    std::vector<double>& scratch);
 };
 
 } // namespace aoc
