@@ -36,6 +36,17 @@ constexpr std::uint32_t FittedOrders[] = { 3, 4, 6, 8, 12, 16 };
 /// Bits a fitted recurrence adds to a frame's component besides its residuals (order, weights).
 constexpr double WeightBits = 32.0;
 
+/// std::ilogb of a nonzero `value`, from its exponent bits: the choice asks it once a sample and
+/// candidate, where the library call costs as much as the rest of the estimate. Subnormal,
+/// infinite and NaN values, whose exponent field does not hold it, go to the library.
+int BinaryExponent(double value)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &value, 8);
+  const int field = static_cast<int>((bits >> 52) & 0x7ff);
+  return field == 0 || field == 0x7ff ? std::ilogb(value) : field - 1023;
+}
+
 /// What `value` becomes once stored in the array's type.
 double Stored(const DataArray& array, double value)
 {
@@ -399,6 +410,14 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
                 sums[t] += weight * SignedSquare(past[t * components]);
               }
             }
+            else if (components == 1)
+            {
+              // Apart, so that the contiguous case vectorizes.
+              for (std::size_t t = 0; t < count; ++t)
+              {
+                sums[t] += weight * past[t];
+              }
+            }
             else
             {
               for (std::size_t t = 0; t < count; ++t)
@@ -438,7 +457,7 @@ void FieldCoder::Pass(std::uint32_t component,
 std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
   const std::vector<double>& targets,
   std::uint32_t component,
-  std::uint32_t components) const
+  std::uint32_t components)
 {
   std::vector<Prediction> candidates(1);
   if (this->Past.Frames() >= 2)
@@ -463,7 +482,7 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
       continue;
     }
     const FieldHistory::NormalEquations equations = longest > 0
-      ? this->Past.Fit(longest, component, components, targets, FitSpacing, squares)
+      ? this->Fits.Fit(this->Past, longest, component, components, targets, FitSpacing, squares)
       : FieldHistory::NormalEquations();
     for (const std::uint32_t order : FittedOrders)
     {
@@ -496,7 +515,8 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   std::uint32_t component,
   double step,
   const MeshNeighbours& neighbours,
-  std::vector<double>& temporal) const
+  std::vector<double>& temporal,
+  std::vector<double>& scratch)
 {
   // The predictors are ranked by the bits they would cost on a sample of the tuples: first every
   // temporal prediction, then the neighbours' corrections of the best one. The values are the
@@ -528,7 +548,7 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     // correction's worth at coarse bounds.
     // An Exp-Golomb code's length: the bit length twice, from the exponent (no logarithm).
     const double steps = std::nearbyint((value - prediction) / step);
-    cost += steps == 0.0 ? 0.0 : 3.0 + 2.0 * std::ilogb(steps);
+    cost += steps == 0.0 ? 0.0 : 3.0 + 2.0 * BinaryExponent(steps);
     return prediction + steps * step;
   };
   const auto totalCost = [&](const Prediction& candidate)
@@ -541,14 +561,16 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   };
 
   temporal.resize(tuples);
+  scratch.resize(tuples);
+  // Each candidate is predicted into `scratch`, and the best so far swapped into `temporal`.
   const auto temporalCost = [&](const Prediction& candidate, const std::vector<TupleRange>& ranges)
   {
-    this->PredictInTime(candidate, component, components, ranges, temporal);
+    this->PredictInTime(candidate, component, components, ranges, scratch);
     for (const TupleRange& range : ranges)
     {
       for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
       {
-        costOf(tuple, Finite(temporal[tuple]));
+        costOf(tuple, Finite(scratch[tuple]));
       }
     }
     return totalCost(candidate);
@@ -583,18 +605,44 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     {
       bestCost = candidateCost;
       best = candidate;
+      temporal.swap(scratch);
     }
   }
-  // The corrections reach the samples' neighbours: the best prediction at every tuple.
-  this->PredictInTime(best, component, components, { { 0, tuples } }, temporal);
+  // The corrections reach the samples' neighbours: the best prediction at every tuple, the
+  // sampled ones as ranked (a tuple's prediction does not depend on the ranges asked).
+  std::vector<TupleRange> rest{ { 0, tuples } };
+  if (bestCost < std::numeric_limits<double>::infinity())
+  {
+    rest.clear();
+    std::size_t next = 0;
+    for (const TupleRange& range : sampled)
+    {
+      if (range.first > next)
+      {
+        rest.emplace_back(next, range.first);
+      }
+      next = range.second;
+    }
+    if (next < tuples)
+    {
+      rest.emplace_back(next, tuples);
+    }
+  }
+  this->PredictInTime(best, component, components, rest, temporal);
   const Prediction temporalBest = best;
+  // A correction's pass rebuilds the sampled tuples only: those are put back before the next.
+  std::vector<double> current = inputs;
   for (const Correction spatial : { Correction::Mean, Correction::Parallelogram })
   {
     if (spatial == Correction::Parallelogram && !neighbours.HasParallelograms())
     {
       continue;
     }
-    std::vector<double> current = inputs;
+    for (const TupleRange& range : sampled)
+    {
+      std::copy(
+        inputs.begin() + range.first, inputs.begin() + range.second, current.begin() + range.first);
+    }
     PredictComponent(0, 1, spatial, neighbours, current, temporal, costOf, ChoiceStride);
     Prediction corrected = temporalBest;
     corrected.Spatial = spatial;
@@ -625,7 +673,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
   std::vector<std::int64_t> residuals(neighbours.Tuples());
   std::vector<std::uint8_t> exceptions(neighbours.Tuples());
   // The chosen prediction's temporal part at every tuple, as the choice computed it.
-  std::vector<double> temporal;
+  std::vector<double> temporal, choiceScratch;
   for (std::uint32_t c = 0; c < components; ++c)
   {
     const float candidate = StorableBound(allowed[c]);
@@ -643,7 +691,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
     }
     const double bound = this->Bound[c];
     const double step = 2.0 * bound;
-    const Prediction predictor = this->Choose(input, c, step, neighbours, temporal);
+    const Prediction predictor = this->Choose(input, c, step, neighbours, temporal, choiceScratch);
     this->HistoryModel.Encode(coder, static_cast<std::uint32_t>(predictor.Temporal));
     if (predictor.Temporal == History::Fitted)
     {
@@ -860,7 +908,7 @@ void FieldCoder::DecodeFitted(RangeDecoder& coder,
 
 std::size_t FieldCoder::StateBytes() const
 {
-  return sizeof(*this) + this->Past.Bytes() + ElementBytes(this->LastFitted) +
+  return sizeof(*this) + this->Past.Bytes() + this->Fits.Bytes() + ElementBytes(this->LastFitted) +
     ElementBytes(this->Companion) + ElementBytes(this->LastResidual) + ElementBytes(this->Minimum) +
     ElementBytes(this->Maximum) + ElementBytes(this->Bound);
 }
