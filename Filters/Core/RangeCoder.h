@@ -21,6 +21,64 @@ struct BitModel
 
 constexpr int ProbabilityBits = 12;
 constexpr int AdaptationShift = 5;
+
+inline std::uint32_t ProbabilityOfZero(const BitModel& model)
+{
+  return model.P0;
+}
+
+inline void LearnZero(BitModel& model)
+{
+  model.P0 += ((1u << ProbabilityBits) - model.P0) >> AdaptationShift;
+}
+
+inline void LearnOne(BitModel& model)
+{
+  model.P0 -= model.P0 >> AdaptationShift;
+}
+
+/// A bit's probability as the mean of two estimates, one that follows the last few dozen bits
+/// (rate 1/16) and one that averages over about a hundred (rate 1/64): the mean tracks a drifting
+/// statistic as the fast one does and a steady one nearly as closely as the slow one does. Both
+/// estimates of P(0), in 1/65536, share one word (fast in the high half), so that a model costs
+/// what two BitModels do and learns with two shifts. Each half steps towards Top or Bottom by
+/// its rate of the distance, rounded up so that a run of equal bits reaches BitModel's
+/// saturation as a BitModel does, and stays between them: no half carries into the other, and
+/// the mean, coded at 12 bits, keeps within 31 .. 4065 (which MaximumSymbols relies on).
+struct DualRateBitModel
+{
+  static constexpr int FastShift = 4;
+  static constexpr int SlowShift = 6;
+  static constexpr std::uint32_t Top = 65055u * 0x10001u;
+  static constexpr std::uint32_t Bottom = 496u * 0x10001u;
+
+  std::uint32_t Estimates = 0x8000u * 0x10001u;
+
+  /// Each half's step over `distance`: its rate of the half's distance, rounded up.
+  static std::uint32_t Step(std::uint32_t distance)
+  {
+    constexpr std::uint32_t roundUp = (((1u << FastShift) - 1) << 16) | ((1u << SlowShift) - 1);
+    const std::uint32_t rounded = distance + roundUp;
+    return ((rounded >> FastShift) & ((0xFFFFu >> FastShift) << 16)) |
+      ((rounded & 0xFFFFu) >> SlowShift);
+  }
+};
+
+inline std::uint32_t ProbabilityOfZero(const DualRateBitModel& model)
+{
+  return ((model.Estimates >> 16) + (model.Estimates & 0xFFFFu)) >> (17 - ProbabilityBits);
+}
+
+inline void LearnZero(DualRateBitModel& model)
+{
+  model.Estimates += DualRateBitModel::Step(DualRateBitModel::Top - model.Estimates);
+}
+
+inline void LearnOne(DualRateBitModel& model)
+{
+  model.Estimates -= DualRateBitModel::Step(model.Estimates - DualRateBitModel::Bottom);
+}
+
 constexpr std::uint32_t TopValue = 1u << 24;
 /// The most zero bytes a decoder of a well-formed stream reads past its end.
 constexpr std::size_t MaximumOverrun = 4;
@@ -40,19 +98,21 @@ constexpr std::uint64_t MaximumSymbols(std::uint64_t size)
 class RangeEncoder
 {
 public:
-  void Encode(BitModel& model, int bit)
+  /// A bit on an adaptive model (BitModel or DualRateBitModel).
+  template<class Model>
+  void Encode(Model& model, int bit)
   {
-    const std::uint32_t bound = (this->Range >> ProbabilityBits) * model.P0;
+    const std::uint32_t bound = (this->Range >> ProbabilityBits) * ProbabilityOfZero(model);
     if (bit == 0)
     {
       this->Range = bound;
-      model.P0 += ((1u << ProbabilityBits) - model.P0) >> AdaptationShift;
+      LearnZero(model);
     }
     else
     {
       this->Low += bound;
       this->Range -= bound;
-      model.P0 -= model.P0 >> AdaptationShift;
+      LearnOne(model);
     }
     this->Normalize();
   }
@@ -151,21 +211,22 @@ public:
     }
   }
 
-  int Decode(BitModel& model)
+  template<class Model>
+  int Decode(Model& model)
   {
-    const std::uint32_t bound = (this->Range >> ProbabilityBits) * model.P0;
+    const std::uint32_t bound = (this->Range >> ProbabilityBits) * ProbabilityOfZero(model);
     int bit;
     if (this->Code < bound)
     {
       this->Range = bound;
-      model.P0 += ((1u << ProbabilityBits) - model.P0) >> AdaptationShift;
+      LearnZero(model);
       bit = 0;
     }
     else
     {
       this->Code -= bound;
       this->Range -= bound;
-      model.P0 -= model.P0 >> AdaptationShift;
+      LearnOne(model);
       bit = 1;
     }
     this->Normalize();
@@ -260,12 +321,14 @@ private:
 
 /// Adaptive Exp-Golomb binarization of unsigned integers: the bit length is coded in unary with
 /// one model per position, the bits below the leading one with models for the top few and direct
-/// bits for the rest. Suits residuals whose magnitude spans many orders.
-struct AdaptiveGolombModel
+/// bits for the rest. Suits residuals whose magnitude spans many orders. `LengthBit` is the model
+/// of the length bits (the mantissa's are BitModels).
+template<class LengthBit>
+struct AdaptiveGolombModelOf
 {
   static constexpr int MaximumLength = 33;
   static constexpr int ModeledMantissaBits = 2;
-  BitModel Length[MaximumLength];
+  LengthBit Length[MaximumLength];
   BitModel Mantissa[MaximumLength][1u << ModeledMantissaBits];
 
   void Encode(RangeEncoder& coder, std::uint64_t value)
@@ -280,20 +343,17 @@ struct AdaptiveGolombModel
     {
       coder.Encode(this->Length[length], 0);
     }
+    const int modelled = std::min(length, ModeledMantissaBits);
     std::uint32_t context = 1;
-    for (int i = length - 1; i >= 0; --i)
+    for (int i = length - 1; i >= length - modelled; --i)
     {
       const int bit = static_cast<int>((shifted >> i) & 1u);
-      if (length - 1 - i < ModeledMantissaBits)
-      {
-        coder.Encode(this->Mantissa[length][context & ((1u << ModeledMantissaBits) - 1)], bit);
-        context = (context << 1) | static_cast<std::uint32_t>(bit);
-      }
-      else
-      {
-        coder.EncodeDirect(static_cast<std::uint32_t>(bit), 1);
-      }
+      coder.Encode(this->Mantissa[length][context], bit);
+      context = (context << 1) | static_cast<std::uint32_t>(bit);
     }
+    const int direct = length - modelled;
+    coder.EncodeDirect(
+      static_cast<std::uint32_t>(shifted & ((std::uint64_t{ 1 } << direct) - 1)), direct);
   }
 
   std::uint64_t Decode(RangeDecoder& coder)
@@ -303,32 +363,30 @@ struct AdaptiveGolombModel
     {
       ++length;
     }
-    std::uint64_t shifted = 1;
+    const int modelled = std::min(length, ModeledMantissaBits);
+    // The modelled bits' context is the leading one and the bits after it: the value so far.
     std::uint32_t context = 1;
-    for (int i = length - 1; i >= 0; --i)
+    for (int i = 0; i < modelled; ++i)
     {
-      int bit;
-      if (length - 1 - i < ModeledMantissaBits)
-      {
-        bit = coder.Decode(this->Mantissa[length][context & ((1u << ModeledMantissaBits) - 1)]);
-        context = (context << 1) | static_cast<std::uint32_t>(bit);
-      }
-      else
-      {
-        bit = static_cast<int>(coder.DecodeDirect(1));
-      }
-      shifted = (shifted << 1) | static_cast<std::uint64_t>(bit);
+      context =
+        (context << 1) | static_cast<std::uint32_t>(coder.Decode(this->Mantissa[length][context]));
     }
+    const int direct = length - modelled;
+    const std::uint64_t shifted = (std::uint64_t{ context } << direct) | coder.DecodeDirect(direct);
     return shifted - 1;
   }
 };
 
-/// Signed integers as a zero flag, a sign and an adaptive Exp-Golomb magnitude.
-struct SignedIntegerModel
+using AdaptiveGolombModel = AdaptiveGolombModelOf<BitModel>;
+
+/// Signed integers as a zero flag, a sign and an adaptive Exp-Golomb magnitude. `FlagBit` is the
+/// model of the zero flag, the sign and the magnitude's length bits.
+template<class FlagBit>
+struct SignedIntegerModelOf
 {
-  BitModel Zero;
-  BitModel Sign;
-  AdaptiveGolombModel Magnitude;
+  FlagBit Zero;
+  FlagBit Sign;
+  AdaptiveGolombModelOf<FlagBit> Magnitude;
 
   void Encode(RangeEncoder& coder, std::int64_t value)
   {
@@ -355,6 +413,11 @@ struct SignedIntegerModel
                     : static_cast<std::int64_t>(magnitude) + 1;
   }
 };
+
+using SignedIntegerModel = SignedIntegerModelOf<BitModel>;
+/// The residual streams' integers (ResidualModels), whose sparse size classes a single-rate
+/// model learns too slowly and whose busy ones it follows too nervously.
+using ResidualIntegerModel = SignedIntegerModelOf<DualRateBitModel>;
 
 } // namespace aoc
 

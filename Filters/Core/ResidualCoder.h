@@ -95,7 +95,7 @@ public:
 
 private:
   static constexpr std::int64_t WideEscape = std::int64_t{ 1 } << 32;
-  SignedIntegerModel Models[Classes];
+  ResidualIntegerModel Models[Classes];
 };
 
 } // namespace aoc

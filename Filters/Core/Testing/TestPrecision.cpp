@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <string>
@@ -354,6 +355,81 @@ void TestResidualModels()
   AOC_CHECK(aoc::ResidualModels::ClassOf(huge) == aoc::ResidualModels::Classes - 2);
 }
 
+/// Bytes of `bits` coded in `contexts` interleaved contexts (bit i in context i mod contexts),
+/// one model of type Bit each.
+template<class Bit>
+std::size_t CodedBytes(const std::vector<int>& bits, std::size_t contexts)
+{
+  aoc::RangeEncoder encoder;
+  std::vector<Bit> models(contexts);
+  for (std::size_t i = 0; i < bits.size(); ++i)
+  {
+    encoder.Encode(models[i % contexts], bits[i]);
+  }
+  return encoder.Finish().size();
+}
+
+void TestDualRateModel()
+{
+  // Bits at P(1) = 0.05, spread over 24 contexts that each see them 1,000 times (a steady
+  // statistic) or over 1,000 that each see them 24 times (the sparse contexts of the residual
+  // classes, fresh every intra period). The dual-rate model learns a sparse context faster (2,085
+  // bytes against the single-rate model's 2,152) and follows a steady one about as well (940
+  // against 938; ideal 859), by these exact byte counts.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<int> bits;
+  for (int i = 0; i < 24000; ++i)
+  {
+    bits.push_back(uniform(random) < 0.05 ? 1 : 0);
+  }
+  const double ideal = 24000 * -(0.05 * std::log2(0.05) + 0.95 * std::log2(0.95)) / 8.0;
+  for (const std::size_t contexts : { std::size_t{ 24 }, std::size_t{ 1000 } })
+  {
+    const std::size_t dual = CodedBytes<aoc::DualRateBitModel>(bits, contexts);
+    const std::size_t single = CodedBytes<aoc::BitModel>(bits, contexts);
+    std::cout << contexts << " contexts: ideal " << ideal << " bytes, dual-rate " << dual
+              << ", single-rate " << single << "\n";
+    const std::size_t expectedDual = contexts == 24 ? 940 : 2085;
+    const std::size_t expectedSingle = contexts == 24 ? 938 : 2152;
+    AOC_CHECK_MSG(dual == expectedDual && single == expectedSingle,
+      std::to_string(contexts) + " contexts: dual-rate " + std::to_string(dual) +
+        " bytes, single-rate " + std::to_string(single));
+  }
+
+  // Decodes back, and saturates exactly where BitModel does (MaximumSymbols relies on it).
+  aoc::RangeEncoder encoder;
+  aoc::DualRateBitModel encoding;
+  for (const int bit : bits)
+  {
+    encoder.Encode(encoding, bit);
+  }
+  const std::vector<std::uint8_t> bytes = encoder.Finish();
+  aoc::RangeDecoder decoder(bytes.data(), bytes.size());
+  aoc::DualRateBitModel decoding;
+  std::size_t mismatches = 0;
+  for (const int bit : bits)
+  {
+    mismatches += decoder.Decode(decoding) != bit ? 1 : 0;
+  }
+  AOC_CHECK_MSG(mismatches == 0, std::to_string(mismatches) + " bits decoded wrong");
+  aoc::DualRateBitModel zeros, ones;
+  aoc::BitModel singleZeros, singleOnes;
+  for (int i = 0; i < 2000; ++i)
+  {
+    aoc::LearnZero(zeros);
+    aoc::LearnOne(ones);
+    aoc::LearnZero(singleZeros);
+    aoc::LearnOne(singleOnes);
+  }
+  AOC_CHECK_MSG(aoc::ProbabilityOfZero(zeros) == aoc::ProbabilityOfZero(singleZeros) &&
+      aoc::ProbabilityOfZero(zeros) == 4065,
+    std::to_string(aoc::ProbabilityOfZero(zeros)));
+  AOC_CHECK_MSG(aoc::ProbabilityOfZero(ones) == aoc::ProbabilityOfZero(singleOnes) &&
+      aoc::ProbabilityOfZero(ones) == 31,
+    std::to_string(aoc::ProbabilityOfZero(ones)));
+}
+
 } // namespace
 
 int main()
@@ -365,5 +441,6 @@ int main()
   TestPaperRefusesLossless();
   TestOrderedFloats();
   TestResidualModels();
+  TestDualRateModel();
   return aoctest::Finish("TestPrecision");
 }
