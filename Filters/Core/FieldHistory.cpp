@@ -62,29 +62,21 @@ FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
 {
   NormalEquations equations;
   equations.Longest = longest;
-  this->WithFrames(longest,
-    [&](const auto* frames)
+  equations.Complete = this->ForEachSample(longest,
+    component,
+    components,
+    target,
+    spacing,
+    squares,
+    [&](double value, const double* row)
     {
-      for (std::size_t tuple = 0; tuple < target.size(); tuple += spacing)
+      for (std::uint32_t r = 0; r < longest; ++r)
       {
-        const std::size_t i = tuple * components + component;
-        const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
-        if (!std::isfinite(value))
+        for (std::uint32_t k = 0; k <= r; ++k)
         {
-          equations.Complete = false;
-          continue;
+          equations.Matrix[r][k] += row[r] * row[k];
         }
-        double row[LongestOrder];
-        for (std::uint32_t r = 0; r < longest; ++r)
-        {
-          const double past = frames[r][i];
-          row[r] = squares ? SignedSquare(past) : past;
-          for (std::uint32_t k = 0; k <= r; ++k)
-          {
-            equations.Matrix[r][k] += row[r] * row[k];
-          }
-          equations.Right[r] += value * row[r];
-        }
+        equations.Right[r] += value * row[r];
       }
     });
   return equations;

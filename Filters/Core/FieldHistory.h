@@ -83,6 +83,18 @@ public:
     const std::vector<double>& target,
     std::size_t spacing,
     bool squares) const;
+  /// The samples Fit sums over, for a caller that sums part of them: visit(value, row) for every
+  /// `spacing`-th tuple whose target value (its SignedSquare image with `squares`) is finite,
+  /// `row` the values of `component` there in the last `longest` kept frames, newest first (their
+  /// images likewise). Returns whether no tuple was left out.
+  template<class Visit>
+  bool ForEachSample(std::uint32_t longest,
+    std::uint32_t component,
+    std::uint32_t components,
+    const std::vector<double>& target,
+    std::size_t spacing,
+    bool squares,
+    const Visit& visit) const;
 
   std::size_t Bytes() const;
 
@@ -131,6 +143,40 @@ void FieldHistory::WithFrames(std::uint32_t count, const Visit& visit) const
     }
     visit(frames);
   }
+}
+
+template<class Visit>
+bool FieldHistory::ForEachSample(std::uint32_t longest,
+  std::uint32_t component,
+  std::uint32_t components,
+  const std::vector<double>& target,
+  std::size_t spacing,
+  bool squares,
+  const Visit& visit) const
+{
+  bool complete = true;
+  this->WithFrames(longest,
+    [&](const auto* frames)
+    {
+      for (std::size_t tuple = 0; tuple < target.size(); tuple += spacing)
+      {
+        const std::size_t i = tuple * components + component;
+        const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
+        if (!std::isfinite(value))
+        {
+          complete = false;
+          continue;
+        }
+        double row[LongestOrder];
+        for (std::uint32_t r = 0; r < longest; ++r)
+        {
+          const double past = frames[r][i];
+          row[r] = squares ? SignedSquare(past) : past;
+        }
+        visit(value, static_cast<const double*>(row));
+      }
+    });
+  return complete;
 }
 
 } // namespace aoc

@@ -1,7 +1,5 @@
 #include "RecurrenceFits.h"
 
-#include <cmath>
-
 namespace aoc
 {
 
@@ -47,28 +45,19 @@ bool RecurrenceFits::Shift(const FieldHistory& past,
 {
   equations = FieldHistory::NormalEquations();
   equations.Longest = longest;
-  const std::uint32_t components = carried.Components;
-  bool complete = true;
-  past.WithFrames(longest,
-    [&](const auto* frames)
+  // The products with the newest frame: column 0 of the matrix, and the right-hand side.
+  const bool complete = past.ForEachSample(longest,
+    component,
+    carried.Components,
+    target,
+    carried.Spacing,
+    squares,
+    [&](double value, const double* row)
     {
-      for (std::size_t tuple = 0; tuple < target.size(); tuple += carried.Spacing)
+      for (std::uint32_t r = 0; r < longest; ++r)
       {
-        const std::size_t i = tuple * components + component;
-        const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
-        if (!std::isfinite(value))
-        {
-          complete = false;
-          return;
-        }
-        const double newest = squares ? SignedSquare(frames[0][i]) : frames[0][i];
-        for (std::uint32_t r = 0; r < longest; ++r)
-        {
-          const double pastValue = frames[r][i];
-          const double row = squares ? SignedSquare(pastValue) : pastValue;
-          equations.Matrix[r][0] += row * newest;
-          equations.Right[r] += value * row;
-        }
+        equations.Matrix[r][0] += row[r] * row[0];
+        equations.Right[r] += value * row[r];
       }
     });
   if (!complete)
