@@ -28,8 +28,9 @@ struct FrameEncoder::Internals
   AttributeCoder Attributes;
   bool HasReference = false;
   CancelCheck Cancel;
-  /// The connectivity's threads, beside the mode coder's (which code the positions meanwhile).
-  std::unique_ptr<WorkerPool> TopologyPool;
+  /// The frame encoder's own threads: the connectivity's, beside the mode coder's (which code the
+  /// positions meanwhile), and the reconstruction error's once both are done.
+  std::unique_ptr<WorkerPool> Pool;
 };
 
 FrameEncoder::FrameEncoder(const CodecParameters& parameters)
@@ -37,7 +38,7 @@ FrameEncoder::FrameEncoder(const CodecParameters& parameters)
 {
   this->State->Parameters = parameters;
   this->State->Coder = ModeCoder::Create(parameters);
-  this->State->TopologyPool = std::make_unique<WorkerPool>(parameters.Threads);
+  this->State->Pool = std::make_unique<WorkerPool>(parameters.Threads);
 }
 
 FrameEncoder::~FrameEncoder() = default;
@@ -59,7 +60,7 @@ FrameEncoder& FrameEncoder::operator=(const FrameEncoder& other)
     to.Parameters = from.Parameters;
     to.Coder = from.Coder->Clone();
     to.Coder->SetCancelCheck(to.Cancel);
-    to.TopologyPool = std::make_unique<WorkerPool>(from.Parameters.Threads);
+    to.Pool = std::make_unique<WorkerPool>(from.Parameters.Threads);
     to.CurrentTopology = from.CurrentTopology;
     to.Reconstruction = from.Reconstruction;
     to.Error = from.Error;
@@ -102,18 +103,17 @@ bool UsesSecondThread(int threads)
   return threads > 1 || (threads <= 0 && std::thread::hardware_concurrency() > 1);
 }
 
-/// Meshes from this size on measure their reconstruction error on two threads: starting one costs
-/// tens of microseconds, the pass about 5 ns a vertex.
+/// Meshes from this size on measure their reconstruction error on the encoder's threads: handing
+/// the pass to them costs microseconds, the pass about 5 ns a vertex.
 constexpr std::size_t SplitErrorVertices = 1u << 16;
 
 /// Fills `error` (sized to the vertices) with each vertex's distance from its reconstruction and
 /// returns the largest. A pass over every vertex of every frame after the coder's threads are
-/// done: on one thread it was 7% of a predicted frame of the 1M-vertex torus, which a second
-/// thread could not share.
-double MeasureError(const float* positions,
+/// done: on one thread it was 7% of a predicted frame of the 1M-vertex torus.
+double MeasureError(WorkerPool& pool,
+  const float* positions,
   const std::vector<float>& reconstruction,
-  std::vector<float>& error,
-  bool secondThread)
+  std::vector<float>& error)
 {
   const auto measure = [&](std::size_t begin, std::size_t end)
   {
@@ -134,14 +134,14 @@ double MeasureError(const float* positions,
     return maximum;
   };
   const std::size_t numberOfPoints = error.size();
-  if (!secondThread || numberOfPoints < SplitErrorVertices)
-  {
-    return measure(0, numberOfPoints);
-  }
-  const std::size_t half = numberOfPoints / 2;
-  std::future<double> upper = std::async(std::launch::async, measure, half, numberOfPoints);
-  const double lower = measure(0, half);
-  return std::max(lower, upper.get());
+  const std::size_t parts =
+    numberOfPoints < SplitErrorVertices ? 1 : static_cast<std::size_t>(pool.Size());
+  std::vector<double> maxima(parts, 0.0);
+  pool.ForEach(parts,
+    [&](std::size_t part) {
+      maxima[part] = measure(part * numberOfPoints / parts, (part + 1) * numberOfPoints / parts);
+    });
+  return *std::max_element(maxima.begin(), maxima.end());
 }
 }
 
@@ -218,7 +218,7 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
       // start only if not cancelled.
       StopIfCancelled(state.Cancel);
       std::future<std::vector<std::uint8_t>> connectivity = std::async(std::launch::async,
-        [&topology, &pool = *state.TopologyPool] { return EncodeTopology(topology, pool); });
+        [&topology, &pool = *state.Pool] { return EncodeTopology(topology, pool); });
       section =
         nextAttributes.EncodeIntra(attributes, topology, state.Parameters.Fields, frame.Arrays);
       payload = state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);
@@ -288,8 +288,7 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
 
   const std::size_t numberOfPoints = topology.NumberOfPoints;
   state.Error.resize(numberOfPoints);
-  const double maximum = MeasureError(
-    positions, state.Reconstruction, state.Error, UsesSecondThread(state.Parameters.Threads));
+  const double maximum = MeasureError(*state.Pool, positions, state.Reconstruction, state.Error);
   frame.MaxError =
     frame.RootCubeEdge > 0.0 ? maximum / frame.RootCubeEdge : (maximum > 0.0 ? INFINITY : 0.0);
   frame.Bytes = packet.size();
