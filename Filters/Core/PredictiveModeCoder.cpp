@@ -1778,8 +1778,13 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
-      work.BlockWrongReference[b] =
-        BlockChecksum(previous, b, numberOfPoints) == state.ReferenceBlockChecksum[b] ? 0 : 1;
+      // Only the previous frame, which the caller hands in, can be the wrong one: a long-term
+      // entry's checksums were just measured from the window, and EncodePredicted codes against
+      // its own copy of that entry.
+      work.BlockWrongReference[b] = referenceBack == 0 &&
+          BlockChecksum(previous, b, numberOfPoints) != state.ReferenceBlockChecksum[b]
+        ? 1
+        : 0;
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
         FitSums sums{};
@@ -2372,7 +2377,10 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     {
       const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
       const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
-      if (BlockChecksum(previous, b, numberOfPoints) != state.ReferenceBlockChecksum[b])
+      // A long-term reference's blocks need no check: the caller's frame was checked before the
+      // switch, and the entry's checksums were just measured from the window's own copy of it.
+      if (referenceBack == 0 &&
+        BlockChecksum(previous, b, numberOfPoints) != state.ReferenceBlockChecksum[b])
       {
         work.BlockWrongReference[b] = 1;
         return;
