@@ -222,14 +222,13 @@ void vtkAffineOctreeDecoder::RestoreCheckpoint(const CodecCheckpoint& saved)
 {
   Internals& internal = *this->Internal;
   const auto& checkpoint = static_cast<const Internals::Checkpoint&>(saved);
-  internal.Leaves.resize(checkpoint.Leaves.size());
-  for (std::size_t index = 0; index < checkpoint.Leaves.size(); ++index)
-  {
-    Internals::Leaf& leaf = internal.Leaves[index];
-    const Internals::Checkpoint::LeafCopy& copy = checkpoint.Leaves[index];
-    RestoreState(leaf.Decoder, copy.Decoder);
-    leaf.Parameters = copy.Parameters;
-  }
+  RestoreLeaves(internal.Leaves,
+    checkpoint.Leaves,
+    [](Internals::Leaf& leaf, const Internals::Checkpoint::LeafCopy& copy)
+    {
+      RestoreState(leaf.Decoder, copy.Decoder);
+      leaf.Parameters = copy.Parameters;
+    });
   internal.KeyframeIntervals = checkpoint.KeyframeIntervals;
 }
 

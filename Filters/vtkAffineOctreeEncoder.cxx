@@ -389,18 +389,17 @@ void vtkAffineOctreeEncoder::RestoreCheckpoint(const CodecCheckpoint& saved)
 {
   Internals& internal = *this->Internal;
   const auto& checkpoint = static_cast<const Internals::Checkpoint&>(saved);
-  internal.Leaves.resize(checkpoint.Leaves.size());
-  for (std::size_t index = 0; index < checkpoint.Leaves.size(); ++index)
-  {
-    Internals::Leaf& leaf = internal.Leaves[index];
-    const Internals::Checkpoint::LeafCopy& copy = checkpoint.Leaves[index];
-    if (RestoreState(leaf.Encoder, copy.Encoder))
+  RestoreLeaves(internal.Leaves,
+    checkpoint.Leaves,
+    [this](Internals::Leaf& leaf, const Internals::Checkpoint::LeafCopy& copy)
     {
-      leaf.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
-    }
-    leaf.Packet = copy.Packet;
-    leaf.Statistics = copy.Statistics;
-  }
+      if (RestoreState(leaf.Encoder, copy.Encoder))
+      {
+        leaf.Encoder->SetCancelCheck([this] { return this->AbortedWithinFrame(); });
+      }
+      leaf.Packet = copy.Packet;
+      leaf.Statistics = copy.Statistics;
+    });
 }
 
 //------------------------------------------------------------------------------

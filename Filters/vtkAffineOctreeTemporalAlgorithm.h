@@ -44,6 +44,7 @@
 #include <cstddef> // for std::size_t
 #include <memory>  // for std::unique_ptr
 #include <string>  // for std::string
+#include <vector>  // for std::vector
 
 class vtkPointSet;
 
@@ -170,6 +171,21 @@ protected:
     }
     state.reset(new State(saved));
     return true;
+  }
+  /**
+   * Gives the leaves back the number a checkpoint holds, and each its copy by `restoreLeaf(leaf,
+   * copy)`: how both subclasses' RestoreCheckpoint() walk their leaves.
+   */
+  template<class Leaf, class LeafCopy, class RestoreLeaf>
+  static void RestoreLeaves(std::vector<Leaf>& leaves,
+    const std::vector<LeafCopy>& copies,
+    RestoreLeaf restoreLeaf)
+  {
+    leaves.resize(copies.size());
+    for (std::size_t index = 0; index < copies.size(); ++index)
+    {
+      restoreLeaf(leaves[index], copies[index]);
+    }
   }
   /**
    * For the codec's cancel check, between the stages of a long frame: reports the progress again
