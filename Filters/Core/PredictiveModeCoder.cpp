@@ -2,6 +2,7 @@
 
 #include "CellEdges.h"
 #include "FiniteCheck.h"
+#include "PackedVertex.h"
 #include "PacketLayout.h"
 #include "PositionChecksum.h"
 #include "Quantizer.h"
@@ -1125,6 +1126,16 @@ public:
       this->BoxLo[axis] = std::min(this->BoxLo[axis], vertex[axis]);
       this->BoxHi[axis] = std::max(this->BoxHi[axis], vertex[axis]);
       groupSum[axis] += vertex[axis];
+    }
+  }
+
+  /// Widens the box to hold [lo, hi] (the box of vertices summed elsewhere).
+  void IncludeBox(const float lo[3], const float hi[3])
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      this->BoxLo[axis] = std::min(this->BoxLo[axis], lo[axis]);
+      this->BoxHi[axis] = std::max(this->BoxHi[axis], hi[axis]);
     }
   }
 
@@ -2450,53 +2461,68 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       const DeviationField field = DeviationsOf(state, begin, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
+      PackedGeometry packed{ { DoublePair{ Infinity, Infinity }, Infinity },
+        { DoublePair{ -Infinity, -Infinity }, -Infinity } };
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
-        const VertexMap map(work.ChosenMotion[c], centroids[c]);
-        Point sum{ 0.0, 0.0, 0.0 };
+        const VertexMap scalarMap(work.ChosenMotion[c], centroids[c]);
+        const PackedVertexMap map(scalarMap.Offset, scalarMap.Linear);
+        packed.Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
         const std::size_t g = b * clusters + c;
         const GroupRange group = GroupOf(state, g);
         for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
         {
           const std::uint32_t i = *vertex;
-          const Point prediction = map(previous + 3 * i);
-          float out[3];
+          const PackedPoint prediction = map(previous + 3 * i);
+          PackedFloatPoint out;
           if (!corrected[i])
           {
-            PredictedPosition(prediction, out);
+            out = RoundToFloats(prediction);
           }
           else
           {
+            float position[3];
             if (correction->Escaped)
             {
               for (int axis = 0; axis < 3; ++axis)
               {
-                out[axis] = BitsFloat(static_cast<std::uint32_t>(correction->Code[axis]));
+                position[axis] = BitsFloat(static_cast<std::uint32_t>(correction->Code[axis]));
               }
             }
             else
             {
-              const Point refined = RefinedPrediction(prediction, work.GroupPredictor[g], field, i);
+              const Point refined =
+                RefinedPrediction({ prediction.XY[0], prediction.XY[1], prediction.Z },
+                  work.GroupPredictor[g],
+                  field,
+                  i);
               if (lossless)
               {
-                LosslessPosition(refined, correction->Code, out);
+                LosslessPosition(refined, correction->Code, position);
               }
               else
               {
-                CorrectedPosition(refined, correction->Code, step, out);
+                CorrectedPosition(refined, correction->Code, step, position);
               }
             }
+            out = PackFloats(position);
             ++correction;
           }
-          for (int axis = 0; axis < 3; ++axis)
-          {
-            deviation[3 * i + axis] = out[axis] - prediction[axis];
-            current[3 * i + axis] = out[axis];
-          }
-          geometry.Add(out, sum);
+          const PackedPoint widened = WidenToDoubles(out);
+          StoreCoordinates(widened - prediction, deviation + 3 * i);
+          StoreCoordinates(out, current + 3 * i);
+          packed.Add(widened);
         }
-        geometry.FinishGroup(c, sum);
+        geometry.FinishGroup(c, Point{ packed.Sum.XY[0], packed.Sum.XY[1], packed.Sum.Z });
       }
+      // The box's coordinates are floats widened: narrowing them is exact.
+      const float lo[3] = { static_cast<float>(packed.Lo.XY[0]),
+        static_cast<float>(packed.Lo.XY[1]),
+        static_cast<float>(packed.Lo.Z) };
+      const float hi[3] = { static_cast<float>(packed.Hi.XY[0]),
+        static_cast<float>(packed.Hi.XY[1]),
+        static_cast<float>(packed.Hi.Z) };
+      geometry.IncludeBox(lo, hi);
       geometry.Finish();
       work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
       work.BlockNonFinite[b] = geometry.SumsAreFinite() ? 0 : 1;
