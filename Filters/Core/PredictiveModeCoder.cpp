@@ -383,19 +383,19 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
   state.Tables->Neighbours = std::move(buckets);
 }
 
-/// Splits the mesh into about `count` clusters of nearby vertices, from the topology and the
-/// intra reconstruction only, so the decoder derives the same ones. Connected components large
-/// enough for a cluster of their own get seeds in proportion to their size, spread by
-/// farthest-point sampling in hops, and grow by breadth-first search; vertices of smaller
-/// components (and isolated points) join the spatially nearest seed.
-void BuildClusters(const float* positions, std::size_t count, SequenceState& state)
+/// The cluster of a vertex that no cluster has reached yet.
+constexpr std::uint32_t Unreached = std::numeric_limits<std::uint32_t>::max();
+
+/// The topology's part of BuildClusters: returns the seeds of the clusters and sets the cluster
+/// of every vertex their breadth-first search reaches (Unreached elsewhere). It reads no
+/// position, so the decoder runs it while the intra frame's positions decode.
+std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
 {
   const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
   if (numberOfPoints == 0)
   {
-    return;
+    return {};
   }
-  constexpr std::uint32_t Unreached = std::numeric_limits<std::uint32_t>::max();
   auto neighboursOf = [&state](std::uint32_t v)
   {
     return std::make_pair(state.Tables->Neighbours.data() + state.Tables->NeighbourOffsets[v],
@@ -535,6 +535,20 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
       }
     }
   }
+  return seeds;
+}
+
+/// The positions' part of BuildClusters: the vertices no seed reached join the nearest seed, and
+/// the clusters get their sizes and radii.
+void FinishClusters(const float* positions,
+  const std::vector<std::uint32_t>& seeds,
+  SequenceState& state)
+{
+  const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
+  if (numberOfPoints == 0)
+  {
+    return;
+  }
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {
     if (state.Tables->ClusterOfVertex[i] != Unreached)
@@ -579,6 +593,16 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
       std::sqrt(squaredRadius[c] / static_cast<double>(state.Tables->ClusterSize[c]));
     state.Tables->ClusterRadius[c] = radius > 0.0 ? radius : fallbackRadius;
   }
+}
+
+/// Splits the mesh into about `count` clusters of nearby vertices, from the topology and the
+/// intra reconstruction only, so the decoder derives the same ones. Connected components large
+/// enough for a cluster of their own get seeds in proportion to their size, spread by
+/// farthest-point sampling in hops, and grow by breadth-first search; vertices of smaller
+/// components (and isolated points) join the spatially nearest seed.
+void BuildClusters(const float* positions, std::size_t count, SequenceState& state)
+{
+  FinishClusters(positions, SeedClusters(count, state), state);
 }
 
 std::uint32_t FloatBits(float value)
@@ -1619,50 +1643,67 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   SequenceState state;
   BuildNeighbours(topology, state);
   std::vector<float> decoded(3 * numberOfPoints);
-  if (raw)
+  auto decodePositions = [&]()
   {
-    LoadRawPositions(payload, decoded);
-  }
-  else if (!lossless)
-  {
-    IntraGrid grid;
-    for (int axis = 0; axis < 3; ++axis)
+    if (raw)
     {
-      grid.Origin[axis] = BitsFloat(coder.DecodeDirect(32));
+      LoadRawPositions(payload, decoded);
     }
-    grid.Step = DecodeDouble(coder);
-    std::vector<std::int64_t> codes(3 * numberOfPoints);
-    for (std::size_t i = 0; i < numberOfPoints; ++i)
+    else if (!lossless)
     {
-      std::int64_t prediction[3];
-      PredictGridCode(state, codes, i, prediction);
+      IntraGrid grid;
       for (int axis = 0; axis < 3; ++axis)
       {
-        codes[3 * i + axis] = prediction[axis] + models.Residual[axis].Decode(coder);
+        grid.Origin[axis] = BitsFloat(coder.DecodeDirect(32));
       }
-      grid.Reconstruct(&codes[3 * i], &decoded[3 * i]);
-    }
-  }
-  else
-  {
-    std::vector<std::int64_t> codes(3 * numberOfPoints);
-    for (std::size_t i = 0; i < numberOfPoints; ++i)
-    {
-      float prediction[3];
-      PredictExactPosition(state, decoded.data(), i, prediction);
-      for (int axis = 0; axis < 3; ++axis)
+      grid.Step = DecodeDouble(coder);
+      std::vector<std::int64_t> codes(3 * numberOfPoints);
+      for (std::size_t i = 0; i < numberOfPoints; ++i)
       {
-        codes[3 * i + axis] =
-          models.ExactResidual[axis].Decode(coder, ExactEvidence(state, codes, i, axis));
-        decoded[3 * i + axis] =
-          FloatFromOrdered(OrderedFromFloat(prediction[axis]) + codes[3 * i + axis]);
+        std::int64_t prediction[3];
+        PredictGridCode(state, codes, i, prediction);
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          codes[3 * i + axis] = prediction[axis] + models.Residual[axis].Decode(coder);
+        }
+        grid.Reconstruct(&codes[3 * i], &decoded[3 * i]);
       }
     }
-  }
-  RequireIntactStream(coder, "intra");
-  RequireFiniteDecoded(decoded, "predictive intra");
-
-  BuildClusters(decoded.data(), ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
+    else
+    {
+      std::vector<std::int64_t> codes(3 * numberOfPoints);
+      for (std::size_t i = 0; i < numberOfPoints; ++i)
+      {
+        float prediction[3];
+        PredictExactPosition(state, decoded.data(), i, prediction);
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          codes[3 * i + axis] =
+            models.ExactResidual[axis].Decode(coder, ExactEvidence(state, codes, i, axis));
+          decoded[3 * i + axis] =
+            FloatFromOrdered(OrderedFromFloat(prediction[axis]) + codes[3 * i + axis]);
+        }
+      }
+    }
+    RequireIntactStream(coder, "intra");
+    RequireFiniteDecoded(decoded, "predictive intra");
+  };
+  // The clusters' seeds and breadth-first growth need only the topology: on a second thread they
+  // are found while the positions decode (whose stream is one coder, so one thread).
+  std::vector<std::uint32_t> seeds;
+  this->Work().Pool.ForEach(2,
+    [&](std::size_t task)
+    {
+      if (task == 0)
+      {
+        decodePositions();
+      }
+      else
+      {
+        seeds = SeedClusters(ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
+      }
+    });
+  FinishClusters(decoded.data(), seeds, state);
   BuildGroups(state, BlockCount(numberOfPoints));
   MeasureReference(this->Work().Pool, this->Work().Geometry, decoded.data(), state);
   state.Window.Reset(numberOfPoints);

@@ -2,10 +2,12 @@
 // of every file depend on them. RoundHalfAwayFromZero against std::round (bit for bit, the sign of
 // zero and NaN included) and BitWidth against a bit-by-bit count. PositionChecksum, which stands
 // for a copy of the predictive coder's reference frame, must see every single change and every
-// exchange within a lane.
+// exchange within a lane. The predicted frames' packed vertex arithmetic (PackedVertex.h) must give
+// the scalar formulas' doubles and floats bit for bit, and the box std::min's and std::max's.
 #include "AocTestSupport.h"
 
 #include "BitWidth.h"
+#include "PackedVertex.h"
 #include "PositionChecksum.h"
 #include "Quantizer.h"
 
@@ -150,11 +152,86 @@ void TestPositionChecksum()
 
 } // namespace
 
+/// The packed map, rounding and deviation against the scalar formulas (VertexMap,
+/// PredictedPosition: offset + a0 x0 + a1 x1 + a2 x2 in double, then static_cast<float>), on
+/// random maps and vertices whose products round differently in each order of summation.
+void TestPackedVertexArithmetic()
+{
+  std::mt19937_64 random(13);
+  std::uniform_real_distribution<double> entry(-3.0, 3.0);
+  std::uniform_real_distribution<float> coordinate(-1e3f, 1e3f);
+  int mismatches = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    double offset[3], linear[9];
+    for (double& value : offset)
+    {
+      value = entry(random) * 100.0;
+    }
+    for (double& value : linear)
+    {
+      value = entry(random);
+    }
+    const float x[3] = { coordinate(random), coordinate(random), coordinate(random) };
+    const aoc::PackedVertexMap map(offset, linear);
+    const aoc::PackedPoint mapped = map(x);
+    const aoc::PackedFloatPoint rounded = aoc::RoundToFloats(mapped);
+    double deviation[3];
+    float position[3];
+    aoc::StoreCoordinates(aoc::WidenToDoubles(rounded) - mapped, deviation);
+    aoc::StoreCoordinates(rounded, position);
+    const double packed[3] = { mapped.XY[0], mapped.XY[1], mapped.Z };
+    for (int row = 0; row < 3; ++row)
+    {
+      const double* a = linear + 3 * row;
+      const double expected = offset[row] + a[0] * x[0] + a[1] * x[1] + a[2] * x[2];
+      const float expectedPosition = static_cast<float>(expected);
+      const double expectedDeviation = expectedPosition - expected;
+      mismatches += SameDouble(packed[row], expected) ? 0 : 1;
+      mismatches += std::memcmp(&position[row], &expectedPosition, sizeof(float)) == 0 ? 0 : 1;
+      mismatches += SameDouble(deviation[row], expectedDeviation) ? 0 : 1;
+    }
+  }
+  AOC_CHECK(mismatches == 0);
+
+  // The box keeps std::min's and std::max's answers: the first of two equal values (so -0 and
+  // +0 stay in the order met), and never a NaN.
+  constexpr double Infinity = std::numeric_limits<double>::infinity();
+  aoc::PackedGeometry geometry{ { aoc::DoublePair{ Infinity, Infinity }, Infinity },
+    { aoc::DoublePair{ -Infinity, -Infinity }, -Infinity } };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double vertices[4][3] = {
+    { 0.0, -0.0, 1.0 }, { -0.0, 0.0, nan }, { 2.0, -5.0, -1.0 }, { nan, 7.0, 0.5 }
+  };
+  double lo[3] = { Infinity, Infinity, Infinity }, hi[3] = { -Infinity, -Infinity, -Infinity };
+  double sum[3] = { 0.0, 0.0, 0.0 };
+  for (const auto& vertex : vertices)
+  {
+    geometry.Add({ aoc::DoublePair{ vertex[0], vertex[1] }, vertex[2] });
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      lo[axis] = std::min(lo[axis], vertex[axis]);
+      hi[axis] = std::max(hi[axis], vertex[axis]);
+      sum[axis] += vertex[axis];
+    }
+  }
+  const double packedLo[3] = { geometry.Lo.XY[0], geometry.Lo.XY[1], geometry.Lo.Z };
+  const double packedHi[3] = { geometry.Hi.XY[0], geometry.Hi.XY[1], geometry.Hi.Z };
+  const double packedSum[3] = { geometry.Sum.XY[0], geometry.Sum.XY[1], geometry.Sum.Z };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    AOC_CHECK_MSG(SameDouble(packedLo[axis], lo[axis]), "box low, axis " + std::to_string(axis));
+    AOC_CHECK_MSG(SameDouble(packedHi[axis], hi[axis]), "box high, axis " + std::to_string(axis));
+    AOC_CHECK_MSG(SameDouble(packedSum[axis], sum[axis]), "sum, axis " + std::to_string(axis));
+  }
+}
+
 int main()
 {
   TestRoundingEdgeCases();
   TestRoundingRandom();
   TestBitWidth();
   TestPositionChecksum();
+  TestPackedVertexArithmetic();
   return aoctest::Finish("TestArithmetic");
 }
