@@ -297,6 +297,14 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
     forEachCell(topology.Polys,
       [&](const std::int64_t* ids, std::size_t n)
       {
+        // Triangles, nearly every polygon of a surface mesh, without the loop's index arithmetic.
+        if (n == 3)
+        {
+          visit(ids[0], ids[1]);
+          visit(ids[1], ids[2]);
+          visit(ids[2], ids[0]);
+          return;
+        }
         for (std::size_t k = 0; n > 1 && k < n; ++k)
         {
           visit(ids[k], ids[k + 1 < n ? k + 1 : 0]);
