@@ -433,6 +433,9 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
       }
     }
   }
+  // Each table goes as soon as it has served: a 2-thread intra decode runs this beside the
+  // positions' decoding, whose grid codes (24 bytes a vertex) are alive meanwhile.
+  std::vector<std::uint32_t>().swap(component);
 
   std::vector<std::uint32_t> seeds;
   std::vector<std::uint32_t> hops(numberOfPoints, Unreached);
@@ -515,6 +518,10 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
       relaxFrom(farthest);
     }
   }
+  std::vector<std::vector<std::uint32_t>>().swap(members);
+  std::vector<std::vector<std::uint32_t>>().swap(atHops);
+  std::vector<std::uint32_t>().swap(hops);
+  std::vector<std::uint32_t>().swap(placeInComponent);
   if (seeds.empty())
   {
     for (std::size_t s = 0; s < count; ++s)
