@@ -1200,13 +1200,19 @@ double CombineBlockGeometry(const BlockGeometry& geometry,
   return numberOfPoints == 0 ? 0.0 : std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
 }
 
-/// Calls task(begin, end) on about Size() contiguous ranges covering [0, count): for loops whose
-/// iterations are independent, so that the split cannot change any result.
+/// Ranges per thread of ForEachRange: the threads take them as they finish, so clusters of uneven
+/// cost (those the kept motion holds take one pass, the others two) still share out evenly.
+constexpr std::size_t RangesPerThread = 8;
+
+/// Calls task(begin, end) on contiguous ranges covering [0, count): one on a single thread, about
+/// RangesPerThread x Size() on more. For loops whose iterations are independent, so that the
+/// split cannot change any result.
 void ForEachRange(WorkerPool& pool,
   std::size_t count,
   const std::function<void(std::size_t, std::size_t)>& task)
 {
-  const std::size_t ranges = std::min<std::size_t>(count, static_cast<std::size_t>(pool.Size()));
+  const auto threads = static_cast<std::size_t>(pool.Size());
+  const std::size_t ranges = std::min(count, threads == 1 ? 1 : RangesPerThread * threads);
   pool.ForEach(ranges, [&](std::size_t r) { task(r * count / ranges, (r + 1) * count / ranges); });
 }
 
@@ -1878,11 +1884,11 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   // positions. A cluster that keeps its motion without a single correction needs no other
   // estimate: keep then costs the fewest motion bits and no correction bits, so nothing else can
   // win (but still, below). Clusters go to the threads (not blocks), so that this test sees the
-  // whole cluster.
+  // whole cluster. A frame coded all still chooses no update, and prices none.
   work.BlockBits.resize(MotionUpdateKinds * blocks * clusters);
   const double squaredBound = bound * bound;
   ForEachRange(work.Pool,
-    clusters,
+    allStill ? 0 : clusters,
     [&](std::size_t firstCluster, std::size_t lastCluster)
     {
       const IntegerBitsTable& estimatedBits = work.EstimatedBits;
@@ -2003,17 +2009,19 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   std::size_t updatedClusters = 0;
   for (std::size_t c = 0; c < clusters; ++c)
   {
-    std::array<double, MotionUpdateKinds> bits = work.CandidateBits[c];
-    for (std::size_t b = 0; b < blocks; ++b)
+    int best = StillIndex;
+    if (!allStill)
     {
-      for (int update = 0; update < MotionUpdateKinds; ++update)
+      std::array<double, MotionUpdateKinds> bits = work.CandidateBits[c];
+      for (std::size_t b = 0; b < blocks; ++b)
       {
-        bits[update] += work.BlockBits[MotionUpdateKinds * (clusters * b + c) + update];
+        for (int update = 0; update < MotionUpdateKinds; ++update)
+        {
+          bits[update] += work.BlockBits[MotionUpdateKinds * (clusters * b + c) + update];
+        }
       }
+      best = static_cast<int>(std::min_element(bits.begin(), bits.end()) - bits.begin());
     }
-    const int best = allStill
-      ? StillIndex
-      : static_cast<int>(std::min_element(bits.begin(), bits.end()) - bits.begin());
     const auto last = static_cast<int>(state.LastUpdate[c]);
     work.Updates[c] = static_cast<MotionUpdate>(best);
     work.ChosenMotion[c] = work.CandidateMotion[c][best];
