@@ -250,7 +250,7 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
     // A frame the previous reconstruction already holds (a still frame) is the kind byte alone;
     // the mode coder does not see it, so its state stays that of the frame it repeats.
     const StillFrameCheck still =
-      CheckStillFrame(positions, state.Reconstruction, state.Parameters.MaximumError);
+      CheckStillFrame(positions, state.Reconstruction, state.Parameters.MaximumError, *state.Pool);
     frame.RootCubeEdge = still.RootCubeEdge;
     bool arraysRepeat = true;
     std::vector<std::uint8_t> section;

@@ -1,41 +1,95 @@
 #include "OctreePartition.h"
 
+#include "WorkerPool.h"
+
 #include <algorithm>
 
 namespace aoc
 {
 
-RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints)
+namespace
 {
-  RootCube cube;
-  if (numberOfPoints == 0)
+/// The box of the floats themselves, widened at the end: float to double is exact and keeps the
+/// order (NaN and the zeros' signs included), so this is the box of the doubles, without a
+/// conversion on every step of the dependency chain (the encoder measures every predicted frame's
+/// reference this way).
+struct FloatBox
+{
+  float Lo[3], Hi[3];
+
+  /// The box of vertices [begin, end), begin < end; of equal coordinates (zeros of either sign)
+  /// the first is kept, as std::min and std::max keep it.
+  static FloatBox Of(const float* positions, std::size_t begin, std::size_t end)
   {
-    return cube;
+    FloatBox box;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      box.Lo[axis] = box.Hi[axis] = positions[3 * begin + axis];
+    }
+    for (std::size_t i = begin + 1; i < end; ++i)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const float value = positions[3 * i + axis];
+        box.Lo[axis] = std::min(box.Lo[axis], value);
+        box.Hi[axis] = std::max(box.Hi[axis], value);
+      }
+    }
+    return box;
   }
-  // The box of the floats themselves, widened at the end: float to double is exact and keeps
-  // the order (NaN and the zeros' signs included), so this is the box of the doubles, without a
-  // conversion on every step of the dependency chain (the encoder measures every predicted
-  // frame's reference this way).
-  float lo[3], hi[3];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    lo[axis] = hi[axis] = positions[axis];
-  }
-  for (std::size_t i = 1; i < numberOfPoints; ++i)
+
+  /// Adds the box of the finite vertices that follow this box's: the box of both, as if measured
+  /// at once (a NaN could hide the values after it from one part and not from the whole).
+  void Append(const FloatBox& next)
   {
     for (int axis = 0; axis < 3; ++axis)
     {
-      const float value = positions[3 * i + axis];
-      lo[axis] = std::min(lo[axis], value);
-      hi[axis] = std::max(hi[axis], value);
+      this->Lo[axis] = std::min(this->Lo[axis], next.Lo[axis]);
+      this->Hi[axis] = std::max(this->Hi[axis], next.Hi[axis]);
     }
   }
-  for (int axis = 0; axis < 3; ++axis)
+
+  RootCube Cube() const
   {
-    cube.Origin[axis] = lo[axis];
-    cube.Edge = std::max(cube.Edge, static_cast<double>(hi[axis]) - lo[axis]);
+    RootCube cube;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      cube.Origin[axis] = this->Lo[axis];
+      cube.Edge = std::max(cube.Edge, static_cast<double>(this->Hi[axis]) - this->Lo[axis]);
+    }
+    return cube;
   }
-  return cube;
+};
+
+/// Frames from this size on measure their box on the threads: handing the pass over costs
+/// microseconds, the pass about 2 ns a vertex.
+constexpr std::size_t SplitBoxVertices = 1u << 16;
+}
+
+RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints)
+{
+  return numberOfPoints == 0 ? RootCube() : FloatBox::Of(positions, 0, numberOfPoints).Cube();
+}
+
+RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints, WorkerPool& pool)
+{
+  const auto parts = static_cast<std::size_t>(pool.Size());
+  if (numberOfPoints < SplitBoxVertices || parts < 2)
+  {
+    return ComputeRootCube(positions, numberOfPoints);
+  }
+  std::vector<FloatBox> boxes(parts);
+  pool.ForEach(parts,
+    [&](std::size_t part)
+    {
+      boxes[part] =
+        FloatBox::Of(positions, part * numberOfPoints / parts, (part + 1) * numberOfPoints / parts);
+    });
+  for (std::size_t part = 1; part < parts; ++part)
+  {
+    boxes.front().Append(boxes[part]);
+  }
+  return boxes.front().Cube();
 }
 
 std::vector<double> Normalize(const float* positions,

@@ -20,7 +20,11 @@ struct RootCube
   double NormalizationScale() const { return this->Edge > 0.0 ? this->Edge : 1.0; }
 };
 
+class WorkerPool;
+
 RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints);
+/// The same cube of finite positions, measured on `pool`'s threads for large frames.
+RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints, WorkerPool& pool);
 
 /// Coordinates of every vertex in the root cube's frame, [0,1]^3 for the frame the cube bounds.
 std::vector<double> Normalize(const float* positions,

@@ -9,11 +9,12 @@ namespace aoc
 
 StillFrameCheck CheckStillFrame(const float* positions,
   const std::vector<float>& previous,
-  double maximumError)
+  double maximumError,
+  WorkerPool& pool)
 {
   StillFrameCheck check;
   const std::size_t numberOfPoints = previous.size() / 3;
-  check.RootCubeEdge = ComputeRootCube(previous.data(), numberOfPoints).Edge;
+  check.RootCubeEdge = ComputeRootCube(previous.data(), numberOfPoints, pool).Edge;
   const double bound = maximumError * check.RootCubeEdge;
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {

@@ -18,12 +18,16 @@ struct StillFrameCheck
   bool PreviousHolds = false;
 };
 
-/// Measures `previous` (the last reconstruction) against `positions`, a frame of as many points.
+class WorkerPool;
+
+/// Measures `previous` (the last reconstruction) against `positions`, a frame of as many points
+/// (its root cube on `pool`'s threads).
 /// A frame equal to the input `previous` was coded from is not always held: the root cube of
 /// `previous` may be smaller than the one that input was held to.
 StillFrameCheck CheckStillFrame(const float* positions,
   const std::vector<float>& previous,
-  double maximumError);
+  double maximumError,
+  WorkerPool& pool);
 
 } // namespace aoc
 
