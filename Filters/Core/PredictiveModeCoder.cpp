@@ -1936,60 +1936,77 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           continue;
         }
         const VertexMap full(candidates[FullIndex], centroids[c]);
+        // The updates still worth pricing: not a translation whose motion bits are infinite
+        // already, nor (bounded frames) still once a vertex is out of its bound; their totals
+        // stay infinite whatever their other blocks add.
+        unsigned priced = (1u << MotionUpdateKinds) - 1;
+        if (work.CandidateBits[c][TranslationIndex] == Infinity)
+        {
+          priced &= ~(1u << TranslationIndex);
+        }
         for (std::size_t b = 0; b < blocks; ++b)
         {
           double bits[MotionUpdateKinds] = {};
+          const double* lastDeviation = nullptr;
+          // Adds what a vertex that `update` leaves (e0, e1, e2) from its position costs. The
+          // components are scalars, which stay in registers (an array of them went through memory).
+          const auto price = [&](int update, double e0, double e1, double e2)
+          {
+            if (!(e0 * e0 + e1 * e1 + e2 * e2 > squaredBound))
+            {
+              return;
+            }
+            // Still drops the motion the next frame would go on from: it is for clusters at rest,
+            // which the previous positions hold without a correction.
+            if (update == StillIndex && !lossless)
+            {
+              bits[update] = Infinity;
+              priced &= ~(1u << StillIndex);
+              return;
+            }
+            const double residual = EstimatedCorrectionFlagBits +
+              estimatedBits.OfRounded(std::fabs(e0) * inverseUnit) +
+              estimatedBits.OfRounded(std::fabs(e1) * inverseUnit) +
+              estimatedBits.OfRounded(std::fabs(e2) * inverseUnit);
+            if (!lossless)
+            {
+              bits[update] += residual;
+              return;
+            }
+            // Every lossless vertex is corrected, and the temporal deviation predictor may take
+            // the vertex's last deviation off its residual: still competes on that too (Chicken
+            // lossless 3.76 -> 3.78).
+            const double extrapolated = EstimatedCorrectionFlagBits +
+              estimatedBits.OfRounded(std::fabs(e0 + lastDeviation[0]) * inverseUnit) +
+              estimatedBits.OfRounded(std::fabs(e1 + lastDeviation[1]) * inverseUnit) +
+              estimatedBits.OfRounded(std::fabs(e2 + lastDeviation[2]) * inverseUnit);
+            bits[update] += std::min(residual, extrapolated);
+          };
+          const Motion& keptMotion = candidates[KeepIndex];
+          const Motion& translatedMotion = candidates[TranslationIndex];
           const GroupRange group = GroupOf(state, b * clusters + c);
           for (const std::uint32_t* i = group.First; i != group.Last; ++i)
           {
             const float* p = previous + 3 * *i;
             const float* x = positions + 3 * *i;
+            lastDeviation = state.LastDeviation.data() + 3 * *i;
             const Point shared = kept(p);
             const Point fitted = full(p);
-            double d[MotionUpdateKinds][3];
-            for (int axis = 0; axis < 3; ++axis)
+            price(KeepIndex, shared[0] - x[0], shared[1] - x[1], shared[2] - x[2]);
+            if (priced & (1u << TranslationIndex))
             {
-              d[KeepIndex][axis] = shared[axis] - x[axis];
-              d[TranslationIndex][axis] =
-                (shared[axis] - candidates[KeepIndex][axis] + candidates[TranslationIndex][axis]) -
-                x[axis];
-              d[FullIndex][axis] = fitted[axis] - x[axis];
-              d[StillIndex][axis] = static_cast<double>(p[axis]) - x[axis];
+              price(TranslationIndex,
+                (shared[0] - keptMotion[0] + translatedMotion[0]) - x[0],
+                (shared[1] - keptMotion[1] + translatedMotion[1]) - x[1],
+                (shared[2] - keptMotion[2] + translatedMotion[2]) - x[2]);
             }
-            const double* lastDeviation = state.LastDeviation.data() + 3 * *i;
-            for (int update = 0; update < MotionUpdateKinds; ++update)
+            price(FullIndex, fitted[0] - x[0], fitted[1] - x[1], fitted[2] - x[2]);
+            if (priced & (1u << StillIndex))
             {
-              const double* e = d[update];
-              if (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] > squaredBound)
-              {
-                // Still drops the motion the next frame would go on from: it is for clusters
-                // at rest, which the previous positions hold without a correction.
-                if (update == StillIndex && !lossless)
-                {
-                  bits[update] = Infinity;
-                  continue;
-                }
-                double residual = EstimatedCorrectionFlagBits;
-                for (int axis = 0; axis < 3; ++axis)
-                {
-                  residual += estimatedBits.OfRounded(std::fabs(e[axis]) * inverseUnit);
-                }
-                // Every lossless vertex is corrected, and the temporal deviation predictor may
-                // take the vertex's last deviation off its residual: still competes on that too
-                // (Chicken lossless 3.76 -> 3.78).
-                if (lossless)
-                {
-                  double extrapolated = EstimatedCorrectionFlagBits;
-                  for (int axis = 0; axis < 3; ++axis)
-                  {
-                    extrapolated += estimatedBits.OfRounded(
-                      std::fabs(e[axis] + lastDeviation[axis]) * inverseUnit);
-                  }
-                  bits[update] += std::min(residual, extrapolated);
-                  continue;
-                }
-                bits[update] += residual;
-              }
+              price(StillIndex,
+                static_cast<double>(p[0]) - x[0],
+                static_cast<double>(p[1]) - x[1],
+                static_cast<double>(p[2]) - x[2]);
             }
           }
           std::copy(bits,
