@@ -1461,11 +1461,13 @@ void AdoptLongTermReference(WorkerPool& pool,
 
 /// Makes `previous`, the frame a predicted frame was coded against, entry 1 of the window once
 /// the frame is coded, `currentBack` the entry it was coded against: its buffer is handed over
-/// (and left empty), not copied.
-void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::size_t currentBack)
+/// (and left empty), not copied. Returns the frame the window dropped (ReferenceWindow::Push).
+std::shared_ptr<std::vector<float>> PushPrevious(ReferenceWindow& window,
+  std::vector<float>& previous,
+  std::size_t currentBack)
 {
-  window.Push(
-    window.Stores() ? std::make_shared<const std::vector<float>>(std::move(previous)) : nullptr,
+  return window.Push(
+    window.Stores() ? std::make_shared<std::vector<float>>(std::move(previous)) : nullptr,
     currentBack);
 }
 
@@ -1713,7 +1715,15 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     }
   }
   // The last coding above was against `reconstruction`, whose frame it left in the workspace.
-  PushPrevious(this->State.Window, this->Work().Current, chosen);
+  // The frame the window drops becomes the next frame's buffer, unless a copy of the coder still
+  // holds it: reusing it spares PrepareFrame a serial pass that allocates and zeroes 12 bytes a
+  // vertex (every vertex is written before it is read).
+  const std::shared_ptr<std::vector<float>> dropped =
+    PushPrevious(this->State.Window, this->Work().Current, chosen);
+  if (dropped && dropped.use_count() == 1)
+  {
+    this->Work().Current = std::move(*dropped);
+  }
   return payload;
 }
 

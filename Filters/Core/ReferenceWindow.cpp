@@ -15,18 +15,22 @@ void ReferenceWindow::Reset(std::size_t numberOfPoints)
   this->FrameCapacity = std::min(ReferenceWindowBytes / frameBytes, MaximumEarlierFrames);
 }
 
-void ReferenceWindow::Push(std::shared_ptr<const std::vector<float>> frame, std::size_t currentBack)
+std::shared_ptr<std::vector<float>> ReferenceWindow::Push(std::shared_ptr<std::vector<float>> frame,
+  std::size_t currentBack)
 {
   this->LastBack = currentBack;
+  std::shared_ptr<std::vector<float>> dropped;
   if (this->FrameCapacity == 0)
   {
-    return;
+    return dropped;
   }
   this->Frames.push_front(std::move(frame));
   if (this->Frames.size() > this->FrameCapacity)
   {
+    dropped = std::move(this->Frames.back());
     this->Frames.pop_back();
   }
+  return dropped;
 }
 
 std::size_t ReferenceWindow::StateBytes() const

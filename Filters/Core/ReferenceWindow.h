@@ -35,8 +35,10 @@ public:
   /// Whether the window stores any frame: when not, Push needs no copy of the previous frame.
   bool Stores() const { return this->FrameCapacity > 0; }
   /// Makes `frame` (the previous frame, once the current one has decoded) entry 1, dropping the
-  /// oldest past the capacity; `currentBack` is the entry the current frame was predicted from.
-  void Push(std::shared_ptr<const std::vector<float>> frame, std::size_t currentBack);
+  /// oldest past the capacity, which it returns (null if none); `currentBack` is the entry the
+  /// current frame was predicted from.
+  std::shared_ptr<std::vector<float>> Push(std::shared_ptr<std::vector<float>> frame,
+    std::size_t currentBack);
 
   /// Entries the window names: the previous frame and the stored ones.
   std::size_t Entries() const { return this->Frames.size() + 1; }
@@ -71,8 +73,9 @@ private:
   /// there, and an entry that far cannot be the nearest.
   double SampledSquaredDistance(const float* positions, const float* frame, double limit) const;
 
-  /// Shared by the coder's copies (checkpoints): a frame, once pushed, never changes.
-  std::deque<std::shared_ptr<const std::vector<float>>> Frames;
+  /// Shared by the coder's copies (checkpoints): a frame, once pushed, never changes (only a
+  /// dropped one that no copy shares may be reused, by whoever Push returns it to).
+  std::deque<std::shared_ptr<std::vector<float>>> Frames;
   std::size_t NumberOfPoints = 0;
   std::size_t FrameCapacity = 0;
   std::size_t LastBack = 0;

@@ -241,7 +241,8 @@ void TestReferenceOutsideWindow()
     "after the refused packet the decoder no longer decodes frame 3 as the encoder coded it");
 }
 
-/// The window's capacity: 31 frames besides the previous one, fewer where they would pass 32 MiB.
+/// The window's capacity: 31 frames besides the previous one, fewer where they would pass 32 MiB;
+/// the frame a push drops.
 void TestWindowCapacity()
 {
   aoc::ReferenceWindow window;
@@ -251,12 +252,17 @@ void TestWindowCapacity()
   AOC_CHECK_MSG(window.StoredCapacity() == 2, std::to_string(window.StoredCapacity()));
   window.Reset(3000000);
   AOC_CHECK_MSG(!window.Stores(), std::to_string(window.StoredCapacity()));
-  window.Push(std::make_shared<const std::vector<float>>(9000000, 1.0f), 0);
+  window.Push(std::make_shared<std::vector<float>>(9000000, 1.0f), 0);
   AOC_CHECK(window.Entries() == 1 && window.StateBytes() == 0);
   window.Reset(3);
   for (int f = 0; f < 40; ++f)
   {
-    window.Push(std::make_shared<const std::vector<float>>(9, static_cast<float>(f)), 0);
+    // Past the capacity each push hands back the oldest frame, for its buffer to be reused.
+    const std::shared_ptr<std::vector<float>> dropped =
+      window.Push(std::make_shared<std::vector<float>>(9, static_cast<float>(f)), 0);
+    AOC_CHECK_MSG(f < 31 ? !dropped : (dropped && (*dropped)[0] == static_cast<float>(f - 31)),
+      "push of frame " + std::to_string(f) + " dropped " +
+        (dropped ? std::to_string((*dropped)[0]) : std::string("nothing")));
   }
   AOC_CHECK(window.Entries() == 32);
   AOC_CHECK(window.Earlier(1)[0] == 39.0f && window.Earlier(31)[0] == 9.0f);
@@ -276,11 +282,11 @@ void TestReferenceChoice()
   constexpr std::size_t margin = aoc::ReferenceWindow::ReferenceChangeMargin;
   aoc::ReferenceWindow window;
   window.Reset(3);
-  window.Push(std::make_shared<const std::vector<float>>(9, 0.0f), 0);
+  window.Push(std::make_shared<std::vector<float>>(9, 0.0f), 0);
   AOC_CHECK(window.LastReference() == 0);
   AOC_CHECK(window.KeepsLongTerm(5, 100 - margin - 1, 100));
   AOC_CHECK(!window.KeepsLongTerm(5, 100 - margin, 100));
-  window.Push(std::make_shared<const std::vector<float>>(9, 1.0f), 5);
+  window.Push(std::make_shared<std::vector<float>>(9, 1.0f), 5);
   AOC_CHECK(window.LastReference() == 5);
   AOC_CHECK(window.KeepsLongTerm(5, 100 + margin - 1, 100));
   AOC_CHECK(!window.KeepsLongTerm(5, 100 + margin, 100));
