@@ -40,6 +40,7 @@ add_aoc_core_test(TestCellCoder TestCellCoder.cpp "${CMAKE_CURRENT_SOURCE_DIR}/.
 # Against zstd-19 on the raw VTK arrays of Data/beam_strike.npz and a hexahedral block.
 add_aoc_core_test(TestCellCompression TestCellCompression.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
 add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
+add_aoc_core_test(TestRootCube TestRootCube.cpp)
 add_aoc_core_test(TestFieldArrays TestFieldArrays.cpp)
 # skfem_plate_impact's fields, from the shared data beside the repository (skipped if absent).
 add_aoc_core_test(TestPlateFields TestPlateFields.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/data")
