@@ -1250,13 +1250,19 @@ double CombineBlockGeometry(const BlockGeometry& geometry,
   return numberOfPoints == 0 ? 0.0 : std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
 }
 
-/// Calls task(begin, end) on about Size() contiguous ranges covering [0, count): for loops whose
-/// iterations are independent, so that the split cannot change any result.
+/// Ranges per thread of ForEachRange: the threads take them as they finish, so clusters of uneven
+/// cost (those the kept motion holds take one pass, the others two) still share out evenly.
+constexpr std::size_t RangesPerThread = 8;
+
+/// Calls task(begin, end) on contiguous ranges covering [0, count): one on a single thread, about
+/// RangesPerThread x Size() on more. For loops whose iterations are independent, so that the
+/// split cannot change any result.
 void ForEachRange(WorkerPool& pool,
   std::size_t count,
   const std::function<void(std::size_t, std::size_t)>& task)
 {
-  const std::size_t ranges = std::min<std::size_t>(count, static_cast<std::size_t>(pool.Size()));
+  const auto threads = static_cast<std::size_t>(pool.Size());
+  const std::size_t ranges = std::min(count, threads == 1 ? 1 : RangesPerThread * threads);
   pool.ForEach(ranges, [&](std::size_t r) { task(r * count / ranges, (r + 1) * count / ranges); });
 }
 
@@ -1505,11 +1511,13 @@ void AdoptLongTermReference(WorkerPool& pool,
 
 /// Makes `previous`, the frame a predicted frame was coded against, entry 1 of the window once
 /// the frame is coded, `currentBack` the entry it was coded against: its buffer is handed over
-/// (and left empty), not copied.
-void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::size_t currentBack)
+/// (and left empty), not copied. Returns the frame the window dropped (ReferenceWindow::Push).
+std::shared_ptr<std::vector<float>> PushPrevious(ReferenceWindow& window,
+  std::vector<float>& previous,
+  std::size_t currentBack)
 {
-  window.Push(
-    window.Stores() ? std::make_shared<const std::vector<float>>(std::move(previous)) : nullptr,
+  return window.Push(
+    window.Stores() ? std::make_shared<std::vector<float>>(std::move(previous)) : nullptr,
     currentBack);
 }
 
@@ -1774,7 +1782,15 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     }
   }
   // The last coding above was against `reconstruction`, whose frame it left in the workspace.
-  PushPrevious(this->State.Window, this->Work().Current, chosen);
+  // The frame the window drops becomes the next frame's buffer, unless a copy of the coder still
+  // holds it: reusing it spares PrepareFrame a serial pass that allocates and zeroes 12 bytes a
+  // vertex (every vertex is written before it is read).
+  const std::shared_ptr<std::vector<float>> dropped =
+    PushPrevious(this->State.Window, this->Work().Current, chosen);
+  if (dropped && dropped.use_count() == 1)
+  {
+    this->Work().Current = std::move(*dropped);
+  }
   return payload;
 }
 
@@ -1945,11 +1961,11 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   // positions. A cluster that keeps its motion without a single correction needs no other
   // estimate: keep then costs the fewest motion bits and no correction bits, so nothing else can
   // win (but still, below). Clusters go to the threads (not blocks), so that this test sees the
-  // whole cluster.
+  // whole cluster. A frame coded all still chooses no update, and prices none.
   work.BlockBits.resize(MotionUpdateKinds * blocks * clusters);
   const double squaredBound = bound * bound;
   ForEachRange(work.Pool,
-    clusters,
+    allStill ? 0 : clusters,
     [&](std::size_t firstCluster, std::size_t lastCluster)
     {
       const IntegerBitsTable& estimatedBits = work.EstimatedBits;
@@ -1997,60 +2013,77 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           continue;
         }
         const VertexMap full(candidates[FullIndex], centroids[c]);
+        // The updates still worth pricing: not a translation whose motion bits are infinite
+        // already, nor (bounded frames) still once a vertex is out of its bound; their totals
+        // stay infinite whatever their other blocks add.
+        unsigned priced = (1u << MotionUpdateKinds) - 1;
+        if (work.CandidateBits[c][TranslationIndex] == Infinity)
+        {
+          priced &= ~(1u << TranslationIndex);
+        }
         for (std::size_t b = 0; b < blocks; ++b)
         {
           double bits[MotionUpdateKinds] = {};
+          const double* lastDeviation = nullptr;
+          // Adds what a vertex that `update` leaves (e0, e1, e2) from its position costs. The
+          // components are scalars, which stay in registers (an array of them went through memory).
+          const auto price = [&](int update, double e0, double e1, double e2)
+          {
+            if (!(e0 * e0 + e1 * e1 + e2 * e2 > squaredBound))
+            {
+              return;
+            }
+            // Still drops the motion the next frame would go on from: it is for clusters at rest,
+            // which the previous positions hold without a correction.
+            if (update == StillIndex && !lossless)
+            {
+              bits[update] = Infinity;
+              priced &= ~(1u << StillIndex);
+              return;
+            }
+            const double residual = EstimatedCorrectionFlagBits +
+              estimatedBits.OfRounded(std::fabs(e0) * inverseUnit) +
+              estimatedBits.OfRounded(std::fabs(e1) * inverseUnit) +
+              estimatedBits.OfRounded(std::fabs(e2) * inverseUnit);
+            if (!lossless)
+            {
+              bits[update] += residual;
+              return;
+            }
+            // Every lossless vertex is corrected, and the temporal deviation predictor may take
+            // the vertex's last deviation off its residual: still competes on that too (Chicken
+            // lossless 3.76 -> 3.78).
+            const double extrapolated = EstimatedCorrectionFlagBits +
+              estimatedBits.OfRounded(std::fabs(e0 + lastDeviation[0]) * inverseUnit) +
+              estimatedBits.OfRounded(std::fabs(e1 + lastDeviation[1]) * inverseUnit) +
+              estimatedBits.OfRounded(std::fabs(e2 + lastDeviation[2]) * inverseUnit);
+            bits[update] += std::min(residual, extrapolated);
+          };
+          const Motion& keptMotion = candidates[KeepIndex];
+          const Motion& translatedMotion = candidates[TranslationIndex];
           const GroupRange group = GroupOf(state, b * clusters + c);
           for (const std::uint32_t* i = group.First; i != group.Last; ++i)
           {
             const float* p = previous + 3 * *i;
             const float* x = positions + 3 * *i;
+            lastDeviation = state.LastDeviation.data() + 3 * *i;
             const Point shared = kept(p);
             const Point fitted = full(p);
-            double d[MotionUpdateKinds][3];
-            for (int axis = 0; axis < 3; ++axis)
+            price(KeepIndex, shared[0] - x[0], shared[1] - x[1], shared[2] - x[2]);
+            if (priced & (1u << TranslationIndex))
             {
-              d[KeepIndex][axis] = shared[axis] - x[axis];
-              d[TranslationIndex][axis] =
-                (shared[axis] - candidates[KeepIndex][axis] + candidates[TranslationIndex][axis]) -
-                x[axis];
-              d[FullIndex][axis] = fitted[axis] - x[axis];
-              d[StillIndex][axis] = static_cast<double>(p[axis]) - x[axis];
+              price(TranslationIndex,
+                (shared[0] - keptMotion[0] + translatedMotion[0]) - x[0],
+                (shared[1] - keptMotion[1] + translatedMotion[1]) - x[1],
+                (shared[2] - keptMotion[2] + translatedMotion[2]) - x[2]);
             }
-            const double* lastDeviation = state.LastDeviation.data() + 3 * *i;
-            for (int update = 0; update < MotionUpdateKinds; ++update)
+            price(FullIndex, fitted[0] - x[0], fitted[1] - x[1], fitted[2] - x[2]);
+            if (priced & (1u << StillIndex))
             {
-              const double* e = d[update];
-              if (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] > squaredBound)
-              {
-                // Still drops the motion the next frame would go on from: it is for clusters
-                // at rest, which the previous positions hold without a correction.
-                if (update == StillIndex && !lossless)
-                {
-                  bits[update] = Infinity;
-                  continue;
-                }
-                double residual = EstimatedCorrectionFlagBits;
-                for (int axis = 0; axis < 3; ++axis)
-                {
-                  residual += estimatedBits.OfRounded(std::fabs(e[axis]) * inverseUnit);
-                }
-                // Every lossless vertex is corrected, and the temporal deviation predictor may
-                // take the vertex's last deviation off its residual: still competes on that too
-                // (Chicken lossless 3.76 -> 3.78).
-                if (lossless)
-                {
-                  double extrapolated = EstimatedCorrectionFlagBits;
-                  for (int axis = 0; axis < 3; ++axis)
-                  {
-                    extrapolated += estimatedBits.OfRounded(
-                      std::fabs(e[axis] + lastDeviation[axis]) * inverseUnit);
-                  }
-                  bits[update] += std::min(residual, extrapolated);
-                  continue;
-                }
-                bits[update] += residual;
-              }
+              price(StillIndex,
+                static_cast<double>(p[0]) - x[0],
+                static_cast<double>(p[1]) - x[1],
+                static_cast<double>(p[2]) - x[2]);
             }
           }
           std::copy(bits,
@@ -2070,17 +2103,19 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   std::size_t updatedClusters = 0;
   for (std::size_t c = 0; c < clusters; ++c)
   {
-    std::array<double, MotionUpdateKinds> bits = work.CandidateBits[c];
-    for (std::size_t b = 0; b < blocks; ++b)
+    int best = StillIndex;
+    if (!allStill)
     {
-      for (int update = 0; update < MotionUpdateKinds; ++update)
+      std::array<double, MotionUpdateKinds> bits = work.CandidateBits[c];
+      for (std::size_t b = 0; b < blocks; ++b)
       {
-        bits[update] += work.BlockBits[MotionUpdateKinds * (clusters * b + c) + update];
+        for (int update = 0; update < MotionUpdateKinds; ++update)
+        {
+          bits[update] += work.BlockBits[MotionUpdateKinds * (clusters * b + c) + update];
+        }
       }
+      best = static_cast<int>(std::min_element(bits.begin(), bits.end()) - bits.begin());
     }
-    const int best = allStill
-      ? StillIndex
-      : static_cast<int>(std::min_element(bits.begin(), bits.end()) - bits.begin());
     const auto last = static_cast<int>(state.LastUpdate[c]);
     work.Updates[c] = static_cast<MotionUpdate>(best);
     work.ChosenMotion[c] = work.CandidateMotion[c][best];
