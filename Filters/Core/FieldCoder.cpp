@@ -2,6 +2,7 @@
 
 #include "FloatValues.h"
 #include "ModeCoder.h"
+#include "Quantizer.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -45,6 +46,21 @@ int BinaryExponent(double value)
   std::memcpy(&bits, &value, 8);
   const int field = static_cast<int>((bits >> 52) & 0x7ff);
   return field == 0 || field == 0x7ff ? std::ilogb(value) : field - 1023;
+}
+
+/// Calls visit(index, component) for every value of `array`, tuple after tuple (without a
+/// division a value to find its component).
+template<class Visit>
+void ForEachValue(const DataArray& array, const Visit& visit)
+{
+  std::size_t i = 0;
+  for (std::size_t tuple = 0; tuple < array.Tuples; ++tuple)
+  {
+    for (std::uint32_t component = 0; component < array.Components; ++component, ++i)
+    {
+      visit(i, component);
+    }
+  }
 }
 
 /// What `value` becomes once stored in the array's type.
@@ -225,14 +241,21 @@ ResidualContext ContextOf(std::size_t tuple,
   const std::vector<std::int32_t>& lastResiduals,
   bool hasLast)
 {
-  ResidualContext context;
-  for (std::uint32_t k = neighbours.Offsets[tuple]; k < neighbours.Offsets[tuple + 1]; ++k)
+  // ResidualEvidence::Add's sums, taken in locals: every value of every frame asks this.
+  const std::uint32_t begin = neighbours.Offsets[tuple], end = neighbours.Offsets[tuple + 1];
+  const std::int32_t* column = residuals.data() + component;
+  std::uint64_t magnitudes = 0;
+  std::int64_t lean = 0;
+  for (std::uint32_t k = begin; k < end; ++k)
   {
-    const std::int32_t residual =
-      residuals[std::size_t{ neighbours.Ids[k] } * components + component];
-    context.Evidence.Add(residual);
-    context.Lean += residual;
+    const std::int64_t residual = column[std::size_t{ neighbours.Ids[k] } * components];
+    magnitudes += static_cast<std::uint64_t>(residual < 0 ? -residual : residual);
+    lean += residual;
   }
+  ResidualContext context;
+  context.Evidence.MagnitudeSum = magnitudes;
+  context.Evidence.Count = end - begin;
+  context.Lean = lean;
   if (hasLast)
   {
     context.Evidence.Add(lastResiduals[index]);
@@ -251,17 +274,16 @@ void FieldCoder::Observe(const DataArray& input)
 {
   this->Minimum.resize(input.Components, std::numeric_limits<double>::infinity());
   this->Maximum.resize(input.Components, -std::numeric_limits<double>::infinity());
-  const std::size_t values = input.Tuples * input.Components;
-  for (std::size_t i = 0; i < values; ++i)
-  {
-    const double value = FloatValueAt(input, i);
-    if (std::isfinite(value))
+  ForEachValue(input,
+    [&](std::size_t i, std::uint32_t component)
     {
-      const std::size_t component = i % input.Components;
-      this->Minimum[component] = std::min(this->Minimum[component], value);
-      this->Maximum[component] = std::max(this->Maximum[component], value);
-    }
-  }
+      const double value = FloatValueAt(input, i);
+      if (std::isfinite(value))
+      {
+        this->Minimum[component] = std::min(this->Minimum[component], value);
+        this->Maximum[component] = std::max(this->Maximum[component], value);
+      }
+    });
 }
 
 std::vector<double> FieldCoder::AllowedBounds(const DataArray& input, const ArrayBound& bound) const
@@ -314,16 +336,15 @@ std::vector<double> FieldCoder::LargestErrors(const DataArray& input,
   const DataArray& reconstruction)
 {
   std::vector<double> largest(input.Components, 0.0);
-  const std::size_t values = input.Tuples * input.Components;
-  for (std::size_t i = 0; i < values; ++i)
-  {
-    const double error = std::fabs(FloatValueAt(reconstruction, i) - FloatValueAt(input, i));
-    if (std::isfinite(error))
+  ForEachValue(input,
+    [&](std::size_t i, std::uint32_t component)
     {
-      double& component = largest[i % input.Components];
-      component = std::max(component, error);
-    }
-  }
+      const double error = std::fabs(FloatValueAt(reconstruction, i) - FloatValueAt(input, i));
+      if (std::isfinite(error))
+      {
+        largest[component] = std::max(largest[component], error);
+      }
+    });
   return largest;
 }
 
@@ -547,7 +568,7 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     // Closed loop, as the coder will quantize: the neighbours' quantization noise is what sets a
     // correction's worth at coarse bounds.
     // An Exp-Golomb code's length: the bit length twice, from the exponent (no logarithm).
-    const double steps = std::nearbyint((value - prediction) / step);
+    const double steps = RoundHalfToEven((value - prediction) / step);
     cost += steps == 0.0 ? 0.0 : 3.0 + 2.0 * BinaryExponent(steps);
     return prediction + steps * step;
   };
@@ -735,10 +756,10 @@ void FieldCoder::Encode(RangeEncoder& coder,
           coded[i] = Saturated(residuals[tuple]);
           return Finite(value);
         }
-        const double steps = std::nearbyint((value - prediction) / step);
+        const double steps = RoundHalfToEven((value - prediction) / step);
         if (std::isfinite(value) && std::fabs(steps) <= LargestStep)
         {
-          // From the integer, as the decoder rebuilds it: a -0.0 from nearbyint would turn a
+          // From the integer, as the decoder rebuilds it: a -0.0 from the rounding would turn a
           // -0.0 prediction into a -0.0 the decoder's +0.0 steps do not give.
           residuals[tuple] = static_cast<std::int64_t>(steps);
           const double rebuilt =

@@ -30,6 +30,23 @@ inline double RoundHalfAwayFromZero(double value)
   return std::copysign(whole, value);
 }
 
+/// std::nearbyint in the default rounding mode (halves to even, the sign of zero kept) without
+/// its library call: the field coder rounds every value it codes, and every sample its predictor
+/// choice costs. The same result for every double.
+inline double RoundHalfToEven(double value)
+{
+  // Below 2^52, adding 2^52 leaves no fraction bits, so the addition rounds to an integer (in
+  // the default mode, halves to even) and the subtraction is exact. From there on every double is
+  // an integer (and NaN fails the test: it stays NaN).
+  constexpr double twoTo52 = 4503599627370496.0;
+  const double magnitude = std::fabs(value);
+  if (!(magnitude < twoTo52))
+  {
+    return value;
+  }
+  return std::copysign((magnitude + twoTo52) - twoTo52, value);
+}
+
 /// k-bit codes over [Minimum, Maximum]; values outside are clamped to the nearest end.
 class RangeQuantizer
 {

@@ -61,7 +61,11 @@ int ResidualModels::ClassOf(const ResidualEvidence& evidence)
     return Classes - 1;
   }
   // Four times the mean, so that means of a quarter and a half get classes of their own.
-  const std::uint64_t scaled = 4 * evidence.MagnitudeSum / evidence.Count;
+  // In 32 bits when the sum fits (nearly always): the same quotient, from a faster division.
+  const std::uint64_t numerator = 4 * evidence.MagnitudeSum;
+  const std::uint64_t scaled = numerator <= 0xFFFFFFFFu
+    ? std::uint64_t{ static_cast<std::uint32_t>(numerator) / evidence.Count }
+    : numerator / evidence.Count;
   if (scaled == 0)
   {
     return 0;

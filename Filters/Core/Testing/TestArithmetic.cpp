@@ -1,8 +1,8 @@
 // The coders' shortcuts for library arithmetic must give the library's results exactly: the bytes
-// of every file depend on them. RoundHalfAwayFromZero against std::round (bit for bit, the sign of
-// zero and NaN included) and BitWidth against a bit-by-bit count. PositionChecksum, which stands
-// for a copy of the predictive coder's reference frame, must see every single change and every
-// exchange within a lane.
+// of every file depend on them. RoundHalfAwayFromZero against std::round and RoundHalfToEven
+// against std::nearbyint (bit for bit, the sign of zero and NaN included) and BitWidth against a
+// bit-by-bit count. PositionChecksum, which stands for a copy of the predictive coder's reference
+// frame, must see every single change and every exchange within a lane.
 #include "AocTestSupport.h"
 
 #include "BitWidth.h"
@@ -25,16 +25,22 @@ bool SameDouble(double a, double b)
   return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0;
 }
 
+/// Both rounding shortcuts against their library functions: RoundHalfAwayFromZero against
+/// std::round, RoundHalfToEven against std::nearbyint (in the default rounding mode).
 int RoundingMismatches(double value)
 {
-  const double expected = std::round(value);
-  const double got = aoc::RoundHalfAwayFromZero(value);
-  if (SameDouble(expected, got))
+  int mismatches = 0;
+  const auto check = [&](double expected, double got, const char* name)
   {
-    return 0;
-  }
-  AOC_CHECK_MSG(SameDouble(expected, got), "round(" + std::to_string(value) + ")");
-  return 1;
+    if (!SameDouble(expected, got))
+    {
+      AOC_CHECK_MSG(SameDouble(expected, got), name + ("(" + std::to_string(value) + ")"));
+      ++mismatches;
+    }
+  };
+  check(std::round(value), aoc::RoundHalfAwayFromZero(value), "round");
+  check(std::nearbyint(value), aoc::RoundHalfToEven(value), "nearbyint");
+  return mismatches;
 }
 
 void TestRoundingEdgeCases()
@@ -50,6 +56,11 @@ void TestRoundingEdgeCases()
     -2.5,
     0.49999999999999994,
     -0.49999999999999994,
+    3.5,
+    -3.5,
+    2251799813685248.5,
+    -2251799813685248.5,
+    2251799813685249.5,
     0.2,
     -0.2,
     4503599627370495.5,
