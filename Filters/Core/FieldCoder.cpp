@@ -355,7 +355,7 @@ void FieldCoder::BeginFrame(const DataArray& layout, std::vector<double>&& compa
   if (this->Past.Values() != values)
   {
     // A field array whose tuple count changed has no earlier frame to predict from.
-    this->Past.Reset(values, IsFloat32(layout));
+    this->Past.Reset(layout.Tuples, layout.Components, IsFloat32(layout));
     this->LastResidual.assign(values, 0);
     this->LastFitted.clear();
   }
@@ -383,7 +383,8 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
   const std::vector<TupleRange>& ranges,
   std::vector<double>& predictions) const
 {
-  // Each prediction reads the kept frames at the tuples' values of the component.
+  // Each prediction reads the kept frames at the tuples' values of the component, the companion
+  // at the tuples' values of the array.
   const auto forEach = [&](const auto& predict)
   {
     for (const TupleRange& range : ranges)
@@ -404,58 +405,67 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
   const bool fitted = prediction.Temporal == History::Fitted;
   const std::uint32_t order = fitted ? prediction.Order : extrapolated ? 2 : 1;
   this->Past.WithFrames(order,
+    component,
     [&](const auto* frames)
     {
       if (extrapolated)
       {
-        forEach([&](std::size_t tuple, std::size_t i)
-          { predictions[tuple] = 2.0 * frames[0][i] - static_cast<double>(frames[1][i]); });
+        forEach([&](std::size_t tuple, std::size_t)
+          { predictions[tuple] = 2.0 * frames[0][tuple] - static_cast<double>(frames[1][tuple]); });
       }
       else if (fitted)
       {
-        // Frame after frame over the tuples rather than tuple after tuple over the frames: each
-        // sum adds the same terms in the same order (the same bits), in loops that vectorize.
-        for (const TupleRange& range : ranges)
+        // Frame after frame over the tuples rather than tuple after tuple over the frames, two
+        // frames a pass: each sum adds the same terms in the same order (the same bits), in
+        // loops that vectorize over contiguous values.
+        const auto accumulate = [&](const auto& image)
         {
-          double* sums = predictions.data() + range.first;
-          const std::size_t count = range.second - range.first;
-          std::fill(sums, sums + count, 0.0);
-          for (std::uint32_t k = 0; k < order; ++k)
+          for (const TupleRange& range : ranges)
           {
-            const double weight = prediction.Weights[k];
-            const auto* past = frames[k] + range.first * components + component;
-            if (prediction.Squares)
+            double* sums = predictions.data() + range.first;
+            const std::size_t count = range.second - range.first;
+            std::fill(sums, sums + count, 0.0);
+            std::uint32_t k = 0;
+            for (; k + 1 < order; k += 2)
             {
+              const double first = prediction.Weights[k], second = prediction.Weights[k + 1];
+              const auto* newer = frames[k] + range.first;
+              const auto* older = frames[k + 1] + range.first;
               for (std::size_t t = 0; t < count; ++t)
               {
-                sums[t] += weight * SignedSquare(past[t * components]);
+                sums[t] = (sums[t] + first * image(newer[t])) + second * image(older[t]);
               }
             }
-            else if (components == 1)
+            if (k < order)
             {
-              // Apart, so that the contiguous case vectorizes.
+              const double weight = prediction.Weights[k];
+              const auto* past = frames[k] + range.first;
               for (std::size_t t = 0; t < count; ++t)
               {
-                sums[t] += weight * past[t];
-              }
-            }
-            else
-            {
-              for (std::size_t t = 0; t < count; ++t)
-              {
-                sums[t] += weight * past[t * components];
+                sums[t] += weight * image(past[t]);
               }
             }
           }
-          if (prediction.Squares)
+        };
+        if (prediction.Squares)
+        {
+          accumulate([](double value) { return SignedSquare(value); });
+          for (const TupleRange& range : ranges)
           {
-            std::transform(sums, sums + count, sums, SignedRoot);
+            std::transform(predictions.data() + range.first,
+              predictions.data() + range.second,
+              predictions.data() + range.first,
+              SignedRoot);
           }
+        }
+        else
+        {
+          accumulate([](double value) { return value; });
         }
       }
       else
       {
-        forEach([&](std::size_t tuple, std::size_t i) { predictions[tuple] = frames[0][i]; });
+        forEach([&](std::size_t tuple, std::size_t) { predictions[tuple] = frames[0][tuple]; });
       }
     });
 }
@@ -503,7 +513,7 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
       continue;
     }
     const FieldHistory::NormalEquations equations = longest > 0
-      ? this->Fits.Fit(this->Past, longest, component, components, targets, FitSpacing, squares)
+      ? this->Fits.Fit(this->Past, longest, component, targets, FitSpacing, squares)
       : FieldHistory::NormalEquations();
     for (const std::uint32_t order : FittedOrders)
     {

@@ -8,34 +8,53 @@ namespace aoc
 
 namespace
 {
+/// `values` (tuple after tuple) component after component.
+template<class Value>
+std::vector<Value> ByComponent(const std::vector<double>& values, std::uint32_t components)
+{
+  std::vector<Value> planes(values.size());
+  const std::size_t tuples = components > 0 ? values.size() / components : 0;
+  for (std::uint32_t c = 0; c < components; ++c)
+  {
+    Value* plane = planes.data() + std::size_t{ c } * tuples;
+    for (std::size_t tuple = 0; tuple < tuples; ++tuple)
+    {
+      plane[tuple] = static_cast<Value>(values[tuple * components + c]);
+    }
+  }
+  return planes;
+}
+
 std::shared_ptr<const FieldHistory::FrameValues> StoredFrame(const std::vector<double>& values,
+  std::uint32_t components,
   bool single)
 {
   auto frame = std::make_shared<FieldHistory::FrameValues>();
   if (single)
   {
-    frame->Single.assign(values.begin(), values.end());
+    frame->Single = ByComponent<float>(values, components);
   }
   else
   {
-    frame->Double = values;
+    frame->Double = ByComponent<double>(values, components);
   }
   return frame;
 }
 }
 
-void FieldHistory::Reset(std::size_t values, bool single)
+void FieldHistory::Reset(std::size_t tuples, std::uint32_t components, bool single)
 {
-  this->Values_ = values;
+  this->Tuples_ = tuples;
+  this->Components_ = components;
   this->Serial_ += 2;
   this->SinglePrecision = single;
   this->Kept.clear();
-  this->Zeros = StoredFrame(std::vector<double>(values, 0.0), single);
+  this->Zeros = StoredFrame(std::vector<double>(this->Values(), 0.0), components, single);
 }
 
 void FieldHistory::Push(const std::vector<double>& frame)
 {
-  this->Push(StoredFrame(frame, this->SinglePrecision));
+  this->Push(StoredFrame(frame, this->Components_, this->SinglePrecision));
 }
 
 void FieldHistory::Push(Frame frame)
@@ -55,7 +74,6 @@ void FieldHistory::Repeat()
 
 FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
   std::uint32_t component,
-  std::uint32_t components,
   const std::vector<double>& target,
   std::size_t spacing,
   bool squares) const
@@ -64,7 +82,6 @@ FieldHistory::NormalEquations FieldHistory::Fit(std::uint32_t longest,
   equations.Longest = longest;
   equations.Complete = this->ForEachSample(longest,
     component,
-    components,
     target,
     spacing,
     squares,

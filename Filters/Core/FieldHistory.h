@@ -36,20 +36,24 @@ public:
   /// The longest recurrence a frame may be predicted with (the frames kept).
   static constexpr std::uint32_t LongestOrder = 16;
 
-  /// No frame yet, `values` values a frame. `single`: every value pushed is a float32 (the
-  /// reconstruction of a float32 array), so the frames are kept as floats, exactly and in half
-  /// the memory.
-  void Reset(std::size_t values, bool single);
-  std::size_t Values() const { return this->Values_; }
+  /// No frame yet, `tuples` tuples of `components` values a frame. `single`: every value pushed
+  /// is a float32 (the reconstruction of a float32 array), so the frames are kept as floats,
+  /// exactly and in half the memory.
+  void Reset(std::size_t tuples, std::uint32_t components, bool single);
+  std::size_t Values() const { return this->Tuples_ * this->Components_; }
+  std::size_t Tuples() const { return this->Tuples_; }
+  std::uint32_t Components() const { return this->Components_; }
   /// The frames kept (at most LongestOrder).
   std::uint32_t Frames() const { return static_cast<std::uint32_t>(this->Kept.size()); }
-  /// Calls `visit(frames)` with `frames[k]` the values of the reconstruction k frames before the
-  /// current one (0: the last), k < `count`: finite values only (non-finite ones as 0), zeros
-  /// before the first frame; a `const float*` or a `const double*` array as the history keeps
-  /// them.
+  /// Calls `visit(frames)` with `frames[k]` the values of `component` (one a tuple, in tuple
+  /// order) in the reconstruction k frames before the current one (0: the last), k < `count`:
+  /// finite values only (non-finite ones as 0), zeros before the first frame; a `const float*`
+  /// or a `const double*` array as the history keeps them.
   template<class Visit>
-  void WithFrames(std::uint32_t count, const Visit& visit) const;
-  /// Values must be float32 values when the history is single (Reset).
+  void WithFrames(std::uint32_t count, std::uint32_t component, const Visit& visit) const;
+  /// A frame's values tuple after tuple (the components of a tuple together), float32 values
+  /// when the history is single (Reset). They are kept component after component, so that a
+  /// component's prediction reads them in order.
   void Push(const std::vector<double>& frame);
   /// The frame repeated the last one.
   void Repeat();
@@ -61,9 +65,8 @@ public:
   using TupleRange = std::pair<std::size_t, std::size_t>;
   /// The normal equations of the least-squares recurrences over the last `longest` frames (at
   /// most Frames()) predicting `target` (one value a tuple, every `spacing`-th; non-finite ones
-  /// are left out) from
-  /// component `component` of the kept frames (`components` values a tuple), or their
-  /// SignedSquare images from the target's with `squares`. Every shorter
+  /// are left out) from component `component` of the kept frames, or their SignedSquare images
+  /// from the target's with `squares`. Every shorter
   /// recurrence's equations are their leading part, so one pass serves every order.
   struct NormalEquations
   {
@@ -79,7 +82,6 @@ public:
   };
   NormalEquations Fit(std::uint32_t longest,
     std::uint32_t component,
-    std::uint32_t components,
     const std::vector<double>& target,
     std::size_t spacing,
     bool squares) const;
@@ -90,7 +92,6 @@ public:
   template<class Visit>
   bool ForEachSample(std::uint32_t longest,
     std::uint32_t component,
-    std::uint32_t components,
     const std::vector<double>& target,
     std::size_t spacing,
     bool squares,
@@ -98,7 +99,7 @@ public:
 
   std::size_t Bytes() const;
 
-  /// One frame's values, in the precision of the history.
+  /// One frame's values, in the precision of the history, component after component.
   struct FrameValues
   {
     std::vector<float> Single;
@@ -107,7 +108,8 @@ public:
 
 private:
   using Frame = std::shared_ptr<const FrameValues>;
-  std::size_t Values_ = 0;
+  std::size_t Tuples_ = 0;
+  std::uint32_t Components_ = 0;
   std::uint64_t Serial_ = 0;
   bool SinglePrecision = false;
   /// Newest first. A kept frame never changes, so copies of the history (decoders decode into a
@@ -123,14 +125,17 @@ private:
 };
 
 template<class Visit>
-void FieldHistory::WithFrames(std::uint32_t count, const Visit& visit) const
+void FieldHistory::WithFrames(std::uint32_t count,
+  std::uint32_t component,
+  const Visit& visit) const
 {
+  const std::size_t column = std::size_t{ component } * this->Tuples_;
   if (this->SinglePrecision)
   {
     const float* frames[LongestOrder];
     for (std::uint32_t k = 0; k < count; ++k)
     {
-      frames[k] = this->Before(k)->Single.data();
+      frames[k] = this->Before(k)->Single.data() + column;
     }
     visit(frames);
   }
@@ -139,7 +144,7 @@ void FieldHistory::WithFrames(std::uint32_t count, const Visit& visit) const
     const double* frames[LongestOrder];
     for (std::uint32_t k = 0; k < count; ++k)
     {
-      frames[k] = this->Before(k)->Double.data();
+      frames[k] = this->Before(k)->Double.data() + column;
     }
     visit(frames);
   }
@@ -148,7 +153,6 @@ void FieldHistory::WithFrames(std::uint32_t count, const Visit& visit) const
 template<class Visit>
 bool FieldHistory::ForEachSample(std::uint32_t longest,
   std::uint32_t component,
-  std::uint32_t components,
   const std::vector<double>& target,
   std::size_t spacing,
   bool squares,
@@ -156,11 +160,11 @@ bool FieldHistory::ForEachSample(std::uint32_t longest,
 {
   bool complete = true;
   this->WithFrames(longest,
+    component,
     [&](const auto* frames)
     {
       for (std::size_t tuple = 0; tuple < target.size(); tuple += spacing)
       {
-        const std::size_t i = tuple * components + component;
         const double value = squares ? SignedSquare(target[tuple]) : target[tuple];
         if (!std::isfinite(value))
         {
@@ -170,7 +174,7 @@ bool FieldHistory::ForEachSample(std::uint32_t longest,
         double row[LongestOrder];
         for (std::uint32_t r = 0; r < longest; ++r)
         {
-          const double past = frames[r][i];
+          const double past = frames[r][tuple];
           row[r] = squares ? SignedSquare(past) : past;
         }
         visit(value, static_cast<const double*>(row));

@@ -6,7 +6,6 @@ namespace aoc
 FieldHistory::NormalEquations RecurrenceFits::Fit(const FieldHistory& past,
   std::uint32_t longest,
   std::uint32_t component,
-  std::uint32_t components,
   const std::vector<double>& target,
   std::size_t spacing,
   bool squares)
@@ -19,17 +18,17 @@ FieldHistory::NormalEquations RecurrenceFits::Fit(const FieldHistory& past,
   Carried& carried = this->Last[slot];
   // The carried products reach the frames up to Longest back a frame ago, Longest + 1 now.
   const bool carries = carried.Serial != 0 && carried.Serial + 1 == past.Serial() &&
-    carried.Tuples == target.size() && carried.Components == components &&
+    carried.Tuples == target.size() && carried.Components == past.Components() &&
     carried.Spacing == spacing && carried.Equations.Complete &&
     longest <= carried.Equations.Longest + 1;
   FieldHistory::NormalEquations equations;
   if (!carries || !Shift(past, carried, longest, component, target, squares, equations))
   {
-    equations = past.Fit(longest, component, components, target, spacing, squares);
+    equations = past.Fit(longest, component, target, spacing, squares);
   }
   carried.Serial = past.Serial();
   carried.Tuples = target.size();
-  carried.Components = components;
+  carried.Components = past.Components();
   carried.Spacing = spacing;
   carried.Equations = equations;
   return equations;
@@ -48,7 +47,6 @@ bool RecurrenceFits::Shift(const FieldHistory& past,
   // The products with the newest frame: column 0 of the matrix, and the right-hand side.
   const bool complete = past.ForEachSample(longest,
     component,
-    carried.Components,
     target,
     carried.Spacing,
     squares,

@@ -23,7 +23,6 @@ public:
   FieldHistory::NormalEquations Fit(const FieldHistory& past,
     std::uint32_t longest,
     std::uint32_t component,
-    std::uint32_t components,
     const std::vector<double>& target,
     std::size_t spacing,
     bool squares);

@@ -2,7 +2,8 @@
 // FieldHistory::Fit summed afresh: the same bits in every entry, every frame, for float and
 // double histories, one and three components, plain and SignedSquare fits, across what breaks
 // the carry (a frame whose target has a NaN, a repeated frame, a frame not fitted, a Reset) and
-// the orders growing from 3 to 16 as the frames come.
+// the orders growing from 3 to 16 as the frames come; and the history giving back each
+// component's pushed values in tuple order.
 #include "AocTestSupport.h"
 #include "FieldHistory.h"
 #include "RecurrenceFits.h"
@@ -43,13 +44,13 @@ void TestCarriedEqualsFresh(bool single, std::uint32_t components)
     std::string(single ? "float" : "double") + " x" + std::to_string(components);
   aoc::FieldHistory history;
   aoc::RecurrenceFits fits;
-  history.Reset(Tuples * components, single);
+  history.Reset(Tuples, components, single);
   std::size_t compared = 0;
   for (std::size_t frame = 0; frame < 60; ++frame)
   {
     if (frame == 40)
     {
-      history.Reset(Tuples * components, single);
+      history.Reset(Tuples, components, single);
     }
     std::uint32_t longest = 0;
     for (const std::uint32_t order : Orders)
@@ -79,8 +80,8 @@ void TestCarriedEqualsFresh(bool single, std::uint32_t components)
       }
       for (const bool squares : { false, true })
       {
-        const auto fresh = history.Fit(longest, c, components, target, Spacing, squares);
-        const auto carried = fits.Fit(history, longest, c, components, target, Spacing, squares);
+        const auto fresh = history.Fit(longest, c, target, Spacing, squares);
+        const auto carried = fits.Fit(history, longest, c, target, Spacing, squares);
         AOC_CHECK_MSG(SameBits(fresh, carried),
           label + " frame " + std::to_string(frame) + " component " + std::to_string(c) +
             (squares ? " squares" : " plain") + ": the carried equations differ");
@@ -94,6 +95,23 @@ void TestCarriedEqualsFresh(bool single, std::uint32_t components)
     else
     {
       history.Push(values);
+      // The history keeps each component apart: its values come back in tuple order.
+      for (std::uint32_t c = 0; c < components; ++c)
+      {
+        std::size_t misplaced = 0;
+        history.WithFrames(1,
+          c,
+          [&](const auto* frames)
+          {
+            for (std::size_t tuple = 0; tuple < Tuples; ++tuple)
+            {
+              misplaced += static_cast<double>(frames[0][tuple]) != values[tuple * components + c];
+            }
+          });
+        AOC_CHECK_MSG(misplaced == 0,
+          label + " frame " + std::to_string(frame) + " component " + std::to_string(c) +
+            ": the kept values are not the pushed ones");
+      }
     }
   }
   AOC_CHECK_MSG(compared > 100 * components, label + ": too few fits compared");
