@@ -162,8 +162,9 @@ std::vector<FieldHistory::TupleRange> SampledRanges(std::size_t tuples, std::siz
 }
 
 /// One pass over one component, shared by the encoder, the decoder and the predictor choice:
-/// `visit` (index of the value, its prediction) returns the value's reconstruction. `temporal`
-/// holds each tuple's temporal prediction. The choice samples the tuples IsSampled at `stride`.
+/// `visit` (tuple, index of the value, its prediction) returns the value's reconstruction.
+/// `temporal` holds each tuple's temporal prediction. The choice samples the tuples IsSampled at
+/// `stride`.
 template<class Visit>
 void PredictComponent(std::uint32_t component,
   std::uint32_t components,
@@ -212,7 +213,7 @@ void PredictComponent(std::uint32_t component,
         prediction += correction / static_cast<double>(end - begin);
       }
     }
-    current[index] = visit(index, Finite(prediction));
+    current[index] = visit(tuple, index, Finite(prediction));
   }
 }
 
@@ -561,33 +562,30 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     targets[tuple] = FloatValueAt(input, tuple * components + component);
     inputs[tuple] = Finite(targets[tuple]);
   }
-  double cost = 0.0;
-  std::size_t costed = 0;
-  const auto costOf = [&](std::size_t tuple, double prediction)
+  // The bits a value's residual would cost, and (in `rebuilt`) the value the coder would rebuild.
+  const auto estimate = [&](std::size_t tuple, double prediction, double& rebuilt)
   {
     const double value = inputs[tuple];
-    ++costed;
     if (step == 0.0)
     {
+      rebuilt = value;
       const std::size_t i = tuple * components + component;
-      cost += std::log2(1.0 +
+      return std::log2(1.0 +
         std::fabs(static_cast<double>(
           OrderedResidual(input, OrderedAt(input, i), OrderedOfPrediction(input, prediction)))));
-      return value;
     }
     // Closed loop, as the coder will quantize: the neighbours' quantization noise is what sets a
     // correction's worth at coarse bounds.
     // An Exp-Golomb code's length: the bit length twice, from the exponent (no logarithm).
     const double steps = RoundHalfToEven((value - prediction) / step);
-    cost += steps == 0.0 ? 0.0 : 3.0 + 2.0 * BinaryExponent(steps);
-    return prediction + steps * step;
+    rebuilt = prediction + steps * step;
+    return steps == 0.0 ? 0.0 : 3.0 + 2.0 * BinaryExponent(steps);
   };
-  const auto totalCost = [&](const Prediction& candidate)
+  // `bits` summed over `costed` samples, in sample order.
+  const auto totalCost = [&](const Prediction& candidate, double bits, std::size_t costed)
   {
     const double all =
-      costed > 0 ? cost * static_cast<double>(tuples) / static_cast<double>(costed) : 0.0;
-    cost = 0.0;
-    costed = 0;
+      costed > 0 ? bits * static_cast<double>(tuples) / static_cast<double>(costed) : 0.0;
     return all + (candidate.Reused ? 0.0 : WeightBits * candidate.Order);
   };
 
@@ -597,14 +595,18 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   const auto temporalCost = [&](const Prediction& candidate, const std::vector<TupleRange>& ranges)
   {
     this->PredictInTime(candidate, component, components, ranges, scratch);
+    double bits = 0.0;
+    std::size_t costed = 0;
     for (const TupleRange& range : ranges)
     {
       for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
       {
-        costOf(tuple, Finite(scratch[tuple]));
+        double rebuilt;
+        bits += estimate(tuple, Finite(scratch[tuple]), rebuilt);
       }
+      costed += range.second - range.first;
     }
-    return totalCost(candidate);
+    return totalCost(candidate, bits, costed);
   };
   std::vector<Prediction> candidates = this->TemporalCandidates(targets, component, components);
   if (candidates.size() > Finalists)
@@ -674,10 +676,26 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
       std::copy(
         inputs.begin() + range.first, inputs.begin() + range.second, current.begin() + range.first);
     }
-    PredictComponent(0, 1, spatial, neighbours, current, temporal, costOf, ChoiceStride);
+    double bits = 0.0;
+    std::size_t costed = 0;
+    PredictComponent(
+      0,
+      1,
+      spatial,
+      neighbours,
+      current,
+      temporal,
+      [&](std::size_t tuple, std::size_t, double prediction)
+      {
+        double rebuilt;
+        bits += estimate(tuple, prediction, rebuilt);
+        ++costed;
+        return rebuilt;
+      },
+      ChoiceStride);
     Prediction corrected = temporalBest;
     corrected.Spatial = spatial;
-    const double correctedCost = totalCost(corrected);
+    const double correctedCost = totalCost(corrected, bits, costed);
     if (correctedCost < bestCost)
     {
       bestCost = correctedCost;
@@ -754,9 +772,8 @@ void FieldCoder::Encode(RangeEncoder& coder,
       neighbours,
       current,
       temporal,
-      [&](std::size_t i, double prediction)
+      [&](std::size_t tuple, std::size_t i, double prediction)
       {
-        const std::size_t tuple = i / components;
         const double value = FloatValueAt(input, i);
         exceptions[tuple] = 0;
         if (step == 0.0)
@@ -865,9 +882,8 @@ void FieldCoder::Decode(RangeDecoder& coder,
       predictor,
       neighbours,
       current,
-      [&](std::size_t i, double prediction)
+      [&](std::size_t tuple, std::size_t i, double prediction)
       {
-        const std::size_t tuple = i / components;
         if (anyException && coder.Decode(this->IsException) == 1)
         {
           std::uint64_t bits = 0;

@@ -44,7 +44,9 @@ bool RecurrenceFits::Shift(const FieldHistory& past,
 {
   equations = FieldHistory::NormalEquations();
   equations.Longest = longest;
-  // The products with the newest frame: column 0 of the matrix, and the right-hand side.
+  // The products with the newest frame: column 0 of the matrix, and the right-hand side, summed
+  // in contiguous arrays (the matrix's column is not) so that the sums vectorize.
+  double column[FieldHistory::LongestOrder] = {}, right[FieldHistory::LongestOrder] = {};
   const bool complete = past.ForEachSample(longest,
     component,
     target,
@@ -54,13 +56,18 @@ bool RecurrenceFits::Shift(const FieldHistory& past,
     {
       for (std::uint32_t r = 0; r < longest; ++r)
       {
-        equations.Matrix[r][0] += row[r] * row[0];
-        equations.Right[r] += value * row[r];
+        column[r] += row[r] * row[0];
+        right[r] += value * row[r];
       }
     });
   if (!complete)
   {
     return false;
+  }
+  for (std::uint32_t r = 0; r < longest; ++r)
+  {
+    equations.Matrix[r][0] = column[r];
+    equations.Right[r] = right[r];
   }
   for (std::uint32_t r = 1; r < longest; ++r)
   {
