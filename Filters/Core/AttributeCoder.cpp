@@ -417,7 +417,8 @@ void AttributeCoder::DecodeArray(std::size_t index, ByteSpan section, std::size_
   RangeDecoder coder(section.Data + position, size);
   if (auto* field = std::get_if<FieldCoder>(&this->Coders[index]))
   {
-    field->Decode(coder, *this->NeighboursOf(array), this->CompanionOf(index), array);
+    field->Decode(
+      coder, *this->NeighboursOf(array), [&] { return this->CompanionOf(index); }, array);
   }
   else
   {

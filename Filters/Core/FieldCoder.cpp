@@ -352,7 +352,7 @@ std::vector<double> FieldCoder::LargestErrors(const DataArray& input,
 void FieldCoder::BeginFrame(const DataArray& layout, std::vector<double>&& companion)
 {
   const std::size_t values = layout.Tuples * layout.Components;
-  this->Companion = companion.size() == values ? std::move(companion) : std::vector<double>();
+  this->SetCompanion(std::move(companion), values);
   if (this->Past.Values() != values)
   {
     // A field array whose tuple count changed has no earlier frame to predict from.
@@ -362,6 +362,11 @@ void FieldCoder::BeginFrame(const DataArray& layout, std::vector<double>&& compa
   }
   this->LastFitted.resize(layout.Components);
   this->Bound.resize(layout.Components, -1.0f);
+}
+
+void FieldCoder::SetCompanion(std::vector<double>&& companion, std::size_t values)
+{
+  this->Companion = companion.size() == values ? std::move(companion) : std::vector<double>();
 }
 
 void FieldCoder::EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals)
@@ -830,10 +835,11 @@ void FieldCoder::Encode(RangeEncoder& coder,
 
 void FieldCoder::Decode(RangeDecoder& coder,
   const MeshNeighbours& neighbours,
-  std::vector<double> companion,
+  const std::function<std::vector<double>()>& companion,
   DataArray& reconstruction)
 {
-  this->BeginFrame(reconstruction, std::move(companion));
+  this->BeginFrame(reconstruction, {});
+  bool companionAsked = false;
   const std::uint32_t components = reconstruction.Components;
   const std::size_t values = reconstruction.Tuples * components;
   std::vector<double> current(values, 0.0);
@@ -861,6 +867,11 @@ void FieldCoder::Decode(RangeDecoder& coder,
     const double step = 2.0 * bound;
     Prediction predictor;
     const std::uint32_t history = this->HistoryModel.Decode(coder);
+    if (history == static_cast<std::uint32_t>(History::Companion) && !companionAsked)
+    {
+      this->SetCompanion(companion(), values);
+      companionAsked = true;
+    }
     if (history == static_cast<std::uint32_t>(History::Companion) && this->Companion.empty())
     {
       throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +

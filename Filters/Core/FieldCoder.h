@@ -20,6 +20,7 @@
 #include "ResidualCoder.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -67,10 +68,11 @@ public:
     std::vector<double> companion,
     DataArray& reconstruction);
   /// Decodes into `reconstruction`, whose layout and tuple count are set; throws CodecError on an
-  /// invalid bound.
+  /// invalid bound. `companion` gives the companion prediction (may be empty), asked once, and
+  /// only if a component is predicted from it (most frames of most arrays are not).
   void Decode(RangeDecoder& coder,
     const MeshNeighbours& neighbours,
-    std::vector<double> companion,
+    const std::function<std::vector<double>()>& companion,
     DataArray& reconstruction);
   /// The frame repeated the previous reconstruction.
   void Repeat();
@@ -137,6 +139,9 @@ private:
   std::vector<double> Companion;
 
   void BeginFrame(const DataArray& layout, std::vector<double>&& companion);
+  /// Keeps `companion` as this frame's companion prediction if it has a value a value of the
+  /// array (`values`), else none.
+  void SetCompanion(std::vector<double>&& companion, std::size_t values);
   void EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals);
   using TupleRange = FieldHistory::TupleRange;
   /// The temporal part of `prediction` for the tuples in `ranges` of `component`.
