@@ -53,6 +53,14 @@ int BinaryExponent(double value)
 template<class Visit>
 void ForEachValue(const DataArray& array, const Visit& visit)
 {
+  if (array.Components == 1)
+  {
+    for (std::size_t i = 0; i < array.Tuples; ++i)
+    {
+      visit(i, 0u);
+    }
+    return;
+  }
   std::size_t i = 0;
   for (std::size_t tuple = 0; tuple < array.Tuples; ++tuple)
   {
