@@ -2,6 +2,7 @@
 
 #include "CellEdges.h"
 #include "FiniteCheck.h"
+#include "PackedVertex.h"
 #include "PacketLayout.h"
 #include "PositionChecksum.h"
 #include "Quantizer.h"
@@ -296,6 +297,14 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
     forEachCell(topology.Polys,
       [&](const std::int64_t* ids, std::size_t n)
       {
+        // Triangles, nearly every polygon of a surface mesh, without the loop's index arithmetic.
+        if (n == 3)
+        {
+          visit(ids[0], ids[1]);
+          visit(ids[1], ids[2]);
+          visit(ids[2], ids[0]);
+          return;
+        }
         for (std::size_t k = 0; n > 1 && k < n; ++k)
         {
           visit(ids[k], ids[k + 1 < n ? k + 1 : 0]);
@@ -382,19 +391,19 @@ void BuildNeighbours(const Topology& topology, SequenceState& state)
   state.Tables->Neighbours = std::move(buckets);
 }
 
-/// Splits the mesh into about `count` clusters of nearby vertices, from the topology and the
-/// intra reconstruction only, so the decoder derives the same ones. Connected components large
-/// enough for a cluster of their own get seeds in proportion to their size, spread by
-/// farthest-point sampling in hops, and grow by breadth-first search; vertices of smaller
-/// components (and isolated points) join the spatially nearest seed.
-void BuildClusters(const float* positions, std::size_t count, SequenceState& state)
+/// The cluster of a vertex that no cluster has reached yet.
+constexpr std::uint32_t Unreached = std::numeric_limits<std::uint32_t>::max();
+
+/// The topology's part of BuildClusters: returns the seeds of the clusters and sets the cluster
+/// of every vertex their breadth-first search reaches (Unreached elsewhere). It reads no
+/// position, so the decoder runs it while the intra frame's positions decode.
+std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
 {
   const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
   if (numberOfPoints == 0)
   {
-    return;
+    return {};
   }
-  constexpr std::uint32_t Unreached = std::numeric_limits<std::uint32_t>::max();
   auto neighboursOf = [&state](std::uint32_t v)
   {
     return std::make_pair(state.Tables->Neighbours.data() + state.Tables->NeighbourOffsets[v],
@@ -424,6 +433,9 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
       }
     }
   }
+  // Each table goes as soon as it has served: a 2-thread intra decode runs this beside the
+  // positions' decoding, whose grid codes (24 bytes a vertex) are alive meanwhile.
+  std::vector<std::uint32_t>().swap(component);
 
   std::vector<std::uint32_t> seeds;
   std::vector<std::uint32_t> hops(numberOfPoints, Unreached);
@@ -506,6 +518,10 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
       relaxFrom(farthest);
     }
   }
+  std::vector<std::vector<std::uint32_t>>().swap(members);
+  std::vector<std::vector<std::uint32_t>>().swap(atHops);
+  std::vector<std::uint32_t>().swap(hops);
+  std::vector<std::uint32_t>().swap(placeInComponent);
   if (seeds.empty())
   {
     for (std::size_t s = 0; s < count; ++s)
@@ -533,6 +549,20 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
         queue[queued++] = *n;
       }
     }
+  }
+  return seeds;
+}
+
+/// The positions' part of BuildClusters: the vertices no seed reached join the nearest seed, and
+/// the clusters get their sizes and radii.
+void FinishClusters(const float* positions,
+  const std::vector<std::uint32_t>& seeds,
+  SequenceState& state)
+{
+  const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
+  if (numberOfPoints == 0)
+  {
+    return;
   }
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {
@@ -578,6 +608,16 @@ void BuildClusters(const float* positions, std::size_t count, SequenceState& sta
       std::sqrt(squaredRadius[c] / static_cast<double>(state.Tables->ClusterSize[c]));
     state.Tables->ClusterRadius[c] = radius > 0.0 ? radius : fallbackRadius;
   }
+}
+
+/// Splits the mesh into about `count` clusters of nearby vertices, from the topology and the
+/// intra reconstruction only, so the decoder derives the same ones. Connected components large
+/// enough for a cluster of their own get seeds in proportion to their size, spread by
+/// farthest-point sampling in hops, and grow by breadth-first search; vertices of smaller
+/// components (and isolated points) join the spatially nearest seed.
+void BuildClusters(const float* positions, std::size_t count, SequenceState& state)
+{
+  FinishClusters(positions, SeedClusters(count, state), state);
 }
 
 std::uint32_t FloatBits(float value)
@@ -1128,6 +1168,16 @@ public:
     }
   }
 
+  /// Widens the box to hold [lo, hi] (the box of vertices summed elsewhere).
+  void IncludeBox(const float lo[3], const float hi[3])
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      this->BoxLo[axis] = std::min(this->BoxLo[axis], lo[axis]);
+      this->BoxHi[axis] = std::max(this->BoxHi[axis], hi[axis]);
+    }
+  }
+
   /// A block holds one group per cluster, so its sum is the block's sum for that cluster.
   void FinishGroup(std::uint32_t cluster, const Point& groupSum)
   {
@@ -1608,50 +1658,67 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   SequenceState state;
   BuildNeighbours(topology, state);
   std::vector<float> decoded(3 * numberOfPoints);
-  if (raw)
+  auto decodePositions = [&]()
   {
-    LoadRawPositions(payload, decoded);
-  }
-  else if (!lossless)
-  {
-    IntraGrid grid;
-    for (int axis = 0; axis < 3; ++axis)
+    if (raw)
     {
-      grid.Origin[axis] = BitsFloat(coder.DecodeDirect(32));
+      LoadRawPositions(payload, decoded);
     }
-    grid.Step = DecodeDouble(coder);
-    std::vector<std::int64_t> codes(3 * numberOfPoints);
-    for (std::size_t i = 0; i < numberOfPoints; ++i)
+    else if (!lossless)
     {
-      std::int64_t prediction[3];
-      PredictGridCode(state, codes, i, prediction);
+      IntraGrid grid;
       for (int axis = 0; axis < 3; ++axis)
       {
-        codes[3 * i + axis] = prediction[axis] + models.Residual[axis].Decode(coder);
+        grid.Origin[axis] = BitsFloat(coder.DecodeDirect(32));
       }
-      grid.Reconstruct(&codes[3 * i], &decoded[3 * i]);
-    }
-  }
-  else
-  {
-    std::vector<std::int64_t> codes(3 * numberOfPoints);
-    for (std::size_t i = 0; i < numberOfPoints; ++i)
-    {
-      float prediction[3];
-      PredictExactPosition(state, decoded.data(), i, prediction);
-      for (int axis = 0; axis < 3; ++axis)
+      grid.Step = DecodeDouble(coder);
+      std::vector<std::int64_t> codes(3 * numberOfPoints);
+      for (std::size_t i = 0; i < numberOfPoints; ++i)
       {
-        codes[3 * i + axis] =
-          models.ExactResidual[axis].Decode(coder, ExactEvidence(state, codes, i, axis));
-        decoded[3 * i + axis] =
-          FloatFromOrdered(OrderedFromFloat(prediction[axis]) + codes[3 * i + axis]);
+        std::int64_t prediction[3];
+        PredictGridCode(state, codes, i, prediction);
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          codes[3 * i + axis] = prediction[axis] + models.Residual[axis].Decode(coder);
+        }
+        grid.Reconstruct(&codes[3 * i], &decoded[3 * i]);
       }
     }
-  }
-  RequireIntactStream(coder, "intra");
-  RequireFiniteDecoded(decoded, "predictive intra");
-
-  BuildClusters(decoded.data(), ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
+    else
+    {
+      std::vector<std::int64_t> codes(3 * numberOfPoints);
+      for (std::size_t i = 0; i < numberOfPoints; ++i)
+      {
+        float prediction[3];
+        PredictExactPosition(state, decoded.data(), i, prediction);
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          codes[3 * i + axis] =
+            models.ExactResidual[axis].Decode(coder, ExactEvidence(state, codes, i, axis));
+          decoded[3 * i + axis] =
+            FloatFromOrdered(OrderedFromFloat(prediction[axis]) + codes[3 * i + axis]);
+        }
+      }
+    }
+    RequireIntactStream(coder, "intra");
+    RequireFiniteDecoded(decoded, "predictive intra");
+  };
+  // The clusters' seeds and breadth-first growth need only the topology: on a second thread they
+  // are found while the positions decode (whose stream is one coder, so one thread).
+  std::vector<std::uint32_t> seeds;
+  this->Work().Pool.ForEach(2,
+    [&](std::size_t task)
+    {
+      if (task == 0)
+      {
+        decodePositions();
+      }
+      else
+      {
+        seeds = SeedClusters(ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
+      }
+    });
+  FinishClusters(decoded.data(), seeds, state);
   BuildGroups(state, BlockCount(numberOfPoints));
   MeasureReference(this->Work().Pool, this->Work().Geometry, decoded.data(), state);
   state.Window.Reset(numberOfPoints);
@@ -2450,53 +2517,68 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       const DeviationField field = DeviationsOf(state, begin, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
+      PackedGeometry packed{ { DoublePair{ Infinity, Infinity }, Infinity },
+        { DoublePair{ -Infinity, -Infinity }, -Infinity } };
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
-        const VertexMap map(work.ChosenMotion[c], centroids[c]);
-        Point sum{ 0.0, 0.0, 0.0 };
+        const VertexMap scalarMap(work.ChosenMotion[c], centroids[c]);
+        const PackedVertexMap map(scalarMap.Offset, scalarMap.Linear);
+        packed.Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
         const std::size_t g = b * clusters + c;
         const GroupRange group = GroupOf(state, g);
         for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
         {
           const std::uint32_t i = *vertex;
-          const Point prediction = map(previous + 3 * i);
-          float out[3];
+          const PackedPoint prediction = map(previous + 3 * i);
+          PackedFloatPoint out;
           if (!corrected[i])
           {
-            PredictedPosition(prediction, out);
+            out = RoundToFloats(prediction);
           }
           else
           {
+            float position[3];
             if (correction->Escaped)
             {
               for (int axis = 0; axis < 3; ++axis)
               {
-                out[axis] = BitsFloat(static_cast<std::uint32_t>(correction->Code[axis]));
+                position[axis] = BitsFloat(static_cast<std::uint32_t>(correction->Code[axis]));
               }
             }
             else
             {
-              const Point refined = RefinedPrediction(prediction, work.GroupPredictor[g], field, i);
+              const Point refined =
+                RefinedPrediction({ prediction.XY[0], prediction.XY[1], prediction.Z },
+                  work.GroupPredictor[g],
+                  field,
+                  i);
               if (lossless)
               {
-                LosslessPosition(refined, correction->Code, out);
+                LosslessPosition(refined, correction->Code, position);
               }
               else
               {
-                CorrectedPosition(refined, correction->Code, step, out);
+                CorrectedPosition(refined, correction->Code, step, position);
               }
             }
+            out = PackFloats(position);
             ++correction;
           }
-          for (int axis = 0; axis < 3; ++axis)
-          {
-            deviation[3 * i + axis] = out[axis] - prediction[axis];
-            current[3 * i + axis] = out[axis];
-          }
-          geometry.Add(out, sum);
+          const PackedPoint widened = WidenToDoubles(out);
+          StoreCoordinates(widened - prediction, deviation + 3 * i);
+          StoreCoordinates(out, current + 3 * i);
+          packed.Add(widened);
         }
-        geometry.FinishGroup(c, sum);
+        geometry.FinishGroup(c, Point{ packed.Sum.XY[0], packed.Sum.XY[1], packed.Sum.Z });
       }
+      // The box's coordinates are floats widened: narrowing them is exact.
+      const float lo[3] = { static_cast<float>(packed.Lo.XY[0]),
+        static_cast<float>(packed.Lo.XY[1]),
+        static_cast<float>(packed.Lo.Z) };
+      const float hi[3] = { static_cast<float>(packed.Hi.XY[0]),
+        static_cast<float>(packed.Hi.XY[1]),
+        static_cast<float>(packed.Hi.Z) };
+      geometry.IncludeBox(lo, hi);
       geometry.Finish();
       work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
       work.BlockNonFinite[b] = geometry.SumsAreFinite() ? 0 : 1;
