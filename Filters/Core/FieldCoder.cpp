@@ -2,6 +2,7 @@
 
 #include "FloatValues.h"
 #include "ModeCoder.h"
+#include "Quantizer.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -45,6 +46,29 @@ int BinaryExponent(double value)
   std::memcpy(&bits, &value, 8);
   const int field = static_cast<int>((bits >> 52) & 0x7ff);
   return field == 0 || field == 0x7ff ? std::ilogb(value) : field - 1023;
+}
+
+/// Calls visit(index, component) for every value of `array`, tuple after tuple (without a
+/// division a value to find its component).
+template<class Visit>
+void ForEachValue(const DataArray& array, const Visit& visit)
+{
+  if (array.Components == 1)
+  {
+    for (std::size_t i = 0; i < array.Tuples; ++i)
+    {
+      visit(i, 0u);
+    }
+    return;
+  }
+  std::size_t i = 0;
+  for (std::size_t tuple = 0; tuple < array.Tuples; ++tuple)
+  {
+    for (std::uint32_t component = 0; component < array.Components; ++component, ++i)
+    {
+      visit(i, component);
+    }
+  }
 }
 
 /// What `value` becomes once stored in the array's type.
@@ -146,8 +170,9 @@ std::vector<FieldHistory::TupleRange> SampledRanges(std::size_t tuples, std::siz
 }
 
 /// One pass over one component, shared by the encoder, the decoder and the predictor choice:
-/// `visit` (index of the value, its prediction) returns the value's reconstruction. `temporal`
-/// holds each tuple's temporal prediction. The choice samples the tuples IsSampled at `stride`.
+/// `visit` (tuple, index of the value, its prediction) returns the value's reconstruction.
+/// `temporal` holds each tuple's temporal prediction. The choice samples the tuples IsSampled at
+/// `stride`.
 template<class Visit>
 void PredictComponent(std::uint32_t component,
   std::uint32_t components,
@@ -196,7 +221,7 @@ void PredictComponent(std::uint32_t component,
         prediction += correction / static_cast<double>(end - begin);
       }
     }
-    current[index] = visit(index, Finite(prediction));
+    current[index] = visit(tuple, index, Finite(prediction));
   }
 }
 
@@ -225,14 +250,21 @@ ResidualContext ContextOf(std::size_t tuple,
   const std::vector<std::int32_t>& lastResiduals,
   bool hasLast)
 {
-  ResidualContext context;
-  for (std::uint32_t k = neighbours.Offsets[tuple]; k < neighbours.Offsets[tuple + 1]; ++k)
+  // ResidualEvidence::Add's sums, taken in locals: every value of every frame asks this.
+  const std::uint32_t begin = neighbours.Offsets[tuple], end = neighbours.Offsets[tuple + 1];
+  const std::int32_t* column = residuals.data() + component;
+  std::uint64_t magnitudes = 0;
+  std::int64_t lean = 0;
+  for (std::uint32_t k = begin; k < end; ++k)
   {
-    const std::int32_t residual =
-      residuals[std::size_t{ neighbours.Ids[k] } * components + component];
-    context.Evidence.Add(residual);
-    context.Lean += residual;
+    const std::int64_t residual = column[std::size_t{ neighbours.Ids[k] } * components];
+    magnitudes += static_cast<std::uint64_t>(residual < 0 ? -residual : residual);
+    lean += residual;
   }
+  ResidualContext context;
+  context.Evidence.MagnitudeSum = magnitudes;
+  context.Evidence.Count = end - begin;
+  context.Lean = lean;
   if (hasLast)
   {
     context.Evidence.Add(lastResiduals[index]);
@@ -251,17 +283,16 @@ void FieldCoder::Observe(const DataArray& input)
 {
   this->Minimum.resize(input.Components, std::numeric_limits<double>::infinity());
   this->Maximum.resize(input.Components, -std::numeric_limits<double>::infinity());
-  const std::size_t values = input.Tuples * input.Components;
-  for (std::size_t i = 0; i < values; ++i)
-  {
-    const double value = FloatValueAt(input, i);
-    if (std::isfinite(value))
+  ForEachValue(input,
+    [&](std::size_t i, std::uint32_t component)
     {
-      const std::size_t component = i % input.Components;
-      this->Minimum[component] = std::min(this->Minimum[component], value);
-      this->Maximum[component] = std::max(this->Maximum[component], value);
-    }
-  }
+      const double value = FloatValueAt(input, i);
+      if (std::isfinite(value))
+      {
+        this->Minimum[component] = std::min(this->Minimum[component], value);
+        this->Maximum[component] = std::max(this->Maximum[component], value);
+      }
+    });
 }
 
 std::vector<double> FieldCoder::AllowedBounds(const DataArray& input, const ArrayBound& bound) const
@@ -314,32 +345,36 @@ std::vector<double> FieldCoder::LargestErrors(const DataArray& input,
   const DataArray& reconstruction)
 {
   std::vector<double> largest(input.Components, 0.0);
-  const std::size_t values = input.Tuples * input.Components;
-  for (std::size_t i = 0; i < values; ++i)
-  {
-    const double error = std::fabs(FloatValueAt(reconstruction, i) - FloatValueAt(input, i));
-    if (std::isfinite(error))
+  ForEachValue(input,
+    [&](std::size_t i, std::uint32_t component)
     {
-      double& component = largest[i % input.Components];
-      component = std::max(component, error);
-    }
-  }
+      const double error = std::fabs(FloatValueAt(reconstruction, i) - FloatValueAt(input, i));
+      if (std::isfinite(error))
+      {
+        largest[component] = std::max(largest[component], error);
+      }
+    });
   return largest;
 }
 
 void FieldCoder::BeginFrame(const DataArray& layout, std::vector<double>&& companion)
 {
   const std::size_t values = layout.Tuples * layout.Components;
-  this->Companion = companion.size() == values ? std::move(companion) : std::vector<double>();
+  this->SetCompanion(std::move(companion), values);
   if (this->Past.Values() != values)
   {
     // A field array whose tuple count changed has no earlier frame to predict from.
-    this->Past.Reset(values, IsFloat32(layout));
+    this->Past.Reset(layout.Tuples, layout.Components, IsFloat32(layout));
     this->LastResidual.assign(values, 0);
     this->LastFitted.clear();
   }
   this->LastFitted.resize(layout.Components);
   this->Bound.resize(layout.Components, -1.0f);
+}
+
+void FieldCoder::SetCompanion(std::vector<double>&& companion, std::size_t values)
+{
+  this->Companion = companion.size() == values ? std::move(companion) : std::vector<double>();
 }
 
 void FieldCoder::EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals)
@@ -362,7 +397,8 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
   const std::vector<TupleRange>& ranges,
   std::vector<double>& predictions) const
 {
-  // Each prediction reads the kept frames at the tuples' values of the component.
+  // Each prediction reads the kept frames at the tuples' values of the component, the companion
+  // at the tuples' values of the array.
   const auto forEach = [&](const auto& predict)
   {
     for (const TupleRange& range : ranges)
@@ -383,58 +419,67 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
   const bool fitted = prediction.Temporal == History::Fitted;
   const std::uint32_t order = fitted ? prediction.Order : extrapolated ? 2 : 1;
   this->Past.WithFrames(order,
+    component,
     [&](const auto* frames)
     {
       if (extrapolated)
       {
-        forEach([&](std::size_t tuple, std::size_t i)
-          { predictions[tuple] = 2.0 * frames[0][i] - static_cast<double>(frames[1][i]); });
+        forEach([&](std::size_t tuple, std::size_t)
+          { predictions[tuple] = 2.0 * frames[0][tuple] - static_cast<double>(frames[1][tuple]); });
       }
       else if (fitted)
       {
-        // Frame after frame over the tuples rather than tuple after tuple over the frames: each
-        // sum adds the same terms in the same order (the same bits), in loops that vectorize.
-        for (const TupleRange& range : ranges)
+        // Frame after frame over the tuples rather than tuple after tuple over the frames, two
+        // frames a pass: each sum adds the same terms in the same order (the same bits), in
+        // loops that vectorize over contiguous values.
+        const auto accumulate = [&](const auto& image)
         {
-          double* sums = predictions.data() + range.first;
-          const std::size_t count = range.second - range.first;
-          std::fill(sums, sums + count, 0.0);
-          for (std::uint32_t k = 0; k < order; ++k)
+          for (const TupleRange& range : ranges)
           {
-            const double weight = prediction.Weights[k];
-            const auto* past = frames[k] + range.first * components + component;
-            if (prediction.Squares)
+            double* sums = predictions.data() + range.first;
+            const std::size_t count = range.second - range.first;
+            std::fill(sums, sums + count, 0.0);
+            std::uint32_t k = 0;
+            for (; k + 1 < order; k += 2)
             {
+              const double first = prediction.Weights[k], second = prediction.Weights[k + 1];
+              const auto* newer = frames[k] + range.first;
+              const auto* older = frames[k + 1] + range.first;
               for (std::size_t t = 0; t < count; ++t)
               {
-                sums[t] += weight * SignedSquare(past[t * components]);
+                sums[t] = (sums[t] + first * image(newer[t])) + second * image(older[t]);
               }
             }
-            else if (components == 1)
+            if (k < order)
             {
-              // Apart, so that the contiguous case vectorizes.
+              const double weight = prediction.Weights[k];
+              const auto* past = frames[k] + range.first;
               for (std::size_t t = 0; t < count; ++t)
               {
-                sums[t] += weight * past[t];
-              }
-            }
-            else
-            {
-              for (std::size_t t = 0; t < count; ++t)
-              {
-                sums[t] += weight * past[t * components];
+                sums[t] += weight * image(past[t]);
               }
             }
           }
-          if (prediction.Squares)
+        };
+        if (prediction.Squares)
+        {
+          accumulate([](double value) { return SignedSquare(value); });
+          for (const TupleRange& range : ranges)
           {
-            std::transform(sums, sums + count, sums, SignedRoot);
+            std::transform(predictions.data() + range.first,
+              predictions.data() + range.second,
+              predictions.data() + range.first,
+              SignedRoot);
           }
+        }
+        else
+        {
+          accumulate([](double value) { return value; });
         }
       }
       else
       {
-        forEach([&](std::size_t tuple, std::size_t i) { predictions[tuple] = frames[0][i]; });
+        forEach([&](std::size_t tuple, std::size_t) { predictions[tuple] = frames[0][tuple]; });
       }
     });
 }
@@ -482,7 +527,7 @@ std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
       continue;
     }
     const FieldHistory::NormalEquations equations = longest > 0
-      ? this->Fits.Fit(this->Past, longest, component, components, targets, FitSpacing, squares)
+      ? this->Fits.Fit(this->Past, longest, component, targets, FitSpacing, squares)
       : FieldHistory::NormalEquations();
     for (const std::uint32_t order : FittedOrders)
     {
@@ -530,33 +575,30 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     targets[tuple] = FloatValueAt(input, tuple * components + component);
     inputs[tuple] = Finite(targets[tuple]);
   }
-  double cost = 0.0;
-  std::size_t costed = 0;
-  const auto costOf = [&](std::size_t tuple, double prediction)
+  // The bits a value's residual would cost, and (in `rebuilt`) the value the coder would rebuild.
+  const auto estimate = [&](std::size_t tuple, double prediction, double& rebuilt)
   {
     const double value = inputs[tuple];
-    ++costed;
     if (step == 0.0)
     {
+      rebuilt = value;
       const std::size_t i = tuple * components + component;
-      cost += std::log2(1.0 +
+      return std::log2(1.0 +
         std::fabs(static_cast<double>(
           OrderedResidual(input, OrderedAt(input, i), OrderedOfPrediction(input, prediction)))));
-      return value;
     }
     // Closed loop, as the coder will quantize: the neighbours' quantization noise is what sets a
     // correction's worth at coarse bounds.
     // An Exp-Golomb code's length: the bit length twice, from the exponent (no logarithm).
-    const double steps = std::nearbyint((value - prediction) / step);
-    cost += steps == 0.0 ? 0.0 : 3.0 + 2.0 * BinaryExponent(steps);
-    return prediction + steps * step;
+    const double steps = RoundHalfToEven((value - prediction) / step);
+    rebuilt = prediction + steps * step;
+    return steps == 0.0 ? 0.0 : 3.0 + 2.0 * BinaryExponent(steps);
   };
-  const auto totalCost = [&](const Prediction& candidate)
+  // `bits` summed over `costed` samples, in sample order.
+  const auto totalCost = [&](const Prediction& candidate, double bits, std::size_t costed)
   {
     const double all =
-      costed > 0 ? cost * static_cast<double>(tuples) / static_cast<double>(costed) : 0.0;
-    cost = 0.0;
-    costed = 0;
+      costed > 0 ? bits * static_cast<double>(tuples) / static_cast<double>(costed) : 0.0;
     return all + (candidate.Reused ? 0.0 : WeightBits * candidate.Order);
   };
 
@@ -566,14 +608,18 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   const auto temporalCost = [&](const Prediction& candidate, const std::vector<TupleRange>& ranges)
   {
     this->PredictInTime(candidate, component, components, ranges, scratch);
+    double bits = 0.0;
+    std::size_t costed = 0;
     for (const TupleRange& range : ranges)
     {
       for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
       {
-        costOf(tuple, Finite(scratch[tuple]));
+        double rebuilt;
+        bits += estimate(tuple, Finite(scratch[tuple]), rebuilt);
       }
+      costed += range.second - range.first;
     }
-    return totalCost(candidate);
+    return totalCost(candidate, bits, costed);
   };
   std::vector<Prediction> candidates = this->TemporalCandidates(targets, component, components);
   if (candidates.size() > Finalists)
@@ -643,10 +689,26 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
       std::copy(
         inputs.begin() + range.first, inputs.begin() + range.second, current.begin() + range.first);
     }
-    PredictComponent(0, 1, spatial, neighbours, current, temporal, costOf, ChoiceStride);
+    double bits = 0.0;
+    std::size_t costed = 0;
+    PredictComponent(
+      0,
+      1,
+      spatial,
+      neighbours,
+      current,
+      temporal,
+      [&](std::size_t tuple, std::size_t, double prediction)
+      {
+        double rebuilt;
+        bits += estimate(tuple, prediction, rebuilt);
+        ++costed;
+        return rebuilt;
+      },
+      ChoiceStride);
     Prediction corrected = temporalBest;
     corrected.Spatial = spatial;
-    const double correctedCost = totalCost(corrected);
+    const double correctedCost = totalCost(corrected, bits, costed);
     if (correctedCost < bestCost)
     {
       bestCost = correctedCost;
@@ -723,9 +785,8 @@ void FieldCoder::Encode(RangeEncoder& coder,
       neighbours,
       current,
       temporal,
-      [&](std::size_t i, double prediction)
+      [&](std::size_t tuple, std::size_t i, double prediction)
       {
-        const std::size_t tuple = i / components;
         const double value = FloatValueAt(input, i);
         exceptions[tuple] = 0;
         if (step == 0.0)
@@ -735,10 +796,10 @@ void FieldCoder::Encode(RangeEncoder& coder,
           coded[i] = Saturated(residuals[tuple]);
           return Finite(value);
         }
-        const double steps = std::nearbyint((value - prediction) / step);
+        const double steps = RoundHalfToEven((value - prediction) / step);
         if (std::isfinite(value) && std::fabs(steps) <= LargestStep)
         {
-          // From the integer, as the decoder rebuilds it: a -0.0 from nearbyint would turn a
+          // From the integer, as the decoder rebuilds it: a -0.0 from the rounding would turn a
           // -0.0 prediction into a -0.0 the decoder's +0.0 steps do not give.
           residuals[tuple] = static_cast<std::int64_t>(steps);
           const double rebuilt =
@@ -782,10 +843,11 @@ void FieldCoder::Encode(RangeEncoder& coder,
 
 void FieldCoder::Decode(RangeDecoder& coder,
   const MeshNeighbours& neighbours,
-  std::vector<double> companion,
+  const std::function<std::vector<double>()>& companion,
   DataArray& reconstruction)
 {
-  this->BeginFrame(reconstruction, std::move(companion));
+  this->BeginFrame(reconstruction, {});
+  bool companionAsked = false;
   const std::uint32_t components = reconstruction.Components;
   const std::size_t values = reconstruction.Tuples * components;
   std::vector<double> current(values, 0.0);
@@ -813,6 +875,11 @@ void FieldCoder::Decode(RangeDecoder& coder,
     const double step = 2.0 * bound;
     Prediction predictor;
     const std::uint32_t history = this->HistoryModel.Decode(coder);
+    if (history == static_cast<std::uint32_t>(History::Companion) && !companionAsked)
+    {
+      this->SetCompanion(companion(), values);
+      companionAsked = true;
+    }
     if (history == static_cast<std::uint32_t>(History::Companion) && this->Companion.empty())
     {
       throw CodecError("array '" + reconstruction.Name + "' component " + std::to_string(c) +
@@ -834,9 +901,8 @@ void FieldCoder::Decode(RangeDecoder& coder,
       predictor,
       neighbours,
       current,
-      [&](std::size_t i, double prediction)
+      [&](std::size_t tuple, std::size_t i, double prediction)
       {
-        const std::size_t tuple = i / components;
         if (anyException && coder.Decode(this->IsException) == 1)
         {
           std::uint64_t bits = 0;
