@@ -152,13 +152,22 @@ std::int64_t DecodeCellSize(RangeDecoder& coder,
   return size;
 }
 
+[[noreturn]] void ThrowPointOutOfRange(std::int64_t id,
+  std::uint64_t numberOfPoints,
+  int kind,
+  std::uint64_t cell)
+{
+  throw CodecError(std::string("topology stream is corrupt: ") + KindNames[kind] + " cell " +
+    std::to_string(cell) + " refers to point " + std::to_string(id) + " of " +
+    std::to_string(numberOfPoints));
+}
+
+// The message is built out of line: the check, made for every decoded id, then inlines.
 void RequirePoint(std::int64_t id, std::uint64_t numberOfPoints, int kind, std::uint64_t cell)
 {
   if (id < 0 || static_cast<std::uint64_t>(id) >= numberOfPoints)
   {
-    throw CodecError(std::string("topology stream is corrupt: ") + KindNames[kind] + " cell " +
-      std::to_string(cell) + " refers to point " + std::to_string(id) + " of " +
-      std::to_string(numberOfPoints));
+    ThrowPointOutOfRange(id, numberOfPoints, kind, cell);
   }
 }
 
@@ -279,6 +288,16 @@ int SelectBit(std::uint64_t word, int rank)
   // The sum of the bytes below `byte` (0 below byte 0).
   const int before = static_cast<int>(((sums << 8) >> (8 * byte)) & 0xFF);
   return 8 * byte + ByteSelect[8 * ((word >> (8 * byte)) & 0xFF) + (rank - before)];
+}
+
+/// SelectBit(word, 0), in one instruction where the compiler offers one (word != 0).
+int LowestBit(std::uint64_t word)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_ctzll(word);
+#else
+  return SelectBit(word, 0);
+#endif
 }
 
 /// A set of indices 0..Size()-1 (each present or not) with rank <-> index in O(log n): the
@@ -415,6 +434,11 @@ public:
     std::uint64_t bits = this->WordBits(word, present) & (~std::uint64_t{ 0 } << (begin % 64));
     for (std::uint32_t scanned = 0; scanned < NearWords; ++scanned)
     {
+      // The nearest index needs no count (most new ids are the next point not yet seen).
+      if (rank == 0 && bits != 0)
+      {
+        return 64 * std::int64_t{ word } + LowestBit(bits);
+      }
       const auto count = static_cast<std::uint32_t>(PopCount(bits));
       if (rank < count)
       {
@@ -446,6 +470,10 @@ public:
       this->WordBits(word, present) & (~std::uint64_t{ 0 } >> (63 - (end - 1) % 64));
     for (std::uint32_t scanned = 0; scanned < NearWords; ++scanned)
     {
+      if (rank == 0 && bits != 0)
+      {
+        return 64 * std::int64_t{ word } + BitWidth(bits) - 1;
+      }
       const auto count = static_cast<std::uint32_t>(PopCount(bits));
       if (rank < count)
       {
