@@ -1996,11 +1996,19 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
       ? DecodeCellSize(
           coder, models.CellSize, previousSize, cells.Connectivity.size(), maximumIds, kind, c)
       : cells.Offsets[local + 1] - cells.Offsets[local];
-    const std::size_t begin = cells.Connectivity.size();
-    cells.Connectivity.resize(begin + size);
-    std::int64_t* cell = cells.Connectivity.data() + begin;
+    // A triangle's ids are all decoded before it is stored: appended then, rather than into
+    // space zeroed first.
+    const bool isTriangle = IsTriangle(kind, size);
+    std::int64_t triangle[3];
+    std::int64_t* cell = triangle;
+    if (!isTriangle)
+    {
+      const std::size_t begin = cells.Connectivity.size();
+      cells.Connectivity.resize(begin + size);
+      cell = cells.Connectivity.data() + begin;
+    }
     std::uint64_t gate = 0;
-    if (IsTriangle(kind, size))
+    if (isTriangle)
     {
       gate = models.Gate[gateContext].Decode(coder);
       if (gate > state.Edges.OpenEdgeCount())
@@ -2023,7 +2031,7 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
         cell[(r + k) % 3] = rotated[k];
       }
     }
-    else if (IsTriangle(kind, size))
+    else if (isTriangle)
     {
       const int start = DecodeRotation(coder, models.StartRotation[models.LastRotation]);
       models.LastRotation = start;
@@ -2050,6 +2058,10 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
         " cell " + std::to_string(c));
     }
     state.FinishCell(kind, cell, size, edgeTypes ? &EdgesOfCellType(edgeTypes[c]) : nullptr);
+    if (isTriangle)
+    {
+      cells.Connectivity.insert(cells.Connectivity.end(), triangle, triangle + 3);
+    }
     if (sizes == CellSizes::Coded)
     {
       cells.Offsets.push_back(static_cast<std::int64_t>(cells.Connectivity.size()));
