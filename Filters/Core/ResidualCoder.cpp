@@ -60,18 +60,23 @@ int ResidualModels::ClassOf(const ResidualEvidence& evidence)
   {
     return Classes - 1;
   }
-  // Four times the mean, so that means of a quarter and a half get classes of their own.
-  // In 32 bits when the sum fits (nearly always): the same quotient, from a faster division.
+  // Four times the mean, so that means of a quarter and a half get classes of their own; its
+  // half octave found by comparing 4 S against n shifted, not by dividing (the coder asks this of
+  // every residual, and a division costs more than the rest of the class together). The
+  // numerator wraps modulo 2^64 as it always has, so every class stays the one it was.
   const std::uint64_t numerator = 4 * evidence.MagnitudeSum;
-  const std::uint64_t scaled = numerator <= 0xFFFFFFFFu
-    ? std::uint64_t{ static_cast<std::uint32_t>(numerator) / evidence.Count }
-    : numerator / evidence.Count;
-  if (scaled == 0)
+  const std::uint64_t count = evidence.Count;
+  if (numerator < count)
   {
     return 0;
   }
-  const int octave = BitWidth(scaled) - 1;
-  const int half = octave > 0 ? static_cast<int>((scaled >> (octave - 1)) & 1u) : 0;
+  // floor(4 S / n) >= 2^k exactly when 4 S >= n << k; the widths give k or k + 1.
+  int octave = BitWidth(numerator) - BitWidth(count);
+  if ((count << octave) > numerator)
+  {
+    --octave;
+  }
+  const int half = octave > 0 && numerator - (count << octave) >= (count << (octave - 1)) ? 1 : 0;
   return std::min(1 + 2 * octave + half, Classes - 2);
 }
 

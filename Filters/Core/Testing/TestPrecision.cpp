@@ -12,6 +12,7 @@
 #include "ResidualCoder.h"
 #include "SyntheticSequences.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -355,6 +356,81 @@ void TestResidualModels()
   AOC_CHECK(aoc::ResidualModels::ClassOf(huge) == aoc::ResidualModels::Classes - 2);
 }
 
+/// The evidence classes as first defined, by division: the half octave of floor(4 S / n), with
+/// 4 S wrapping modulo 2^64. ClassOf must give these bit for bit, or old files decode wrong.
+int ClassByDivision(std::uint64_t magnitudeSum, std::uint32_t count)
+{
+  const std::uint64_t scaled = 4 * magnitudeSum / count;
+  if (scaled == 0)
+  {
+    return 0;
+  }
+  int octave = 0;
+  while (octave < 63 && (scaled >> (octave + 1)) != 0)
+  {
+    ++octave;
+  }
+  const int half = octave > 0 ? static_cast<int>((scaled >> (octave - 1)) & 1u) : 0;
+  return std::min(1 + 2 * octave + half, aoc::ResidualModels::Classes - 2);
+}
+
+void TestResidualClassesMatchDivision()
+{
+  std::size_t checked = 0, wrong = 0;
+  auto check = [&](std::uint64_t magnitudeSum, std::uint32_t count)
+  {
+    aoc::ResidualEvidence evidence;
+    evidence.MagnitudeSum = magnitudeSum;
+    evidence.Count = count;
+    if (aoc::ResidualModels::ClassOf(evidence) != ClassByDivision(magnitudeSum, count) &&
+      ++wrong <= 5)
+    {
+      std::cerr << "class of S = " << magnitudeSum << ", n = " << count << " differs\n";
+    }
+    ++checked;
+  };
+  // Every sum up to 2^16 over the neighbour counts a mesh gives (and some).
+  for (std::uint32_t count = 1; count <= 40; ++count)
+  {
+    for (std::uint64_t magnitudeSum = 0; magnitudeSum <= (1u << 16); ++magnitudeSum)
+    {
+      check(magnitudeSum, count);
+    }
+  }
+  // Both sides of every threshold n (2^k + 2^(k-1)) / 4, for counts up to the 32-bit limit,
+  // including sums whose quadruple wraps.
+  const std::uint32_t counts[] = { 1, 2, 3, 5, 6, 7, 12, 13, 255, 65537, 0x7FFFFFFFu, 0xFFFFFFFFu };
+  for (const std::uint32_t count : counts)
+  {
+    for (int octave = 0; octave < 64; ++octave)
+    {
+      for (const std::uint64_t quotient :
+        { std::uint64_t{ 1 } << octave, (std::uint64_t{ 3 } << octave) >> 1 })
+      {
+        const std::uint64_t quadruple = quotient * count;
+        for (std::int64_t step = -8; step <= 8; ++step)
+        {
+          check((quadruple + static_cast<std::uint64_t>(step)) / 4, count);
+        }
+      }
+    }
+    for (std::int64_t step = 0; step < 8; ++step)
+    {
+      check(~std::uint64_t{ 0 } - static_cast<std::uint64_t>(step), count);
+      check((std::uint64_t{ 1 } << 62) + static_cast<std::uint64_t>(step) - 4, count);
+    }
+  }
+  std::mt19937_64 random(11);
+  for (int i = 0; i < 2000000; ++i)
+  {
+    const std::uint64_t magnitudeSum = random() >> (random() % 64);
+    const auto count = static_cast<std::uint32_t>(random() >> (32 + random() % 32));
+    check(magnitudeSum, count == 0 ? 1 : count);
+  }
+  AOC_CHECK_MSG(wrong == 0,
+    std::to_string(wrong) + " of " + std::to_string(checked) + " evidence classes differ");
+}
+
 /// Bytes of `bits` coded in `contexts` interleaved contexts (bit i in context i mod contexts),
 /// one model of type Bit each.
 template<class Bit>
@@ -441,6 +517,7 @@ int main()
   TestPaperRefusesLossless();
   TestOrderedFloats();
   TestResidualModels();
+  TestResidualClassesMatchDivision();
   TestDualRateModel();
   return aoctest::Finish("TestPrecision");
 }
