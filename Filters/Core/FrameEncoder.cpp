@@ -103,10 +103,6 @@ bool UsesSecondThread(int threads)
   return threads > 1 || (threads <= 0 && std::thread::hardware_concurrency() > 1);
 }
 
-/// Meshes from this size on measure their reconstruction error on the encoder's threads: handing
-/// the pass to them costs microseconds, the pass about 5 ns a vertex.
-constexpr std::size_t SplitErrorVertices = 1u << 16;
-
 /// Fills `error` (sized to the vertices) with each vertex's distance from its reconstruction and
 /// returns the largest. A pass over every vertex of every frame after the coder's threads are
 /// done: on one thread it was 7% of a predicted frame of the 1M-vertex torus.
@@ -133,14 +129,7 @@ double MeasureError(WorkerPool& pool,
     }
     return maximum;
   };
-  const std::size_t numberOfPoints = error.size();
-  const std::size_t parts =
-    numberOfPoints < SplitErrorVertices ? 1 : static_cast<std::size_t>(pool.Size());
-  std::vector<double> maxima(parts, 0.0);
-  pool.ForEach(parts,
-    [&](std::size_t part) {
-      maxima[part] = measure(part * numberOfPoints / parts, (part + 1) * numberOfPoints / parts);
-    });
+  const std::vector<double> maxima = ResultsOfParts<double>(pool, error.size(), measure);
   return *std::max_element(maxima.begin(), maxima.end());
 }
 }

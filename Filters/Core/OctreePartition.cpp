@@ -61,9 +61,6 @@ struct FloatBox
   }
 };
 
-/// Frames from this size on measure their box on the threads: handing the pass over costs
-/// microseconds, the pass about 2 ns a vertex.
-constexpr std::size_t SplitBoxVertices = 1u << 16;
 }
 
 RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints)
@@ -73,19 +70,15 @@ RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints)
 
 RootCube ComputeRootCube(const float* positions, std::size_t numberOfPoints, WorkerPool& pool)
 {
-  const auto parts = static_cast<std::size_t>(pool.Size());
-  if (numberOfPoints < SplitBoxVertices || parts < 2)
+  if (numberOfPoints == 0)
   {
-    return ComputeRootCube(positions, numberOfPoints);
+    return RootCube();
   }
-  std::vector<FloatBox> boxes(parts);
-  pool.ForEach(parts,
-    [&](std::size_t part)
-    {
-      boxes[part] =
-        FloatBox::Of(positions, part * numberOfPoints / parts, (part + 1) * numberOfPoints / parts);
-    });
-  for (std::size_t part = 1; part < parts; ++part)
+  std::vector<FloatBox> boxes = ResultsOfParts<FloatBox>(pool,
+    numberOfPoints,
+    [positions](std::size_t begin, std::size_t end)
+    { return FloatBox::Of(positions, begin, end); });
+  for (std::size_t part = 1; part < boxes.size(); ++part)
   {
     boxes.front().Append(boxes[part]);
   }

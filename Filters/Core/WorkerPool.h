@@ -219,6 +219,24 @@ private:
   }
 };
 
+/// Passes over the vertices from this size on are split over the pool's threads: handing a pass to
+/// them costs microseconds, a pass a few nanoseconds a vertex.
+constexpr std::size_t SplitPassVertices = 1u << 16;
+
+/// task(begin, end) on contiguous parts of [0, count), one part a thread (a single part below
+/// SplitPassVertices), and their results in the parts' order, so that a caller combining them in
+/// that order gets what one pass over [0, count) gives.
+template<class Result, class Task>
+std::vector<Result> ResultsOfParts(WorkerPool& pool, std::size_t count, const Task& task)
+{
+  const std::size_t parts = count < SplitPassVertices ? 1 : static_cast<std::size_t>(pool.Size());
+  std::vector<Result> results(parts);
+  pool.ForEach(parts,
+    [&](std::size_t part)
+    { results[part] = task(part * count / parts, (part + 1) * count / parts); });
+  return results;
+}
+
 } // namespace aoc
 
 #endif
