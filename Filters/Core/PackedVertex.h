@@ -1,11 +1,14 @@
 // A vertex's x and y in the two lanes of a vector register (GCC and Clang vector extensions: one
 // SSE2 register on x86-64) and its z beside them, for the per-vertex arithmetic of a predicted
 // frame's reconstruction. Each lane does to its coordinate what the scalar formulas of
-// PredictiveModeCoder.cpp (VertexMap, PredictedPosition) do, the same products, sums and
-// roundings in the same order, so the values are the same bit for bit; the scalar code spent
-// about 90 instructions a vertex there, most of them moving single coordinates.
+// PredictiveModeCoder.cpp (VertexMap, the prediction's rounding to float) do, the same products,
+// sums and roundings in the same order, so the values are the same bit for bit; the scalar code
+// spent about 90 instructions a vertex there, most of them moving single coordinates. Both the
+// encoder and the decoder rebuild a predicted frame's vertices with it.
 #ifndef AffineOctreePackedVertex_h
 #define AffineOctreePackedVertex_h
+
+#include <limits>
 
 namespace aoc
 {
@@ -46,6 +49,18 @@ inline PackedPoint WidenToDoubles(const PackedFloatPoint& x)
 inline PackedPoint operator-(const PackedPoint& a, const PackedPoint& b)
 {
   return { a.XY - b.XY, a.Z - b.Z };
+}
+
+inline PackedPoint operator+(const PackedPoint& a, const PackedPoint& b)
+{
+  return { a.XY + b.XY, a.Z + b.Z };
+}
+
+/// x0^2 + x1^2 + x2^2, summed in that order.
+inline double SquaredNorm(const PackedPoint& x)
+{
+  const DoublePair squares = x.XY * x.XY;
+  return squares[0] + squares[1] + x.Z * x.Z;
 }
 
 template<typename Packed, typename Value>
@@ -91,8 +106,12 @@ private:
 /// box of the floats.
 struct PackedGeometry
 {
-  PackedPoint Lo, Hi;
+  /// Empty: any vertex added becomes both corners.
+  PackedPoint Lo = { DoublePair{ Infinity, Infinity }, Infinity };
+  PackedPoint Hi = { DoublePair{ -Infinity, -Infinity }, -Infinity };
   PackedPoint Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
+
+  static constexpr double Infinity = std::numeric_limits<double>::infinity();
 
   void Add(const PackedPoint& vertex)
   {

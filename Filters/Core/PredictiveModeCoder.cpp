@@ -150,15 +150,8 @@ double CorrectionStep(double bound)
   return 2.0 * bound / std::sqrt(3.0);
 }
 
-/// The formulas both sides reconstruct a vertex by: uncorrected, and corrected by `code` steps.
-void PredictedPosition(const Point& prediction, float* out)
-{
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    out[axis] = static_cast<float>(prediction[axis]);
-  }
-}
-
+/// The formula both sides reconstruct a vertex corrected by `code` steps by (uncorrected, it is
+/// the prediction rounded to float: RoundToFloats in PackedVertex.h).
 void CorrectedPosition(const Point& prediction, const std::int64_t code[3], double step, float* out)
 {
   for (int axis = 0; axis < 3; ++axis)
@@ -1168,9 +1161,16 @@ public:
     }
   }
 
-  /// Widens the box to hold [lo, hi] (the box of vertices summed elsewhere).
-  void IncludeBox(const float lo[3], const float hi[3])
+  /// Widens the box to hold the box of `packed`, whose vertices were floats widened (so
+  /// narrowing its coordinates is exact), summed group by group elsewhere.
+  void IncludeBox(const PackedGeometry& packed)
   {
+    const float lo[3] = { static_cast<float>(packed.Lo.XY[0]),
+      static_cast<float>(packed.Lo.XY[1]),
+      static_cast<float>(packed.Lo.Z) };
+    const float hi[3] = { static_cast<float>(packed.Hi.XY[0]),
+      static_cast<float>(packed.Hi.XY[1]),
+      static_cast<float>(packed.Hi.Z) };
     for (int axis = 0; axis < 3; ++axis)
     {
       this->BoxLo[axis] = std::min(this->BoxLo[axis], lo[axis]);
@@ -1972,7 +1972,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       for (std::size_t c = firstCluster; c < lastCluster; ++c)
       {
         const std::array<Motion, MotionUpdateKinds>& candidates = work.CandidateMotion[c];
-        const VertexMap kept(candidates[KeepIndex], centroids[c]);
+        const VertexMap keptScalar(candidates[KeepIndex], centroids[c]);
+        const PackedVertexMap kept(keptScalar.Offset, keptScalar.Linear);
         bool keptHolds = true, stillHolds = true;
         double keptSquares = 0.0, stillSquares = 0.0;
         for (std::size_t b = 0; b < blocks && keptHolds; ++b)
@@ -1981,15 +1982,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           for (const std::uint32_t* i = group.First; i != group.Last && keptHolds; ++i)
           {
             const float* p = previous + 3 * *i;
-            const Point shared = kept(p);
-            const float* x = positions + 3 * *i;
-            double squared = 0.0, stillSquared = 0.0;
-            for (int axis = 0; axis < 3; ++axis)
-            {
-              squared += (shared[axis] - x[axis]) * (shared[axis] - x[axis]);
-              const double d = static_cast<double>(p[axis]) - x[axis];
-              stillSquared += d * d;
-            }
+            const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
+            const double squared = SquaredNorm(kept(p) - x);
+            const double stillSquared = SquaredNorm(WidenToDoubles(PackFloats(p)) - x);
             keptHolds = !(squared > squaredBound);
             stillHolds = stillHolds && !(stillSquared > squaredBound);
             keptSquares += squared;
@@ -2012,7 +2007,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           }
           continue;
         }
-        const VertexMap full(candidates[FullIndex], centroids[c]);
+        const VertexMap fullScalar(candidates[FullIndex], centroids[c]);
+        const PackedVertexMap full(fullScalar.Offset, fullScalar.Linear);
         // The updates still worth pricing: not a translation whose motion bits are infinite
         // already, nor (bounded frames) still once a vertex is out of its bound; their totals
         // stay infinite whatever their other blocks add.
@@ -2027,12 +2023,13 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           const double* lastDeviation = nullptr;
           // Adds what a vertex that `update` leaves (e0, e1, e2) from its position costs. The
           // components are scalars, which stay in registers (an array of them went through memory).
-          const auto price = [&](int update, double e0, double e1, double e2)
+          const auto price = [&](int update, const PackedPoint& error)
           {
-            if (!(e0 * e0 + e1 * e1 + e2 * e2 > squaredBound))
+            if (!(SquaredNorm(error) > squaredBound))
             {
               return;
             }
+            const double e0 = error.XY[0], e1 = error.XY[1], e2 = error.Z;
             // Still drops the motion the next frame would go on from: it is for clusters at rest,
             // which the previous positions hold without a correction.
             if (update == StillIndex && !lossless)
@@ -2061,29 +2058,26 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           };
           const Motion& keptMotion = candidates[KeepIndex];
           const Motion& translatedMotion = candidates[TranslationIndex];
+          const PackedPoint keptTranslation{ DoublePair{ keptMotion[0], keptMotion[1] },
+            keptMotion[2] };
+          const PackedPoint translation{ DoublePair{ translatedMotion[0], translatedMotion[1] },
+            translatedMotion[2] };
           const GroupRange group = GroupOf(state, b * clusters + c);
           for (const std::uint32_t* i = group.First; i != group.Last; ++i)
           {
             const float* p = previous + 3 * *i;
-            const float* x = positions + 3 * *i;
+            const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
             lastDeviation = state.LastDeviation.data() + 3 * *i;
-            const Point shared = kept(p);
-            const Point fitted = full(p);
-            price(KeepIndex, shared[0] - x[0], shared[1] - x[1], shared[2] - x[2]);
+            const PackedPoint shared = kept(p);
+            price(KeepIndex, shared - x);
             if (priced & (1u << TranslationIndex))
             {
-              price(TranslationIndex,
-                (shared[0] - keptMotion[0] + translatedMotion[0]) - x[0],
-                (shared[1] - keptMotion[1] + translatedMotion[1]) - x[1],
-                (shared[2] - keptMotion[2] + translatedMotion[2]) - x[2]);
+              price(TranslationIndex, ((shared - keptTranslation) + translation) - x);
             }
-            price(FullIndex, fitted[0] - x[0], fitted[1] - x[1], fitted[2] - x[2]);
+            price(FullIndex, full(p) - x);
             if (priced & (1u << StillIndex))
             {
-              price(StillIndex,
-                static_cast<double>(p[0]) - x[0],
-                static_cast<double>(p[1]) - x[1],
-                static_cast<double>(p[2]) - x[2]);
+              price(StillIndex, WidenToDoubles(PackFloats(p)) - x);
             }
           }
           std::copy(bits,
@@ -2152,11 +2146,13 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
         double* deviation = work.Deviation.data();
         const DeviationField field = DeviationsOf(state, begin, deviation);
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
+        PackedGeometry packed;
         const BoundTest withinBound(bound);
         const IntegerBitsTable& estimatedBits = work.EstimatedBits;
         for (std::uint32_t c = 0; c < clusters; ++c)
         {
-          const VertexMap map(work.ChosenMotion[c], centroids[c]);
+          const VertexMap scalarMap(work.ChosenMotion[c], centroids[c]);
+          const PackedVertexMap map(scalarMap.Offset, scalarMap.Linear);
           const std::size_t g = b * clusters + c;
           const GroupRange group = GroupOf(state, g);
           // The motion's prediction of every vertex; the ones it leaves within the bound are
@@ -2166,22 +2162,20 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
             const std::uint32_t i = *vertex;
-            const Point prediction = map(previous + 3 * i);
+            const PackedPoint prediction = map(previous + 3 * i);
+            const PackedFloatPoint packedOut = RoundToFloats(prediction);
             float out[3];
-            PredictedPosition(prediction, out);
+            StoreCoordinates(packedOut, out);
             const float* x = positions + 3 * i;
             corrected[i] = (lossless ? SameBits(out, x) : withinBound.Holds(out, x)) ? 0 : 1;
             if (corrected[i])
             {
-              pending.push_back({ i, prediction });
+              pending.push_back({ i, { prediction.XY[0], prediction.XY[1], prediction.Z } });
               continue;
             }
-            for (int axis = 0; axis < 3; ++axis)
-            {
-              codeMagnitudes[3 * i + axis] = 0;
-              deviation[3 * i + axis] = out[axis] - prediction[axis];
-              current[3 * i + axis] = out[axis];
-            }
+            std::fill_n(codeMagnitudes + 3 * i, 3, 0u);
+            StoreCoordinates(WidenToDoubles(packedOut) - prediction, deviation + 3 * i);
+            StoreCoordinates(packedOut, current + 3 * i);
           }
           // One corrected vertex as the decoder rebuilds it with `predictor`: its position,
           // correction and deviation (which later vertices of the block predict from).
@@ -2276,14 +2270,15 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             }
           }
           // Summed in group order, as the decoder sums them.
-          Point sum{ 0.0, 0.0, 0.0 };
+          packed.Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
-            geometry.Add(current + 3 * *vertex, sum);
+            packed.Add(WidenToDoubles(PackFloats(current + 3 * *vertex)));
           }
-          geometry.FinishGroup(c, sum);
+          geometry.FinishGroup(c, Point{ packed.Sum.XY[0], packed.Sum.XY[1], packed.Sum.Z });
           work.GroupCorrected[g] = pending.empty() ? 0 : 1;
         }
+        geometry.IncludeBox(packed);
         geometry.Finish();
         work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
       }
@@ -2552,8 +2547,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       const DeviationField field = DeviationsOf(state, begin, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
-      PackedGeometry packed{ { DoublePair{ Infinity, Infinity }, Infinity },
-        { DoublePair{ -Infinity, -Infinity }, -Infinity } };
+      PackedGeometry packed;
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
         const VertexMap scalarMap(work.ChosenMotion[c], centroids[c]);
@@ -2606,14 +2600,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
         }
         geometry.FinishGroup(c, Point{ packed.Sum.XY[0], packed.Sum.XY[1], packed.Sum.Z });
       }
-      // The box's coordinates are floats widened: narrowing them is exact.
-      const float lo[3] = { static_cast<float>(packed.Lo.XY[0]),
-        static_cast<float>(packed.Lo.XY[1]),
-        static_cast<float>(packed.Lo.Z) };
-      const float hi[3] = { static_cast<float>(packed.Hi.XY[0]),
-        static_cast<float>(packed.Hi.XY[1]),
-        static_cast<float>(packed.Hi.Z) };
-      geometry.IncludeBox(lo, hi);
+      geometry.IncludeBox(packed);
       geometry.Finish();
       work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
       work.BlockNonFinite[b] = geometry.SumsAreFinite() ? 0 : 1;

@@ -164,9 +164,9 @@ void TestPositionChecksum()
 
 } // namespace
 
-/// The packed map, rounding and deviation against the scalar formulas (VertexMap,
-/// PredictedPosition: offset + a0 x0 + a1 x1 + a2 x2 in double, then static_cast<float>), on
-/// random maps and vertices whose products round differently in each order of summation.
+/// The packed map, rounding and deviation against the scalar formulas (VertexMap and the
+/// rounding of its prediction: offset + a0 x0 + a1 x1 + a2 x2 in double, then static_cast<float>),
+/// on random maps and vertices whose products round differently in each order of summation.
 void TestPackedVertexArithmetic()
 {
   std::mt19937_64 random(13);
@@ -209,8 +209,7 @@ void TestPackedVertexArithmetic()
   // The box keeps std::min's and std::max's answers: the first of two equal values (so -0 and
   // +0 stay in the order met), and never a NaN.
   constexpr double Infinity = std::numeric_limits<double>::infinity();
-  aoc::PackedGeometry geometry{ { aoc::DoublePair{ Infinity, Infinity }, Infinity },
-    { aoc::DoublePair{ -Infinity, -Infinity }, -Infinity } };
+  aoc::PackedGeometry geometry;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double vertices[4][3] = {
     { 0.0, -0.0, 1.0 }, { -0.0, 0.0, nan }, { 2.0, -5.0, -1.0 }, { nan, 7.0, 0.5 }
