@@ -1078,39 +1078,58 @@ double CorrectionUnit(double step, double edge)
 }
 
 /// Per block and cluster sums of one least-squares motion fit: the upper triangle of
-/// sum [r 1]^T [r 1] (r relative to the centroid) and sum [r 1]^T displacement.
+/// sum [r 1]^T [r 1] (r relative to the centroid) and sum [r 1]^T displacement, two sums to a
+/// vector register (PackedVertex.h). Each sum adds the same products in the same order as one
+/// scalar sum per entry would.
 struct FitSums
 {
-  double Normal[10];
-  double Moment[4][3];
+  /// Row-major upper triangle: r0 r0, r0 r1 | r0 r2, r0 | r1 r1, r1 r2 | r1, r2 r2 | r2, 1.
+  DoublePair Normal[5];
+  /// sum r_k displacement (k < 3) and sum displacement (k = 3): x and y, then z.
+  DoublePair MomentXY[4];
+  double MomentZ[4];
 
-  /// Adds a vertex at p (previous frame) moving to x; r = p - centroid, extended by 1.
-  void Add(const float* p, const Point& centroid, const float* x)
+  /// Adds a vertex at p (previous frame) moving to x; r = p - centroid, extended by 1. A product
+  /// with the constant 1 is the other factor exactly.
+  void Add(const float* p, const PackedPoint& centroid, const float* x)
   {
-    // Scalars, not an r[4] array: compilers pack such an array through the stack in ways that
-    // stall on store forwarding. A product with the constant 1 is the other factor exactly.
-    const double r0 = p[0] - centroid[0];
-    const double r1 = p[1] - centroid[1];
-    const double r2 = p[2] - centroid[2];
-    double* normal = this->Normal;
-    normal[0] += r0 * r0;
-    normal[1] += r0 * r1;
-    normal[2] += r0 * r2;
-    normal[3] += r0;
-    normal[4] += r1 * r1;
-    normal[5] += r1 * r2;
-    normal[6] += r1;
-    normal[7] += r2 * r2;
-    normal[8] += r2;
-    normal[9] += 1.0;
-    for (int axis = 0; axis < 3; ++axis)
+    const PackedPoint previous = WidenToDoubles(PackFloats(p));
+    const PackedPoint r = previous - centroid;
+    const double r0 = r.XY[0], r1 = r.XY[1], r2 = r.Z;
+    this->Normal[0] += r0 * r.XY;
+    this->Normal[1] += r0 * DoublePair{ r2, 1.0 };
+    this->Normal[2] += r1 * DoublePair{ r1, r2 };
+    this->Normal[3] += DoublePair{ 1.0, r2 } * DoublePair{ r1, r2 };
+    this->Normal[4] += DoublePair{ r2, 1.0 };
+    const PackedPoint displacement = WidenToDoubles(PackFloats(x)) - previous;
+    for (int k = 0; k < 3; ++k)
     {
-      const double displacement = static_cast<double>(x[axis]) - p[axis];
-      this->Moment[0][axis] += r0 * displacement;
-      this->Moment[1][axis] += r1 * displacement;
-      this->Moment[2][axis] += r2 * displacement;
-      this->Moment[3][axis] += displacement;
+      const double factor = k == 0 ? r0 : k == 1 ? r1 : r2;
+      this->MomentXY[k] += factor * displacement.XY;
+      this->MomentZ[k] += factor * displacement.Z;
     }
+    this->MomentXY[3] += displacement.XY;
+    this->MomentZ[3] += displacement.Z;
+  }
+
+  /// Adds another block's sums of the same cluster.
+  void Merge(const FitSums& part)
+  {
+    for (int k = 0; k < 5; ++k)
+    {
+      this->Normal[k] += part.Normal[k];
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      this->MomentXY[k] += part.MomentXY[k];
+      this->MomentZ[k] += part.MomentZ[k];
+    }
+  }
+
+  double NormalEntry(int k) const { return this->Normal[k / 2][k % 2]; }
+  double Moment(int row, int axis) const
+  {
+    return axis < 2 ? this->MomentXY[row][axis] : this->MomentZ[row];
   }
 };
 
@@ -1274,7 +1293,11 @@ constexpr double CholeskyPivotRatio = 1e-4;
 Motion SolveMotion(const FitSums& sums)
 {
   Eigen::Matrix4d normal;
-  const double* s = sums.Normal;
+  double s[10];
+  for (int k = 0; k < 10; ++k)
+  {
+    s[k] = sums.NormalEntry(k);
+  }
   normal << s[0], s[1], s[2], s[3], s[1], s[4], s[5], s[6], s[2], s[5], s[7], s[8], s[3], s[6],
     s[8], s[9];
   Eigen::Matrix<double, 4, 3> moment;
@@ -1282,7 +1305,7 @@ Motion SolveMotion(const FitSums& sums)
   {
     for (int column = 0; column < 3; ++column)
     {
-      moment(row, column) = sums.Moment[row][column];
+      moment(row, column) = sums.Moment(row, column);
     }
   }
   // A Cholesky solve where the cluster spans all three axes, which is nearly always and several
@@ -1871,7 +1894,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
         FitSums sums{};
-        const Point centroid = centroids[c];
+        const PackedPoint centroid{ DoublePair{ centroids[c][0], centroids[c][1] },
+          centroids[c][2] };
         const GroupRange group = GroupOf(state, b * clusters + c);
         for (const std::uint32_t* i = group.First; i != group.Last; ++i)
         {
@@ -1903,18 +1927,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
         FitSums sums = work.Fits[c];
         for (std::size_t b = 1; b < blocks; ++b)
         {
-          const FitSums& part = work.Fits[clusters * b + c];
-          for (int k = 0; k < 10; ++k)
-          {
-            sums.Normal[k] += part.Normal[k];
-          }
-          for (int row = 0; row < 4; ++row)
-          {
-            for (int axis = 0; axis < 3; ++axis)
-            {
-              sums.Moment[row][axis] += part.Moment[row][axis];
-            }
-          }
+          sums.Merge(work.Fits[clusters * b + c]);
         }
         const Motion& kept = state.ClusterMotion[c];
         const Motion steps = MotionSteps(MotionBound(bound, edge), state.Tables->ClusterRadius[c]);
@@ -1922,7 +1935,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
         for (int axis = 0; axis < 3; ++axis)
         {
           translated[axis] =
-            sums.Moment[3][axis] / static_cast<double>(state.Tables->ClusterSize[c]);
+            sums.Moment(3, axis) / static_cast<double>(state.Tables->ClusterSize[c]);
         }
         const Motion full = SolveMotion(sums);
         for (int update = KeepIndex; update <= FullIndex; ++update)
