@@ -179,13 +179,23 @@ public:
     frame.Time = this->Times.empty() ? static_cast<double>(this->Next) : this->Times[this->Next];
     frame.Positions.resize(this->Vertices * 3);
     const NpyHeader native = this->Positions->NativeHeader();
-    this->Raw.resize(frame.Positions.size() * native.ElementSize);
-    this->Positions->ReadFrame(this->Next, this->Raw.data());
-    ConvertNpyElements(native,
-      this->Raw.data(),
-      frame.Positions.size(),
-      frame.Positions.data(),
-      this->Reader.Path() + ": 'positions'");
+    if (native.Kind == 'f' && native.ElementSize == sizeof(float))
+    {
+      // float32, the common case: read in place rather than through a second frame-sized buffer
+      // (12 bytes a vertex of the encoder's peak).
+      this->Positions->ReadFrame(
+        this->Next, reinterpret_cast<unsigned char*>(frame.Positions.data()));
+    }
+    else
+    {
+      this->Raw.resize(frame.Positions.size() * native.ElementSize);
+      this->Positions->ReadFrame(this->Next, this->Raw.data());
+      ConvertNpyElements(native,
+        this->Raw.data(),
+        frame.Positions.size(),
+        frame.Positions.data(),
+        this->Reader.Path() + ": 'positions'");
+    }
     this->Attributes.ReadFrame(this->Next, frame.Attributes);
     ++this->Next;
   }
