@@ -787,6 +787,17 @@ std::size_t BlockStart(std::size_t block, std::size_t blocks, std::size_t number
   return block * numberOfPoints / blocks;
 }
 
+/// Where each block's values start in a table of three values a vertex (CodeMagnitudeTable).
+std::vector<std::size_t> BlockFirstValues(std::size_t blocks, std::size_t numberOfPoints)
+{
+  std::vector<std::size_t> first(blocks);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    first[b] = 3 * BlockStart(b, blocks, numberOfPoints);
+  }
+  return first;
+}
+
 /// What the predicted frames of a period learn as they go, as an intra frame leaves it: zero
 /// motions last kept, no corrections, no deviations, fresh models.
 void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
@@ -798,7 +809,7 @@ void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
   state.CorrectedLastFrame.assign(numberOfPoints, 0);
   state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
   state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
-  state.LastCodeMagnitudes.assign(3 * numberOfPoints, 0);
+  state.LastCodeMagnitudes.Reset(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
   state.LastDeviation.assign(3 * numberOfPoints, 0.0);
   state.MotionContexts = PredictiveModeCoder::MotionModels{};
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
@@ -975,9 +986,10 @@ std::uint32_t CodeMagnitude(std::int64_t code)
 
 /// The evidence on the size of a vertex's correction codes, per axis: the code magnitudes along
 /// that axis of its block neighbours coded before it this frame (0 where uncorrected), and its own
-/// in the previous frame.
+/// in the previous frame. `vertex` lies in block `block`, whose vertices start at `blockBegin`.
 std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
-  const std::uint32_t* codeMagnitudes,
+  const CodeMagnitudeTable& codeMagnitudes,
+  std::size_t block,
   std::size_t blockBegin,
   std::uint32_t vertex)
 {
@@ -993,13 +1005,13 @@ std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
     {
       for (int axis = 0; axis < 3; ++axis)
       {
-        evidence[axis].Add(codeMagnitudes[3 * neighbours[k] + axis]);
+        evidence[axis].Add(codeMagnitudes.Get(block, 3 * neighbours[k] + axis));
       }
     }
   }
   for (int axis = 0; axis < 3; ++axis)
   {
-    evidence[axis].Add(state.LastCodeMagnitudes[3 * vertex + axis]);
+    evidence[axis].Add(state.LastCodeMagnitudes.Get(block, 3 * vertex + axis));
   }
   return evidence;
 }
@@ -1337,7 +1349,7 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<DeviationPredictor> GroupPredictor;
   /// Per vertex and axis: this frame's correction code magnitudes and deviations
   /// (SequenceState::LastCodeMagnitudes, LastDeviation).
-  std::vector<std::uint32_t> CodeMagnitudes;
+  CodeMagnitudeTable CodeMagnitudes;
   std::vector<double> Deviation;
   std::vector<std::vector<Correction>> BlockCorrections;
   /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
@@ -1373,7 +1385,7 @@ void PredictiveModeCoder::PredictedWorkspace::PrepareFrame(const SequenceState& 
   this->NeighbourCounts.resize(numberOfPoints);
   this->GroupCorrected.resize(blocks * clusters);
   this->GroupPredictor = state.GroupPredictorLastFrame;
-  this->CodeMagnitudes.resize(3 * numberOfPoints);
+  this->CodeMagnitudes.Resize(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
   this->Deviation.resize(3 * numberOfPoints);
   this->BlockCorrections.resize(blocks);
   this->CorrectedPerBlock.assign(blocks, 0);
@@ -1429,7 +1441,7 @@ std::size_t PredictiveModeCoder::StateBytes() const
   return ElementBytes(state.ClusterMotion) + ElementBytes(state.LastUpdate) +
     ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.ReferenceBlockChecksum) +
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
-    ElementBytes(state.LastCodeMagnitudes) + ElementBytes(state.LastDeviation) +
+    state.LastCodeMagnitudes.Bytes() + ElementBytes(state.LastDeviation) +
     ElementBytes(state.CodingRank) + ElementBytes(state.GroupPredictorLastFrame) +
     sizeof(state.MotionContexts) + ElementBytes(state.VertexContexts) + state.Window.StateBytes();
 }
@@ -2144,7 +2156,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       // First the reconstruction, then the entropy coding: apart, the arithmetic of one loop and
       // the coder's serial dependencies in the other both run at full speed.
       std::uint8_t* corrected = work.Corrected.data();
-      std::uint32_t* codeMagnitudes = work.CodeMagnitudes.data();
+      CodeMagnitudeTable& codeMagnitudes = work.CodeMagnitudes;
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       {
@@ -2178,7 +2190,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             }
             for (int axis = 0; axis < 3; ++axis)
             {
-              codeMagnitudes[3 * i + axis] = 0;
+              codeMagnitudes.Set(b, 3 * i + axis, 0);
               deviation[3 * i + axis] = out[axis] - prediction[axis];
               current[3 * i + axis] = out[axis];
             }
@@ -2269,8 +2281,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             corrections.push_back(rebuilt.Coded);
             for (int axis = 0; axis < 3; ++axis)
             {
-              codeMagnitudes[3 * i + axis] =
-                rebuilt.Coded.Escaped ? 0 : CodeMagnitude(rebuilt.Coded.Code[axis]);
+              codeMagnitudes.Set(b,
+                3 * i + axis,
+                rebuilt.Coded.Escaped ? 0 : CodeMagnitude(rebuilt.Coded.Code[axis]));
               deviation[3 * i + axis] = rebuilt.Position[axis] - pending[k].Prediction[axis];
               current[3 * i + axis] = rebuilt.Position[axis];
             }
@@ -2330,7 +2343,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           }
           else
           {
-            const auto evidence = CorrectionEvidence(state, codeMagnitudes, begin, i);
+            const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, begin, i);
             for (int axis = 0; axis < 3; ++axis)
             {
               models.Residual[axis].Encode(coder, correction->Code[axis], evidence[axis]);
@@ -2497,8 +2510,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       const std::uint8_t* groupCorrectedLast = state.GroupCorrectedLastFrame.data();
       std::uint8_t* corrected = work.Corrected.data();
       std::fill(corrected + begin, corrected + end, std::uint8_t{ 0 });
-      std::uint32_t* codeMagnitudes = work.CodeMagnitudes.data();
-      std::fill(codeMagnitudes + 3 * begin, codeMagnitudes + 3 * end, std::uint32_t{ 0 });
+      CodeMagnitudeTable& codeMagnitudes = work.CodeMagnitudes;
+      codeMagnitudes.ZeroBlock(b);
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       for (std::size_t g = b * clusters; g < (b + 1) * clusters; ++g)
@@ -2534,11 +2547,11 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           }
           else
           {
-            const auto evidence = CorrectionEvidence(state, codeMagnitudes, begin, i);
+            const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, begin, i);
             for (int axis = 0; axis < 3; ++axis)
             {
               correction.Code[axis] = models.Residual[axis].Decode(coder, evidence[axis]);
-              codeMagnitudes[3 * i + axis] = CodeMagnitude(correction.Code[axis]);
+              codeMagnitudes.Set(b, 3 * i + axis, CodeMagnitude(correction.Code[axis]));
             }
           }
           corrections.push_back(correction);

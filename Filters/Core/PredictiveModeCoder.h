@@ -24,6 +24,7 @@
 #ifndef AffineOctreePredictiveModeCoder_h
 #define AffineOctreePredictiveModeCoder_h
 
+#include "CodeMagnitudeTable.h"
 #include "DeviationPredictor.h"
 #include "ModeCoder.h"
 #include "RangeCoder.h"
@@ -126,7 +127,7 @@ public:
     /// was coded; only magnitudes are evidence, and a lossless code's fits 32 bits) and its
     /// deviation (reconstruction minus the motion's prediction): the evidence and the temporal
     /// predictors of this frame's corrections.
-    std::vector<std::uint32_t> LastCodeMagnitudes;
+    CodeMagnitudeTable LastCodeMagnitudes;
     std::vector<double> LastDeviation;
     /// Per vertex, its place in the order the predicted frames visit their block's vertices.
     std::vector<std::uint32_t> CodingRank;
