@@ -12,6 +12,9 @@
 #include "vtkAffineOctreeData.h"
 
 #include <sys/resource.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -823,6 +826,14 @@ int main(int argc, char** argv)
       return 0;
     }
   }
+#ifdef __GLIBC__
+  // The codec's threads allocate their large buffers a few times a sequence and then reuse them.
+  // In glibc's default one arena per thread, what a worker frees (its share of the intra frame's
+  // connectivity tables) stays resident in its arena while the main thread allocates the
+  // predicted frames' buffers afresh in its own: one arena serves both, and keeps the 2-thread
+  // peak at the 1-thread one (1M-vertex torus, decode: 289 -> 265 MB).
+  mallopt(M_ARENA_MAX, 1);
+#endif
   try
   {
     return command->second(argc, argv);
