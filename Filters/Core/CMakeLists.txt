@@ -30,6 +30,7 @@ add_library(AffineOctreeCore STATIC
   FrameEncoder.cpp
   LaggedCellIds.cpp
   MeshNeighbours.cpp
+  NeighbourLists.cpp
   ModeCoder.cpp
   OctreePartition.cpp
   PaperModeCoder.cpp

@@ -1,5 +1,5 @@
 // The edges of unstructured-grid cells, by VTK cell type: what the predictive coder takes for a
-// point's mesh neighbours (PredictiveModeCoder.cpp, BuildNeighbours).
+// point's mesh neighbours (NeighbourLists.cpp).
 #ifndef AffineOctreeCellEdges_h
 #define AffineOctreeCellEdges_h
 

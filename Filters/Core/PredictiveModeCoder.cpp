@@ -1,7 +1,7 @@
 #include "PredictiveModeCoder.h"
 
-#include "CellEdges.h"
 #include "FiniteCheck.h"
+#include "NeighbourLists.h"
 #include "PackedVertex.h"
 #include "PacketLayout.h"
 #include "PositionChecksum.h"
@@ -268,127 +268,6 @@ std::vector<Point> ClusterCentroids(const SequenceState& state, const float* pos
     }
   }
   return centroids;
-}
-
-/// Edges of every line, polygon, strip and unstructured-grid cell, as sorted, duplicate-free
-/// neighbour lists. Built as buckets (one counting pass, one filling pass) whose short lists are
-/// then sorted in place: a global sort of the edge list costs several times more on large meshes.
-void BuildNeighbours(const Topology& topology, SequenceState& state)
-{
-  const std::size_t numberOfPoints = topology.NumberOfPoints;
-  auto forEachEdge = [&topology](auto&& visit)
-  {
-    auto forEachCell = [](const CellArray& cells, auto&& visitCell)
-    {
-      for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
-      {
-        visitCell(cells.Connectivity.data() + cells.Offsets[c],
-          static_cast<std::size_t>(cells.Offsets[c + 1] - cells.Offsets[c]));
-      }
-    };
-    forEachCell(topology.Lines,
-      [&](const std::int64_t* ids, std::size_t n)
-      {
-        for (std::size_t k = 0; k + 1 < n; ++k)
-        {
-          visit(ids[k], ids[k + 1]);
-        }
-      });
-    forEachCell(topology.Polys,
-      [&](const std::int64_t* ids, std::size_t n)
-      {
-        // Triangles, nearly every polygon of a surface mesh, without the loop's index arithmetic.
-        if (n == 3)
-        {
-          visit(ids[0], ids[1]);
-          visit(ids[1], ids[2]);
-          visit(ids[2], ids[0]);
-          return;
-        }
-        for (std::size_t k = 0; n > 1 && k < n; ++k)
-        {
-          visit(ids[k], ids[k + 1 < n ? k + 1 : 0]);
-        }
-      });
-    forEachCell(topology.Strips,
-      [&](const std::int64_t* ids, std::size_t n)
-      {
-        for (std::size_t k = 0; k + 1 < n; ++k)
-        {
-          visit(ids[k], ids[k + 1]);
-          if (k + 2 < n)
-          {
-            visit(ids[k], ids[k + 2]);
-          }
-        }
-      });
-    ForEachCellEdge(topology, visit);
-  };
-  // Bucket i holds every neighbour of i, duplicates included, at [start[i], start[i + 1]).
-  std::vector<std::uint32_t> start(numberOfPoints + 1, 0);
-  forEachEdge(
-    [&start](std::int64_t a, std::int64_t b)
-    {
-      if (a != b)
-      {
-        ++start[a + 1];
-        ++start[b + 1];
-      }
-    });
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
-  {
-    start[i + 1] += start[i];
-  }
-  std::vector<std::uint32_t> buckets(start[numberOfPoints]);
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  forEachEdge(
-    [&buckets, &fill](std::int64_t a, std::int64_t b)
-    {
-      if (a != b)
-      {
-        buckets[fill[a]++] = static_cast<std::uint32_t>(b);
-        buckets[fill[b]++] = static_cast<std::uint32_t>(a);
-      }
-    });
-  // Deduplicate each bucket (every interior edge of a surface comes twice) by marking what it
-  // has kept, then sort what is left, compacting the lists to the front as they shrink.
-  state.Tables->NeighbourOffsets.assign(numberOfPoints + 1, 0);
-  std::uint32_t* neighbours = buckets.data();
-  std::vector<std::uint32_t> keptBy(numberOfPoints, std::numeric_limits<std::uint32_t>::max());
-  std::uint32_t kept = 0;
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
-  {
-    std::uint32_t* list = neighbours + kept;
-    std::uint32_t size = 0;
-    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k)
-    {
-      const std::uint32_t value = neighbours[k];
-      if (keptBy[value] != i)
-      {
-        keptBy[value] = static_cast<std::uint32_t>(i);
-        list[size++] = value;
-      }
-    }
-    // Insertion from the first entry, not the second: an empty list may sit at the end of the
-    // buffer, or the buffer be empty (null), and stepping past it is undefined.
-    for (std::uint32_t* item = list; item < list + size; ++item)
-    {
-      const std::uint32_t value = *item;
-      std::uint32_t* slot = item;
-      for (; slot > list && slot[-1] > value; --slot)
-      {
-        *slot = slot[-1];
-      }
-      *slot = value;
-    }
-    kept += size;
-    state.Tables->NeighbourOffsets[i + 1] = kept;
-  }
-  buckets.resize(kept);
-  // The buckets held every edge twice: without the duplicates' room the lists keep half of it
-  // (24 bytes a vertex of a closed triangle mesh) for the whole sequence.
-  buckets.shrink_to_fit();
-  state.Tables->Neighbours = std::move(buckets);
 }
 
 /// The cluster of a vertex that no cluster has reached yet.
@@ -1555,7 +1434,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   const std::size_t numberOfPoints = topology.NumberOfPoints;
   const double maximumError = this->Parameters.MaximumError;
   SequenceState state;
-  BuildNeighbours(topology, state);
+  BuildNeighbourLists(
+    topology, this->Work().Pool, state.Tables->NeighbourOffsets, state.Tables->Neighbours);
 
   IntraGrid grid;
   std::vector<std::int64_t> codes(3 * numberOfPoints, 0);
@@ -1664,7 +1544,8 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   const bool raw = IsRawPositions(payload, numberOfPoints);
   const bool lossless = !raw && coder.Decode(models.Lossless) == 1;
   SequenceState state;
-  BuildNeighbours(topology, state);
+  BuildNeighbourLists(
+    topology, this->Work().Pool, state.Tables->NeighbourOffsets, state.Tables->Neighbours);
   std::vector<float> decoded(3 * numberOfPoints);
   auto decodePositions = [&]()
   {

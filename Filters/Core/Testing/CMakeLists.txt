@@ -36,6 +36,8 @@ add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp "${CMAKE_CURRENT_SOURC
 add_aoc_core_test(TestTopologyParts TestTopologyParts.cpp)
 # The connectivity coder's per-point tables: resident only where written.
 add_aoc_core_test(TestZeroedArray TestZeroedArray.cpp)
+# The predictive mode's mesh neighbour lists, the same on any thread count.
+add_aoc_core_test(TestNeighbourLists TestNeighbourLists.cpp)
 add_aoc_core_test(TestCellCoder TestCellCoder.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")
 # Against zstd-19 on the raw VTK arrays of Data/beam_strike.npz and a hexahedral block.
 add_aoc_core_test(TestCellCompression TestCellCompression.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")

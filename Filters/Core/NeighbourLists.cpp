@@ -1,0 +1,204 @@
+#include "NeighbourLists.h"
+
+#include "CellEdges.h"
+#include "WorkerPool.h"
+
+#include <algorithm>
+
+namespace aoc
+{
+
+namespace
+{
+
+/// Calls visit(a, b) for the edges of part `part` of `parts` of the topology: a share of the
+/// polys (nearly all the edges of a surface), and with part 0 every other kind's.
+template<class Visit>
+void ForEachEdgeOfPart(const Topology& topology, std::size_t part, std::size_t parts, Visit&& visit)
+{
+  auto forEachCell = [](
+                       const CellArray& cells, std::size_t first, std::size_t end, auto&& visitCell)
+  {
+    for (std::size_t c = first; c < end; ++c)
+    {
+      visitCell(cells.Connectivity.data() + cells.Offsets[c],
+        static_cast<std::size_t>(cells.Offsets[c + 1] - cells.Offsets[c]));
+    }
+  };
+  const std::size_t polys = topology.Polys.NumberOfCells();
+  forEachCell(topology.Polys,
+    part * polys / parts,
+    (part + 1) * polys / parts,
+    [&](const std::int64_t* ids, std::size_t n)
+    {
+      // Triangles, nearly every polygon of a surface mesh, without the loop's index arithmetic.
+      if (n == 3)
+      {
+        visit(ids[0], ids[1]);
+        visit(ids[1], ids[2]);
+        visit(ids[2], ids[0]);
+        return;
+      }
+      for (std::size_t k = 0; n > 1 && k < n; ++k)
+      {
+        visit(ids[k], ids[k + 1 < n ? k + 1 : 0]);
+      }
+    });
+  if (part != 0)
+  {
+    return;
+  }
+  forEachCell(topology.Lines,
+    0,
+    topology.Lines.NumberOfCells(),
+    [&](const std::int64_t* ids, std::size_t n)
+    {
+      for (std::size_t k = 0; k + 1 < n; ++k)
+      {
+        visit(ids[k], ids[k + 1]);
+      }
+    });
+  forEachCell(topology.Strips,
+    0,
+    topology.Strips.NumberOfCells(),
+    [&](const std::int64_t* ids, std::size_t n)
+    {
+      for (std::size_t k = 0; k + 1 < n; ++k)
+      {
+        visit(ids[k], ids[k + 1]);
+        if (k + 2 < n)
+        {
+          visit(ids[k], ids[k + 2]);
+        }
+      }
+    });
+  ForEachCellEdge(topology, visit);
+}
+
+/// Writes `values[0] .. values[count - 1]` sorted, without repeats, from `list` on (list <=
+/// values: each value is read before the kept ones can grow over it); returns how many are kept.
+/// A point's list is short (six neighbours, each twice, inside a triangle mesh), so insertion.
+std::uint32_t SortUnique(const std::uint32_t* values, std::uint32_t count, std::uint32_t* list)
+{
+  std::uint32_t size = 0;
+  for (std::uint32_t k = 0; k < count; ++k)
+  {
+    const std::uint32_t value = values[k];
+    std::uint32_t* slot = list + size;
+    for (; slot > list && slot[-1] > value; --slot)
+    {
+    }
+    if (slot > list && slot[-1] == value)
+    {
+      continue;
+    }
+    std::copy_backward(slot, list + size, list + size + 1);
+    *slot = value;
+    ++size;
+  }
+  return size;
+}
+
+} // namespace
+
+void BuildNeighbourLists(const Topology& topology,
+  WorkerPool& pool,
+  std::vector<std::uint32_t>& offsets,
+  std::vector<std::uint32_t>& neighbours)
+{
+  const std::size_t numberOfPoints = topology.NumberOfPoints;
+  const std::size_t parts =
+    numberOfPoints < SplitPassVertices ? 1 : static_cast<std::size_t>(pool.Size());
+  // Built as buckets (one counting pass, one filling pass, each part of the edges on a thread of
+  // its own with its own counts), whose short lists are then sorted in place: a global sort of
+  // the edge list costs several times more on large meshes.
+  std::vector<std::vector<std::uint32_t>> cursors(parts);
+  pool.ForEach(parts,
+    [&](std::size_t part)
+    {
+      std::vector<std::uint32_t>& counts = cursors[part];
+      counts.assign(numberOfPoints, 0);
+      ForEachEdgeOfPart(topology,
+        part,
+        parts,
+        [&counts](std::int64_t a, std::int64_t b)
+        {
+          if (a != b)
+          {
+            ++counts[a];
+            ++counts[b];
+          }
+        });
+    });
+  // Bucket i holds every neighbour of i, duplicates included, at [start[i], start[i + 1]), part
+  // 0's first; each part's counts become where it fills next.
+  std::vector<std::uint32_t> start(numberOfPoints + 1, 0);
+  for (std::size_t i = 0; i < numberOfPoints; ++i)
+  {
+    std::uint32_t next = start[i];
+    for (std::vector<std::uint32_t>& counts : cursors)
+    {
+      const std::uint32_t count = counts[i];
+      counts[i] = next;
+      next += count;
+    }
+    start[i + 1] = next;
+  }
+  std::vector<std::uint32_t> buckets(start[numberOfPoints]);
+  pool.ForEach(parts,
+    [&](std::size_t part)
+    {
+      std::vector<std::uint32_t>& fill = cursors[part];
+      ForEachEdgeOfPart(topology,
+        part,
+        parts,
+        [&buckets, &fill](std::int64_t a, std::int64_t b)
+        {
+          if (a != b)
+          {
+            buckets[fill[a]++] = static_cast<std::uint32_t>(b);
+            buckets[fill[b]++] = static_cast<std::uint32_t>(a);
+          }
+        });
+    });
+  cursors = {};
+  // Each range of points compacts its lists to the front of its own buckets, so that the ranges
+  // sort side by side; the ranges then close up in order.
+  offsets.assign(numberOfPoints + 1, 0);
+  std::vector<std::uint32_t> rangeEnds(parts);
+  pool.ForEach(parts,
+    [&](std::size_t range)
+    {
+      const std::size_t first = range * numberOfPoints / parts;
+      const std::size_t end = (range + 1) * numberOfPoints / parts;
+      std::uint32_t kept = start[first];
+      for (std::size_t i = first; i < end; ++i)
+      {
+        kept +=
+          SortUnique(buckets.data() + start[i], start[i + 1] - start[i], buckets.data() + kept);
+        offsets[i + 1] = kept;
+      }
+      rangeEnds[range] = kept;
+    });
+  std::uint32_t closed = 0;
+  for (std::size_t range = 0; range < parts; ++range)
+  {
+    const std::size_t first = range * numberOfPoints / parts;
+    const std::size_t end = (range + 1) * numberOfPoints / parts;
+    const std::uint32_t gap = start[first] - closed;
+    std::copy(
+      buckets.begin() + start[first], buckets.begin() + rangeEnds[range], buckets.begin() + closed);
+    for (std::size_t i = first; i < end; ++i)
+    {
+      offsets[i + 1] -= gap;
+    }
+    closed = rangeEnds[range] - gap;
+  }
+  buckets.resize(closed);
+  // The buckets held every edge twice: without the duplicates' room the lists keep half of it
+  // (24 bytes a vertex of a closed triangle mesh) for the whole sequence.
+  buckets.shrink_to_fit();
+  neighbours = std::move(buckets);
+}
+
+} // namespace aoc
