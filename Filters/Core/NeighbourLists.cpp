@@ -4,6 +4,7 @@
 #include "WorkerPool.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace aoc
 {
@@ -75,28 +76,22 @@ void ForEachEdgeOfPart(const Topology& topology, std::size_t part, std::size_t p
   ForEachCellEdge(topology, visit);
 }
 
-/// Writes `values[0] .. values[count - 1]` sorted, without repeats, from `list` on (list <=
-/// values: each value is read before the kept ones can grow over it); returns how many are kept.
-/// A point's list is short (six neighbours, each twice, inside a triangle mesh), so insertion.
-std::uint32_t SortUnique(const std::uint32_t* values, std::uint32_t count, std::uint32_t* list)
+/// Sorts `list[0] .. list[size - 1]`: a point's list is short (six neighbours inside a triangle
+/// mesh), so by insertion.
+void SortShortList(std::uint32_t* list, std::uint32_t size)
 {
-  std::uint32_t size = 0;
-  for (std::uint32_t k = 0; k < count; ++k)
+  // From the first entry, not the second: an empty list may sit at the end of the buffer, or the
+  // buffer be empty (null), and stepping past it is undefined.
+  for (std::uint32_t* item = list; item < list + size; ++item)
   {
-    const std::uint32_t value = values[k];
-    std::uint32_t* slot = list + size;
+    const std::uint32_t value = *item;
+    std::uint32_t* slot = item;
     for (; slot > list && slot[-1] > value; --slot)
     {
+      *slot = slot[-1];
     }
-    if (slot > list && slot[-1] == value)
-    {
-      continue;
-    }
-    std::copy_backward(slot, list + size, list + size + 1);
     *slot = value;
-    ++size;
   }
-  return size;
 }
 
 } // namespace
@@ -161,25 +156,40 @@ void BuildNeighbourLists(const Topology& topology,
           }
         });
     });
-  cursors = {};
-  // Each range of points compacts its lists to the front of its own buckets, so that the ranges
-  // sort side by side; the ranges then close up in order.
+  // Each range of points deduplicates its lists (every interior edge of a surface comes twice)
+  // by marking what it has kept, sorts them and compacts them to the front of its own buckets,
+  // so that the ranges work side by side; the ranges then close up in order.
   offsets.assign(numberOfPoints + 1, 0);
   std::vector<std::uint32_t> rangeEnds(parts);
   pool.ForEach(parts,
     [&](std::size_t range)
     {
+      // The range's own marks (a neighbour may be in any range): its part's spent cursors.
+      std::vector<std::uint32_t>& keptBy = cursors[range];
+      std::fill(keptBy.begin(), keptBy.end(), std::numeric_limits<std::uint32_t>::max());
       const std::size_t first = range * numberOfPoints / parts;
       const std::size_t end = (range + 1) * numberOfPoints / parts;
       std::uint32_t kept = start[first];
       for (std::size_t i = first; i < end; ++i)
       {
-        kept +=
-          SortUnique(buckets.data() + start[i], start[i + 1] - start[i], buckets.data() + kept);
+        std::uint32_t* list = buckets.data() + kept;
+        std::uint32_t size = 0;
+        for (std::uint32_t k = start[i]; k < start[i + 1]; ++k)
+        {
+          const std::uint32_t value = buckets[k];
+          if (keptBy[value] != i)
+          {
+            keptBy[value] = static_cast<std::uint32_t>(i);
+            list[size++] = value;
+          }
+        }
+        SortShortList(list, size);
+        kept += size;
         offsets[i + 1] = kept;
       }
       rangeEnds[range] = kept;
     });
+  cursors = {};
   std::uint32_t closed = 0;
   for (std::size_t range = 0; range < parts; ++range)
   {

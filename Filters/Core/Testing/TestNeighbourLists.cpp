@@ -4,6 +4,7 @@
 #include "AffineOctreeCodec.h"
 #include "AocTestSupport.h"
 #include "NeighbourLists.h"
+#include "TorusMesh.h"
 #include "WorkerPool.h"
 
 #include <cstddef>
@@ -113,21 +114,9 @@ Lists Reference(const aoc::Topology& topology)
 /// an id, a triangle given twice, lines and a strip, and points no cell names.
 aoc::Topology MixedSurface(int nu, int nv)
 {
-  aoc::Topology topology;
-  const std::int64_t torusPoints = static_cast<std::int64_t>(nu) * nv;
-  topology.NumberOfPoints = static_cast<std::uint64_t>(torusPoints) + 10;
-  for (int i = 0; i < nu; ++i)
-  {
-    for (int j = 0; j < nv; ++j)
-    {
-      const std::int64_t a = static_cast<std::int64_t>(i) * nv + j;
-      const std::int64_t b = static_cast<std::int64_t>((i + 1) % nu) * nv + j;
-      const std::int64_t c = static_cast<std::int64_t>(i) * nv + (j + 1) % nv;
-      const std::int64_t d = static_cast<std::int64_t>((i + 1) % nu) * nv + (j + 1) % nv;
-      AddCell(topology.Polys, { a, b, d });
-      AddCell(topology.Polys, { a, d, c });
-    }
-  }
+  aoc::Topology topology = aoctest::TorusTopology(nu, nv);
+  const auto torusPoints = static_cast<std::int64_t>(topology.NumberOfPoints);
+  topology.NumberOfPoints += 10;
   const std::int64_t t = torusPoints;
   AddCell(topology.Polys, { t, t + 1, t + 2, t + 3 });
   AddCell(topology.Polys, { t + 4, t + 4, t + 5 });

@@ -6,6 +6,7 @@
 #include "PacketLayout.h"
 #include "TopologyCoder.h"
 #include "TopologyParts.h"
+#include "TorusMesh.h"
 #include "WorkerPool.h"
 
 #include <algorithm>
@@ -30,30 +31,7 @@ aoc::Topology Decode(aoc::ByteSpan bytes, int threads)
   return aoc::DecodeTopology(bytes, aoc::MaximumPoints, pool);
 }
 
-/// A closed torus of nu x nv points, two consistently oriented triangles per grid quad, the quads
-/// row by row (as the benchmark's large meshes).
-aoc::Topology Torus(int nu, int nv)
-{
-  aoc::Topology topology;
-  topology.NumberOfPoints = static_cast<std::uint64_t>(nu) * nv;
-  for (int i = 0; i < nu; ++i)
-  {
-    for (int j = 0; j < nv; ++j)
-    {
-      const std::int64_t a = static_cast<std::int64_t>(i) * nv + j;
-      const std::int64_t b = static_cast<std::int64_t>((i + 1) % nu) * nv + j;
-      const std::int64_t c = static_cast<std::int64_t>(i) * nv + (j + 1) % nv;
-      const std::int64_t d = static_cast<std::int64_t>((i + 1) % nu) * nv + (j + 1) % nv;
-      for (const std::int64_t id : { a, b, d, a, d, c })
-      {
-        topology.Polys.Connectivity.push_back(id);
-      }
-      topology.Polys.Offsets.push_back(topology.Polys.Offsets.back() + 3);
-      topology.Polys.Offsets.push_back(topology.Polys.Offsets.back() + 3);
-    }
-  }
-  return topology;
-}
+using aoctest::TorusTopology;
 
 /// The stream count a topology stream starts with.
 std::uint64_t StreamCount(const std::vector<std::uint8_t>& bytes)
@@ -85,7 +63,7 @@ void TestSmallMeshKeepsOneStream()
 {
   // 130,572 triangles (just below 2 x 65,536): one part, so the 7.0 stream after a stream count
   // of 1.
-  const aoc::Topology topology = Torus(351, 186);
+  const aoc::Topology topology = TorusTopology(351, 186);
   AOC_CHECK(topology.Polys.NumberOfCells() == 130572);
   const std::vector<std::uint8_t> bytes = Encode(topology, 2);
   AOC_CHECK(StreamCount(bytes) == 1);
@@ -95,7 +73,7 @@ void TestSmallMeshKeepsOneStream()
 void TestSplitMesh()
 {
   // 300,000 triangles: 4 parts.
-  const aoc::Topology topology = Torus(500, 300);
+  const aoc::Topology topology = TorusTopology(500, 300);
   const std::vector<std::uint8_t> one = Encode(topology, 1);
   const std::vector<std::uint8_t> two = Encode(topology, 2);
   const std::vector<std::uint8_t> all = Encode(topology, 0);
@@ -149,7 +127,7 @@ std::vector<std::uint8_t> Reframed(const std::vector<aoc::ByteSpan>& streams,
 
 void TestMalformedFraming()
 {
-  const aoc::Topology topology = Torus(500, 300);
+  const aoc::Topology topology = TorusTopology(500, 300);
   const std::vector<std::uint8_t> bytes = Encode(topology, 2);
   const std::vector<aoc::ByteSpan> streams =
     aoc::SplitTopologyStreams({ bytes.data(), bytes.size() });
