@@ -111,12 +111,13 @@ void BuildNeighbourLists(const Topology& topology,
   pool.ForEach(parts,
     [&](std::size_t part)
     {
-      std::vector<std::uint32_t>& counts = cursors[part];
-      counts.assign(numberOfPoints, 0);
+      cursors[part].assign(numberOfPoints, 0);
+      // Raw pointers: a vector's own pointer would be reloaded after every store.
+      std::uint32_t* const counts = cursors[part].data();
       ForEachEdgeOfPart(topology,
         part,
         parts,
-        [&counts](std::int64_t a, std::int64_t b)
+        [counts](std::int64_t a, std::int64_t b)
         {
           if (a != b)
           {
@@ -143,16 +144,17 @@ void BuildNeighbourLists(const Topology& topology,
   pool.ForEach(parts,
     [&](std::size_t part)
     {
-      std::vector<std::uint32_t>& fill = cursors[part];
+      std::uint32_t* const fill = cursors[part].data();
+      std::uint32_t* const bucket = buckets.data();
       ForEachEdgeOfPart(topology,
         part,
         parts,
-        [&buckets, &fill](std::int64_t a, std::int64_t b)
+        [bucket, fill](std::int64_t a, std::int64_t b)
         {
           if (a != b)
           {
-            buckets[fill[a]++] = static_cast<std::uint32_t>(b);
-            buckets[fill[b]++] = static_cast<std::uint32_t>(a);
+            bucket[fill[a]++] = static_cast<std::uint32_t>(b);
+            bucket[fill[b]++] = static_cast<std::uint32_t>(a);
           }
         });
     });
@@ -172,14 +174,17 @@ void BuildNeighbourLists(const Topology& topology,
       std::uint32_t kept = start[first];
       for (std::size_t i = first; i < end; ++i)
       {
+        // Read once: the stores below could alias them for all the compiler knows.
+        const auto point = static_cast<std::uint32_t>(i);
+        const std::uint32_t bucketEnd = start[i + 1];
         std::uint32_t* list = buckets.data() + kept;
         std::uint32_t size = 0;
-        for (std::uint32_t k = start[i]; k < start[i + 1]; ++k)
+        for (std::uint32_t k = start[i]; k < bucketEnd; ++k)
         {
           const std::uint32_t value = buckets[k];
-          if (keptBy[value] != i)
+          if (keptBy[value] != point)
           {
-            keptBy[value] = static_cast<std::uint32_t>(i);
+            keptBy[value] = point;
             list[size++] = value;
           }
         }
