@@ -382,14 +382,10 @@ public:
   {
     const auto end = static_cast<std::uint32_t>(std::clamp<std::int64_t>(index, 0, this->Length));
     const std::uint32_t word = end / 64;
-    std::uint32_t count = 0;
+    std::uint32_t count = this->PartialCount(word, end % 64);
     for (std::uint32_t i = word; i > 0; i &= i - 1)
     {
       count += this->Tree[i];
-    }
-    if (end % 64 != 0)
-    {
-      count += PopCount(this->Words[word] & ((std::uint64_t{ 1 } << (end % 64)) - 1));
     }
     return present ? count : end - count;
   }
@@ -406,9 +402,13 @@ public:
     if (last - first >= NearWords)
     {
       // Up to the end (open-edge ranks are counted from the newest edge) the total is known.
-      const std::uint32_t upToEnd =
-        end == this->Length ? this->Members(present) : this->Below(end, present);
-      return upToEnd - this->Below(begin, present);
+      if (end == this->Length)
+      {
+        return this->Members(present) - this->Below(begin, present);
+      }
+      const std::uint32_t count = this->PresentBetweenWords(first, end / 64) +
+        this->PartialCount(end / 64, end % 64) - this->PartialCount(first, begin % 64);
+      return present ? count : end - begin - count;
     }
     std::uint32_t count = 0;
     for (std::uint32_t word = first; word <= last; ++word)
@@ -546,6 +546,35 @@ private:
   /// The largest power of two not above the number of words (0 if none): where Select's descent
   /// starts.
   std::uint32_t TopBit = 0;
+
+  /// Present indices in the first `bits` bits of word `word`.
+  std::uint32_t PartialCount(std::uint32_t word, std::uint32_t bits) const
+  {
+    return bits == 0 ? 0
+                     : static_cast<std::uint32_t>(
+                         PopCount(this->Words[word] & ((std::uint64_t{ 1 } << bits) - 1)));
+  }
+
+  /// Present indices in words [first, last): the two prefix sums' walks stop where their paths
+  /// meet (indices near each other share most of theirs).
+  std::uint32_t PresentBetweenWords(std::uint32_t first, std::uint32_t last) const
+  {
+    std::uint32_t count = 0;
+    while (last != first)
+    {
+      if (last > first)
+      {
+        count += this->Tree[last];
+        last &= last - 1;
+      }
+      else
+      {
+        count -= this->Tree[first];
+        first &= first - 1;
+      }
+    }
+    return count;
+  }
 
   /// The present (or absent) indices of a word, as bits.
   std::uint64_t WordBits(std::uint32_t word, bool present) const
