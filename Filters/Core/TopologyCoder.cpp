@@ -995,6 +995,45 @@ public:
     return !this->Candidates.empty();
   }
 
+  /// Whether ListSharedEdgeCandidates() would list any candidate for the id at `position`, all
+  /// that the coding of a new id (never a candidate) asks: while the adjacency is not wide, from
+  /// the open edges alone, without stamping a list.
+  bool HasSharedEdgeCandidate(int kind,
+    const std::int64_t* cell,
+    std::int64_t position,
+    std::int64_t size)
+  {
+    if (position == 0)
+    {
+      return false;
+    }
+    if (this->Edges.IsWide())
+    {
+      return this->ListSharedEdgeCandidates(kind, cell, position, size, -1, 1);
+    }
+    // What ListSharedEdgeCandidates stamps as listed before it lists any candidate.
+    auto isExcluded = [cell, position](std::uint32_t point)
+    {
+      for (std::int64_t k = std::max<std::int64_t>(position - ExcludedPrevious, 0); k < position;
+           ++k)
+      {
+        if (cell[k] == point)
+        {
+          return true;
+        }
+      }
+      return cell[0] == point;
+    };
+    // Not wide, an edge is open exactly when its reverse is absent; the candidates of both ends
+    // of an open edge (a gap being filled) are among those of the open edges into the previous id.
+    auto opensCandidate = [this, &isExcluded](std::uint32_t w, std::int32_t e)
+    { return this->Edges.IsOpen(e) && !isExcluded(w); };
+    return this->Edges.AnyEdge(
+             static_cast<std::uint32_t>(cell[position - 1]), false, opensCandidate) ||
+      (IsClosing(kind, position, size) &&
+        this->Edges.AnyEdge(static_cast<std::uint32_t>(cell[0]), true, opensCandidate));
+  }
+
   /// Lists on after ListSharedEdgeCandidates() (same cell, position and size), which did not list
   /// `sought` (-1: none), until `count` (at most MaximumCandidates) candidates or `sought` are
   /// listed.
@@ -1557,8 +1596,9 @@ IdCoding AnalyzeId(const IdModels& models,
     return coding;
   }
   // Only seen points are listed, so a new id needs just the shared-edge flag.
-  coding.SharedEdge = state.ListSharedEdgeCandidates(
-    kind, cell, position, size, id, coding.IsNew ? 1 : MaximumCandidates);
+  coding.SharedEdge = coding.IsNew
+    ? state.HasSharedEdgeCandidate(kind, cell, position, size)
+    : state.ListSharedEdgeCandidates(kind, cell, position, size, id, MaximumCandidates);
   if (coding.IsNew)
   {
     coding.Apex = ApexAt(state, kind, cell, position, size);
