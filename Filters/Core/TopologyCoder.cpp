@@ -1034,6 +1034,27 @@ public:
         this->Edges.AnyEdge(static_cast<std::uint32_t>(cell[0]), true, opensCandidate));
   }
 
+  /// False only if no candidate list for the id at `position` > 0 (its pattern point `pattern`)
+  /// can hold `point`: it is not that pattern point, nor cached, nor (while the adjacency is not
+  /// wide, so that every list is walked whole) at an edge into or out of the previous id or, past
+  /// position 1, the first (the lists' sources: ListSharedEdges, ListMoreCandidates).
+  bool MayBeCandidate(const std::int64_t* cell,
+    std::int64_t position,
+    std::int64_t pattern,
+    std::uint32_t point) const
+  {
+    if (this->Edges.IsWide() || point == pattern || this->SlotOf(point) >= 0)
+    {
+      return true;
+    }
+    auto adjacent = [this, point](std::int64_t end)
+    {
+      const auto other = static_cast<std::uint32_t>(end);
+      return this->Edges.HasEdge(other, point) || this->Edges.HasEdge(point, other);
+    };
+    return adjacent(cell[position - 1]) || (position >= 2 && adjacent(cell[0]));
+  }
+
   /// Lists on after ListSharedEdgeCandidates() (same cell, position and size), which did not list
   /// `sought` (-1: none), until `count` (at most MaximumCandidates) candidates or `sought` are
   /// listed.
@@ -1595,10 +1616,18 @@ IdCoding AnalyzeId(const IdModels& models,
       : RankOffset(state.Unseen, true, Reference(state, cell, position, false), id);
     return coding;
   }
-  // Only seen points are listed, so a new id needs just the shared-edge flag.
-  coding.SharedEdge = coding.IsNew
+  // Only seen points are listed, so a new id needs just the shared-edge flag; so does a seen id
+  // that no list could hold (escaped), which is priced often (in starts that lose).
+  const std::int64_t pattern = PatternPoint(models, cell, position);
+  const bool unlisted = coding.IsNew || !state.MayBeCandidate(cell, position, pattern, id);
+  coding.SharedEdge = unlisted
     ? state.HasSharedEdgeCandidate(kind, cell, position, size)
     : state.ListSharedEdgeCandidates(kind, cell, position, size, id, MaximumCandidates);
+  if (!coding.IsNew && unlisted)
+  {
+    coding.Value = RankOffset(state.Unseen, true, Reference(state, cell, position, false), id);
+    return coding;
+  }
   if (coding.IsNew)
   {
     coding.Apex = ApexAt(state, kind, cell, position, size);
@@ -1610,8 +1639,7 @@ IdCoding AnalyzeId(const IdModels& models,
   const auto& candidates = state.Candidates;
   if (candidates.empty() || candidates.back() != id)
   {
-    state.ListMoreCandidates(
-      kind, cell, position, size, PatternPoint(models, cell, position), id, MaximumCandidates);
+    state.ListMoreCandidates(kind, cell, position, size, pattern, id, MaximumCandidates);
   }
   coding.IsCandidate = !candidates.empty() && candidates.back() == id;
   coding.Value = coding.IsCandidate
