@@ -1595,7 +1595,9 @@ struct CostMeter
 };
 
 /// How `cell[position]` is coded now, given the ids before it (the id's point not marked seen).
-IdCoding AnalyzeId(const IdModels& models,
+/// Inlined: the encoder prices up to nine ids a triangle, and a call's saved registers and
+/// returned struct cost about a tenth of what pricing one takes.
+[[gnu::always_inline]] inline IdCoding AnalyzeId(const IdModels& models,
   AdjacencyState& state,
   int kind,
   const std::int64_t* cell,
