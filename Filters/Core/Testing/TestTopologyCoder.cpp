@@ -256,6 +256,46 @@ void TestListStartingInsideARow()
 
 /// Checks that `bytes` are the stream pinned as `size` bytes of CRC-32 `crc` (printing them when
 /// not, to pin a new stream).
+/// `topology`'s triangles in an order of their own (Fisher-Yates with mt19937's draws, which the
+/// standard fixes, unlike std::shuffle's): most ids are then far from every list of candidates.
+aoc::Topology Shuffled(const aoc::Topology& topology, unsigned seed)
+{
+  aoc::Topology shuffled = topology;
+  std::vector<std::int64_t>& ids = shuffled.Polys.Connectivity;
+  std::mt19937 random(seed);
+  for (std::size_t t = ids.size() / 3; t > 1; --t)
+  {
+    const std::size_t other = random() % t;
+    std::swap_ranges(ids.begin() + static_cast<std::ptrdiff_t>(3 * (t - 1)),
+      ids.begin() + static_cast<std::ptrdiff_t>(3 * t),
+      ids.begin() + static_cast<std::ptrdiff_t>(3 * other));
+  }
+  return shuffled;
+}
+
+/// A fan of `blades` triangles around a point after the points of an nx x ny grid, then that
+/// grid: the fan's point has more edges than an adjacency list is scanned for, so the whole grid
+/// is coded with the lists that stop short (the adjacency is wide).
+aoc::Topology FanThenGrid(int blades, int nx, int ny)
+{
+  const aoc::Topology grid = Grid(nx, ny);
+  aoc::Topology topology;
+  const auto hub = static_cast<std::int64_t>(grid.NumberOfPoints);
+  topology.NumberOfPoints = grid.NumberOfPoints + 1 + static_cast<std::uint64_t>(blades) + 1;
+  for (int k = 0; k < blades; ++k)
+  {
+    AddCell(topology.Polys, { hub, hub + 1 + k, hub + 2 + k });
+  }
+  topology.Polys.Connectivity.insert(topology.Polys.Connectivity.end(),
+    grid.Polys.Connectivity.begin(),
+    grid.Polys.Connectivity.end());
+  for (std::size_t c = 1; c < grid.Polys.Offsets.size(); ++c)
+  {
+    topology.Polys.Offsets.push_back(3 * blades + grid.Polys.Offsets[c]);
+  }
+  return topology;
+}
+
 void CheckPinned(const std::vector<std::uint8_t>& bytes,
   std::size_t size,
   std::uint32_t crc,
@@ -294,6 +334,9 @@ void TestPinnedBytes()
     { "torus 500 x 300", Torus(500, 300), 8228, 0xC2001976 },
     { "grid with lines, verts and a quad", mixed, 163, 0x4E5C7A97 },
     { "column-major grid", ColumnMajorGrid(40, 30), 352, 0x9BEF1D5C },
+    // Format 9.0's reference encoder (main d1a6777): ids priced as escapes, and a wide adjacency.
+    { "torus 60 x 60, triangles shuffled", Shuffled(Torus(60, 60), 13), 16495, 0x1FDD1BF9 },
+    { "fan of 150 triangles, then a 30 x 30 grid", FanThenGrid(150, 30, 30), 711, 0x38BF030A },
   };
   aoc::WorkerPool pool(2);
   for (const auto& mesh : pinned)
