@@ -1844,8 +1844,17 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   // price and often cheap).
   // Filled anew by every start that is priced to the end (initialized once: it is a hot loop).
   std::array<IdCoding, 3> ids;
-  for (int r = 0; r < 3; ++r)
+  // The start the previous triangle took is priced first (regular meshes keep to one, and the
+  // others are then given up sooner), then the others in order; on a tie the start of the
+  // earlier rotation wins still, as if all had been priced in order.
+  const int habitual = models.LastRotation;
+  bool cheapestIsStart = false;
+  for (int step = 0; step < 3; ++step)
   {
+    const int r = step == 0 ? habitual : (step - 1 < habitual ? step - 1 : step);
+    // What a start must cost less than to be the cheapest.
+    const std::uint64_t bound =
+      cheapestIsStart && r < cheapest.Rotation ? cheapestCost + 1 : cheapestCost;
     CostMeter meter;
     meter.Unsigned(models.Gate[gateContext], 0);
     CodeRotation(meter, models.StartRotation[models.LastRotation], r);
@@ -1859,15 +1868,16 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
       leastRest[j] = leastRest[j + 1] + meter.LeastIdCost(models.Ids, state, rotated.data(), j);
     }
     int k = 0;
-    for (; k < 3 && meter.Cost + leastRest[k] < cheapestCost; ++k)
+    for (; k < 3 && meter.Cost + leastRest[k] < bound; ++k)
     {
       ids[k] = AnalyzeId(models.Ids, state, PolysKind, rotated.data(), k, 3);
       EmitId(meter, models.Ids, ids[k]);
     }
-    if (k == 3 && meter.Cost < cheapestCost)
+    if (k == 3 && meter.Cost < bound)
     {
       cheapest = { -1, r, ids };
       cheapestCost = meter.Cost;
+      cheapestIsStart = true;
     }
   }
   return cheapest;
