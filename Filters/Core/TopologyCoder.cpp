@@ -1806,12 +1806,14 @@ int NextGateContext(std::int64_t rank)
 
 /// The cheapest coding of a triangle, by the costs its symbols would have with the models as
 /// they are (on a tie the first of: the gates by rotation, then the starts by rotation), a gate
-/// whose remaining id is not new costing `seenThirdPenalty` more.
+/// whose remaining id is not new costing `seenThirdPenalty` more. `firstStart`, the rotation
+/// whose start is priced first, changes how soon the others are given up, not the choice.
 TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   AdjacencyState& state,
   int gateContext,
   const std::int64_t* cell,
-  std::uint64_t seenThirdPenalty)
+  std::uint64_t seenThirdPenalty,
+  int firstStart)
 {
   TriangleCoding cheapest;
   std::uint64_t cheapestCost = std::numeric_limits<std::uint64_t>::max();
@@ -1844,14 +1846,13 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   // price and often cheap).
   // Filled anew by every start that is priced to the end (initialized once: it is a hot loop).
   std::array<IdCoding, 3> ids;
-  // The start the previous triangle took is priced first (regular meshes keep to one, and the
+  // The start of rotation `firstStart` is priced first (the likeliest to be the cheapest: the
   // others are then given up sooner), then the others in order; on a tie the start of the
   // earlier rotation wins still, as if all had been priced in order.
-  const int habitual = models.LastRotation;
   bool cheapestIsStart = false;
   for (int step = 0; step < 3; ++step)
   {
-    const int r = step == 0 ? habitual : (step - 1 < habitual ? step - 1 : step);
+    const int r = step == 0 ? firstStart : (step - 1 < firstStart ? step - 1 : step);
     // What a start must cost less than to be the cheapest.
     const std::uint64_t bound =
       cheapestIsStart && r < cheapest.Rotation ? cheapestCost + 1 : cheapestCost;
@@ -1894,13 +1895,22 @@ struct CodingLane
   std::int64_t PreviousSize = 3;
   int GateContext = 1;
   std::int64_t LastNew;
+  /// By the rotation of the triangle before: the rotation of the last start that followed it,
+  /// which ChooseTriangleCoding prices first (regular meshes repeat their sequence of rotations).
+  /// It orders the pricing only: the choice is the same whatever it holds.
+  int FavouredStart[3] = { 0, 1, 2 };
 };
 
 /// The coding `lane` chooses for triangle `cell` with the state as it is.
 TriangleCoding ChooseInLane(CodingLane& lane, AdjacencyState& state, const std::int64_t* cell)
 {
   state.LastNew = lane.LastNew;
-  return ChooseTriangleCoding(lane.Models, state, lane.GateContext, cell, lane.SeenThirdPenalty);
+  return ChooseTriangleCoding(lane.Models,
+    state,
+    lane.GateContext,
+    cell,
+    lane.SeenThirdPenalty,
+    lane.FavouredStart[lane.Models.LastRotation]);
 }
 
 /// Codes `cell` (of `size` ids) in `lane`, adding its ids to the points seen (FinishCell aside);
@@ -1940,6 +1950,7 @@ void EncodeAdjacencyCell(CodingLane& lane,
     else
     {
       CodeRotation(sink, models.StartRotation[rotationContext], coding.Rotation);
+      lane.FavouredStart[rotationContext] = coding.Rotation;
       // An id is coded as priced unless accepting the ids before it changed what its coding
       // depends on: the second id's ranks are counted away from the first, which they never
       // span; the third's may span either, so it is priced anew if one of them was new.
