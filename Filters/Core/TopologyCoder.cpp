@@ -382,14 +382,10 @@ public:
   {
     const auto end = static_cast<std::uint32_t>(std::clamp<std::int64_t>(index, 0, this->Length));
     const std::uint32_t word = end / 64;
-    std::uint32_t count = 0;
+    std::uint32_t count = this->PartialCount(word, end % 64);
     for (std::uint32_t i = word; i > 0; i &= i - 1)
     {
       count += this->Tree[i];
-    }
-    if (end % 64 != 0)
-    {
-      count += PopCount(this->Words[word] & ((std::uint64_t{ 1 } << (end % 64)) - 1));
     }
     return present ? count : end - count;
   }
@@ -406,9 +402,13 @@ public:
     if (last - first >= NearWords)
     {
       // Up to the end (open-edge ranks are counted from the newest edge) the total is known.
-      const std::uint32_t upToEnd =
-        end == this->Length ? this->Members(present) : this->Below(end, present);
-      return upToEnd - this->Below(begin, present);
+      if (end == this->Length)
+      {
+        return this->Members(present) - this->Below(begin, present);
+      }
+      const std::uint32_t count = this->PresentBetweenWords(first, end / 64) +
+        this->PartialCount(end / 64, end % 64) - this->PartialCount(first, begin % 64);
+      return present ? count : end - begin - count;
     }
     std::uint32_t count = 0;
     for (std::uint32_t word = first; word <= last; ++word)
@@ -546,6 +546,35 @@ private:
   /// The largest power of two not above the number of words (0 if none): where Select's descent
   /// starts.
   std::uint32_t TopBit = 0;
+
+  /// Present indices in the first `bits` bits of word `word`.
+  std::uint32_t PartialCount(std::uint32_t word, std::uint32_t bits) const
+  {
+    return bits == 0 ? 0
+                     : static_cast<std::uint32_t>(
+                         PopCount(this->Words[word] & ((std::uint64_t{ 1 } << bits) - 1)));
+  }
+
+  /// Present indices in words [first, last): the two prefix sums' walks stop where their paths
+  /// meet (indices near each other share most of theirs).
+  std::uint32_t PresentBetweenWords(std::uint32_t first, std::uint32_t last) const
+  {
+    std::uint32_t count = 0;
+    while (last != first)
+    {
+      if (last > first)
+      {
+        count += this->Tree[last];
+        last &= last - 1;
+      }
+      else
+      {
+        count -= this->Tree[first];
+        first &= first - 1;
+      }
+    }
+    return count;
+  }
 
   /// The present (or absent) indices of a word, as bits.
   std::uint64_t WordBits(std::uint32_t word, bool present) const
@@ -964,6 +993,66 @@ public:
     }
     this->SharedEdgesListed = !this->ListSharedEdges(kind, cell, position, size, sought, count);
     return !this->Candidates.empty();
+  }
+
+  /// Whether ListSharedEdgeCandidates() would list any candidate for the id at `position`, all
+  /// that the coding of a new id (never a candidate) asks: while the adjacency is not wide, from
+  /// the open edges alone, without stamping a list.
+  bool HasSharedEdgeCandidate(int kind,
+    const std::int64_t* cell,
+    std::int64_t position,
+    std::int64_t size)
+  {
+    if (position == 0)
+    {
+      return false;
+    }
+    if (this->Edges.IsWide())
+    {
+      return this->ListSharedEdgeCandidates(kind, cell, position, size, -1, 1);
+    }
+    // What ListSharedEdgeCandidates stamps as listed before it lists any candidate.
+    auto isExcluded = [cell, position](std::uint32_t point)
+    {
+      for (std::int64_t k = std::max<std::int64_t>(position - ExcludedPrevious, 0); k < position;
+           ++k)
+      {
+        if (cell[k] == point)
+        {
+          return true;
+        }
+      }
+      return cell[0] == point;
+    };
+    // Not wide, an edge is open exactly when its reverse is absent; the candidates of both ends
+    // of an open edge (a gap being filled) are among those of the open edges into the previous id.
+    auto opensCandidate = [this, &isExcluded](std::uint32_t w, std::int32_t e)
+    { return this->Edges.IsOpen(e) && !isExcluded(w); };
+    return this->Edges.AnyEdge(
+             static_cast<std::uint32_t>(cell[position - 1]), false, opensCandidate) ||
+      (IsClosing(kind, position, size) &&
+        this->Edges.AnyEdge(static_cast<std::uint32_t>(cell[0]), true, opensCandidate));
+  }
+
+  /// False only if no candidate list for the id at `position` > 0 (its pattern point `pattern`)
+  /// can hold `point`: it is not that pattern point, nor cached, nor (while the adjacency is not
+  /// wide, so that every list is walked whole) at an edge into or out of the previous id or, past
+  /// position 1, the first (the lists' sources: ListSharedEdges, ListMoreCandidates).
+  bool MayBeCandidate(const std::int64_t* cell,
+    std::int64_t position,
+    std::int64_t pattern,
+    std::uint32_t point) const
+  {
+    if (this->Edges.IsWide() || point == pattern || this->SlotOf(point) >= 0)
+    {
+      return true;
+    }
+    auto adjacent = [this, point](std::int64_t end)
+    {
+      const auto other = static_cast<std::uint32_t>(end);
+      return this->Edges.HasEdge(other, point) || this->Edges.HasEdge(point, other);
+    };
+    return adjacent(cell[position - 1]) || (position >= 2 && adjacent(cell[0]));
   }
 
   /// Lists on after ListSharedEdgeCandidates() (same cell, position and size), which did not list
@@ -1506,7 +1595,9 @@ struct CostMeter
 };
 
 /// How `cell[position]` is coded now, given the ids before it (the id's point not marked seen).
-IdCoding AnalyzeId(const IdModels& models,
+/// Inlined: the encoder prices up to nine ids a triangle, and a call's saved registers and
+/// returned struct cost about a tenth of what pricing one takes.
+[[gnu::always_inline]] inline IdCoding AnalyzeId(const IdModels& models,
   AdjacencyState& state,
   int kind,
   const std::int64_t* cell,
@@ -1527,9 +1618,18 @@ IdCoding AnalyzeId(const IdModels& models,
       : RankOffset(state.Unseen, true, Reference(state, cell, position, false), id);
     return coding;
   }
-  // Only seen points are listed, so a new id needs just the shared-edge flag.
-  coding.SharedEdge = state.ListSharedEdgeCandidates(
-    kind, cell, position, size, id, coding.IsNew ? 1 : MaximumCandidates);
+  // Only seen points are listed, so a new id needs just the shared-edge flag; so does a seen id
+  // that no list could hold (escaped), which is priced often (in starts that lose).
+  const std::int64_t pattern = PatternPoint(models, cell, position);
+  const bool unlisted = coding.IsNew || !state.MayBeCandidate(cell, position, pattern, id);
+  coding.SharedEdge = unlisted
+    ? state.HasSharedEdgeCandidate(kind, cell, position, size)
+    : state.ListSharedEdgeCandidates(kind, cell, position, size, id, MaximumCandidates);
+  if (!coding.IsNew && unlisted)
+  {
+    coding.Value = RankOffset(state.Unseen, true, Reference(state, cell, position, false), id);
+    return coding;
+  }
   if (coding.IsNew)
   {
     coding.Apex = ApexAt(state, kind, cell, position, size);
@@ -1541,8 +1641,7 @@ IdCoding AnalyzeId(const IdModels& models,
   const auto& candidates = state.Candidates;
   if (candidates.empty() || candidates.back() != id)
   {
-    state.ListMoreCandidates(
-      kind, cell, position, size, PatternPoint(models, cell, position), id, MaximumCandidates);
+    state.ListMoreCandidates(kind, cell, position, size, pattern, id, MaximumCandidates);
   }
   coding.IsCandidate = !candidates.empty() && candidates.back() == id;
   coding.Value = coding.IsCandidate
@@ -1707,12 +1806,14 @@ int NextGateContext(std::int64_t rank)
 
 /// The cheapest coding of a triangle, by the costs its symbols would have with the models as
 /// they are (on a tie the first of: the gates by rotation, then the starts by rotation), a gate
-/// whose remaining id is not new costing `seenThirdPenalty` more.
+/// whose remaining id is not new costing `seenThirdPenalty` more. `firstStart`, the rotation
+/// whose start is priced first, changes how soon the others are given up, not the choice.
 TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   AdjacencyState& state,
   int gateContext,
   const std::int64_t* cell,
-  std::uint64_t seenThirdPenalty)
+  std::uint64_t seenThirdPenalty,
+  int firstStart)
 {
   TriangleCoding cheapest;
   std::uint64_t cheapestCost = std::numeric_limits<std::uint64_t>::max();
@@ -1745,8 +1846,16 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   // price and often cheap).
   // Filled anew by every start that is priced to the end (initialized once: it is a hot loop).
   std::array<IdCoding, 3> ids;
-  for (int r = 0; r < 3; ++r)
+  // The start of rotation `firstStart` is priced first (the likeliest to be the cheapest: the
+  // others are then given up sooner), then the others in order; on a tie the start of the
+  // earlier rotation wins still, as if all had been priced in order.
+  bool cheapestIsStart = false;
+  for (int step = 0; step < 3; ++step)
   {
+    const int r = step == 0 ? firstStart : (step - 1 < firstStart ? step - 1 : step);
+    // What a start must cost less than to be the cheapest.
+    const std::uint64_t bound =
+      cheapestIsStart && r < cheapest.Rotation ? cheapestCost + 1 : cheapestCost;
     CostMeter meter;
     meter.Unsigned(models.Gate[gateContext], 0);
     CodeRotation(meter, models.StartRotation[models.LastRotation], r);
@@ -1760,15 +1869,16 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
       leastRest[j] = leastRest[j + 1] + meter.LeastIdCost(models.Ids, state, rotated.data(), j);
     }
     int k = 0;
-    for (; k < 3 && meter.Cost + leastRest[k] < cheapestCost; ++k)
+    for (; k < 3 && meter.Cost + leastRest[k] < bound; ++k)
     {
       ids[k] = AnalyzeId(models.Ids, state, PolysKind, rotated.data(), k, 3);
       EmitId(meter, models.Ids, ids[k]);
     }
-    if (k == 3 && meter.Cost < cheapestCost)
+    if (k == 3 && meter.Cost < bound)
     {
       cheapest = { -1, r, ids };
       cheapestCost = meter.Cost;
+      cheapestIsStart = true;
     }
   }
   return cheapest;
@@ -1785,13 +1895,22 @@ struct CodingLane
   std::int64_t PreviousSize = 3;
   int GateContext = 1;
   std::int64_t LastNew;
+  /// By the rotation of the triangle before: the rotation of the last start that followed it,
+  /// which ChooseTriangleCoding prices first (regular meshes repeat their sequence of rotations).
+  /// It orders the pricing only: the choice is the same whatever it holds.
+  int FavouredStart[3] = { 0, 1, 2 };
 };
 
 /// The coding `lane` chooses for triangle `cell` with the state as it is.
 TriangleCoding ChooseInLane(CodingLane& lane, AdjacencyState& state, const std::int64_t* cell)
 {
   state.LastNew = lane.LastNew;
-  return ChooseTriangleCoding(lane.Models, state, lane.GateContext, cell, lane.SeenThirdPenalty);
+  return ChooseTriangleCoding(lane.Models,
+    state,
+    lane.GateContext,
+    cell,
+    lane.SeenThirdPenalty,
+    lane.FavouredStart[lane.Models.LastRotation]);
 }
 
 /// Codes `cell` (of `size` ids) in `lane`, adding its ids to the points seen (FinishCell aside);
@@ -1831,6 +1950,7 @@ void EncodeAdjacencyCell(CodingLane& lane,
     else
     {
       CodeRotation(sink, models.StartRotation[rotationContext], coding.Rotation);
+      lane.FavouredStart[rotationContext] = coding.Rotation;
       // An id is coded as priced unless accepting the ids before it changed what its coding
       // depends on: the second id's ranks are counted away from the first, which they never
       // span; the third's may span either, so it is priced anew if one of them was new.
