@@ -36,6 +36,15 @@ constexpr std::size_t FitSpacing = 4;
 constexpr std::uint32_t FittedOrders[] = { 3, 4, 6, 8, 12, 16 };
 /// Bits a fitted recurrence adds to a frame's component besides its residuals (order, weights).
 constexpr double WeightBits = 32.0;
+/// Integers held in doubles below this add exactly, in any order.
+constexpr double ExactIntegers = 9007199254740992.0;
+
+/// The bits the predictor choice estimates over part of its sample, and the tuples it covers.
+struct SampleCost
+{
+  double Bits = 0.0;
+  std::size_t Costed = 0;
+};
 
 /// std::ilogb of a nonzero `value`, from its exponent bits: the choice asks it once a sample and
 /// candidate, where the library call costs as much as the rest of the estimate. Subnormal,
@@ -158,15 +167,42 @@ bool IsSampled(std::size_t tuple, std::size_t stride)
   return (tuple / SampleBlock) % stride == 0;
 }
 
-/// The tuples IsSampled at `stride`, as ranges.
-std::vector<FieldHistory::TupleRange> SampledRanges(std::size_t tuples, std::size_t stride)
+/// The tuples IsSampled at `stride` and not at `excluded` (0: none excluded), as ranges.
+std::vector<FieldHistory::TupleRange> SampledRanges(std::size_t tuples,
+  std::size_t stride,
+  std::size_t excluded = 0)
 {
   std::vector<FieldHistory::TupleRange> ranges;
   for (std::size_t first = 0; first < tuples; first += SampleBlock * stride)
   {
-    ranges.emplace_back(first, std::min(first + SampleBlock, tuples));
+    if (excluded == 0 || !IsSampled(first, excluded))
+    {
+      ranges.emplace_back(first, std::min(first + SampleBlock, tuples));
+    }
   }
   return ranges;
+}
+
+/// The tuples of [0, tuples) outside the ascending, disjoint `ranges`.
+std::vector<FieldHistory::TupleRange> Complement(
+  const std::vector<FieldHistory::TupleRange>& ranges,
+  std::size_t tuples)
+{
+  std::vector<FieldHistory::TupleRange> rest;
+  std::size_t next = 0;
+  for (const FieldHistory::TupleRange& range : ranges)
+  {
+    if (range.first > next)
+    {
+      rest.emplace_back(next, range.first);
+    }
+    next = range.second;
+  }
+  if (next < tuples)
+  {
+    rest.emplace_back(next, tuples);
+  }
+  return rest;
 }
 
 /// One pass over one component, shared by the encoder, the decoder and the predictor choice:
@@ -594,7 +630,7 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     rebuilt = prediction + steps * step;
     return steps == 0.0 ? 0.0 : 3.0 + 2.0 * BinaryExponent(steps);
   };
-  // `bits` summed over `costed` samples, in sample order.
+  // `bits` summed over `costed` samples.
   const auto totalCost = [&](const Prediction& candidate, double bits, std::size_t costed)
   {
     const double all =
@@ -605,48 +641,74 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   temporal.resize(tuples);
   scratch.resize(tuples);
   // Each candidate is predicted into `scratch`, and the best so far swapped into `temporal`.
-  const auto temporalCost = [&](const Prediction& candidate, const std::vector<TupleRange>& ranges)
+  const auto temporalBits = [&](const Prediction& candidate, const std::vector<TupleRange>& ranges)
   {
     this->PredictInTime(candidate, component, components, ranges, scratch);
-    double bits = 0.0;
-    std::size_t costed = 0;
+    SampleCost cost;
     for (const TupleRange& range : ranges)
     {
       for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
       {
         double rebuilt;
-        bits += estimate(tuple, Finite(scratch[tuple]), rebuilt);
+        cost.Bits += estimate(tuple, Finite(scratch[tuple]), rebuilt);
       }
-      costed += range.second - range.first;
+      cost.Costed += range.second - range.first;
     }
-    return totalCost(candidate, bits, costed);
+    return cost;
   };
   std::vector<Prediction> candidates = this->TemporalCandidates(targets, component, components);
+  const std::vector<TupleRange> sampled = SampledRanges(tuples, ChoiceStride);
+  // The sample a candidate is costed on below, and what it costed before on the rest of the
+  // choice's sample.
+  std::vector<TupleRange> costedRanges = sampled;
+  std::vector<SampleCost> screening(candidates.size());
   if (candidates.size() > Finalists)
   {
     // Screened on a sparser sample first (the same one when the array has few tuples): ties
     // keep the candidates' order, so the choice is the full ranking's whenever the winner is a
     // finalist.
     const std::vector<TupleRange> screened = SampledRanges(tuples, ScreeningStride);
+    std::vector<SampleCost> costs;
     std::vector<std::pair<double, std::size_t>> ranked;
     for (std::size_t k = 0; k < candidates.size(); ++k)
     {
-      ranked.emplace_back(temporalCost(candidates[k], screened), k);
+      costs.push_back(temporalBits(candidates[k], screened));
+      ranked.emplace_back(totalCost(candidates[k], costs.back().Bits, costs.back().Costed), k);
     }
     std::sort(ranked.begin(), ranked.end());
     std::vector<Prediction> finalists;
+    screening.assign(Finalists, SampleCost());
     for (std::size_t k = 0; k < Finalists; ++k)
     {
       finalists.push_back(candidates[ranked[k].second]);
+      if (step > 0.0)
+      {
+        screening[k] = costs[ranked[k].second];
+      }
     }
     candidates = std::move(finalists);
+    if (step > 0.0)
+    {
+      // A quantized estimate is an integer (of at least 3 bits, or 0): below 2^53 its sums are
+      // exact in any order, so the screened blocks' sums (among the choice's sample, the
+      // strides being multiples) are the full sample's part. The lossless estimates are
+      // logarithms, summed in sample order.
+      costedRanges = SampledRanges(tuples, ChoiceStride, ScreeningStride);
+    }
   }
-  const std::vector<TupleRange> sampled = SampledRanges(tuples, ChoiceStride);
   Prediction best;
   double bestCost = std::numeric_limits<double>::infinity();
-  for (const Prediction& candidate : candidates)
+  for (std::size_t k = 0; k < candidates.size(); ++k)
   {
-    const double candidateCost = temporalCost(candidate, sampled);
+    const Prediction& candidate = candidates[k];
+    SampleCost cost = temporalBits(candidate, costedRanges);
+    cost.Bits += screening[k].Bits;
+    cost.Costed += screening[k].Costed;
+    if (!(cost.Bits < ExactIntegers))
+    {
+      cost = temporalBits(candidate, sampled);
+    }
+    const double candidateCost = totalCost(candidate, cost.Bits, cost.Costed);
     if (candidateCost < bestCost)
     {
       bestCost = candidateCost;
@@ -655,25 +717,10 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     }
   }
   // The corrections reach the samples' neighbours: the best prediction at every tuple, the
-  // sampled ones as ranked (a tuple's prediction does not depend on the ranges asked).
-  std::vector<TupleRange> rest{ { 0, tuples } };
-  if (bestCost < std::numeric_limits<double>::infinity())
-  {
-    rest.clear();
-    std::size_t next = 0;
-    for (const TupleRange& range : sampled)
-    {
-      if (range.first > next)
-      {
-        rest.emplace_back(next, range.first);
-      }
-      next = range.second;
-    }
-    if (next < tuples)
-    {
-      rest.emplace_back(next, tuples);
-    }
-  }
+  // costed ones as ranked (a tuple's prediction does not depend on the ranges asked).
+  const std::vector<TupleRange> rest = bestCost < std::numeric_limits<double>::infinity()
+    ? Complement(costedRanges, tuples)
+    : std::vector<TupleRange>{ { 0, tuples } };
   this->PredictInTime(best, component, components, rest, temporal);
   const Prediction temporalBest = best;
   // A correction's pass rebuilds the sampled tuples only: those are put back before the next.
