@@ -89,16 +89,20 @@ std::size_t PointCells::Bytes() const
 std::vector<double> TupleNorms(const DataArray& vectors)
 {
   std::vector<double> norms(vectors.Tuples);
-  for (std::size_t tuple = 0; tuple < vectors.Tuples; ++tuple)
-  {
-    double squares = 0.0;
-    for (std::uint32_t c = 0; c < vectors.Components; ++c)
+  WithFloatValues(vectors,
+    [&](const auto& valueAt)
     {
-      const double value = Finite(FloatValueAt(vectors, tuple * vectors.Components + c));
-      squares += value * value;
-    }
-    norms[tuple] = std::sqrt(squares);
-  }
+      for (std::size_t tuple = 0; tuple < vectors.Tuples; ++tuple)
+      {
+        double squares = 0.0;
+        for (std::uint32_t c = 0; c < vectors.Components; ++c)
+        {
+          const double value = Finite(valueAt(tuple * vectors.Components + c));
+          squares += value * value;
+        }
+        norms[tuple] = std::sqrt(squares);
+      }
+    });
   return norms;
 }
 

@@ -57,29 +57,6 @@ int BinaryExponent(double value)
   return field == 0 || field == 0x7ff ? std::ilogb(value) : field - 1023;
 }
 
-/// Calls visit(index, component) for every value of `array`, tuple after tuple (without a
-/// division a value to find its component).
-template<class Visit>
-void ForEachValue(const DataArray& array, const Visit& visit)
-{
-  if (array.Components == 1)
-  {
-    for (std::size_t i = 0; i < array.Tuples; ++i)
-    {
-      visit(i, 0u);
-    }
-    return;
-  }
-  std::size_t i = 0;
-  for (std::size_t tuple = 0; tuple < array.Tuples; ++tuple)
-  {
-    for (std::uint32_t component = 0; component < array.Components; ++component, ++i)
-    {
-      visit(i, component);
-    }
-  }
-}
-
 /// What `value` becomes once stored in the array's type.
 double Stored(const DataArray& array, double value)
 {
@@ -319,14 +296,25 @@ void FieldCoder::Observe(const DataArray& input)
 {
   this->Minimum.resize(input.Components, std::numeric_limits<double>::infinity());
   this->Maximum.resize(input.Components, -std::numeric_limits<double>::infinity());
-  ForEachValue(input,
-    [&](std::size_t i, std::uint32_t component)
+  // Component after component, each over the tuples in order (the same comparisons as value
+  // after value), its range in locals.
+  WithFloatValues(input,
+    [&](const auto& valueAt)
     {
-      const double value = FloatValueAt(input, i);
-      if (std::isfinite(value))
+      for (std::uint32_t component = 0; component < input.Components; ++component)
       {
-        this->Minimum[component] = std::min(this->Minimum[component], value);
-        this->Maximum[component] = std::max(this->Maximum[component], value);
+        double minimum = this->Minimum[component], maximum = this->Maximum[component];
+        for (std::size_t i = component; i < input.Tuples * input.Components; i += input.Components)
+        {
+          const double value = valueAt(i);
+          if (std::isfinite(value))
+          {
+            minimum = std::min(minimum, value);
+            maximum = std::max(maximum, value);
+          }
+        }
+        this->Minimum[component] = minimum;
+        this->Maximum[component] = maximum;
       }
     });
 }
@@ -381,14 +369,28 @@ std::vector<double> FieldCoder::LargestErrors(const DataArray& input,
   const DataArray& reconstruction)
 {
   std::vector<double> largest(input.Components, 0.0);
-  ForEachValue(input,
-    [&](std::size_t i, std::uint32_t component)
+  // As Observe: component after component, in locals.
+  WithFloatValues(input,
+    [&](const auto& inputAt)
     {
-      const double error = std::fabs(FloatValueAt(reconstruction, i) - FloatValueAt(input, i));
-      if (std::isfinite(error))
-      {
-        largest[component] = std::max(largest[component], error);
-      }
+      WithFloatValues(reconstruction,
+        [&](const auto& reconstructionAt)
+        {
+          for (std::uint32_t component = 0; component < input.Components; ++component)
+          {
+            double componentLargest = 0.0;
+            for (std::size_t i = component; i < input.Tuples * input.Components;
+                 i += input.Components)
+            {
+              const double error = std::fabs(reconstructionAt(i) - inputAt(i));
+              if (std::isfinite(error))
+              {
+                componentLargest = std::max(componentLargest, error);
+              }
+            }
+            largest[component] = componentLargest;
+          }
+        });
     });
   return largest;
 }

@@ -31,6 +31,34 @@ inline double FloatValueAt(const DataArray& array, std::size_t index)
   return value;
 }
 
+/// Calls visit(valueAt) once, valueAt(index) reading FloatValueAt of `array` in the array's type
+/// alone: a loop over every value then decides the type once, not once a value.
+template<class Visit>
+void WithFloatValues(const DataArray& array, const Visit& visit)
+{
+  const auto* bytes = array.Values.data();
+  if (IsFloat32(array))
+  {
+    visit(
+      [bytes](std::size_t index)
+      {
+        float value;
+        std::memcpy(&value, bytes + 4 * index, 4);
+        return static_cast<double>(value);
+      });
+  }
+  else
+  {
+    visit(
+      [bytes](std::size_t index)
+      {
+        double value;
+        std::memcpy(&value, bytes + 8 * index, 8);
+        return value;
+      });
+  }
+}
+
 /// Stores `value` at `index`, rounded to float32 in a float32 array.
 inline void SetFloatValue(DataArray& array, std::size_t index, double value)
 {
