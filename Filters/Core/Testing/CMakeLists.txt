@@ -44,6 +44,8 @@ add_aoc_core_test(TestCellCompression TestCellCompression.cpp "${CMAKE_CURRENT_S
 add_aoc_core_test(TestStillFrames TestStillFrames.cpp)
 add_aoc_core_test(TestRootCube TestRootCube.cpp)
 add_aoc_core_test(TestFieldArrays TestFieldArrays.cpp)
+# The field encoder's per-value passes (range, bounds, largest errors, tuple norms), per component.
+add_aoc_core_test(TestFieldValuePasses TestFieldValuePasses.cpp)
 # skfem_plate_impact's fields, from the shared data beside the repository (skipped if absent).
 add_aoc_core_test(TestPlateFields TestPlateFields.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/data")
 # Vibrating fields: a synthetic sphere and Data/beam_strike.npz's fields, in both modes.
