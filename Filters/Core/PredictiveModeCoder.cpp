@@ -276,34 +276,41 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
   {
     return {};
   }
-  auto neighboursOf = [&state](std::uint32_t v)
-  {
-    return std::make_pair(state.Tables->Neighbours.data() + state.Tables->NeighbourOffsets[v],
-      state.Tables->Neighbours.data() + state.Tables->NeighbourOffsets[v + 1]);
-  };
+  // Locals, not the tables' members (nor offsets[v + 1] in a loop's test): every store below is
+  // to a uint32 array, which the compiler must otherwise assume may change them, and so reload
+  // them per neighbour.
+  const std::uint32_t* const offsets = state.Tables->NeighbourOffsets.data();
+  const std::uint32_t* const neighbours = state.Tables->Neighbours.data();
 
+  // The components, one after another in order of discovery (each in breadth-first order from
+  // its first member): memberOrder[componentStart[c]] up to memberOrder[componentStart[c + 1]].
   std::vector<std::uint32_t> component(numberOfPoints, Unreached);
-  std::vector<std::vector<std::uint32_t>> members;
+  std::vector<std::uint32_t> memberOrder(numberOfPoints);
+  std::vector<std::size_t> componentStart{ 0 };
+  std::size_t listed = 0;
   for (std::uint32_t start = 0; start < numberOfPoints; ++start)
   {
     if (component[start] != Unreached)
     {
       continue;
     }
-    members.emplace_back(1, start);
-    component[start] = static_cast<std::uint32_t>(members.size() - 1);
-    for (std::size_t next = 0; next < members.back().size(); ++next)
+    const auto index = static_cast<std::uint32_t>(componentStart.size() - 1);
+    component[start] = index;
+    memberOrder[listed++] = start;
+    for (std::size_t next = componentStart.back(); next < listed; ++next)
     {
-      auto [begin, end] = neighboursOf(members.back()[next]);
-      for (const std::uint32_t* n = begin; n != end; ++n)
+      const std::uint32_t v = memberOrder[next];
+      const std::uint32_t* const end = neighbours + offsets[v + 1];
+      for (const std::uint32_t* n = neighbours + offsets[v]; n != end; ++n)
       {
         if (component[*n] == Unreached)
         {
-          component[*n] = component[start];
-          members.back().push_back(*n);
+          component[*n] = index;
+          memberOrder[listed++] = *n;
         }
       }
     }
+    componentStart.push_back(listed);
   }
   // Each table goes as soon as it has served: a 2-thread intra decode runs this beside the
   // positions' decoding, whose grid codes (24 bytes a vertex) are alive meanwhile.
@@ -319,7 +326,15 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
   // farthest vertices are then found in the last list rather than by a pass over the component
   // per seed, which made the seeding quadratic in the mesh size.
   std::vector<std::vector<std::uint32_t>> atHops;
+  // A vertex's place in memberOrder: within a component, the order of its members.
   std::vector<std::uint32_t> placeInComponent(numberOfPoints);
+  for (std::size_t k = 0; k < numberOfPoints; ++k)
+  {
+    placeInComponent[memberOrder[k]] = static_cast<std::uint32_t>(k);
+  }
+  // Level by level: a breadth-first search from one vertex lowers each vertex's distance at
+  // most once, to its level, so a level's vertices are one run of the queue and join their
+  // atHops list together.
   auto relaxFrom = [&](std::uint32_t seed)
   {
     std::uint32_t* const waiting = queue.data();
@@ -327,24 +342,32 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
     std::size_t queued = 0;
     waiting[queued++] = seed;
     distance[seed] = 0;
-    for (std::size_t next = 0; next < queued; ++next)
+    std::size_t levelBegin = 0;
+    for (std::uint32_t further = 1; levelBegin < queued; ++further)
     {
-      const std::uint32_t v = waiting[next];
-      const std::uint32_t further = distance[v] + 1;
-      auto [begin, end] = neighboursOf(v);
-      for (const std::uint32_t* n = begin; n != end; ++n)
+      const std::size_t levelEnd = queued;
+      for (std::size_t next = levelBegin; next < levelEnd; ++next)
       {
-        if (distance[*n] > further)
+        const std::uint32_t v = waiting[next];
+        const std::uint32_t* const end = neighbours + offsets[v + 1];
+        for (const std::uint32_t* n = neighbours + offsets[v]; n != end; ++n)
         {
-          distance[*n] = further;
-          waiting[queued++] = *n;
-          if (atHops.size() <= further)
+          if (distance[*n] > further)
           {
-            atHops.resize(further + 1);
+            distance[*n] = further;
+            waiting[queued++] = *n;
           }
-          atHops[further].push_back(*n);
         }
       }
+      if (queued > levelEnd)
+      {
+        if (atHops.size() <= further)
+        {
+          atHops.resize(further + 1);
+        }
+        atHops[further].insert(atHops[further].end(), waiting + levelEnd, waiting + queued);
+      }
+      levelBegin = levelEnd;
     }
   };
   // The first member (in component order) of the largest distance from the seeds, or Unreached
@@ -370,18 +393,15 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
     }
     return Unreached;
   };
-  for (const std::vector<std::uint32_t>& part : members)
+  for (std::size_t c = 0; c + 1 < componentStart.size(); ++c)
   {
-    const std::size_t share = (count * part.size() + numberOfPoints / 2) / numberOfPoints;
-    for (std::size_t k = 0; k < part.size() && share > 0; ++k)
-    {
-      placeInComponent[part[k]] = static_cast<std::uint32_t>(k);
-    }
+    const std::size_t size = componentStart[c + 1] - componentStart[c];
+    const std::size_t share = (count * size + numberOfPoints / 2) / numberOfPoints;
     atHops.clear();
     for (std::size_t s = 0; s < share; ++s)
     {
       // The first seed of a component is its first member, which no distance has reached yet.
-      const std::uint32_t farthest = s == 0 ? part.front() : farthestMember();
+      const std::uint32_t farthest = s == 0 ? memberOrder[componentStart[c]] : farthestMember();
       if (farthest == Unreached)
       {
         break; // every vertex of the component is a seed already
@@ -390,7 +410,8 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
       relaxFrom(farthest);
     }
   }
-  std::vector<std::vector<std::uint32_t>>().swap(members);
+  std::vector<std::uint32_t>().swap(memberOrder);
+  std::vector<std::size_t>().swap(componentStart);
   std::vector<std::vector<std::uint32_t>>().swap(atHops);
   std::vector<std::uint32_t>().swap(hops);
   std::vector<std::uint32_t>().swap(placeInComponent);
@@ -403,21 +424,22 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
   }
 
   state.Tables->ClusterOfVertex.assign(numberOfPoints, Unreached);
+  std::uint32_t* const clusterOf = state.Tables->ClusterOfVertex.data();
   std::size_t queued = 0;
   for (std::size_t s = 0; s < seeds.size(); ++s)
   {
-    state.Tables->ClusterOfVertex[seeds[s]] = static_cast<std::uint32_t>(s);
+    clusterOf[seeds[s]] = static_cast<std::uint32_t>(s);
     queue[queued++] = seeds[s];
   }
   for (std::size_t next = 0; next < queued; ++next)
   {
     const std::uint32_t v = queue[next];
-    auto [begin, end] = neighboursOf(v);
-    for (const std::uint32_t* n = begin; n != end; ++n)
+    const std::uint32_t* const end = neighbours + offsets[v + 1];
+    for (const std::uint32_t* n = neighbours + offsets[v]; n != end; ++n)
     {
-      if (state.Tables->ClusterOfVertex[*n] == Unreached)
+      if (clusterOf[*n] == Unreached)
       {
-        state.Tables->ClusterOfVertex[*n] = state.Tables->ClusterOfVertex[v];
+        clusterOf[*n] = clusterOf[v];
         queue[queued++] = *n;
       }
     }
