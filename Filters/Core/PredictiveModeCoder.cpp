@@ -1424,15 +1424,20 @@ void AdoptLongTermReference(WorkerPool& pool,
 }
 
 /// Makes `previous`, the frame a predicted frame was coded against, entry 1 of the window once
-/// the frame is coded, `currentBack` the entry it was coded against: its buffer is handed over
-/// (and left empty), not copied. Returns the frame the window dropped (ReferenceWindow::Push).
-std::shared_ptr<std::vector<float>> PushPrevious(ReferenceWindow& window,
-  std::vector<float>& previous,
-  std::size_t currentBack)
+/// the frame is coded, `currentBack` the entry it was coded against: its buffer is handed over,
+/// not copied. `previous` is then left with the buffer of the frame the window dropped, unless a
+/// copy of the coder (a checkpoint, or the state kept to restore a refused packet) still shares
+/// that frame, and empty otherwise: as the next frame's buffer it spares PrepareFrame a serial
+/// pass that allocates and zeroes 12 bytes a vertex (every vertex is written before it is read).
+void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::size_t currentBack)
 {
-  return window.Push(
+  const std::shared_ptr<std::vector<float>> dropped = window.Push(
     window.Stores() ? std::make_shared<std::vector<float>>(std::move(previous)) : nullptr,
     currentBack);
+  if (dropped && dropped.use_count() == 1)
+  {
+    previous = std::move(*dropped);
+  }
 }
 
 /// The reference field that opens the motion stream: one adaptive bit, and for a long-term
@@ -1698,15 +1703,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     }
   }
   // The last coding above was against `reconstruction`, whose frame it left in the workspace.
-  // The frame the window drops becomes the next frame's buffer, unless a copy of the coder still
-  // holds it: reusing it spares PrepareFrame a serial pass that allocates and zeroes 12 bytes a
-  // vertex (every vertex is written before it is read).
-  const std::shared_ptr<std::vector<float>> dropped =
-    PushPrevious(this->State.Window, this->Work().Current, chosen);
-  if (dropped && dropped.use_count() == 1)
-  {
-    this->Work().Current = std::move(*dropped);
-  }
+  PushPrevious(this->State.Window, this->Work().Current, chosen);
   return payload;
 }
 

@@ -241,6 +241,54 @@ void TestReferenceOutsideWindow()
     "after the refused packet the decoder no longer decodes frame 3 as the encoder coded it");
 }
 
+/// Past the window's capacity each push drops a frame, whose buffer the coder reuses for the next
+/// frame unless a copy of the coder shares it: a copy taken after frame 32 of 40, its window full,
+/// still codes and decodes the frames after it (predicted from a period ago) as an uninterrupted
+/// run does once the coder it was copied from has gone on to the last frame, dropping the frames
+/// they share.
+void TestCopiesPastCapacity()
+{
+  const aoctest::SphereMesh sphere(40, 60);
+  const std::vector<std::vector<float>> frames = PeriodicFrames(sphere, 5, 1e-5);
+  const aoc::CodecParameters parameters = Settings(1e-4, 0);
+  const aoctest::EncodedSequence encoded =
+    aoctest::EncodeSequence(parameters, frames, { sphere.Mesh });
+  constexpr int copiedAfter = 32;
+  constexpr int last = 5 * Period;
+  static_assert(
+    copiedAfter > static_cast<int>(aoc::MaximumEarlierFrames), "the copy's window must be full");
+
+  aoc::FrameEncoder encoder(parameters);
+  aoc::FrameDecoder decoder(parameters);
+  for (int f = 0; f <= copiedAfter; ++f)
+  {
+    encoder.Encode(frames[f].data(), sphere.Mesh, false);
+    decoder.Decode(encoded.Packets[f].data(), encoded.Packets[f].size());
+  }
+  aoc::FrameEncoder encoderCopy(encoder);
+  aoc::FrameDecoder decoderCopy(decoder);
+  for (int f = copiedAfter + 1; f < last; ++f)
+  {
+    encoder.Encode(frames[f].data(), sphere.Mesh, false);
+    decoder.Decode(encoded.Packets[f].data(), encoded.Packets[f].size());
+  }
+  // They are predicted from a period ago, so a shared frame overwritten would show.
+  const std::size_t repeated = PacketBytes(encoded, copiedAfter + 1, last);
+  const std::size_t first = PacketBytes(encoded, 1, last - copiedAfter);
+  AOC_CHECK_MSG(repeated < first / 2,
+    "frames 33 to 39 take " + std::to_string(repeated) + " bytes against " + std::to_string(first));
+  for (int f = copiedAfter + 1; f < last; ++f)
+  {
+    const std::string frame = "frame " + std::to_string(f);
+    AOC_CHECK_MSG(encoderCopy.Encode(frames[f].data(), sphere.Mesh, false) == encoded.Packets[f],
+      "the encoder copied after frame 32 codes " + frame + " differently");
+    AOC_CHECK_MSG(
+      aoctest::SameBits(decoderCopy.Decode(encoded.Packets[f].data(), encoded.Packets[f].size()),
+        encoded.Reconstructions[f]),
+      "the decoder copied after frame 32 decodes " + frame + " differently");
+  }
+}
+
 /// The window's capacity: 31 frames besides the previous one, fewer where they would pass 32 MiB;
 /// the frame a push drops.
 void TestWindowCapacity()
@@ -304,5 +352,6 @@ int main()
   TestRepeatedPeriod();
   TestSeeks();
   TestReferenceOutsideWindow();
+  TestCopiesPastCapacity();
   return aoctest::Finish("TestLongTermReference");
 }
