@@ -41,6 +41,9 @@ constexpr int MaximumScan = 64;
 constexpr int ExcludedPrevious = 8;
 /// How many bitset words a rank query near a given index scans before it takes the tree instead.
 constexpr std::uint32_t NearWords = 4;
+/// The same for a select (the decoder's): its tree path is a prefix count and a full descent, so
+/// scanning on pays for longer.
+constexpr std::uint32_t SelectNearWords = 16;
 /// Triangle gate contexts: after no gate, after gate rank 0, 1, ..., the last for all higher.
 constexpr int GateContexts = 4;
 
@@ -432,7 +435,7 @@ public:
     }
     std::uint32_t word = begin / 64;
     std::uint64_t bits = this->WordBits(word, present) & (~std::uint64_t{ 0 } << (begin % 64));
-    for (std::uint32_t scanned = 0; scanned < NearWords; ++scanned)
+    for (std::uint32_t scanned = 0; scanned < SelectNearWords; ++scanned)
     {
       // The nearest index needs no count (most new ids are the next point not yet seen).
       if (rank == 0 && bits != 0)
@@ -468,7 +471,7 @@ public:
     std::uint32_t word = (end - 1) / 64;
     std::uint64_t bits =
       this->WordBits(word, present) & (~std::uint64_t{ 0 } >> (63 - (end - 1) % 64));
-    for (std::uint32_t scanned = 0; scanned < NearWords; ++scanned)
+    for (std::uint32_t scanned = 0; scanned < SelectNearWords; ++scanned)
     {
       if (rank == 0 && bits != 0)
       {
