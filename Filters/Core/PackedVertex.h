@@ -1,10 +1,10 @@
 // A vertex's x and y in the two lanes of a vector register (GCC and Clang vector extensions: one
 // SSE2 register on x86-64) and its z beside them, for the per-vertex arithmetic of a predicted
-// frame's reconstruction. Each lane does to its coordinate what the scalar formulas of
-// PredictiveModeCoder.cpp (VertexMap, the prediction's rounding to float) do, the same products,
-// sums and roundings in the same order, so the values are the same bit for bit; the scalar code
-// spent about 90 instructions a vertex there, most of them moving single coordinates. Both the
-// encoder and the decoder rebuild a predicted frame's vertices with it.
+// frame's reconstruction. Each lane does to its coordinate what the scalar formulas do (a
+// cluster's map b + A x row by row, offset + a0 x0 + a1 x1 + a2 x2, its rounding to float), the
+// same products, sums and roundings in the same order, so the values are the same bit for bit; the
+// scalar code spent about 90 instructions a vertex there, most of them moving single coordinates.
+// Both the encoder and the decoder price and rebuild a predicted frame's vertices with it.
 #ifndef AffineOctreePackedVertex_h
 #define AffineOctreePackedVertex_h
 
@@ -33,6 +33,11 @@ struct PackedFloatPoint
 inline PackedFloatPoint PackFloats(const float* x)
 {
   return { FloatPair{ x[0], x[1] }, x[2] };
+}
+
+inline PackedPoint PackDoubles(const double* x)
+{
+  return { DoublePair{ x[0], x[1] }, x[2] };
 }
 
 /// Each coordinate rounded to float, as static_cast<float>.

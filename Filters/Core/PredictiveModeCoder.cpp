@@ -163,36 +163,26 @@ void CorrectedPosition(const Point& prediction, const std::int64_t code[3], doub
 /// A cluster's motion x' = x + t + D (x - c) as the map both sides evaluate per vertex,
 /// x' = b + A x with A = I + D and b = t - D c: 9 products and 9 sums a vertex, and few enough
 /// constants to stay in registers.
-struct VertexMap
+PackedVertexMap VertexMapOf(const Motion& motion, const Point& centroid)
 {
-  double Offset[3];
-  double Linear[9];
-
-  VertexMap(const Motion& motion, const Point& centroid)
+  double offset[3], linear[9];
+  for (int row = 0; row < 3; ++row)
   {
-    for (int row = 0; row < 3; ++row)
+    const double* d = motion.data() + 3 + 3 * row;
+    offset[row] = motion[row] - d[0] * centroid[0] - d[1] * centroid[1] - d[2] * centroid[2];
+    for (int column = 0; column < 3; ++column)
     {
-      const double* d = motion.data() + 3 + 3 * row;
-      this->Offset[row] =
-        motion[row] - d[0] * centroid[0] - d[1] * centroid[1] - d[2] * centroid[2];
-      for (int column = 0; column < 3; ++column)
-      {
-        this->Linear[3 * row + column] = d[column] + (row == column ? 1.0 : 0.0);
-      }
+      linear[3 * row + column] = d[column] + (row == column ? 1.0 : 0.0);
     }
   }
+  return PackedVertexMap(offset, linear);
+}
 
-  Point operator()(const float* x) const
-  {
-    Point mapped;
-    for (int row = 0; row < 3; ++row)
-    {
-      const double* a = this->Linear + 3 * row;
-      mapped[row] = this->Offset[row] + a[0] * x[0] + a[1] * x[1] + a[2] * x[2];
-    }
-    return mapped;
-  }
-};
+/// The coordinates of a packed point as a Point.
+Point Unpacked(const PackedPoint& x)
+{
+  return { x.XY[0], x.XY[1], x.Z };
+}
 
 /// The bound the motion steps scale with: the error bound, or for lossless frames (whose bound is
 /// 0) a fraction of the root cube, so that lossless frames code the clusters' motion too and
@@ -1806,8 +1796,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
         FitSums sums{};
-        const PackedPoint centroid{ DoublePair{ centroids[c][0], centroids[c][1] },
-          centroids[c][2] };
+        const PackedPoint centroid = PackDoubles(centroids[c].data());
         const GroupRange group = GroupOf(state, b * clusters + c);
         for (const std::uint32_t* i = group.First; i != group.Last; ++i)
         {
@@ -1897,8 +1886,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       for (std::size_t c = firstCluster; c < lastCluster; ++c)
       {
         const std::array<Motion, MotionUpdateKinds>& candidates = work.CandidateMotion[c];
-        const VertexMap keptScalar(candidates[KeepIndex], centroids[c]);
-        const PackedVertexMap kept(keptScalar.Offset, keptScalar.Linear);
+        const PackedVertexMap kept = VertexMapOf(candidates[KeepIndex], centroids[c]);
         bool keptHolds = true, stillHolds = true;
         double keptSquares = 0.0, stillSquares = 0.0;
         for (std::size_t b = 0; b < blocks && keptHolds; ++b)
@@ -1932,8 +1920,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           }
           continue;
         }
-        const VertexMap fullScalar(candidates[FullIndex], centroids[c]);
-        const PackedVertexMap full(fullScalar.Offset, fullScalar.Linear);
+        const PackedVertexMap full = VertexMapOf(candidates[FullIndex], centroids[c]);
         // The updates still worth pricing: not a translation whose motion bits are infinite
         // already, nor (bounded frames) still once a vertex is out of its bound; their totals
         // stay infinite whatever their other blocks add.
@@ -1946,8 +1933,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
         {
           double bits[MotionUpdateKinds] = {};
           const double* lastDeviation = nullptr;
-          // Adds what a vertex that `update` leaves (e0, e1, e2) from its position costs. The
-          // components are scalars, which stay in registers (an array of them went through memory).
+          // Adds what a vertex that `update` leaves `error` from its position costs.
           const auto price = [&](int update, const PackedPoint& error)
           {
             if (!(SquaredNorm(error) > squaredBound))
@@ -1983,10 +1969,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           };
           const Motion& keptMotion = candidates[KeepIndex];
           const Motion& translatedMotion = candidates[TranslationIndex];
-          const PackedPoint keptTranslation{ DoublePair{ keptMotion[0], keptMotion[1] },
-            keptMotion[2] };
-          const PackedPoint translation{ DoublePair{ translatedMotion[0], translatedMotion[1] },
-            translatedMotion[2] };
+          const PackedPoint keptTranslation = PackDoubles(keptMotion.data());
+          const PackedPoint translation = PackDoubles(translatedMotion.data());
           const GroupRange group = GroupOf(state, b * clusters + c);
           for (const std::uint32_t* i = group.First; i != group.Last; ++i)
           {
@@ -2076,8 +2060,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
         const IntegerBitsTable& estimatedBits = work.EstimatedBits;
         for (std::uint32_t c = 0; c < clusters; ++c)
         {
-          const VertexMap scalarMap(work.ChosenMotion[c], centroids[c]);
-          const PackedVertexMap map(scalarMap.Offset, scalarMap.Linear);
+          const PackedVertexMap map = VertexMapOf(work.ChosenMotion[c], centroids[c]);
           const std::size_t g = b * clusters + c;
           const GroupRange group = GroupOf(state, g);
           // The motion's prediction of every vertex; the ones it leaves within the bound are
@@ -2095,7 +2078,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             corrected[i] = (lossless ? SameBits(out, x) : withinBound.Holds(out, x)) ? 0 : 1;
             if (corrected[i])
             {
-              pending.push_back({ i, { prediction.XY[0], prediction.XY[1], prediction.Z } });
+              pending.push_back({ i, Unpacked(prediction) });
               continue;
             }
             for (int axis = 0; axis < 3; ++axis)
@@ -2204,7 +2187,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           {
             packed.Add(WidenToDoubles(PackFloats(current + 3 * *vertex)));
           }
-          geometry.FinishGroup(c, Point{ packed.Sum.XY[0], packed.Sum.XY[1], packed.Sum.Z });
+          geometry.FinishGroup(c, Unpacked(packed.Sum));
           work.GroupCorrected[g] = pending.empty() ? 0 : 1;
         }
         geometry.IncludeBox(packed);
@@ -2479,8 +2462,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       PackedGeometry packed;
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
-        const VertexMap scalarMap(work.ChosenMotion[c], centroids[c]);
-        const PackedVertexMap map(scalarMap.Offset, scalarMap.Linear);
+        const PackedVertexMap map = VertexMapOf(work.ChosenMotion[c], centroids[c]);
         packed.Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
         const std::size_t g = b * clusters + c;
         const GroupRange group = GroupOf(state, g);
@@ -2506,10 +2488,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             else
             {
               const Point refined =
-                RefinedPrediction({ prediction.XY[0], prediction.XY[1], prediction.Z },
-                  work.GroupPredictor[g],
-                  field,
-                  i);
+                RefinedPrediction(Unpacked(prediction), work.GroupPredictor[g], field, i);
               if (lossless)
               {
                 LosslessPosition(refined, correction->Code, position);
@@ -2527,7 +2506,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           StoreCoordinates(out, current + 3 * i);
           packed.Add(widened);
         }
-        geometry.FinishGroup(c, Point{ packed.Sum.XY[0], packed.Sum.XY[1], packed.Sum.Z });
+        geometry.FinishGroup(c, Unpacked(packed.Sum));
       }
       geometry.IncludeBox(packed);
       geometry.Finish();

@@ -164,8 +164,8 @@ void TestPositionChecksum()
 
 } // namespace
 
-/// The packed map, rounding and deviation against the scalar formulas (VertexMap and the
-/// rounding of its prediction: offset + a0 x0 + a1 x1 + a2 x2 in double, then static_cast<float>),
+/// The packed map, rounding and deviation against the scalar formulas (a cluster's map row by
+/// row and its rounding: offset + a0 x0 + a1 x1 + a2 x2 in double, then static_cast<float>),
 /// on random maps and vertices whose products round differently in each order of summation.
 void TestPackedVertexArithmetic()
 {
