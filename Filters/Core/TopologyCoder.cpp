@@ -998,9 +998,9 @@ public:
     return !this->Candidates.empty();
   }
 
-  /// Whether ListSharedEdgeCandidates() would list any candidate for the id at `position`, all
-  /// that the coding of a new id (never a candidate) asks: while the adjacency is not wide, from
-  /// the open edges alone, without stamping a list.
+  /// Whether ListSharedEdgeCandidates() would list any candidate for the id at `position` (the
+  /// context of the id's first flag), all that the coding of a new or escaped id asks: while the
+  /// adjacency is not wide, from the open edges alone, without stamping a list.
   bool HasSharedEdgeCandidate(int kind,
     const std::int64_t* cell,
     std::int64_t position,
@@ -1728,8 +1728,8 @@ std::int64_t DecodeId(RangeDecoder& coder,
   IdCoding coding;
   coding.Context = PositionContext(position);
   const int context = coding.Context;
-  // Just the flag, unless a candidate is named.
-  coding.SharedEdge = state.ListSharedEdgeCandidates(kind, cell, position, size, -1, 1);
+  // Just the flag: the candidates are listed only once one is named (most ids are new or escaped).
+  coding.SharedEdge = state.HasSharedEdgeCandidate(kind, cell, position, size);
   const bool sharedEdge = coding.SharedEdge;
   coding.IsNew = coder.Decode(models.IsNew[context][sharedEdge]);
   std::int64_t id = -1;
@@ -1753,15 +1753,15 @@ std::int64_t DecodeId(RangeDecoder& coder,
     {
       const std::uint64_t i = models.Rank[context][sharedEdge].Decode(coder);
       const auto& candidates = state.Candidates;
+      // Listing stops at the candidate named, wherever it comes from: the same list as the
+      // encoder's, which lists on until it meets the id.
+      const auto count =
+        static_cast<std::size_t>(std::min<std::uint64_t>(i + 1, MaximumCandidates));
+      state.ListSharedEdgeCandidates(kind, cell, position, size, -1, count);
       if (i >= candidates.size())
       {
-        state.ListMoreCandidates(kind,
-          cell,
-          position,
-          size,
-          PatternPoint(models, cell, position),
-          -1,
-          static_cast<std::size_t>(std::min<std::uint64_t>(i + 1, MaximumCandidates)));
+        state.ListMoreCandidates(
+          kind, cell, position, size, PatternPoint(models, cell, position), -1, count);
       }
       if (i >= candidates.size())
       {
