@@ -29,6 +29,7 @@ add_library(AffineOctreeCore STATIC
   FrameDecoder.cpp
   FrameEncoder.cpp
   LaggedCellIds.cpp
+  LargePageAllocator.cpp
   MeshNeighbours.cpp
   NeighbourLists.cpp
   ModeCoder.cpp

@@ -3,6 +3,7 @@
 
 #include "CellCoder.h"
 #include "CellEdges.h"
+#include "LargePageAllocator.h"
 #include "TopologyParts.h"
 #include "WorkerPool.h"
 #include "ZeroedArray.h"
@@ -812,7 +813,7 @@ private:
   /// Calls visit(chunk, i) for up to MaximumScan entries of the list from chunk `head`, newest
   /// first, until it returns true; returns whether it did.
   template<typename Visit>
-  bool Walk(const std::vector<Chunk>& chunks, std::int32_t head, Visit&& visit) const
+  bool Walk(const LargePageVector<Chunk>& chunks, std::int32_t head, Visit&& visit) const
   {
     if (!this->Wide)
     {
@@ -849,7 +850,7 @@ private:
 
   /// The chunk with room for one more entry of the list whose head entry (OutHead, InHead) is
   /// `slot`.
-  Chunk& Push(std::vector<Chunk>& chunks, std::int32_t& slot)
+  Chunk& Push(LargePageVector<Chunk>& chunks, std::int32_t& slot)
   {
     const std::int32_t head = slot - 1;
     if (head < 0 || chunks[head].Fill == Chunk::Capacity)
@@ -875,10 +876,11 @@ private:
   /// none, as the tables start: a part of the polys touches only its points' pages), how many of
   /// its edges are open.
   ZeroedArray<std::int32_t> OutHead, InHead, OpenEdges;
-  std::vector<Chunk> OutChunks, InChunks;
+  /// The edge tables fill from the front, in huge pages where the system has them.
+  LargePageVector<Chunk> OutChunks, InChunks;
   /// By edge index, in the order added: the apex (-1: none), and if kept the ends.
-  std::vector<std::int32_t> Apexes;
-  std::vector<EdgeEnds> Ends;
+  LargePageVector<std::int32_t> Apexes;
+  LargePageVector<EdgeEnds> Ends;
   bool KeepsEnds;
   /// Which edges are open.
   CountingTree OpenTree;

@@ -36,6 +36,8 @@ add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp "${CMAKE_CURRENT_SOURC
 add_aoc_core_test(TestTopologyParts TestTopologyParts.cpp)
 # The connectivity coder's per-point tables: resident only where written.
 add_aoc_core_test(TestZeroedArray TestZeroedArray.cpp)
+# The edge tables in huge pages.
+add_aoc_core_test(TestLargePageAllocator TestLargePageAllocator.cpp)
 # The predictive mode's mesh neighbour lists, the same on any thread count.
 add_aoc_core_test(TestNeighbourLists TestNeighbourLists.cpp)
 # The predicted frames' 16-bit code magnitudes and their 32-bit escapes.
