@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 
 namespace aoc
 {
@@ -140,12 +141,14 @@ void BuildNeighbourLists(const Topology& topology,
     }
     start[i + 1] = next;
   }
-  std::vector<std::uint32_t> buckets(start[numberOfPoints]);
+  // Not zeroed first: the filling pass writes every entry, on all the threads (a vector's zeroing
+  // was a serial pass over twelve bytes a vertex, and its page faults).
+  const std::unique_ptr<std::uint32_t[]> buckets(new std::uint32_t[start[numberOfPoints]]);
   pool.ForEach(parts,
     [&](std::size_t part)
     {
       std::uint32_t* const fill = cursors[part].data();
-      std::uint32_t* const bucket = buckets.data();
+      std::uint32_t* const bucket = buckets.get();
       ForEachEdgeOfPart(topology,
         part,
         parts,
@@ -177,7 +180,7 @@ void BuildNeighbourLists(const Topology& topology,
         // Read once: the stores below could alias them for all the compiler knows.
         const auto point = static_cast<std::uint32_t>(i);
         const std::uint32_t bucketEnd = start[i + 1];
-        std::uint32_t* list = buckets.data() + kept;
+        std::uint32_t* list = buckets.get() + kept;
         std::uint32_t size = 0;
         for (std::uint32_t k = start[i]; k < bucketEnd; ++k)
         {
@@ -195,25 +198,29 @@ void BuildNeighbourLists(const Topology& topology,
       rangeEnds[range] = kept;
     });
   cursors = {};
-  std::uint32_t closed = 0;
+  // The buckets held every edge twice: the lists, copied out of them once, keep half of it (24
+  // bytes a vertex of a closed triangle mesh) for the whole sequence.
+  std::uint32_t kept = 0;
+  for (std::size_t range = 0; range < parts; ++range)
+  {
+    kept += rangeEnds[range] - start[range * numberOfPoints / parts];
+  }
+  neighbours.clear();
+  neighbours.shrink_to_fit();
+  neighbours.reserve(kept);
   for (std::size_t range = 0; range < parts; ++range)
   {
     const std::size_t first = range * numberOfPoints / parts;
     const std::size_t end = (range + 1) * numberOfPoints / parts;
+    const auto closed = static_cast<std::uint32_t>(neighbours.size());
     const std::uint32_t gap = start[first] - closed;
-    std::copy(
-      buckets.begin() + start[first], buckets.begin() + rangeEnds[range], buckets.begin() + closed);
+    neighbours.insert(
+      neighbours.end(), buckets.get() + start[first], buckets.get() + rangeEnds[range]);
     for (std::size_t i = first; i < end; ++i)
     {
       offsets[i + 1] -= gap;
     }
-    closed = rangeEnds[range] - gap;
   }
-  buckets.resize(closed);
-  // The buckets held every edge twice: without the duplicates' room the lists keep half of it
-  // (24 bytes a vertex of a closed triangle mesh) for the whole sequence.
-  buckets.shrink_to_fit();
-  neighbours = std::move(buckets);
 }
 
 } // namespace aoc
