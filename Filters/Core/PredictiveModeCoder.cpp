@@ -8,11 +8,13 @@
 #include "Quantizer.h"
 #include "RangeCoder.h"
 #include "RawPositions.h"
+#include "StaleResidualClasses.h"
 #include "WorkerPool.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -697,6 +699,7 @@ void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
   state.LastDeviation.assign(3 * numberOfPoints, 0.0);
   state.MotionContexts = PredictiveModeCoder::MotionModels{};
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
+  state.DecodedContextsId = 0;
 }
 
 /// The groups of every block (counting sort by cluster, vertex order kept) and fresh models. A
@@ -1273,7 +1276,11 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
   std::vector<ByteSpan> Spans;
+  /// The decoder's working copy of the blocks' contexts: a copy of the sequence state's contexts
+  /// named DecodedModelsOf (0: of none) but in their stale classes.
   std::vector<VertexModels> DecodedModels;
+  std::vector<StaleResidualClasses> DecodedModelsStale;
+  std::uint64_t DecodedModelsOf = 0;
   std::vector<std::uint8_t> BlockWrongReference, BlockTruncated, BlockNonFinite;
   IntegerBitsTable EstimatedBits;
 
@@ -1364,6 +1371,13 @@ namespace
 {
 
 /// The checksum of block `block`'s positions in a frame of `numberOfPoints`.
+/// A new SequenceState::DecodedContextsId: every decoder's contexts get ids of their own.
+std::uint64_t NextDecodedContextsId()
+{
+  static std::atomic<std::uint64_t> lastId{ 0 };
+  return ++lastId;
+}
+
 std::uint64_t BlockChecksum(const float* positions, std::size_t block, std::size_t numberOfPoints)
 {
   const std::size_t blocks = BlockCount(numberOfPoints);
@@ -2376,7 +2390,10 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   }
 
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
+  const bool copyWholeModels =
+    work.DecodedModelsOf == 0 || work.DecodedModelsOf != state.DecodedContextsId;
   work.DecodedModels.resize(blocks);
+  work.DecodedModelsStale.resize(blocks);
   work.BlockWrongReference.assign(blocks, 0);
   work.BlockTruncated.assign(blocks, 0);
   work.BlockNonFinite.assign(blocks, 0);
@@ -2398,7 +2415,17 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       // the encoder, each loop then runs at its own full speed).
       RangeDecoder coder = b == 0 ? motionCoder : RangeDecoder(spans[b].Data, spans[b].Size);
       VertexModels& models = work.DecodedModels[b];
-      models = state.VertexContexts[b];
+      StaleResidualClasses& stale = work.DecodedModelsStale[b];
+      if (copyWholeModels)
+      {
+        models = state.VertexContexts[b];
+        stale.Clear();
+      }
+      else
+      {
+        static_cast<VertexFlagModels&>(models) = state.VertexContexts[b];
+        stale.Refresh(models.Residual, state.VertexContexts[b].Residual);
+      }
       CorrectedNeighbourCounts neighbours(state, work.NeighbourCounts.data(), begin, end);
       const std::uint8_t* correctedLast = state.CorrectedLastFrame.data();
       const std::uint8_t* groupCorrectedLast = state.GroupCorrectedLastFrame.data();
@@ -2444,7 +2471,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, begin, i);
             for (int axis = 0; axis < 3; ++axis)
             {
-              correction.Code[axis] = models.Residual[axis].Decode(coder, evidence[axis]);
+              const int modelClass = ResidualModels::ClassOf(evidence[axis]);
+              stale.Mark(axis, modelClass);
+              correction.Code[axis] = models.Residual[axis].DecodeInClass(coder, modelClass);
               codeMagnitudes.Set(b, 3 * i + axis, CodeMagnitude(correction.Code[axis]));
             }
           }
@@ -2535,6 +2564,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
 
   state.MotionContexts = motionModels;
   state.VertexContexts.swap(work.DecodedModels);
+  state.DecodedContextsId = NextDecodedContextsId();
+  work.DecodedModelsOf = state.DecodedContextsId;
   work.AdoptCodedFrame(state, reconstruction);
   PushPrevious(state.Window, work.Current, referenceBack);
   beforeSwitch.reset();

@@ -85,8 +85,10 @@ public:
     BitModel FullUpdate[MotionUpdateKinds];
     SignedIntegerModel Entry[12];
   };
-  /// Adaptive models of one vertex block's substream, learning over the intra period too.
-  struct VertexModels
+  /// Adaptive models of one vertex block's substream, learning over the intra period too: the
+  /// flags' few models, and the residuals' (most of the bytes, which a decoder copies class by
+  /// class: StaleResidualClasses.h).
+  struct VertexFlagModels
   {
     /// Whether a group has any correction; context: it had one in the previous frame x its
     /// cluster's update in this frame (keep, translation, full, still).
@@ -97,6 +99,9 @@ public:
     BitModel Escape;
     /// The deviation predictor of a corrected group; context: the one its cluster used last.
     BitModel Predictor[NumberOfDeviationPredictors][NumberOfDeviationPredictors - 1];
+  };
+  struct VertexModels : VertexFlagModels
+  {
     ResidualModels Residual[3];
   };
 
@@ -144,6 +149,11 @@ public:
     std::vector<std::uint8_t> GroupCorrectedLastFrame;
     MotionModels MotionContexts;
     std::vector<VertexModels> VertexContexts;
+    /// Names the VertexContexts as a decoder left them after a frame (ids never repeat within a
+    /// process); 0 after an intra frame, and while an encoder changes them in place. A decoder's
+    /// working copy of the contexts made from the ones so named needs only its stale classes
+    /// copied again.
+    std::uint64_t DecodedContextsId = 0;
     /// The period's latest reconstructions, which a predicted frame may be predicted from.
     ReferenceWindow Window;
   };

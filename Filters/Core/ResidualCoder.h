@@ -61,7 +61,20 @@ public:
 
   std::int64_t Decode(RangeDecoder& coder, const ResidualEvidence& evidence)
   {
-    return this->Models[ClassOf(evidence)].Decode(coder);
+    return this->DecodeInClass(coder, ClassOf(evidence));
+  }
+
+  /// Decode for a caller that keeps the class (ClassOf its evidence) to copy models class by
+  /// class (StaleResidualClasses.h).
+  std::int64_t DecodeInClass(RangeDecoder& coder, int modelClass)
+  {
+    return this->Models[modelClass].Decode(coder);
+  }
+
+  /// Makes the models of one class those of `source`.
+  void CopyClass(const ResidualModels& source, int modelClass)
+  {
+    this->Models[modelClass] = source.Models[modelClass];
   }
 
   /// Any 64-bit residual: those beyond the models' 33-bit reach (lossless float64 and 64-bit

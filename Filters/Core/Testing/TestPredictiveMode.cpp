@@ -156,6 +156,45 @@ void TestRefusesWrongReferenceAndTruncation()
   AOC_CHECK(decoded == reconstruction);
 }
 
+/// From its second predicted frame on, a decoder brings its working copy of the models back to
+/// the sequence's by copying only the residual classes the frames before touched: packets refused
+/// half way, whose residuals had adapted that copy, leave every later frame (several vertex
+/// blocks, residuals at a tight bound) decoding as the encoder coded it.
+void TestRefusedPacketsLaterInThePeriod()
+{
+  const aoctest::SphereMesh sphere(64, 96);
+  const aoc::CodecParameters parameters = aoctest::CodecSettings(aoc::CodingMode::Predictive, 1e-4);
+  const std::unique_ptr<aoc::ModeCoder> encoder = aoc::ModeCoder::Create(parameters);
+  std::vector<float> reconstruction;
+  aoc::FrameStatistics statistics;
+  const std::vector<float> first = sphere.Frame(0);
+  const std::vector<std::uint8_t> intra =
+    encoder->EncodeIntra(first.data(), sphere.Mesh, reconstruction, statistics);
+  std::vector<std::vector<std::uint8_t>> packets;
+  std::vector<std::vector<float>> reconstructions;
+  for (int f = 1; f < 10; ++f)
+  {
+    const std::vector<float> frame = sphere.Frame(f);
+    packets.push_back(encoder->EncodePredicted(frame.data(), reconstruction, statistics));
+    reconstructions.push_back(reconstruction);
+  }
+  const std::unique_ptr<aoc::ModeCoder> decoder = aoc::ModeCoder::Create(parameters);
+  std::vector<float> decoded;
+  decoder->DecodeIntra({ intra.data(), intra.size() }, sphere.Mesh, decoded);
+  for (std::size_t f = 0; f < packets.size(); ++f)
+  {
+    const std::vector<std::uint8_t>& packet = packets[f];
+    if (f % 3 == 2)
+    {
+      AOC_CHECK_THROWS(
+        decoder->DecodePredicted({ packet.data(), 3 * packet.size() / 4 }, decoded), "truncated");
+    }
+    decoder->DecodePredicted({ packet.data(), packet.size() }, decoded);
+    AOC_CHECK_MSG(aoctest::SameBits(decoded, reconstructions[f]),
+      "predicted frame " + std::to_string(f + 1) + " decodes differently");
+  }
+}
+
 /// Threads share a frame's vertex blocks, never its bits: packets and decodes must be identical
 /// whatever the thread count, on a mesh large enough for several blocks.
 void TestThreadCountDoesNotChangeBytes()
@@ -294,6 +333,7 @@ int main(int argc, char** argv)
   TestSyntheticSequence();
   TestDegenerateInputs();
   TestRefusesWrongReferenceAndTruncation();
+  TestRefusedPacketsLaterInThePeriod();
   TestThreadCountDoesNotChangeBytes();
   TestErrorMeasureDoesNotDependOnThreads();
   TestClusterCountFollowsMeshSize();
