@@ -207,8 +207,13 @@ public:
   /// The reconstruction of the last coded frame, exactly as a decoder will produce it.
   const std::vector<float>& Reconstruction() const;
   const Topology& CurrentTopology() const;
-  /// Per-vertex error of the last reconstruction, in world units.
+  /// Per-vertex error of the last reconstruction, in world units (empty while the encoder does
+  /// not keep them).
   const std::vector<float>& ReconstructionError() const;
+  /// Whether Encode keeps every vertex's error (ReconstructionError) or measures only the largest
+  /// (FrameStatistics::MaxError, the same either way); kept unless told otherwise. A caller that
+  /// never reads them saves a square root and a store per vertex and frame.
+  void SetKeepsVertexErrors(bool keeps);
   bool HasReference() const;
   void Reset();
   const CodecParameters& Parameters() const;

@@ -25,6 +25,7 @@ struct FrameEncoder::Internals
   std::shared_ptr<const Topology> CurrentTopology = std::make_shared<const Topology>();
   std::vector<float> Reconstruction;
   std::vector<float> Error;
+  bool KeepsVertexErrors = true;
   AttributeCoder Attributes;
   bool HasReference = false;
   CancelCheck Cancel;
@@ -64,6 +65,7 @@ FrameEncoder& FrameEncoder::operator=(const FrameEncoder& other)
     to.CurrentTopology = from.CurrentTopology;
     to.Reconstruction = from.Reconstruction;
     to.Error = from.Error;
+    to.KeepsVertexErrors = from.KeepsVertexErrors;
     to.Attributes = from.Attributes;
     to.HasReference = from.HasReference;
   }
@@ -103,34 +105,52 @@ bool UsesSecondThread(int threads)
   return threads > 1 || (threads <= 0 && std::thread::hardware_concurrency() > 1);
 }
 
-/// Fills `error` (sized to the vertices) with each vertex's distance from its reconstruction and
-/// returns the largest. A pass over every vertex of every frame after the coder's threads are
-/// done: on one thread it was 7% of a predicted frame of the 1M-vertex torus.
+/// The squared distance of vertex `i` from its reconstruction.
+double SquaredError(const float* positions, const float* reconstruction, std::size_t i)
+{
+  double squared = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double d = static_cast<double>(reconstruction[3 * i + axis]) - positions[3 * i + axis];
+    squared += d * d;
+  }
+  return squared;
+}
+
+/// The largest distance of a vertex from its reconstruction; with `error` (sized to the vertices)
+/// each vertex's too. A pass over every vertex of every frame after the coder's threads are done:
+/// on one thread it was 7% of a predicted frame of the 1M-vertex torus. Without `error` it takes
+/// one square root, of the largest squared distance: the same largest distance, since a rounded
+/// square root never decreases as its argument grows.
 double MeasureError(WorkerPool& pool,
   const float* positions,
   const std::vector<float>& reconstruction,
-  std::vector<float>& error)
+  std::size_t numberOfPoints,
+  float* error)
 {
+  const float* rebuilt = reconstruction.data();
   const auto measure = [&](std::size_t begin, std::size_t end)
   {
     double maximum = 0.0;
     for (std::size_t i = begin; i < end; ++i)
     {
-      double squared = 0.0;
-      for (int axis = 0; axis < 3; ++axis)
+      const double squared = SquaredError(positions, rebuilt, i);
+      if (error)
       {
-        const double d =
-          static_cast<double>(reconstruction[3 * i + axis]) - positions[3 * i + axis];
-        squared += d * d;
+        const double distance = std::sqrt(squared);
+        error[i] = static_cast<float>(distance);
+        maximum = std::max(maximum, distance);
       }
-      const double distance = std::sqrt(squared);
-      error[i] = static_cast<float>(distance);
-      maximum = std::max(maximum, distance);
+      else
+      {
+        maximum = std::max(maximum, squared);
+      }
     }
     return maximum;
   };
-  const std::vector<double> maxima = ResultsOfParts<double>(pool, error.size(), measure);
-  return *std::max_element(maxima.begin(), maxima.end());
+  const std::vector<double> maxima = ResultsOfParts<double>(pool, numberOfPoints, measure);
+  const double maximum = *std::max_element(maxima.begin(), maxima.end());
+  return error ? maximum : std::sqrt(maximum);
 }
 }
 
@@ -276,8 +296,12 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
   state.HasReference = true;
 
   const std::size_t numberOfPoints = topology.NumberOfPoints;
-  state.Error.resize(numberOfPoints);
-  const double maximum = MeasureError(*state.Pool, positions, state.Reconstruction, state.Error);
+  state.Error.resize(state.KeepsVertexErrors ? numberOfPoints : 0);
+  const double maximum = MeasureError(*state.Pool,
+    positions,
+    state.Reconstruction,
+    numberOfPoints,
+    state.KeepsVertexErrors ? state.Error.data() : nullptr);
   frame.MaxError =
     frame.RootCubeEdge > 0.0 ? maximum / frame.RootCubeEdge : (maximum > 0.0 ? INFINITY : 0.0);
   frame.Bytes = packet.size();
@@ -306,6 +330,15 @@ const Topology& FrameEncoder::CurrentTopology() const
 const std::vector<float>& FrameEncoder::ReconstructionError() const
 {
   return this->State->Error;
+}
+
+void FrameEncoder::SetKeepsVertexErrors(bool keeps)
+{
+  this->State->KeepsVertexErrors = keeps;
+  if (!keeps)
+  {
+    this->State->Error.clear();
+  }
 }
 
 bool FrameEncoder::HasReference() const

@@ -475,6 +475,7 @@ int EncodeSequence(const Options& options,
     const std::size_t frames = options.Frames ? std::min(options.Frames, source->NumberOfFrames())
                                               : source->NumberOfFrames();
     aoc::FrameEncoder encoder(parameters);
+    encoder.SetKeepsVertexErrors(false);
     aoc::FileWriter writer;
     if (first)
     {

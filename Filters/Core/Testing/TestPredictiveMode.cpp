@@ -236,7 +236,8 @@ void TestThreadCountDoesNotChangeBytes()
 }
 
 /// From 65,536 vertices on the encoder measures each vertex's error on two threads: the same
-/// per-vertex errors and the same largest as on one.
+/// per-vertex errors and the same largest as on one. An encoder that keeps no per-vertex errors
+/// measures the same largest, and codes the same bytes.
 void TestErrorMeasureDoesNotDependOnThreads()
 {
   const aoctest::SphereMesh sphere(300, 250);
@@ -245,12 +246,14 @@ void TestErrorMeasureDoesNotDependOnThreads()
   single.Threads = 1;
   aoc::CodecParameters two = single;
   two.Threads = 2;
-  aoc::FrameEncoder oneThread(single), twoThreads(two);
+  aoc::FrameEncoder oneThread(single), twoThreads(two), largestOnly(two);
+  largestOnly.SetKeepsVertexErrors(false);
   for (int f = 0; f < 3; ++f)
   {
     const std::vector<float> frame = sphere.Frame(f);
-    aoc::FrameStatistics one, both;
-    oneThread.Encode(frame.data(), sphere.Mesh, f == 0, &one);
+    aoc::FrameStatistics one, both, largest;
+    const std::vector<std::uint8_t> packet =
+      oneThread.Encode(frame.data(), sphere.Mesh, f == 0, &one);
     twoThreads.Encode(frame.data(), sphere.Mesh, f == 0, &both);
     const std::string label = "frame " + std::to_string(f);
     AOC_CHECK_MSG(oneThread.ReconstructionError().size() == sphere.Mesh.NumberOfPoints, label);
@@ -258,6 +261,11 @@ void TestErrorMeasureDoesNotDependOnThreads()
       aoctest::SameBits(oneThread.ReconstructionError(), twoThreads.ReconstructionError()), label);
     AOC_CHECK_MSG(one.MaxError == both.MaxError && one.MaxError > 0.0 && one.MaxError <= 0.01,
       label + ": " + std::to_string(one.MaxError) + " and " + std::to_string(both.MaxError));
+    AOC_CHECK_MSG(largestOnly.Encode(frame.data(), sphere.Mesh, f == 0, &largest) == packet, label);
+    AOC_CHECK_MSG(largestOnly.ReconstructionError().empty(), label);
+    AOC_CHECK_MSG(largest.MaxError == one.MaxError,
+      label + ": " + std::to_string(largest.MaxError) + " without per-vertex errors, " +
+        std::to_string(one.MaxError) + " with them");
   }
 }
 
