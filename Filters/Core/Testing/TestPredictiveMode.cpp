@@ -156,6 +156,45 @@ void TestRefusesWrongReferenceAndTruncation()
   AOC_CHECK(decoded == reconstruction);
 }
 
+/// From its second predicted frame on, a decoder brings its working copy of the models back to
+/// the sequence's by copying only the residual classes the frames before touched: packets refused
+/// half way, whose residuals had adapted that copy, leave every later frame (several vertex
+/// blocks, residuals at a tight bound) decoding as the encoder coded it.
+void TestRefusedPacketsLaterInThePeriod()
+{
+  const aoctest::SphereMesh sphere(64, 96);
+  const aoc::CodecParameters parameters = aoctest::CodecSettings(aoc::CodingMode::Predictive, 1e-4);
+  const std::unique_ptr<aoc::ModeCoder> encoder = aoc::ModeCoder::Create(parameters);
+  std::vector<float> reconstruction;
+  aoc::FrameStatistics statistics;
+  const std::vector<float> first = sphere.Frame(0);
+  const std::vector<std::uint8_t> intra =
+    encoder->EncodeIntra(first.data(), sphere.Mesh, reconstruction, statistics);
+  std::vector<std::vector<std::uint8_t>> packets;
+  std::vector<std::vector<float>> reconstructions;
+  for (int f = 1; f < 10; ++f)
+  {
+    const std::vector<float> frame = sphere.Frame(f);
+    packets.push_back(encoder->EncodePredicted(frame.data(), reconstruction, statistics));
+    reconstructions.push_back(reconstruction);
+  }
+  const std::unique_ptr<aoc::ModeCoder> decoder = aoc::ModeCoder::Create(parameters);
+  std::vector<float> decoded;
+  decoder->DecodeIntra({ intra.data(), intra.size() }, sphere.Mesh, decoded);
+  for (std::size_t f = 0; f < packets.size(); ++f)
+  {
+    const std::vector<std::uint8_t>& packet = packets[f];
+    if (f % 3 == 2)
+    {
+      AOC_CHECK_THROWS(
+        decoder->DecodePredicted({ packet.data(), 3 * packet.size() / 4 }, decoded), "truncated");
+    }
+    decoder->DecodePredicted({ packet.data(), packet.size() }, decoded);
+    AOC_CHECK_MSG(aoctest::SameBits(decoded, reconstructions[f]),
+      "predicted frame " + std::to_string(f + 1) + " decodes differently");
+  }
+}
+
 /// Threads share a frame's vertex blocks, never its bits: packets and decodes must be identical
 /// whatever the thread count, on a mesh large enough for several blocks.
 void TestThreadCountDoesNotChangeBytes()
@@ -197,7 +236,8 @@ void TestThreadCountDoesNotChangeBytes()
 }
 
 /// From 65,536 vertices on the encoder measures each vertex's error on two threads: the same
-/// per-vertex errors and the same largest as on one.
+/// per-vertex errors and the same largest as on one. An encoder that keeps no per-vertex errors
+/// measures the same largest, and codes the same bytes.
 void TestErrorMeasureDoesNotDependOnThreads()
 {
   const aoctest::SphereMesh sphere(300, 250);
@@ -206,12 +246,14 @@ void TestErrorMeasureDoesNotDependOnThreads()
   single.Threads = 1;
   aoc::CodecParameters two = single;
   two.Threads = 2;
-  aoc::FrameEncoder oneThread(single), twoThreads(two);
+  aoc::FrameEncoder oneThread(single), twoThreads(two), largestOnly(two);
+  largestOnly.SetKeepsVertexErrors(false);
   for (int f = 0; f < 3; ++f)
   {
     const std::vector<float> frame = sphere.Frame(f);
-    aoc::FrameStatistics one, both;
-    oneThread.Encode(frame.data(), sphere.Mesh, f == 0, &one);
+    aoc::FrameStatistics one, both, largest;
+    const std::vector<std::uint8_t> packet =
+      oneThread.Encode(frame.data(), sphere.Mesh, f == 0, &one);
     twoThreads.Encode(frame.data(), sphere.Mesh, f == 0, &both);
     const std::string label = "frame " + std::to_string(f);
     AOC_CHECK_MSG(oneThread.ReconstructionError().size() == sphere.Mesh.NumberOfPoints, label);
@@ -219,6 +261,11 @@ void TestErrorMeasureDoesNotDependOnThreads()
       aoctest::SameBits(oneThread.ReconstructionError(), twoThreads.ReconstructionError()), label);
     AOC_CHECK_MSG(one.MaxError == both.MaxError && one.MaxError > 0.0 && one.MaxError <= 0.01,
       label + ": " + std::to_string(one.MaxError) + " and " + std::to_string(both.MaxError));
+    AOC_CHECK_MSG(largestOnly.Encode(frame.data(), sphere.Mesh, f == 0, &largest) == packet, label);
+    AOC_CHECK_MSG(largestOnly.ReconstructionError().empty(), label);
+    AOC_CHECK_MSG(largest.MaxError == one.MaxError,
+      label + ": " + std::to_string(largest.MaxError) + " without per-vertex errors, " +
+        std::to_string(one.MaxError) + " with them");
   }
 }
 
@@ -294,6 +341,7 @@ int main(int argc, char** argv)
   TestSyntheticSequence();
   TestDegenerateInputs();
   TestRefusesWrongReferenceAndTruncation();
+  TestRefusedPacketsLaterInThePeriod();
   TestThreadCountDoesNotChangeBytes();
   TestErrorMeasureDoesNotDependOnThreads();
   TestClusterCountFollowsMeshSize();
