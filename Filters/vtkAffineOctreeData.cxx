@@ -469,51 +469,12 @@ void AddPacketStatistics(int frame, std::size_t bytes, bool intra, vtkFieldData*
   AddValue<vtkIntArray>(IntraArrayName, intra ? 1 : 0, fieldData);
 }
 
-std::string DescribeLayoutChange(const aoc::AttributeSet& previous, const aoc::AttributeSet& next)
-{
-  auto describe = [](const aoc::DataArray& array)
-  { return std::string(aoc::ArrayLocationName(array.Location)) + " array '" + array.Name + "'"; };
-  auto holds = [](const aoc::AttributeSet& set, const aoc::DataArray& array)
-  {
-    return std::any_of(set.Arrays.begin(),
-      set.Arrays.end(),
-      [&](const aoc::DataArray& other)
-      { return other.Name == array.Name && other.Location == array.Location; });
-  };
-  std::string changes;
-  auto add = [&](const std::string& change) { changes += (changes.empty() ? "" : ", ") + change; };
-  for (const aoc::DataArray& array : next.Arrays)
-  {
-    if (!holds(previous, array))
-    {
-      add(describe(array) + " added");
-    }
-  }
-  for (const aoc::DataArray& array : previous.Arrays)
-  {
-    if (!holds(next, array))
-    {
-      add(describe(array) + " removed");
-    }
-  }
-  if (changes.empty() && previous.Arrays.size() == next.Arrays.size())
-  {
-    for (std::size_t i = 0; i < next.Arrays.size(); ++i)
-    {
-      if (!previous.Arrays[i].SameLayout(next.Arrays[i]))
-      {
-        add(describe(next.Arrays[i]) + " changed its type, components or roles, or moved");
-      }
-    }
-  }
-  return changes;
-}
-
 std::string DescribeIntraCause(const aoc::FrameEncoder& encoder,
   std::uint64_t points,
   const aoc::AttributeSet& next)
 {
-  const std::string layoutChange = DescribeLayoutChange(encoder.ReconstructedAttributes(), next);
+  const std::string layoutChange =
+    aoc::DescribeLayoutChange(encoder.ReconstructedAttributes(), next);
   if (!layoutChange.empty())
   {
     return "the arrays changed (" + layoutChange + "); the frame is intra coded";

@@ -107,12 +107,9 @@ void AddStatistics(int frame,
 /// Adds the statistics a packet alone tells (frame, bytes, intra), for decoded data.
 void AddPacketStatistics(int frame, std::size_t bytes, bool intra, vtkFieldData* fieldData);
 
-/// Empty if `next` holds the same arrays as `previous`, in the same order and layout
-/// (aoc::DataArray::SameLayout); otherwise what changed, for a warning ("point array 'p' added").
-std::string DescribeLayoutChange(const aoc::AttributeSet& previous, const aoc::AttributeSet& next);
 /// Why `encoder` would code a frame of `points` points and `next` arrays intra although the
 /// schedule does not ask for it, for the warning that names the frame (call before coding it):
-/// the arrays changed (DescribeLayoutChange), or else the vertex count or connectivity did.
+/// the arrays changed (aoc::DescribeLayoutChange), or else the vertex count or connectivity did.
 std::string DescribeIntraCause(const aoc::FrameEncoder& encoder,
   std::uint64_t points,
   const aoc::AttributeSet& next);

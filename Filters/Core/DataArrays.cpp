@@ -2,6 +2,7 @@
 // the arrays and bounds a front end hands the encoder.
 #include "AffineOctreeCodec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -173,6 +174,46 @@ void AttributeSet::Validate(std::uint64_t points, std::uint64_t cells) const
       }
     }
   }
+}
+
+std::string DescribeLayoutChange(const AttributeSet& previous, const AttributeSet& next)
+{
+  auto describe = [](const DataArray& array)
+  { return std::string(ArrayLocationName(array.Location)) + " array '" + array.Name + "'"; };
+  auto holds = [](const AttributeSet& set, const DataArray& array)
+  {
+    return std::any_of(set.Arrays.begin(),
+      set.Arrays.end(),
+      [&](const DataArray& other)
+      { return other.Name == array.Name && other.Location == array.Location; });
+  };
+  std::string changes;
+  auto add = [&](const std::string& change) { changes += (changes.empty() ? "" : ", ") + change; };
+  for (const DataArray& array : next.Arrays)
+  {
+    if (!holds(previous, array))
+    {
+      add(describe(array) + " added");
+    }
+  }
+  for (const DataArray& array : previous.Arrays)
+  {
+    if (!holds(next, array))
+    {
+      add(describe(array) + " removed");
+    }
+  }
+  if (changes.empty() && previous.Arrays.size() == next.Arrays.size())
+  {
+    for (std::size_t i = 0; i < next.Arrays.size(); ++i)
+    {
+      if (!previous.Arrays[i].SameLayout(next.Arrays[i]))
+      {
+        add(describe(next.Arrays[i]) + " changed its type, components or roles, or moved");
+      }
+    }
+  }
+  return changes;
 }
 
 namespace

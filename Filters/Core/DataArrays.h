@@ -107,6 +107,10 @@ struct AttributeSet
   void Validate(std::uint64_t points, std::uint64_t cells) const;
 };
 
+/// Empty if `next` holds the same arrays as `previous`, in the same order and layout
+/// (DataArray::SameLayout); otherwise what changed, for a warning ("point array 'p' added").
+std::string DescribeLayoutChange(const AttributeSet& previous, const AttributeSet& next);
+
 /// The bound a floating-point array is coded under.
 struct ArrayBound
 {
