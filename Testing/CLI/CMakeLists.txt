@@ -158,7 +158,7 @@ aoctree_cli_test(varying_vertex_count
   COMMAND ${cli_check} varying-vertex-count ${cli_tool} "${cli_work}")
 
 # Files in and out: every .npz layout numpy writes, compressed .npz output, the .vtp writer's
-# settings, the faces key, the counts' wording, progress on terminals, permissions under the
+# settings, the VTK formats module loaded only for them, the faces key, the counts' wording, progress on terminals, permissions under the
 # umask, cleanup after signals and of stale temporaries, full disks.
 foreach(layout fortran fortran-compressed big-endian int64-faces zip64)
   aoctree_cli_test(npz_layout_${layout} REQUIRES CliSample
@@ -168,6 +168,9 @@ aoctree_cli_test(npz_compressed_output REQUIRES CliEncoded
   COMMAND ${cli_check} compressed-npz-output ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}")
 aoctree_cli_test(pvd_raw_appended_parallel REQUIRES CliEncoded
   COMMAND ${cli_check} pvd-output ${cli_tool} "${cli_work}/sample.aoc" "${cli_work}")
+aoctree_cli_test(vtk_module_loaded_only_for_vtk_formats REQUIRES CliSample CliEncoded
+  COMMAND ${cli_check} vtk-module ${cli_tool} "${cli_work}/sample.aoc"
+    "${cli_work}/series/sample_wave.pvd" "${cli_work}")
 aoctree_cli_test(npz_faces_key_without_faces
   COMMAND ${cli_check} no-faces ${cli_tool} "${cli_work}")
 aoctree_cli_test(counts_wording REQUIRES CliSample

@@ -15,6 +15,7 @@
   cli_check.py npz-layout AOCTREE SAMPLE.npz WORK_DIR ME LAYOUT
   cli_check.py compressed-npz-output AOCTREE FILE.aoc WORK_DIR
   cli_check.py pvd-output AOCTREE FILE.aoc WORK_DIR
+  cli_check.py vtk-module AOCTREE FILE.aoc SERIES.pvd WORK_DIR
   cli_check.py no-faces AOCTREE WORK_DIR
   cli_check.py counts-wording AOCTREE SAMPLE.npz WORK_DIR
   cli_check.py progress AOCTREE FILE.aoc WORK_DIR
@@ -440,6 +441,45 @@ def pvd_output(aoctree, compressed, work):
     print(f"{len(names)} .vtp files, raw appended, Int32 cells, identical with 1 and 2 writer threads")
 
 
+def vtk_module(aoctree, compressed, series, work):
+    """The tool links no VTK library, and .npz and .aoc work needs none: a copy of the tool away
+    from its VTK formats module decodes and encodes .npz to the same bytes, and a .pvd asked of
+    it fails with one line naming the file and the module it cannot load."""
+    work = own_folder(work, "vtk_module")
+    linked = [line.split()[0] for line in run_tool(["ldd", aoctree]).stdout.splitlines()
+              if "vtk" in line.lower()]
+    if linked:
+        fail(f"{aoctree} links VTK libraries: {linked}")
+    lone = os.path.join(work, "bin", "aoctree")
+    os.makedirs(os.path.dirname(lone), exist_ok=True)
+    shutil.copy2(aoctree, lone)
+    module = os.path.join(work, "lib", "aoctree-vtk.so")
+    if os.path.exists(module):
+        fail(f"{module} should not exist")
+    decoded, lone_decoded = os.path.join(work, "tool.npz"), os.path.join(work, "lone.npz")
+    run_tool([aoctree, "decode", compressed, decoded, "--force", "--quiet"])
+    run_tool([lone, "decode", compressed, lone_decoded, "--force", "--quiet"])
+    encoded, lone_encoded = os.path.join(work, "tool.aoc"), os.path.join(work, "lone.aoc")
+    run_tool([aoctree, "encode", decoded, encoded, "--max-error", "0.01", "--force", "--quiet"])
+    run_tool([lone, "encode", decoded, lone_encoded, "--max-error", "0.01", "--force", "--quiet"])
+    for ours, theirs in ((decoded, lone_decoded), (encoded, lone_encoded)):
+        if digest(ours) != digest(theirs):
+            fail(f"{theirs} (tool without its VTK module) differs from {ours}")
+    pvd = os.path.join(work, "lone.pvd")
+    for arguments, asking in ((["decode", compressed, pvd, "--force"], pvd),
+                              (["encode", series, os.path.join(work, "series.aoc"), "--force"], series)):
+        run = subprocess.run([lone] + arguments, capture_output=True, text=True)
+        expected = f"{asking}: reading or writing VTK formats needs {module}, which cannot be loaded: "
+        lines = run.stderr.splitlines()
+        if run.returncode <= 0 or len(lines) != 1 or expected not in lines[0]:
+            fail(f"{' '.join(arguments[:1])} to or from a VTK format without the module: exit "
+                 f"{run.returncode}, stderr {run.stderr.strip()!r}, expected one line with {expected!r}")
+        print(f"{arguments[0]} without the module: {lines[0]}")
+    if os.path.exists(pvd) or os.path.exists(os.path.splitext(pvd)[0]) or temporaries_in(work):
+        fail("the failed decode left files behind")
+    print(f"ldd lists no VTK library; without {module}: same .npz and .aoc bytes as the tool")
+
+
 def no_faces(aoctree, work):
     """A mesh without triangles: the decoded .npz still has 'faces', empty [0, 3] int32."""
     work = own_folder(work, "no_faces")
@@ -669,6 +709,7 @@ FILE_CHECKS = {
     "npz-layout": npz_layout,
     "compressed-npz-output": compressed_npz_output,
     "pvd-output": pvd_output,
+    "vtk-module": vtk_module,
     "no-faces": no_faces,
     "counts-wording": counts_wording,
     "progress": progress,

@@ -1,7 +1,9 @@
-# aoctree: the command-line encoder/decoder. Links the VTK-free codec core, the AffineOctree
-# module (its conversions between VTK data sets and the core's points, cells and arrays) and VTK's
-# readers and writers for .pvd/.vtp/.vtu/.vtk/.obj/.ply; .npz files go through libarchive (zip:
-# stored, deflated, ZIP64), their .npy headers through NpyArray.
+# aoctree: the command-line encoder/decoder. The tool itself links the VTK-free codec core and
+# reads and writes .npz through libarchive (zip: stored, deflated, ZIP64), their .npy headers
+# through NpyArray. The VTK formats (.pvd/.vtp/.vtu/.vtk/.obj/.ply) are the module aoctree-vtk.so
+# (VTK's readers and writers, the AffineOctree module's conversions between VTK data sets and the
+# core's points, cells and arrays), which the tool loads only when a command names one of them
+# (VtkFormats.h), so that .npz and .aoc work maps no VTK library.
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel IOGeometry IOLegacy IOPLY IOXML IOXMLParser)
 find_package(LibArchive REQUIRED)
@@ -13,6 +15,9 @@ target_compile_features(AffineOctreeNpz PUBLIC cxx_std_17)
 target_include_directories(AffineOctreeNpz PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(AffineOctreeNpz PRIVATE LibArchive::LibArchive)
 
+# The module sits at the same path relative to the tool in the build tree as in the install tree.
+file(RELATIVE_PATH aoctree_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+
 add_executable(aoctree
   aoctree.cxx
   MeshSequence.cxx
@@ -22,14 +27,33 @@ add_executable(aoctree
   OutputFiles.cxx
   PartsCommand.cxx
   ProgressMeter.cxx
-  PvdFrameSink.cxx
-  VtkMessages.cxx
-  VtkSequence.cxx)
+  VtkFormatsLoader.cxx)
 target_compile_features(aoctree PRIVATE cxx_std_17)
+target_compile_definitions(aoctree PRIVATE
+  "AOCTREE_VTK_MODULE_PATH=\"${aoctree_bin_to_lib}/aoctree-vtk.so\"")
+# The module calls back into the tool (its sequence interfaces, warnings, temporary outputs), so
+# the tool exports its symbols.
+set_target_properties(aoctree PROPERTIES ENABLE_EXPORTS ON)
 target_link_libraries(aoctree PRIVATE
-  AffineOctree::Filters
   AffineOctreeCore
   AffineOctreeNpz
+  Threads::Threads
+  ${CMAKE_DL_LIBS})
+install(TARGETS aoctree RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+add_library(aoctree-vtk MODULE
+  PvdFrameSink.cxx
+  VtkFormatsModule.cxx
+  VtkMessages.cxx
+  VtkSequence.cxx)
+target_compile_features(aoctree-vtk PRIVATE cxx_std_17)
+set_target_properties(aoctree-vtk PROPERTIES
+  PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+# What the module calls of the tool resolves against the running tool's exported symbols.
+target_link_libraries(aoctree-vtk PRIVATE
+  AffineOctree::Filters
+  AffineOctreeCore
   Threads::Threads
   VTK::CommonCore
   VTK::CommonDataModel
@@ -38,4 +62,6 @@ target_link_libraries(aoctree PRIVATE
   VTK::IOPLY
   VTK::IOXML
   VTK::IOXMLParser)
-install(TARGETS aoctree RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# Built whenever the tool is, so that the tool never runs without its module.
+add_dependencies(aoctree aoctree-vtk)
+install(TARGETS aoctree-vtk LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")

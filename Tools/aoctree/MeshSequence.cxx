@@ -65,4 +65,36 @@ std::vector<std::string> OutputPaths(const std::string& output)
   return paths;
 }
 
+std::vector<std::string> PvdParts(const std::string& path)
+{
+  std::vector<std::string> parts;
+  if (ExtensionOf(path) != ".pvd")
+  {
+    return parts;
+  }
+  for (const PvdEntry& entry : ReadPvd(path))
+  {
+    if (std::find(parts.begin(), parts.end(), entry.Part) == parts.end())
+    {
+      parts.push_back(entry.Part);
+    }
+  }
+  return parts;
+}
+
+std::string PvdCollectionText(const std::vector<PvdEntry>& entries)
+{
+  std::string collection = "<?xml version=\"1.0\"?>\n"
+                           "<VTKFile type=\"Collection\" version=\"0.1\" "
+                           "byte_order=\"LittleEndian\">\n  <Collection>\n";
+  char time[64];
+  for (const PvdEntry& entry : entries)
+  {
+    std::snprintf(time, sizeof(time), "%.17g", entry.Time);
+    collection += std::string("    <DataSet timestep=\"") + time + "\" part=\"" + entry.Part +
+      "\" file=\"" + entry.File + "\"/>\n";
+  }
+  return collection + "  </Collection>\n</VTKFile>\n";
+}
+
 } // namespace aoctree

@@ -111,7 +111,8 @@ std::string ExtensionOf(const std::string& path);
 /// Prints "aoctree: warning: <message>" on stderr.
 void Warn(const std::string& message);
 
-// The formats behind the two factories.
+// The formats behind the two factories. The VTK ones (OpenVtkSource, CreatePvdSink, and
+// ReadPvd, OpenPvdPart above) load the VTK formats module (VtkFormats.h) on their first call.
 std::unique_ptr<FrameSource> OpenNpzSource(const std::string& path, const SourceOptions& options);
 std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input, const SourceOptions& options);
 std::unique_ptr<FrameSink> CreateNpzSink(const std::string& path,

@@ -7,6 +7,7 @@
 // form; the .aoc is the compressed one. Every VTK/ParaView version reads raw appended data.
 #include "MeshSequence.h"
 #include "OutputFiles.h"
+#include "VtkFormats.h"
 #include "VtkMessages.h"
 #include "vtkAffineOctreeArrays.h"
 #include "vtkAffineOctreeData.h"
@@ -43,7 +44,7 @@
 
 namespace fs = std::filesystem;
 
-namespace aoctree
+namespace aoctree::vtkio
 {
 namespace
 {
@@ -432,19 +433,4 @@ std::unique_ptr<FrameSink> CreatePvdSink(const std::string& path,
   return std::make_unique<PvdFrameSink>(path, numberOfFrames, options);
 }
 
-std::string PvdCollectionText(const std::vector<PvdEntry>& entries)
-{
-  std::string collection = "<?xml version=\"1.0\"?>\n"
-                           "<VTKFile type=\"Collection\" version=\"0.1\" "
-                           "byte_order=\"LittleEndian\">\n  <Collection>\n";
-  char time[64];
-  for (const PvdEntry& entry : entries)
-  {
-    std::snprintf(time, sizeof(time), "%.17g", entry.Time);
-    collection += std::string("    <DataSet timestep=\"") + time + "\" part=\"" + entry.Part +
-      "\" file=\"" + entry.File + "\"/>\n";
-  }
-  return collection + "  </Collection>\n</VTKFile>\n";
-}
-
-} // namespace aoctree
+} // namespace aoctree::vtkio

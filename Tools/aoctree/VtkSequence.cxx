@@ -2,6 +2,7 @@
 // .vtp/.vtu/.vtk/.obj/.ply, converted to the codec's points, cells and arrays by the AffineOctree
 // module's own conversions (the filters' and this tool's data are the same).
 #include "MeshSequence.h"
+#include "VtkFormats.h"
 #include "VtkMessages.h"
 #include "vtkAffineOctreeArrays.h"
 #include "vtkAffineOctreeData.h"
@@ -34,7 +35,7 @@
 
 namespace fs = std::filesystem;
 
-namespace aoctree
+namespace aoctree::vtkio
 {
 namespace
 {
@@ -345,23 +346,6 @@ std::vector<std::string> ExpandPattern(const std::string& pattern)
 }
 } // namespace
 
-std::vector<std::string> PvdParts(const std::string& path)
-{
-  std::vector<std::string> parts;
-  if (ExtensionOf(path) != ".pvd")
-  {
-    return parts;
-  }
-  for (const PvdEntry& entry : ReadPvd(path))
-  {
-    if (std::find(parts.begin(), parts.end(), entry.Part) == parts.end())
-    {
-      parts.push_back(entry.Part);
-    }
-  }
-  return parts;
-}
-
 std::unique_ptr<FrameSource> OpenPvdPart(const std::string& path,
   const std::string& part,
   const SourceOptions& options)
@@ -439,4 +423,4 @@ std::unique_ptr<FrameSource> OpenVtkSource(const std::string& input, const Sourc
   return std::make_unique<FileSeriesSource>(std::move(files), std::vector<double>{}, options);
 }
 
-} // namespace aoctree
+} // namespace aoctree::vtkio

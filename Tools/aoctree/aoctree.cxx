@@ -9,7 +9,6 @@
 #include "PieceIndex.h"
 #include "ProgressMeter.h"
 #include "SequenceFile.h"
-#include "vtkAffineOctreeData.h"
 
 #include <sys/resource.h>
 #ifdef __GLIBC__
@@ -503,8 +502,8 @@ int EncodeSequence(const Options& options,
       }
       else if (first && encoder.HasReference())
       {
-        const std::string change = vtkAffineOctreeData::DescribeLayoutChange(
-          encoder.ReconstructedAttributes(), frame.Attributes);
+        const std::string change =
+          aoc::DescribeLayoutChange(encoder.ReconstructedAttributes(), frame.Attributes);
         if (!change.empty())
         {
           aoctree::Warn(source->FrameName(f) + ": " + change + "; coded as an intra frame");
