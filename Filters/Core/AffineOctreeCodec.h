@@ -81,8 +81,10 @@ constexpr double AffineEntryMaximum = 2.0;
 /// VTK 9 cell array layout: Offsets has one entry per cell plus a final one (starts with 0).
 struct CellArray
 {
-  std::vector<std::int64_t> Offsets{ 0 };
-  std::vector<std::int64_t> Connectivity;
+  /// The type of the offsets and point ids.
+  using Value = std::int64_t;
+  std::vector<Value> Offsets{ 0 };
+  std::vector<Value> Connectivity;
   std::size_t NumberOfCells() const { return Offsets.empty() ? 0 : Offsets.size() - 1; }
   bool operator==(const CellArray& other) const
   {

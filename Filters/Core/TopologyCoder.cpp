@@ -222,7 +222,7 @@ void DecodeDeltaCells(RangeDecoder& coder,
     }
     if (sizes == CellSizes::Coded)
     {
-      cells.Offsets.push_back(static_cast<std::int64_t>(cells.Connectivity.size()));
+      cells.Offsets.push_back(static_cast<CellArray::Value>(cells.Connectivity.size()));
     }
   }
 }
@@ -947,7 +947,7 @@ public:
   /// edge (up to `count` of them, or up to `sought` if it is one) and returns whether there are
   /// any.
   bool ListSharedEdgeCandidates(int kind,
-    const std::int64_t* cell,
+    const CellArray::Value* cell,
     std::int64_t position,
     std::int64_t size,
     std::int64_t sought,
@@ -1002,7 +1002,7 @@ public:
   /// that the coding of a new id (never a candidate) asks: while the adjacency is not wide, from
   /// the open edges alone, without stamping a list.
   bool HasSharedEdgeCandidate(int kind,
-    const std::int64_t* cell,
+    const CellArray::Value* cell,
     std::int64_t position,
     std::int64_t size)
   {
@@ -1041,7 +1041,7 @@ public:
   /// can hold `point`: it is not that pattern point, nor cached, nor (while the adjacency is not
   /// wide, so that every list is walked whole) at an edge into or out of the previous id or, past
   /// position 1, the first (the lists' sources: ListSharedEdges, ListMoreCandidates).
-  bool MayBeCandidate(const std::int64_t* cell,
+  bool MayBeCandidate(const CellArray::Value* cell,
     std::int64_t position,
     std::int64_t pattern,
     std::uint32_t point) const
@@ -1062,7 +1062,7 @@ public:
   /// `sought` (-1: none), until `count` (at most MaximumCandidates) candidates or `sought` are
   /// listed.
   void ListMoreCandidates(int kind,
-    const std::int64_t* cell,
+    const CellArray::Value* cell,
     std::int64_t position,
     std::int64_t size,
     std::int64_t pattern,
@@ -1162,7 +1162,7 @@ public:
   /// `edges` (if not null) replaces the consecutive ids by the pairs of its table, for a cell
   /// type that has one.
   void FinishCell(int kind,
-    const std::int64_t* cell,
+    const CellArray::Value* cell,
     std::int64_t size,
     const CellEdgeTable* edges = nullptr)
   {
@@ -1251,7 +1251,7 @@ private:
   /// Lists the shared-edge candidates (skipping those listed: listing that stopped resumes) until
   /// `count` are listed or `sought` is; returns whether it stopped so.
   bool ListSharedEdges(int kind,
-    const std::int64_t* cell,
+    const CellArray::Value* cell,
     std::int64_t position,
     std::int64_t size,
     std::int64_t sought,
@@ -1374,18 +1374,18 @@ bool IsTriangle(int kind, std::int64_t size)
 
 /// cell[0] + cell[1] - apex, kept in [-1, points).
 std::int64_t ParallelogramPoint(const AdjacencyState& state,
-  const std::int64_t* cell,
+  const CellArray::Value* cell,
   std::int64_t apex)
 {
   return std::clamp<std::int64_t>(
-    cell[0] + cell[1] - apex, -1, static_cast<std::int64_t>(state.Seen.size()) - 1);
+    std::int64_t{ cell[0] } + cell[1] - apex, -1, static_cast<std::int64_t>(state.Seen.size()) - 1);
 }
 
 /// For the last id of a triangle whose first two traverse an edge cell[1] -> cell[0] the other
 /// way, that edge's apex; else -1.
 std::int64_t ApexAt(const AdjacencyState& state,
   int kind,
-  const std::int64_t* cell,
+  const CellArray::Value* cell,
   std::int64_t position,
   std::int64_t size)
 {
@@ -1399,7 +1399,7 @@ std::int64_t ApexAt(const AdjacencyState& state,
 
 /// The point a new or escaped id at `position` is counted from.
 std::int64_t Reference(const AdjacencyState& state,
-  const std::int64_t* cell,
+  const CellArray::Value* cell,
   std::int64_t position,
   bool isNew)
 {
@@ -1415,7 +1415,7 @@ std::int64_t Reference(const AdjacencyState& state,
 /// meshes repeat across an edge, so cell[0] + cell[1] - apex predicts the id opposite it.
 std::pair<std::int64_t, int> NewIdReference(const IdModels& models,
   const AdjacencyState& state,
-  const std::int64_t* cell,
+  const CellArray::Value* cell,
   std::int64_t position,
   std::int64_t apex)
 {
@@ -1442,7 +1442,9 @@ struct IdCoding
 
 /// For an id after the first of its cell, the point that repeats the last step coded with
 /// `models` at this position; else -1.
-std::int64_t PatternPoint(const IdModels& models, const std::int64_t* cell, std::int64_t position)
+std::int64_t PatternPoint(const IdModels& models,
+  const CellArray::Value* cell,
+  std::int64_t position)
 {
   return position > 0 ? cell[position - 1] + models.LastStep[PositionContext(position) - 1] : -1;
 }
@@ -1450,7 +1452,7 @@ std::int64_t PatternPoint(const IdModels& models, const std::int64_t* cell, std:
 /// Updates what the coding learns from `id`, coded as `coding` at `position` of `cell`.
 void AcceptId(IdModels& models,
   AdjacencyState& state,
-  const std::int64_t* cell,
+  const CellArray::Value* cell,
   std::int64_t position,
   const IdCoding& coding,
   std::int64_t id)
@@ -1552,7 +1554,7 @@ struct CostMeter
   /// A lower bound on what coding `cell[position]` adds (its first flag, in either context).
   std::uint64_t LeastIdCost(const IdModels& models,
     const AdjacencyState& state,
-    const std::int64_t* cell,
+    const CellArray::Value* cell,
     std::int64_t position) const
   {
     const int isNew = state.Seen[cell[position]] ? 0 : 1;
@@ -1603,7 +1605,7 @@ struct CostMeter
 [[gnu::always_inline]] inline IdCoding AnalyzeId(const IdModels& models,
   AdjacencyState& state,
   int kind,
-  const std::int64_t* cell,
+  const CellArray::Value* cell,
   std::int64_t position,
   std::int64_t size)
 {
@@ -1680,7 +1682,7 @@ void EncodeId(RangeEncoder& coder,
   IdModels& models,
   AdjacencyState& state,
   int kind,
-  const std::int64_t* cell,
+  const CellArray::Value* cell,
   std::int64_t position,
   std::int64_t size)
 {
@@ -1691,7 +1693,7 @@ void EncodeId(RangeEncoder& coder,
 }
 
 /// A triangle's ids from `start` on: (c[start], c[start + 1], c[start + 2]) (mod 3).
-std::array<std::int64_t, 3> Rotated(const std::int64_t* cell, int start)
+std::array<CellArray::Value, 3> Rotated(const CellArray::Value* cell, int start)
 {
   // Without the divisions of (start + k) % 3: this runs seven times per triangle priced.
   const int second = start == 2 ? 0 : start + 1;
@@ -1719,7 +1721,7 @@ std::int64_t DecodeId(RangeDecoder& coder,
   IdModels& models,
   AdjacencyState& state,
   int kind,
-  const std::int64_t* cell,
+  const CellArray::Value* cell,
   std::int64_t position,
   std::int64_t size,
   std::uint64_t numberOfPoints,
@@ -1814,7 +1816,7 @@ int NextGateContext(std::int64_t rank)
 TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   AdjacencyState& state,
   int gateContext,
-  const std::int64_t* cell,
+  const CellArray::Value* cell,
   std::uint64_t seenThirdPenalty,
   int firstStart)
 {
@@ -1905,7 +1907,7 @@ struct CodingLane
 };
 
 /// The coding `lane` chooses for triangle `cell` with the state as it is.
-TriangleCoding ChooseInLane(CodingLane& lane, AdjacencyState& state, const std::int64_t* cell)
+TriangleCoding ChooseInLane(CodingLane& lane, AdjacencyState& state, const CellArray::Value* cell)
 {
   state.LastNew = lane.LastNew;
   return ChooseTriangleCoding(lane.Models,
@@ -1920,7 +1922,7 @@ TriangleCoding ChooseInLane(CodingLane& lane, AdjacencyState& state, const std::
 /// a triangle as `triangle`, which ChooseInLane() gave for this lane and cell.
 void EncodeAdjacencyCell(CodingLane& lane,
   AdjacencyState& state,
-  const std::int64_t* cell,
+  const CellArray::Value* cell,
   std::int64_t size,
   int kind,
   CellSizes sizes,
@@ -2021,7 +2023,7 @@ void EncodeAdjacencyCells(RangeEncoder& coder,
   {
     const std::int64_t begin = cells.Offsets[c];
     const std::int64_t size = cells.Offsets[c + 1] - begin;
-    const std::int64_t* cell = cells.Connectivity.data() + begin;
+    const CellArray::Value* cell = cells.Connectivity.data() + begin;
     const bool triangle = IsTriangle(kind, size);
     if (triangle)
     {
@@ -2122,8 +2124,8 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
     // A triangle's ids are all decoded before it is stored: appended then, rather than into
     // space zeroed first.
     const bool isTriangle = IsTriangle(kind, size);
-    std::int64_t triangle[3];
-    std::int64_t* cell = triangle;
+    CellArray::Value triangle[3];
+    CellArray::Value* cell = triangle;
     if (!isTriangle)
     {
       const std::size_t begin = cells.Connectivity.size();
@@ -2147,7 +2149,7 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
       const auto edge = state.Edges.OpenEdgeAt(static_cast<std::uint32_t>(gate - 1));
       const int r = DecodeRotation(coder, models.Rotation[models.LastRotation]);
       models.LastRotation = r;
-      std::int64_t rotated[3] = { edge[1], edge[0], -1 };
+      CellArray::Value rotated[3] = { edge[1], edge[0], -1 };
       rotated[2] = DecodeId(coder, models.ThirdId, state, kind, rotated, 2, 3, numberOfPoints, c);
       for (int k = 0; k < 3; ++k)
       {
@@ -2158,7 +2160,7 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
     {
       const int start = DecodeRotation(coder, models.StartRotation[models.LastRotation]);
       models.LastRotation = start;
-      std::int64_t rotated[3] = { -1, -1, -1 };
+      CellArray::Value rotated[3] = { -1, -1, -1 };
       for (int k = 0; k < 3; ++k)
       {
         rotated[k] = DecodeId(coder, models.Ids, state, kind, rotated, k, 3, numberOfPoints, c);
@@ -2187,7 +2189,7 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
     }
     if (sizes == CellSizes::Coded)
     {
-      cells.Offsets.push_back(static_cast<std::int64_t>(cells.Connectivity.size()));
+      cells.Offsets.push_back(static_cast<CellArray::Value>(cells.Connectivity.size()));
     }
   }
 }
@@ -2311,7 +2313,7 @@ void JoinPolysParts(CellArray& polys, std::vector<CellArray>& parts)
   polys.Connectivity.reserve(ids);
   for (CellArray& part : parts)
   {
-    const std::int64_t base = polys.Offsets.back();
+    const CellArray::Value base = polys.Offsets.back();
     for (std::size_t c = 1; c < part.Offsets.size(); ++c)
     {
       polys.Offsets.push_back(base + part.Offsets[c]);
