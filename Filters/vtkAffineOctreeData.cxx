@@ -33,14 +33,34 @@ namespace vtkAffineOctreeData
 {
 namespace
 {
+/// Appends the ids [first, last) (vtkIdType, 32- or 64-bit storage) to a core cell array's
+/// 32-bit values: the one place where VTK's ids narrow. Throws aoc::CodecError naming `what`
+/// if one does not fit (a mesh of 2^31 points or connectivity entries).
+template<typename Id>
+void AppendIds(const Id* first, const Id* last, std::vector<aoc::CellArray::Value>& result)
+{
+  result.reserve(result.size() + static_cast<std::size_t>(last - first));
+  for (const Id* id = first; id != last; ++id)
+  {
+    if (static_cast<std::int64_t>(*id) > aoc::CellArray::MaximumValue ||
+      static_cast<std::int64_t>(*id) < -aoc::CellArray::MaximumValue - 1)
+    {
+      throw aoc::CodecError("a cell array holds " + std::to_string(*id) +
+        ", beyond the 2^31 - 1 points and connectivity entries a mesh may have");
+    }
+    result.push_back(static_cast<aoc::CellArray::Value>(*id));
+  }
+}
+
 /// The values of a cell array's offsets or connectivity (32- or 64-bit storage), without an
 /// intermediate copy.
-void CopyIds(vtkDataArray* ids, std::vector<std::int64_t>& result)
+void CopyIds(vtkDataArray* ids, std::vector<aoc::CellArray::Value>& result)
 {
+  result.clear();
   const vtkIdType count = ids->GetNumberOfValues();
   if (auto* wide = vtkTypeInt64Array::FastDownCast(ids))
   {
-    result.assign(wide->GetPointer(0), wide->GetPointer(0) + count);
+    AppendIds(wide->GetPointer(0), wide->GetPointer(0) + count, result);
   }
   else if (auto* narrow = vtkTypeInt32Array::FastDownCast(ids))
   {
@@ -48,11 +68,12 @@ void CopyIds(vtkDataArray* ids, std::vector<std::int64_t>& result)
   }
   else
   {
-    result.resize(static_cast<std::size_t>(count));
+    std::vector<std::int64_t> values(static_cast<std::size_t>(count));
     for (vtkIdType i = 0; i < count; ++i)
     {
-      result[i] = static_cast<std::int64_t>(ids->GetComponent(i, 0));
+      values[i] = static_cast<std::int64_t>(ids->GetComponent(i, 0));
     }
+    AppendIds(values.data(), values.data() + values.size(), result);
   }
 }
 
@@ -68,9 +89,9 @@ void ExtractCells(vtkCellArray* cells, aoc::CellArray& result)
   CopyIds(cells->GetConnectivityArray(), result.Connectivity);
 }
 
-const std::vector<std::int64_t>& OffsetsOf(const aoc::CellArray& cells)
+const std::vector<aoc::CellArray::Value>& OffsetsOf(const aoc::CellArray& cells)
 {
-  static const std::vector<std::int64_t> emptyOffsets{ 0 };
+  static const std::vector<aoc::CellArray::Value> emptyOffsets{ 0 };
   return cells.Offsets.empty() ? emptyOffsets : cells.Offsets;
 }
 
@@ -86,7 +107,7 @@ bool SameValues(vtkDataArray* array, const Values& values)
 /// `previous` if it holds exactly `cells`, else new arrays holding them.
 vtkSmartPointer<vtkCellArray> MakeCells(const aoc::CellArray& cells, vtkCellArray* previous)
 {
-  const std::vector<std::int64_t>& offsetValues = OffsetsOf(cells);
+  const std::vector<aoc::CellArray::Value>& offsetValues = OffsetsOf(cells);
   if (previous && SameValues<vtkTypeInt64Array>(previous->GetOffsetsArray(), offsetValues) &&
     SameValues<vtkTypeInt64Array>(previous->GetConnectivityArray(), cells.Connectivity))
   {
@@ -110,7 +131,7 @@ bool SameCells(vtkCellArray* cells, const aoc::CellArray& values)
   {
     return values.NumberOfCells() == 0 && values.Connectivity.empty();
   }
-  const std::vector<std::int64_t>& offsets = OffsetsOf(values);
+  const std::vector<aoc::CellArray::Value>& offsets = OffsetsOf(values);
   return cells->IsStorage64Bit()
     ? SameValues<vtkTypeInt64Array>(cells->GetOffsetsArray(), offsets) &&
       SameValues<vtkTypeInt64Array>(cells->GetConnectivityArray(), values.Connectivity)
@@ -158,9 +179,8 @@ void ExtractPolyhedronFaces(vtkUnstructuredGrid* grid, aoc::CellArray& result)
       at += 1 + faces->GetValue(at);
     }
     at = std::min(at, size);
-    result.Connectivity.insert(
-      result.Connectivity.end(), faces->GetPointer(start), faces->GetPointer(0) + at);
-    result.Offsets.push_back(static_cast<std::int64_t>(result.Connectivity.size()));
+    AppendIds(faces->GetPointer(start), faces->GetPointer(0) + at, result.Connectivity);
+    result.Offsets.push_back(static_cast<aoc::CellArray::Value>(result.Connectivity.size()));
   }
 }
 
@@ -264,8 +284,9 @@ aoc::Topology ExtractTopology(vtkPointSet* mesh)
   {
     topology.CellTypes.push_back(static_cast<std::uint8_t>(mesh->GetCellType(cell)));
     mesh->GetCellPoints(cell, ids);
-    topology.Cells.Connectivity.insert(topology.Cells.Connectivity.end(), ids->begin(), ids->end());
-    topology.Cells.Offsets.push_back(static_cast<std::int64_t>(topology.Cells.Connectivity.size()));
+    AppendIds(ids->begin(), ids->end(), topology.Cells.Connectivity);
+    topology.Cells.Offsets.push_back(
+      static_cast<aoc::CellArray::Value>(topology.Cells.Connectivity.size()));
   }
   return topology;
 }

@@ -45,7 +45,8 @@ aoc::Topology MeshTopology(const std::optional<Faces>& faces, std::uint64_t vert
   if (faces)
   {
     const std::int64_t* ids = faces->data();
-    topology.Polys = aoc::UniformCells(std::vector<std::int64_t>(ids, ids + faces->size()),
+    topology.Polys = aoc::UniformCells(
+      aoc::NarrowCellValues(std::vector<std::int64_t>(ids, ids + faces->size()), "faces"),
       static_cast<std::size_t>(faces->shape(1)));
     aoc::RequirePointIdsBelow(
       aoc::LargestPointId(topology.Polys.Connectivity, "faces"), vertices, "positions");
@@ -198,7 +199,9 @@ py::dict Load(const std::string& path, int threads)
   if (mesh.Polys.NumberOfCells())
   {
     sequence["faces"] = OwningArray(
-      std::make_unique<std::vector<std::int64_t>>(std::move(mesh.Polys.Connectivity)),
+      // int64 as VTK's ids and numpy's default integers, whatever the core holds them in.
+      std::make_unique<std::vector<std::int64_t>>(
+        mesh.Polys.Connectivity.begin(), mesh.Polys.Connectivity.end()),
       { static_cast<py::ssize_t>(mesh.Polys.NumberOfCells()), static_cast<py::ssize_t>(corners) });
   }
   else

@@ -79,10 +79,13 @@ constexpr double AffineEntryMinimum = -2.0;
 constexpr double AffineEntryMaximum = 2.0;
 
 /// VTK 9 cell array layout: Offsets has one entry per cell plus a final one (starts with 0).
+/// Offsets and point ids are 32-bit (vtkCellArray's 32-bit storage): half the memory of the mesh,
+/// which every phase holds. A mesh of 2^31 points or connectivity entries would not fit in memory
+/// beside its coding state anyway; NarrowCellValues refuses one at every input.
 struct CellArray
 {
-  /// The type of the offsets and point ids.
-  using Value = std::int64_t;
+  using Value = std::int32_t;
+  static constexpr std::int64_t MaximumValue = 0x7FFFFFFF;
   std::vector<Value> Offsets{ 0 };
   std::vector<Value> Connectivity;
   std::size_t NumberOfCells() const { return Offsets.empty() ? 0 : Offsets.size() - 1; }
@@ -130,12 +133,18 @@ struct Topology
   void Validate() const;
 };
 
-/// `connectivity` cut into cells of `corners` ids each (a faces [cells, corners] array).
-CellArray UniformCells(std::vector<std::int64_t> connectivity, std::size_t corners);
+/// `values` (point ids, offsets or face streams a front end read as 64-bit) as a CellArray holds
+/// them. Throws CodecError "'<array>' holds <value>, beyond the 2^31 - 1 ..." if one does not fit.
+std::vector<CellArray::Value> NarrowCellValues(const std::vector<std::int64_t>& values,
+  const std::string& array);
+
+/// `connectivity` cut into cells of `corners` ids each (a faces [cells, corners] array). Throws
+/// CodecError if the offsets pass CellArray::MaximumValue.
+CellArray UniformCells(std::vector<CellArray::Value> connectivity, std::size_t corners);
 
 /// The largest point id in `ids` (-1 if empty). Throws CodecError "'<array>' holds a negative
 /// vertex id <id>" on the first negative id.
-std::int64_t LargestPointId(const std::vector<std::int64_t>& ids, const std::string& array);
+std::int64_t LargestPointId(const std::vector<CellArray::Value>& ids, const std::string& array);
 
 /// Throws CodecError "inconsistent vertex count: ..." if the connectivity's `largestPointId`
 /// is not a vertex of a `positionsArray` with `numberOfPoints` vertices a frame.

@@ -120,7 +120,7 @@ int FacePositionContext(std::int64_t position)
 }
 
 /// The polyhedron's point ids, sorted with their first index in the cell, to look ids up by.
-std::vector<std::pair<std::int64_t, std::int64_t>> IndexOfIds(const std::int64_t* ids,
+std::vector<std::pair<std::int64_t, std::int64_t>> IndexOfIds(const CellArray::Value* ids,
   std::int64_t size)
 {
   std::vector<std::pair<std::int64_t, std::int64_t>> index(static_cast<std::size_t>(size));
@@ -134,9 +134,9 @@ std::vector<std::pair<std::int64_t, std::int64_t>> IndexOfIds(const std::int64_t
 
 void EncodeFaceStream(RangeEncoder& coder,
   FaceModels& models,
-  const std::int64_t* cellIds,
+  const CellArray::Value* cellIds,
   std::int64_t cellSize,
-  const std::int64_t* stream)
+  const CellArray::Value* stream)
 {
   const auto index = IndexOfIds(cellIds, cellSize);
   const std::int64_t faces = stream[0];
@@ -193,22 +193,22 @@ struct FaceBudget
 void DecodeFaceStream(RangeDecoder& coder,
   FaceModels& models,
   FaceBudget& budget,
-  const std::int64_t* cellIds,
+  const CellArray::Value* cellIds,
   std::int64_t cellSize,
   std::uint64_t numberOfPoints,
   std::size_t cell,
-  std::vector<std::int64_t>& stream)
+  std::vector<CellArray::Value>& stream)
 {
   const std::int64_t faces = models.LastFaceCount + models.FaceCount.Decode(coder);
   budget.Spend(faces, cell, "faces");
   models.LastFaceCount = faces;
-  stream.push_back(faces);
+  stream.push_back(static_cast<CellArray::Value>(faces));
   for (std::int64_t face = 0; face < faces; ++face)
   {
     const std::int64_t size = models.LastFaceSize + models.FaceSize.Decode(coder);
     budget.Spend(size, cell, "face point ids");
     models.LastFaceSize = size;
-    stream.push_back(size);
+    stream.push_back(static_cast<CellArray::Value>(size));
     std::int64_t previousIndex = 0;
     for (std::int64_t k = 0; k < size; ++k)
     {
@@ -221,7 +221,7 @@ void DecodeFaceStream(RangeDecoder& coder,
             " face " + std::to_string(face) + " refers to point " + std::to_string(id) + " of " +
             std::to_string(numberOfPoints));
         }
-        stream.push_back(id);
+        stream.push_back(static_cast<CellArray::Value>(id));
         continue;
       }
       const std::int64_t local = k == 0
@@ -363,6 +363,11 @@ void DecodeUnstructuredCells(RangeDecoder& coder, std::size_t streamBytes, Topol
     throw CodecError("topology stream declares " + std::to_string(numberOfCells) + " cells of " +
       std::to_string(totalIds) + " point ids, more than its size can hold");
   }
+  if (totalIds > static_cast<std::uint64_t>(CellArray::MaximumValue))
+  {
+    throw CodecError("topology stream declares " + std::to_string(totalIds) +
+      " point ids, more than the 2^31 - 1 connectivity entries a mesh may have");
+  }
   CellArray& cells = topology.Cells;
   cells.Offsets.assign(1, 0);
   TypeModels types;
@@ -391,7 +396,7 @@ void DecodeUnstructuredCells(RangeDecoder& coder, std::size_t streamBytes, Topol
         std::to_string(totalIds) + " declared");
     }
     topology.CellTypes.push_back(type);
-    cells.Offsets.push_back(cells.Offsets.back() + size);
+    cells.Offsets.push_back(cells.Offsets.back() + static_cast<CellArray::Value>(size));
     polyhedra += type == PolyhedronCellType ? 1 : 0;
   }
   if (static_cast<std::uint64_t>(cells.Offsets.back()) != totalIds)
@@ -445,7 +450,7 @@ void DecodeUnstructuredCells(RangeDecoder& coder, std::size_t streamBytes, Topol
         topology.NumberOfPoints,
         c,
         streams.Connectivity);
-      streams.Offsets.push_back(static_cast<std::int64_t>(streams.Connectivity.size()));
+      streams.Offsets.push_back(static_cast<CellArray::Value>(streams.Connectivity.size()));
     }
   }
 }

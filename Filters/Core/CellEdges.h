@@ -54,7 +54,7 @@ void ForEachCellEdge(const Topology& topology, Visit&& visit)
   std::size_t polyhedron = 0;
   for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
   {
-    const std::int64_t* ids = cells.Connectivity.data() + cells.Offsets[c];
+    const CellArray::Value* ids = cells.Connectivity.data() + cells.Offsets[c];
     const std::int64_t n = cells.Offsets[c + 1] - cells.Offsets[c];
     const CellEdgeTable& edges = EdgesOfCellType(topology.CellTypes[c]);
     switch (edges.Rule)
@@ -90,8 +90,8 @@ void ForEachCellEdge(const Topology& topology, Visit&& visit)
         break;
       case EdgeRule::Faces:
       {
-        const std::int64_t* stream = faces.Connectivity.data() + faces.Offsets[polyhedron++];
-        const std::int64_t* face = stream + 1;
+        const CellArray::Value* stream = faces.Connectivity.data() + faces.Offsets[polyhedron++];
+        const CellArray::Value* face = stream + 1;
         for (std::int64_t f = 0; f < stream[0]; ++f, face += face[0] + 1)
         {
           for (std::int64_t k = 0; k < face[0]; ++k)

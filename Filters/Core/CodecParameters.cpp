@@ -118,7 +118,7 @@ std::string OutsidePoints(std::int64_t id, std::uint64_t numberOfPoints)
 
 /// A polyhedron's face stream: its number of faces, then per face its number of ids and the ids,
 /// filling the entry exactly.
-void ValidateFaceStream(const std::int64_t* stream,
+void ValidateFaceStream(const CellArray::Value* stream,
   std::int64_t length,
   std::uint64_t numberOfPoints,
   std::size_t cell)
@@ -240,22 +240,43 @@ void Topology::Validate() const
   ValidateCellArray(this->Strips, this->NumberOfPoints, "strips");
 }
 
-CellArray UniformCells(std::vector<std::int64_t> connectivity, std::size_t corners)
+std::vector<CellArray::Value> NarrowCellValues(const std::vector<std::int64_t>& values,
+  const std::string& array)
 {
+  std::vector<CellArray::Value> narrowed(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    if (values[i] > CellArray::MaximumValue || values[i] < -CellArray::MaximumValue - 1)
+    {
+      throw CodecError("'" + array + "' holds " + std::to_string(values[i]) +
+        ", beyond the 2^31 - 1 points and connectivity entries a mesh may have");
+    }
+    narrowed[i] = static_cast<CellArray::Value>(values[i]);
+  }
+  return narrowed;
+}
+
+CellArray UniformCells(std::vector<CellArray::Value> connectivity, std::size_t corners)
+{
+  if (connectivity.size() > static_cast<std::uint64_t>(CellArray::MaximumValue))
+  {
+    throw CodecError("the faces hold " + std::to_string(connectivity.size()) +
+      " point ids, beyond the 2^31 - 1 connectivity entries a mesh may have");
+  }
   CellArray cells;
   cells.Offsets.resize(connectivity.size() / corners + 1);
   for (std::size_t cell = 0; cell < cells.Offsets.size(); ++cell)
   {
-    cells.Offsets[cell] = static_cast<std::int64_t>(cell * corners);
+    cells.Offsets[cell] = static_cast<CellArray::Value>(cell * corners);
   }
   cells.Connectivity = std::move(connectivity);
   return cells;
 }
 
-std::int64_t LargestPointId(const std::vector<std::int64_t>& ids, const std::string& array)
+std::int64_t LargestPointId(const std::vector<CellArray::Value>& ids, const std::string& array)
 {
   std::int64_t largest = -1;
-  for (std::int64_t id : ids)
+  for (const std::int64_t id : ids)
   {
     if (id < 0)
     {

@@ -40,8 +40,8 @@ std::int64_t ReferenceOf(const CellArray& cells, std::size_t cell, int lag)
 
 /// What the id at `position` of a cell whose first id is `first` is predicted to be.
 std::int64_t PredictedId(const LaggedModels& models,
-  const std::int64_t* reference,
-  const std::int64_t* cell,
+  const CellArray::Value* reference,
+  const CellArray::Value* cell,
   std::int64_t first,
   std::int64_t position)
 {
@@ -52,7 +52,7 @@ std::int64_t PredictedId(const LaggedModels& models,
   return reference ? reference[position] + (first - reference[0]) : cell[position - 1];
 }
 
-SignedIntegerModel& IdModel(LaggedModels& models, const std::int64_t* reference, std::int64_t k)
+SignedIntegerModel& IdModel(LaggedModels& models, const CellArray::Value* reference, std::int64_t k)
 {
   return k == 0 ? models.FirstId : (reference ? models.ReferencedId : models.NextId);
 }
@@ -74,9 +74,9 @@ void EncodeLaggedCellIds(RangeEncoder& coder, const CellArray& cells, int lag)
   for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
   {
     const std::int64_t size = cells.Offsets[c + 1] - cells.Offsets[c];
-    const std::int64_t* cell = cells.Connectivity.data() + cells.Offsets[c];
+    const CellArray::Value* cell = cells.Connectivity.data() + cells.Offsets[c];
     const std::int64_t index = ReferenceOf(cells, c, lag);
-    const std::int64_t* reference =
+    const CellArray::Value* reference =
       index >= 0 ? cells.Connectivity.data() + cells.Offsets[index] : nullptr;
     if (reference)
     {
@@ -126,9 +126,9 @@ void DecodeLaggedCellIds(RangeDecoder& coder,
   for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
   {
     const std::int64_t size = cells.Offsets[c + 1] - cells.Offsets[c];
-    std::int64_t* cell = cells.Connectivity.data() + cells.Offsets[c];
+    CellArray::Value* cell = cells.Connectivity.data() + cells.Offsets[c];
     const std::int64_t index = ReferenceOf(cells, c, lag);
-    const std::int64_t* reference =
+    const CellArray::Value* reference =
       index >= 0 ? cells.Connectivity.data() + cells.Offsets[index] : nullptr;
     const bool shifted = reference && coder.Decode(models.Shifted[models.Context]) == 1;
     if (reference)
@@ -140,8 +140,9 @@ void DecodeLaggedCellIds(RangeDecoder& coder,
       const std::int64_t shift = models.Shift + models.ShiftChange.Decode(coder);
       for (std::int64_t k = 0; k < size; ++k)
       {
-        cell[k] = reference[k] + shift;
-        RequirePoint(cell[k], numberOfPoints, c);
+        const std::int64_t id = reference[k] + shift;
+        RequirePoint(id, numberOfPoints, c);
+        cell[k] = static_cast<CellArray::Value>(id);
       }
     }
     else
@@ -149,8 +150,9 @@ void DecodeLaggedCellIds(RangeDecoder& coder,
       for (std::int64_t k = 0; k < size; ++k)
       {
         const std::int64_t predicted = PredictedId(models, reference, cell, cell[0], k);
-        cell[k] = predicted + IdModel(models, reference, k).Decode(coder);
-        RequirePoint(cell[k], numberOfPoints, c);
+        const std::int64_t id = predicted + IdModel(models, reference, k).Decode(coder);
+        RequirePoint(id, numberOfPoints, c);
+        cell[k] = static_cast<CellArray::Value>(id);
       }
     }
     if (reference)

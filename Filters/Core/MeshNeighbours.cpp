@@ -76,7 +76,7 @@ void AddVolumeCells(std::vector<Edge>& edges, const CellArray& cells)
       large.Connectivity.insert(large.Connectivity.end(),
         cells.Connectivity.begin() + begin,
         cells.Connectivity.begin() + end);
-      large.Offsets.push_back(static_cast<std::int64_t>(large.Connectivity.size()));
+      large.Offsets.push_back(static_cast<CellArray::Value>(large.Connectivity.size()));
     }
   }
   AddRings(edges, large, true);

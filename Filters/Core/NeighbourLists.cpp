@@ -30,7 +30,7 @@ void ForEachEdgeOfPart(const Topology& topology, std::size_t part, std::size_t p
   forEachCell(topology.Polys,
     part * polys / parts,
     (part + 1) * polys / parts,
-    [&](const std::int64_t* ids, std::size_t n)
+    [&](const CellArray::Value* ids, std::size_t n)
     {
       // Triangles, nearly every polygon of a surface mesh, without the loop's index arithmetic.
       if (n == 3)
@@ -52,7 +52,7 @@ void ForEachEdgeOfPart(const Topology& topology, std::size_t part, std::size_t p
   forEachCell(topology.Lines,
     0,
     topology.Lines.NumberOfCells(),
-    [&](const std::int64_t* ids, std::size_t n)
+    [&](const CellArray::Value* ids, std::size_t n)
     {
       for (std::size_t k = 0; k + 1 < n; ++k)
       {
@@ -62,7 +62,7 @@ void ForEachEdgeOfPart(const Topology& topology, std::size_t part, std::size_t p
   forEachCell(topology.Strips,
     0,
     topology.Strips.NumberOfCells(),
-    [&](const std::int64_t* ids, std::size_t n)
+    [&](const CellArray::Value* ids, std::size_t n)
     {
       for (std::size_t k = 0; k + 1 < n; ++k)
       {

@@ -2149,7 +2149,10 @@ void DecodeAdjacencyCells(RangeDecoder& coder,
       const auto edge = state.Edges.OpenEdgeAt(static_cast<std::uint32_t>(gate - 1));
       const int r = DecodeRotation(coder, models.Rotation[models.LastRotation]);
       models.LastRotation = r;
-      CellArray::Value rotated[3] = { edge[1], edge[0], -1 };
+      // Open edges join points already decoded, below NumberOfPoints.
+      CellArray::Value rotated[3] = {
+        static_cast<CellArray::Value>(edge[1]), static_cast<CellArray::Value>(edge[0]), -1
+      };
       rotated[2] = DecodeId(coder, models.ThirdId, state, kind, rotated, 2, 3, numberOfPoints, c);
       for (int k = 0; k < 3; ++k)
       {
@@ -2340,6 +2343,11 @@ void DecodePolyDataCells(RangeDecoder& coder,
     throw CodecError("topology stream declares " + std::to_string(totalIds) +
       " point ids, more than its size can hold");
   }
+  if (totalIds > static_cast<std::uint64_t>(CellArray::MaximumValue))
+  {
+    throw CodecError("topology stream declares " + std::to_string(totalIds) +
+      " point ids, more than the 2^31 - 1 connectivity entries a mesh may have");
+  }
   CellArray* const kinds[4] = {
     &topology.Verts, &topology.Lines, &topology.Polys, &topology.Strips
   };
@@ -2490,6 +2498,10 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology, WorkerPool& p
   {
     throw CodecError("meshes of more than 2^32-1 points are not supported");
   }
+  if (topology.NumberOfPoints > static_cast<std::uint64_t>(CellArray::MaximumValue) + 1)
+  {
+    throw CodecError("meshes of more than 2^31 points are not supported (point ids are 32-bit)");
+  }
   const std::size_t polysParts = PolysPartsOf(topology);
   std::vector<std::vector<std::uint8_t>> streams(polysParts > 1 ? polysParts + 1 : 1);
   pool.ForEach(streams.size(),
@@ -2543,6 +2555,11 @@ Topology DecodeTopology(ByteSpan bytes, std::uint64_t maximumPoints, WorkerPool&
   {
     throw CodecError("topology stream declares " + std::to_string(topology.NumberOfPoints) +
       " points, more than the 2^32-1 supported");
+  }
+  if (topology.NumberOfPoints > static_cast<std::uint64_t>(CellArray::MaximumValue) + 1)
+  {
+    throw CodecError("topology stream declares " + std::to_string(topology.NumberOfPoints) +
+      " points, more than the 2^31 a mesh may have (its point ids are 32-bit)");
   }
   if (topology.NumberOfPoints > maximumPoints)
   {

@@ -85,6 +85,8 @@ aoctree_cli_test(make_garbage SETUP CliDamaged REQUIRES CliEncoded
   COMMAND ${cli_check} damage "${cli_work}/sample.aoc" "${cli_work}/garbage.aoc" garbage)
 aoctree_cli_test(make_bad_npz SETUP CliBadNpz
   COMMAND ${cli_check} make-bad-npz "${cli_work}/bad_vertices.npz" vertices)
+aoctree_cli_test(make_wide_id_npz SETUP CliBadNpz
+  COMMAND ${cli_check} make-bad-npz "${cli_work}/wide_id.npz" wide-id)
 aoctree_cli_test(make_nan_npz SETUP CliBadNpz
   COMMAND ${cli_check} make-bad-npz "${cli_work}/nan.npz" nan)
 aoctree_cli_test(make_empty_npz SETUP CliBadNpz
@@ -133,6 +135,10 @@ aoctree_cli_failure(wrong_output_extension "must end in .aoc" REQUIRES CliSample
 aoctree_cli_failure(inconsistent_vertex_count "inconsistent vertex count" REQUIRES CliBadNpz
   ARGS --absent "${cli_work}/bad_vertices.aoc" --clean "${cli_work}"
     -- encode "${cli_work}/bad_vertices.npz" "${cli_work}/bad_vertices.aoc")
+aoctree_cli_failure(vertex_id_past_32_bits
+  "wide_id.npz: 'faces' holds 2147483648, beyond the 2^31 - 1 points and connectivity entries a mesh may have"
+  REQUIRES CliBadNpz
+  ARGS --absent "${cli_work}/wide_id.aoc" -- encode "${cli_work}/wide_id.npz" "${cli_work}/wide_id.aoc")
 aoctree_cli_failure(empty_input "empty input" REQUIRES CliBadNpz
   ARGS --absent "${cli_work}/empty.aoc" -- encode "${cli_work}/empty.npz" "${cli_work}/empty.aoc")
 aoctree_cli_failure(garbage_npz "not a zip" REQUIRES CliBadNpz

@@ -7,7 +7,7 @@
   cli_check.py info AOCTREE FILE.aoc ORIG.npz ME [ENCODE_STATS.json]
   cli_check.py fails AOCTREE SUBSTRING [--unchanged PATH] [--absent PATH] [--clean DIR] -- ARGS...
   cli_check.py roundtrip AOCTREE INPUT ORIG.npz ME OUTPUT_PREFIX [ENCODE_OPTION...]
-  cli_check.py make-bad-npz OUT.npz (vertices|nan|empty|crc)
+  cli_check.py make-bad-npz OUT.npz (vertices|wide-id|nan|empty|crc)
   cli_check.py damage IN.aoc OUT.aoc (truncate|garbage)
   cli_check.py varying-vertex-count AOCTREE WORK_DIR
   cli_check.py unordered-times AOCTREE SAMPLE.npz WORK_DIR ME
@@ -182,7 +182,8 @@ def check_fails(aoctree, substring, options, arguments):
 
 
 def make_bad_npz(path, kind):
-    """kind 'vertices': faces reference a vertex past the positions; 'nan': a NaN in frame 2;
+    """kind 'vertices': faces reference a vertex past the positions; 'wide-id': int64 faces with a
+    vertex id of 2^31, past the 32-bit ids of the codec's meshes; 'nan': a NaN in frame 2;
     'empty': no frames; 'crc': a stored archive with one byte of the positions changed."""
     vertices = 10
     positions = np.zeros((3, vertices, 3), dtype=np.float32)
@@ -191,6 +192,9 @@ def make_bad_npz(path, kind):
     faces = np.array([[0, 1, 2], [2, 3, 4]], dtype=np.int32)
     if kind == "vertices":
         faces[1, 2] = vertices
+    elif kind == "wide-id":
+        faces = faces.astype(np.int64)
+        faces[1, 2] = 2 ** 31
     elif kind == "nan":
         positions[2, 5, 1] = np.nan
     elif kind == "empty":

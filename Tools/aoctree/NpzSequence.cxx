@@ -225,8 +225,14 @@ private:
     {
       return false;
     }
-    cells.Offsets = this->Reader.ReadIntegerArray(OffsetsName(kind));
-    cells.Connectivity = this->Reader.ReadIntegerArray(ConnectivityName(kind));
+    InFile(path,
+      [&]()
+      {
+        cells.Offsets = aoc::NarrowCellValues(
+          this->Reader.ReadIntegerArray(OffsetsName(kind)), OffsetsName(kind));
+        cells.Connectivity = aoc::NarrowCellValues(
+          this->Reader.ReadIntegerArray(ConnectivityName(kind)), ConnectivityName(kind));
+      });
     if (cells.Offsets.empty() || cells.Offsets.front() != 0 ||
       cells.Offsets.back() != static_cast<std::int64_t>(cells.Connectivity.size()) ||
       !std::is_sorted(cells.Offsets.begin(), cells.Offsets.end()))
@@ -282,7 +288,7 @@ private:
   {
     const std::string& path = this->Reader.Path();
     std::int64_t largest = -1;
-    auto check = [&](const std::vector<std::int64_t>& ids, const std::string& array) {
+    auto check = [&](const std::vector<aoc::CellArray::Value>& ids, const std::string& array) {
       largest = std::max(largest, InFile(path, [&]() { return aoc::LargestPointId(ids, array); }));
     };
     if (this->Reader.HasArray(FacesArray))
@@ -294,8 +300,13 @@ private:
         throw std::runtime_error(
           path + ": 'faces' must have shape [triangles, 3] (or [polygons, n])");
       }
-      check(faces, FacesArray);
-      this->Topology.Polys = aoc::UniformCells(faces, static_cast<std::size_t>(header.Shape[1]));
+      this->Topology.Polys = InFile(path,
+        [&]()
+        {
+          return aoc::UniformCells(
+            aoc::NarrowCellValues(faces, FacesArray), static_cast<std::size_t>(header.Shape[1]));
+        });
+      check(this->Topology.Polys.Connectivity, FacesArray);
     }
     if (this->Reader.HasArray(CellTypesArray) || this->Reader.HasArray(OffsetsName(GridCells)))
     {
@@ -400,13 +411,13 @@ private:
   std::vector<double> Times;
   std::uint64_t Written = 0;
 
+  // The files keep VTK's 64-bit ids (vtkIdType), whatever the core holds them in.
   void WriteCells(const CellKind& kind, const aoc::CellArray& cells)
   {
-    this->Writer.WriteArray(
-      OffsetsName(kind), NpyInt64Header({ cells.Offsets.size() }), cells.Offsets.data());
-    this->Writer.WriteArray(ConnectivityName(kind),
-      NpyInt64Header({ cells.Connectivity.size() }),
-      cells.Connectivity.data());
+    const std::vector<std::int64_t> offsets(cells.Offsets.begin(), cells.Offsets.end());
+    this->Writer.WriteArray(OffsetsName(kind), NpyInt64Header({ offsets.size() }), offsets.data());
+    const std::vector<std::int64_t> ids(cells.Connectivity.begin(), cells.Connectivity.end());
+    this->Writer.WriteArray(ConnectivityName(kind), NpyInt64Header({ ids.size() }), ids.data());
   }
 
   void WriteGridConnectivity()
@@ -427,16 +438,16 @@ private:
   {
     const aoc::CellArray& polys = this->Shared->Polys;
     const bool triangles = AllTriangles(polys);
-    const std::vector<std::int64_t> none;
-    const std::vector<std::int64_t>& ids = triangles ? polys.Connectivity : none;
+    const std::vector<aoc::CellArray::Value> none;
+    const std::vector<aoc::CellArray::Value>& ids = triangles ? polys.Connectivity : none;
     if (this->Shared->NumberOfPoints <= static_cast<std::uint64_t>(INT32_MAX))
     {
-      const std::vector<std::int32_t> faces(ids.begin(), ids.end());
-      this->Writer.WriteArray(FacesArray, NpyInt32Header({ faces.size() / 3, 3 }), faces.data());
+      this->Writer.WriteArray(FacesArray, NpyInt32Header({ ids.size() / 3, 3 }), ids.data());
     }
     else
     {
-      this->Writer.WriteArray(FacesArray, NpyInt64Header({ ids.size() / 3, 3 }), ids.data());
+      const std::vector<std::int64_t> faces(ids.begin(), ids.end());
+      this->Writer.WriteArray(FacesArray, NpyInt64Header({ faces.size() / 3, 3 }), faces.data());
     }
     if (this->Shared->Kind == aoc::MeshKind::UnstructuredGrid)
     {

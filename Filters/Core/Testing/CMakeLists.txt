@@ -13,6 +13,8 @@ add_aoc_core_test(TestPaperCodec TestPaperCodec.cpp)
 add_aoc_core_test(TestCorruptionSweep TestCorruptionSweep.cpp)
 add_aoc_core_test(TestCodecGuarantees TestCodecGuarantees.cpp)
 add_aoc_core_test(TestEdgeCases TestEdgeCases.cpp)
+# 32-bit point ids and offsets: refused values and meshes at every way in.
+add_aoc_core_test(TestCellIdWidth TestCellIdWidth.cpp)
 # The coders' own rounding and bit counting against the standard library's.
 add_aoc_core_test(TestArithmetic TestArithmetic.cpp)
 add_aoc_core_test(TestCheckpoints TestCheckpoints.cpp)

@@ -28,8 +28,9 @@ inline SimulationGrid ReadSimulationGrid(const std::filesystem::path& path)
   aoctree::NpyHeader header;
   const std::vector<double> positions = archive.ReadFloatArray("positions", &header);
   grid.NumberOfPoints = header.Shape[1];
-  grid.Cells.Offsets = archive.ReadIntegerArray("offsets");
-  grid.Cells.Connectivity = archive.ReadIntegerArray("connectivity");
+  grid.Cells.Offsets = aoc::NarrowCellValues(archive.ReadIntegerArray("offsets"), "offsets");
+  grid.Cells.Connectivity =
+    aoc::NarrowCellValues(archive.ReadIntegerArray("connectivity"), "connectivity");
   for (std::int64_t type : archive.ReadIntegerArray("types"))
   {
     grid.CellTypes.push_back(static_cast<std::uint8_t>(type));

@@ -84,7 +84,7 @@ aoc::Topology PointsRenumbered(const aoc::Topology& grid)
   std::iota(number.begin(), number.end(), 0);
   std::shuffle(number.begin(), number.end(), std::mt19937(11));
   aoc::Topology renumbered = grid;
-  for (std::int64_t& id : renumbered.Cells.Connectivity)
+  for (aoc::CellArray::Value& id : renumbered.Cells.Connectivity)
   {
     id = number[id];
   }

@@ -249,17 +249,17 @@ aoc::Topology GoldenTopology(bool withExtraTriangle)
 {
   aoc::Topology topology;
   topology.NumberOfPoints = GridColumns * GridRows + RibbonPoints + TailPoints + LoosePoints;
-  auto addCell = [](aoc::CellArray& cells, std::initializer_list<std::int64_t> ids)
+  auto addCell = [](aoc::CellArray& cells, std::initializer_list<aoc::CellArray::Value> ids)
   {
     cells.Connectivity.insert(cells.Connectivity.end(), ids);
-    cells.Offsets.push_back(static_cast<std::int64_t>(cells.Connectivity.size()));
+    cells.Offsets.push_back(static_cast<aoc::CellArray::Value>(cells.Connectivity.size()));
   };
   for (int row = 0; row + 1 < GridRows; ++row)
   {
     for (int column = 0; column + 1 < GridColumns; ++column)
     {
-      const std::int64_t a = row * GridColumns + column, b = a + 1, c = a + GridColumns + 1,
-                         d = a + GridColumns;
+      const aoc::CellArray::Value a = row * GridColumns + column, b = a + 1,
+                                  c = a + GridColumns + 1, d = a + GridColumns;
       if (row == 0)
       {
         addCell(topology.Polys, { a, b, c });

@@ -44,7 +44,7 @@ Plate ReadPlate(const std::filesystem::path& path, std::size_t frameLimit)
   aoctree::NpzReader archive(path.string());
   Plate plate;
   const std::vector<std::int64_t> faces = archive.ReadIntegerArray("faces");
-  plate.Mesh.Polys = aoc::UniformCells(faces, 3);
+  plate.Mesh.Polys = aoc::UniformCells(aoc::NarrowCellValues(faces, "faces"), 3);
   const aoctree::NpyHeader header = archive.OpenArray("positions");
   const std::size_t frames = std::min<std::size_t>(header.Shape[0], frameLimit),
                     points = header.Shape[1];

@@ -151,7 +151,7 @@ void TestSurfacesAndDegenerateCells()
   shuffled.NumberOfPoints = grid.NumberOfPoints;
   for (std::size_t c : order)
   {
-    const std::int64_t* ids = grid.Polys.Connectivity.data() + 3 * c;
+    const aoc::CellArray::Value* ids = grid.Polys.Connectivity.data() + 3 * c;
     const int rotation = static_cast<int>(random() % 3);
     AddCell(shuffled.Polys, { ids[rotation], ids[(rotation + 1) % 3], ids[(rotation + 2) % 3] });
   }
@@ -261,7 +261,7 @@ void TestListStartingInsideARow()
 aoc::Topology Shuffled(const aoc::Topology& topology, unsigned seed)
 {
   aoc::Topology shuffled = topology;
-  std::vector<std::int64_t>& ids = shuffled.Polys.Connectivity;
+  std::vector<aoc::CellArray::Value>& ids = shuffled.Polys.Connectivity;
   std::mt19937 random(seed);
   for (std::size_t t = ids.size() / 3; t > 1; --t)
   {
@@ -389,11 +389,7 @@ void TestSharedMeshes(const std::filesystem::path& folder)
     const std::vector<std::int64_t> faces = archive.ReadIntegerArray("faces");
     aoc::Topology topology;
     topology.NumberOfPoints = archive.OpenArray("positions").Shape[1];
-    topology.Polys.Connectivity = faces;
-    for (std::size_t c = 0; c < faces.size() / 3; ++c)
-    {
-      topology.Polys.Offsets.push_back(static_cast<std::int64_t>(3 * (c + 1)));
-    }
+    topology.Polys = aoc::UniformCells(aoc::NarrowCellValues(faces, "faces"), 3);
     const std::vector<std::uint8_t> bytes = CheckRoundTrip(topology, name);
     const double bits = BitsPerTriangle(bytes, topology);
     std::cout << name << ": " << bytes.size() << " bytes, " << bits << " bits/triangle\n";
