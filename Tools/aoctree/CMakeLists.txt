@@ -47,9 +47,11 @@ add_library(aoctree-vtk MODULE
   VtkMessages.cxx
   VtkSequence.cxx)
 target_compile_features(aoctree-vtk PRIVATE cxx_std_17)
+# Installed, it finds the AffineOctree module's library beside it wherever the prefix is.
 set_target_properties(aoctree-vtk PROPERTIES
   PREFIX ""
-  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+  INSTALL_RPATH "$ORIGIN")
 # What the module calls of the tool resolves against the running tool's exported symbols.
 target_link_libraries(aoctree-vtk PRIVATE
   AffineOctree::Filters
