@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 namespace aoc
 {
@@ -50,7 +51,57 @@ struct DeviationField
   const double* Previous;
 };
 
-/// The predicted deviation of `vertex`; the same arithmetic on both sides.
+/// Calls visit(n) for each neighbour n of `vertex` the predictors average over: those of its
+/// block coded before it, in neighbour-list order.
+template<class Visit>
+void ForEachCodedNeighbour(const DeviationField& field, std::uint32_t vertex, Visit&& visit)
+{
+  const std::uint32_t rank = field.CodingRank[vertex];
+  for (std::uint32_t k = field.Offsets[vertex]; k < field.Offsets[vertex + 1]; ++k)
+  {
+    const std::uint32_t n = field.Neighbours[k];
+    if (BlockCodedBefore(field.CodingRank[n], rank, field.BlockBegin))
+    {
+      visit(n);
+    }
+  }
+}
+
+/// What every predictor's deviation of one vertex rests on apart from this frame's deviations of
+/// its coded neighbours: how many there are, the vertex's own previous deviation, and (with
+/// neighbours) space-time's correction of their mean, own - their previous mean.
+struct DeviationBasis
+{
+  std::uint32_t Count;
+  std::array<double, 3> Own;
+  std::array<double, 3> TimeOffset;
+};
+
+/// The basis of `vertex` from the previous frame's deviations of its coded neighbours, which it
+/// appends to `codedNeighbours` in the order ForEachCodedNeighbour visits them.
+DeviationBasis BasisOf(const DeviationField& field,
+  std::uint32_t vertex,
+  std::vector<std::uint32_t>& codedNeighbours);
+
+/// Sums, per axis, `deviations` of the vertices [first, last) in that order.
+std::array<double, 3> DeviationSum(const std::uint32_t* first,
+  const std::uint32_t* last,
+  const double* deviations);
+
+/// The predicted deviation of a vertex with `basis` whose coded neighbours' deviations this frame
+/// sum to `currentSum` (read only by Spatial and SpaceTime).
+std::array<double, 3> PredictDeviation(DeviationPredictor predictor,
+  const DeviationBasis& basis,
+  const std::array<double, 3>& currentSum);
+
+/// Whether `predictor` reads the current frame's deviations of the neighbours.
+inline bool ReadsNeighbours(DeviationPredictor predictor)
+{
+  return predictor == DeviationPredictor::Spatial || predictor == DeviationPredictor::SpaceTime;
+}
+
+/// The predicted deviation of `vertex`; the same arithmetic on both sides (the encoder tries every
+/// predictor on a vertex, so it takes the basis once and the pieces above for each).
 std::array<double, 3> PredictDeviation(DeviationPredictor predictor,
   const DeviationField& field,
   std::uint32_t vertex);

@@ -844,11 +844,15 @@ struct Correction
   bool Escaped;
 };
 
-/// A vertex the motion alone leaves outside the bound, and the motion's prediction of it.
+/// A vertex the motion alone leaves outside the bound, the motion's prediction of it, and what its
+/// deviation predictions share: the basis, and where its coded neighbours start in the group's
+/// list of them.
 struct PendingVertex
 {
   std::uint32_t Index;
+  std::uint32_t FirstCodedNeighbour;
   Point Prediction;
+  DeviationBasis Basis;
 };
 
 /// A corrected vertex as one deviation predictor rebuilds it: what is coded, and the position.
@@ -917,18 +921,22 @@ DeviationField DeviationsOf(const SequenceState& state,
 /// What a corrected vertex's code is taken against: the motion's prediction moved by the deviation
 /// the group's temporal predictor expects of the vertex (the encoder's trials and the decoder
 /// alike).
+Point RefinedPrediction(const Point& prediction, const Point& predictedDeviation)
+{
+  Point refined;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    refined[axis] = prediction[axis] + predictedDeviation[axis];
+  }
+  return refined;
+}
+
 Point RefinedPrediction(const Point& prediction,
   DeviationPredictor predictor,
   const DeviationField& field,
   std::uint32_t vertex)
 {
-  const Point predicted = PredictDeviation(predictor, field, vertex);
-  Point refined;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    refined[axis] = prediction[axis] + predicted[axis];
-  }
-  return refined;
+  return RefinedPrediction(prediction, PredictDeviation(predictor, field, vertex));
 }
 
 /// The deviation predictor as two binary decisions, in the context of the group's last one.
@@ -1269,6 +1277,7 @@ struct PredictiveModeCoder::PredictedWorkspace
   /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
   /// the best one so far rebuild of them.
   std::vector<std::vector<PendingVertex>> BlockPending;
+  std::vector<std::vector<std::uint32_t>> BlockCodedNeighbours;
   std::vector<std::vector<RebuiltVertex>> BlockTrial, BlockBestTrial;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
@@ -2037,6 +2046,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
   work.BlockBytes.resize(blocks);
   work.BlockPending.resize(blocks);
+  work.BlockCodedNeighbours.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
   work.Pool.ForEach(blocks,
@@ -2066,7 +2076,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           // The motion's prediction of every vertex; the ones it leaves within the bound are
           // final already, the others wait for their correction.
           std::vector<PendingVertex>& pending = work.BlockPending[b];
+          std::vector<std::uint32_t>& codedNeighbours = work.BlockCodedNeighbours[b];
           pending.clear();
+          codedNeighbours.clear();
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
             const std::uint32_t i = *vertex;
@@ -2078,7 +2090,11 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             corrected[i] = (lossless ? SameBits(out, x) : withinBound.Holds(out, x)) ? 0 : 1;
             if (corrected[i])
             {
-              pending.push_back({ i, Unpacked(prediction) });
+              const auto firstCodedNeighbour = static_cast<std::uint32_t>(codedNeighbours.size());
+              pending.push_back({ i,
+                firstCodedNeighbour,
+                Unpacked(prediction),
+                BasisOf(field, i, codedNeighbours) });
               continue;
             }
             for (int axis = 0; axis < 3; ++axis)
@@ -2098,7 +2114,13 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             RebuiltVertex rebuilt{ { { 0, 0, 0 }, false }, {} };
             Correction& correction = rebuilt.Coded;
             float* out = rebuilt.Position;
-            const Point refined = RefinedPrediction(prediction, predictor, field, i);
+            const std::uint32_t* neighbours = codedNeighbours.data() + vertex.FirstCodedNeighbour;
+            const Point refined = RefinedPrediction(prediction,
+              PredictDeviation(predictor,
+                vertex.Basis,
+                ReadsNeighbours(predictor)
+                  ? DeviationSum(neighbours, neighbours + vertex.Basis.Count, deviation)
+                  : Point{ 0.0, 0.0, 0.0 }));
             if (lossless)
             {
               LosslessCode(refined, x, correction.Code);
