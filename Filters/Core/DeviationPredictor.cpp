@@ -12,14 +12,6 @@ DeviationBasis BasisWithoutNeighbours(const DeviationField& field, std::uint32_t
   return { 0, { own[0], own[1], own[2] }, { 0.0, 0.0, 0.0 } };
 }
 
-void AddNeighbour(const double* deviations, std::uint32_t n, std::array<double, 3>& sum)
-{
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    sum[axis] += deviations[3 * n + axis];
-  }
-}
-
 void SetTimeOffset(DeviationBasis& basis, const std::array<double, 3>& previousSum)
 {
   if (basis.Count != 0)
@@ -32,18 +24,6 @@ void SetTimeOffset(DeviationBasis& basis, const std::array<double, 3>& previousS
 }
 }
 
-std::array<double, 3> DeviationSum(const std::uint32_t* first,
-  const std::uint32_t* last,
-  const double* deviations)
-{
-  std::array<double, 3> sum{ 0.0, 0.0, 0.0 };
-  for (const std::uint32_t* n = first; n != last; ++n)
-  {
-    AddNeighbour(deviations, *n, sum);
-  }
-  return sum;
-}
-
 DeviationBasis BasisOf(const DeviationField& field,
   std::uint32_t vertex,
   std::vector<std::uint32_t>& codedNeighbours)
@@ -54,42 +34,12 @@ DeviationBasis BasisOf(const DeviationField& field,
     vertex,
     [&](std::uint32_t n)
     {
-      AddNeighbour(field.Previous, n, previousSum);
+      AddDeviation(field.Previous, n, previousSum);
       codedNeighbours.push_back(n);
       ++basis.Count;
     });
   SetTimeOffset(basis, previousSum);
   return basis;
-}
-
-std::array<double, 3> PredictDeviation(DeviationPredictor predictor,
-  const DeviationBasis& basis,
-  const std::array<double, 3>& currentSum)
-{
-  std::array<double, 3> predicted{ 0.0, 0.0, 0.0 };
-  if (predictor == DeviationPredictor::Motion)
-  {
-    return predicted;
-  }
-  const bool spaceTime = predictor == DeviationPredictor::SpaceTime;
-  if (predictor == DeviationPredictor::Temporal || (spaceTime && basis.Count == 0))
-  {
-    // Nothing reconstructed around it yet: space-time falls back on time, space on nothing.
-    return basis.Own;
-  }
-  if (basis.Count == 0)
-  {
-    return predicted;
-  }
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    predicted[axis] = currentSum[axis] / static_cast<int>(basis.Count);
-    if (spaceTime)
-    {
-      predicted[axis] += basis.TimeOffset[axis];
-    }
-  }
-  return predicted;
 }
 
 std::array<double, 3> PredictDeviation(DeviationPredictor predictor,
@@ -106,8 +56,8 @@ std::array<double, 3> PredictDeviation(DeviationPredictor predictor,
       vertex,
       [&](std::uint32_t n)
       {
-        AddNeighbour(field.Current, n, currentSum);
-        AddNeighbour(field.Previous, n, previousSum);
+        AddDeviation(field.Current, n, currentSum);
+        AddDeviation(field.Previous, n, previousSum);
         ++basis.Count;
       });
     SetTimeOffset(basis, previousSum);

@@ -83,16 +83,59 @@ DeviationBasis BasisOf(const DeviationField& field,
   std::uint32_t vertex,
   std::vector<std::uint32_t>& codedNeighbours);
 
+/// Adds the deviation of vertex `n` in `deviations` to `sum`.
+inline void AddDeviation(const double* deviations, std::uint32_t n, std::array<double, 3>& sum)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    sum[axis] += deviations[3 * n + axis];
+  }
+}
+
 /// Sums, per axis, `deviations` of the vertices [first, last) in that order.
-std::array<double, 3> DeviationSum(const std::uint32_t* first,
+inline std::array<double, 3> DeviationSum(const std::uint32_t* first,
   const std::uint32_t* last,
-  const double* deviations);
+  const double* deviations)
+{
+  std::array<double, 3> sum{ 0.0, 0.0, 0.0 };
+  for (const std::uint32_t* n = first; n != last; ++n)
+  {
+    AddDeviation(deviations, *n, sum);
+  }
+  return sum;
+}
 
 /// The predicted deviation of a vertex with `basis` whose coded neighbours' deviations this frame
 /// sum to `currentSum` (read only by Spatial and SpaceTime).
-std::array<double, 3> PredictDeviation(DeviationPredictor predictor,
+inline std::array<double, 3> PredictDeviation(DeviationPredictor predictor,
   const DeviationBasis& basis,
-  const std::array<double, 3>& currentSum);
+  const std::array<double, 3>& currentSum)
+{
+  std::array<double, 3> predicted{ 0.0, 0.0, 0.0 };
+  if (predictor == DeviationPredictor::Motion)
+  {
+    return predicted;
+  }
+  const bool spaceTime = predictor == DeviationPredictor::SpaceTime;
+  if (predictor == DeviationPredictor::Temporal || (spaceTime && basis.Count == 0))
+  {
+    // Nothing reconstructed around it yet: space-time falls back on time, space on nothing.
+    return basis.Own;
+  }
+  if (basis.Count == 0)
+  {
+    return predicted;
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    predicted[axis] = currentSum[axis] / static_cast<int>(basis.Count);
+    if (spaceTime)
+    {
+      predicted[axis] += basis.TimeOffset[axis];
+    }
+  }
+  return predicted;
+}
 
 /// Whether `predictor` reads the current frame's deviations of the neighbours.
 inline bool ReadsNeighbours(DeviationPredictor predictor)

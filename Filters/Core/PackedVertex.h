@@ -8,6 +8,9 @@
 #ifndef AffineOctreePackedVertex_h
 #define AffineOctreePackedVertex_h
 
+#include "Quantizer.h"
+
+#include <cstdint>
 #include <limits>
 
 namespace aoc
@@ -59,6 +62,43 @@ inline PackedPoint operator-(const PackedPoint& a, const PackedPoint& b)
 inline PackedPoint operator+(const PackedPoint& a, const PackedPoint& b)
 {
   return { a.XY + b.XY, a.Z + b.Z };
+}
+
+inline PackedPoint operator*(const PackedPoint& a, double factor)
+{
+  return { a.XY * factor, a.Z * factor };
+}
+
+inline PackedPoint operator/(const PackedPoint& a, double divisor)
+{
+  return { a.XY / divisor, a.Z / divisor };
+}
+
+/// RoundHalfAwayFromZero of each coordinate. Lanes below 2^31 in magnitude (every code a tight
+/// bound gives) are truncated by one 32-bit conversion and rounded as the scalar function does
+/// (the fraction is exact, the sign of zero copied); the rest go through the scalar function.
+inline PackedPoint RoundHalfAwayFromZero(const PackedPoint& x)
+{
+  using IntegerPair = std::int32_t __attribute__((vector_size(8)));
+  using MaskPair = std::int64_t __attribute__((vector_size(16)));
+  constexpr double truncatable = 2147483648.0;
+  const double z = RoundHalfAwayFromZero(x.Z);
+  if (!(std::fabs(x.XY[0]) < truncatable && std::fabs(x.XY[1]) < truncatable))
+  {
+    return { DoublePair{ RoundHalfAwayFromZero(x.XY[0]), RoundHalfAwayFromZero(x.XY[1]) }, z };
+  }
+  DoublePair whole =
+    __builtin_convertvector(__builtin_convertvector(x.XY, IntegerPair), DoublePair);
+  const DoublePair fraction = x.XY - whole;
+  const DoublePair one = { 1.0, 1.0 };
+  const DoublePair zero = { 0.0, 0.0 };
+  whole += fraction >= 0.5 ? one : zero;
+  whole -= fraction <= -0.5 ? one : zero;
+  const MaskPair sign = { std::numeric_limits<std::int64_t>::min(),
+    std::numeric_limits<std::int64_t>::min() };
+  // Casts between vector types of one size reinterpret the bits.
+  const MaskPair bits = ((MaskPair)whole & ~sign) | ((MaskPair)x.XY & sign);
+  return { (DoublePair)bits, z };
 }
 
 /// x0^2 + x1^2 + x2^2, summed in that order.

@@ -130,7 +130,12 @@ public:
 
   bool Holds(const float* a, const float* b) const
   {
-    const double squared = SquaredDistance(a, b);
+    return this->HoldsSquared(SquaredDistance(a, b));
+  }
+
+  /// Whether a distance whose square is `squared` is within the bound.
+  bool HoldsSquared(double squared) const
+  {
     if (squared <= this->SurelyWithin)
     {
       return true;
@@ -158,6 +163,20 @@ void CorrectedPosition(const Point& prediction, const std::int64_t code[3], doub
   {
     out[axis] = static_cast<float>(prediction[axis] + step * static_cast<double>(code[axis]));
   }
+}
+
+/// The correction codes of rounded steps `scaled`, axis by axis while they are below
+/// MaximumResidualCode (0 from the first that is not); whether all three are.
+bool CodesOf(const PackedPoint& scaled, std::int64_t code[3])
+{
+  const double steps[3] = { scaled.XY[0], scaled.XY[1], scaled.Z };
+  bool representable = true;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    representable = representable && std::fabs(steps[axis]) < MaximumResidualCode;
+    code[axis] = representable ? static_cast<std::int64_t>(steps[axis]) : 0;
+  }
+  return representable;
 }
 
 /// A cluster's motion x' = x + t + D (x - c) as the map both sides evaluate per vertex,
@@ -797,9 +816,12 @@ GroupRange GroupOf(const SequenceState& state, std::size_t group)
     members + state.Tables->GroupOffsets[group + 1] };
 }
 
+/// The least EstimatedIntegerBits gives: a zero's (any other value's is at least 3).
+constexpr double ZeroCodeBits = 1.0;
+
 double EstimatedIntegerBits(std::int64_t value)
 {
-  return value == 0 ? 1.0 : 3.0 + 2.0 * std::log2(static_cast<double>(std::llabs(value)));
+  return value == 0 ? ZeroCodeBits : 3.0 + 2.0 * std::log2(static_cast<double>(std::llabs(value)));
 }
 
 /// EstimatedIntegerBits from a table for the small values nearly every code has.
@@ -836,6 +858,21 @@ private:
   double Bits[Size];
 };
 
+/// The encoder's estimate of an escaped vertex: its three floats.
+constexpr double EscapedVertexBits = 96.0;
+
+/// A floor under the bits a predictor trial that has `bits` so far ends with once it has estimated
+/// `remaining` more vertices: each costs at least three zero codes (escaped ones more), and sums
+/// of such costs only grow. The floor is lowered by far more than the roundings of the sums it
+/// stands for (below 2^-53 each, relatively, for fewer than 2^32 terms), so a trial it stops could
+/// not have won.
+double LeastTrialBits(double bits, double remaining)
+{
+  constexpr double leastVertexBits = 3 * ZeroCodeBits;
+  static_assert(leastVertexBits <= EscapedVertexBits, "an escape costs no less");
+  return (bits + leastVertexBits * remaining) * (1.0 - 1e-6);
+}
+
 /// What a predicted frame codes for one corrected vertex: integer steps from its prediction, or
 /// (escaped) the bits of its exact float coordinates.
 struct Correction
@@ -851,7 +888,9 @@ struct PendingVertex
 {
   std::uint32_t Index;
   std::uint32_t FirstCodedNeighbour;
-  Point Prediction;
+  PackedPoint Prediction;
+  /// The vertex's position, widened.
+  PackedPoint Target;
   DeviationBasis Basis;
 };
 
@@ -2093,7 +2132,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               const auto firstCodedNeighbour = static_cast<std::uint32_t>(codedNeighbours.size());
               pending.push_back({ i,
                 firstCodedNeighbour,
-                Unpacked(prediction),
+                prediction,
+                WidenToDoubles(PackFloats(x)),
                 BasisOf(field, i, codedNeighbours) });
               continue;
             }
@@ -2110,46 +2150,52 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           {
             const std::uint32_t i = vertex.Index;
             const float* x = positions + 3 * i;
-            const Point& prediction = vertex.Prediction;
             RebuiltVertex rebuilt{ { { 0, 0, 0 }, false }, {} };
             Correction& correction = rebuilt.Coded;
             float* out = rebuilt.Position;
             const std::uint32_t* neighbours = codedNeighbours.data() + vertex.FirstCodedNeighbour;
-            const Point refined = RefinedPrediction(prediction,
-              PredictDeviation(predictor,
+            const PackedPoint refined = vertex.Prediction +
+              PackDoubles(PredictDeviation(predictor,
                 vertex.Basis,
                 ReadsNeighbours(predictor)
                   ? DeviationSum(neighbours, neighbours + vertex.Basis.Count, deviation)
-                  : Point{ 0.0, 0.0, 0.0 }));
+                  : Point{ 0.0, 0.0, 0.0 })
+                            .data());
+            PackedFloatPoint position;
             if (lossless)
             {
-              LosslessCode(refined, x, correction.Code);
-              LosslessPosition(refined, correction.Code, out);
+              const Point unpacked = Unpacked(refined);
+              LosslessCode(unpacked, x, correction.Code);
+              LosslessPosition(unpacked, correction.Code, out);
+              position = PackFloats(out);
             }
             else
             {
               bool representable = step > 0.0;
-              for (int axis = 0; axis < 3 && representable; ++axis)
+              PackedPoint scaled{};
+              if (representable)
               {
-                const double scaled = RoundHalfAwayFromZero((x[axis] - refined[axis]) / step);
-                representable = std::fabs(scaled) < MaximumResidualCode;
-                correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
+                scaled = RoundHalfAwayFromZero((vertex.Target - refined) / step);
+                representable = CodesOf(scaled, correction.Code);
               }
               if (representable)
               {
-                CorrectedPosition(refined, correction.Code, step, out);
-                representable = withinBound.Holds(out, x);
+                // CorrectedPosition's arithmetic (from the codes: a rounded -0.0 step is +0.0).
+                const PackedPoint codes = { DoublePair{ static_cast<double>(correction.Code[0]),
+                                              static_cast<double>(correction.Code[1]) },
+                  static_cast<double>(correction.Code[2]) };
+                position = RoundToFloats(refined + codes * step);
+                representable =
+                  withinBound.HoldsSquared(SquaredNorm(WidenToDoubles(position) - vertex.Target));
               }
               if (!representable)
               {
-                std::copy(x, x + 3, out);
+                position = PackFloats(x);
               }
+              StoreCoordinates(position, out);
               correction.Escaped = !representable;
             }
-            for (int axis = 0; axis < 3; ++axis)
-            {
-              deviation[3 * i + axis] = out[axis] - prediction[axis];
-            }
+            StoreCoordinates(WidenToDoubles(position) - vertex.Prediction, deviation + 3 * i);
             return rebuilt;
           };
           // The deviation predictor whose corrections cost the fewest estimated bits (the first
@@ -2161,6 +2207,14 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           std::vector<RebuiltVertex>& trial = work.BlockTrial[b];
           if (!pending.empty())
           {
+            // Sized once to the largest group: a trial overwrites the vertices it rebuilds.
+            for (std::vector<RebuiltVertex>* vertices : { &best, &trial })
+            {
+              if (vertices->size() < pending.size())
+              {
+                vertices->resize(pending.size());
+              }
+            }
             const int lastChoice = static_cast<int>(work.GroupPredictor[g]);
             int chosen = NumberOfDeviationPredictors;
             double fewestBits = Infinity;
@@ -2169,18 +2223,20 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               const int k = order == 0 ? lastChoice : (order <= lastChoice ? order - 1 : order);
               const auto beaten = [&](double bits)
               { return bits > fewestBits || (bits == fewestBits && k > chosen); };
-              trial.clear();
               double bits = 0.0;
-              for (std::size_t v = 0; v < pending.size() && !beaten(bits); ++v)
+              std::size_t v = 0;
+              for (; v < pending.size() &&
+                   !beaten(LeastTrialBits(bits, static_cast<double>(pending.size() - v)));
+                   ++v)
               {
-                trial.push_back(reconstruct(pending[v], static_cast<DeviationPredictor>(k)));
-                const Correction& correction = trial.back().Coded;
-                bits += correction.Escaped ? 96.0
+                trial[v] = reconstruct(pending[v], static_cast<DeviationPredictor>(k));
+                const Correction& correction = trial[v].Coded;
+                bits += correction.Escaped ? EscapedVertexBits
                                            : estimatedBits.OfInteger(correction.Code[0]) +
                     estimatedBits.OfInteger(correction.Code[1]) +
                     estimatedBits.OfInteger(correction.Code[2]);
               }
-              if (trial.size() == pending.size() && !beaten(bits))
+              if (v == pending.size() && !beaten(bits))
               {
                 fewestBits = bits;
                 chosen = k;
@@ -2199,9 +2255,10 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               codeMagnitudes.Set(b,
                 3 * i + axis,
                 rebuilt.Coded.Escaped ? 0 : CodeMagnitude(rebuilt.Coded.Code[axis]));
-              deviation[3 * i + axis] = rebuilt.Position[axis] - pending[k].Prediction[axis];
               current[3 * i + axis] = rebuilt.Position[axis];
             }
+            StoreCoordinates(WidenToDoubles(PackFloats(rebuilt.Position)) - pending[k].Prediction,
+              deviation + 3 * i);
           }
           // Summed in group order, as the decoder sums them.
           packed.Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
