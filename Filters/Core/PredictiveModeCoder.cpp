@@ -879,6 +879,8 @@ struct Correction
 {
   std::int64_t Code[3];
   bool Escaped;
+  /// The encoder's: the residual models' size class of each code (ResidualModels::ClassOf).
+  std::uint8_t SizeClass[3] = { 0, 0, 0 };
 };
 
 /// A vertex the motion alone leaves outside the bound, the motion's prediction of it, and what its
@@ -911,6 +913,18 @@ std::uint32_t CodeMagnitude(std::int64_t code)
     std::min<std::uint64_t>(magnitude, std::numeric_limits<std::uint32_t>::max()));
 }
 
+/// Adds the code magnitudes of vertex `n` (in block `block`) to each axis's evidence.
+void AddCodeEvidence(const CodeMagnitudeTable& codeMagnitudes,
+  std::size_t block,
+  std::uint32_t n,
+  std::array<ResidualEvidence, 3>& evidence)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    evidence[axis].Add(codeMagnitudes.Get(block, 3 * n + axis));
+  }
+}
+
 /// The evidence on the size of a vertex's correction codes, per axis: the code magnitudes along
 /// that axis of its block neighbours coded before it this frame (0 where uncorrected), and its own
 /// in the previous frame. `vertex` lies in block `block`, whose vertices start at `blockBegin`.
@@ -930,17 +944,33 @@ std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
     if (BlockCodedBefore(
           state.CodingRank[neighbours[k]], rank, static_cast<std::uint32_t>(blockBegin)))
     {
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        evidence[axis].Add(codeMagnitudes.Get(block, 3 * neighbours[k] + axis));
-      }
+      AddCodeEvidence(codeMagnitudes, block, neighbours[k], evidence);
     }
   }
+  AddCodeEvidence(state.LastCodeMagnitudes, block, vertex, evidence);
+  return evidence;
+}
+
+/// CorrectionEvidence's size classes, from the vertex's coded neighbours as DeviationBasis lists
+/// them (the encoder has them at hand; the magnitudes are summed exactly, in any order alike).
+void SetSizeClasses(const SequenceState& state,
+  const CodeMagnitudeTable& codeMagnitudes,
+  std::size_t block,
+  std::uint32_t vertex,
+  const std::uint32_t* codedNeighbours,
+  std::uint32_t count,
+  Correction& correction)
+{
+  std::array<ResidualEvidence, 3> evidence;
+  for (std::uint32_t k = 0; k < count; ++k)
+  {
+    AddCodeEvidence(codeMagnitudes, block, codedNeighbours[k], evidence);
+  }
+  AddCodeEvidence(state.LastCodeMagnitudes, block, vertex, evidence);
   for (int axis = 0; axis < 3; ++axis)
   {
-    evidence[axis].Add(state.LastCodeMagnitudes.Get(block, 3 * vertex + axis));
+    correction.SizeClass[axis] = static_cast<std::uint8_t>(ResidualModels::ClassOf(evidence[axis]));
   }
-  return evidence;
 }
 
 /// The deviations the predictors read: this frame's (`current`, filled as the vertices are
@@ -2250,6 +2280,18 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             const std::uint32_t i = pending[k].Index;
             const RebuiltVertex& rebuilt = best[k];
             corrections.push_back(rebuilt.Coded);
+            if (!rebuilt.Coded.Escaped)
+            {
+              // Its coded neighbours' magnitudes are final: earlier groups' and this one's before
+              // it (set below), and uncorrected ones' zeros.
+              SetSizeClasses(state,
+                codeMagnitudes,
+                b,
+                i,
+                codedNeighbours.data() + pending[k].FirstCodedNeighbour,
+                pending[k].Basis.Count,
+                corrections.back());
+            }
             for (int axis = 0; axis < 3; ++axis)
             {
               codeMagnitudes.Set(b,
@@ -2316,10 +2358,10 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           }
           else
           {
-            const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, begin, i);
             for (int axis = 0; axis < 3; ++axis)
             {
-              models.Residual[axis].Encode(coder, correction->Code[axis], evidence[axis]);
+              models.Residual[axis].EncodeInClass(
+                coder, correction->Code[axis], correction->SizeClass[axis]);
             }
           }
           ++correction;

@@ -56,7 +56,13 @@ public:
 
   void Encode(RangeEncoder& coder, std::int64_t residual, const ResidualEvidence& evidence)
   {
-    this->Models[ClassOf(evidence)].Encode(coder, residual);
+    this->EncodeInClass(coder, residual, ClassOf(evidence));
+  }
+
+  /// Encode with the evidence's class taken beforehand.
+  void EncodeInClass(RangeEncoder& coder, std::int64_t residual, int sizeClass)
+  {
+    this->Models[sizeClass].Encode(coder, residual);
   }
 
   std::int64_t Decode(RangeDecoder& coder, const ResidualEvidence& evidence)
