@@ -12,6 +12,8 @@
 #ifndef AffineOctreeDeviationPredictor_h
 #define AffineOctreeDeviationPredictor_h
 
+#include "PackedVertex.h"
+
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -97,12 +99,13 @@ inline std::array<double, 3> DeviationSum(const std::uint32_t* first,
   const std::uint32_t* last,
   const double* deviations)
 {
-  std::array<double, 3> sum{ 0.0, 0.0, 0.0 };
+  // x and y in the lanes of one register: the same sums, two at a time.
+  PackedPoint sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
   for (const std::uint32_t* n = first; n != last; ++n)
   {
-    AddDeviation(deviations, *n, sum);
+    sum = sum + PackDoubles(deviations + 3 * *n);
   }
-  return sum;
+  return { sum.XY[0], sum.XY[1], sum.Z };
 }
 
 /// The predicted deviation of a vertex with `basis` whose coded neighbours' deviations this frame

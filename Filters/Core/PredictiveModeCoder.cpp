@@ -2225,7 +2225,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               StoreCoordinates(position, out);
               correction.Escaped = !representable;
             }
-            StoreCoordinates(WidenToDoubles(position) - vertex.Prediction, deviation + 3 * i);
+            // Later vertices of this trial read it; the other predictors' trials read none, and
+            // the chosen trial's deviations are stored once it is chosen.
+            if (ReadsNeighbours(predictor))
+            {
+              StoreCoordinates(WidenToDoubles(position) - vertex.Prediction, deviation + 3 * i);
+            }
             return rebuilt;
           };
           // The deviation predictor whose corrections cost the fewest estimated bits (the first
@@ -2255,8 +2260,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               { return bits > fewestBits || (bits == fewestBits && k > chosen); };
               double bits = 0.0;
               std::size_t v = 0;
-              for (; v < pending.size() &&
-                   !beaten(LeastTrialBits(bits, static_cast<double>(pending.size() - v)));
+              const std::size_t vertices = pending.size();
+              for (; v < vertices && !beaten(LeastTrialBits(bits, static_cast<double>(vertices - v)));
                    ++v)
               {
                 trial[v] = reconstruct(pending[v], static_cast<DeviationPredictor>(k));
@@ -2266,7 +2271,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
                     estimatedBits.OfInteger(correction.Code[1]) +
                     estimatedBits.OfInteger(correction.Code[2]);
               }
-              if (v == pending.size() && !beaten(bits))
+              if (v == vertices && !beaten(bits))
               {
                 fewestBits = bits;
                 chosen = k;

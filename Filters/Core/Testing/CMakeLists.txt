@@ -29,6 +29,7 @@ target_sources(TestFuzzCorpus PRIVATE Fuzz/FuzzAocFile.cpp)
 # Chicken at ME 1% from the shared data beside the repository (skipped if absent).
 add_aoc_core_test(TestPredictiveMode TestPredictiveMode.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/data")
 add_aoc_core_test(TestPrecision TestPrecision.cpp)
+add_aoc_core_test(TestDeviationTrials TestDeviationTrials.cpp)
 add_aoc_core_test(TestLongTermReference TestLongTermReference.cpp)
 # The shared meshes' round trips read the data beside the repository (skipped if absent).
 add_aoc_core_test(TestTopologyCoder TestTopologyCoder.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/data")

@@ -4,7 +4,8 @@
 // bit-by-bit count. PositionChecksum, which stands for a copy of the predictive coder's reference
 // frame, must see every single change and every exchange within a lane. The predicted frames'
 // packed vertex arithmetic (PackedVertex.h) must give the scalar formulas' doubles and floats bit
-// for bit, and the box std::min's and std::max's.
+// for bit (its two-lane RoundHalfAwayFromZero std::round's in each lane), and the box std::min's
+// and std::max's.
 #include "AocTestSupport.h"
 
 #include "BitWidth.h"
@@ -43,6 +44,20 @@ int RoundingMismatches(double value)
   };
   check(std::round(value), aoc::RoundHalfAwayFromZero(value), "round");
   check(std::nearbyint(value), aoc::RoundHalfToEven(value), "nearbyint");
+  // The two-lane version (PackedVertex.h) in every lane, beside a small value and beside one past
+  // its 32-bit shortcut.
+  for (const double other : { 0.25, 3e9 })
+  {
+    for (int lane = 0; lane < 3; ++lane)
+    {
+      double x[3] = { other, other, other };
+      x[lane] = value;
+      const aoc::PackedPoint rounded = aoc::RoundHalfAwayFromZero(aoc::PackDoubles(x));
+      const double got[3] = { rounded.XY[0], rounded.XY[1], rounded.Z };
+      check(std::round(value), got[lane], "packed round");
+      check(std::round(other), got[(lane + 1) % 3], "packed round beside");
+    }
+  }
   return mismatches;
 }
 
@@ -59,6 +74,13 @@ void TestRoundingEdgeCases()
     -2.5,
     0.49999999999999994,
     -0.49999999999999994,
+    2147483647.5,
+    -2147483647.5,
+    2147483647.4999998,
+    2147483648.0,
+    -2147483648.0,
+    2147483648.5,
+    -2147483648.5,
     3.5,
     -3.5,
     2251799813685248.5,
