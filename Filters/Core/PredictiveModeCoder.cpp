@@ -990,22 +990,18 @@ DeviationField DeviationsOf(const SequenceState& state,
 /// What a corrected vertex's code is taken against: the motion's prediction moved by the deviation
 /// the group's temporal predictor expects of the vertex (the encoder's trials and the decoder
 /// alike).
-Point RefinedPrediction(const Point& prediction, const Point& predictedDeviation)
-{
-  Point refined;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    refined[axis] = prediction[axis] + predictedDeviation[axis];
-  }
-  return refined;
-}
-
 Point RefinedPrediction(const Point& prediction,
   DeviationPredictor predictor,
   const DeviationField& field,
   std::uint32_t vertex)
 {
-  return RefinedPrediction(prediction, PredictDeviation(predictor, field, vertex));
+  const Point predicted = PredictDeviation(predictor, field, vertex);
+  Point refined;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    refined[axis] = prediction[axis] + predicted[axis];
+  }
+  return refined;
 }
 
 /// The deviation predictor as two binary decisions, in the context of the group's last one.
@@ -2261,8 +2257,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               double bits = 0.0;
               std::size_t v = 0;
               const std::size_t vertices = pending.size();
-              for (; v < vertices && !beaten(LeastTrialBits(bits, static_cast<double>(vertices - v)));
-                   ++v)
+              while (
+                v < vertices && !beaten(LeastTrialBits(bits, static_cast<double>(vertices - v))))
               {
                 trial[v] = reconstruct(pending[v], static_cast<DeviationPredictor>(k));
                 const Correction& correction = trial[v].Coded;
@@ -2270,6 +2266,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
                                            : estimatedBits.OfInteger(correction.Code[0]) +
                     estimatedBits.OfInteger(correction.Code[1]) +
                     estimatedBits.OfInteger(correction.Code[2]);
+                ++v;
               }
               if (v == vertices && !beaten(bits))
               {
@@ -2287,8 +2284,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             corrections.push_back(rebuilt.Coded);
             if (!rebuilt.Coded.Escaped)
             {
-              // Its coded neighbours' magnitudes are final: earlier groups' and this one's before
-              // it (set below), and uncorrected ones' zeros.
+              // Its coded neighbours' magnitudes are final: earlier groups', this group's earlier
+              // corrected vertices' (set by this loop) and the uncorrected ones' zeros.
               SetSizeClasses(state,
                 codeMagnitudes,
                 b,
