@@ -132,7 +132,12 @@ public:
 
   bool Holds(const float* a, const float* b) const
   {
-    const double squared = SquaredDistance(a, b);
+    return this->HoldsSquared(SquaredDistance(a, b));
+  }
+
+  /// Whether a distance whose square is `squared` is within the bound.
+  bool HoldsSquared(double squared) const
+  {
     if (squared <= this->SurelyWithin)
     {
       return true;
@@ -160,6 +165,20 @@ void CorrectedPosition(const Point& prediction, const std::int64_t code[3], doub
   {
     out[axis] = static_cast<float>(prediction[axis] + step * static_cast<double>(code[axis]));
   }
+}
+
+/// The correction codes of rounded steps `scaled`, axis by axis while they are below
+/// MaximumResidualCode (0 from the first that is not); whether all three are.
+bool CodesOf(const PackedPoint& scaled, std::int64_t code[3])
+{
+  const double steps[3] = { scaled.XY[0], scaled.XY[1], scaled.Z };
+  bool representable = true;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    representable = representable && std::fabs(steps[axis]) < MaximumResidualCode;
+    code[axis] = representable ? static_cast<std::int64_t>(steps[axis]) : 0;
+  }
+  return representable;
 }
 
 /// A cluster's motion x' = x + t + D (x - c) as the map both sides evaluate per vertex,
@@ -800,9 +819,12 @@ GroupRange GroupOf(const SequenceState& state, std::size_t group)
     members + state.Tables->GroupOffsets[group + 1] };
 }
 
+/// The least EstimatedIntegerBits gives: a zero's (any other value's is at least 3).
+constexpr double ZeroCodeBits = 1.0;
+
 double EstimatedIntegerBits(std::int64_t value)
 {
-  return value == 0 ? 1.0 : 3.0 + 2.0 * std::log2(static_cast<double>(std::llabs(value)));
+  return value == 0 ? ZeroCodeBits : 3.0 + 2.0 * std::log2(static_cast<double>(std::llabs(value)));
 }
 
 /// EstimatedIntegerBits from a table for the small values nearly every code has.
@@ -839,19 +861,42 @@ private:
   double Bits[Size];
 };
 
+/// The encoder's estimate of an escaped vertex: its three floats.
+constexpr double EscapedVertexBits = 96.0;
+
+/// A floor under the bits a predictor trial that has `bits` so far ends with once it has estimated
+/// `remaining` more vertices: each costs at least three zero codes (escaped ones more), and sums
+/// of such costs only grow. The floor is lowered by far more than the roundings of the sums it
+/// stands for (below 2^-53 each, relatively, for fewer than 2^32 terms), so a trial it stops could
+/// not have won.
+double LeastTrialBits(double bits, double remaining)
+{
+  constexpr double leastVertexBits = 3 * ZeroCodeBits;
+  static_assert(leastVertexBits <= EscapedVertexBits, "an escape costs no less");
+  return (bits + leastVertexBits * remaining) * (1.0 - 1e-6);
+}
+
 /// What a predicted frame codes for one corrected vertex: integer steps from its prediction, or
 /// (escaped) the bits of its exact float coordinates.
 struct Correction
 {
   std::int64_t Code[3];
   bool Escaped;
+  /// The encoder's: the residual models' size class of each code (ResidualModels::ClassOf).
+  std::uint8_t SizeClass[3] = { 0, 0, 0 };
 };
 
-/// A vertex the motion alone leaves outside the bound, and the motion's prediction of it.
+/// A vertex the motion alone leaves outside the bound, the motion's prediction of it, and what its
+/// deviation predictions share: the basis, and where its coded neighbours start in the group's
+/// list of them.
 struct PendingVertex
 {
   std::uint32_t Index;
-  Point Prediction;
+  std::uint32_t FirstCodedNeighbour;
+  PackedPoint Prediction;
+  /// The vertex's position, widened.
+  PackedPoint Target;
+  DeviationBasis Basis;
 };
 
 /// A corrected vertex as one deviation predictor rebuilds it: what is coded, and the position.
@@ -869,6 +914,18 @@ std::uint32_t CodeMagnitude(std::int64_t code)
     code < 0 ? 0 - static_cast<std::uint64_t>(code) : static_cast<std::uint64_t>(code);
   return static_cast<std::uint32_t>(
     std::min<std::uint64_t>(magnitude, std::numeric_limits<std::uint32_t>::max()));
+}
+
+/// Adds the code magnitudes of vertex `n` (in block `block`) to each axis's evidence.
+void AddCodeEvidence(const CodeMagnitudeTable& codeMagnitudes,
+  std::size_t block,
+  std::uint32_t n,
+  std::array<ResidualEvidence, 3>& evidence)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    evidence[axis].Add(codeMagnitudes.Get(block, 3 * n + axis));
+  }
 }
 
 /// The evidence on the size of a vertex's correction codes, per axis: the code magnitudes along
@@ -890,17 +947,33 @@ std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
     if (BlockCodedBefore(
           state.CodingRank[neighbours[k]], rank, static_cast<std::uint32_t>(blockBegin)))
     {
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        evidence[axis].Add(codeMagnitudes.Get(block, 3 * neighbours[k] + axis));
-      }
+      AddCodeEvidence(codeMagnitudes, block, neighbours[k], evidence);
     }
   }
+  AddCodeEvidence(state.LastCodeMagnitudes, block, vertex, evidence);
+  return evidence;
+}
+
+/// CorrectionEvidence's size classes, from the vertex's coded neighbours as DeviationBasis lists
+/// them (the encoder has them at hand; the magnitudes are summed exactly, in any order alike).
+void SetSizeClasses(const SequenceState& state,
+  const CodeMagnitudeTable& codeMagnitudes,
+  std::size_t block,
+  std::uint32_t vertex,
+  const std::uint32_t* codedNeighbours,
+  std::uint32_t count,
+  Correction& correction)
+{
+  std::array<ResidualEvidence, 3> evidence;
+  for (std::uint32_t k = 0; k < count; ++k)
+  {
+    AddCodeEvidence(codeMagnitudes, block, codedNeighbours[k], evidence);
+  }
+  AddCodeEvidence(state.LastCodeMagnitudes, block, vertex, evidence);
   for (int axis = 0; axis < 3; ++axis)
   {
-    evidence[axis].Add(state.LastCodeMagnitudes.Get(block, 3 * vertex + axis));
+    correction.SizeClass[axis] = static_cast<std::uint8_t>(ResidualModels::ClassOf(evidence[axis]));
   }
-  return evidence;
 }
 
 /// The deviations the predictors read: this frame's (`current`, filled as the vertices are
@@ -1272,6 +1345,7 @@ struct PredictiveModeCoder::PredictedWorkspace
   /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
   /// the best one so far rebuild of them.
   std::vector<std::vector<PendingVertex>> BlockPending;
+  std::vector<std::vector<std::uint32_t>> BlockCodedNeighbours;
   std::vector<std::vector<RebuiltVertex>> BlockTrial, BlockBestTrial;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
@@ -2051,6 +2125,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
   work.BlockBytes.resize(blocks);
   work.BlockPending.resize(blocks);
+  work.BlockCodedNeighbours.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
   work.Pool.ForEach(blocks,
@@ -2080,7 +2155,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           // The motion's prediction of every vertex; the ones it leaves within the bound are
           // final already, the others wait for their correction.
           std::vector<PendingVertex>& pending = work.BlockPending[b];
+          std::vector<std::uint32_t>& codedNeighbours = work.BlockCodedNeighbours[b];
           pending.clear();
+          codedNeighbours.clear();
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
             const std::uint32_t i = *vertex;
@@ -2092,7 +2169,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             corrected[i] = (lossless ? SameBits(out, x) : withinBound.Holds(out, x)) ? 0 : 1;
             if (corrected[i])
             {
-              pending.push_back({ i, Unpacked(prediction) });
+              const auto firstCodedNeighbour = static_cast<std::uint32_t>(codedNeighbours.size());
+              pending.push_back({ i,
+                firstCodedNeighbour,
+                prediction,
+                WidenToDoubles(PackFloats(x)),
+                BasisOf(field, i, codedNeighbours) });
               continue;
             }
             for (int axis = 0; axis < 3; ++axis)
@@ -2108,39 +2190,56 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           {
             const std::uint32_t i = vertex.Index;
             const float* x = positions + 3 * i;
-            const Point& prediction = vertex.Prediction;
             RebuiltVertex rebuilt{ { { 0, 0, 0 }, false }, {} };
             Correction& correction = rebuilt.Coded;
             float* out = rebuilt.Position;
-            const Point refined = RefinedPrediction(prediction, predictor, field, i);
+            const std::uint32_t* neighbours = codedNeighbours.data() + vertex.FirstCodedNeighbour;
+            const PackedPoint refined = vertex.Prediction +
+              PackDoubles(PredictDeviation(predictor,
+                vertex.Basis,
+                ReadsNeighbours(predictor)
+                  ? DeviationSum(neighbours, neighbours + vertex.Basis.Count, deviation)
+                  : Point{ 0.0, 0.0, 0.0 })
+                            .data());
+            PackedFloatPoint position;
             if (lossless)
             {
-              LosslessCode(refined, x, correction.Code);
-              LosslessPosition(refined, correction.Code, out);
+              const Point unpacked = Unpacked(refined);
+              LosslessCode(unpacked, x, correction.Code);
+              LosslessPosition(unpacked, correction.Code, out);
+              position = PackFloats(out);
             }
             else
             {
               bool representable = step > 0.0;
-              for (int axis = 0; axis < 3 && representable; ++axis)
+              PackedPoint scaled{};
+              if (representable)
               {
-                const double scaled = RoundHalfAwayFromZero((x[axis] - refined[axis]) / step);
-                representable = std::fabs(scaled) < MaximumResidualCode;
-                correction.Code[axis] = representable ? static_cast<std::int64_t>(scaled) : 0;
+                scaled = RoundHalfAwayFromZero((vertex.Target - refined) / step);
+                representable = CodesOf(scaled, correction.Code);
               }
               if (representable)
               {
-                CorrectedPosition(refined, correction.Code, step, out);
-                representable = withinBound.Holds(out, x);
+                // CorrectedPosition's arithmetic (from the codes: a rounded -0.0 step is +0.0).
+                const PackedPoint codes = { DoublePair{ static_cast<double>(correction.Code[0]),
+                                              static_cast<double>(correction.Code[1]) },
+                  static_cast<double>(correction.Code[2]) };
+                position = RoundToFloats(refined + codes * step);
+                representable =
+                  withinBound.HoldsSquared(SquaredNorm(WidenToDoubles(position) - vertex.Target));
               }
               if (!representable)
               {
-                std::copy(x, x + 3, out);
+                position = PackFloats(x);
               }
+              StoreCoordinates(position, out);
               correction.Escaped = !representable;
             }
-            for (int axis = 0; axis < 3; ++axis)
+            // Later vertices of this trial read it; the other predictors' trials read none, and
+            // the chosen trial's deviations are stored once it is chosen.
+            if (ReadsNeighbours(predictor))
             {
-              deviation[3 * i + axis] = out[axis] - prediction[axis];
+              StoreCoordinates(WidenToDoubles(position) - vertex.Prediction, deviation + 3 * i);
             }
             return rebuilt;
           };
@@ -2153,6 +2252,14 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           std::vector<RebuiltVertex>& trial = work.BlockTrial[b];
           if (!pending.empty())
           {
+            // Sized once to the largest group: a trial overwrites the vertices it rebuilds.
+            for (std::vector<RebuiltVertex>* vertices : { &best, &trial })
+            {
+              if (vertices->size() < pending.size())
+              {
+                vertices->resize(pending.size());
+              }
+            }
             const int lastChoice = static_cast<int>(work.GroupPredictor[g]);
             int chosen = NumberOfDeviationPredictors;
             double fewestBits = Infinity;
@@ -2161,18 +2268,21 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               const int k = order == 0 ? lastChoice : (order <= lastChoice ? order - 1 : order);
               const auto beaten = [&](double bits)
               { return bits > fewestBits || (bits == fewestBits && k > chosen); };
-              trial.clear();
               double bits = 0.0;
-              for (std::size_t v = 0; v < pending.size() && !beaten(bits); ++v)
+              std::size_t v = 0;
+              const std::size_t vertices = pending.size();
+              while (
+                v < vertices && !beaten(LeastTrialBits(bits, static_cast<double>(vertices - v))))
               {
-                trial.push_back(reconstruct(pending[v], static_cast<DeviationPredictor>(k)));
-                const Correction& correction = trial.back().Coded;
-                bits += correction.Escaped ? 96.0
+                trial[v] = reconstruct(pending[v], static_cast<DeviationPredictor>(k));
+                const Correction& correction = trial[v].Coded;
+                bits += correction.Escaped ? EscapedVertexBits
                                            : estimatedBits.OfInteger(correction.Code[0]) +
                     estimatedBits.OfInteger(correction.Code[1]) +
                     estimatedBits.OfInteger(correction.Code[2]);
+                ++v;
               }
-              if (trial.size() == pending.size() && !beaten(bits))
+              if (v == vertices && !beaten(bits))
               {
                 fewestBits = bits;
                 chosen = k;
@@ -2186,14 +2296,27 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             const std::uint32_t i = pending[k].Index;
             const RebuiltVertex& rebuilt = best[k];
             corrections.push_back(rebuilt.Coded);
+            if (!rebuilt.Coded.Escaped)
+            {
+              // Its coded neighbours' magnitudes are final: earlier groups', this group's earlier
+              // corrected vertices' (set by this loop) and the uncorrected ones' zeros.
+              SetSizeClasses(state,
+                codeMagnitudes,
+                b,
+                i,
+                codedNeighbours.data() + pending[k].FirstCodedNeighbour,
+                pending[k].Basis.Count,
+                corrections.back());
+            }
             for (int axis = 0; axis < 3; ++axis)
             {
               codeMagnitudes.Set(b,
                 3 * i + axis,
                 rebuilt.Coded.Escaped ? 0 : CodeMagnitude(rebuilt.Coded.Code[axis]));
-              deviation[3 * i + axis] = rebuilt.Position[axis] - pending[k].Prediction[axis];
               current[3 * i + axis] = rebuilt.Position[axis];
             }
+            StoreCoordinates(WidenToDoubles(PackFloats(rebuilt.Position)) - pending[k].Prediction,
+              deviation + 3 * i);
           }
           // Summed in group order, as the decoder sums them.
           packed.Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
@@ -2251,10 +2374,10 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           }
           else
           {
-            const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, begin, i);
             for (int axis = 0; axis < 3; ++axis)
             {
-              models.Residual[axis].Encode(coder, correction->Code[axis], evidence[axis]);
+              models.Residual[axis].EncodeInClass(
+                coder, correction->Code[axis], correction->SizeClass[axis]);
             }
           }
           ++correction;
