@@ -2594,9 +2594,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, begin, i);
             for (int axis = 0; axis < 3; ++axis)
             {
-              const int modelClass = ResidualModels::ClassOf(evidence[axis]);
-              stale.Mark(axis, modelClass);
-              correction.Code[axis] = models.Residual[axis].DecodeInClass(coder, modelClass);
+              const int sizeClass = ResidualModels::ClassOf(evidence[axis]);
+              stale.Mark(axis, sizeClass);
+              correction.Code[axis] = models.Residual[axis].DecodeInClass(coder, sizeClass);
               codeMagnitudes.Set(b, 3 * i + axis, CodeMagnitude(correction.Code[axis]));
             }
           }

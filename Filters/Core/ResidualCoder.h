@@ -59,7 +59,9 @@ public:
     this->EncodeInClass(coder, residual, ClassOf(evidence));
   }
 
-  /// Encode with the evidence's class taken beforehand.
+  /// Encode and Decode with the evidence's class (ClassOf) taken beforehand, by a caller that
+  /// knows it already or keeps it (a decoder copying its models class by class:
+  /// StaleResidualClasses.h).
   void EncodeInClass(RangeEncoder& coder, std::int64_t residual, int sizeClass)
   {
     this->Models[sizeClass].Encode(coder, residual);
@@ -70,17 +72,15 @@ public:
     return this->DecodeInClass(coder, ClassOf(evidence));
   }
 
-  /// Decode for a caller that keeps the class (ClassOf its evidence) to copy models class by
-  /// class (StaleResidualClasses.h).
-  std::int64_t DecodeInClass(RangeDecoder& coder, int modelClass)
+  std::int64_t DecodeInClass(RangeDecoder& coder, int sizeClass)
   {
-    return this->Models[modelClass].Decode(coder);
+    return this->Models[sizeClass].Decode(coder);
   }
 
-  /// Makes the models of one class those of `source`.
-  void CopyClass(const ResidualModels& source, int modelClass)
+  /// Makes the models of one size class those of `source`.
+  void CopyClass(const ResidualModels& source, int sizeClass)
   {
-    this->Models[modelClass] = source.Models[modelClass];
+    this->Models[sizeClass] = source.Models[sizeClass];
   }
 
   /// Any 64-bit residual: those beyond the models' 33-bit reach (lossless float64 and 64-bit

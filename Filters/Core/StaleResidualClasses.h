@@ -18,23 +18,20 @@ namespace aoc
 class StaleResidualClasses
 {
 public:
-  void Mark(int axis, int modelClass)
-  {
-    this->Stale[axis].set(static_cast<std::size_t>(modelClass));
-  }
+  void Mark(int axis, int sizeClass) { this->Stale[axis].set(static_cast<std::size_t>(sizeClass)); }
 
   /// Makes `copy` equal to `source` in the stale classes; nothing is stale after.
   void Refresh(ResidualModels (&copy)[3], const ResidualModels (&source)[3])
   {
     for (int axis = 0; axis < 3; ++axis)
     {
-      for (int modelClass = 0; this->Stale[axis].any() && modelClass < ResidualModels::Classes;
-           ++modelClass)
+      for (int sizeClass = 0; this->Stale[axis].any() && sizeClass < ResidualModels::Classes;
+           ++sizeClass)
       {
-        if (this->Stale[axis].test(static_cast<std::size_t>(modelClass)))
+        if (this->Stale[axis].test(static_cast<std::size_t>(sizeClass)))
         {
-          copy[axis].CopyClass(source[axis], modelClass);
-          this->Stale[axis].reset(static_cast<std::size_t>(modelClass));
+          copy[axis].CopyClass(source[axis], sizeClass);
+          this->Stale[axis].reset(static_cast<std::size_t>(sizeClass));
         }
       }
     }
