@@ -55,6 +55,15 @@ path = os.path.realpath(affineoctree.__file__)
 sys.exit(0 if path.startswith('/usr/lib/') else 'affineoctree imported from ' + path)"
 /usr/bin/python3 "$root/Examples/Python/encode_with_vtk.py" "$work/python3.aoc"
 
+echo "test-deb: aoctree"
+# The installed tool finds its VTK formats module (aoctree-vtk.so, loaded only for VTK formats)
+# where the package put it.
+/usr/bin/aoctree decode "$work/python3.aoc" "$work/cli.npz"
+/usr/bin/aoctree decode "$work/python3.aoc" "$work/cli.pvd"
+/usr/bin/aoctree encode "$work/cli.pvd" "$work/cli.aoc"
+[[ -s "$work/cli.npz" && -s "$work/cli.aoc" ]] ||
+  { echo "test-deb: the installed aoctree wrote no .npz or .aoc" >&2; exit 1; }
+
 echo "test-deb: ParaView GUI"
 AOC_GUI_RESULT="$work/gui/result.txt" AOC_GUI_OUTPUT="$work/gui" \
   PYTHONPATH="$root/Scripts:$root/Examples/Python:$root/Testing/Python" \
