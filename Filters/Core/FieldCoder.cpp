@@ -201,12 +201,8 @@ void PredictComponent(std::uint32_t component,
   const bool parallelograms =
     spatial == FieldCoder::Correction::Parallelogram && neighbours.HasParallelograms();
   const std::size_t tuples = neighbours.Tuples();
-  for (std::size_t tuple = 0; tuple < tuples; ++tuple)
+  const auto predictTuple = [&](std::size_t tuple)
   {
-    if (!IsSampled(tuple, stride))
-    {
-      continue;
-    }
     const std::size_t index = tuple * components + component;
     double prediction = temporal[tuple];
     const std::uint32_t first = parallelograms ? neighbours.ParallelogramOffsets[tuple] : 0;
@@ -235,6 +231,15 @@ void PredictComponent(std::uint32_t component,
       }
     }
     current[index] = visit(tuple, index, Finite(prediction));
+  };
+  // Block after block of the sampled ones (IsSampled), rather than every tuple asked.
+  for (std::size_t block = 0; block < tuples; block += SampleBlock * stride)
+  {
+    const std::size_t blockEnd = std::min(block + SampleBlock, tuples);
+    for (std::size_t tuple = block; tuple < blockEnd; ++tuple)
+    {
+      predictTuple(tuple);
+    }
   }
 }
 
@@ -608,11 +613,15 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
   const std::size_t tuples = neighbours.Tuples();
   const std::uint32_t components = input.Components;
   std::vector<double> targets(tuples), inputs(tuples);
-  for (std::size_t tuple = 0; tuple < tuples; ++tuple)
-  {
-    targets[tuple] = FloatValueAt(input, tuple * components + component);
-    inputs[tuple] = Finite(targets[tuple]);
-  }
+  WithFloatValues(input,
+    [&](const auto& valueAt)
+    {
+      for (std::size_t tuple = 0; tuple < tuples; ++tuple)
+      {
+        targets[tuple] = valueAt(tuple * components + component);
+        inputs[tuple] = Finite(targets[tuple]);
+      }
+    });
   // The bits a value's residual would cost, and (in `rebuilt`) the value the coder would rebuild.
   const auto estimate = [&](std::size_t tuple, double prediction, double& rebuilt)
   {

@@ -1,7 +1,48 @@
 #include "RecurrenceFits.h"
 
+#include <algorithm>
+
 namespace aoc
 {
+
+namespace
+{
+/// The frames SumNewestProducts sums together, each in its own pair of sums: the samples are
+/// read once for the group, and the group's sums vectorize across its frames.
+constexpr std::uint32_t Group = 4;
+
+/// Column 0 of the normal equations and their right-hand side at rows [first, first + Count):
+/// the products of each of those frames' samples (their `image`) with the newest frame's and with
+/// the targets, summed over the samples in order.
+template<std::uint32_t Count, class Value, class Image>
+void SumNewestProducts(const Value* const* frames,
+  std::size_t spacing,
+  const std::vector<double>& values,
+  const std::vector<double>& newest,
+  const Image& image,
+  std::uint32_t first,
+  FieldHistory::NormalEquations& equations)
+{
+  double column[Count] = {}, right[Count] = {};
+  const Value* pasts[Count];
+  std::copy(frames, frames + Count, pasts);
+  for (std::size_t sample = 0, tuple = 0; sample < values.size(); ++sample, tuple += spacing)
+  {
+    const double value = values[sample], latest = newest[sample];
+    for (std::uint32_t j = 0; j < Count; ++j)
+    {
+      const double past = image(static_cast<double>(pasts[j][tuple]));
+      column[j] += past * latest;
+      right[j] += value * past;
+    }
+  }
+  for (std::uint32_t j = 0; j < Count; ++j)
+  {
+    equations.Matrix[first + j][0] = column[j];
+    equations.Right[first + j] = right[j];
+  }
+}
+}
 
 FieldHistory::NormalEquations RecurrenceFits::Fit(const FieldHistory& past,
   std::uint32_t longest,
@@ -44,30 +85,54 @@ bool RecurrenceFits::Shift(const FieldHistory& past,
 {
   equations = FieldHistory::NormalEquations();
   equations.Longest = longest;
-  // The products with the newest frame: column 0 of the matrix, and the right-hand side, summed
-  // in contiguous arrays (the matrix's column is not) so that the sums vectorize.
-  double column[FieldHistory::LongestOrder] = {}, right[FieldHistory::LongestOrder] = {};
-  const bool complete = past.ForEachSample(longest,
+  // The products with the newest frame: column 0 of the matrix, and the right-hand side. The
+  // samples' targets and newest values are gathered once, then each frame's sums taken over the
+  // samples in order (the same terms added in the same order as sample after sample, so the same
+  // bits), without gathering a row of every kept frame at every sample.
+  bool complete = true;
+  past.WithFrames(longest,
     component,
-    target,
-    carried.Spacing,
-    squares,
-    [&](double value, const double* row)
+    [&](const auto* frames)
     {
-      for (std::uint32_t r = 0; r < longest; ++r)
+      const std::size_t spacing = carried.Spacing;
+      std::vector<double> values, newest;
+      values.reserve(target.size() / spacing + 1);
+      newest.reserve(target.size() / spacing + 1);
+      const auto sums = [&](const auto& image)
       {
-        column[r] += row[r] * row[0];
-        right[r] += value * row[r];
+        for (std::size_t tuple = 0; tuple < target.size(); tuple += spacing)
+        {
+          const double value = image(target[tuple]);
+          if (!std::isfinite(value))
+          {
+            complete = false;
+            return;
+          }
+          values.push_back(value);
+          newest.push_back(image(static_cast<double>(frames[0][tuple])));
+        }
+        std::uint32_t r = 0;
+        for (; r + Group <= longest; r += Group)
+        {
+          SumNewestProducts<Group>(frames + r, spacing, values, newest, image, r, equations);
+        }
+        for (; r < longest; ++r)
+        {
+          SumNewestProducts<1>(frames + r, spacing, values, newest, image, r, equations);
+        }
+      };
+      if (squares)
+      {
+        sums([](double value) { return SignedSquare(value); });
+      }
+      else
+      {
+        sums([](double value) { return value; });
       }
     });
   if (!complete)
   {
     return false;
-  }
-  for (std::uint32_t r = 0; r < longest; ++r)
-  {
-    equations.Matrix[r][0] = column[r];
-    equations.Right[r] = right[r];
   }
   for (std::uint32_t r = 1; r < longest; ++r)
   {
