@@ -201,44 +201,40 @@ void PredictComponent(std::uint32_t component,
   const bool parallelograms =
     spatial == FieldCoder::Correction::Parallelogram && neighbours.HasParallelograms();
   const std::size_t tuples = neighbours.Tuples();
-  const auto predictTuple = [&](std::size_t tuple)
-  {
-    const std::size_t index = tuple * components + component;
-    double prediction = temporal[tuple];
-    const std::uint32_t first = parallelograms ? neighbours.ParallelogramOffsets[tuple] : 0;
-    const std::uint32_t last = parallelograms ? neighbours.ParallelogramOffsets[tuple + 1] : 0;
-    if (last > first)
-    {
-      double correction = 0.0;
-      for (std::uint32_t k = first; k < last; ++k)
-      {
-        const std::uint32_t* corners = &neighbours.Parallelograms[3 * std::size_t{ k }];
-        correction += errorAt(corners[0]) + errorAt(corners[1]) - errorAt(corners[2]);
-      }
-      prediction += correction / static_cast<double>(last - first);
-    }
-    else if (spatial != FieldCoder::Correction::None)
-    {
-      const std::uint32_t begin = neighbours.Offsets[tuple], end = neighbours.Offsets[tuple + 1];
-      if (end > begin)
-      {
-        double correction = 0.0;
-        for (std::uint32_t k = begin; k < end; ++k)
-        {
-          correction += errorAt(neighbours.Ids[k]);
-        }
-        prediction += correction / static_cast<double>(end - begin);
-      }
-    }
-    current[index] = visit(tuple, index, Finite(prediction));
-  };
   // Block after block of the sampled ones (IsSampled), rather than every tuple asked.
   for (std::size_t block = 0; block < tuples; block += SampleBlock * stride)
   {
     const std::size_t blockEnd = std::min(block + SampleBlock, tuples);
     for (std::size_t tuple = block; tuple < blockEnd; ++tuple)
     {
-      predictTuple(tuple);
+      const std::size_t index = tuple * components + component;
+      double prediction = temporal[tuple];
+      const std::uint32_t first = parallelograms ? neighbours.ParallelogramOffsets[tuple] : 0;
+      const std::uint32_t last = parallelograms ? neighbours.ParallelogramOffsets[tuple + 1] : 0;
+      if (last > first)
+      {
+        double correction = 0.0;
+        for (std::uint32_t k = first; k < last; ++k)
+        {
+          const std::uint32_t* corners = &neighbours.Parallelograms[3 * std::size_t{ k }];
+          correction += errorAt(corners[0]) + errorAt(corners[1]) - errorAt(corners[2]);
+        }
+        prediction += correction / static_cast<double>(last - first);
+      }
+      else if (spatial != FieldCoder::Correction::None)
+      {
+        const std::uint32_t begin = neighbours.Offsets[tuple], end = neighbours.Offsets[tuple + 1];
+        if (end > begin)
+        {
+          double correction = 0.0;
+          for (std::uint32_t k = begin; k < end; ++k)
+          {
+            correction += errorAt(neighbours.Ids[k]);
+          }
+          prediction += correction / static_cast<double>(end - begin);
+        }
+      }
+      current[index] = visit(tuple, index, Finite(prediction));
     }
   }
 }
