@@ -23,20 +23,24 @@
 namespace
 {
 
-/// zstd-19 of the offsets, the connectivity and the types, back to back, as a file would hold
-/// them.
+/// zstd-19 of the offsets, the connectivity and the types, back to back, as a VTK file holds
+/// them: 64-bit ids (vtkIdType), whatever width the codec keeps them in memory.
 std::size_t RawArraysWithZstd19(const aoc::Topology& topology)
 {
   const aoc::CellArray& cells = topology.Cells;
   std::vector<std::uint8_t> raw;
-  const auto append = [&raw](const void* data, std::size_t size)
+  const auto appendIds = [&raw](const auto& ids)
   {
-    const auto* bytes = static_cast<const std::uint8_t*>(data);
-    raw.insert(raw.end(), bytes, bytes + size);
+    for (const auto id : ids)
+    {
+      const auto wide = static_cast<std::int64_t>(id);
+      const auto* bytes = reinterpret_cast<const std::uint8_t*>(&wide);
+      raw.insert(raw.end(), bytes, bytes + sizeof(wide));
+    }
   };
-  append(cells.Offsets.data(), 8 * cells.Offsets.size());
-  append(cells.Connectivity.data(), 8 * cells.Connectivity.size());
-  append(topology.CellTypes.data(), topology.CellTypes.size());
+  appendIds(cells.Offsets);
+  appendIds(cells.Connectivity);
+  raw.insert(raw.end(), topology.CellTypes.begin(), topology.CellTypes.end());
   std::vector<std::uint8_t> compressed(ZSTD_compressBound(raw.size()));
   const std::size_t size =
     ZSTD_compress(compressed.data(), compressed.size(), raw.data(), raw.size(), 19);
