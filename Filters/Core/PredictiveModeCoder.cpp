@@ -19,7 +19,6 @@
 #include <cstring>
 #include <functional>
 #include <limits>
-#include <optional>
 #include <string>
 
 namespace aoc
@@ -1350,6 +1349,9 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
   std::vector<ByteSpan> Spans;
+  /// The decoder's centroids of a long-term reference, measured beside the state (which keeps
+  /// the previous frame's until the frame has decoded, as a refused packet must leave it).
+  std::vector<Point> ReferenceCentroids;
   /// The decoder's working copy of the blocks' contexts: a copy of the sequence state's contexts
   /// named DecodedModelsOf (0: of none) but in their stale classes.
   std::vector<VertexModels> DecodedModels;
@@ -1460,23 +1462,26 @@ std::uint64_t BlockChecksum(const float* positions, std::size_t block, std::size
   return PositionChecksum(positions + 3 * begin, 3 * (end - begin));
 }
 
-/// Makes `positions` the reference of the next predicted frame: their root cube edge, cluster
-/// centroids and block checksums, measured block by block (after an intra frame; predicted frames
-/// accumulate theirs while they reconstruct).
-void MeasureReference(WorkerPool& pool,
+/// The root cube edge and cluster centroids of `positions`, measured block by block into
+/// `geometry`, and with `checksums` (one per block) each block's checksum in the same pass.
+double MeasureGeometry(WorkerPool& pool,
   BlockGeometry& geometry,
   const float* positions,
-  SequenceState& state)
+  const SequenceState& state,
+  std::vector<Point>& centroids,
+  std::uint64_t* checksums)
 {
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
   const std::size_t clusters = state.Tables->ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
   geometry.Reset(blocks, clusters);
-  state.ReferenceBlockChecksum.resize(blocks);
   pool.ForEach(blocks,
     [&](std::size_t b)
     {
-      state.ReferenceBlockChecksum[b] = BlockChecksum(positions, b, numberOfPoints);
+      if (checksums)
+      {
+        checksums[b] = BlockChecksum(positions, b, numberOfPoints);
+      }
       BlockGeometryAccumulator accumulator(geometry, b, clusters);
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
@@ -1490,8 +1495,20 @@ void MeasureReference(WorkerPool& pool,
       }
       accumulator.Finish();
     });
-  state.LastRootCubeEdge =
-    CombineBlockGeometry(geometry, state.Tables->ClusterSize, numberOfPoints, state.LastCentroids);
+  return CombineBlockGeometry(geometry, state.Tables->ClusterSize, numberOfPoints, centroids);
+}
+
+/// Makes `positions` the reference of the next predicted frame: their root cube edge, cluster
+/// centroids and block checksums (after an intra frame; predicted frames accumulate theirs while
+/// they reconstruct).
+void MeasureReference(WorkerPool& pool,
+  BlockGeometry& geometry,
+  const float* positions,
+  SequenceState& state)
+{
+  state.ReferenceBlockChecksum.resize(BlockCount(state.Tables->ClusterOfVertex.size()));
+  state.LastRootCubeEdge = MeasureGeometry(
+    pool, geometry, positions, state, state.LastCentroids, state.ReferenceBlockChecksum.data());
 }
 
 /// A predicted frame stored raw (RawPositions.h) becomes the reference as it is, and the period
@@ -2445,21 +2462,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   RangeDecoder motionCoder(spans[0].Data, spans[0].Size);
   MotionModels motionModels = state.MotionContexts;
   const std::size_t referenceBack = DecodeReferenceChoice(motionCoder, motionModels);
-  // A refused packet leaves the decoder on its last good frame: the state as it was before the
-  // switch to a long-term reference comes back unless the frame decodes.
-  std::optional<SequenceState> beforeSwitch;
-  const struct RestoreOnFailure
-  {
-    SequenceState& State;
-    std::optional<SequenceState>& Before;
-    ~RestoreOnFailure()
-    {
-      if (this->Before)
-      {
-        this->State = std::move(*this->Before);
-      }
-    }
-  } restore{ state, beforeSwitch };
+  const Point* centroids = state.LastCentroids.data();
+  const float* previous = reconstruction.data();
   if (referenceBack > 0)
   {
     if (referenceBack >= state.Window.Entries())
@@ -2476,14 +2480,15 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
         throw CodecError(wrongReference);
       }
     }
-    beforeSwitch = state;
-    AdoptLongTermReference(work.Pool, work.Geometry, referenceBack, state);
+    // The centroids are all a long-term reference changes here (AdoptLongTermReference keeps the
+    // bound, and its checksums go unread: the entry is the window's own copy), so the state is
+    // left as it was: no copy of it to restore if the packet is refused.
+    previous = state.Window.Earlier(referenceBack).data();
+    MeasureGeometry(work.Pool, work.Geometry, previous, state, work.ReferenceCentroids, nullptr);
+    centroids = work.ReferenceCentroids.data();
   }
-  const float* previous =
-    referenceBack > 0 ? state.Window.Earlier(referenceBack).data() : reconstruction.data();
   const double bound = this->Parameters.MaximumError * state.LastRootCubeEdge;
   const double step = CorrectionStep(bound);
-  const Point* centroids = state.LastCentroids.data();
   work.ChosenMotion.resize(clusters);
   work.Updates.resize(clusters);
   for (std::size_t c = 0; c < clusters; ++c)
@@ -2527,7 +2532,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
       const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
       // A long-term reference's blocks need no check: the caller's frame was checked before the
-      // switch, and the entry's checksums were just measured from the window's own copy of it.
+      // switch, and the entry is the window's own copy.
       if (referenceBack == 0 &&
         BlockChecksum(previous, b, numberOfPoints) != state.ReferenceBlockChecksum[b])
       {
@@ -2691,7 +2696,6 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   work.DecodedModelsOf = state.DecodedContextsId;
   work.AdoptCodedFrame(state, reconstruction);
   PushPrevious(state.Window, work.Current, referenceBack);
-  beforeSwitch.reset();
   this->Decoded = FrameStatistics();
   this->Decoded.Matrices = static_cast<std::size_t>(std::count_if(state.LastUpdate.begin(),
     state.LastUpdate.end(),
