@@ -1462,13 +1462,15 @@ std::uint64_t BlockChecksum(const float* positions, std::size_t block, std::size
   return PositionChecksum(positions + 3 * begin, 3 * (end - begin));
 }
 
-/// The root cube edge and cluster centroids of `positions`, measured block by block into
-/// `geometry`, and with `checksums` (one per block) each block's checksum in the same pass.
-double MeasureGeometry(WorkerPool& pool,
+/// The cluster centroids of `positions`, measured block by block into `geometry`; with `edge`
+/// their root cube edge too, and with `checksums` (one per block) each block's checksum, in the
+/// same pass.
+void MeasureGeometry(WorkerPool& pool,
   BlockGeometry& geometry,
   const float* positions,
   const SequenceState& state,
   std::vector<Point>& centroids,
+  double* edge,
   std::uint64_t* checksums)
 {
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
@@ -1487,15 +1489,34 @@ double MeasureGeometry(WorkerPool& pool,
       {
         Point sum{ 0.0, 0.0, 0.0 };
         const GroupRange group = GroupOf(state, b * clusters + c);
-        for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+        if (edge)
         {
-          accumulator.Add(positions + 3 * *i, sum);
+          for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+          {
+            accumulator.Add(positions + 3 * *i, sum);
+          }
+        }
+        else
+        {
+          // The sums alone, as Add makes them: a third of its work.
+          for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+          {
+            for (int axis = 0; axis < 3; ++axis)
+            {
+              sum[axis] += positions[3 * *i + axis];
+            }
+          }
         }
         accumulator.FinishGroup(c, sum);
       }
       accumulator.Finish();
     });
-  return CombineBlockGeometry(geometry, state.Tables->ClusterSize, numberOfPoints, centroids);
+  const double measuredEdge =
+    CombineBlockGeometry(geometry, state.Tables->ClusterSize, numberOfPoints, centroids);
+  if (edge)
+  {
+    *edge = measuredEdge;
+  }
 }
 
 /// Makes `positions` the reference of the next predicted frame: their root cube edge, cluster
@@ -1507,8 +1528,13 @@ void MeasureReference(WorkerPool& pool,
   SequenceState& state)
 {
   state.ReferenceBlockChecksum.resize(BlockCount(state.Tables->ClusterOfVertex.size()));
-  state.LastRootCubeEdge = MeasureGeometry(
-    pool, geometry, positions, state, state.LastCentroids, state.ReferenceBlockChecksum.data());
+  MeasureGeometry(pool,
+    geometry,
+    positions,
+    state,
+    state.LastCentroids,
+    &state.LastRootCubeEdge,
+    state.ReferenceBlockChecksum.data());
 }
 
 /// A predicted frame stored raw (RawPositions.h) becomes the reference as it is, and the period
@@ -2484,7 +2510,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     // bound, and its checksums go unread: the entry is the window's own copy), so the state is
     // left as it was: no copy of it to restore if the packet is refused.
     previous = state.Window.Earlier(referenceBack).data();
-    MeasureGeometry(work.Pool, work.Geometry, previous, state, work.ReferenceCentroids, nullptr);
+    MeasureGeometry(
+      work.Pool, work.Geometry, previous, state, work.ReferenceCentroids, nullptr, nullptr);
     centroids = work.ReferenceCentroids.data();
   }
   const double bound = this->Parameters.MaximumError * state.LastRootCubeEdge;
