@@ -1440,7 +1440,10 @@ std::size_t PredictiveModeCoder::StateBytes() const
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
     state.LastCodeMagnitudes.Bytes() + ElementBytes(state.LastDeviation) +
     ElementBytes(state.CodingRank) + ElementBytes(state.GroupPredictorLastFrame) +
-    sizeof(state.MotionContexts) + ElementBytes(state.VertexContexts) + state.Window.StateBytes();
+    sizeof(state.MotionContexts) + ElementBytes(state.VertexContexts) + state.Window.StateBytes() +
+    (state.WindowCentroids.empty()
+        ? 0
+        : state.WindowCentroids.size() * ElementBytes(state.WindowCentroids.front()));
 }
 
 namespace
@@ -1581,6 +1584,30 @@ void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::si
   {
     previous = std::move(*dropped);
   }
+}
+
+/// PushPrevious for a decoder, which keeps the centroids of the frames the window stores beside
+/// them (SequenceState::WindowCentroids): `previousCentroids` are those of `previous`. Where the
+/// window already holds frames without theirs, none are kept.
+void PushDecodedPrevious(SequenceState& state,
+  std::vector<float>& previous,
+  std::vector<Point>&& previousCentroids,
+  std::size_t currentBack)
+{
+  std::deque<std::vector<Point>>& centroids = state.WindowCentroids;
+  if (centroids.size() + 1 != state.Window.Entries())
+  {
+    centroids.clear();
+  }
+  else if (state.Window.Stores())
+  {
+    centroids.push_front(std::move(previousCentroids));
+    if (centroids.size() > state.Window.StoredCapacity())
+    {
+      centroids.pop_back();
+    }
+  }
+  PushPrevious(state.Window, previous, currentBack);
 }
 
 /// The reference field that opens the motion stream: one adaptive bit, and for a long-term
@@ -2473,9 +2500,10 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     std::vector<float> decoded;
     LoadRawPositions(payload, decoded);
     RequireFiniteDecoded(decoded, "predictive raw");
+    std::vector<Point> previousCentroids = std::move(state.LastCentroids);
     AdoptRawFrame(work.Pool, work.Geometry, decoded, state);
     reconstruction.swap(decoded);
-    PushPrevious(state.Window, decoded, 0);
+    PushDecodedPrevious(state, decoded, std::move(previousCentroids), 0);
     this->Decoded = FrameStatistics();
     this->Decoded.DirectVertices = numberOfPoints;
     return;
@@ -2510,9 +2538,17 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     // bound, and its checksums go unread: the entry is the window's own copy), so the state is
     // left as it was: no copy of it to restore if the packet is refused.
     previous = state.Window.Earlier(referenceBack).data();
-    MeasureGeometry(
-      work.Pool, work.Geometry, previous, state, work.ReferenceCentroids, nullptr, nullptr);
-    centroids = work.ReferenceCentroids.data();
+    if (state.WindowCentroids.size() + 1 == state.Window.Entries())
+    {
+      centroids = state.WindowCentroids[referenceBack - 1].data();
+    }
+    else
+    {
+      // A window filled by an encoder keeps no centroids: the entry is measured.
+      MeasureGeometry(
+        work.Pool, work.Geometry, previous, state, work.ReferenceCentroids, nullptr, nullptr);
+      centroids = work.ReferenceCentroids.data();
+    }
   }
   const double bound = this->Parameters.MaximumError * state.LastRootCubeEdge;
   const double step = CorrectionStep(bound);
@@ -2721,8 +2757,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.VertexContexts.swap(work.DecodedModels);
   state.DecodedContextsId = NextDecodedContextsId();
   work.DecodedModelsOf = state.DecodedContextsId;
+  std::vector<Point> previousCentroids = std::move(state.LastCentroids);
   work.AdoptCodedFrame(state, reconstruction);
-  PushPrevious(state.Window, work.Current, referenceBack);
+  PushDecodedPrevious(state, work.Current, std::move(previousCentroids), referenceBack);
   this->Decoded = FrameStatistics();
   this->Decoded.Matrices = static_cast<std::size_t>(std::count_if(state.LastUpdate.begin(),
     state.LastUpdate.end(),
