@@ -1,5 +1,8 @@
 #include "DeviationPredictor.h"
 
+#include <algorithm>
+#include <iterator>
+
 namespace aoc
 {
 
@@ -24,9 +27,42 @@ void SetTimeOffset(DeviationBasis& basis, const std::array<double, 3>& previousS
 }
 }
 
-DeviationBasis BasisOf(const DeviationField& field,
+CodingNeighbourEnds OrderNeighboursForCoding(const std::uint32_t* offsets,
+  std::uint32_t* neighbours,
+  const std::uint32_t* codingRank,
+  std::uint32_t blockBegin,
+  std::uint32_t blockEnd,
   std::uint32_t vertex,
-  std::vector<std::uint32_t>& codedNeighbours)
+  std::vector<std::uint32_t>& scratch)
+{
+  std::uint32_t* const first = neighbours + offsets[vertex];
+  std::uint32_t* const last = neighbours + offsets[vertex + 1];
+  const std::uint32_t rank = codingRank[vertex];
+  const auto partOf = [&](std::uint32_t n)
+  {
+    if (BlockCodedBefore(codingRank[n], rank, blockBegin))
+    {
+      return 0;
+    }
+    // Unsigned, as in BlockCodedBefore: ranks before the block wrap past its size.
+    return codingRank[n] - blockBegin < blockEnd - blockBegin ? 1 : 2;
+  };
+  scratch.clear();
+  std::uint32_t ends[2] = {};
+  for (int part = 0; part < 3; ++part)
+  {
+    std::copy_if(
+      first, last, std::back_inserter(scratch), [&](std::uint32_t n) { return partOf(n) == part; });
+    if (part < 2)
+    {
+      ends[part] = offsets[vertex] + static_cast<std::uint32_t>(scratch.size());
+    }
+  }
+  std::copy(scratch.begin(), scratch.end(), first);
+  return { ends[0], ends[1] };
+}
+
+DeviationBasis BasisOf(const DeviationField& field, std::uint32_t vertex)
 {
   DeviationBasis basis = BasisWithoutNeighbours(field, vertex);
   std::array<double, 3> previousSum{ 0.0, 0.0, 0.0 };
@@ -35,7 +71,6 @@ DeviationBasis BasisOf(const DeviationField& field,
     [&](std::uint32_t n)
     {
       AddDeviation(field.Previous, n, previousSum);
-      codedNeighbours.push_back(n);
       ++basis.Count;
     });
   SetTimeOffset(basis, previousSum);

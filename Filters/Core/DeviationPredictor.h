@@ -41,32 +41,52 @@ inline bool BlockCodedBefore(std::uint32_t rank, std::uint32_t current, std::uin
 
 /// Where the deviations live: 3 doubles per vertex, this frame's (valid for the vertices of the
 /// block coded before the current one) and the previous frame's; Neighbours[Offsets[v],
-/// Offsets[v + 1]) are v's mesh neighbours, of which those in its vertex block (coding ranks from
-/// BlockBegin on) count.
+/// CodedEnd[v]) are v's mesh neighbours in its vertex block coded before it, in mesh list order
+/// (the lists ordered by OrderNeighboursForCoding).
 struct DeviationField
 {
   const std::uint32_t* Offsets;
   const std::uint32_t* Neighbours;
-  std::uint32_t BlockBegin;
-  const std::uint32_t* CodingRank;
+  const std::uint32_t* CodedEnd;
   const double* Current;
   const double* Previous;
 };
+
+/// Where OrderNeighboursForCoding's parts of one vertex's list end.
+struct CodingNeighbourEnds
+{
+  std::uint32_t Coded;
+  std::uint32_t Block;
+};
+
+/// Orders the list Neighbours[Offsets[vertex], Offsets[vertex + 1]) of a vertex whose block's
+/// ranks are [blockBegin, blockEnd) in three parts: its block's neighbours coded before it, then
+/// its block's coded after it, then the other blocks' (BlockCodedBefore), each part in list order
+/// (a stable partition: sums over a part add in the mesh's order). Ranks are fixed for a period,
+/// so the predicted frames then find a vertex's coded neighbours without testing a rank.
+CodingNeighbourEnds OrderNeighboursForCoding(const std::uint32_t* offsets,
+  std::uint32_t* neighbours,
+  const std::uint32_t* codingRank,
+  std::uint32_t blockBegin,
+  std::uint32_t blockEnd,
+  std::uint32_t vertex,
+  std::vector<std::uint32_t>& scratch);
 
 /// Calls visit(n) for each neighbour n of `vertex` the predictors average over: those of its
 /// block coded before it, in neighbour-list order.
 template<class Visit>
 void ForEachCodedNeighbour(const DeviationField& field, std::uint32_t vertex, Visit&& visit)
 {
-  const std::uint32_t rank = field.CodingRank[vertex];
-  for (std::uint32_t k = field.Offsets[vertex]; k < field.Offsets[vertex + 1]; ++k)
+  for (std::uint32_t k = field.Offsets[vertex]; k < field.CodedEnd[vertex]; ++k)
   {
-    const std::uint32_t n = field.Neighbours[k];
-    if (BlockCodedBefore(field.CodingRank[n], rank, field.BlockBegin))
-    {
-      visit(n);
-    }
+    visit(field.Neighbours[k]);
   }
+}
+
+/// The first of the neighbours ForEachCodedNeighbour visits (CodedEnd - Offsets of them).
+inline const std::uint32_t* CodedNeighbours(const DeviationField& field, std::uint32_t vertex)
+{
+  return field.Neighbours + field.Offsets[vertex];
 }
 
 /// What every predictor's deviation of one vertex rests on apart from this frame's deviations of
@@ -79,11 +99,8 @@ struct DeviationBasis
   std::array<double, 3> TimeOffset;
 };
 
-/// The basis of `vertex` from the previous frame's deviations of its coded neighbours, which it
-/// appends to `codedNeighbours` in the order ForEachCodedNeighbour visits them.
-DeviationBasis BasisOf(const DeviationField& field,
-  std::uint32_t vertex,
-  std::vector<std::uint32_t>& codedNeighbours);
+/// The basis of `vertex` from the previous frame's deviations of its coded neighbours.
+DeviationBasis BasisOf(const DeviationField& field, std::uint32_t vertex);
 
 /// Adds the deviation of vertex `n` in `deviations` to `sum`.
 inline void AddDeviation(const double* deviations, std::uint32_t n, std::array<double, 3>& sum)

@@ -31,6 +31,7 @@ namespace
 using Motion = PredictiveModeCoder::Motion;
 using MotionUpdate = PredictiveModeCoder::MotionUpdate;
 using SequenceState = PredictiveModeCoder::SequenceState;
+using ClusterTables = PredictiveModeCoder::ClusterTables;
 using Point = std::array<double, 3>;
 
 /// Motion entries move in steps of this fraction of the error bound (measured on the shared
@@ -721,10 +722,10 @@ void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
   state.DecodedContextsId = 0;
 }
 
-/// The groups of every block (counting sort by cluster, vertex order kept) and fresh models. A
-/// block's groups list its vertices in coding order, so the coding ranks of block [begin, end)
-/// are [begin, end) too: a neighbour is in the block and coded before a vertex of rank r when
-/// begin <= rank < r (BlockCodedBefore).
+/// The groups of every block (counting sort by cluster, vertex order kept), the neighbour lists
+/// ordered for them, and fresh models. A block's groups list its vertices in coding order, so the
+/// coding ranks of block [begin, end) are [begin, end) too: a neighbour is in the block and coded
+/// before a vertex of rank r when begin <= rank < r (BlockCodedBefore).
 void BuildGroups(SequenceState& state, std::size_t blocks)
 {
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
@@ -758,13 +759,35 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
   {
     state.CodingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
   }
+  ClusterTables& tables = *state.Tables;
+  tables.CodedNeighbourEnd.resize(numberOfPoints);
+  tables.BlockNeighbourEnd.resize(numberOfPoints);
+  std::vector<std::uint32_t> scratch;
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    const auto begin = static_cast<std::uint32_t>(BlockStart(b, blocks, numberOfPoints));
+    const auto end = static_cast<std::uint32_t>(BlockStart(b + 1, blocks, numberOfPoints));
+    for (std::uint32_t i = begin; i < end; ++i)
+    {
+      const CodingNeighbourEnds ends = OrderNeighboursForCoding(tables.NeighbourOffsets.data(),
+        tables.Neighbours.data(),
+        state.CodingRank.data(),
+        begin,
+        end,
+        i,
+        scratch);
+      tables.CodedNeighbourEnd[i] = ends.Coded;
+      tables.BlockNeighbourEnd[i] = ends.Block;
+    }
+  }
   ResetPeriodHistory(state, blocks);
 }
 
 /// The correction flag's neighbour context: how many of a vertex's neighbours in the same block
 /// (never another block's, which another thread may be coding) this frame has coded as corrected
 /// so far, capped at 2. Counted forward from each corrected vertex, which are few, rather than
-/// gathered at every vertex coded.
+/// gathered at every vertex coded, and only into the neighbours coded after it: a count is read
+/// once, when its vertex is coded.
 class CorrectedNeighbourCounts
 {
 public:
@@ -773,11 +796,10 @@ public:
     std::uint8_t* counts,
     std::size_t begin,
     std::size_t end)
-    : Offsets(state.Tables->NeighbourOffsets.data())
-    , Neighbours(state.Tables->Neighbours.data())
+    : Neighbours(state.Tables->Neighbours.data())
+    , CodedEnd(state.Tables->CodedNeighbourEnd.data())
+    , BlockEnd(state.Tables->BlockNeighbourEnd.data())
     , Counts(counts)
-    , Begin(static_cast<std::uint32_t>(begin))
-    , Size(static_cast<std::uint32_t>(end - begin))
   {
     std::fill(counts + begin, counts + end, std::uint8_t{ 0 });
   }
@@ -786,23 +808,18 @@ public:
 
   void AddCorrected(std::uint32_t vertex)
   {
-    for (std::uint32_t k = this->Offsets[vertex]; k < this->Offsets[vertex + 1]; ++k)
+    for (std::uint32_t k = this->CodedEnd[vertex]; k < this->BlockEnd[vertex]; ++k)
     {
-      const std::uint32_t n = this->Neighbours[k];
-      // Unsigned: vertices before the block wrap past its size.
-      if (n - this->Begin < this->Size)
-      {
-        std::uint8_t& count = this->Counts[n];
-        count = static_cast<std::uint8_t>(count + (count < 2 ? 1 : 0));
-      }
+      std::uint8_t& count = this->Counts[this->Neighbours[k]];
+      count = static_cast<std::uint8_t>(count + (count < 2 ? 1 : 0));
     }
   }
 
 private:
-  const std::uint32_t* Offsets;
   const std::uint32_t* Neighbours;
+  const std::uint32_t* CodedEnd;
+  const std::uint32_t* BlockEnd;
   std::uint8_t* Counts;
-  std::uint32_t Begin, Size;
 };
 
 /// The vertices of one group: members [First, Last) of GroupMembers.
@@ -887,12 +904,10 @@ struct Correction
 };
 
 /// A vertex the motion alone leaves outside the bound, the motion's prediction of it, and what its
-/// deviation predictions share: the basis, and where its coded neighbours start in the group's
-/// list of them.
+/// deviation predictions share: the basis (its coded neighbours are CodedNeighbours of the field).
 struct PendingVertex
 {
   std::uint32_t Index;
-  std::uint32_t FirstCodedNeighbour;
   PackedPoint Prediction;
   /// The vertex's position, widened.
   PackedPoint Target;
@@ -930,32 +945,24 @@ void AddCodeEvidence(const CodeMagnitudeTable& codeMagnitudes,
 
 /// The evidence on the size of a vertex's correction codes, per axis: the code magnitudes along
 /// that axis of its block neighbours coded before it this frame (0 where uncorrected), and its own
-/// in the previous frame. `vertex` lies in block `block`, whose vertices start at `blockBegin`.
+/// in the previous frame. `vertex` lies in block `block`.
 std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
   const CodeMagnitudeTable& codeMagnitudes,
   std::size_t block,
-  std::size_t blockBegin,
   std::uint32_t vertex)
 {
   std::array<ResidualEvidence, 3> evidence;
-  const std::uint32_t rank = state.CodingRank[vertex];
-  const std::uint32_t* neighbours = state.Tables->Neighbours.data();
-  for (std::uint32_t k = state.Tables->NeighbourOffsets[vertex];
-       k < state.Tables->NeighbourOffsets[vertex + 1];
-       ++k)
+  const ClusterTables& tables = *state.Tables;
+  for (std::uint32_t k = tables.NeighbourOffsets[vertex]; k < tables.CodedNeighbourEnd[vertex]; ++k)
   {
-    if (BlockCodedBefore(
-          state.CodingRank[neighbours[k]], rank, static_cast<std::uint32_t>(blockBegin)))
-    {
-      AddCodeEvidence(codeMagnitudes, block, neighbours[k], evidence);
-    }
+    AddCodeEvidence(codeMagnitudes, block, tables.Neighbours[k], evidence);
   }
   AddCodeEvidence(state.LastCodeMagnitudes, block, vertex, evidence);
   return evidence;
 }
 
-/// CorrectionEvidence's size classes, from the vertex's coded neighbours as DeviationBasis lists
-/// them (the encoder has them at hand; the magnitudes are summed exactly, in any order alike).
+/// CorrectionEvidence's size classes, from the vertex's `count` coded neighbours from
+/// `codedNeighbours` on (the magnitudes are summed exactly, in any order alike).
 void SetSizeClasses(const SequenceState& state,
   const CodeMagnitudeTable& codeMagnitudes,
   std::size_t block,
@@ -978,14 +985,11 @@ void SetSizeClasses(const SequenceState& state,
 
 /// The deviations the predictors read: this frame's (`current`, filled as the vertices are
 /// rebuilt) and the previous frame's, over the neighbours within each vertex's block.
-DeviationField DeviationsOf(const SequenceState& state,
-  std::size_t blockBegin,
-  const double* current)
+DeviationField DeviationsOf(const SequenceState& state, const double* current)
 {
   return { state.Tables->NeighbourOffsets.data(),
     state.Tables->Neighbours.data(),
-    static_cast<std::uint32_t>(blockBegin),
-    state.CodingRank.data(),
+    state.Tables->CodedNeighbourEnd.data(),
     current,
     state.LastDeviation.data() };
 }
@@ -1345,7 +1349,6 @@ struct PredictiveModeCoder::PredictedWorkspace
   /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
   /// the best one so far rebuild of them.
   std::vector<std::vector<PendingVertex>> BlockPending;
-  std::vector<std::vector<std::uint32_t>> BlockCodedNeighbours;
   std::vector<std::vector<RebuiltVertex>> BlockTrial, BlockBestTrial;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
@@ -2125,7 +2128,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
   work.BlockBytes.resize(blocks);
   work.BlockPending.resize(blocks);
-  work.BlockCodedNeighbours.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
   work.Pool.ForEach(blocks,
@@ -2142,7 +2144,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       {
         float* current = work.Current.data();
         double* deviation = work.Deviation.data();
-        const DeviationField field = DeviationsOf(state, begin, deviation);
+        const DeviationField field = DeviationsOf(state, deviation);
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         PackedGeometry packed;
         const BoundTest withinBound(bound);
@@ -2155,9 +2157,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           // The motion's prediction of every vertex; the ones it leaves within the bound are
           // final already, the others wait for their correction.
           std::vector<PendingVertex>& pending = work.BlockPending[b];
-          std::vector<std::uint32_t>& codedNeighbours = work.BlockCodedNeighbours[b];
           pending.clear();
-          codedNeighbours.clear();
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
             const std::uint32_t i = *vertex;
@@ -2169,12 +2169,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             corrected[i] = (lossless ? SameBits(out, x) : withinBound.Holds(out, x)) ? 0 : 1;
             if (corrected[i])
             {
-              const auto firstCodedNeighbour = static_cast<std::uint32_t>(codedNeighbours.size());
-              pending.push_back({ i,
-                firstCodedNeighbour,
-                prediction,
-                WidenToDoubles(PackFloats(x)),
-                BasisOf(field, i, codedNeighbours) });
+              pending.push_back(
+                { i, prediction, WidenToDoubles(PackFloats(x)), BasisOf(field, i) });
               continue;
             }
             for (int axis = 0; axis < 3; ++axis)
@@ -2193,7 +2189,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             RebuiltVertex rebuilt{ { { 0, 0, 0 }, false }, {} };
             Correction& correction = rebuilt.Coded;
             float* out = rebuilt.Position;
-            const std::uint32_t* neighbours = codedNeighbours.data() + vertex.FirstCodedNeighbour;
+            const std::uint32_t* neighbours = CodedNeighbours(field, i);
             const PackedPoint refined = vertex.Prediction +
               PackDoubles(PredictDeviation(predictor,
                 vertex.Basis,
@@ -2304,7 +2300,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
                 codeMagnitudes,
                 b,
                 i,
-                codedNeighbours.data() + pending[k].FirstCodedNeighbour,
+                CodedNeighbours(field, i),
                 pending[k].Basis.Count,
                 corrections.back());
             }
@@ -2591,7 +2587,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           }
           else
           {
-            const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, begin, i);
+            const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, i);
             for (int axis = 0; axis < 3; ++axis)
             {
               const int sizeClass = ResidualModels::ClassOf(evidence[axis]);
@@ -2608,7 +2604,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
 
       float* current = work.Current.data();
       double* deviation = work.Deviation.data();
-      const DeviationField field = DeviationsOf(state, begin, deviation);
+      const DeviationField field = DeviationsOf(state, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
       PackedGeometry packed;

@@ -1,7 +1,7 @@
-// The encoder's deviation-predictor trials predict from a vertex's DeviationBasis (its coded
-// neighbours listed once for every trial); the decoder from the field. Both must give the same
-// doubles bit for bit, for every predictor, with and without coded neighbours, with block
-// boundaries.
+// The encoder's deviation-predictor trials predict from a vertex's DeviationBasis (taken once for
+// every trial); the decoder from the field. Both must give the same doubles bit for bit, for every
+// predictor, with and without coded neighbours, with block boundaries; and the neighbour lists
+// ordered for coding must hold the neighbours the rank tests pick, in their list order.
 #include "AocTestSupport.h"
 #include "DeviationPredictor.h"
 
@@ -68,27 +68,69 @@ void TestBasisPredictions()
   std::mt19937_64 random(777);
   const Neighbourhood mesh = MakeNeighbourhood(200, random);
   int mismatches = 0, withoutNeighbours = 0, withNeighbours = 0;
-  // Block boundaries in the middle too: neighbours of earlier blocks never count.
+  int misordered = 0;
+  // Block boundaries in the middle too: neighbours of other blocks never count.
   for (const std::uint32_t blockBegin : { 0u, 60u })
   {
-    const aoc::DeviationField field{ mesh.Offsets.data(),
-      mesh.Neighbours.data(),
-      blockBegin,
-      mesh.Rank.data(),
+    const std::uint32_t blockEnd = blockBegin == 0 ? 200u : 170u;
+    // Each list ordered for coding, and checked against the rank tests it stands for.
+    Neighbourhood ordered = mesh;
+    std::vector<std::uint32_t> codedEnd(200), scratch;
+    for (std::uint32_t v = 0; v < 200; ++v)
+    {
+      const std::uint32_t rank = mesh.Rank[v];
+      if (rank - blockBegin >= blockEnd - blockBegin)
+      {
+        continue;
+      }
+      const aoc::CodingNeighbourEnds ends = aoc::OrderNeighboursForCoding(ordered.Offsets.data(),
+        ordered.Neighbours.data(),
+        mesh.Rank.data(),
+        blockBegin,
+        blockEnd,
+        v,
+        scratch);
+      codedEnd[v] = ends.Coded;
+      std::vector<std::uint32_t> parts[3];
+      for (std::uint32_t k = mesh.Offsets[v]; k < mesh.Offsets[v + 1]; ++k)
+      {
+        const std::uint32_t n = mesh.Neighbours[k];
+        const bool inBlock = mesh.Rank[n] - blockBegin < blockEnd - blockBegin;
+        parts[!inBlock                                              ? 2
+            : aoc::BlockCodedBefore(mesh.Rank[n], rank, blockBegin) ? 0
+                                                                    : 1]
+          .push_back(n);
+      }
+      std::vector<std::uint32_t> expected;
+      for (const std::vector<std::uint32_t>& part : parts)
+      {
+        expected.insert(expected.end(), part.begin(), part.end());
+      }
+      const bool sameList = std::equal(expected.begin(),
+        expected.end(),
+        ordered.Neighbours.begin() + mesh.Offsets[v],
+        ordered.Neighbours.begin() + mesh.Offsets[v + 1]);
+      misordered += sameList && ends.Coded == mesh.Offsets[v] + parts[0].size() &&
+          ends.Block == ends.Coded + parts[1].size()
+        ? 0
+        : 1;
+    }
+    const aoc::DeviationField field{ ordered.Offsets.data(),
+      ordered.Neighbours.data(),
+      codedEnd.data(),
       mesh.Current.data(),
       mesh.Previous.data() };
     for (std::uint32_t v = 0; v < 200; ++v)
     {
-      if (mesh.Rank[v] < blockBegin)
+      if (mesh.Rank[v] - blockBegin >= blockEnd - blockBegin)
       {
         continue;
       }
-      std::vector<std::uint32_t> coded = { 999 };
-      const aoc::DeviationBasis basis = aoc::BasisOf(field, v, coded);
-      AOC_CHECK(coded.size() == 1 + basis.Count && coded[0] == 999);
+      const aoc::DeviationBasis basis = aoc::BasisOf(field, v);
       (basis.Count == 0 ? withoutNeighbours : withNeighbours) += 1;
+      const std::uint32_t* coded = aoc::CodedNeighbours(field, v);
       const std::array<double, 3> currentSum =
-        aoc::DeviationSum(coded.data() + 1, coded.data() + coded.size(), mesh.Current.data());
+        aoc::DeviationSum(coded, coded + basis.Count, mesh.Current.data());
       for (int p = 0; p < aoc::NumberOfDeviationPredictors; ++p)
       {
         const auto predictor = static_cast<aoc::DeviationPredictor>(p);
@@ -101,6 +143,8 @@ void TestBasisPredictions()
       }
     }
   }
+  AOC_CHECK_MSG(misordered == 0,
+    std::to_string(misordered) + " neighbour lists not in the parts of the coding order");
   AOC_CHECK_MSG(
     mismatches == 0, std::to_string(mismatches) + " basis predictions differ from the field's");
   AOC_CHECK_MSG(withoutNeighbours > 0 && withNeighbours > 0,
