@@ -844,7 +844,9 @@ double EstimatedIntegerBits(std::int64_t value)
   return value == 0 ? ZeroCodeBits : 3.0 + 2.0 * std::log2(static_cast<double>(std::llabs(value)));
 }
 
-/// EstimatedIntegerBits from a table for the small values nearly every code has.
+/// EstimatedIntegerBits from a table for the small values nearly every code has: up to 4096, for
+/// the pricing of tight bounds, where the updates not chosen leave errors of thousands of units
+/// (with 256, log2 took 5% of horse_collapse's instructions at 1e-6).
 class IntegerBitsTable
 {
 public:
@@ -874,7 +876,7 @@ public:
   }
 
 private:
-  static constexpr std::size_t Size = 256;
+  static constexpr std::size_t Size = 4096;
   double Bits[Size];
 };
 
