@@ -42,7 +42,6 @@ add_library(AffineOctreeCore STATIC
   ReferenceWindow.cpp
   RecordChain.cpp
   RecurrenceFits.cpp
-  ResidualCoder.cpp
   SequenceFile.cpp
   StillFrame.cpp
   TopologyCoder.cpp
