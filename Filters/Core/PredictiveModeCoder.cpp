@@ -2165,21 +2165,26 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             const std::uint32_t i = *vertex;
             const PackedPoint prediction = map(previous + 3 * i);
             const PackedFloatPoint packedOut = RoundToFloats(prediction);
+            const PackedPoint rounded = WidenToDoubles(packedOut);
             float out[3];
             StoreCoordinates(packedOut, out);
             const float* x = positions + 3 * i;
-            corrected[i] = (lossless ? SameBits(out, x) : withinBound.Holds(out, x)) ? 0 : 1;
+            const PackedPoint target = WidenToDoubles(PackFloats(x));
+            // Holds(out, x) in the lanes: the same differences and squares, summed in order.
+            corrected[i] = (lossless ? SameBits(out, x)
+                                     : withinBound.HoldsSquared(SquaredNorm(rounded - target)))
+              ? 0
+              : 1;
             if (corrected[i])
             {
-              pending.push_back(
-                { i, prediction, WidenToDoubles(PackFloats(x)), BasisOf(field, i) });
+              pending.push_back({ i, prediction, target, BasisOf(field, i) });
               continue;
             }
             for (int axis = 0; axis < 3; ++axis)
             {
               codeMagnitudes.Set(b, 3 * i + axis, 0);
             }
-            StoreCoordinates(WidenToDoubles(packedOut) - prediction, deviation + 3 * i);
+            StoreCoordinates(rounded - prediction, deviation + 3 * i);
             StoreCoordinates(packedOut, current + 3 * i);
           }
           // One corrected vertex as the decoder rebuilds it with `predictor`: its position,
