@@ -754,10 +754,12 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
   state.Tables->GroupMembers.resize(numberOfPoints);
   forEachVertex([&](std::size_t group, std::size_t i)
     { state.Tables->GroupMembers[next[group]++] = static_cast<std::uint32_t>(i); });
-  state.CodingRank.resize(numberOfPoints);
+  // Each vertex's place in the order the predicted frames visit their block's vertices, which
+  // only the neighbour lists' order below needs.
+  std::vector<std::uint32_t> codingRank(numberOfPoints);
   for (std::size_t k = 0; k < numberOfPoints; ++k)
   {
-    state.CodingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
+    codingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
   }
   ClusterTables& tables = *state.Tables;
   tables.CodedNeighbourEnd.resize(numberOfPoints);
@@ -771,7 +773,7 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
     {
       const CodingNeighbourEnds ends = OrderNeighboursForCoding(tables.NeighbourOffsets.data(),
         tables.Neighbours.data(),
-        state.CodingRank.data(),
+        codingRank.data(),
         begin,
         end,
         i,
@@ -1442,8 +1444,8 @@ std::size_t PredictiveModeCoder::StateBytes() const
     ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.ReferenceBlockChecksum) +
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
     state.LastCodeMagnitudes.Bytes() + ElementBytes(state.LastDeviation) +
-    ElementBytes(state.CodingRank) + ElementBytes(state.GroupPredictorLastFrame) +
-    sizeof(state.MotionContexts) + ElementBytes(state.VertexContexts) + state.Window.StateBytes();
+    ElementBytes(state.GroupPredictorLastFrame) + sizeof(state.MotionContexts) +
+    ElementBytes(state.VertexContexts) + state.Window.StateBytes();
 }
 
 namespace

@@ -137,8 +137,6 @@ public:
     /// predictors of this frame's corrections.
     CodeMagnitudeTable LastCodeMagnitudes;
     std::vector<double> LastDeviation;
-    /// Per vertex, its place in the order the predicted frames visit their block's vertices.
-    std::vector<std::uint32_t> CodingRank;
     /// Per group, the deviation predictor of its last corrected frame.
     std::vector<DeviationPredictor> GroupPredictorLastFrame;
     /// The frame this state belongs to, which a predicted packet must be coded against: per
