@@ -1163,6 +1163,15 @@ public:
       // The box of the floats themselves: exact, and without a conversion on its dependency chain.
       this->BoxLo[axis] = std::min(this->BoxLo[axis], vertex[axis]);
       this->BoxHi[axis] = std::max(this->BoxHi[axis], vertex[axis]);
+    }
+    AddToSum(vertex, groupSum);
+  }
+
+  /// Add's sum alone, where the box is not wanted.
+  static void AddToSum(const float* vertex, Point& groupSum)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
       groupSum[axis] += vertex[axis];
     }
   }
@@ -1467,13 +1476,15 @@ std::uint64_t BlockChecksum(const float* positions, std::size_t block, std::size
   return PositionChecksum(positions + 3 * begin, 3 * (end - begin));
 }
 
-/// Makes `positions` the reference of the next predicted frame: their root cube edge, cluster
-/// centroids and block checksums, measured block by block (after an intra frame; predicted frames
-/// accumulate theirs while they reconstruct).
-void MeasureReference(WorkerPool& pool,
+/// The cluster centroids of `positions` into the state, summed block by block, group by group (as
+/// a predicted frame sums its reconstruction); `asReference`, the rest of what makes `positions`
+/// the reference of the next predicted frame: their root cube edge and block checksums (after an
+/// intra frame; predicted frames accumulate theirs while they reconstruct).
+void MeasureFrame(WorkerPool& pool,
   BlockGeometry& geometry,
   const float* positions,
-  SequenceState& state)
+  SequenceState& state,
+  bool asReference)
 {
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
   const std::size_t clusters = state.Tables->ClusterSize.size();
@@ -1483,22 +1494,45 @@ void MeasureReference(WorkerPool& pool,
   pool.ForEach(blocks,
     [&](std::size_t b)
     {
-      state.ReferenceBlockChecksum[b] = BlockChecksum(positions, b, numberOfPoints);
       BlockGeometryAccumulator accumulator(geometry, b, clusters);
-      for (std::uint32_t c = 0; c < clusters; ++c)
+      const auto sumGroups = [&](auto&& add)
       {
-        Point sum{ 0.0, 0.0, 0.0 };
-        const GroupRange group = GroupOf(state, b * clusters + c);
-        for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+        for (std::uint32_t c = 0; c < clusters; ++c)
         {
-          accumulator.Add(positions + 3 * *i, sum);
+          Point sum{ 0.0, 0.0, 0.0 };
+          const GroupRange group = GroupOf(state, b * clusters + c);
+          for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+          {
+            add(positions + 3 * *i, sum);
+          }
+          accumulator.FinishGroup(c, sum);
         }
-        accumulator.FinishGroup(c, sum);
+      };
+      if (!asReference)
+      {
+        sumGroups(BlockGeometryAccumulator::AddToSum);
+        return;
       }
+      state.ReferenceBlockChecksum[b] = BlockChecksum(positions, b, numberOfPoints);
+      sumGroups([&accumulator](const float* vertex, Point& sum) { accumulator.Add(vertex, sum); });
       accumulator.Finish();
     });
-  state.LastRootCubeEdge =
+  const double edge =
     CombineBlockGeometry(geometry, state.Tables->ClusterSize, numberOfPoints, state.LastCentroids);
+  if (asReference)
+  {
+    state.LastRootCubeEdge = edge;
+  }
+}
+
+/// Makes `positions` the reference of the next predicted frame: their root cube edge, cluster
+/// centroids and block checksums, measured block by block.
+void MeasureReference(WorkerPool& pool,
+  BlockGeometry& geometry,
+  const float* positions,
+  SequenceState& state)
+{
+  MeasureFrame(pool, geometry, positions, state, true);
 }
 
 /// A predicted frame stored raw (RawPositions.h) becomes the reference as it is, and the period
@@ -1525,9 +1559,8 @@ void AdoptLongTermReference(WorkerPool& pool,
   std::size_t back,
   SequenceState& state)
 {
-  const double previousEdge = state.LastRootCubeEdge;
-  MeasureReference(pool, geometry, state.Window.Earlier(back).data(), state);
-  state.LastRootCubeEdge = previousEdge;
+  // Its checksums are not taken: a long-term entry is the window's own copy, never checked.
+  MeasureFrame(pool, geometry, state.Window.Earlier(back).data(), state, false);
 }
 
 /// Makes `previous`, the frame a predicted frame was coded against, entry 1 of the window once
