@@ -1,7 +1,6 @@
 #include "DeviationPredictor.h"
 
 #include <algorithm>
-#include <iterator>
 
 namespace aoc
 {
@@ -47,19 +46,20 @@ CodingNeighbourEnds OrderNeighboursForCoding(const std::uint32_t* offsets,
     // Unsigned, as in BlockCodedBefore: ranks before the block wrap past its size.
     return codingRank[n] - blockBegin < blockEnd - blockBegin ? 1 : 2;
   };
-  scratch.clear();
-  std::uint32_t ends[2] = {};
-  for (int part = 0; part < 3; ++part)
+  // A counting sort by part: one pass counts, the other places.
+  std::uint32_t counts[3] = { 0, 0, 0 };
+  for (const std::uint32_t* n = first; n != last; ++n)
   {
-    std::copy_if(
-      first, last, std::back_inserter(scratch), [&](std::uint32_t n) { return partOf(n) == part; });
-    if (part < 2)
-    {
-      ends[part] = offsets[vertex] + static_cast<std::uint32_t>(scratch.size());
-    }
+    ++counts[partOf(*n)];
+  }
+  std::uint32_t next[3] = { 0, counts[0], counts[0] + counts[1] };
+  scratch.resize(static_cast<std::size_t>(last - first));
+  for (const std::uint32_t* n = first; n != last; ++n)
+  {
+    scratch[next[partOf(*n)]++] = *n;
   }
   std::copy(scratch.begin(), scratch.end(), first);
-  return { ends[0], ends[1] };
+  return { offsets[vertex] + counts[0], offsets[vertex] + counts[0] + counts[1] };
 }
 
 DeviationBasis BasisOf(const DeviationField& field, std::uint32_t vertex)
