@@ -1,5 +1,7 @@
 #include "DeviationPredictor.h"
 
+#include <algorithm>
+
 namespace aoc
 {
 
@@ -24,9 +26,43 @@ void SetTimeOffset(DeviationBasis& basis, const std::array<double, 3>& previousS
 }
 }
 
-DeviationBasis BasisOf(const DeviationField& field,
+CodingNeighbourEnds OrderNeighboursForCoding(const std::uint32_t* offsets,
+  std::uint32_t* neighbours,
+  const std::uint32_t* codingRank,
+  std::uint32_t blockBegin,
+  std::uint32_t blockEnd,
   std::uint32_t vertex,
-  std::vector<std::uint32_t>& codedNeighbours)
+  std::vector<std::uint32_t>& scratch)
+{
+  std::uint32_t* const first = neighbours + offsets[vertex];
+  std::uint32_t* const last = neighbours + offsets[vertex + 1];
+  const std::uint32_t rank = codingRank[vertex];
+  const auto partOf = [&](std::uint32_t n)
+  {
+    if (BlockCodedBefore(codingRank[n], rank, blockBegin))
+    {
+      return 0;
+    }
+    // Unsigned, as in BlockCodedBefore: ranks before the block wrap past its size.
+    return codingRank[n] - blockBegin < blockEnd - blockBegin ? 1 : 2;
+  };
+  // A counting sort by part: one pass counts, the other places.
+  std::uint32_t counts[3] = { 0, 0, 0 };
+  for (const std::uint32_t* n = first; n != last; ++n)
+  {
+    ++counts[partOf(*n)];
+  }
+  std::uint32_t next[3] = { 0, counts[0], counts[0] + counts[1] };
+  scratch.resize(static_cast<std::size_t>(last - first));
+  for (const std::uint32_t* n = first; n != last; ++n)
+  {
+    scratch[next[partOf(*n)]++] = *n;
+  }
+  std::copy(scratch.begin(), scratch.end(), first);
+  return { offsets[vertex] + counts[0], offsets[vertex] + counts[0] + counts[1] };
+}
+
+DeviationBasis BasisOf(const DeviationField& field, std::uint32_t vertex)
 {
   DeviationBasis basis = BasisWithoutNeighbours(field, vertex);
   std::array<double, 3> previousSum{ 0.0, 0.0, 0.0 };
@@ -35,7 +71,6 @@ DeviationBasis BasisOf(const DeviationField& field,
     [&](std::uint32_t n)
     {
       AddDeviation(field.Previous, n, previousSum);
-      codedNeighbours.push_back(n);
       ++basis.Count;
     });
   SetTimeOffset(basis, previousSum);

@@ -30,6 +30,7 @@ namespace
 using Motion = PredictiveModeCoder::Motion;
 using MotionUpdate = PredictiveModeCoder::MotionUpdate;
 using SequenceState = PredictiveModeCoder::SequenceState;
+using ClusterTables = PredictiveModeCoder::ClusterTables;
 using Point = std::array<double, 3>;
 
 /// Motion entries move in steps of this fraction of the error bound (measured on the shared
@@ -720,10 +721,10 @@ void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
   state.DecodedContextsId = 0;
 }
 
-/// The groups of every block (counting sort by cluster, vertex order kept) and fresh models. A
-/// block's groups list its vertices in coding order, so the coding ranks of block [begin, end)
-/// are [begin, end) too: a neighbour is in the block and coded before a vertex of rank r when
-/// begin <= rank < r (BlockCodedBefore).
+/// The groups of every block (counting sort by cluster, vertex order kept), the neighbour lists
+/// ordered for them, and fresh models. A block's groups list its vertices in coding order, so the
+/// coding ranks of block [begin, end) are [begin, end) too: a neighbour is in the block and coded
+/// before a vertex of rank r when begin <= rank < r (BlockCodedBefore).
 void BuildGroups(SequenceState& state, std::size_t blocks)
 {
   const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
@@ -752,10 +753,33 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
   state.Tables->GroupMembers.resize(numberOfPoints);
   forEachVertex([&](std::size_t group, std::size_t i)
     { state.Tables->GroupMembers[next[group]++] = static_cast<std::uint32_t>(i); });
-  state.CodingRank.resize(numberOfPoints);
+  // Each vertex's place in the order the predicted frames visit their block's vertices, which
+  // only the neighbour lists' order below needs.
+  std::vector<std::uint32_t> codingRank(numberOfPoints);
   for (std::size_t k = 0; k < numberOfPoints; ++k)
   {
-    state.CodingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
+    codingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
+  }
+  ClusterTables& tables = *state.Tables;
+  tables.CodedNeighbourEnd.resize(numberOfPoints);
+  tables.BlockNeighbourEnd.resize(numberOfPoints);
+  std::vector<std::uint32_t> scratch;
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    const auto begin = static_cast<std::uint32_t>(BlockStart(b, blocks, numberOfPoints));
+    const auto end = static_cast<std::uint32_t>(BlockStart(b + 1, blocks, numberOfPoints));
+    for (std::uint32_t i = begin; i < end; ++i)
+    {
+      const CodingNeighbourEnds ends = OrderNeighboursForCoding(tables.NeighbourOffsets.data(),
+        tables.Neighbours.data(),
+        codingRank.data(),
+        begin,
+        end,
+        i,
+        scratch);
+      tables.CodedNeighbourEnd[i] = ends.Coded;
+      tables.BlockNeighbourEnd[i] = ends.Block;
+    }
   }
   ResetPeriodHistory(state, blocks);
 }
@@ -763,7 +787,8 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
 /// The correction flag's neighbour context: how many of a vertex's neighbours in the same block
 /// (never another block's, which another thread may be coding) this frame has coded as corrected
 /// so far, capped at 2. Counted forward from each corrected vertex, which are few, rather than
-/// gathered at every vertex coded.
+/// gathered at every vertex coded, and only into the neighbours coded after it: a count is read
+/// once, when its vertex is coded.
 class CorrectedNeighbourCounts
 {
 public:
@@ -772,11 +797,10 @@ public:
     std::uint8_t* counts,
     std::size_t begin,
     std::size_t end)
-    : Offsets(state.Tables->NeighbourOffsets.data())
-    , Neighbours(state.Tables->Neighbours.data())
+    : Neighbours(state.Tables->Neighbours.data())
+    , CodedEnd(state.Tables->CodedNeighbourEnd.data())
+    , BlockEnd(state.Tables->BlockNeighbourEnd.data())
     , Counts(counts)
-    , Begin(static_cast<std::uint32_t>(begin))
-    , Size(static_cast<std::uint32_t>(end - begin))
   {
     std::fill(counts + begin, counts + end, std::uint8_t{ 0 });
   }
@@ -785,23 +809,18 @@ public:
 
   void AddCorrected(std::uint32_t vertex)
   {
-    for (std::uint32_t k = this->Offsets[vertex]; k < this->Offsets[vertex + 1]; ++k)
+    for (std::uint32_t k = this->CodedEnd[vertex]; k < this->BlockEnd[vertex]; ++k)
     {
-      const std::uint32_t n = this->Neighbours[k];
-      // Unsigned: vertices before the block wrap past its size.
-      if (n - this->Begin < this->Size)
-      {
-        std::uint8_t& count = this->Counts[n];
-        count = static_cast<std::uint8_t>(count + (count < 2 ? 1 : 0));
-      }
+      std::uint8_t& count = this->Counts[this->Neighbours[k]];
+      count = static_cast<std::uint8_t>(count + (count < 2 ? 1 : 0));
     }
   }
 
 private:
-  const std::uint32_t* Offsets;
   const std::uint32_t* Neighbours;
+  const std::uint32_t* CodedEnd;
+  const std::uint32_t* BlockEnd;
   std::uint8_t* Counts;
-  std::uint32_t Begin, Size;
 };
 
 /// The vertices of one group: members [First, Last) of GroupMembers.
@@ -826,7 +845,9 @@ double EstimatedIntegerBits(std::int64_t value)
   return value == 0 ? ZeroCodeBits : 3.0 + 2.0 * std::log2(static_cast<double>(std::llabs(value)));
 }
 
-/// EstimatedIntegerBits from a table for the small values nearly every code has.
+/// EstimatedIntegerBits from a table for the small values nearly every code has: up to 4096, for
+/// the pricing of tight bounds, where the updates not chosen leave errors of thousands of units
+/// (with 256, log2 took 5% of horse_collapse's instructions at 1e-6).
 class IntegerBitsTable
 {
 public:
@@ -856,7 +877,7 @@ public:
   }
 
 private:
-  static constexpr std::size_t Size = 256;
+  static constexpr std::size_t Size = 4096;
   double Bits[Size];
 };
 
@@ -886,12 +907,10 @@ struct Correction
 };
 
 /// A vertex the motion alone leaves outside the bound, the motion's prediction of it, and what its
-/// deviation predictions share: the basis, and where its coded neighbours start in the group's
-/// list of them.
+/// deviation predictions share: the basis (its coded neighbours are CodedNeighbours of the field).
 struct PendingVertex
 {
   std::uint32_t Index;
-  std::uint32_t FirstCodedNeighbour;
   PackedPoint Prediction;
   /// The vertex's position, widened.
   PackedPoint Target;
@@ -929,32 +948,24 @@ void AddCodeEvidence(const CodeMagnitudeTable& codeMagnitudes,
 
 /// The evidence on the size of a vertex's correction codes, per axis: the code magnitudes along
 /// that axis of its block neighbours coded before it this frame (0 where uncorrected), and its own
-/// in the previous frame. `vertex` lies in block `block`, whose vertices start at `blockBegin`.
+/// in the previous frame. `vertex` lies in block `block`.
 std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
   const CodeMagnitudeTable& codeMagnitudes,
   std::size_t block,
-  std::size_t blockBegin,
   std::uint32_t vertex)
 {
   std::array<ResidualEvidence, 3> evidence;
-  const std::uint32_t rank = state.CodingRank[vertex];
-  const std::uint32_t* neighbours = state.Tables->Neighbours.data();
-  for (std::uint32_t k = state.Tables->NeighbourOffsets[vertex];
-       k < state.Tables->NeighbourOffsets[vertex + 1];
-       ++k)
+  const ClusterTables& tables = *state.Tables;
+  for (std::uint32_t k = tables.NeighbourOffsets[vertex]; k < tables.CodedNeighbourEnd[vertex]; ++k)
   {
-    if (BlockCodedBefore(
-          state.CodingRank[neighbours[k]], rank, static_cast<std::uint32_t>(blockBegin)))
-    {
-      AddCodeEvidence(codeMagnitudes, block, neighbours[k], evidence);
-    }
+    AddCodeEvidence(codeMagnitudes, block, tables.Neighbours[k], evidence);
   }
   AddCodeEvidence(state.LastCodeMagnitudes, block, vertex, evidence);
   return evidence;
 }
 
-/// CorrectionEvidence's size classes, from the vertex's coded neighbours as DeviationBasis lists
-/// them (the encoder has them at hand; the magnitudes are summed exactly, in any order alike).
+/// CorrectionEvidence's size classes, from the vertex's `count` coded neighbours from
+/// `codedNeighbours` on (the magnitudes are summed exactly, in any order alike).
 void SetSizeClasses(const SequenceState& state,
   const CodeMagnitudeTable& codeMagnitudes,
   std::size_t block,
@@ -977,14 +988,11 @@ void SetSizeClasses(const SequenceState& state,
 
 /// The deviations the predictors read: this frame's (`current`, filled as the vertices are
 /// rebuilt) and the previous frame's, over the neighbours within each vertex's block.
-DeviationField DeviationsOf(const SequenceState& state,
-  std::size_t blockBegin,
-  const double* current)
+DeviationField DeviationsOf(const SequenceState& state, const double* current)
 {
   return { state.Tables->NeighbourOffsets.data(),
     state.Tables->Neighbours.data(),
-    static_cast<std::uint32_t>(blockBegin),
-    state.CodingRank.data(),
+    state.Tables->CodedNeighbourEnd.data(),
     current,
     state.LastDeviation.data() };
 }
@@ -1154,6 +1162,15 @@ public:
       // The box of the floats themselves: exact, and without a conversion on its dependency chain.
       this->BoxLo[axis] = std::min(this->BoxLo[axis], vertex[axis]);
       this->BoxHi[axis] = std::max(this->BoxHi[axis], vertex[axis]);
+    }
+    AddToSum(vertex, groupSum);
+  }
+
+  /// Add's sum alone, where the box is not wanted.
+  static void AddToSum(const float* vertex, Point& groupSum)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
       groupSum[axis] += vertex[axis];
     }
   }
@@ -1344,7 +1361,6 @@ struct PredictiveModeCoder::PredictedWorkspace
   /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
   /// the best one so far rebuild of them.
   std::vector<std::vector<PendingVertex>> BlockPending;
-  std::vector<std::vector<std::uint32_t>> BlockCodedNeighbours;
   std::vector<std::vector<RebuiltVertex>> BlockTrial, BlockBestTrial;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
@@ -1439,8 +1455,8 @@ std::size_t PredictiveModeCoder::StateBytes() const
     ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.ReferenceBlockChecksum) +
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
     state.LastCodeMagnitudes.Bytes() + ElementBytes(state.LastDeviation) +
-    ElementBytes(state.CodingRank) + ElementBytes(state.GroupPredictorLastFrame) +
-    sizeof(state.MotionContexts) + ElementBytes(state.VertexContexts) + state.Window.StateBytes() +
+    ElementBytes(state.GroupPredictorLastFrame) + sizeof(state.MotionContexts) +
+    ElementBytes(state.VertexContexts) + state.Window.StateBytes() +
     (state.WindowCentroids.empty()
         ? 0
         : state.WindowCentroids.size() * ElementBytes(state.WindowCentroids.front()));
@@ -1488,29 +1504,27 @@ void MeasureGeometry(WorkerPool& pool,
         checksums[b] = BlockChecksum(positions, b, numberOfPoints);
       }
       BlockGeometryAccumulator accumulator(geometry, b, clusters);
-      for (std::uint32_t c = 0; c < clusters; ++c)
+      const auto sumGroups = [&](auto&& add)
       {
-        Point sum{ 0.0, 0.0, 0.0 };
-        const GroupRange group = GroupOf(state, b * clusters + c);
-        if (edge)
+        for (std::uint32_t c = 0; c < clusters; ++c)
         {
+          Point sum{ 0.0, 0.0, 0.0 };
+          const GroupRange group = GroupOf(state, b * clusters + c);
           for (const std::uint32_t* i = group.First; i != group.Last; ++i)
           {
-            accumulator.Add(positions + 3 * *i, sum);
+            add(positions + 3 * *i, sum);
           }
+          accumulator.FinishGroup(c, sum);
         }
-        else
-        {
-          // The sums alone, as Add makes them: a third of its work.
-          for (const std::uint32_t* i = group.First; i != group.Last; ++i)
-          {
-            for (int axis = 0; axis < 3; ++axis)
-            {
-              sum[axis] += positions[3 * *i + axis];
-            }
-          }
-        }
-        accumulator.FinishGroup(c, sum);
+      };
+      if (edge)
+      {
+        sumGroups(
+          [&accumulator](const float* vertex, Point& sum) { accumulator.Add(vertex, sum); });
+      }
+      else
+      {
+        sumGroups(BlockGeometryAccumulator::AddToSum);
       }
       accumulator.Finish();
     });
@@ -1564,9 +1578,15 @@ void AdoptLongTermReference(WorkerPool& pool,
   std::size_t back,
   SequenceState& state)
 {
-  const double previousEdge = state.LastRootCubeEdge;
-  MeasureReference(pool, geometry, state.Window.Earlier(back).data(), state);
-  state.LastRootCubeEdge = previousEdge;
+  // Its centroids alone: its checksums would go unread (a long-term entry is the window's own
+  // copy, never checked), its box would be dropped.
+  MeasureGeometry(pool,
+    geometry,
+    state.Window.Earlier(back).data(),
+    state,
+    state.LastCentroids,
+    nullptr,
+    nullptr);
 }
 
 /// Makes `previous`, the frame a predicted frame was coded against, entry 1 of the window once
@@ -2195,7 +2215,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
   work.BlockBytes.resize(blocks);
   work.BlockPending.resize(blocks);
-  work.BlockCodedNeighbours.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
   work.Pool.ForEach(blocks,
@@ -2212,7 +2231,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       {
         float* current = work.Current.data();
         double* deviation = work.Deviation.data();
-        const DeviationField field = DeviationsOf(state, begin, deviation);
+        const DeviationField field = DeviationsOf(state, deviation);
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         PackedGeometry packed;
         const BoundTest withinBound(bound);
@@ -2225,33 +2244,32 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           // The motion's prediction of every vertex; the ones it leaves within the bound are
           // final already, the others wait for their correction.
           std::vector<PendingVertex>& pending = work.BlockPending[b];
-          std::vector<std::uint32_t>& codedNeighbours = work.BlockCodedNeighbours[b];
           pending.clear();
-          codedNeighbours.clear();
           for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
           {
             const std::uint32_t i = *vertex;
             const PackedPoint prediction = map(previous + 3 * i);
             const PackedFloatPoint packedOut = RoundToFloats(prediction);
+            const PackedPoint rounded = WidenToDoubles(packedOut);
             float out[3];
             StoreCoordinates(packedOut, out);
             const float* x = positions + 3 * i;
-            corrected[i] = (lossless ? SameBits(out, x) : withinBound.Holds(out, x)) ? 0 : 1;
+            const PackedPoint target = WidenToDoubles(PackFloats(x));
+            // Holds(out, x) in the lanes: the same differences and squares, summed in order.
+            corrected[i] = (lossless ? SameBits(out, x)
+                                     : withinBound.HoldsSquared(SquaredNorm(rounded - target)))
+              ? 0
+              : 1;
             if (corrected[i])
             {
-              const auto firstCodedNeighbour = static_cast<std::uint32_t>(codedNeighbours.size());
-              pending.push_back({ i,
-                firstCodedNeighbour,
-                prediction,
-                WidenToDoubles(PackFloats(x)),
-                BasisOf(field, i, codedNeighbours) });
+              pending.push_back({ i, prediction, target, BasisOf(field, i) });
               continue;
             }
             for (int axis = 0; axis < 3; ++axis)
             {
               codeMagnitudes.Set(b, 3 * i + axis, 0);
             }
-            StoreCoordinates(WidenToDoubles(packedOut) - prediction, deviation + 3 * i);
+            StoreCoordinates(rounded - prediction, deviation + 3 * i);
             StoreCoordinates(packedOut, current + 3 * i);
           }
           // One corrected vertex as the decoder rebuilds it with `predictor`: its position,
@@ -2263,7 +2281,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             RebuiltVertex rebuilt{ { { 0, 0, 0 }, false }, {} };
             Correction& correction = rebuilt.Coded;
             float* out = rebuilt.Position;
-            const std::uint32_t* neighbours = codedNeighbours.data() + vertex.FirstCodedNeighbour;
+            const std::uint32_t* neighbours = CodedNeighbours(field, i);
             const PackedPoint refined = vertex.Prediction +
               PackDoubles(PredictDeviation(predictor,
                 vertex.Basis,
@@ -2374,7 +2392,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
                 codeMagnitudes,
                 b,
                 i,
-                codedNeighbours.data() + pending[k].FirstCodedNeighbour,
+                CodedNeighbours(field, i),
                 pending[k].Basis.Count,
                 corrections.back());
             }
@@ -2659,7 +2677,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           }
           else
           {
-            const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, begin, i);
+            const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, i);
             for (int axis = 0; axis < 3; ++axis)
             {
               const int sizeClass = ResidualModels::ClassOf(evidence[axis]);
@@ -2676,7 +2694,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
 
       float* current = work.Current.data();
       double* deviation = work.Deviation.data();
-      const DeviationField field = DeviationsOf(state, begin, deviation);
+      const DeviationField field = DeviationsOf(state, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
       PackedGeometry packed;
