@@ -964,28 +964,6 @@ std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
   return evidence;
 }
 
-/// CorrectionEvidence's size classes, from the vertex's `count` coded neighbours from
-/// `codedNeighbours` on (the magnitudes are summed exactly, in any order alike).
-void SetSizeClasses(const SequenceState& state,
-  const CodeMagnitudeTable& codeMagnitudes,
-  std::size_t block,
-  std::uint32_t vertex,
-  const std::uint32_t* codedNeighbours,
-  std::uint32_t count,
-  Correction& correction)
-{
-  std::array<ResidualEvidence, 3> evidence;
-  for (std::uint32_t k = 0; k < count; ++k)
-  {
-    AddCodeEvidence(codeMagnitudes, block, codedNeighbours[k], evidence);
-  }
-  AddCodeEvidence(state.LastCodeMagnitudes, block, vertex, evidence);
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    correction.SizeClass[axis] = static_cast<std::uint8_t>(ResidualModels::ClassOf(evidence[axis]));
-  }
-}
-
 /// The deviations the predictors read: this frame's (`current`, filled as the vertices are
 /// rebuilt) and the previous frame's, over the neighbours within each vertex's block.
 DeviationField DeviationsOf(const SequenceState& state, const double* current)
@@ -1465,7 +1443,6 @@ std::size_t PredictiveModeCoder::StateBytes() const
 namespace
 {
 
-/// The checksum of block `block`'s positions in a frame of `numberOfPoints`.
 /// A new SequenceState::DecodedContextsId: every decoder's contexts get ids of their own.
 std::uint64_t NextDecodedContextsId()
 {
@@ -1473,6 +1450,7 @@ std::uint64_t NextDecodedContextsId()
   return ++lastId;
 }
 
+/// The checksum of block `block`'s positions in a frame of `numberOfPoints`.
 std::uint64_t BlockChecksum(const float* positions, std::size_t block, std::size_t numberOfPoints)
 {
   const std::size_t blocks = BlockCount(numberOfPoints);
@@ -2388,13 +2366,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             {
               // Its coded neighbours' magnitudes are final: earlier groups', this group's earlier
               // corrected vertices' (set by this loop) and the uncorrected ones' zeros.
-              SetSizeClasses(state,
-                codeMagnitudes,
-                b,
-                i,
-                CodedNeighbours(field, i),
-                pending[k].Basis.Count,
-                corrections.back());
+              const auto evidence = CorrectionEvidence(state, codeMagnitudes, b, i);
+              for (int axis = 0; axis < 3; ++axis)
+              {
+                corrections.back().SizeClass[axis] =
+                  static_cast<std::uint8_t>(ResidualModels::ClassOf(evidence[axis]));
+              }
             }
             for (int axis = 0; axis < 3; ++axis)
             {
