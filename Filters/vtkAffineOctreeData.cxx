@@ -34,21 +34,15 @@ namespace vtkAffineOctreeData
 namespace
 {
 /// Appends the ids [first, last) (vtkIdType, 32- or 64-bit storage) to a core cell array's
-/// 32-bit values: the one place where VTK's ids narrow. Throws aoc::CodecError naming `what`
-/// if one does not fit (a mesh of 2^31 points or connectivity entries).
+/// 32-bit values: the one place where VTK's ids narrow. Throws aoc::CodecError if one does not
+/// fit (a mesh of 2^31 points or connectivity entries).
 template<typename Id>
 void AppendIds(const Id* first, const Id* last, std::vector<aoc::CellArray::Value>& result)
 {
   result.reserve(result.size() + static_cast<std::size_t>(last - first));
   for (const Id* id = first; id != last; ++id)
   {
-    if (static_cast<std::int64_t>(*id) > aoc::CellArray::MaximumValue ||
-      static_cast<std::int64_t>(*id) < -aoc::CellArray::MaximumValue - 1)
-    {
-      throw aoc::CodecError("a cell array holds " + std::to_string(*id) +
-        ", beyond the 2^31 - 1 points and connectivity entries a mesh may have");
-    }
-    result.push_back(static_cast<aoc::CellArray::Value>(*id));
+    result.push_back(aoc::NarrowCellValue(static_cast<std::int64_t>(*id), "a cell array"));
   }
 }
 

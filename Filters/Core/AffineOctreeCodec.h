@@ -138,6 +138,10 @@ struct Topology
 std::vector<CellArray::Value> NarrowCellValues(const std::vector<std::int64_t>& values,
   const std::string& array);
 
+/// One such value, for a front end that narrows as it copies: the same check and error, with
+/// `subject` ("'<array>'", "a cell array") for the quoted array name.
+CellArray::Value NarrowCellValue(std::int64_t value, const char* subject);
+
 /// `connectivity` cut into cells of `corners` ids each (a faces [cells, corners] array). Throws
 /// CodecError if the offsets pass CellArray::MaximumValue.
 CellArray UniformCells(std::vector<CellArray::Value> connectivity, std::size_t corners);

@@ -240,18 +240,24 @@ void Topology::Validate() const
   ValidateCellArray(this->Strips, this->NumberOfPoints, "strips");
 }
 
+CellArray::Value NarrowCellValue(std::int64_t value, const char* subject)
+{
+  if (value > CellArray::MaximumValue || value < -CellArray::MaximumValue - 1)
+  {
+    throw CodecError(std::string(subject) + " holds " + std::to_string(value) +
+      ", beyond the 2^31 - 1 points and connectivity entries a mesh may have");
+  }
+  return static_cast<CellArray::Value>(value);
+}
+
 std::vector<CellArray::Value> NarrowCellValues(const std::vector<std::int64_t>& values,
   const std::string& array)
 {
+  const std::string subject = "'" + array + "'";
   std::vector<CellArray::Value> narrowed(values.size());
   for (std::size_t i = 0; i < values.size(); ++i)
   {
-    if (values[i] > CellArray::MaximumValue || values[i] < -CellArray::MaximumValue - 1)
-    {
-      throw CodecError("'" + array + "' holds " + std::to_string(values[i]) +
-        ", beyond the 2^31 - 1 points and connectivity entries a mesh may have");
-    }
-    narrowed[i] = static_cast<CellArray::Value>(values[i]);
+    narrowed[i] = NarrowCellValue(values[i], subject.c_str());
   }
   return narrowed;
 }
