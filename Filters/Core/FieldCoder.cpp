@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 namespace aoc
 {
@@ -183,21 +184,20 @@ std::vector<FieldHistory::TupleRange> Complement(
 }
 
 /// One pass over one component, shared by the encoder, the decoder and the predictor choice:
-/// `visit` (tuple, index of the value, its prediction) returns the value's reconstruction.
-/// `temporal` holds each tuple's temporal prediction. The choice samples the tuples IsSampled at
-/// `stride`.
+/// `visit` (tuple, its prediction) returns the value's reconstruction. `temporal` holds each
+/// tuple's temporal prediction, and `errors` each tuple's temporal error (reconstruction less
+/// `temporal`): the pass writes the visited tuples' (a correction reads its neighbours' there,
+/// one load each rather than the value's and the prediction's), the choice fills the others'
+/// beforehand (without a correction, they are neither read nor written, and may be empty). The
+/// choice samples the tuples IsSampled at `stride`.
 template<class Visit>
-void PredictComponent(std::uint32_t component,
-  std::uint32_t components,
-  FieldCoder::Correction spatial,
+void PredictComponent(FieldCoder::Correction spatial,
   const MeshNeighbours& neighbours,
-  std::vector<double>& current,
   const std::vector<double>& temporal,
+  std::vector<double>& errors,
   const Visit& visit,
   std::size_t stride = 1)
 {
-  const auto errorAt = [&](std::uint32_t tuple)
-  { return current[std::size_t{ tuple } * components + component] - temporal[tuple]; };
   const bool parallelograms =
     spatial == FieldCoder::Correction::Parallelogram && neighbours.HasParallelograms();
   const std::size_t tuples = neighbours.Tuples();
@@ -207,7 +207,6 @@ void PredictComponent(std::uint32_t component,
     const std::size_t blockEnd = std::min(block + SampleBlock, tuples);
     for (std::size_t tuple = block; tuple < blockEnd; ++tuple)
     {
-      const std::size_t index = tuple * components + component;
       double prediction = temporal[tuple];
       const std::uint32_t first = parallelograms ? neighbours.ParallelogramOffsets[tuple] : 0;
       const std::uint32_t last = parallelograms ? neighbours.ParallelogramOffsets[tuple + 1] : 0;
@@ -217,7 +216,7 @@ void PredictComponent(std::uint32_t component,
         for (std::uint32_t k = first; k < last; ++k)
         {
           const std::uint32_t* corners = &neighbours.Parallelograms[3 * std::size_t{ k }];
-          correction += errorAt(corners[0]) + errorAt(corners[1]) - errorAt(corners[2]);
+          correction += errors[corners[0]] + errors[corners[1]] - errors[corners[2]];
         }
         prediction += correction / static_cast<double>(last - first);
       }
@@ -229,13 +228,63 @@ void PredictComponent(std::uint32_t component,
           double correction = 0.0;
           for (std::uint32_t k = begin; k < end; ++k)
           {
-            correction += errorAt(neighbours.Ids[k]);
+            correction += errors[neighbours.Ids[k]];
           }
           prediction += correction / static_cast<double>(end - begin);
         }
       }
-      current[index] = visit(tuple, index, Finite(prediction));
+      const double reconstruction = visit(tuple, Finite(prediction));
+      if (spatial != FieldCoder::Correction::None)
+      {
+        errors[tuple] = reconstruction - temporal[tuple];
+      }
     }
+  }
+}
+
+/// A PredictComponent visit that codes the values of `component` with `code` (tuple, index of
+/// the value, its prediction; returns the reconstruction) and keeps their reconstructions in
+/// `current` (tuple after tuple, `components` a tuple).
+template<class Code>
+auto KeepingValues(std::vector<double>& current,
+  std::uint32_t component,
+  std::uint32_t components,
+  const Code& code)
+{
+  return [&current, component, components, &code](std::size_t tuple, double prediction)
+  {
+    const std::size_t index = tuple * components + component;
+    current[index] = code(tuple, index, prediction);
+    return current[index];
+  };
+}
+
+/// Adds to `sums` (to 0.0 when `Fresh`: the first frames of a sum) the tuples [first, first +
+/// count) of the `Count` frames `frames` times `weights`, frame after frame: each sum is kept in a
+/// register across the frames of a pass instead of stored after each.
+template<std::uint32_t Count, bool Fresh, class Value, class Image>
+void AddWeightedFrames(double* sums,
+  std::size_t count,
+  const Value* const* frames,
+  std::size_t first,
+  const float* weights,
+  const Image& image)
+{
+  double weight[Count];
+  const Value* past[Count];
+  for (std::uint32_t j = 0; j < Count; ++j)
+  {
+    weight[j] = weights[j];
+    past[j] = frames[j] + first;
+  }
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    double sum = Fresh ? 0.0 : sums[t];
+    for (std::uint32_t j = 0; j < Count; ++j)
+    {
+      sum = sum + weight[j] * image(past[j][t]);
+    }
+    sums[t] = sum;
   }
 }
 
@@ -255,33 +304,39 @@ struct ResidualContext
   }
 };
 
+/// |residual| of a saturated residual (Saturated: above the int32 minimum).
+std::uint32_t Magnitude(std::int32_t residual)
+{
+  return residual < 0 ? 0u - static_cast<std::uint32_t>(residual)
+                      : static_cast<std::uint32_t>(residual);
+}
+
+/// The context of the value at `tuple` from its neighbours' residuals in this frame (`residuals`,
+/// the component's, one a tuple, and their Magnitude in `magnitudes`: the sums load them rather
+/// than take each absolute value) and the value's in the last (`lastResiduals`, null: none).
 ResidualContext ContextOf(std::size_t tuple,
-  std::size_t index,
-  std::uint32_t component,
-  std::uint32_t components,
   const MeshNeighbours& neighbours,
-  const std::vector<std::int32_t>& residuals,
-  const std::vector<std::int32_t>& lastResiduals,
-  bool hasLast)
+  const std::int32_t* residuals,
+  const std::uint32_t* magnitudes,
+  const std::int32_t* lastResiduals)
 {
   // ResidualEvidence::Add's sums, taken in locals: every value of every frame asks this.
   const std::uint32_t begin = neighbours.Offsets[tuple], end = neighbours.Offsets[tuple + 1];
-  const std::int32_t* column = residuals.data() + component;
-  std::uint64_t magnitudes = 0;
+  std::uint64_t magnitudeSum = 0;
   std::int64_t lean = 0;
   for (std::uint32_t k = begin; k < end; ++k)
   {
-    const std::int64_t residual = column[std::size_t{ neighbours.Ids[k] } * components];
-    magnitudes += static_cast<std::uint64_t>(residual < 0 ? -residual : residual);
-    lean += residual;
+    const std::uint32_t neighbour = neighbours.Ids[k];
+    magnitudeSum += magnitudes[neighbour];
+    lean += residuals[neighbour];
   }
   ResidualContext context;
-  context.Evidence.MagnitudeSum = magnitudes;
+  context.Evidence.MagnitudeSum = magnitudeSum;
   context.Evidence.Count = end - begin;
   context.Lean = lean;
-  if (hasLast)
+  if (lastResiduals != nullptr)
   {
-    context.Evidence.Add(lastResiduals[index]);
+    context.Evidence.Add(lastResiduals[tuple]);
   }
   return context;
 }
@@ -468,8 +523,8 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
       }
       else if (fitted)
       {
-        // Frame after frame over the tuples rather than tuple after tuple over the frames, two
-        // frames a pass: each sum adds the same terms in the same order (the same bits), in
+        // Frame after frame over the tuples rather than tuple after tuple over the frames, a
+        // few frames a pass: each sum adds the same terms in the same order (the same bits), in
         // loops that vectorize over contiguous values.
         const auto accumulate = [&](const auto& image)
         {
@@ -477,26 +532,33 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
           {
             double* sums = predictions.data() + range.first;
             const std::size_t count = range.second - range.first;
-            std::fill(sums, sums + count, 0.0);
             std::uint32_t k = 0;
-            for (; k + 1 < order; k += 2)
+            const auto add = [&](auto frameCount)
             {
-              const double first = prediction.Weights[k], second = prediction.Weights[k + 1];
-              const auto* newer = frames[k] + range.first;
-              const auto* older = frames[k + 1] + range.first;
-              for (std::size_t t = 0; t < count; ++t)
+              constexpr std::uint32_t added = decltype(frameCount)::value;
+              if (k == 0)
               {
-                sums[t] = (sums[t] + first * image(newer[t])) + second * image(older[t]);
+                AddWeightedFrames<added, true>(
+                  sums, count, frames, range.first, prediction.Weights, image);
               }
+              else
+              {
+                AddWeightedFrames<added, false>(
+                  sums, count, frames + k, range.first, prediction.Weights + k, image);
+              }
+              k += added;
+            };
+            while (k + 4 <= order)
+            {
+              add(std::integral_constant<std::uint32_t, 4>());
+            }
+            if (k + 2 <= order)
+            {
+              add(std::integral_constant<std::uint32_t, 2>());
             }
             if (k < order)
             {
-              const double weight = prediction.Weights[k];
-              const auto* past = frames[k] + range.first;
-              for (std::size_t t = 0; t < count; ++t)
-              {
-                sums[t] += weight * image(past[t]);
-              }
+              add(std::integral_constant<std::uint32_t, 1>());
             }
           }
         };
@@ -521,21 +583,6 @@ void FieldCoder::PredictInTime(const Prediction& prediction,
         forEach([&](std::size_t tuple, std::size_t) { predictions[tuple] = frames[0][tuple]; });
       }
     });
-}
-
-template<class Visit>
-void FieldCoder::Pass(std::uint32_t component,
-  std::uint32_t components,
-  const Prediction& prediction,
-  const MeshNeighbours& neighbours,
-  std::vector<double>& current,
-  const Visit& visit,
-  std::size_t stride) const
-{
-  std::vector<double> temporal(neighbours.Tuples());
-  this->PredictInTime(prediction, component, components, { { 0, temporal.size() } }, temporal);
-  PredictComponent(
-    component, components, prediction.Spatial, neighbours, current, temporal, visit, stride);
 }
 
 std::vector<FieldCoder::Prediction> FieldCoder::TemporalCandidates(
@@ -730,29 +777,33 @@ FieldCoder::Prediction FieldCoder::Choose(const DataArray& input,
     : std::vector<TupleRange>{ { 0, tuples } };
   this->PredictInTime(best, component, components, rest, temporal);
   const Prediction temporalBest = best;
-  // A correction's pass rebuilds the sampled tuples only: those are put back before the next.
-  std::vector<double> current = inputs;
+  // The neighbours a sample does not reach keep their inputs' errors; a correction's pass
+  // rebuilds the sampled tuples only, whose errors are put back before the next. `scratch` has
+  // served the temporal candidates.
+  std::vector<double>& errors = scratch;
+  const auto inputErrors = [&](const TupleRange& range)
+  {
+    for (std::size_t tuple = range.first; tuple < range.second; ++tuple)
+    {
+      errors[tuple] = inputs[tuple] - temporal[tuple];
+    }
+  };
+  inputErrors({ 0, tuples });
   for (const Correction spatial : { Correction::Mean, Correction::Parallelogram })
   {
     if (spatial == Correction::Parallelogram && !neighbours.HasParallelograms())
     {
       continue;
     }
-    for (const TupleRange& range : sampled)
-    {
-      std::copy(
-        inputs.begin() + range.first, inputs.begin() + range.second, current.begin() + range.first);
-    }
+    std::for_each(sampled.begin(), sampled.end(), inputErrors);
     double bits = 0.0;
     std::size_t costed = 0;
     PredictComponent(
-      0,
-      1,
       spatial,
       neighbours,
-      current,
       temporal,
-      [&](std::size_t tuple, std::size_t, double prediction)
+      errors,
+      [&](std::size_t tuple, double prediction)
       {
         double rebuilt;
         bits += estimate(tuple, prediction, rebuilt);
@@ -784,12 +835,17 @@ void FieldCoder::Encode(RangeEncoder& coder,
   const std::size_t values = input.Tuples * components;
   reconstruction = input;
   std::vector<double> current(values, 0.0);
+  const std::size_t tuples = neighbours.Tuples();
+  // The saturated residuals, component after component (as LastResidual), and the component's
+  // magnitudes (ContextOf).
   std::vector<std::int32_t> coded(values, 0);
+  std::vector<std::uint32_t> magnitudes(tuples);
   // Per value of a component: the residual, or an exception (kept bit for bit).
-  std::vector<std::int64_t> residuals(neighbours.Tuples());
-  std::vector<std::uint8_t> exceptions(neighbours.Tuples());
-  // The chosen prediction's temporal part at every tuple, as the choice computed it.
-  std::vector<double> temporal, choiceScratch;
+  std::vector<std::int64_t> residuals(tuples);
+  std::vector<std::uint8_t> exceptions(tuples);
+  // The chosen prediction's temporal part at every tuple, as the choice computed it, and a
+  // buffer the choice uses, then the pass's errors.
+  std::vector<double> temporal, scratch;
   for (std::uint32_t c = 0; c < components; ++c)
   {
     const float candidate = StorableBound(allowed[c]);
@@ -807,7 +863,10 @@ void FieldCoder::Encode(RangeEncoder& coder,
     }
     const double bound = this->Bound[c];
     const double step = 2.0 * bound;
-    const Prediction predictor = this->Choose(input, c, step, neighbours, temporal, choiceScratch);
+    std::int32_t* column = coded.data() + c * tuples;
+    const std::int32_t* lastColumn =
+      this->Past.Frames() > 0 ? this->LastResidual.data() + c * tuples : nullptr;
+    const Prediction predictor = this->Choose(input, c, step, neighbours, temporal, scratch);
     this->HistoryModel.Encode(coder, static_cast<std::uint32_t>(predictor.Temporal));
     if (predictor.Temporal == History::Fitted)
     {
@@ -833,44 +892,46 @@ void FieldCoder::Encode(RangeEncoder& coder,
         this->ParallelogramModel, predictor.Spatial == Correction::Parallelogram ? 1 : 0);
     }
     bool anyException = false;
-    PredictComponent(c,
-      components,
-      predictor.Spatial,
+    PredictComponent(predictor.Spatial,
       neighbours,
-      current,
       temporal,
-      [&](std::size_t tuple, std::size_t i, double prediction)
-      {
-        const double value = FloatValueAt(input, i);
-        exceptions[tuple] = 0;
-        if (step == 0.0)
+      scratch,
+      KeepingValues(current,
+        c,
+        components,
+        [&](std::size_t tuple, std::size_t i, double prediction)
         {
-          residuals[tuple] =
-            OrderedResidual(input, OrderedAt(input, i), OrderedOfPrediction(input, prediction));
-          coded[i] = Saturated(residuals[tuple]);
-          return Finite(value);
-        }
-        const double steps = RoundHalfToEven((value - prediction) / step);
-        if (std::isfinite(value) && std::fabs(steps) <= LargestStep)
-        {
-          // From the integer, as the decoder rebuilds it: a -0.0 from the rounding would turn a
-          // -0.0 prediction into a -0.0 the decoder's +0.0 steps do not give.
-          residuals[tuple] = static_cast<std::int64_t>(steps);
-          const double rebuilt =
-            Stored(input, prediction + static_cast<double>(residuals[tuple]) * step);
-          if (std::fabs(rebuilt - value) <= bound)
+          const double value = FloatValueAt(input, i);
+          exceptions[tuple] = 0;
+          if (step == 0.0)
           {
-            coded[i] = Saturated(residuals[tuple]);
-            SetFloatValue(reconstruction, i, rebuilt);
-            return rebuilt;
+            residuals[tuple] =
+              OrderedResidual(input, OrderedAt(input, i), OrderedOfPrediction(input, prediction));
+            column[tuple] = Saturated(residuals[tuple]);
+            return Finite(value);
           }
-        }
-        exceptions[tuple] = 1;
-        anyException = true;
-        return Finite(value);
-      });
+          const double steps = RoundHalfToEven((value - prediction) / step);
+          if (std::isfinite(value) && std::fabs(steps) <= LargestStep)
+          {
+            // From the integer, as the decoder rebuilds it: a -0.0 from the rounding would turn a
+            // -0.0 prediction into a -0.0 the decoder's +0.0 steps do not give.
+            residuals[tuple] = static_cast<std::int64_t>(steps);
+            const double rebuilt =
+              Stored(input, prediction + static_cast<double>(residuals[tuple]) * step);
+            if (std::fabs(rebuilt - value) <= bound)
+            {
+              column[tuple] = Saturated(residuals[tuple]);
+              SetFloatValue(reconstruction, i, rebuilt);
+              return rebuilt;
+            }
+          }
+          exceptions[tuple] = 1;
+          anyException = true;
+          return Finite(value);
+        }));
     coder.Encode(this->HasExceptions, anyException ? 1 : 0);
-    for (std::size_t tuple = 0; tuple < neighbours.Tuples(); ++tuple)
+    std::transform(column, column + tuples, magnitudes.begin(), Magnitude);
+    for (std::size_t tuple = 0; tuple < tuples; ++tuple)
     {
       const std::size_t i = tuple * components + c;
       if (anyException)
@@ -887,8 +948,8 @@ void FieldCoder::Encode(RangeEncoder& coder,
           continue;
         }
       }
-      const ResidualContext context = ContextOf(
-        tuple, i, c, components, neighbours, coded, this->LastResidual, this->Past.Frames() > 0);
+      const ResidualContext context =
+        ContextOf(tuple, neighbours, column, magnitudes.data(), lastColumn);
       this->Models.EncodeWide(coder, context.Oriented(residuals[tuple]), context.Evidence);
     }
   }
@@ -905,7 +966,12 @@ void FieldCoder::Decode(RangeDecoder& coder,
   const std::uint32_t components = reconstruction.Components;
   const std::size_t values = reconstruction.Tuples * components;
   std::vector<double> current(values, 0.0);
+  const std::size_t tuples = neighbours.Tuples();
+  // As the encoder's.
   std::vector<std::int32_t> coded(values, 0);
+  std::vector<std::uint32_t> magnitudes(tuples);
+  // The component's temporal prediction at every tuple, and its errors (PredictComponent).
+  std::vector<double> temporal(tuples), errors;
   for (std::uint32_t c = 0; c < components; ++c)
   {
     if (coder.Decode(this->BoundChanged) == 1)
@@ -950,41 +1016,54 @@ void FieldCoder::Decode(RangeDecoder& coder,
         coder.Decode(this->ParallelogramModel) == 1 ? Correction::Parallelogram : Correction::Mean;
     }
     const bool anyException = coder.Decode(this->HasExceptions) == 1;
-    this->Pass(c,
-      components,
-      predictor,
+    this->PredictInTime(predictor, c, components, { { 0, tuples } }, temporal);
+    if (predictor.Spatial != Correction::None)
+    {
+      errors.resize(tuples);
+    }
+    std::int32_t* column = coded.data() + c * tuples;
+    const std::int32_t* lastColumn =
+      this->Past.Frames() > 0 ? this->LastResidual.data() + c * tuples : nullptr;
+    PredictComponent(predictor.Spatial,
       neighbours,
-      current,
-      [&](std::size_t tuple, std::size_t i, double prediction)
-      {
-        if (anyException && coder.Decode(this->IsException) == 1)
+      temporal,
+      errors,
+      KeepingValues(current,
+        c,
+        components,
+        [&](std::size_t tuple, std::size_t i, double prediction)
         {
-          std::uint64_t bits = 0;
-          if (!IsFloat32(reconstruction))
+          if (anyException && coder.Decode(this->IsException) == 1)
           {
-            bits = std::uint64_t{ coder.DecodeDirect(32) } << 32;
+            std::uint64_t bits = 0;
+            if (!IsFloat32(reconstruction))
+            {
+              bits = std::uint64_t{ coder.DecodeDirect(32) } << 32;
+            }
+            bits |= coder.DecodeDirect(32);
+            SetOrdered(reconstruction, i, static_cast<std::int64_t>(bits));
+            // An exception's residual is 0 (as the encoder's).
+            magnitudes[tuple] = 0;
+            return Finite(FloatValueAt(reconstruction, i));
           }
-          bits |= coder.DecodeDirect(32);
-          SetOrdered(reconstruction, i, static_cast<std::int64_t>(bits));
-          return Finite(FloatValueAt(reconstruction, i));
-        }
-        const ResidualContext context = ContextOf(
-          tuple, i, c, components, neighbours, coded, this->LastResidual, this->Past.Frames() > 0);
-        const std::int64_t residual =
-          context.Oriented(this->Models.DecodeWide(coder, context.Evidence));
-        coded[i] = Saturated(residual);
-        if (step == 0.0)
-        {
-          SetOrdered(reconstruction,
-            i,
-            AddOrdered(OrderedOfPrediction(reconstruction, prediction), residual));
-          return Finite(FloatValueAt(reconstruction, i));
-        }
-        const double rebuilt =
-          Stored(reconstruction, prediction + static_cast<double>(residual) * step);
-        SetFloatValue(reconstruction, i, rebuilt);
-        return Finite(rebuilt);
-      });
+          const ResidualContext context =
+            ContextOf(tuple, neighbours, column, magnitudes.data(), lastColumn);
+          const std::int64_t residual =
+            context.Oriented(this->Models.DecodeWide(coder, context.Evidence));
+          column[tuple] = Saturated(residual);
+          magnitudes[tuple] = Magnitude(column[tuple]);
+          if (step == 0.0)
+          {
+            SetOrdered(reconstruction,
+              i,
+              AddOrdered(OrderedOfPrediction(reconstruction, prediction), residual));
+            return Finite(FloatValueAt(reconstruction, i));
+          }
+          const double rebuilt =
+            Stored(reconstruction, prediction + static_cast<double>(residual) * step);
+          SetFloatValue(reconstruction, i, rebuilt);
+          return Finite(rebuilt);
+        }));
   }
   this->EndFrame(std::move(current), std::move(coded));
 }

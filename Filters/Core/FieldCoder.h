@@ -119,7 +119,8 @@ private:
   RecurrenceFits Fits;
   /// Per component, the last fitted prediction coded (Order 0: none yet).
   std::vector<Prediction> LastFitted;
-  /// Each value's residual in the last frame (saturated), evidence for the same value's next.
+  /// Each value's residual in the last frame (saturated), evidence for the same value's next:
+  /// component after component (each a tuple after tuple, as the neighbours' are read).
   std::vector<std::int32_t> LastResidual;
   std::vector<double> Minimum, Maximum;
   /// Per component, the bound stored in the stream (negative: none yet).
@@ -150,15 +151,6 @@ private:
     std::uint32_t components,
     const std::vector<TupleRange>& ranges,
     std::vector<double>& predictions) const;
-  /// One pass of `prediction` over `component` (PredictComponent in FieldCoder.cpp).
-  template<class Visit>
-  void Pass(std::uint32_t component,
-    std::uint32_t components,
-    const Prediction& prediction,
-    const MeshNeighbours& neighbours,
-    std::vector<double>& current,
-    const Visit& visit,
-    std::size_t stride = 1) const;
   /// The temporal predictions worth trying on `component`, whose values are `targets` (one a
   /// tuple).
   std::vector<Prediction> TemporalCandidates(const std::vector<double>& targets,
