@@ -7,9 +7,13 @@ namespace aoc
 
 namespace
 {
-/// The frames SumNewestProducts sums together, each in its own pair of sums: the samples are
-/// read once for the group, and the group's sums vectorize across its frames.
-constexpr std::uint32_t Group = 4;
+/// Two frames' sums in the lanes of one vector register (the GCC and Clang vector extensions, as
+/// PackedVertex.h's: one SSE2 register on x86-64), each lane the scalar sum's operations.
+using FramePair = double __attribute__((vector_size(16)));
+
+/// The frames SumNewestProducts sums together, two a lane pair, each in its own pair of sums: the
+/// samples are read once for the group, and the group's sums take two frames an instruction.
+constexpr std::uint32_t Group = 8;
 
 /// Column 0 of the normal equations and their right-hand side at rows [first, first + Count):
 /// the products of each of those frames' samples (their `image`) with the newest frame's and with
@@ -23,23 +27,41 @@ void SumNewestProducts(const Value* const* frames,
   std::uint32_t first,
   FieldHistory::NormalEquations& equations)
 {
-  double column[Count] = {}, right[Count] = {};
+  constexpr std::uint32_t pairs = Count / 2;
+  constexpr bool single = Count % 2 == 1;
+  FramePair columns[pairs > 0 ? pairs : 1] = {}, rights[pairs > 0 ? pairs : 1] = {};
+  double column = 0.0, right = 0.0;
   const Value* pasts[Count];
   std::copy(frames, frames + Count, pasts);
   for (std::size_t sample = 0, tuple = 0; sample < values.size(); ++sample, tuple += spacing)
   {
     const double value = values[sample], latest = newest[sample];
-    for (std::uint32_t j = 0; j < Count; ++j)
+    for (std::uint32_t p = 0; p < pairs; ++p)
     {
-      const double past = image(static_cast<double>(pasts[j][tuple]));
-      column[j] += past * latest;
-      right[j] += value * past;
+      const FramePair past = { image(static_cast<double>(pasts[2 * p][tuple])),
+        image(static_cast<double>(pasts[2 * p + 1][tuple])) };
+      columns[p] += past * latest;
+      rights[p] += value * past;
+    }
+    if (single)
+    {
+      const double past = image(static_cast<double>(pasts[Count - 1][tuple]));
+      column += past * latest;
+      right += value * past;
     }
   }
-  for (std::uint32_t j = 0; j < Count; ++j)
+  for (std::uint32_t p = 0; p < pairs; ++p)
   {
-    equations.Matrix[first + j][0] = column[j];
-    equations.Right[first + j] = right[j];
+    for (std::uint32_t lane = 0; lane < 2; ++lane)
+    {
+      equations.Matrix[first + 2 * p + lane][0] = columns[p][lane];
+      equations.Right[first + 2 * p + lane] = rights[p][lane];
+    }
+  }
+  if (single)
+  {
+    equations.Matrix[first + Count - 1][0] = column;
+    equations.Right[first + Count - 1] = right;
   }
 }
 }
@@ -116,7 +138,18 @@ bool RecurrenceFits::Shift(const FieldHistory& past,
         {
           SumNewestProducts<Group>(frames + r, spacing, values, newest, image, r, equations);
         }
-        for (; r < longest; ++r)
+        // The rest in groups of 4, 2 and 1.
+        if (r + 4 <= longest)
+        {
+          SumNewestProducts<4>(frames + r, spacing, values, newest, image, r, equations);
+          r += 4;
+        }
+        if (r + 2 <= longest)
+        {
+          SumNewestProducts<2>(frames + r, spacing, values, newest, image, r, equations);
+          r += 2;
+        }
+        if (r < longest)
         {
           SumNewestProducts<1>(frames + r, spacing, values, newest, image, r, equations);
         }
