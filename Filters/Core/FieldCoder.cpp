@@ -243,20 +243,12 @@ void PredictComponent(FieldCoder::Correction spatial,
 }
 
 /// A PredictComponent visit that codes the values of `component` with `code` (tuple, index of
-/// the value, its prediction; returns the reconstruction) and keeps their reconstructions in
-/// `current` (tuple after tuple, `components` a tuple).
+/// the value, its prediction; returns the reconstruction), `components` a tuple.
 template<class Code>
-auto KeepingValues(std::vector<double>& current,
-  std::uint32_t component,
-  std::uint32_t components,
-  const Code& code)
+auto OfComponent(std::uint32_t component, std::uint32_t components, const Code& code)
 {
-  return [&current, component, components, &code](std::size_t tuple, double prediction)
-  {
-    const std::size_t index = tuple * components + component;
-    current[index] = code(tuple, index, prediction);
-    return current[index];
-  };
+  return [component, components, &code](std::size_t tuple, double prediction)
+  { return code(tuple, tuple * components + component, prediction); };
 }
 
 /// Adds to `sums` (to 0.0 when `Fresh`: the first frames of a sum) the tuples [first, first +
@@ -471,9 +463,12 @@ void FieldCoder::SetCompanion(std::vector<double>&& companion, std::size_t value
   this->Companion = companion.size() == values ? std::move(companion) : std::vector<double>();
 }
 
-void FieldCoder::EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals)
+void FieldCoder::EndFrame(const DataArray& reconstruction, std::vector<std::int32_t>&& residuals)
 {
-  this->Past.Push(current);
+  // What the passes rebuilt, with non-finite values (kept bit for bit) as 0.
+  WithFloatValues(reconstruction,
+    [&](const auto& valueAt)
+    { this->Past.PushValues([&](std::size_t i) { return Finite(valueAt(i)); }); });
   this->LastResidual = std::move(residuals);
   // Only this frame's arrays predict it.
   this->Companion = std::vector<double>();
@@ -834,7 +829,6 @@ void FieldCoder::Encode(RangeEncoder& coder,
   const std::uint32_t components = input.Components;
   const std::size_t values = input.Tuples * components;
   reconstruction = input;
-  std::vector<double> current(values, 0.0);
   const std::size_t tuples = neighbours.Tuples();
   // The saturated residuals, component after component (as LastResidual), and the component's
   // magnitudes (ContextOf).
@@ -896,8 +890,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
       neighbours,
       temporal,
       scratch,
-      KeepingValues(current,
-        c,
+      OfComponent(c,
         components,
         [&](std::size_t tuple, std::size_t i, double prediction)
         {
@@ -953,7 +946,7 @@ void FieldCoder::Encode(RangeEncoder& coder,
       this->Models.EncodeWide(coder, context.Oriented(residuals[tuple]), context.Evidence);
     }
   }
-  this->EndFrame(std::move(current), std::move(coded));
+  this->EndFrame(reconstruction, std::move(coded));
 }
 
 void FieldCoder::Decode(RangeDecoder& coder,
@@ -965,7 +958,6 @@ void FieldCoder::Decode(RangeDecoder& coder,
   bool companionAsked = false;
   const std::uint32_t components = reconstruction.Components;
   const std::size_t values = reconstruction.Tuples * components;
-  std::vector<double> current(values, 0.0);
   const std::size_t tuples = neighbours.Tuples();
   // As the encoder's.
   std::vector<std::int32_t> coded(values, 0);
@@ -1028,8 +1020,7 @@ void FieldCoder::Decode(RangeDecoder& coder,
       neighbours,
       temporal,
       errors,
-      KeepingValues(current,
-        c,
+      OfComponent(c,
         components,
         [&](std::size_t tuple, std::size_t i, double prediction)
         {
@@ -1065,7 +1056,7 @@ void FieldCoder::Decode(RangeDecoder& coder,
           return Finite(rebuilt);
         }));
   }
-  this->EndFrame(std::move(current), std::move(coded));
+  this->EndFrame(reconstruction, std::move(coded));
 }
 
 void FieldCoder::DecodeFitted(RangeDecoder& coder,

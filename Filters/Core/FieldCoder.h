@@ -143,7 +143,8 @@ private:
   /// Keeps `companion` as this frame's companion prediction if it has a value a value of the
   /// array (`values`), else none.
   void SetCompanion(std::vector<double>&& companion, std::size_t values);
-  void EndFrame(std::vector<double>&& current, std::vector<std::int32_t>&& residuals);
+  /// Keeps the frame's reconstruction and residuals for the next.
+  void EndFrame(const DataArray& reconstruction, std::vector<std::int32_t>&& residuals);
   using TupleRange = FieldHistory::TupleRange;
   /// The temporal part of `prediction` for the tuples in `ranges` of `component`.
   void PredictInTime(const Prediction& prediction,

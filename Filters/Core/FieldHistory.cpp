@@ -6,42 +6,6 @@
 namespace aoc
 {
 
-namespace
-{
-/// `values` (tuple after tuple) component after component.
-template<class Value>
-std::vector<Value> ByComponent(const std::vector<double>& values, std::uint32_t components)
-{
-  std::vector<Value> planes(values.size());
-  const std::size_t tuples = components > 0 ? values.size() / components : 0;
-  for (std::uint32_t c = 0; c < components; ++c)
-  {
-    Value* plane = planes.data() + std::size_t{ c } * tuples;
-    for (std::size_t tuple = 0; tuple < tuples; ++tuple)
-    {
-      plane[tuple] = static_cast<Value>(values[tuple * components + c]);
-    }
-  }
-  return planes;
-}
-
-std::shared_ptr<const FieldHistory::FrameValues> StoredFrame(const std::vector<double>& values,
-  std::uint32_t components,
-  bool single)
-{
-  auto frame = std::make_shared<FieldHistory::FrameValues>();
-  if (single)
-  {
-    frame->Single = ByComponent<float>(values, components);
-  }
-  else
-  {
-    frame->Double = ByComponent<double>(values, components);
-  }
-  return frame;
-}
-}
-
 void FieldHistory::Reset(std::size_t tuples, std::uint32_t components, bool single)
 {
   this->Tuples_ = tuples;
@@ -49,12 +13,21 @@ void FieldHistory::Reset(std::size_t tuples, std::uint32_t components, bool sing
   this->Serial_ += 2;
   this->SinglePrecision = single;
   this->Kept.clear();
-  this->Zeros = StoredFrame(std::vector<double>(this->Values(), 0.0), components, single);
+  auto zeros = std::make_shared<FrameValues>();
+  if (single)
+  {
+    zeros->Single.assign(this->Values(), 0.0f);
+  }
+  else
+  {
+    zeros->Double.assign(this->Values(), 0.0);
+  }
+  this->Zeros = std::move(zeros);
 }
 
 void FieldHistory::Push(const std::vector<double>& frame)
 {
-  this->Push(StoredFrame(frame, this->Components_, this->SinglePrecision));
+  this->PushValues([&](std::size_t i) { return frame[i]; });
 }
 
 void FieldHistory::Push(Frame frame)

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -55,6 +56,9 @@ public:
   /// when the history is single (Reset). They are kept component after component, so that a
   /// component's prediction reads them in order.
   void Push(const std::vector<double>& frame);
+  /// Push of the frame whose value i (in the same order) is `valueAt(i)`.
+  template<class ValueAt>
+  void PushValues(const ValueAt& valueAt);
   /// The frame repeated the last one.
   void Repeat();
   /// Grows by one with every Push or Repeat, by two with a Reset: a serial one above another
@@ -123,6 +127,36 @@ private:
   }
   void Push(Frame frame);
 };
+
+template<class ValueAt>
+void FieldHistory::PushValues(const ValueAt& valueAt)
+{
+  auto frame = std::make_shared<FrameValues>();
+  const auto byComponent = [&](auto& planes)
+  {
+    using Value = typename std::decay_t<decltype(planes)>::value_type;
+    const std::size_t tuples = this->Tuples_;
+    const std::uint32_t components = this->Components_;
+    planes.resize(tuples * components);
+    for (std::uint32_t c = 0; c < components; ++c)
+    {
+      Value* plane = planes.data() + std::size_t{ c } * tuples;
+      for (std::size_t tuple = 0; tuple < tuples; ++tuple)
+      {
+        plane[tuple] = static_cast<Value>(valueAt(tuple * components + c));
+      }
+    }
+  };
+  if (this->SinglePrecision)
+  {
+    byComponent(frame->Single);
+  }
+  else
+  {
+    byComponent(frame->Double);
+  }
+  this->Push(Frame(std::move(frame)));
+}
 
 template<class Visit>
 void FieldHistory::WithFrames(std::uint32_t count,
