@@ -1839,7 +1839,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   std::size_t chosen = 0;
   if (candidate == 0)
   {
-    payload = this->EncodeAgainstReference(positions, reconstruction, statistics, 0);
+    // Never given up, so never empty.
+    payload = *this->EncodeAgainstReference(positions, reconstruction, statistics, 0, NeverGiveUp);
   }
   else
   {
@@ -1850,8 +1851,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     try
     {
       AdoptLongTermReference(this->Work().Pool, this->Work().Geometry, candidate, this->State);
-      longTerm = this->EncodeAgainstReference(
-        positions, longTermReconstruction, longTermStatistics, candidate);
+      longTerm = *this->EncodeAgainstReference(
+        positions, longTermReconstruction, longTermStatistics, candidate, NeverGiveUp);
     }
     catch (...)
     {
@@ -1860,9 +1861,25 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     }
     SequenceState afterLongTerm = std::move(this->State);
     this->State = std::move(before);
-    payload = this->EncodeAgainstReference(positions, reconstruction, statistics, 0);
-    if (this->State.Window.KeepsLongTerm(candidate, longTerm.size(), payload.size()))
+    // Given up once the long-term coding is bound to be kept: on horse_gallop's and
+    // elephant_gallop's repeated frames at 1%, before it fits a motion (a long-term coding of 5 to
+    // 17 bytes against 500 to 1800).
+    std::optional<std::vector<std::uint8_t>> previous = this->EncodeAgainstReference(positions,
+      reconstruction,
+      statistics,
+      0,
+      this->State.Window.PreviousBytesYielding(candidate, longTerm.size()));
+    if (previous && !this->State.Window.KeepsLongTerm(candidate, longTerm.size(), previous->size()))
     {
+      payload = std::move(*previous);
+    }
+    else
+    {
+      if (!previous)
+      {
+        // The previous frame, which the given-up coding left as it was, is the window's next.
+        this->Work().Current.swap(reconstruction);
+      }
       this->State = std::move(afterLongTerm);
       reconstruction.swap(longTermReconstruction);
       statistics = longTermStatistics;
@@ -1870,19 +1887,22 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       chosen = candidate;
     }
   }
-  // The last coding above was against `reconstruction`, whose frame it left in the workspace.
+  // The last coding above was against the previous frame, which it left in the workspace.
   PushPrevious(this->State.Window, this->Work().Current, chosen);
   return payload;
 }
 
-std::vector<std::uint8_t> PredictiveModeCoder::EncodeAgainstReference(const float* positions,
+std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodeAgainstReference(
+  const float* positions,
   std::vector<float>& reconstruction,
   FrameStatistics& statistics,
-  std::size_t referenceBack)
+  std::size_t referenceBack,
+  std::size_t giveUpBytes)
 {
   if (this->Parameters.MaximumError > 0.0)
   {
-    return this->EncodePredictedFrame(positions, reconstruction, statistics, referenceBack, false);
+    return this->EncodePredictedFrame(
+      positions, reconstruction, statistics, referenceBack, false, giveUpBytes);
   }
   // A lossless frame is coded twice, with the fitted motion and with every cluster still (each
   // vertex then predicted from its own last positions and its neighbours' motion), and keeps the
@@ -1892,14 +1912,25 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeAgainstReference(const floa
   SequenceState before = this->State;
   std::vector<float> stillReconstruction = reconstruction;
   FrameStatistics stillStatistics = statistics;
-  std::vector<std::uint8_t> still = this->EncodePredictedFrame(
-    positions, stillReconstruction, stillStatistics, referenceBack, true);
+  const std::optional<std::vector<std::uint8_t>> still = this->EncodePredictedFrame(
+    positions, stillReconstruction, stillStatistics, referenceBack, true, giveUpBytes);
   SequenceState afterStill = std::move(this->State);
   this->State = std::move(before);
-  std::vector<std::uint8_t> fitted =
-    this->EncodePredictedFrame(positions, reconstruction, statistics, referenceBack, false);
-  if (still.size() < fitted.size())
+  // The fitted coding is given up too once it is bound to be larger than the still one.
+  std::optional<std::vector<std::uint8_t>> fitted = this->EncodePredictedFrame(positions,
+    reconstruction,
+    statistics,
+    referenceBack,
+    false,
+    still ? std::min(giveUpBytes, still->size() + 1) : giveUpBytes);
+  if (still && (!fitted || still->size() < fitted->size()))
   {
+    if (!fitted)
+    {
+      // The reference, which the given-up coding left as it was, goes to the workspace as the
+      // completed coding would have left it.
+      this->Work().Current.swap(reconstruction);
+    }
     this->State = std::move(afterStill);
     reconstruction.swap(stillReconstruction);
     statistics = stillStatistics;
@@ -1908,11 +1939,13 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeAgainstReference(const floa
   return fitted;
 }
 
-std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float* positions,
+std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFrame(
+  const float* positions,
   std::vector<float>& reconstruction,
   FrameStatistics& statistics,
   std::size_t referenceBack,
-  bool allStill)
+  bool allStill,
+  std::size_t giveUpBytes)
 {
   SequenceState& state = this->State;
   PredictedWorkspace& work = this->Work();
@@ -1934,6 +1967,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   const double inverseUnit = unit > 0.0 ? 1.0 / unit : 0.0;
 
   const Point* centroids = state.LastCentroids.data();
+  // Whether the payload is bound to reach giveUpBytes once `codedBytes` of its streams are known:
+  // the streams' sizes add a byte each but the last's, and the raw fallback caps it.
+  const auto boundToGiveUp = [&](std::size_t codedBytes)
+  { return LeastPositionPayload(blocks - 1 + codedBytes, numberOfPoints) >= giveUpBytes; };
+  // Bound to whatever is coded: given up before any fit, not before the reference is checked.
+  const bool givenUpAlready = boundToGiveUp(0);
 
   // Least-squares motion of each cluster from the previous reconstruction to this frame; the
   // same pass checks that the previous reconstruction is the one this coder produced.
@@ -1949,7 +1988,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           BlockChecksum(previous, b, numberOfPoints) != state.ReferenceBlockChecksum[b]
         ? 1
         : 0;
-      for (std::uint32_t c = 0; c < clusters; ++c)
+      for (std::uint32_t c = 0; c < (givenUpAlready ? 0 : clusters); ++c)
       {
         FitSums sums{};
         const PackedPoint centroid = PackDoubles(centroids[c].data());
@@ -1965,6 +2004,10 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
     work.BlockWrongReference.end())
   {
     throw CodecError(wrongReference);
+  }
+  if (givenUpAlready)
+  {
+    return std::nullopt;
   }
   // Until the motion is chosen nothing of the sequence state has changed: the places to give up.
   this->StopIfCancelled();
@@ -2188,6 +2231,11 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
     {
       motionModels.Entry[entry].Encode(motionCoder, work.CandidateCodes[c][best][entry]);
     }
+  }
+  // Block 0's stream goes on from the motion stream.
+  if (boundToGiveUp(motionCoder.LeastFinishedBytes()))
+  {
+    return std::nullopt;
   }
 
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);

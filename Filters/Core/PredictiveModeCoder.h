@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace aoc
@@ -167,17 +168,24 @@ public:
 private:
   /// EncodePredicted against the state's reference, entry `referenceBack` of the window (which
   /// `reconstruction` holds): at ME 0 both with the fitted motion and with every cluster still.
-  std::vector<std::uint8_t> EncodeAgainstReference(const float* positions,
-    std::vector<float>& reconstruction,
-    FrameStatistics& statistics,
-    std::size_t referenceBack);
-  /// One coding of the frame, with the motion fitted or with every cluster's update forced to
-  /// still. The frame `reconstruction` held is left in the workspace's Current buffer.
-  std::vector<std::uint8_t> EncodePredictedFrame(const float* positions,
+  /// Nothing, as EncodePredictedFrame, once the payload is bound to reach `giveUpBytes`.
+  std::optional<std::vector<std::uint8_t>> EncodeAgainstReference(const float* positions,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics,
     std::size_t referenceBack,
-    bool allStill);
+    std::size_t giveUpBytes);
+  /// One coding of the frame, with the motion fitted or with every cluster's update forced to
+  /// still. The frame `reconstruction` held is left in the workspace's Current buffer. Given up
+  /// (nothing returned) once its payload is bound to reach `giveUpBytes` (NeverGiveUp: never):
+  /// `reconstruction` is then unchanged, and the state and the Current buffer are the caller's to
+  /// restore.
+  std::optional<std::vector<std::uint8_t>> EncodePredictedFrame(const float* positions,
+    std::vector<float>& reconstruction,
+    FrameStatistics& statistics,
+    std::size_t referenceBack,
+    bool allStill,
+    std::size_t giveUpBytes);
+  static constexpr std::size_t NeverGiveUp = static_cast<std::size_t>(-1);
 
   struct PredictedWorkspace;
   /// Made on first use, so that clones kept as checkpoints hold neither buffers nor threads.

@@ -134,6 +134,13 @@ public:
   /// The bytes emitted so far (a few more are pending).
   std::size_t ByteCount() const { return this->Bytes.size(); }
 
+  /// The fewest bytes Finish() can return, whatever is coded before it: bytes are only appended,
+  /// and it drops the first and at most MaximumOverrun trailing ones.
+  std::size_t LeastFinishedBytes() const
+  {
+    return this->Bytes.size() > 1 + MaximumOverrun ? this->Bytes.size() - 1 - MaximumOverrun : 0;
+  }
+
   /// Flushes and returns the coded bytes. The first byte this coder emits is always 0 and is
   /// dropped; the decoder reads zeros past the end, so up to MaximumOverrun trailing zeros are
   /// dropped too (a bounded count, so a decoder reading further than that knows it is lost).

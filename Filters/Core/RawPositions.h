@@ -28,6 +28,14 @@ inline bool PrefersRawPositions(std::size_t codedBytes, std::size_t numberOfPoin
   return numberOfPoints > 0 && codedBytes >= RawPositionBytes(numberOfPoints);
 }
 
+/// The least size of a position payload whose coding takes at least `codedBytes`: the raw fallback
+/// replaces a larger one.
+inline std::size_t LeastPositionPayload(std::size_t codedBytes, std::size_t numberOfPoints)
+{
+  return PrefersRawPositions(codedBytes, numberOfPoints) ? RawPositionBytes(numberOfPoints)
+                                                         : codedBytes;
+}
+
 /// Whether a position payload is the raw fallback.
 inline bool IsRawPositions(ByteSpan payload, std::size_t numberOfPoints)
 {

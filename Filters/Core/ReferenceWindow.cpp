@@ -85,15 +85,24 @@ bool ReferenceWindow::KeepsLongTerm(std::size_t back,
   std::size_t longTermBytes,
   std::size_t previousBytes) const
 {
+  return previousBytes >= this->PreviousBytesYielding(back, longTermBytes);
+}
+
+std::size_t ReferenceWindow::PreviousBytesYielding(std::size_t back,
+  std::size_t longTermBytes) const
+{
   if (back == this->LastBack)
   {
-    return longTermBytes < previousBytes + ReferenceChangeMargin;
+    // longTermBytes < previousBytes + ReferenceChangeMargin.
+    return longTermBytes < ReferenceChangeMargin ? 0 : longTermBytes - ReferenceChangeMargin + 1;
   }
   if (this->LastBack == 0)
   {
-    return longTermBytes + ReferenceChangeMargin < previousBytes;
+    // longTermBytes + ReferenceChangeMargin < previousBytes.
+    return longTermBytes + ReferenceChangeMargin + 1;
   }
-  return longTermBytes < previousBytes;
+  // longTermBytes < previousBytes.
+  return longTermBytes + 1;
 }
 
 } // namespace aoc

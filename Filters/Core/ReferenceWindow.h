@@ -63,6 +63,9 @@ public:
   /// reference, which costs them more than a saving of a few bytes (Chicken at 15%: two frames
   /// that changed to save 3 and 1 bytes cost the frames after them 240).
   bool KeepsLongTerm(std::size_t back, std::size_t longTermBytes, std::size_t previousBytes) const;
+  /// The fewest `previousBytes` from which KeepsLongTerm holds: a coding against the previous
+  /// frame that is bound to reach them can be given up.
+  std::size_t PreviousBytesYielding(std::size_t back, std::size_t longTermBytes) const;
 
   static constexpr std::size_t ReferenceChangeMargin = 8;
   static constexpr std::size_t SampledVertices = 1024;

@@ -339,7 +339,13 @@ void TestReferenceChoice()
   AOC_CHECK(window.KeepsLongTerm(5, 100 + margin - 1, 100));
   AOC_CHECK(!window.KeepsLongTerm(5, 100 + margin, 100));
   AOC_CHECK(window.KeepsLongTerm(3, 99, 100) && !window.KeepsLongTerm(3, 100, 100));
+  // The fewest previous-frame bytes that keep the long-term coding, by which the encoder gives
+  // the previous frame's coding up: the same rule at its edge, and 0 below the margin.
+  AOC_CHECK(window.PreviousBytesYielding(5, 100 + margin) == 101);
+  AOC_CHECK(window.PreviousBytesYielding(5, margin - 1) == 0);
+  AOC_CHECK(window.PreviousBytesYielding(3, 99) == 100);
   window.Reset(3);
+  AOC_CHECK(window.PreviousBytesYielding(5, 100 - margin - 1) == 100);
   AOC_CHECK(window.LastReference() == 0);
 }
 
