@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace aoc
@@ -46,6 +47,9 @@ public:
     std::vector<float>& reconstruction,
     FrameStatistics& statistics) = 0;
   virtual void DecodePredicted(ByteSpan payload, std::vector<float>& reconstruction) = 0;
+  /// The root cube edge of the reconstruction the next predicted frame is coded against, where
+  /// the coder keeps it (FrameEncoder's still check then measures it no more); nothing otherwise.
+  virtual std::optional<double> ReferenceRootCubeEdge() const { return std::nullopt; }
   /// What the last successful decode found in its payload: Matrices and DirectVertices, counted
   /// as the encoder counts them for FrameStatistics.
   const FrameStatistics& DecodedCounts() const { return this->Decoded; }

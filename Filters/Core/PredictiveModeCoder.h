@@ -58,6 +58,12 @@ public:
     std::vector<float>& reconstruction,
     FrameStatistics& statistics) override;
   void DecodePredicted(ByteSpan payload, std::vector<float>& reconstruction) override;
+  /// The edge the state measured of its reference, as ComputeRootCube measures it (the box of the
+  /// floats, the longest side in doubles).
+  std::optional<double> ReferenceRootCubeEdge() const override
+  {
+    return this->State.LastRootCubeEdge;
+  }
   std::unique_ptr<ModeCoder> Clone() const override;
   std::size_t StateBytes() const override;
 

@@ -1,7 +1,5 @@
 #include "StillFrame.h"
 
-#include "OctreePartition.h"
-
 #include <cmath>
 
 namespace aoc
@@ -9,12 +7,12 @@ namespace aoc
 
 StillFrameCheck CheckStillFrame(const float* positions,
   const std::vector<float>& previous,
-  double maximumError,
-  WorkerPool& pool)
+  double rootCubeEdge,
+  double maximumError)
 {
   StillFrameCheck check;
   const std::size_t numberOfPoints = previous.size() / 3;
-  check.RootCubeEdge = ComputeRootCube(previous.data(), numberOfPoints, pool).Edge;
+  check.RootCubeEdge = rootCubeEdge;
   const double bound = maximumError * check.RootCubeEdge;
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {

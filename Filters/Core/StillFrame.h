@@ -18,16 +18,14 @@ struct StillFrameCheck
   bool PreviousHolds = false;
 };
 
-class WorkerPool;
-
-/// Measures `previous` (the last reconstruction) against `positions`, a frame of as many points
-/// (its root cube on `pool`'s threads).
+/// Measures `previous` (the last reconstruction, whose root cube edge is `rootCubeEdge`) against
+/// `positions`, a frame of as many points.
 /// A frame equal to the input `previous` was coded from is not always held: the root cube of
 /// `previous` may be smaller than the one that input was held to.
 StillFrameCheck CheckStillFrame(const float* positions,
   const std::vector<float>& previous,
-  double maximumError,
-  WorkerPool& pool);
+  double rootCubeEdge,
+  double maximumError);
 
 } // namespace aoc
 
