@@ -2233,7 +2233,8 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
     }
   }
   // Block 0's stream goes on from the motion stream.
-  if (boundToGiveUp(motionCoder.LeastFinishedBytes()))
+  const std::size_t motionBytes = motionCoder.LeastFinishedBytes();
+  if (boundToGiveUp(motionBytes))
   {
     return std::nullopt;
   }
@@ -2243,9 +2244,20 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   work.BlockPending.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
+  // The blocks' streams' bytes as the blocks finish, block 0's counted from the motion stream's
+  // until it does; a block that finds them bound to reach giveUpBytes is not coded, nor is the
+  // frame then (at 1%, horse_gallop's and elephant_gallop's ten or so frames whose long-term
+  // coding wins with 45 to 95% of the previous frame's bytes).
+  std::atomic<std::size_t> codedBytes{ motionBytes };
+  std::atomic<bool> blockGivenUp{ false };
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
+      if (boundToGiveUp(codedBytes.load()))
+      {
+        blockGivenUp.store(true);
+        return;
+      }
       const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
       const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
       // First the reconstruction, then the entropy coding: apart, the arithmetic of one loop and
@@ -2498,7 +2510,12 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
       }
       work.BlockBytes[b] = coder.Finish();
       work.CorrectedPerBlock[b] = corrections.size();
+      codedBytes.fetch_add(work.BlockBytes[b].size() - (b == 0 ? motionBytes : 0));
     });
+  if (blockGivenUp.load())
+  {
+    return std::nullopt;
+  }
 
   std::vector<std::uint8_t> payload;
   AppendSizedStreams(payload, work.BlockBytes);
