@@ -1544,6 +1544,24 @@ void AdoptRawFrame(WorkerPool& pool,
   MeasureReference(pool, geometry, positions.data(), state);
 }
 
+/// The cluster centroids of window entry `back`: those kept beside the window
+/// (SequenceState::WindowCentroids), else measured into `measured` (its centroids alone: its
+/// checksums would go unread, a long-term entry being the window's own copy, its box dropped).
+const std::vector<Point>& EntryCentroids(WorkerPool& pool,
+  BlockGeometry& geometry,
+  std::size_t back,
+  const SequenceState& state,
+  std::vector<Point>& measured)
+{
+  if (state.WindowCentroids.size() + 1 == state.Window.Entries())
+  {
+    return state.WindowCentroids[back - 1];
+  }
+  MeasureGeometry(
+    pool, geometry, state.Window.Earlier(back).data(), state, measured, nullptr, nullptr);
+  return measured;
+}
+
 /// Makes entry `back` of the window the frame the next predicted frame is predicted from: its
 /// positions and centroids. The bound stays the previous frame's root cube, which the guarantee
 /// is stated against. The rest of the state stays the previous frame's too: its motion and
@@ -1556,15 +1574,7 @@ void AdoptLongTermReference(WorkerPool& pool,
   std::size_t back,
   SequenceState& state)
 {
-  // Its centroids alone: its checksums would go unread (a long-term entry is the window's own
-  // copy, never checked), its box would be dropped.
-  MeasureGeometry(pool,
-    geometry,
-    state.Window.Earlier(back).data(),
-    state,
-    state.LastCentroids,
-    nullptr,
-    nullptr);
+  state.LastCentroids = EntryCentroids(pool, geometry, back, state, state.LastCentroids);
 }
 
 /// Makes `previous`, the frame a predicted frame was coded against, entry 1 of the window once
@@ -1584,10 +1594,10 @@ void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::si
   }
 }
 
-/// PushPrevious for a decoder, which keeps the centroids of the frames the window stores beside
-/// them (SequenceState::WindowCentroids): `previousCentroids` are those of `previous`. Where the
+/// PushPrevious keeping the centroids of the frames the window stores beside them
+/// (SequenceState::WindowCentroids): `previousCentroids` are those of `previous`. Where the
 /// window already holds frames without theirs, none are kept.
-void PushDecodedPrevious(SequenceState& state,
+void PushWithCentroids(SequenceState& state,
   std::vector<float>& previous,
   std::vector<Point>&& previousCentroids,
   std::size_t currentBack)
@@ -1835,6 +1845,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   // previous frame's squared distance) missed the frames that follow a long-term one at coarse
   // bounds, whose reconstruction errors hide the repeat from the screen.
   const std::size_t candidate = this->State.Window.NearerEntry(positions, reconstruction.data());
+  // Kept beside the previous frame in the window, as a decoder keeps them: a long-term trial
+  // against it then measures them no more.
+  std::vector<Point> previousCentroids = this->State.LastCentroids;
   std::vector<std::uint8_t> payload;
   std::size_t chosen = 0;
   if (candidate == 0)
@@ -1888,7 +1901,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     }
   }
   // The last coding above was against the previous frame, which it left in the workspace.
-  PushPrevious(this->State.Window, this->Work().Current, chosen);
+  PushWithCentroids(this->State, this->Work().Current, std::move(previousCentroids), chosen);
   return payload;
 }
 
@@ -2563,7 +2576,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     std::vector<Point> previousCentroids = std::move(state.LastCentroids);
     AdoptRawFrame(work.Pool, work.Geometry, decoded, state);
     reconstruction.swap(decoded);
-    PushDecodedPrevious(state, decoded, std::move(previousCentroids), 0);
+    PushWithCentroids(state, decoded, std::move(previousCentroids), 0);
     this->Decoded = FrameStatistics();
     this->Decoded.DirectVertices = numberOfPoints;
     return;
@@ -2598,17 +2611,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     // bound, and its checksums go unread: the entry is the window's own copy), so the state is
     // left as it was: no copy of it to restore if the packet is refused.
     previous = state.Window.Earlier(referenceBack).data();
-    if (state.WindowCentroids.size() + 1 == state.Window.Entries())
-    {
-      centroids = state.WindowCentroids[referenceBack - 1].data();
-    }
-    else
-    {
-      // A window filled by an encoder keeps no centroids: the entry is measured.
-      MeasureGeometry(
-        work.Pool, work.Geometry, previous, state, work.ReferenceCentroids, nullptr, nullptr);
-      centroids = work.ReferenceCentroids.data();
-    }
+    centroids =
+      EntryCentroids(work.Pool, work.Geometry, referenceBack, state, work.ReferenceCentroids)
+        .data();
   }
   const double bound = this->Parameters.MaximumError * state.LastRootCubeEdge;
   const double step = CorrectionStep(bound);
@@ -2819,7 +2824,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   work.DecodedModelsOf = state.DecodedContextsId;
   std::vector<Point> previousCentroids = std::move(state.LastCentroids);
   work.AdoptCodedFrame(state, reconstruction);
-  PushDecodedPrevious(state, work.Current, std::move(previousCentroids), referenceBack);
+  PushWithCentroids(state, work.Current, std::move(previousCentroids), referenceBack);
   this->Decoded = FrameStatistics();
   this->Decoded.Matrices = static_cast<std::size_t>(std::count_if(state.LastUpdate.begin(),
     state.LastUpdate.end(),

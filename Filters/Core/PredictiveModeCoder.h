@@ -165,9 +165,9 @@ public:
     std::uint64_t DecodedContextsId = 0;
     /// The period's latest reconstructions, which a predicted frame may be predicted from.
     ReferenceWindow Window;
-    /// A decoder's cluster centroids of the window's stored frames (element k - 1 those of entry
-    /// k), kept as each frame's were measured when it was the last, so that a long-term reference
-    /// is not measured again. Empty where frames were pushed otherwise (by an encoder).
+    /// The cluster centroids of the window's stored frames (element k - 1 those of entry k), kept
+    /// as each frame's were measured when it was the last, so that a long-term reference is not
+    /// measured again. Empty where frames were pushed without theirs.
     std::deque<std::vector<std::array<double, 3>>> WindowCentroids;
   };
 
