@@ -1544,6 +1544,24 @@ void AdoptRawFrame(WorkerPool& pool,
   MeasureReference(pool, geometry, positions.data(), state);
 }
 
+/// The cluster centroids of window entry `back`: those kept beside the window
+/// (SequenceState::WindowCentroids), else measured into `measured` (its centroids alone: its
+/// checksums would go unread, a long-term entry being the window's own copy, its box dropped).
+const std::vector<Point>& EntryCentroids(WorkerPool& pool,
+  BlockGeometry& geometry,
+  std::size_t back,
+  const SequenceState& state,
+  std::vector<Point>& measured)
+{
+  if (state.WindowCentroids.size() + 1 == state.Window.Entries())
+  {
+    return state.WindowCentroids[back - 1];
+  }
+  MeasureGeometry(
+    pool, geometry, state.Window.Earlier(back).data(), state, measured, nullptr, nullptr);
+  return measured;
+}
+
 /// Makes entry `back` of the window the frame the next predicted frame is predicted from: its
 /// positions and centroids. The bound stays the previous frame's root cube, which the guarantee
 /// is stated against. The rest of the state stays the previous frame's too: its motion and
@@ -1556,15 +1574,7 @@ void AdoptLongTermReference(WorkerPool& pool,
   std::size_t back,
   SequenceState& state)
 {
-  // Its centroids alone: its checksums would go unread (a long-term entry is the window's own
-  // copy, never checked), its box would be dropped.
-  MeasureGeometry(pool,
-    geometry,
-    state.Window.Earlier(back).data(),
-    state,
-    state.LastCentroids,
-    nullptr,
-    nullptr);
+  state.LastCentroids = EntryCentroids(pool, geometry, back, state, state.LastCentroids);
 }
 
 /// Makes `previous`, the frame a predicted frame was coded against, entry 1 of the window once
@@ -1584,10 +1594,10 @@ void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::si
   }
 }
 
-/// PushPrevious for a decoder, which keeps the centroids of the frames the window stores beside
-/// them (SequenceState::WindowCentroids): `previousCentroids` are those of `previous`. Where the
+/// PushPrevious keeping the centroids of the frames the window stores beside them
+/// (SequenceState::WindowCentroids): `previousCentroids` are those of `previous`. Where the
 /// window already holds frames without theirs, none are kept.
-void PushDecodedPrevious(SequenceState& state,
+void PushWithCentroids(SequenceState& state,
   std::vector<float>& previous,
   std::vector<Point>&& previousCentroids,
   std::size_t currentBack)
@@ -1835,11 +1845,15 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   // previous frame's squared distance) missed the frames that follow a long-term one at coarse
   // bounds, whose reconstruction errors hide the repeat from the screen.
   const std::size_t candidate = this->State.Window.NearerEntry(positions, reconstruction.data());
+  // Kept beside the previous frame in the window, as a decoder keeps them: a long-term trial
+  // against it then measures them no more.
+  std::vector<Point> previousCentroids = this->State.LastCentroids;
   std::vector<std::uint8_t> payload;
   std::size_t chosen = 0;
   if (candidate == 0)
   {
-    payload = this->EncodeAgainstReference(positions, reconstruction, statistics, 0);
+    // Never given up, so never empty.
+    payload = *this->EncodeAgainstReference(positions, reconstruction, statistics, 0, NeverGiveUp);
   }
   else
   {
@@ -1850,8 +1864,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     try
     {
       AdoptLongTermReference(this->Work().Pool, this->Work().Geometry, candidate, this->State);
-      longTerm = this->EncodeAgainstReference(
-        positions, longTermReconstruction, longTermStatistics, candidate);
+      longTerm = *this->EncodeAgainstReference(
+        positions, longTermReconstruction, longTermStatistics, candidate, NeverGiveUp);
     }
     catch (...)
     {
@@ -1860,9 +1874,25 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     }
     SequenceState afterLongTerm = std::move(this->State);
     this->State = std::move(before);
-    payload = this->EncodeAgainstReference(positions, reconstruction, statistics, 0);
-    if (this->State.Window.KeepsLongTerm(candidate, longTerm.size(), payload.size()))
+    // Given up once the long-term coding is bound to be kept: on horse_gallop's and
+    // elephant_gallop's repeated frames at 1%, before it fits a motion (a long-term coding of 5 to
+    // 17 bytes against 500 to 1800).
+    std::optional<std::vector<std::uint8_t>> previous = this->EncodeAgainstReference(positions,
+      reconstruction,
+      statistics,
+      0,
+      this->State.Window.PreviousBytesYielding(candidate, longTerm.size()));
+    if (previous && !this->State.Window.KeepsLongTerm(candidate, longTerm.size(), previous->size()))
     {
+      payload = std::move(*previous);
+    }
+    else
+    {
+      if (!previous)
+      {
+        // The previous frame, which the given-up coding left as it was, is the window's next.
+        this->Work().Current.swap(reconstruction);
+      }
       this->State = std::move(afterLongTerm);
       reconstruction.swap(longTermReconstruction);
       statistics = longTermStatistics;
@@ -1870,19 +1900,22 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
       chosen = candidate;
     }
   }
-  // The last coding above was against `reconstruction`, whose frame it left in the workspace.
-  PushPrevious(this->State.Window, this->Work().Current, chosen);
+  // The last coding above was against the previous frame, which it left in the workspace.
+  PushWithCentroids(this->State, this->Work().Current, std::move(previousCentroids), chosen);
   return payload;
 }
 
-std::vector<std::uint8_t> PredictiveModeCoder::EncodeAgainstReference(const float* positions,
+std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodeAgainstReference(
+  const float* positions,
   std::vector<float>& reconstruction,
   FrameStatistics& statistics,
-  std::size_t referenceBack)
+  std::size_t referenceBack,
+  std::size_t giveUpBytes)
 {
   if (this->Parameters.MaximumError > 0.0)
   {
-    return this->EncodePredictedFrame(positions, reconstruction, statistics, referenceBack, false);
+    return this->EncodePredictedFrame(
+      positions, reconstruction, statistics, referenceBack, false, giveUpBytes);
   }
   // A lossless frame is coded twice, with the fitted motion and with every cluster still (each
   // vertex then predicted from its own last positions and its neighbours' motion), and keeps the
@@ -1892,14 +1925,25 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeAgainstReference(const floa
   SequenceState before = this->State;
   std::vector<float> stillReconstruction = reconstruction;
   FrameStatistics stillStatistics = statistics;
-  std::vector<std::uint8_t> still = this->EncodePredictedFrame(
-    positions, stillReconstruction, stillStatistics, referenceBack, true);
+  const std::optional<std::vector<std::uint8_t>> still = this->EncodePredictedFrame(
+    positions, stillReconstruction, stillStatistics, referenceBack, true, giveUpBytes);
   SequenceState afterStill = std::move(this->State);
   this->State = std::move(before);
-  std::vector<std::uint8_t> fitted =
-    this->EncodePredictedFrame(positions, reconstruction, statistics, referenceBack, false);
-  if (still.size() < fitted.size())
+  // The fitted coding is given up too once it is bound to be larger than the still one.
+  std::optional<std::vector<std::uint8_t>> fitted = this->EncodePredictedFrame(positions,
+    reconstruction,
+    statistics,
+    referenceBack,
+    false,
+    still ? std::min(giveUpBytes, still->size() + 1) : giveUpBytes);
+  if (still && (!fitted || still->size() < fitted->size()))
   {
+    if (!fitted)
+    {
+      // The reference, which the given-up coding left as it was, goes to the workspace as the
+      // completed coding would have left it.
+      this->Work().Current.swap(reconstruction);
+    }
     this->State = std::move(afterStill);
     reconstruction.swap(stillReconstruction);
     statistics = stillStatistics;
@@ -1908,11 +1952,13 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeAgainstReference(const floa
   return fitted;
 }
 
-std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float* positions,
+std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFrame(
+  const float* positions,
   std::vector<float>& reconstruction,
   FrameStatistics& statistics,
   std::size_t referenceBack,
-  bool allStill)
+  bool allStill,
+  std::size_t giveUpBytes)
 {
   SequenceState& state = this->State;
   PredictedWorkspace& work = this->Work();
@@ -1934,6 +1980,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   const double inverseUnit = unit > 0.0 ? 1.0 / unit : 0.0;
 
   const Point* centroids = state.LastCentroids.data();
+  // Whether the payload is bound to reach giveUpBytes once `codedBytes` of its streams are known:
+  // the streams' sizes add a byte each but the last's, and the raw fallback caps it.
+  const auto boundToGiveUp = [&](std::size_t codedBytes)
+  { return LeastPositionPayload(blocks - 1 + codedBytes, numberOfPoints) >= giveUpBytes; };
+  // Bound to whatever is coded: given up before any fit, not before the reference is checked.
+  const bool givenUpAlready = boundToGiveUp(0);
 
   // Least-squares motion of each cluster from the previous reconstruction to this frame; the
   // same pass checks that the previous reconstruction is the one this coder produced.
@@ -1949,7 +2001,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           BlockChecksum(previous, b, numberOfPoints) != state.ReferenceBlockChecksum[b]
         ? 1
         : 0;
-      for (std::uint32_t c = 0; c < clusters; ++c)
+      for (std::uint32_t c = 0; c < (givenUpAlready ? 0 : clusters); ++c)
       {
         FitSums sums{};
         const PackedPoint centroid = PackDoubles(centroids[c].data());
@@ -1965,6 +2017,10 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
     work.BlockWrongReference.end())
   {
     throw CodecError(wrongReference);
+  }
+  if (givenUpAlready)
+  {
+    return std::nullopt;
   }
   // Until the motion is chosen nothing of the sequence state has changed: the places to give up.
   this->StopIfCancelled();
@@ -2189,15 +2245,32 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       motionModels.Entry[entry].Encode(motionCoder, work.CandidateCodes[c][best][entry]);
     }
   }
+  // Block 0's stream goes on from the motion stream.
+  const std::size_t motionBytes = motionCoder.LeastFinishedBytes();
+  if (boundToGiveUp(motionBytes))
+  {
+    return std::nullopt;
+  }
 
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
   work.BlockBytes.resize(blocks);
   work.BlockPending.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
+  // The blocks' streams' bytes as the blocks finish, block 0's counted from the motion stream's
+  // until it does; a block that finds them bound to reach giveUpBytes is not coded, nor is the
+  // frame then (at 1%, horse_gallop's and elephant_gallop's ten or so frames whose long-term
+  // coding wins with 45 to 95% of the previous frame's bytes).
+  std::atomic<std::size_t> codedBytes{ motionBytes };
+  std::atomic<bool> blockGivenUp{ false };
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
+      if (boundToGiveUp(codedBytes.load()))
+      {
+        blockGivenUp.store(true);
+        return;
+      }
       const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
       const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
       // First the reconstruction, then the entropy coding: apart, the arithmetic of one loop and
@@ -2450,7 +2523,12 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       }
       work.BlockBytes[b] = coder.Finish();
       work.CorrectedPerBlock[b] = corrections.size();
+      codedBytes.fetch_add(work.BlockBytes[b].size() - (b == 0 ? motionBytes : 0));
     });
+  if (blockGivenUp.load())
+  {
+    return std::nullopt;
+  }
 
   std::vector<std::uint8_t> payload;
   AppendSizedStreams(payload, work.BlockBytes);
@@ -2498,7 +2576,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     std::vector<Point> previousCentroids = std::move(state.LastCentroids);
     AdoptRawFrame(work.Pool, work.Geometry, decoded, state);
     reconstruction.swap(decoded);
-    PushDecodedPrevious(state, decoded, std::move(previousCentroids), 0);
+    PushWithCentroids(state, decoded, std::move(previousCentroids), 0);
     this->Decoded = FrameStatistics();
     this->Decoded.DirectVertices = numberOfPoints;
     return;
@@ -2533,17 +2611,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     // bound, and its checksums go unread: the entry is the window's own copy), so the state is
     // left as it was: no copy of it to restore if the packet is refused.
     previous = state.Window.Earlier(referenceBack).data();
-    if (state.WindowCentroids.size() + 1 == state.Window.Entries())
-    {
-      centroids = state.WindowCentroids[referenceBack - 1].data();
-    }
-    else
-    {
-      // A window filled by an encoder keeps no centroids: the entry is measured.
-      MeasureGeometry(
-        work.Pool, work.Geometry, previous, state, work.ReferenceCentroids, nullptr, nullptr);
-      centroids = work.ReferenceCentroids.data();
-    }
+    centroids =
+      EntryCentroids(work.Pool, work.Geometry, referenceBack, state, work.ReferenceCentroids)
+        .data();
   }
   const double bound = this->Parameters.MaximumError * state.LastRootCubeEdge;
   const double step = CorrectionStep(bound);
@@ -2754,7 +2824,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   work.DecodedModelsOf = state.DecodedContextsId;
   std::vector<Point> previousCentroids = std::move(state.LastCentroids);
   work.AdoptCodedFrame(state, reconstruction);
-  PushDecodedPrevious(state, work.Current, std::move(previousCentroids), referenceBack);
+  PushWithCentroids(state, work.Current, std::move(previousCentroids), referenceBack);
   this->Decoded = FrameStatistics();
   this->Decoded.Matrices = static_cast<std::size_t>(std::count_if(state.LastUpdate.begin(),
     state.LastUpdate.end(),

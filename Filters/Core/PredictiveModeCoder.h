@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace aoc
@@ -57,6 +58,12 @@ public:
     std::vector<float>& reconstruction,
     FrameStatistics& statistics) override;
   void DecodePredicted(ByteSpan payload, std::vector<float>& reconstruction) override;
+  /// The edge the state measured of its reference, as ComputeRootCube measures it (the box of the
+  /// floats, the longest side in doubles).
+  std::optional<double> ReferenceRootCubeEdge() const override
+  {
+    return this->State.LastRootCubeEdge;
+  }
   std::unique_ptr<ModeCoder> Clone() const override;
   std::size_t StateBytes() const override;
 
@@ -158,26 +165,33 @@ public:
     std::uint64_t DecodedContextsId = 0;
     /// The period's latest reconstructions, which a predicted frame may be predicted from.
     ReferenceWindow Window;
-    /// A decoder's cluster centroids of the window's stored frames (element k - 1 those of entry
-    /// k), kept as each frame's were measured when it was the last, so that a long-term reference
-    /// is not measured again. Empty where frames were pushed otherwise (by an encoder).
+    /// The cluster centroids of the window's stored frames (element k - 1 those of entry k), kept
+    /// as each frame's were measured when it was the last, so that a long-term reference is not
+    /// measured again. Empty where frames were pushed without theirs.
     std::deque<std::vector<std::array<double, 3>>> WindowCentroids;
   };
 
 private:
   /// EncodePredicted against the state's reference, entry `referenceBack` of the window (which
   /// `reconstruction` holds): at ME 0 both with the fitted motion and with every cluster still.
-  std::vector<std::uint8_t> EncodeAgainstReference(const float* positions,
-    std::vector<float>& reconstruction,
-    FrameStatistics& statistics,
-    std::size_t referenceBack);
-  /// One coding of the frame, with the motion fitted or with every cluster's update forced to
-  /// still. The frame `reconstruction` held is left in the workspace's Current buffer.
-  std::vector<std::uint8_t> EncodePredictedFrame(const float* positions,
+  /// Nothing, as EncodePredictedFrame, once the payload is bound to reach `giveUpBytes`.
+  std::optional<std::vector<std::uint8_t>> EncodeAgainstReference(const float* positions,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics,
     std::size_t referenceBack,
-    bool allStill);
+    std::size_t giveUpBytes);
+  /// One coding of the frame, with the motion fitted or with every cluster's update forced to
+  /// still. The frame `reconstruction` held is left in the workspace's Current buffer. Given up
+  /// (nothing returned) once its payload is bound to reach `giveUpBytes` (NeverGiveUp: never):
+  /// `reconstruction` is then unchanged, and the state and the Current buffer are the caller's to
+  /// restore.
+  std::optional<std::vector<std::uint8_t>> EncodePredictedFrame(const float* positions,
+    std::vector<float>& reconstruction,
+    FrameStatistics& statistics,
+    std::size_t referenceBack,
+    bool allStill,
+    std::size_t giveUpBytes);
+  static constexpr std::size_t NeverGiveUp = static_cast<std::size_t>(-1);
 
   struct PredictedWorkspace;
   /// Made on first use, so that clones kept as checkpoints hold neither buffers nor threads.
