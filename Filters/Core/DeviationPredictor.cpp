@@ -10,7 +10,7 @@ namespace
 /// A basis whose TimeOffset is still to be taken from the neighbours' previous deviations.
 DeviationBasis BasisWithoutNeighbours(const DeviationField& field, std::uint32_t vertex)
 {
-  const double* own = field.Previous + 3 * vertex;
+  const double* own = field.Previous + 3 * std::size_t{ vertex - field.First };
   return { 0, { own[0], own[1], own[2] }, { 0.0, 0.0, 0.0 } };
 }
 
@@ -70,7 +70,7 @@ DeviationBasis BasisOf(const DeviationField& field, std::uint32_t vertex)
     vertex,
     [&](std::uint32_t n)
     {
-      AddDeviation(field.Previous, n, previousSum);
+      AddDeviation(field.Previous, n - field.First, previousSum);
       ++basis.Count;
     });
   SetTimeOffset(basis, previousSum);
@@ -91,8 +91,8 @@ std::array<double, 3> PredictDeviation(DeviationPredictor predictor,
       vertex,
       [&](std::uint32_t n)
       {
-        AddDeviation(field.Current, n, currentSum);
-        AddDeviation(field.Previous, n, previousSum);
+        AddDeviation(field.Current, n - field.First, currentSum);
+        AddDeviation(field.Previous, n - field.First, previousSum);
         ++basis.Count;
       });
     SetTimeOffset(basis, previousSum);

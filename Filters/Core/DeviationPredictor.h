@@ -15,6 +15,7 @@
 #include "PackedVertex.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -39,15 +40,18 @@ inline bool BlockCodedBefore(std::uint32_t rank, std::uint32_t current, std::uin
   return rank - blockBegin < current - blockBegin;
 }
 
-/// Where the deviations live: 3 doubles per vertex, this frame's (valid for the vertices of the
-/// block coded before the current one) and the previous frame's; Neighbours[Offsets[v],
-/// CodedEnd[v]) are v's mesh neighbours in its vertex block coded before it, in mesh list order
-/// (the lists ordered by OrderNeighboursForCoding).
+/// Where the deviations of one vertex block live: 3 doubles per vertex, this frame's (valid for
+/// the vertices of the block coded before the current one) and the previous frame's;
+/// Neighbours[Offsets[v], CodedEnd[v]) are v's mesh neighbours in its vertex block coded before it,
+/// in mesh list order (the lists ordered by OrderNeighboursForCoding).
 struct DeviationField
 {
   const std::uint32_t* Offsets;
   const std::uint32_t* Neighbours;
   const std::uint32_t* CodedEnd;
+  /// Current and Previous hold the deviations of the vertices from First on (those of one vertex
+  /// block, the first of which is First: a vertex reads no other block's).
+  std::uint32_t First;
   const double* Current;
   const double* Previous;
 };
@@ -102,25 +106,27 @@ struct DeviationBasis
 /// The basis of `vertex` from the previous frame's deviations of its coded neighbours.
 DeviationBasis BasisOf(const DeviationField& field, std::uint32_t vertex);
 
-/// Adds the deviation of vertex `n` in `deviations` to `sum`.
+/// Adds deviation `n` of `deviations` (3 doubles each) to `sum`.
 inline void AddDeviation(const double* deviations, std::uint32_t n, std::array<double, 3>& sum)
 {
   for (int axis = 0; axis < 3; ++axis)
   {
-    sum[axis] += deviations[3 * n + axis];
+    sum[axis] += deviations[3 * std::size_t{ n } + axis];
   }
 }
 
-/// Sums, per axis, `deviations` of the vertices [first, last) in that order.
+/// Sums, per axis, `deviations` (those of the vertices from `firstVertex` on) of the vertices
+/// [first, last) in that order.
 inline std::array<double, 3> DeviationSum(const std::uint32_t* first,
   const std::uint32_t* last,
-  const double* deviations)
+  const double* deviations,
+  std::uint32_t firstVertex)
 {
   // x and y in the lanes of one register: the same sums, two at a time.
   PackedPoint sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
   for (const std::uint32_t* n = first; n != last; ++n)
   {
-    sum = sum + PackDoubles(deviations + 3 * *n);
+    sum = sum + PackDoubles(deviations + 3 * std::size_t{ *n - firstVertex });
   }
   return { sum.XY[0], sum.XY[1], sum.Z };
 }

@@ -1,5 +1,6 @@
 #include "PredictiveModeCoder.h"
 
+#include "BufferLending.h"
 #include "FiniteCheck.h"
 #include "NeighbourLists.h"
 #include "PackedVertex.h"
@@ -715,7 +716,12 @@ void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
   state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
   state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
   state.LastCodeMagnitudes.Reset(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
-  state.LastDeviation.assign(3 * numberOfPoints, 0.0);
+  state.LastDeviation.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    state.LastDeviation[b].assign(
+      3 * (BlockStart(b + 1, blocks, numberOfPoints) - BlockStart(b, blocks, numberOfPoints)), 0.0);
+  }
   state.MotionContexts = PredictiveModeCoder::MotionModels{};
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
   state.DecodedContextsId = 0;
@@ -964,15 +970,20 @@ std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
   return evidence;
 }
 
-/// The deviations the predictors read: this frame's (`current`, filled as the vertices are
-/// rebuilt) and the previous frame's, over the neighbours within each vertex's block.
-DeviationField DeviationsOf(const SequenceState& state, const double* current)
+/// The deviations the predictors read in the vertex block that starts at vertex `first`: this
+/// frame's (`current`, filled as the vertices are rebuilt) and the previous frame's of `block`,
+/// over the neighbours within each vertex's block.
+DeviationField DeviationsOf(const SequenceState& state,
+  std::size_t block,
+  std::size_t first,
+  const double* current)
 {
   return { state.Tables->NeighbourOffsets.data(),
     state.Tables->Neighbours.data(),
     state.Tables->CodedNeighbourEnd.data(),
+    static_cast<std::uint32_t>(first),
     current,
-    state.LastDeviation.data() };
+    state.LastDeviation[block].data() };
 }
 
 /// What a corrected vertex's code is taken against: the motion's prediction moved by the deviation
@@ -1331,10 +1342,16 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::uint8_t> Corrected, NeighbourCounts;
   std::vector<std::uint8_t> GroupCorrected;
   std::vector<DeviationPredictor> GroupPredictor;
-  /// Per vertex and axis: this frame's correction code magnitudes and deviations
-  /// (SequenceState::LastCodeMagnitudes, LastDeviation).
+  /// A decoder's, per vertex and axis (the deviations per vertex block): this frame's correction
+  /// code magnitudes and deviations (SequenceState::LastCodeMagnitudes, LastDeviation), which
+  /// become the state's only once the whole frame has decoded (a refused packet leaves the state
+  /// as it was). An encoder sets its magnitudes in the state's table in place, and rebuilds each
+  /// block's deviations into a buffer it borrows (BlockDeviations), which then takes the place of
+  /// the block's last ones: beside the state it holds one block's deviations a thread, not a
+  /// second set of all (1M-vertex torus, 4 blocks, one thread: 24 bytes a vertex less).
   CodeMagnitudeTable CodeMagnitudes;
-  std::vector<double> Deviation;
+  std::vector<std::vector<double>> Deviation;
+  BufferLending<std::vector<double>> BlockDeviations;
   std::vector<std::vector<Correction>> BlockCorrections;
   /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
   /// the best one so far rebuild of them.
@@ -1361,7 +1378,8 @@ struct PredictiveModeCoder::PredictedWorkspace
     std::size_t blocks,
     std::size_t clusters);
   /// Makes the frame just coded the sequence's last: what the next predicted frame is coded against
-  /// (the side-specific contexts are the caller's).
+  /// (the side-specific contexts, and a decoder's code magnitudes and deviations, are the
+  /// caller's).
   void AdoptCodedFrame(SequenceState& state, std::vector<float>& reconstruction);
 };
 
@@ -1376,8 +1394,6 @@ void PredictiveModeCoder::PredictedWorkspace::PrepareFrame(const SequenceState& 
   this->NeighbourCounts.resize(numberOfPoints);
   this->GroupCorrected.resize(blocks * clusters);
   this->GroupPredictor = state.GroupPredictorLastFrame;
-  this->CodeMagnitudes.Resize(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
-  this->Deviation.resize(3 * numberOfPoints);
   this->BlockCorrections.resize(blocks);
   this->CorrectedPerBlock.assign(blocks, 0);
   this->Geometry.Reset(blocks, clusters);
@@ -1396,8 +1412,6 @@ void PredictiveModeCoder::PredictedWorkspace::AdoptCodedFrame(SequenceState& sta
   state.GroupCorrectedLastFrame.swap(this->GroupCorrected);
   state.ReferenceBlockChecksum.swap(this->BlockChecksum);
   state.GroupPredictorLastFrame.swap(this->GroupPredictor);
-  state.LastCodeMagnitudes.swap(this->CodeMagnitudes);
-  state.LastDeviation.swap(this->Deviation);
   reconstruction.swap(this->Current);
 }
 
@@ -1429,10 +1443,15 @@ std::size_t PredictiveModeCoder::StateBytes() const
 {
   // The cluster tables are shared with the copies, and not counted.
   const SequenceState& state = this->State;
+  std::size_t deviationBytes = 0;
+  for (const std::vector<double>& blockDeviations : state.LastDeviation)
+  {
+    deviationBytes += ElementBytes(blockDeviations);
+  }
   return ElementBytes(state.ClusterMotion) + ElementBytes(state.LastUpdate) +
     ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.ReferenceBlockChecksum) +
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
-    state.LastCodeMagnitudes.Bytes() + ElementBytes(state.LastDeviation) +
+    state.LastCodeMagnitudes.Bytes() + deviationBytes +
     ElementBytes(state.GroupPredictorLastFrame) + sizeof(state.MotionContexts) +
     ElementBytes(state.VertexContexts) + state.Window.StateBytes() +
     (state.WindowCentroids.empty()
@@ -2088,6 +2107,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
         for (std::size_t b = 0; b < blocks; ++b)
         {
           double bits[MotionUpdateKinds] = {};
+          const double* const blockLastDeviations = state.LastDeviation[b].data();
+          const std::size_t blockFirst = BlockStart(b, blocks, numberOfPoints);
           const double* lastDeviation = nullptr;
           // Adds what a vertex that `update` leaves `error` from its position costs.
           const auto price = [&](int update, const PackedPoint& error)
@@ -2132,7 +2153,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
           {
             const float* p = previous + 3 * *i;
             const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
-            lastDeviation = state.LastDeviation.data() + 3 * *i;
+            lastDeviation = blockLastDeviations + 3 * (*i - blockFirst);
             const PackedPoint shared = kept(p);
             price(KeepIndex, shared - x);
             if (priced & (1u << TranslationIndex))
@@ -2203,13 +2224,23 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
       // First the reconstruction, then the entropy coding: apart, the arithmetic of one loop and
       // the coder's serial dependencies in the other both run at full speed.
       std::uint8_t* corrected = work.Corrected.data();
-      CodeMagnitudeTable& codeMagnitudes = work.CodeMagnitudes;
+      // The last frame's table becomes this frame's in place: a vertex's own last magnitudes are
+      // read (CorrectionEvidence) before its new ones are set, its neighbours' only once set (they
+      // are coded before it), and no other block's.
+      CodeMagnitudeTable& codeMagnitudes = state.LastCodeMagnitudes;
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       {
         float* current = work.Current.data();
-        double* deviation = work.Deviation.data();
-        const DeviationField field = DeviationsOf(state, deviation);
+        // This frame's deviations of the block (which its later vertices predict from), those of
+        // vertex `first` on, replace the block's last ones once the block is rebuilt: only the
+        // block's own vertices read those, and all have by then.
+        const BufferLending<std::vector<double>>::Loan loan = work.BlockDeviations.Borrow();
+        std::vector<double>& blockDeviations = *loan;
+        blockDeviations.resize(3 * (end - begin));
+        const auto first = static_cast<std::uint32_t>(begin);
+        double* deviation = blockDeviations.data();
+        const DeviationField field = DeviationsOf(state, b, begin, deviation);
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         PackedGeometry packed;
         const BoundTest withinBound(bound);
@@ -2247,7 +2278,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             {
               codeMagnitudes.Set(b, 3 * i + axis, 0);
             }
-            StoreCoordinates(rounded - prediction, deviation + 3 * i);
+            StoreCoordinates(rounded - prediction, deviation + 3 * (i - first));
             StoreCoordinates(packedOut, current + 3 * i);
           }
           // One corrected vertex as the decoder rebuilds it with `predictor`: its position,
@@ -2264,7 +2295,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               PackDoubles(PredictDeviation(predictor,
                 vertex.Basis,
                 ReadsNeighbours(predictor)
-                  ? DeviationSum(neighbours, neighbours + vertex.Basis.Count, deviation)
+                  ? DeviationSum(neighbours, neighbours + vertex.Basis.Count, deviation, first)
                   : Point{ 0.0, 0.0, 0.0 })
                             .data());
             PackedFloatPoint position;
@@ -2305,7 +2336,8 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
             // the chosen trial's deviations are stored once it is chosen.
             if (ReadsNeighbours(predictor))
             {
-              StoreCoordinates(WidenToDoubles(position) - vertex.Prediction, deviation + 3 * i);
+              StoreCoordinates(
+                WidenToDoubles(position) - vertex.Prediction, deviation + 3 * (i - first));
             }
             return rebuilt;
           };
@@ -2381,7 +2413,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
               current[3 * i + axis] = rebuilt.Position[axis];
             }
             StoreCoordinates(WidenToDoubles(PackFloats(rebuilt.Position)) - pending[k].Prediction,
-              deviation + 3 * i);
+              deviation + 3 * (i - first));
           }
           // Summed in group order, as the decoder sums them.
           packed.Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
@@ -2395,6 +2427,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
         geometry.IncludeBox(packed);
         geometry.Finish();
         work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
+        state.LastDeviation[b].swap(blockDeviations);
       }
 
       RangeEncoder coder = b == 0 ? std::move(motionCoder) : RangeEncoder();
@@ -2576,6 +2609,12 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   }
 
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
+  work.CodeMagnitudes.Resize(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
+  work.Deviation.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    work.Deviation[b].resize(state.LastDeviation[b].size());
+  }
   const bool copyWholeModels =
     work.DecodedModelsOf == 0 || work.DecodedModelsOf != state.DecodedContextsId;
   work.DecodedModels.resize(blocks);
@@ -2670,8 +2709,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       work.BlockTruncated[b] = coder.IsOverrun() ? 1 : 0;
 
       float* current = work.Current.data();
-      double* deviation = work.Deviation.data();
-      const DeviationField field = DeviationsOf(state, deviation);
+      const auto first = static_cast<std::uint32_t>(begin);
+      double* deviation = work.Deviation[b].data();
+      const DeviationField field = DeviationsOf(state, b, begin, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
       PackedGeometry packed;
@@ -2717,7 +2757,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             ++correction;
           }
           const PackedPoint widened = WidenToDoubles(out);
-          StoreCoordinates(widened - prediction, deviation + 3 * i);
+          StoreCoordinates(widened - prediction, deviation + 3 * (i - first));
           StoreCoordinates(out, current + 3 * i);
           packed.Add(widened);
         }
@@ -2753,6 +2793,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.DecodedContextsId = NextDecodedContextsId();
   work.DecodedModelsOf = state.DecodedContextsId;
   std::vector<Point> previousCentroids = std::move(state.LastCentroids);
+  state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
+  state.LastDeviation.swap(work.Deviation);
   work.AdoptCodedFrame(state, reconstruction);
   PushDecodedPrevious(state, work.Current, std::move(previousCentroids), referenceBack);
   this->Decoded = FrameStatistics();

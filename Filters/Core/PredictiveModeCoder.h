@@ -135,9 +135,10 @@ public:
     /// Per vertex and axis, the magnitude of the previous frame's correction code (0 where none
     /// was coded; only magnitudes are evidence, and a lossless code's fits 32 bits) and its
     /// deviation (reconstruction minus the motion's prediction): the evidence and the temporal
-    /// predictors of this frame's corrections.
+    /// predictors of this frame's corrections. The deviations are held per vertex block (the
+    /// block's vertices in index order), which only the block's own vertices read.
     CodeMagnitudeTable LastCodeMagnitudes;
-    std::vector<double> LastDeviation;
+    std::vector<std::vector<double>> LastDeviation;
     /// Per group, the deviation predictor of its last corrected frame.
     std::vector<DeviationPredictor> GroupPredictorLastFrame;
     /// The frame this state belongs to, which a predicted packet must be coded against: per

@@ -118,6 +118,7 @@ void TestBasisPredictions()
     const aoc::DeviationField field{ ordered.Offsets.data(),
       ordered.Neighbours.data(),
       codedEnd.data(),
+      0,
       mesh.Current.data(),
       mesh.Previous.data() };
     for (std::uint32_t v = 0; v < 200; ++v)
@@ -130,7 +131,7 @@ void TestBasisPredictions()
       (basis.Count == 0 ? withoutNeighbours : withNeighbours) += 1;
       const std::uint32_t* coded = aoc::CodedNeighbours(field, v);
       const std::array<double, 3> currentSum =
-        aoc::DeviationSum(coded, coded + basis.Count, mesh.Current.data());
+        aoc::DeviationSum(coded, coded + basis.Count, mesh.Current.data(), 0);
       for (int p = 0; p < aoc::NumberOfDeviationPredictors; ++p)
       {
         const auto predictor = static_cast<aoc::DeviationPredictor>(p);
