@@ -17,6 +17,20 @@
 namespace aoc
 {
 
+namespace
+{
+/// The threads that code an intra frame's connectivity parts while the calling thread codes its
+/// positions (which it joins them after): the frame's (CodecParameters::Threads, 0 for every
+/// hardware thread) but that one: one more would only hold a further part's edge tables beside
+/// the positions' (1M-vertex torus, 30 frames on 2 threads: peak RSS 203,000-232,000 ->
+/// 197,000-213,000 KiB).
+int ConnectivityThreads(int threads)
+{
+  const int all = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  return std::max(1, all - 1);
+}
+}
+
 struct FrameEncoder::Internals
 {
   CodecParameters Parameters;
@@ -29,9 +43,10 @@ struct FrameEncoder::Internals
   AttributeCoder Attributes;
   bool HasReference = false;
   CancelCheck Cancel;
-  /// The frame encoder's own threads: the connectivity's, beside the mode coder's (which code the
-  /// positions meanwhile), and the reconstruction error's once both are done.
-  std::unique_ptr<WorkerPool> Pool;
+  /// The frame encoder's own threads: the reconstruction error's and the still-frame check's; and
+  /// the connectivity's, which is coded beside the mode coder's positions and so takes one thread
+  /// fewer (ConnectivityThreads).
+  std::unique_ptr<WorkerPool> Pool, ConnectivityPool;
 };
 
 FrameEncoder::FrameEncoder(const CodecParameters& parameters)
@@ -40,6 +55,8 @@ FrameEncoder::FrameEncoder(const CodecParameters& parameters)
   this->State->Parameters = parameters;
   this->State->Coder = ModeCoder::Create(parameters);
   this->State->Pool = std::make_unique<WorkerPool>(parameters.Threads);
+  this->State->ConnectivityPool =
+    std::make_unique<WorkerPool>(ConnectivityThreads(parameters.Threads));
 }
 
 FrameEncoder::~FrameEncoder() = default;
@@ -62,6 +79,8 @@ FrameEncoder& FrameEncoder::operator=(const FrameEncoder& other)
     to.Coder = from.Coder->Clone();
     to.Coder->SetCancelCheck(to.Cancel);
     to.Pool = std::make_unique<WorkerPool>(from.Parameters.Threads);
+    to.ConnectivityPool =
+      std::make_unique<WorkerPool>(ConnectivityThreads(from.Parameters.Threads));
     to.CurrentTopology = from.CurrentTopology;
     to.Reconstruction = from.Reconstruction;
     to.Error = from.Error;
@@ -222,16 +241,20 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
     std::vector<std::uint8_t> topologyBytes, section, payload;
     if (UsesSecondThread(state.Parameters.Threads))
     {
-      // The connectivity is coded independently of the arrays and the positions: on a thread of
-      // its own (it is the long part), while the arrays and the positions are coded here. All
-      // start only if not cancelled.
+      // The connectivity is coded independently of the arrays and the positions: on threads of
+      // its own (it is the long part) while the arrays and the positions are coded here, then on
+      // this thread too. All start only if not cancelled.
       StopIfCancelled(state.Cancel);
-      std::future<std::vector<std::uint8_t>> connectivity = std::async(std::launch::async,
-        [&topology, &pool = *state.Pool] { return EncodeTopology(topology, pool); });
+      TopologyEncoding connectivity(topology);
+      std::future<void> connectivityThreads = std::async(std::launch::async,
+        [&connectivity, &pool = *state.ConnectivityPool]
+        { pool.ForEach(pool.Size(), [&connectivity](std::size_t) { connectivity.Code(); }); });
       section =
         nextAttributes.EncodeIntra(attributes, topology, state.Parameters.Fields, frame.Arrays);
       payload = state.Coder->EncodeIntra(positions, topology, state.Reconstruction, frame);
-      topologyBytes = connectivity.get();
+      connectivity.Code();
+      connectivityThreads.get();
+      topologyBytes = connectivity.Finish();
     }
     else
     {

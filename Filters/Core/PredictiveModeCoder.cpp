@@ -716,15 +716,29 @@ void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
   state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
   state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
   state.LastCodeMagnitudes.Reset(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
+  // Every deviation zero, made by the first predicted frame (RequireLastDeviations): the intra
+  // frame, whose connectivity parts may still be coded beside its state, has no use for them.
+  state.LastDeviation.clear();
+  state.MotionContexts = PredictiveModeCoder::MotionModels{};
+  state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
+  state.DecodedContextsId = 0;
+}
+
+/// The last deviations of every block, all zero if no predicted frame has set them since the
+/// period history was reset.
+void RequireLastDeviations(SequenceState& state, std::size_t blocks)
+{
+  if (!state.LastDeviation.empty())
+  {
+    return;
+  }
+  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
   state.LastDeviation.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b)
   {
     state.LastDeviation[b].assign(
       3 * (BlockStart(b + 1, blocks, numberOfPoints) - BlockStart(b, blocks, numberOfPoints)), 0.0);
   }
-  state.MotionContexts = PredictiveModeCoder::MotionModels{};
-  state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
-  state.DecodedContextsId = 0;
 }
 
 /// The groups of every block (counting sort by cluster, vertex order kept), the neighbour lists
@@ -1988,6 +2002,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredictedFrame(const float*
   // Until the motion is chosen nothing of the sequence state has changed: the places to give up.
   this->StopIfCancelled();
 
+  RequireLastDeviations(state, blocks);
   // Candidate codes per cluster and update kind (keep, translation, full, still), and their bits.
   // With D kept, the best translation is the mean displacement (the relative positions average
   // to zero).
@@ -2608,6 +2623,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           MotionSteps(MotionBound(bound, state.LastRootCubeEdge), state.Tables->ClusterRadius[c]));
   }
 
+  RequireLastDeviations(state, blocks);
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
   work.CodeMagnitudes.Resize(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
   work.Deviation.resize(blocks);

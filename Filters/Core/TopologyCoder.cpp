@@ -2434,6 +2434,32 @@ void DecodePolyDataCells(RangeDecoder& coder,
   }
 }
 
+/// Stream `stream` of TopologyEncoding: 0 the header's (the kind, the points, the cells not in
+/// parts), then the parts of the polys.
+std::vector<std::uint8_t> EncodeTopologyStream(const Topology& topology,
+  std::size_t stream,
+  std::size_t polysParts)
+{
+  if (stream > 0)
+  {
+    return EncodePolysPart(topology, stream - 1, polysParts);
+  }
+  RangeEncoder coder;
+  AdaptiveGolombModel kindModel;
+  kindModel.Encode(coder, static_cast<std::uint64_t>(topology.Kind));
+  AdaptiveGolombModel header;
+  header.Encode(coder, topology.NumberOfPoints);
+  if (topology.Kind == MeshKind::UnstructuredGrid)
+  {
+    EncodeUnstructuredCells(coder, topology);
+  }
+  else
+  {
+    EncodePolyDataCells(coder, header, topology, polysParts);
+  }
+  return coder.Finish();
+}
+
 } // namespace
 
 void EncodeCellIds(RangeEncoder& coder,
@@ -2494,7 +2520,8 @@ void DecodeCellIds(RangeDecoder& coder,
   }
 }
 
-std::vector<std::uint8_t> EncodeTopology(const Topology& topology, WorkerPool& pool)
+TopologyEncoding::TopologyEncoding(const Topology& topology)
+  : Mesh(topology)
 {
   if (topology.NumberOfPoints > MaximumPoints)
   {
@@ -2504,32 +2531,29 @@ std::vector<std::uint8_t> EncodeTopology(const Topology& topology, WorkerPool& p
   {
     throw CodecError("meshes of more than 2^31 points are not supported (point ids are 32-bit)");
   }
-  const std::size_t polysParts = PolysPartsOf(topology);
-  std::vector<std::vector<std::uint8_t>> streams(polysParts > 1 ? polysParts + 1 : 1);
-  pool.ForEach(streams.size(),
-    [&](std::size_t stream)
-    {
-      if (stream > 0)
-      {
-        streams[stream] = EncodePolysPart(topology, stream - 1, polysParts);
-        return;
-      }
-      RangeEncoder coder;
-      AdaptiveGolombModel kindModel;
-      kindModel.Encode(coder, static_cast<std::uint64_t>(topology.Kind));
-      AdaptiveGolombModel header;
-      header.Encode(coder, topology.NumberOfPoints);
-      if (topology.Kind == MeshKind::UnstructuredGrid)
-      {
-        EncodeUnstructuredCells(coder, topology);
-      }
-      else
-      {
-        EncodePolyDataCells(coder, header, topology, polysParts);
-      }
-      streams[0] = coder.Finish();
-    });
-  return JoinTopologyStreams(streams);
+  this->PolysParts = PolysPartsOf(topology);
+  this->Streams.resize(this->PolysParts > 1 ? this->PolysParts + 1 : 1);
+}
+
+void TopologyEncoding::Code()
+{
+  for (std::size_t stream = this->Next.fetch_add(1); stream < this->Streams.size();
+       stream = this->Next.fetch_add(1))
+  {
+    this->Streams[stream] = EncodeTopologyStream(this->Mesh, stream, this->PolysParts);
+  }
+}
+
+std::vector<std::uint8_t> TopologyEncoding::Finish() const
+{
+  return JoinTopologyStreams(this->Streams);
+}
+
+std::vector<std::uint8_t> EncodeTopology(const Topology& topology, WorkerPool& pool)
+{
+  TopologyEncoding encoding(topology);
+  pool.ForEach(pool.Size(), [&encoding](std::size_t) { encoding.Code(); });
+  return encoding.Finish();
 }
 
 std::vector<std::uint8_t> EncodeTopology(const Topology& topology)

@@ -7,6 +7,8 @@
 #include "ModeCoder.h"
 #include "RangeCoder.h"
 
+#include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -18,8 +20,29 @@ class WorkerPool;
 /// The most points a topology may have (ids are coded as 32-bit values).
 constexpr std::uint64_t MaximumPoints = 0xFFFFFFFFull;
 
-/// The polys of a large mesh are coded in parts (TopologyParts.h), on the threads of `pool`; the
-/// bytes do not depend on how many it has.
+/// The connectivity coded by whichever threads call Code(): each call codes the next stream not
+/// yet taken (the header's, then the parts of a large mesh's polys: TopologyParts.h) until none is
+/// left, so a thread done with other work (an intra frame's positions) can join the ones already
+/// on it. The bytes do not depend on how many threads code them.
+class TopologyEncoding
+{
+public:
+  /// Throws CodecError for a mesh of more points than its ids can name. `topology` must outlive
+  /// the coding.
+  explicit TopologyEncoding(const Topology& topology);
+  /// Codes streams until none is left (from any number of threads at once).
+  void Code();
+  /// The whole stream, once every Code() call has returned without throwing.
+  std::vector<std::uint8_t> Finish() const;
+
+private:
+  const Topology& Mesh;
+  std::size_t PolysParts = 0;
+  std::vector<std::vector<std::uint8_t>> Streams;
+  std::atomic<std::size_t> Next{ 0 };
+};
+
+/// TopologyEncoding on the threads of `pool`.
 std::vector<std::uint8_t> EncodeTopology(const Topology& topology, WorkerPool& pool);
 /// EncodeTopology() on the calling thread.
 std::vector<std::uint8_t> EncodeTopology(const Topology& topology);
