@@ -1457,7 +1457,10 @@ std::size_t PredictiveModeCoder::StateBytes() const
 {
   // The cluster tables are shared with the copies, and not counted.
   const SequenceState& state = this->State;
-  std::size_t deviationBytes = 0;
+  // Deviations not made yet (since an intra frame) are counted too: the next predicted frame
+  // makes them, so a copy kept as a checkpoint holds them once it is coded on from.
+  std::size_t deviationBytes =
+    state.LastDeviation.empty() ? 3 * state.Tables->ClusterOfVertex.size() * sizeof(double) : 0;
   for (const std::vector<double>& blockDeviations : state.LastDeviation)
   {
     deviationBytes += ElementBytes(blockDeviations);
