@@ -1,5 +1,6 @@
 #include "PredictiveModeCoder.h"
 
+#include "BufferLending.h"
 #include "FiniteCheck.h"
 #include "NeighbourLists.h"
 #include "PackedVertex.h"
@@ -715,10 +716,29 @@ void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
   state.GroupCorrectedLastFrame.assign(blocks * clusters, 0);
   state.GroupPredictorLastFrame.assign(blocks * clusters, DeviationPredictor::Motion);
   state.LastCodeMagnitudes.Reset(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
-  state.LastDeviation.assign(3 * numberOfPoints, 0.0);
+  // Every deviation zero, made by the first predicted frame (RequireLastDeviations): the intra
+  // frame, whose connectivity parts may still be coded beside its state, has no use for them.
+  state.LastDeviation.clear();
   state.MotionContexts = PredictiveModeCoder::MotionModels{};
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
   state.DecodedContextsId = 0;
+}
+
+/// The last deviations of every block, all zero if no predicted frame has set them since the
+/// period history was reset.
+void RequireLastDeviations(SequenceState& state, std::size_t blocks)
+{
+  if (!state.LastDeviation.empty())
+  {
+    return;
+  }
+  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  state.LastDeviation.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    state.LastDeviation[b].assign(
+      3 * (BlockStart(b + 1, blocks, numberOfPoints) - BlockStart(b, blocks, numberOfPoints)), 0.0);
+  }
 }
 
 /// The groups of every block (counting sort by cluster, vertex order kept), the neighbour lists
@@ -964,15 +984,20 @@ std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
   return evidence;
 }
 
-/// The deviations the predictors read: this frame's (`current`, filled as the vertices are
-/// rebuilt) and the previous frame's, over the neighbours within each vertex's block.
-DeviationField DeviationsOf(const SequenceState& state, const double* current)
+/// The deviations the predictors read in the vertex block that starts at vertex `first`: this
+/// frame's (`current`, filled as the vertices are rebuilt) and the previous frame's of `block`,
+/// over the neighbours within each vertex's block.
+DeviationField DeviationsOf(const SequenceState& state,
+  std::size_t block,
+  std::size_t first,
+  const double* current)
 {
   return { state.Tables->NeighbourOffsets.data(),
     state.Tables->Neighbours.data(),
     state.Tables->CodedNeighbourEnd.data(),
+    static_cast<std::uint32_t>(first),
     current,
-    state.LastDeviation.data() };
+    state.LastDeviation[block].data() };
 }
 
 /// What a corrected vertex's code is taken against: the motion's prediction moved by the deviation
@@ -1331,10 +1356,16 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::uint8_t> Corrected, NeighbourCounts;
   std::vector<std::uint8_t> GroupCorrected;
   std::vector<DeviationPredictor> GroupPredictor;
-  /// Per vertex and axis: this frame's correction code magnitudes and deviations
-  /// (SequenceState::LastCodeMagnitudes, LastDeviation).
+  /// A decoder's, per vertex and axis (the deviations per vertex block): this frame's correction
+  /// code magnitudes and deviations (SequenceState::LastCodeMagnitudes, LastDeviation), which
+  /// become the state's only once the whole frame has decoded (a refused packet leaves the state
+  /// as it was). An encoder sets its magnitudes in the state's table in place, and rebuilds each
+  /// block's deviations into a buffer it borrows (BlockDeviations), which then takes the place of
+  /// the block's last ones: beside the state it holds one block's deviations a thread, not a
+  /// second set of all (1M-vertex torus, 4 blocks, one thread: 24 bytes a vertex less).
   CodeMagnitudeTable CodeMagnitudes;
-  std::vector<double> Deviation;
+  std::vector<std::vector<double>> Deviation;
+  BufferLending<std::vector<double>> BlockDeviations;
   std::vector<std::vector<Correction>> BlockCorrections;
   /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
   /// the best one so far rebuild of them.
@@ -1361,7 +1392,8 @@ struct PredictiveModeCoder::PredictedWorkspace
     std::size_t blocks,
     std::size_t clusters);
   /// Makes the frame just coded the sequence's last: what the next predicted frame is coded against
-  /// (the side-specific contexts are the caller's).
+  /// (the side-specific contexts, and a decoder's code magnitudes and deviations, are the
+  /// caller's).
   void AdoptCodedFrame(SequenceState& state, std::vector<float>& reconstruction);
 };
 
@@ -1376,8 +1408,6 @@ void PredictiveModeCoder::PredictedWorkspace::PrepareFrame(const SequenceState& 
   this->NeighbourCounts.resize(numberOfPoints);
   this->GroupCorrected.resize(blocks * clusters);
   this->GroupPredictor = state.GroupPredictorLastFrame;
-  this->CodeMagnitudes.Resize(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
-  this->Deviation.resize(3 * numberOfPoints);
   this->BlockCorrections.resize(blocks);
   this->CorrectedPerBlock.assign(blocks, 0);
   this->Geometry.Reset(blocks, clusters);
@@ -1396,8 +1426,6 @@ void PredictiveModeCoder::PredictedWorkspace::AdoptCodedFrame(SequenceState& sta
   state.GroupCorrectedLastFrame.swap(this->GroupCorrected);
   state.ReferenceBlockChecksum.swap(this->BlockChecksum);
   state.GroupPredictorLastFrame.swap(this->GroupPredictor);
-  state.LastCodeMagnitudes.swap(this->CodeMagnitudes);
-  state.LastDeviation.swap(this->Deviation);
   reconstruction.swap(this->Current);
 }
 
@@ -1429,10 +1457,18 @@ std::size_t PredictiveModeCoder::StateBytes() const
 {
   // The cluster tables are shared with the copies, and not counted.
   const SequenceState& state = this->State;
+  // Deviations not made yet (since an intra frame) are counted too: the next predicted frame
+  // makes them, so a copy kept as a checkpoint holds them once it is coded on from.
+  std::size_t deviationBytes =
+    state.LastDeviation.empty() ? 3 * state.Tables->ClusterOfVertex.size() * sizeof(double) : 0;
+  for (const std::vector<double>& blockDeviations : state.LastDeviation)
+  {
+    deviationBytes += ElementBytes(blockDeviations);
+  }
   return ElementBytes(state.ClusterMotion) + ElementBytes(state.LastUpdate) +
     ElementBytes(state.CorrectedLastFrame) + ElementBytes(state.ReferenceBlockChecksum) +
     ElementBytes(state.LastCentroids) + ElementBytes(state.GroupCorrectedLastFrame) +
-    state.LastCodeMagnitudes.Bytes() + ElementBytes(state.LastDeviation) +
+    state.LastCodeMagnitudes.Bytes() + deviationBytes +
     ElementBytes(state.GroupPredictorLastFrame) + sizeof(state.MotionContexts) +
     ElementBytes(state.VertexContexts) + state.Window.StateBytes() +
     (state.WindowCentroids.empty()
@@ -2025,6 +2061,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   // Until the motion is chosen nothing of the sequence state has changed: the places to give up.
   this->StopIfCancelled();
 
+  RequireLastDeviations(state, blocks);
   // Candidate codes per cluster and update kind (keep, translation, full, still), and their bits.
   // With D kept, the best translation is the mean displacement (the relative positions average
   // to zero).
@@ -2144,6 +2181,8 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         for (std::size_t b = 0; b < blocks; ++b)
         {
           double bits[MotionUpdateKinds] = {};
+          const double* const blockLastDeviations = state.LastDeviation[b].data();
+          const std::size_t blockFirst = BlockStart(b, blocks, numberOfPoints);
           const double* lastDeviation = nullptr;
           // Adds what a vertex that `update` leaves `error` from its position costs.
           const auto price = [&](int update, const PackedPoint& error)
@@ -2188,7 +2227,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
           {
             const float* p = previous + 3 * *i;
             const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
-            lastDeviation = state.LastDeviation.data() + 3 * *i;
+            lastDeviation = blockLastDeviations + 3 * (*i - blockFirst);
             const PackedPoint shared = kept(p);
             price(KeepIndex, shared - x);
             if (priced & (1u << TranslationIndex))
@@ -2276,13 +2315,23 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
       // First the reconstruction, then the entropy coding: apart, the arithmetic of one loop and
       // the coder's serial dependencies in the other both run at full speed.
       std::uint8_t* corrected = work.Corrected.data();
-      CodeMagnitudeTable& codeMagnitudes = work.CodeMagnitudes;
+      // The last frame's table becomes this frame's in place: a vertex's own last magnitudes are
+      // read (CorrectionEvidence) before its new ones are set, its neighbours' only once set (they
+      // are coded before it), and no other block's.
+      CodeMagnitudeTable& codeMagnitudes = state.LastCodeMagnitudes;
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       {
         float* current = work.Current.data();
-        double* deviation = work.Deviation.data();
-        const DeviationField field = DeviationsOf(state, deviation);
+        // This frame's deviations of the block (which its later vertices predict from), those of
+        // vertex `first` on, replace the block's last ones once the block is rebuilt: only the
+        // block's own vertices read those, and all have by then.
+        const BufferLending<std::vector<double>>::Loan loan = work.BlockDeviations.Borrow();
+        std::vector<double>& blockDeviations = *loan;
+        blockDeviations.resize(3 * (end - begin));
+        const auto first = static_cast<std::uint32_t>(begin);
+        double* deviation = blockDeviations.data();
+        const DeviationField field = DeviationsOf(state, b, begin, deviation);
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         PackedGeometry packed;
         const BoundTest withinBound(bound);
@@ -2320,7 +2369,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
             {
               codeMagnitudes.Set(b, 3 * i + axis, 0);
             }
-            StoreCoordinates(rounded - prediction, deviation + 3 * i);
+            StoreCoordinates(rounded - prediction, deviation + 3 * (i - first));
             StoreCoordinates(packedOut, current + 3 * i);
           }
           // One corrected vertex as the decoder rebuilds it with `predictor`: its position,
@@ -2337,7 +2386,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
               PackDoubles(PredictDeviation(predictor,
                 vertex.Basis,
                 ReadsNeighbours(predictor)
-                  ? DeviationSum(neighbours, neighbours + vertex.Basis.Count, deviation)
+                  ? DeviationSum(neighbours, neighbours + vertex.Basis.Count, deviation, first)
                   : Point{ 0.0, 0.0, 0.0 })
                             .data());
             PackedFloatPoint position;
@@ -2378,7 +2427,8 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
             // the chosen trial's deviations are stored once it is chosen.
             if (ReadsNeighbours(predictor))
             {
-              StoreCoordinates(WidenToDoubles(position) - vertex.Prediction, deviation + 3 * i);
+              StoreCoordinates(
+                WidenToDoubles(position) - vertex.Prediction, deviation + 3 * (i - first));
             }
             return rebuilt;
           };
@@ -2454,7 +2504,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
               current[3 * i + axis] = rebuilt.Position[axis];
             }
             StoreCoordinates(WidenToDoubles(PackFloats(rebuilt.Position)) - pending[k].Prediction,
-              deviation + 3 * i);
+              deviation + 3 * (i - first));
           }
           // Summed in group order, as the decoder sums them.
           packed.Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
@@ -2468,6 +2518,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         geometry.IncludeBox(packed);
         geometry.Finish();
         work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
+        state.LastDeviation[b].swap(blockDeviations);
       }
 
       RangeEncoder coder = b == 0 ? std::move(motionCoder) : RangeEncoder();
@@ -2645,7 +2696,14 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           MotionSteps(MotionBound(bound, state.LastRootCubeEdge), state.Tables->ClusterRadius[c]));
   }
 
+  RequireLastDeviations(state, blocks);
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
+  work.CodeMagnitudes.Resize(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
+  work.Deviation.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    work.Deviation[b].resize(state.LastDeviation[b].size());
+  }
   const bool copyWholeModels =
     work.DecodedModelsOf == 0 || work.DecodedModelsOf != state.DecodedContextsId;
   work.DecodedModels.resize(blocks);
@@ -2740,8 +2798,9 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       work.BlockTruncated[b] = coder.IsOverrun() ? 1 : 0;
 
       float* current = work.Current.data();
-      double* deviation = work.Deviation.data();
-      const DeviationField field = DeviationsOf(state, deviation);
+      const auto first = static_cast<std::uint32_t>(begin);
+      double* deviation = work.Deviation[b].data();
+      const DeviationField field = DeviationsOf(state, b, begin, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
       const Correction* correction = corrections.data();
       PackedGeometry packed;
@@ -2787,7 +2846,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             ++correction;
           }
           const PackedPoint widened = WidenToDoubles(out);
-          StoreCoordinates(widened - prediction, deviation + 3 * i);
+          StoreCoordinates(widened - prediction, deviation + 3 * (i - first));
           StoreCoordinates(out, current + 3 * i);
           packed.Add(widened);
         }
@@ -2823,6 +2882,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.DecodedContextsId = NextDecodedContextsId();
   work.DecodedModelsOf = state.DecodedContextsId;
   std::vector<Point> previousCentroids = std::move(state.LastCentroids);
+  state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
+  state.LastDeviation.swap(work.Deviation);
   work.AdoptCodedFrame(state, reconstruction);
   PushWithCentroids(state, work.Current, std::move(previousCentroids), referenceBack);
   this->Decoded = FrameStatistics();
