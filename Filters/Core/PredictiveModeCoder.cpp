@@ -1924,11 +1924,6 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     }
     else
     {
-      if (!previous)
-      {
-        // The previous frame, which the given-up coding left as it was, is the window's next.
-        this->Work().Current.swap(reconstruction);
-      }
       this->State = std::move(afterLongTerm);
       reconstruction.swap(longTermReconstruction);
       statistics = longTermStatistics;
@@ -1974,12 +1969,6 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodeAgainstRefer
     still ? std::min(giveUpBytes, still->size() + 1) : giveUpBytes);
   if (still && (!fitted || still->size() < fitted->size()))
   {
-    if (!fitted)
-    {
-      // The reference, which the given-up coding left as it was, goes to the workspace as the
-      // completed coding would have left it.
-      this->Work().Current.swap(reconstruction);
-    }
     this->State = std::move(afterStill);
     reconstruction.swap(stillReconstruction);
     statistics = stillStatistics;
@@ -2022,6 +2011,13 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   { return LeastPositionPayload(blocks - 1 + codedBytes, numberOfPoints) >= giveUpBytes; };
   // Bound to whatever is coded: given up before any fit, not before the reference is checked.
   const bool givenUpAlready = boundToGiveUp(0);
+  // The reference goes where a completed coding leaves it (AdoptCodedFrame), so that the caller
+  // pushes the Current buffer to the window whichever coding it keeps.
+  const auto givenUp = [&]() -> std::optional<std::vector<std::uint8_t>>
+  {
+    reconstruction.swap(work.Current);
+    return std::nullopt;
+  };
 
   // Least-squares motion of each cluster from the previous reconstruction to this frame; the
   // same pass checks that the previous reconstruction is the one this coder produced.
@@ -2056,7 +2052,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   }
   if (givenUpAlready)
   {
-    return std::nullopt;
+    return givenUp();
   }
   // Until the motion is chosen nothing of the sequence state has changed: the places to give up.
   this->StopIfCancelled();
@@ -2288,7 +2284,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   const std::size_t motionBytes = motionCoder.LeastFinishedBytes();
   if (boundToGiveUp(motionBytes))
   {
-    return std::nullopt;
+    return givenUp();
   }
 
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
@@ -2578,7 +2574,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
     });
   if (blockGivenUp.load())
   {
-    return std::nullopt;
+    return givenUp();
   }
 
   std::vector<std::uint8_t> payload;

@@ -182,10 +182,10 @@ private:
     std::size_t referenceBack,
     std::size_t giveUpBytes);
   /// One coding of the frame, with the motion fitted or with every cluster's update forced to
-  /// still. The frame `reconstruction` held is left in the workspace's Current buffer. Given up
-  /// (nothing returned) once its payload is bound to reach `giveUpBytes` (NeverGiveUp: never):
-  /// `reconstruction` is then unchanged, and the state and the Current buffer are the caller's to
-  /// restore.
+  /// still. The frame `reconstruction` held is left in the workspace's Current buffer, also when
+  /// the coding is given up (nothing returned) once its payload is bound to reach `giveUpBytes`
+  /// (NeverGiveUp: never): `reconstruction` then holds nothing of use, and the state is the
+  /// caller's to restore.
   std::optional<std::vector<std::uint8_t>> EncodePredictedFrame(const float* positions,
     std::vector<float>& reconstruction,
     FrameStatistics& statistics,
