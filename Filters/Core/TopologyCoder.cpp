@@ -1506,37 +1506,37 @@ constexpr int CostFractionBits = 16;
 /// -log2(p / 2^ProbabilityBits) in units of 2^-CostFractionBits bits, indexed by p in
 /// [1, 2^ProbabilityBits]. Integer arithmetic only, so that encoders on every platform make the
 /// same choices.
-const std::array<std::uint32_t, (1u << ProbabilityBits) + 1>& SymbolCosts()
+constexpr std::array<std::uint32_t, (1u << ProbabilityBits) + 1> MakeSymbolCosts()
 {
-  static const std::array<std::uint32_t, (1u << ProbabilityBits) + 1> costs = []
+  std::array<std::uint32_t, (1u << ProbabilityBits) + 1> table{};
+  for (std::uint32_t q = 1; q < table.size(); ++q)
   {
-    std::array<std::uint32_t, (1u << ProbabilityBits) + 1> table{};
-    for (std::uint32_t q = 1; q < table.size(); ++q)
+    // log2(q) = e + log2(m), m = q / 2^e in [1, 2) as a 1.30 fixed-point number, whose fraction
+    // bits come one by one from squaring m.
+    std::uint32_t e = 0;
+    while ((q >> (e + 1)) != 0)
     {
-      // log2(q) = e + log2(m), m = q / 2^e in [1, 2) as a 1.30 fixed-point number, whose
-      // fraction bits come one by one from squaring m.
-      std::uint32_t e = 0;
-      while ((q >> (e + 1)) != 0)
-      {
-        ++e;
-      }
-      std::uint64_t m = (std::uint64_t{ q } << 30) >> e;
-      std::uint32_t log2q = e << CostFractionBits;
-      for (int bit = CostFractionBits - 1; bit >= 0; --bit)
-      {
-        m = (m * m) >> 30;
-        if (m >= (std::uint64_t{ 2 } << 30))
-        {
-          m >>= 1;
-          log2q |= 1u << bit;
-        }
-      }
-      table[q] = (std::uint32_t{ ProbabilityBits } << CostFractionBits) - log2q;
+      ++e;
     }
-    return table;
-  }();
-  return costs;
+    std::uint64_t m = (std::uint64_t{ q } << 30) >> e;
+    std::uint32_t log2q = e << CostFractionBits;
+    for (int bit = CostFractionBits - 1; bit >= 0; --bit)
+    {
+      m = (m * m) >> 30;
+      if (m >= (std::uint64_t{ 2 } << 30))
+      {
+        m >>= 1;
+        log2q |= 1u << bit;
+      }
+    }
+    table[q] = (std::uint32_t{ ProbabilityBits } << CostFractionBits) - log2q;
+  }
+  return table;
 }
+/// A constant, not a table built on first use: the encoder prices dozens of bits a triangle, and
+/// each meter held a reference to the table (set through a first-use guard) that every lookup
+/// went through.
+constexpr std::array<std::uint32_t, (1u << ProbabilityBits) + 1> SymbolCosts = MakeSymbolCosts();
 
 /// Adds up what symbols would cost with the models as they are (leaving them unchanged), to let
 /// the encoder choose between equivalent codings. Mirrors the binarizations of RangeCoder.h.
@@ -1544,11 +1544,10 @@ struct CostMeter
 {
   /// In units of 2^-CostFractionBits bits.
   std::uint64_t Cost = 0;
-  const std::array<std::uint32_t, (1u << ProbabilityBits) + 1>& Costs = SymbolCosts();
 
   std::uint64_t BitCost(const BitModel& model, int bit) const
   {
-    return this->Costs[bit ? (1u << ProbabilityBits) - model.P0 : model.P0];
+    return SymbolCosts[bit ? (1u << ProbabilityBits) - model.P0 : model.P0];
   }
 
   void Bit(const BitModel& model, int bit) { this->Cost += this->BitCost(model, bit); }
