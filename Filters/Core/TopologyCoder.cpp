@@ -679,20 +679,7 @@ public:
   /// The index of edge from -> to, or -1.
   std::int32_t FindEdge(std::uint32_t from, std::uint32_t to) const
   {
-    std::int32_t found = -1;
-    // Points new to a cell have no edges yet.
-    if (this->InHead[to] == 0)
-    {
-      return found;
-    }
-    Walk(this->OutChunks,
-      this->OutHead[from] - 1,
-      [to, &found](const Chunk& chunk, int i)
-      {
-        found = chunk.End[i] == to ? chunk.Edge[i] : -1;
-        return found >= 0;
-      });
-    return found;
+    return this->LookUpEdge(from, to);
   }
 
   bool HasEdge(std::uint32_t from, std::uint32_t to) const { return this->FindEdge(from, to) >= 0; }
@@ -700,11 +687,11 @@ public:
   /// Adds edge from -> to of a cell whose id before `from` is `apex` (-1: none).
   void AddEdge(std::uint32_t from, std::uint32_t to, std::int64_t apex)
   {
-    if (from == to || this->HasEdge(from, to))
+    if (from == to || this->LookUpEdge(from, to) >= 0)
     {
       return;
     }
-    const std::int32_t reverse = this->FindEdge(to, from);
+    const std::int32_t reverse = this->LookUpEdge(to, from);
     const std::int32_t change = reverse >= 0 ? -1 : 1;
     this->OpenEdges[from] += change;
     this->OpenEdges[to] += change;
@@ -786,6 +773,27 @@ public:
   }
 
 private:
+  /// FindEdge, inlined where AddEdge makes its two lookups an edge (left to the compiler, they
+  /// are calls or not as the rest of the file grows: some 20 M instructions decoding the 250k
+  /// torus); elsewhere FindEdge is a call.
+  [[gnu::always_inline]] inline std::int32_t LookUpEdge(std::uint32_t from, std::uint32_t to) const
+  {
+    std::int32_t found = -1;
+    // Points new to a cell have no edges yet.
+    if (this->InHead[to] == 0)
+    {
+      return found;
+    }
+    Walk(this->OutChunks,
+      this->OutHead[from] - 1,
+      [to, &found](const Chunk& chunk, int i)
+      {
+        found = chunk.End[i] == to ? chunk.Edge[i] : -1;
+        return found >= 0;
+      });
+    return found;
+  }
+
   struct EdgeEnds
   {
     // For emplace_back: a braced temporary, stored field by field and copied as wider words,
@@ -1842,7 +1850,11 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
       meter.Cost += third.IsNew ? 0 : seenThirdPenalty;
       if (meter.Cost < cheapestCost)
       {
-        cheapest = { rank, r, { IdCoding{}, IdCoding{}, third } };
+        // Fields assigned, not a temporary copied in. A gate codes its third id alone (the
+        // gates are priced before any start, so the other two are as initialized).
+        cheapest.GateRank = rank;
+        cheapest.Rotation = r;
+        cheapest.Ids[2] = third;
         cheapestCost = meter.Cost;
       }
     }
@@ -1882,7 +1894,9 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
     }
     if (k == 3 && meter.Cost < bound)
     {
-      cheapest = { -1, r, ids };
+      cheapest.GateRank = -1;
+      cheapest.Rotation = r;
+      cheapest.Ids = ids;
       cheapestCost = meter.Cost;
       cheapestIsStart = true;
     }
