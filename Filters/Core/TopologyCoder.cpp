@@ -1868,14 +1868,16 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   // others are then given up sooner), then the others in order; on a tie the start of the
   // earlier rotation wins still, as if all had been priced in order.
   bool cheapestIsStart = false;
+  // What every start costs first: no gate (priced once, not per start).
+  CostMeter noGate;
+  noGate.Unsigned(models.Gate[gateContext], 0);
   for (int step = 0; step < 3; ++step)
   {
     const int r = step == 0 ? firstStart : (step - 1 < firstStart ? step - 1 : step);
     // What a start must cost less than to be the cheapest.
     const std::uint64_t bound =
       cheapestIsStart && r < cheapest.Rotation ? cheapestCost + 1 : cheapestCost;
-    CostMeter meter;
-    meter.Unsigned(models.Gate[gateContext], 0);
+    CostMeter meter = noGate;
     CodeRotation(meter, models.StartRotation[models.LastRotation], r);
     const auto rotated = Rotated(cell, r);
     // The later ids are priced with the state before the first: an estimate. So each id's least
