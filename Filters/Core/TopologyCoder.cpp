@@ -1459,8 +1459,9 @@ std::int64_t PatternPoint(const IdModels& models,
   return position > 0 ? cell[position - 1] + models.LastStep[PositionContext(position) - 1] : -1;
 }
 
-/// Updates what the coding learns from `id`, coded as `coding` at `position` of `cell`.
-void AcceptId(IdModels& models,
+/// Updates what the coding learns from `id`, coded as `coding` at `position` of `cell`. Inlined:
+/// it runs once an id on both sides, and as a call it was a twentieth of the decoder's work.
+[[gnu::always_inline]] inline void AcceptId(IdModels& models,
   AdjacencyState& state,
   const CellArray::Value* cell,
   std::int64_t position,
