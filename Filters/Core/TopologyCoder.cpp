@@ -1547,6 +1547,20 @@ constexpr std::array<std::uint32_t, (1u << ProbabilityBits) + 1> MakeSymbolCosts
 /// went through.
 constexpr std::array<std::uint32_t, (1u << ProbabilityBits) + 1> SymbolCosts = MakeSymbolCosts();
 
+/// Whether no cost of SymbolCosts exceeds the one before it (CostMeter::LeastIdCost's premise).
+constexpr bool CostsFall()
+{
+  for (std::size_t q = 2; q < SymbolCosts.size(); ++q)
+  {
+    if (SymbolCosts[q] > SymbolCosts[q - 1])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+static_assert(CostsFall(), "symbol costs fall as the probability rises");
+
 /// Adds up what symbols would cost with the models as they are (leaving them unchanged), to let
 /// the encoder choose between equivalent codings. Mirrors the binarizations of RangeCoder.h.
 struct CostMeter
@@ -1569,7 +1583,11 @@ struct CostMeter
   {
     const int isNew = state.Seen[cell[position]] ? 0 : 1;
     const BitModel* flags = models.IsNew[PositionContext(position)];
-    return std::min(this->BitCost(flags[0], isNew), this->BitCost(flags[1], isNew));
+    // The cheaper context is the one that gives the bit the higher probability (the costs fall
+    // as it rises): one lookup, not two.
+    const BitModel likelier{ isNew ? std::min(flags[0].P0, flags[1].P0)
+                                   : std::max(flags[0].P0, flags[1].P0) };
+    return this->BitCost(likelier, isNew);
   }
 
   void Unsigned(const AdaptiveGolombModel& model, std::uint64_t value)
