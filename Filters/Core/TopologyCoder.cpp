@@ -1999,10 +1999,13 @@ void EncodeAdjacencyCell(CodingLane& lane,
         rotated[1] != rotated[0],
         rotated[2] != rotated[0] && rotated[2] != rotated[1] && state.Seen[rotated[0]] &&
           state.Seen[rotated[1]] };
+      IdCoding repriced;
       for (int k = 0; k < 3; ++k)
       {
-        const IdCoding id =
-          priced[k] ? coding.Ids[k] : AnalyzeId(models.Ids, state, kind, rotated.data(), k, 3);
+        // The pricing's coding referred to, not copied (as most are).
+        const IdCoding& id = priced[k]
+          ? coding.Ids[k]
+          : (repriced = AnalyzeId(models.Ids, state, kind, rotated.data(), k, 3));
         EmitId(sink, models.Ids, id);
         AcceptId(models.Ids, state, rotated.data(), k, id, rotated[k]);
       }
