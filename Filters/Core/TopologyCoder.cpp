@@ -679,20 +679,7 @@ public:
   /// The index of edge from -> to, or -1.
   std::int32_t FindEdge(std::uint32_t from, std::uint32_t to) const
   {
-    std::int32_t found = -1;
-    // Points new to a cell have no edges yet.
-    if (this->InHead[to] == 0)
-    {
-      return found;
-    }
-    Walk(this->OutChunks,
-      this->OutHead[from] - 1,
-      [to, &found](const Chunk& chunk, int i)
-      {
-        found = chunk.End[i] == to ? chunk.Edge[i] : -1;
-        return found >= 0;
-      });
-    return found;
+    return this->LookUpEdge(from, to);
   }
 
   bool HasEdge(std::uint32_t from, std::uint32_t to) const { return this->FindEdge(from, to) >= 0; }
@@ -700,11 +687,11 @@ public:
   /// Adds edge from -> to of a cell whose id before `from` is `apex` (-1: none).
   void AddEdge(std::uint32_t from, std::uint32_t to, std::int64_t apex)
   {
-    if (from == to || this->HasEdge(from, to))
+    if (from == to || this->LookUpEdge(from, to) >= 0)
     {
       return;
     }
-    const std::int32_t reverse = this->FindEdge(to, from);
+    const std::int32_t reverse = this->LookUpEdge(to, from);
     const std::int32_t change = reverse >= 0 ? -1 : 1;
     this->OpenEdges[from] += change;
     this->OpenEdges[to] += change;
@@ -786,6 +773,27 @@ public:
   }
 
 private:
+  /// FindEdge, inlined where AddEdge makes its two lookups an edge (left to the compiler, they
+  /// are calls or not as the rest of the file grows: some 20 M instructions decoding the 250k
+  /// torus); elsewhere FindEdge is a call.
+  [[gnu::always_inline]] inline std::int32_t LookUpEdge(std::uint32_t from, std::uint32_t to) const
+  {
+    std::int32_t found = -1;
+    // Points new to a cell have no edges yet.
+    if (this->InHead[to] == 0)
+    {
+      return found;
+    }
+    Walk(this->OutChunks,
+      this->OutHead[from] - 1,
+      [to, &found](const Chunk& chunk, int i)
+      {
+        found = chunk.End[i] == to ? chunk.Edge[i] : -1;
+        return found >= 0;
+      });
+    return found;
+  }
+
   struct EdgeEnds
   {
     // For emplace_back: a braced temporary, stored field by field and copied as wider words,
@@ -1451,8 +1459,9 @@ std::int64_t PatternPoint(const IdModels& models,
   return position > 0 ? cell[position - 1] + models.LastStep[PositionContext(position) - 1] : -1;
 }
 
-/// Updates what the coding learns from `id`, coded as `coding` at `position` of `cell`.
-void AcceptId(IdModels& models,
+/// Updates what the coding learns from `id`, coded as `coding` at `position` of `cell`. Inlined:
+/// it runs once an id on both sides, and as a call it was a twentieth of the decoder's work.
+[[gnu::always_inline]] inline void AcceptId(IdModels& models,
   AdjacencyState& state,
   const CellArray::Value* cell,
   std::int64_t position,
@@ -1506,37 +1515,51 @@ constexpr int CostFractionBits = 16;
 /// -log2(p / 2^ProbabilityBits) in units of 2^-CostFractionBits bits, indexed by p in
 /// [1, 2^ProbabilityBits]. Integer arithmetic only, so that encoders on every platform make the
 /// same choices.
-const std::array<std::uint32_t, (1u << ProbabilityBits) + 1>& SymbolCosts()
+constexpr std::array<std::uint32_t, (1u << ProbabilityBits) + 1> MakeSymbolCosts()
 {
-  static const std::array<std::uint32_t, (1u << ProbabilityBits) + 1> costs = []
+  std::array<std::uint32_t, (1u << ProbabilityBits) + 1> table{};
+  for (std::uint32_t q = 1; q < table.size(); ++q)
   {
-    std::array<std::uint32_t, (1u << ProbabilityBits) + 1> table{};
-    for (std::uint32_t q = 1; q < table.size(); ++q)
+    // log2(q) = e + log2(m), m = q / 2^e in [1, 2) as a 1.30 fixed-point number, whose fraction
+    // bits come one by one from squaring m.
+    std::uint32_t e = 0;
+    while ((q >> (e + 1)) != 0)
     {
-      // log2(q) = e + log2(m), m = q / 2^e in [1, 2) as a 1.30 fixed-point number, whose
-      // fraction bits come one by one from squaring m.
-      std::uint32_t e = 0;
-      while ((q >> (e + 1)) != 0)
-      {
-        ++e;
-      }
-      std::uint64_t m = (std::uint64_t{ q } << 30) >> e;
-      std::uint32_t log2q = e << CostFractionBits;
-      for (int bit = CostFractionBits - 1; bit >= 0; --bit)
-      {
-        m = (m * m) >> 30;
-        if (m >= (std::uint64_t{ 2 } << 30))
-        {
-          m >>= 1;
-          log2q |= 1u << bit;
-        }
-      }
-      table[q] = (std::uint32_t{ ProbabilityBits } << CostFractionBits) - log2q;
+      ++e;
     }
-    return table;
-  }();
-  return costs;
+    std::uint64_t m = (std::uint64_t{ q } << 30) >> e;
+    std::uint32_t log2q = e << CostFractionBits;
+    for (int bit = CostFractionBits - 1; bit >= 0; --bit)
+    {
+      m = (m * m) >> 30;
+      if (m >= (std::uint64_t{ 2 } << 30))
+      {
+        m >>= 1;
+        log2q |= 1u << bit;
+      }
+    }
+    table[q] = (std::uint32_t{ ProbabilityBits } << CostFractionBits) - log2q;
+  }
+  return table;
 }
+/// A constant, not a table built on first use: the encoder prices dozens of bits a triangle, and
+/// each meter held a reference to the table (set through a first-use guard) that every lookup
+/// went through.
+constexpr std::array<std::uint32_t, (1u << ProbabilityBits) + 1> SymbolCosts = MakeSymbolCosts();
+
+/// Whether no cost of SymbolCosts exceeds the one before it (CostMeter::LeastIdCost's premise).
+constexpr bool CostsFall()
+{
+  for (std::size_t q = 2; q < SymbolCosts.size(); ++q)
+  {
+    if (SymbolCosts[q] > SymbolCosts[q - 1])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+static_assert(CostsFall(), "symbol costs fall as the probability rises");
 
 /// Adds up what symbols would cost with the models as they are (leaving them unchanged), to let
 /// the encoder choose between equivalent codings. Mirrors the binarizations of RangeCoder.h.
@@ -1544,11 +1567,10 @@ struct CostMeter
 {
   /// In units of 2^-CostFractionBits bits.
   std::uint64_t Cost = 0;
-  const std::array<std::uint32_t, (1u << ProbabilityBits) + 1>& Costs = SymbolCosts();
 
   std::uint64_t BitCost(const BitModel& model, int bit) const
   {
-    return this->Costs[bit ? (1u << ProbabilityBits) - model.P0 : model.P0];
+    return SymbolCosts[bit ? (1u << ProbabilityBits) - model.P0 : model.P0];
   }
 
   void Bit(const BitModel& model, int bit) { this->Cost += this->BitCost(model, bit); }
@@ -1561,7 +1583,11 @@ struct CostMeter
   {
     const int isNew = state.Seen[cell[position]] ? 0 : 1;
     const BitModel* flags = models.IsNew[PositionContext(position)];
-    return std::min(this->BitCost(flags[0], isNew), this->BitCost(flags[1], isNew));
+    // The cheaper context is the one that gives the bit the higher probability (the costs fall
+    // as it rises): one lookup, not two.
+    const BitModel likelier{ isNew ? std::min(flags[0].P0, flags[1].P0)
+                                   : std::max(flags[0].P0, flags[1].P0) };
+    return this->BitCost(likelier, isNew);
   }
 
   void Unsigned(const AdaptiveGolombModel& model, std::uint64_t value)
@@ -1843,7 +1869,11 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
       meter.Cost += third.IsNew ? 0 : seenThirdPenalty;
       if (meter.Cost < cheapestCost)
       {
-        cheapest = { rank, r, { IdCoding{}, IdCoding{}, third } };
+        // Fields assigned, not a temporary copied in. A gate codes its third id alone (the
+        // gates are priced before any start, so the other two are as initialized).
+        cheapest.GateRank = rank;
+        cheapest.Rotation = r;
+        cheapest.Ids[2] = third;
         cheapestCost = meter.Cost;
       }
     }
@@ -1857,14 +1887,16 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
   // others are then given up sooner), then the others in order; on a tie the start of the
   // earlier rotation wins still, as if all had been priced in order.
   bool cheapestIsStart = false;
+  // What every start costs first: no gate (priced once, not per start).
+  CostMeter noGate;
+  noGate.Unsigned(models.Gate[gateContext], 0);
   for (int step = 0; step < 3; ++step)
   {
     const int r = step == 0 ? firstStart : (step - 1 < firstStart ? step - 1 : step);
     // What a start must cost less than to be the cheapest.
     const std::uint64_t bound =
       cheapestIsStart && r < cheapest.Rotation ? cheapestCost + 1 : cheapestCost;
-    CostMeter meter;
-    meter.Unsigned(models.Gate[gateContext], 0);
+    CostMeter meter = noGate;
     CodeRotation(meter, models.StartRotation[models.LastRotation], r);
     const auto rotated = Rotated(cell, r);
     // The later ids are priced with the state before the first: an estimate. So each id's least
@@ -1883,7 +1915,9 @@ TriangleCoding ChooseTriangleCoding(AdjacencyModels& models,
     }
     if (k == 3 && meter.Cost < bound)
     {
-      cheapest = { -1, r, ids };
+      cheapest.GateRank = -1;
+      cheapest.Rotation = r;
+      cheapest.Ids = ids;
       cheapestCost = meter.Cost;
       cheapestIsStart = true;
     }
@@ -1965,10 +1999,13 @@ void EncodeAdjacencyCell(CodingLane& lane,
         rotated[1] != rotated[0],
         rotated[2] != rotated[0] && rotated[2] != rotated[1] && state.Seen[rotated[0]] &&
           state.Seen[rotated[1]] };
+      IdCoding repriced;
       for (int k = 0; k < 3; ++k)
       {
-        const IdCoding id =
-          priced[k] ? coding.Ids[k] : AnalyzeId(models.Ids, state, kind, rotated.data(), k, 3);
+        // The pricing's coding referred to, not copied (as most are).
+        const IdCoding& id = priced[k]
+          ? coding.Ids[k]
+          : (repriced = AnalyzeId(models.Ids, state, kind, rotated.data(), k, 3));
         EmitId(sink, models.Ids, id);
         AcceptId(models.Ids, state, rotated.data(), k, id, rotated[k]);
       }
