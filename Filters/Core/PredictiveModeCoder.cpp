@@ -1778,7 +1778,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
   MeasureReference(this->Work().Pool, this->Work().Geometry, reconstruction.data(), state);
-  state.Window.Reset(numberOfPoints);
+  state.Window.Reset(numberOfPoints, true);
   this->State = std::move(state);
   statistics.DirectVertices = numberOfPoints;
   statistics.Matrices = 0;
@@ -1864,7 +1864,7 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   FinishClusters(decoded.data(), seeds, state);
   BuildGroups(state, BlockCount(numberOfPoints));
   MeasureReference(this->Work().Pool, this->Work().Geometry, decoded.data(), state);
-  state.Window.Reset(numberOfPoints);
+  state.Window.Reset(numberOfPoints, false);
   reconstruction = std::move(decoded);
   this->State = std::move(state);
   this->Decoded = FrameStatistics();

@@ -6,13 +6,17 @@
 namespace aoc
 {
 
-void ReferenceWindow::Reset(std::size_t numberOfPoints)
+void ReferenceWindow::Reset(std::size_t numberOfPoints, bool screens)
 {
   this->Frames.clear();
+  this->Samples.clear();
+  this->Screens = screens;
   this->LastBack = 0;
   this->NumberOfPoints = numberOfPoints;
   const std::size_t frameBytes = 3 * sizeof(float) * std::max<std::size_t>(numberOfPoints, 1);
   this->FrameCapacity = std::min(ReferenceWindowBytes / frameBytes, MaximumEarlierFrames);
+  this->SampleStride = std::max<std::size_t>(numberOfPoints / SampledVertices, 1);
+  this->SampleValues = 3 * ((numberOfPoints + this->SampleStride - 1) / this->SampleStride);
 }
 
 std::shared_ptr<std::vector<float>> ReferenceWindow::Push(std::shared_ptr<std::vector<float>> frame,
@@ -24,37 +28,69 @@ std::shared_ptr<std::vector<float>> ReferenceWindow::Push(std::shared_ptr<std::v
   {
     return dropped;
   }
+  if (this->Screens)
+  {
+    this->Samples.emplace_front(this->Sample(frame->data()));
+  }
   this->Frames.push_front(std::move(frame));
   if (this->Frames.size() > this->FrameCapacity)
   {
     dropped = std::move(this->Frames.back());
     this->Frames.pop_back();
+    if (this->Screens)
+    {
+      this->Samples.pop_back();
+    }
   }
   return dropped;
 }
 
 std::size_t ReferenceWindow::StateBytes() const
 {
-  return this->Frames.size() * 3 * sizeof(float) * this->NumberOfPoints;
+  return this->Frames.size() * 3 * sizeof(float) * this->NumberOfPoints +
+    this->Samples.size() * this->SampleValues * sizeof(double);
 }
 
-double ReferenceWindow::SampledSquaredDistance(const float* positions,
-  const float* frame,
+std::unique_ptr<double[]> ReferenceWindow::Sample(const float* frame) const
+{
+  // Not a vector: every value is written once, so none is zeroed first.
+  std::unique_ptr<double[]> sample(new double[this->SampleValues]);
+  for (std::size_t v = 0; v < this->SampleValues; v += 3)
+  {
+    const float* vertex = frame + v * this->SampleStride;
+    sample[v] = vertex[0];
+    sample[v + 1] = vertex[1];
+    sample[v + 2] = vertex[2];
+  }
+  return sample;
+}
+
+double ReferenceWindow::SampledSquaredDistance(const double* positions,
+  const double* frame,
   double limit) const
 {
-  const std::size_t stride = std::max<std::size_t>(this->NumberOfPoints / SampledVertices, 1);
+  const std::size_t values = this->SampleValues;
   double sum = 0.0;
-  for (std::size_t i = 0; i < this->NumberOfPoints; i += stride)
+  const auto addValues = [&](std::size_t begin, std::size_t end)
   {
-    for (int axis = 0; axis < 3; ++axis)
+    for (std::size_t v = begin; v < end; ++v)
     {
-      const double d = static_cast<double>(positions[3 * i + axis]) - frame[3 * i + axis];
+      const double d = positions[v] - frame[v];
       sum += d * d;
     }
-    if (sum >= limit)
-    {
-      break;
-    }
+  };
+  // The limit is checked once a run of vertices rather than after each: past it the sum only
+  // grows, so a later check returns a sum not below it all the same. A run of a fixed length the
+  // compiler unrolls.
+  constexpr std::size_t runValues = 3 * 8;
+  std::size_t run = 0;
+  for (; run + runValues <= values && sum < limit; run += runValues)
+  {
+    addValues(run, run + runValues);
+  }
+  if (sum < limit)
+  {
+    addValues(run, values);
   }
   return sum;
 }
@@ -65,13 +101,14 @@ std::size_t ReferenceWindow::NearerEntry(const float* positions, const float* pr
   {
     return 0;
   }
+  const std::unique_ptr<double[]> sampledPositions = this->Sample(positions);
   std::size_t best = 0;
-  double bestDistance =
-    this->SampledSquaredDistance(positions, previous, std::numeric_limits<double>::infinity());
+  double bestDistance = SampledSquaredDistance(
+    sampledPositions.get(), this->Sample(previous).get(), std::numeric_limits<double>::infinity());
   for (std::size_t back = 1; back < this->Entries(); ++back)
   {
     const double distance =
-      this->SampledSquaredDistance(positions, this->Earlier(back).data(), bestDistance);
+      SampledSquaredDistance(sampledPositions.get(), this->Samples[back - 1].get(), bestDistance);
     if (distance < bestDistance)
     {
       best = back;

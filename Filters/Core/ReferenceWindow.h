@@ -29,8 +29,9 @@ constexpr std::size_t ReferenceWindowBytes = std::size_t{ 32 } << 20;
 class ReferenceWindow
 {
 public:
-  /// Empties the window for a period of `numberOfPoints` vertices.
-  void Reset(std::size_t numberOfPoints);
+  /// Empties the window for a period of `numberOfPoints` vertices; `screens` (the encoder's
+  /// window) keeps each stored frame's sample for NearerEntry, which a decoder never calls.
+  void Reset(std::size_t numberOfPoints, bool screens);
 
   /// Whether the window stores any frame: when not, Push needs no copy of the previous frame.
   bool Stores() const { return this->FrameCapacity > 0; }
@@ -45,15 +46,17 @@ public:
   std::size_t StoredCapacity() const { return this->FrameCapacity; }
   /// Entry `back`, 1 <= `back` < Entries().
   const std::vector<float>& Earlier(std::size_t back) const { return *this->Frames[back - 1]; }
-  /// The bytes of the frames stored (copies of the window share them, but each counts them).
+  /// The bytes of the frames stored and of their samples (copies of the window share them, but
+  /// each counts them).
   std::size_t StateBytes() const;
 
   /// The entry the last frame pushed's successor was predicted from (0 after Reset): naming the
   /// same entry again follows the same earlier frames one frame on.
   std::size_t LastReference() const { return this->LastBack; }
 
-  /// The cheap screen of the encoder: the stored entry nearest to `positions` on a sample of about
-  /// SampledVertices vertices, if it is nearer there than `previous` (entry 0); 0 otherwise.
+  /// The cheap screen of the encoder (a window Reset to screen): the stored entry nearest to
+  /// `positions` on a sample of about SampledVertices vertices, if it is nearer there than
+  /// `previous` (entry 0); 0 otherwise.
   std::size_t NearerEntry(const float* positions, const float* previous) const;
 
   /// Whether the encoder keeps a frame's coding against entry `back` (`longTermBytes`) rather
@@ -71,15 +74,26 @@ public:
   static constexpr std::size_t SampledVertices = 1024;
 
 private:
-  /// The summed squared distance on the sample, or, once its partial sum reaches `limit`, that
-  /// partial sum (not below `limit`): the terms are non-negative, so the sum only grows from
-  /// there, and an entry that far cannot be the nearest.
-  double SampledSquaredDistance(const float* positions, const float* frame, double limit) const;
+  /// The sample's coordinates of `frame`, as the doubles the distances are summed in: each stored
+  /// frame's are taken once as it is pushed, not again for every frame it is compared with.
+  std::unique_ptr<double[]> Sample(const float* frame) const;
+
+  /// The summed squared distance between two samples, or, once its partial sum reaches `limit`,
+  /// a partial sum not below `limit`: the terms are non-negative, so the sum only grows from
+  /// there, and an entry that far cannot be the nearest. The same terms in the same order as
+  /// summed from the frames themselves, so the same sums, the same ties and the same choice.
+  double SampledSquaredDistance(const double* positions, const double* frame, double limit) const;
 
   /// Shared by the coder's copies (checkpoints): a frame, once pushed, never changes (only a
   /// dropped one that no copy shares may be reused, by whoever Push returns it to).
   std::deque<std::shared_ptr<std::vector<float>>> Frames;
+  /// Beside each frame of Frames, its Sample when the window screens.
+  std::deque<std::shared_ptr<const double[]>> Samples;
+  bool Screens = false;
   std::size_t NumberOfPoints = 0;
+  /// The sample: every SampleStride-th vertex, SampleValues coordinates.
+  std::size_t SampleStride = 1;
+  std::size_t SampleValues = 0;
   std::size_t FrameCapacity = 0;
   std::size_t LastBack = 0;
 };

@@ -294,15 +294,15 @@ void TestCopiesPastCapacity()
 void TestWindowCapacity()
 {
   aoc::ReferenceWindow window;
-  window.Reset(2400);
+  window.Reset(2400, true);
   AOC_CHECK(window.StoredCapacity() == aoc::MaximumEarlierFrames && window.Stores());
-  window.Reset(1000000);
+  window.Reset(1000000, true);
   AOC_CHECK_MSG(window.StoredCapacity() == 2, std::to_string(window.StoredCapacity()));
-  window.Reset(3000000);
+  window.Reset(3000000, true);
   AOC_CHECK_MSG(!window.Stores(), std::to_string(window.StoredCapacity()));
   window.Push(std::make_shared<std::vector<float>>(9000000, 1.0f), 0);
   AOC_CHECK(window.Entries() == 1 && window.StateBytes() == 0);
-  window.Reset(3);
+  window.Reset(3, true);
   for (int f = 0; f < 40; ++f)
   {
     // Past the capacity each push hands back the oldest frame, for its buffer to be reused.
@@ -314,7 +314,7 @@ void TestWindowCapacity()
   }
   AOC_CHECK(window.Entries() == 32);
   AOC_CHECK(window.Earlier(1)[0] == 39.0f && window.Earlier(31)[0] == 9.0f);
-  AOC_CHECK(window.StateBytes() == 31 * 36);
+  AOC_CHECK(window.StateBytes() == 31 * (36 + 72));
   const std::vector<float> previous(9, 40.0f);
   const std::vector<float> nearFrame20(9, 20.1f);
   AOC_CHECK_MSG(window.NearerEntry(nearFrame20.data(), previous.data()) == 20,
@@ -329,7 +329,7 @@ void TestReferenceChoice()
 {
   constexpr std::size_t margin = aoc::ReferenceWindow::ReferenceChangeMargin;
   aoc::ReferenceWindow window;
-  window.Reset(3);
+  window.Reset(3, true);
   window.Push(std::make_shared<std::vector<float>>(9, 0.0f), 0);
   AOC_CHECK(window.LastReference() == 0);
   AOC_CHECK(window.KeepsLongTerm(5, 100 - margin - 1, 100));
@@ -344,7 +344,7 @@ void TestReferenceChoice()
   AOC_CHECK(window.PreviousBytesYielding(5, 100 + margin) == 101);
   AOC_CHECK(window.PreviousBytesYielding(5, margin - 1) == 0);
   AOC_CHECK(window.PreviousBytesYielding(3, 99) == 100);
-  window.Reset(3);
+  window.Reset(3, true);
   AOC_CHECK(window.PreviousBytesYielding(5, 100 - margin - 1) == 100);
   AOC_CHECK(window.LastReference() == 0);
 }
