@@ -1619,11 +1619,16 @@ void AdoptLongTermReference(WorkerPool& pool,
 /// copy of the coder (a checkpoint, or the state kept to restore a refused packet) still shares
 /// that frame, and empty otherwise: as the next frame's buffer it spares PrepareFrame a serial
 /// pass that allocates and zeroes 12 bytes a vertex (every vertex is written before it is read).
-void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::size_t currentBack)
+/// `previousSample` is its sample where the encoder's screen took it already (null otherwise).
+void PushPrevious(ReferenceWindow& window,
+  std::vector<float>& previous,
+  std::size_t currentBack,
+  ReferenceWindow::Sample previousSample)
 {
   const std::shared_ptr<std::vector<float>> dropped = window.Push(
     window.Stores() ? std::make_shared<std::vector<float>>(std::move(previous)) : nullptr,
-    currentBack);
+    currentBack,
+    std::move(previousSample));
   if (dropped && dropped.use_count() == 1)
   {
     previous = std::move(*dropped);
@@ -1636,7 +1641,8 @@ void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::si
 void PushWithCentroids(SequenceState& state,
   std::vector<float>& previous,
   std::vector<Point>&& previousCentroids,
-  std::size_t currentBack)
+  std::size_t currentBack,
+  ReferenceWindow::Sample previousSample = nullptr)
 {
   std::deque<std::vector<Point>>& centroids = state.WindowCentroids;
   if (centroids.size() + 1 != state.Window.Entries())
@@ -1651,7 +1657,7 @@ void PushWithCentroids(SequenceState& state,
       centroids.pop_back();
     }
   }
-  PushPrevious(state.Window, previous, currentBack);
+  PushPrevious(state.Window, previous, currentBack, std::move(previousSample));
 }
 
 /// The reference field that opens the motion stream: one adaptive bit, and for a long-term
@@ -1880,7 +1886,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   // cube, and move 0.1 to 0.6 of it from frame to frame). A stricter screen (a quarter of the
   // previous frame's squared distance) missed the frames that follow a long-term one at coarse
   // bounds, whose reconstruction errors hide the repeat from the screen.
-  const std::size_t candidate = this->State.Window.NearerEntry(positions, reconstruction.data());
+  ReferenceWindow::Sample previousSample;
+  const std::size_t candidate =
+    this->State.Window.NearerEntry(positions, reconstruction.data(), &previousSample);
   // Kept beside the previous frame in the window, as a decoder keeps them: a long-term trial
   // against it then measures them no more.
   std::vector<Point> previousCentroids = this->State.LastCentroids;
@@ -1932,7 +1940,11 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     }
   }
   // The last coding above was against the previous frame, which it left in the workspace.
-  PushWithCentroids(this->State, this->Work().Current, std::move(previousCentroids), chosen);
+  PushWithCentroids(this->State,
+    this->Work().Current,
+    std::move(previousCentroids),
+    chosen,
+    std::move(previousSample));
   return payload;
 }
 

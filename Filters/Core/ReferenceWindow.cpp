@@ -20,7 +20,8 @@ void ReferenceWindow::Reset(std::size_t numberOfPoints, bool screens)
 }
 
 std::shared_ptr<std::vector<float>> ReferenceWindow::Push(std::shared_ptr<std::vector<float>> frame,
-  std::size_t currentBack)
+  std::size_t currentBack,
+  Sample frameSample)
 {
   this->LastBack = currentBack;
   std::shared_ptr<std::vector<float>> dropped;
@@ -30,7 +31,7 @@ std::shared_ptr<std::vector<float>> ReferenceWindow::Push(std::shared_ptr<std::v
   }
   if (this->Screens)
   {
-    this->Samples.emplace_front(this->Sample(frame->data()));
+    this->Samples.push_front(frameSample ? std::move(frameSample) : this->SampleOf(frame->data()));
   }
   this->Frames.push_front(std::move(frame));
   if (this->Frames.size() > this->FrameCapacity)
@@ -51,7 +52,7 @@ std::size_t ReferenceWindow::StateBytes() const
     this->Samples.size() * this->SampleValues * sizeof(double);
 }
 
-std::unique_ptr<double[]> ReferenceWindow::Sample(const float* frame) const
+std::unique_ptr<double[]> ReferenceWindow::SampleOf(const float* frame) const
 {
   // Not a vector: every value is written once, so none is zeroed first.
   std::unique_ptr<double[]> sample(new double[this->SampleValues]);
@@ -95,16 +96,19 @@ double ReferenceWindow::SampledSquaredDistance(const double* positions,
   return sum;
 }
 
-std::size_t ReferenceWindow::NearerEntry(const float* positions, const float* previous) const
+std::size_t ReferenceWindow::NearerEntry(const float* positions,
+  const float* previous,
+  Sample* previousSample) const
 {
   if (this->Frames.empty())
   {
     return 0;
   }
-  const std::unique_ptr<double[]> sampledPositions = this->Sample(positions);
+  const std::unique_ptr<double[]> sampledPositions = this->SampleOf(positions);
+  Sample sampledPrevious = this->SampleOf(previous);
   std::size_t best = 0;
   double bestDistance = SampledSquaredDistance(
-    sampledPositions.get(), this->Sample(previous).get(), std::numeric_limits<double>::infinity());
+    sampledPositions.get(), sampledPrevious.get(), std::numeric_limits<double>::infinity());
   for (std::size_t back = 1; back < this->Entries(); ++back)
   {
     const double distance =
@@ -114,6 +118,10 @@ std::size_t ReferenceWindow::NearerEntry(const float* positions, const float* pr
       best = back;
       bestDistance = distance;
     }
+  }
+  if (previousSample)
+  {
+    *previousSample = std::move(sampledPrevious);
   }
   return best;
 }

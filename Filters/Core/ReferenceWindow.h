@@ -29,6 +29,9 @@ constexpr std::size_t ReferenceWindowBytes = std::size_t{ 32 } << 20;
 class ReferenceWindow
 {
 public:
+  /// A frame's sample (NearerEntry), as a screening window keeps it beside the frame.
+  using Sample = std::shared_ptr<const double[]>;
+
   /// Empties the window for a period of `numberOfPoints` vertices; `screens` (the encoder's
   /// window) keeps each stored frame's sample for NearerEntry, which a decoder never calls.
   void Reset(std::size_t numberOfPoints, bool screens);
@@ -37,9 +40,11 @@ public:
   bool Stores() const { return this->FrameCapacity > 0; }
   /// Makes `frame` (the previous frame, once the current one has decoded) entry 1, dropping the
   /// oldest past the capacity, which it returns (null if none); `currentBack` is the entry the
-  /// current frame was predicted from.
+  /// current frame was predicted from. A screening window takes `frameSample` as the frame's
+  /// sample where NearerEntry took it already, and samples the frame itself otherwise.
   std::shared_ptr<std::vector<float>> Push(std::shared_ptr<std::vector<float>> frame,
-    std::size_t currentBack);
+    std::size_t currentBack,
+    Sample frameSample = nullptr);
 
   /// Entries the window names: the previous frame and the stored ones.
   std::size_t Entries() const { return this->Frames.size() + 1; }
@@ -56,8 +61,11 @@ public:
 
   /// The cheap screen of the encoder (a window Reset to screen): the stored entry nearest to
   /// `positions` on a sample of about SampledVertices vertices, if it is nearer there than
-  /// `previous` (entry 0); 0 otherwise.
-  std::size_t NearerEntry(const float* positions, const float* previous) const;
+  /// `previous` (entry 0); 0 otherwise. With `previousSample`, hands back the sample of `previous`
+  /// for Push (null when the window stores no frame).
+  std::size_t NearerEntry(const float* positions,
+    const float* previous,
+    Sample* previousSample = nullptr) const;
 
   /// Whether the encoder keeps a frame's coding against entry `back` (`longTermBytes`) rather
   /// than against the previous frame (`previousBytes`): the smaller, but a change from the entry
@@ -76,7 +84,7 @@ public:
 private:
   /// The sample's coordinates of `frame`, as the doubles the distances are summed in: each stored
   /// frame's are taken once as it is pushed, not again for every frame it is compared with.
-  std::unique_ptr<double[]> Sample(const float* frame) const;
+  std::unique_ptr<double[]> SampleOf(const float* frame) const;
 
   /// The summed squared distance between two samples, or, once its partial sum reaches `limit`,
   /// a partial sum not below `limit`: the terms are non-negative, so the sum only grows from
@@ -87,8 +95,8 @@ private:
   /// Shared by the coder's copies (checkpoints): a frame, once pushed, never changes (only a
   /// dropped one that no copy shares may be reused, by whoever Push returns it to).
   std::deque<std::shared_ptr<std::vector<float>>> Frames;
-  /// Beside each frame of Frames, its Sample when the window screens.
-  std::deque<std::shared_ptr<const double[]>> Samples;
+  /// Beside each frame of Frames, its sample when the window screens.
+  std::deque<Sample> Samples;
   bool Screens = false;
   std::size_t NumberOfPoints = 0;
   /// The sample: every SampleStride-th vertex, SampleValues coordinates.
