@@ -2186,71 +2186,125 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         {
           priced &= ~(1u << TranslationIndex);
         }
-        for (std::size_t b = 0; b < blocks; ++b)
+        double* const clusterBits = work.BlockBits.data() + MotionUpdateKinds * c;
+        const std::size_t blockStride = MotionUpdateKinds * clusters;
+        // Prices the corrections of the full update (`fullUpdate`), of the others (`others`) or
+        // of both in every block: each update's bits add up vertex after vertex all the same.
+        const auto priceBlocks = [&](auto others, auto fullUpdate)
         {
-          double bits[MotionUpdateKinds] = {};
-          const double* const blockLastDeviations = state.LastDeviation[b].data();
-          const std::size_t blockFirst = BlockStart(b, blocks, numberOfPoints);
-          const double* lastDeviation = nullptr;
-          // Adds what a vertex that `update` leaves `error` from its position costs.
-          const auto price = [&](int update, const PackedPoint& error)
+          for (std::size_t b = 0; b < blocks; ++b)
           {
-            if (!(SquaredNorm(error) > squaredBound))
+            double bits[MotionUpdateKinds] = {};
+            const double* const blockLastDeviations = state.LastDeviation[b].data();
+            const std::size_t blockFirst = BlockStart(b, blocks, numberOfPoints);
+            const double* lastDeviation = nullptr;
+            // Adds what a vertex that `update` leaves `error` from its position costs.
+            const auto price = [&](int update, const PackedPoint& error)
             {
-              return;
+              if (!(SquaredNorm(error) > squaredBound))
+              {
+                return;
+              }
+              const double e0 = error.XY[0], e1 = error.XY[1], e2 = error.Z;
+              // Still drops the motion the next frame would go on from: it is for clusters at
+              // rest, which the previous positions hold without a correction.
+              if (update == StillIndex && !lossless)
+              {
+                bits[update] = Infinity;
+                priced &= ~(1u << StillIndex);
+                return;
+              }
+              const double residual = EstimatedCorrectionFlagBits +
+                estimatedBits.OfRounded(std::fabs(e0) * inverseUnit) +
+                estimatedBits.OfRounded(std::fabs(e1) * inverseUnit) +
+                estimatedBits.OfRounded(std::fabs(e2) * inverseUnit);
+              if (!lossless)
+              {
+                bits[update] += residual;
+                return;
+              }
+              // Every lossless vertex is corrected, and the temporal deviation predictor may take
+              // the vertex's last deviation off its residual: still competes on that too (Chicken
+              // lossless 3.76 -> 3.78).
+              const double extrapolated = EstimatedCorrectionFlagBits +
+                estimatedBits.OfRounded(std::fabs(e0 + lastDeviation[0]) * inverseUnit) +
+                estimatedBits.OfRounded(std::fabs(e1 + lastDeviation[1]) * inverseUnit) +
+                estimatedBits.OfRounded(std::fabs(e2 + lastDeviation[2]) * inverseUnit);
+              bits[update] += std::min(residual, extrapolated);
+            };
+            const Motion& keptMotion = candidates[KeepIndex];
+            const Motion& translatedMotion = candidates[TranslationIndex];
+            const PackedPoint keptTranslation = PackDoubles(keptMotion.data());
+            const PackedPoint translation = PackDoubles(translatedMotion.data());
+            const GroupRange group = GroupOf(state, b * clusters + c);
+            for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+            {
+              const float* p = previous + 3 * *i;
+              const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
+              lastDeviation = blockLastDeviations + 3 * (*i - blockFirst);
+              if constexpr (fullUpdate)
+              {
+                price(FullIndex, full(p) - x);
+              }
+              if constexpr (!others)
+              {
+                continue;
+              }
+              const PackedPoint shared = kept(p);
+              price(KeepIndex, shared - x);
+              if (priced & (1u << TranslationIndex))
+              {
+                price(TranslationIndex, ((shared - keptTranslation) + translation) - x);
+              }
+              if (priced & (1u << StillIndex))
+              {
+                price(StillIndex, WidenToDoubles(PackFloats(p)) - x);
+              }
             }
-            const double e0 = error.XY[0], e1 = error.XY[1], e2 = error.Z;
-            // Still drops the motion the next frame would go on from: it is for clusters at rest,
-            // which the previous positions hold without a correction.
-            if (update == StillIndex && !lossless)
+            double* const blockBits = clusterBits + blockStride * b;
+            if constexpr (others)
             {
-              bits[update] = Infinity;
-              priced &= ~(1u << StillIndex);
-              return;
+              std::copy(bits, bits + MotionUpdateKinds, blockBits);
             }
-            const double residual = EstimatedCorrectionFlagBits +
-              estimatedBits.OfRounded(std::fabs(e0) * inverseUnit) +
-              estimatedBits.OfRounded(std::fabs(e1) * inverseUnit) +
-              estimatedBits.OfRounded(std::fabs(e2) * inverseUnit);
-            if (!lossless)
+            else
             {
-              bits[update] += residual;
-              return;
-            }
-            // Every lossless vertex is corrected, and the temporal deviation predictor may take
-            // the vertex's last deviation off its residual: still competes on that too (Chicken
-            // lossless 3.76 -> 3.78).
-            const double extrapolated = EstimatedCorrectionFlagBits +
-              estimatedBits.OfRounded(std::fabs(e0 + lastDeviation[0]) * inverseUnit) +
-              estimatedBits.OfRounded(std::fabs(e1 + lastDeviation[1]) * inverseUnit) +
-              estimatedBits.OfRounded(std::fabs(e2 + lastDeviation[2]) * inverseUnit);
-            bits[update] += std::min(residual, extrapolated);
-          };
-          const Motion& keptMotion = candidates[KeepIndex];
-          const Motion& translatedMotion = candidates[TranslationIndex];
-          const PackedPoint keptTranslation = PackDoubles(keptMotion.data());
-          const PackedPoint translation = PackDoubles(translatedMotion.data());
-          const GroupRange group = GroupOf(state, b * clusters + c);
-          for (const std::uint32_t* i = group.First; i != group.Last; ++i)
-          {
-            const float* p = previous + 3 * *i;
-            const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
-            lastDeviation = blockLastDeviations + 3 * (*i - blockFirst);
-            const PackedPoint shared = kept(p);
-            price(KeepIndex, shared - x);
-            if (priced & (1u << TranslationIndex))
-            {
-              price(TranslationIndex, ((shared - keptTranslation) + translation) - x);
-            }
-            price(FullIndex, full(p) - x);
-            if (priced & (1u << StillIndex))
-            {
-              price(StillIndex, WidenToDoubles(PackFloats(p)) - x);
+              blockBits[FullIndex] = bits[FullIndex];
             }
           }
-          std::copy(bits,
-            bits + MotionUpdateKinds,
-            work.BlockBits.data() + MotionUpdateKinds * (clusters * b + c));
+        };
+        // The other updates first: the full update's blocks only add to its motion bits, so when
+        // another update's total, as the choice below sums it, is already below those, the full
+        // update cannot be chosen (nor win a tie, being above) and its corrections go unpriced:
+        // two thirds of the clusters priced on Chicken at 10%, half at 1%, a quarter on Dance at
+        // 1%. A cluster that took the full update last frame, likely to take it again, is priced
+        // in one pass instead (Dance's second pass over its vertices cost more than it saved).
+        if (state.LastUpdate[c] == MotionUpdate::Full)
+        {
+          priceBlocks(std::true_type(), std::true_type());
+          continue;
+        }
+        priceBlocks(std::true_type(), std::false_type());
+        double fewestOthers = Infinity;
+        for (int update = 0; update < MotionUpdateKinds; ++update)
+        {
+          if (update == FullIndex)
+          {
+            continue;
+          }
+          double total = work.CandidateBits[c][update];
+          for (std::size_t b = 0; b < blocks; ++b)
+          {
+            total += clusterBits[blockStride * b + update];
+          }
+          fewestOthers = std::min(fewestOthers, total);
+        }
+        if (fewestOthers < work.CandidateBits[c][FullIndex])
+        {
+          clusterBits[FullIndex] = Infinity;
+        }
+        else
+        {
+          priceBlocks(std::false_type(), std::true_type());
         }
       }
     });
