@@ -236,6 +236,28 @@ Motion ApplyMotionCodes(const Motion& previous, const std::int64_t codes[12], co
   return motion;
 }
 
+/// The motion a cluster that keeps it goes on with: its last, through ApplyMotionCodes with zero
+/// codes, as every other candidate update.
+Motion KeptMotion(const PredictiveModeCoder::SequenceState& state,
+  std::size_t cluster,
+  double bound,
+  double edge)
+{
+  const std::int64_t zeros[12] = {};
+  return ApplyMotionCodes(state.ClusterMotion[cluster],
+    zeros,
+    MotionSteps(MotionBound(bound, edge), state.Tables->ClusterRadius[cluster]));
+}
+
+/// Whether a cluster's kept motion holds all its vertices within the bound, and if so whether
+/// its previous positions hold them closer.
+enum class KeptHold : std::uint8_t
+{
+  No,
+  Alone,
+  StillCloser,
+};
+
 constexpr int MotionUpdateKinds = PredictiveModeCoder::MotionUpdateKinds;
 constexpr auto KeepIndex = static_cast<int>(MotionUpdate::Keep);
 constexpr auto TranslationIndex = static_cast<int>(MotionUpdate::Translation);
@@ -1342,6 +1364,8 @@ struct PredictiveModeCoder::PredictedWorkspace
   /// The reconstruction being coded, per block, for the next frame's centroids and bound.
   BlockGeometry Geometry;
   std::vector<FitSums> Fits;
+  /// Per cluster, whether its kept motion holds every vertex within the bound.
+  std::vector<KeptHold> KeptHolds;
   /// blocks x clusters x update kinds: estimated correction bits of each candidate update.
   std::vector<double> BlockBits;
   std::vector<std::array<double, MotionUpdateKinds>> CandidateBits;
@@ -2031,6 +2055,46 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
     return std::nullopt;
   };
 
+  // Whether each cluster's kept motion holds all its vertices without a correction. Keep then
+  // costs the fewest motion bits (no entry, where every other update codes some) and no
+  // correction bits, so nothing else can win, and the cluster needs no fit; unless it has stopped,
+  // and would drift on with its motion as far as the bound allows: it stands still where that
+  // fits closer (KeptHold::StillCloser), and is fitted. A frame coded all still fits every cluster
+  // and chooses no update.
+  const double squaredBound = bound * bound;
+  work.KeptHolds.assign(clusters, KeptHold::No);
+  ForEachRange(work.Pool,
+    givenUpAlready || allStill ? 0 : clusters,
+    [&](std::size_t firstCluster, std::size_t lastCluster)
+    {
+      for (std::size_t c = firstCluster; c < lastCluster; ++c)
+      {
+        const PackedVertexMap kept = VertexMapOf(KeptMotion(state, c, bound, edge), centroids[c]);
+        bool keptHolds = true, stillHolds = true;
+        double keptSquares = 0.0, stillSquares = 0.0;
+        for (std::size_t b = 0; b < blocks && keptHolds; ++b)
+        {
+          const GroupRange group = GroupOf(state, b * clusters + c);
+          for (const std::uint32_t* i = group.First; i != group.Last && keptHolds; ++i)
+          {
+            const float* p = previous + 3 * *i;
+            const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
+            const double squared = SquaredNorm(kept(p) - x);
+            const double stillSquared = SquaredNorm(WidenToDoubles(PackFloats(p)) - x);
+            keptHolds = !(squared > squaredBound);
+            stillHolds = stillHolds && !(stillSquared > squaredBound);
+            keptSquares += squared;
+            stillSquares += stillSquared;
+          }
+        }
+        if (keptHolds)
+        {
+          work.KeptHolds[c] =
+            stillHolds && stillSquares < keptSquares ? KeptHold::StillCloser : KeptHold::Alone;
+        }
+      }
+    });
+
   // Least-squares motion of each cluster from the previous reconstruction to this frame; the
   // same pass checks that the previous reconstruction is the one this coder produced.
   work.Fits.resize(blocks * clusters);
@@ -2047,6 +2111,10 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         : 0;
       for (std::uint32_t c = 0; c < (givenUpAlready ? 0 : clusters); ++c)
       {
+        if (work.KeptHolds[c] == KeptHold::Alone)
+        {
+          continue;
+        }
         FitSums sums{};
         const PackedPoint centroid = PackDoubles(centroids[c].data());
         const GroupRange group = GroupOf(state, b * clusters + c);
@@ -2082,6 +2150,14 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
     {
       for (std::size_t c = first; c < last; ++c)
       {
+        if (work.KeptHolds[c] == KeptHold::Alone)
+        {
+          // Unfitted: keep is chosen whatever the others would cost (above).
+          work.CandidateCodes[c][KeepIndex].fill(0);
+          work.CandidateMotion[c][KeepIndex] = KeptMotion(state, c, bound, edge);
+          work.CandidateBits[c] = { 2.0, Infinity, Infinity, Infinity };
+          continue;
+        }
         FitSums sums = work.Fits[c];
         for (std::size_t b = 1; b < blocks; ++b)
         {
@@ -2129,12 +2205,11 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
 
   // Estimated correction bits of every candidate, per block and cluster. Keep and translation
   // share D, so their predictions differ by a translation only; still predicts the previous
-  // positions. A cluster that keeps its motion without a single correction needs no other
-  // estimate: keep then costs the fewest motion bits and no correction bits, so nothing else can
-  // win (but still, below). Clusters go to the threads (not blocks), so that this test sees the
-  // whole cluster. A frame coded all still chooses no update, and prices none.
+  // positions. A cluster whose kept motion holds it (KeptHolds, above) needs no estimate: keep
+  // then costs the fewest motion bits and no correction bits, so nothing else can win (but still,
+  // below). Clusters go to the threads (not blocks), each cluster's blocks summed in order. A
+  // frame coded all still chooses no update, and prices none.
   work.BlockBits.resize(MotionUpdateKinds * blocks * clusters);
-  const double squaredBound = bound * bound;
   ForEachRange(work.Pool,
     allStill ? 0 : clusters,
     [&](std::size_t firstCluster, std::size_t lastCluster)
@@ -2142,26 +2217,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
       const IntegerBitsTable& estimatedBits = work.EstimatedBits;
       for (std::size_t c = firstCluster; c < lastCluster; ++c)
       {
-        const std::array<Motion, MotionUpdateKinds>& candidates = work.CandidateMotion[c];
-        const PackedVertexMap kept = VertexMapOf(candidates[KeepIndex], centroids[c]);
-        bool keptHolds = true, stillHolds = true;
-        double keptSquares = 0.0, stillSquares = 0.0;
-        for (std::size_t b = 0; b < blocks && keptHolds; ++b)
-        {
-          const GroupRange group = GroupOf(state, b * clusters + c);
-          for (const std::uint32_t* i = group.First; i != group.Last && keptHolds; ++i)
-          {
-            const float* p = previous + 3 * *i;
-            const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
-            const double squared = SquaredNorm(kept(p) - x);
-            const double stillSquared = SquaredNorm(WidenToDoubles(PackFloats(p)) - x);
-            keptHolds = !(squared > squaredBound);
-            stillHolds = stillHolds && !(stillSquared > squaredBound);
-            keptSquares += squared;
-            stillSquares += stillSquared;
-          }
-        }
-        if (keptHolds)
+        if (work.KeptHolds[c] != KeptHold::No)
         {
           for (std::size_t b = 0; b < blocks; ++b)
           {
@@ -2171,12 +2227,14 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
           }
           // Nothing needs fewer bits than keep then, but a cluster that has stopped would drift on
           // with its motion as far as the bound allows: it stands still where that fits closer.
-          if (stillHolds && stillSquares < keptSquares)
+          if (work.KeptHolds[c] == KeptHold::StillCloser)
           {
             work.BlockBits[MotionUpdateKinds * c + KeepIndex] = Infinity;
           }
           continue;
         }
+        const std::array<Motion, MotionUpdateKinds>& candidates = work.CandidateMotion[c];
+        const PackedVertexMap kept = VertexMapOf(candidates[KeepIndex], centroids[c]);
         const PackedVertexMap full = VertexMapOf(candidates[FullIndex], centroids[c]);
         // The updates still worth pricing: not a translation whose motion bits are infinite
         // already, nor (bounded frames) still once a vertex is out of its bound; their totals
