@@ -6,8 +6,9 @@
 // its bits times an odd number), and so does an exchange of two floats of a lane (the second sum
 // weighs each float by its distance from the lane's end; frames below 2^31 floats). Several
 // changes could cancel, which a caller handing back the wrong buffer by mistake does not arrange.
-// It costs about three instructions a float, where a CRC costs several table lookups, and it runs
-// twice every predicted frame.
+// It costs about two instructions a float, where a CRC costs several table lookups, and it runs
+// twice every predicted frame. On a big-endian host the two floats of a word trade lanes, which
+// changes the checksum but none of the above.
 #ifndef AffineOctreePositionChecksum_h
 #define AffineOctreePositionChecksum_h
 
@@ -23,16 +24,38 @@ inline std::uint64_t PositionChecksum(const float* values, std::size_t count)
 {
   constexpr std::size_t Lanes = 4;
   std::uint64_t plain[Lanes] = {}, running[Lanes] = {};
-  std::size_t k = 0;
-  for (; k + Lanes <= count; k += Lanes)
+  // The whole lanes two floats a 64-bit word (the first in its low half, as little-endian loads
+  // them), summed next to the word's high half alone: the first float's sums are the word's
+  // less the second's shifted up, modulo 2^64, so the floats need no widening into lanes of
+  // their own, and the sums are the lanes' exactly.
+  using WordPair = std::uint64_t __attribute__((vector_size(16)));
+  WordPair words = {}, seconds = {}, wordsRunning = {}, secondsRunning = {};
+  const auto addLanes = [&](std::size_t first)
   {
-    std::uint32_t bits[Lanes];
-    std::memcpy(bits, values + k, sizeof bits);
-    for (std::size_t lane = 0; lane < Lanes; ++lane)
-    {
-      plain[lane] += bits[lane];
-      running[lane] += plain[lane];
-    }
+    WordPair pair;
+    std::memcpy(&pair, values + first, sizeof pair);
+    words += pair;
+    seconds += pair >> 32;
+    wordsRunning += words;
+    secondsRunning += seconds;
+  };
+  std::size_t k = 0;
+  for (; k + 2 * Lanes <= count; k += 2 * Lanes)
+  {
+    addLanes(k);
+    addLanes(k + Lanes);
+  }
+  if (k + Lanes <= count)
+  {
+    addLanes(k);
+    k += Lanes;
+  }
+  for (std::size_t word = 0; word < 2; ++word)
+  {
+    plain[2 * word] = words[word] - (seconds[word] << 32);
+    plain[2 * word + 1] = seconds[word];
+    running[2 * word] = wordsRunning[word] - (secondsRunning[word] << 32);
+    running[2 * word + 1] = secondsRunning[word];
   }
   for (std::size_t lane = 0; k < count; ++k, ++lane)
   {
