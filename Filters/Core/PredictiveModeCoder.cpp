@@ -2059,8 +2059,8 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   // costs the fewest motion bits (no entry, where every other update codes some) and no
   // correction bits, so nothing else can win, and the cluster needs no fit; unless it has stopped,
   // and would drift on with its motion as far as the bound allows: it stands still where that
-  // fits closer (KeptHold::StillCloser), and is fitted. A frame coded all still fits every cluster
-  // and chooses no update.
+  // fits closer (KeptHold::StillCloser), and is fitted. A frame coded all still chooses no update,
+  // and fits no cluster.
   const double squaredBound = bound * bound;
   work.KeptHolds.assign(clusters, KeptHold::No);
   ForEachRange(work.Pool,
@@ -2109,7 +2109,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
           BlockChecksum(previous, b, numberOfPoints) != state.ReferenceBlockChecksum[b]
         ? 1
         : 0;
-      for (std::uint32_t c = 0; c < (givenUpAlready ? 0 : clusters); ++c)
+      for (std::uint32_t c = 0; c < (givenUpAlready || allStill ? 0 : clusters); ++c)
       {
         if (work.KeptHolds[c] == KeptHold::Alone)
         {
@@ -2150,6 +2150,13 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
     {
       for (std::size_t c = first; c < last; ++c)
       {
+        work.CandidateCodes[c][StillIndex].fill(0);
+        work.CandidateMotion[c][StillIndex] = Motion{};
+        work.CandidateBits[c][StillIndex] = 2.0 + 3.0 * work.EstimatedBits.OfInteger(0);
+        if (allStill)
+        {
+          continue;
+        }
         if (work.KeptHolds[c] == KeptHold::Alone)
         {
           // Unfitted: keep is chosen whatever the others would cost (above).
@@ -2195,9 +2202,6 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         {
           work.CandidateBits[c][TranslationIndex] = Infinity;
         }
-        work.CandidateCodes[c][StillIndex].fill(0);
-        work.CandidateMotion[c][StillIndex] = Motion{};
-        work.CandidateBits[c][StillIndex] = 2.0 + 3.0 * work.EstimatedBits.OfInteger(0);
       }
     });
 
