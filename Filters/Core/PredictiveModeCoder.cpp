@@ -236,6 +236,28 @@ Motion ApplyMotionCodes(const Motion& previous, const std::int64_t codes[12], co
   return motion;
 }
 
+/// The motion a cluster that keeps it goes on with: its last, through ApplyMotionCodes with zero
+/// codes, as every other candidate update.
+Motion KeptMotion(const PredictiveModeCoder::SequenceState& state,
+  std::size_t cluster,
+  double bound,
+  double edge)
+{
+  const std::int64_t zeros[12] = {};
+  return ApplyMotionCodes(state.ClusterMotion[cluster],
+    zeros,
+    MotionSteps(MotionBound(bound, edge), state.Tables->ClusterRadius[cluster]));
+}
+
+/// Whether a cluster's kept motion holds all its vertices within the bound, and if so whether
+/// its previous positions hold them closer.
+enum class KeptHold : std::uint8_t
+{
+  No,
+  Alone,
+  StillCloser,
+};
+
 constexpr int MotionUpdateKinds = PredictiveModeCoder::MotionUpdateKinds;
 constexpr auto KeepIndex = static_cast<int>(MotionUpdate::Keep);
 constexpr auto TranslationIndex = static_cast<int>(MotionUpdate::Translation);
@@ -1342,6 +1364,8 @@ struct PredictiveModeCoder::PredictedWorkspace
   /// The reconstruction being coded, per block, for the next frame's centroids and bound.
   BlockGeometry Geometry;
   std::vector<FitSums> Fits;
+  /// Per cluster, whether its kept motion holds every vertex within the bound.
+  std::vector<KeptHold> KeptHolds;
   /// blocks x clusters x update kinds: estimated correction bits of each candidate update.
   std::vector<double> BlockBits;
   std::vector<std::array<double, MotionUpdateKinds>> CandidateBits;
@@ -1619,11 +1643,16 @@ void AdoptLongTermReference(WorkerPool& pool,
 /// copy of the coder (a checkpoint, or the state kept to restore a refused packet) still shares
 /// that frame, and empty otherwise: as the next frame's buffer it spares PrepareFrame a serial
 /// pass that allocates and zeroes 12 bytes a vertex (every vertex is written before it is read).
-void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::size_t currentBack)
+/// `previousSample` is its sample where the encoder's screen took it already (null otherwise).
+void PushPrevious(ReferenceWindow& window,
+  std::vector<float>& previous,
+  std::size_t currentBack,
+  ReferenceWindow::Sample previousSample)
 {
   const std::shared_ptr<std::vector<float>> dropped = window.Push(
     window.Stores() ? std::make_shared<std::vector<float>>(std::move(previous)) : nullptr,
-    currentBack);
+    currentBack,
+    std::move(previousSample));
   if (dropped && dropped.use_count() == 1)
   {
     previous = std::move(*dropped);
@@ -1636,7 +1665,8 @@ void PushPrevious(ReferenceWindow& window, std::vector<float>& previous, std::si
 void PushWithCentroids(SequenceState& state,
   std::vector<float>& previous,
   std::vector<Point>&& previousCentroids,
-  std::size_t currentBack)
+  std::size_t currentBack,
+  ReferenceWindow::Sample previousSample = nullptr)
 {
   std::deque<std::vector<Point>>& centroids = state.WindowCentroids;
   if (centroids.size() + 1 != state.Window.Entries())
@@ -1651,7 +1681,7 @@ void PushWithCentroids(SequenceState& state,
       centroids.pop_back();
     }
   }
-  PushPrevious(state.Window, previous, currentBack);
+  PushPrevious(state.Window, previous, currentBack, std::move(previousSample));
 }
 
 /// The reference field that opens the motion stream: one adaptive bit, and for a long-term
@@ -1778,7 +1808,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints));
   MeasureReference(this->Work().Pool, this->Work().Geometry, reconstruction.data(), state);
-  state.Window.Reset(numberOfPoints);
+  state.Window.Reset(numberOfPoints, true);
   this->State = std::move(state);
   statistics.DirectVertices = numberOfPoints;
   statistics.Matrices = 0;
@@ -1864,7 +1894,7 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
   FinishClusters(decoded.data(), seeds, state);
   BuildGroups(state, BlockCount(numberOfPoints));
   MeasureReference(this->Work().Pool, this->Work().Geometry, decoded.data(), state);
-  state.Window.Reset(numberOfPoints);
+  state.Window.Reset(numberOfPoints, false);
   reconstruction = std::move(decoded);
   this->State = std::move(state);
   this->Decoded = FrameStatistics();
@@ -1880,7 +1910,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
   // cube, and move 0.1 to 0.6 of it from frame to frame). A stricter screen (a quarter of the
   // previous frame's squared distance) missed the frames that follow a long-term one at coarse
   // bounds, whose reconstruction errors hide the repeat from the screen.
-  const std::size_t candidate = this->State.Window.NearerEntry(positions, reconstruction.data());
+  ReferenceWindow::Sample previousSample;
+  const std::size_t candidate =
+    this->State.Window.NearerEntry(positions, reconstruction.data(), &previousSample);
   // Kept beside the previous frame in the window, as a decoder keeps them: a long-term trial
   // against it then measures them no more.
   std::vector<Point> previousCentroids = this->State.LastCentroids;
@@ -1932,7 +1964,11 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodePredicted(const float* posi
     }
   }
   // The last coding above was against the previous frame, which it left in the workspace.
-  PushWithCentroids(this->State, this->Work().Current, std::move(previousCentroids), chosen);
+  PushWithCentroids(this->State,
+    this->Work().Current,
+    std::move(previousCentroids),
+    chosen,
+    std::move(previousSample));
   return payload;
 }
 
@@ -2019,6 +2055,46 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
     return std::nullopt;
   };
 
+  // Whether each cluster's kept motion holds all its vertices without a correction. Keep then
+  // costs the fewest motion bits (no entry, where every other update codes some) and no
+  // correction bits, so nothing else can win, and the cluster needs no fit; unless it has stopped,
+  // and would drift on with its motion as far as the bound allows: it stands still where that
+  // fits closer (KeptHold::StillCloser), and is fitted. A frame coded all still chooses no update,
+  // and fits no cluster.
+  const double squaredBound = bound * bound;
+  work.KeptHolds.assign(clusters, KeptHold::No);
+  ForEachRange(work.Pool,
+    givenUpAlready || allStill ? 0 : clusters,
+    [&](std::size_t firstCluster, std::size_t lastCluster)
+    {
+      for (std::size_t c = firstCluster; c < lastCluster; ++c)
+      {
+        const PackedVertexMap kept = VertexMapOf(KeptMotion(state, c, bound, edge), centroids[c]);
+        bool keptHolds = true, stillHolds = true;
+        double keptSquares = 0.0, stillSquares = 0.0;
+        for (std::size_t b = 0; b < blocks && keptHolds; ++b)
+        {
+          const GroupRange group = GroupOf(state, b * clusters + c);
+          for (const std::uint32_t* i = group.First; i != group.Last && keptHolds; ++i)
+          {
+            const float* p = previous + 3 * *i;
+            const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
+            const double squared = SquaredNorm(kept(p) - x);
+            const double stillSquared = SquaredNorm(WidenToDoubles(PackFloats(p)) - x);
+            keptHolds = !(squared > squaredBound);
+            stillHolds = stillHolds && !(stillSquared > squaredBound);
+            keptSquares += squared;
+            stillSquares += stillSquared;
+          }
+        }
+        if (keptHolds)
+        {
+          work.KeptHolds[c] =
+            stillHolds && stillSquares < keptSquares ? KeptHold::StillCloser : KeptHold::Alone;
+        }
+      }
+    });
+
   // Least-squares motion of each cluster from the previous reconstruction to this frame; the
   // same pass checks that the previous reconstruction is the one this coder produced.
   work.Fits.resize(blocks * clusters);
@@ -2033,8 +2109,12 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
           BlockChecksum(previous, b, numberOfPoints) != state.ReferenceBlockChecksum[b]
         ? 1
         : 0;
-      for (std::uint32_t c = 0; c < (givenUpAlready ? 0 : clusters); ++c)
+      for (std::uint32_t c = 0; c < (givenUpAlready || allStill ? 0 : clusters); ++c)
       {
+        if (work.KeptHolds[c] == KeptHold::Alone)
+        {
+          continue;
+        }
         FitSums sums{};
         const PackedPoint centroid = PackDoubles(centroids[c].data());
         const GroupRange group = GroupOf(state, b * clusters + c);
@@ -2070,6 +2150,21 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
     {
       for (std::size_t c = first; c < last; ++c)
       {
+        work.CandidateCodes[c][StillIndex].fill(0);
+        work.CandidateMotion[c][StillIndex] = Motion{};
+        work.CandidateBits[c][StillIndex] = 2.0 + 3.0 * work.EstimatedBits.OfInteger(0);
+        if (allStill)
+        {
+          continue;
+        }
+        if (work.KeptHolds[c] == KeptHold::Alone)
+        {
+          // Unfitted: keep is chosen whatever the others would cost (above).
+          work.CandidateCodes[c][KeepIndex].fill(0);
+          work.CandidateMotion[c][KeepIndex] = KeptMotion(state, c, bound, edge);
+          work.CandidateBits[c] = { 2.0, Infinity, Infinity, Infinity };
+          continue;
+        }
         FitSums sums = work.Fits[c];
         for (std::size_t b = 1; b < blocks; ++b)
         {
@@ -2107,9 +2202,6 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         {
           work.CandidateBits[c][TranslationIndex] = Infinity;
         }
-        work.CandidateCodes[c][StillIndex].fill(0);
-        work.CandidateMotion[c][StillIndex] = Motion{};
-        work.CandidateBits[c][StillIndex] = 2.0 + 3.0 * work.EstimatedBits.OfInteger(0);
       }
     });
 
@@ -2117,12 +2209,11 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
 
   // Estimated correction bits of every candidate, per block and cluster. Keep and translation
   // share D, so their predictions differ by a translation only; still predicts the previous
-  // positions. A cluster that keeps its motion without a single correction needs no other
-  // estimate: keep then costs the fewest motion bits and no correction bits, so nothing else can
-  // win (but still, below). Clusters go to the threads (not blocks), so that this test sees the
-  // whole cluster. A frame coded all still chooses no update, and prices none.
+  // positions. A cluster whose kept motion holds it (KeptHolds, above) needs no estimate: keep
+  // then costs the fewest motion bits and no correction bits, so nothing else can win (but still,
+  // below). Clusters go to the threads (not blocks), each cluster's blocks summed in order. A
+  // frame coded all still chooses no update, and prices none.
   work.BlockBits.resize(MotionUpdateKinds * blocks * clusters);
-  const double squaredBound = bound * bound;
   ForEachRange(work.Pool,
     allStill ? 0 : clusters,
     [&](std::size_t firstCluster, std::size_t lastCluster)
@@ -2130,26 +2221,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
       const IntegerBitsTable& estimatedBits = work.EstimatedBits;
       for (std::size_t c = firstCluster; c < lastCluster; ++c)
       {
-        const std::array<Motion, MotionUpdateKinds>& candidates = work.CandidateMotion[c];
-        const PackedVertexMap kept = VertexMapOf(candidates[KeepIndex], centroids[c]);
-        bool keptHolds = true, stillHolds = true;
-        double keptSquares = 0.0, stillSquares = 0.0;
-        for (std::size_t b = 0; b < blocks && keptHolds; ++b)
-        {
-          const GroupRange group = GroupOf(state, b * clusters + c);
-          for (const std::uint32_t* i = group.First; i != group.Last && keptHolds; ++i)
-          {
-            const float* p = previous + 3 * *i;
-            const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
-            const double squared = SquaredNorm(kept(p) - x);
-            const double stillSquared = SquaredNorm(WidenToDoubles(PackFloats(p)) - x);
-            keptHolds = !(squared > squaredBound);
-            stillHolds = stillHolds && !(stillSquared > squaredBound);
-            keptSquares += squared;
-            stillSquares += stillSquared;
-          }
-        }
-        if (keptHolds)
+        if (work.KeptHolds[c] != KeptHold::No)
         {
           for (std::size_t b = 0; b < blocks; ++b)
           {
@@ -2159,12 +2231,14 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
           }
           // Nothing needs fewer bits than keep then, but a cluster that has stopped would drift on
           // with its motion as far as the bound allows: it stands still where that fits closer.
-          if (stillHolds && stillSquares < keptSquares)
+          if (work.KeptHolds[c] == KeptHold::StillCloser)
           {
             work.BlockBits[MotionUpdateKinds * c + KeepIndex] = Infinity;
           }
           continue;
         }
+        const std::array<Motion, MotionUpdateKinds>& candidates = work.CandidateMotion[c];
+        const PackedVertexMap kept = VertexMapOf(candidates[KeepIndex], centroids[c]);
         const PackedVertexMap full = VertexMapOf(candidates[FullIndex], centroids[c]);
         // The updates still worth pricing: not a translation whose motion bits are infinite
         // already, nor (bounded frames) still once a vertex is out of its bound; their totals
@@ -2174,71 +2248,125 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         {
           priced &= ~(1u << TranslationIndex);
         }
-        for (std::size_t b = 0; b < blocks; ++b)
+        double* const clusterBits = work.BlockBits.data() + MotionUpdateKinds * c;
+        const std::size_t blockStride = MotionUpdateKinds * clusters;
+        // Prices the corrections of the full update (`fullUpdate`), of the others (`others`) or
+        // of both in every block: each update's bits add up vertex after vertex all the same.
+        const auto priceBlocks = [&](auto others, auto fullUpdate)
         {
-          double bits[MotionUpdateKinds] = {};
-          const double* const blockLastDeviations = state.LastDeviation[b].data();
-          const std::size_t blockFirst = BlockStart(b, blocks, numberOfPoints);
-          const double* lastDeviation = nullptr;
-          // Adds what a vertex that `update` leaves `error` from its position costs.
-          const auto price = [&](int update, const PackedPoint& error)
+          for (std::size_t b = 0; b < blocks; ++b)
           {
-            if (!(SquaredNorm(error) > squaredBound))
+            double bits[MotionUpdateKinds] = {};
+            const double* const blockLastDeviations = state.LastDeviation[b].data();
+            const std::size_t blockFirst = BlockStart(b, blocks, numberOfPoints);
+            const double* lastDeviation = nullptr;
+            // Adds what a vertex that `update` leaves `error` from its position costs.
+            const auto price = [&](int update, const PackedPoint& error)
             {
-              return;
+              if (!(SquaredNorm(error) > squaredBound))
+              {
+                return;
+              }
+              const double e0 = error.XY[0], e1 = error.XY[1], e2 = error.Z;
+              // Still drops the motion the next frame would go on from: it is for clusters at
+              // rest, which the previous positions hold without a correction.
+              if (update == StillIndex && !lossless)
+              {
+                bits[update] = Infinity;
+                priced &= ~(1u << StillIndex);
+                return;
+              }
+              const double residual = EstimatedCorrectionFlagBits +
+                estimatedBits.OfRounded(std::fabs(e0) * inverseUnit) +
+                estimatedBits.OfRounded(std::fabs(e1) * inverseUnit) +
+                estimatedBits.OfRounded(std::fabs(e2) * inverseUnit);
+              if (!lossless)
+              {
+                bits[update] += residual;
+                return;
+              }
+              // Every lossless vertex is corrected, and the temporal deviation predictor may take
+              // the vertex's last deviation off its residual: still competes on that too (Chicken
+              // lossless 3.76 -> 3.78).
+              const double extrapolated = EstimatedCorrectionFlagBits +
+                estimatedBits.OfRounded(std::fabs(e0 + lastDeviation[0]) * inverseUnit) +
+                estimatedBits.OfRounded(std::fabs(e1 + lastDeviation[1]) * inverseUnit) +
+                estimatedBits.OfRounded(std::fabs(e2 + lastDeviation[2]) * inverseUnit);
+              bits[update] += std::min(residual, extrapolated);
+            };
+            const Motion& keptMotion = candidates[KeepIndex];
+            const Motion& translatedMotion = candidates[TranslationIndex];
+            const PackedPoint keptTranslation = PackDoubles(keptMotion.data());
+            const PackedPoint translation = PackDoubles(translatedMotion.data());
+            const GroupRange group = GroupOf(state, b * clusters + c);
+            for (const std::uint32_t* i = group.First; i != group.Last; ++i)
+            {
+              const float* p = previous + 3 * *i;
+              const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
+              lastDeviation = blockLastDeviations + 3 * (*i - blockFirst);
+              if constexpr (fullUpdate)
+              {
+                price(FullIndex, full(p) - x);
+              }
+              if constexpr (!others)
+              {
+                continue;
+              }
+              const PackedPoint shared = kept(p);
+              price(KeepIndex, shared - x);
+              if (priced & (1u << TranslationIndex))
+              {
+                price(TranslationIndex, ((shared - keptTranslation) + translation) - x);
+              }
+              if (priced & (1u << StillIndex))
+              {
+                price(StillIndex, WidenToDoubles(PackFloats(p)) - x);
+              }
             }
-            const double e0 = error.XY[0], e1 = error.XY[1], e2 = error.Z;
-            // Still drops the motion the next frame would go on from: it is for clusters at rest,
-            // which the previous positions hold without a correction.
-            if (update == StillIndex && !lossless)
+            double* const blockBits = clusterBits + blockStride * b;
+            if constexpr (others)
             {
-              bits[update] = Infinity;
-              priced &= ~(1u << StillIndex);
-              return;
+              std::copy(bits, bits + MotionUpdateKinds, blockBits);
             }
-            const double residual = EstimatedCorrectionFlagBits +
-              estimatedBits.OfRounded(std::fabs(e0) * inverseUnit) +
-              estimatedBits.OfRounded(std::fabs(e1) * inverseUnit) +
-              estimatedBits.OfRounded(std::fabs(e2) * inverseUnit);
-            if (!lossless)
+            else
             {
-              bits[update] += residual;
-              return;
-            }
-            // Every lossless vertex is corrected, and the temporal deviation predictor may take
-            // the vertex's last deviation off its residual: still competes on that too (Chicken
-            // lossless 3.76 -> 3.78).
-            const double extrapolated = EstimatedCorrectionFlagBits +
-              estimatedBits.OfRounded(std::fabs(e0 + lastDeviation[0]) * inverseUnit) +
-              estimatedBits.OfRounded(std::fabs(e1 + lastDeviation[1]) * inverseUnit) +
-              estimatedBits.OfRounded(std::fabs(e2 + lastDeviation[2]) * inverseUnit);
-            bits[update] += std::min(residual, extrapolated);
-          };
-          const Motion& keptMotion = candidates[KeepIndex];
-          const Motion& translatedMotion = candidates[TranslationIndex];
-          const PackedPoint keptTranslation = PackDoubles(keptMotion.data());
-          const PackedPoint translation = PackDoubles(translatedMotion.data());
-          const GroupRange group = GroupOf(state, b * clusters + c);
-          for (const std::uint32_t* i = group.First; i != group.Last; ++i)
-          {
-            const float* p = previous + 3 * *i;
-            const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
-            lastDeviation = blockLastDeviations + 3 * (*i - blockFirst);
-            const PackedPoint shared = kept(p);
-            price(KeepIndex, shared - x);
-            if (priced & (1u << TranslationIndex))
-            {
-              price(TranslationIndex, ((shared - keptTranslation) + translation) - x);
-            }
-            price(FullIndex, full(p) - x);
-            if (priced & (1u << StillIndex))
-            {
-              price(StillIndex, WidenToDoubles(PackFloats(p)) - x);
+              blockBits[FullIndex] = bits[FullIndex];
             }
           }
-          std::copy(bits,
-            bits + MotionUpdateKinds,
-            work.BlockBits.data() + MotionUpdateKinds * (clusters * b + c));
+        };
+        // The other updates first: the full update's blocks only add to its motion bits, so when
+        // another update's total, as the choice below sums it, is already below those, the full
+        // update cannot be chosen (nor win a tie, being above) and its corrections go unpriced:
+        // two thirds of the clusters priced on Chicken at 10%, half at 1%, a quarter on Dance at
+        // 1%. A cluster that took the full update last frame, likely to take it again, is priced
+        // in one pass instead (Dance's second pass over its vertices cost more than it saved).
+        if (state.LastUpdate[c] == MotionUpdate::Full)
+        {
+          priceBlocks(std::true_type(), std::true_type());
+          continue;
+        }
+        priceBlocks(std::true_type(), std::false_type());
+        double fewestOthers = Infinity;
+        for (int update = 0; update < MotionUpdateKinds; ++update)
+        {
+          if (update == FullIndex)
+          {
+            continue;
+          }
+          double total = work.CandidateBits[c][update];
+          for (std::size_t b = 0; b < blocks; ++b)
+          {
+            total += clusterBits[blockStride * b + update];
+          }
+          fewestOthers = std::min(fewestOthers, total);
+        }
+        if (fewestOthers < work.CandidateBits[c][FullIndex])
+        {
+          clusterBits[FullIndex] = Infinity;
+        }
+        else
+        {
+          priceBlocks(std::false_type(), std::true_type());
         }
       }
     });
