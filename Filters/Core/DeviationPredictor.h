@@ -12,6 +12,7 @@
 #ifndef AffineOctreeDeviationPredictor_h
 #define AffineOctreeDeviationPredictor_h
 
+#include "NeighbourPartEnds.h"
 #include "PackedVertex.h"
 
 #include <array>
@@ -42,13 +43,13 @@ inline bool BlockCodedBefore(std::uint32_t rank, std::uint32_t current, std::uin
 
 /// Where the deviations of one vertex block live: 3 doubles per vertex, this frame's (valid for
 /// the vertices of the block coded before the current one) and the previous frame's;
-/// Neighbours[Offsets[v], CodedEnd[v]) are v's mesh neighbours in its vertex block coded before it,
-/// in mesh list order (the lists ordered by OrderNeighboursForCoding).
+/// Neighbours[Offsets[v], Offsets[v] + Ends->Coded(v)) are v's mesh neighbours in its vertex block
+/// coded before it, in mesh list order (the lists ordered by OrderNeighboursForCoding).
 struct DeviationField
 {
   const std::uint32_t* Offsets;
   const std::uint32_t* Neighbours;
-  const std::uint32_t* CodedEnd;
+  const NeighbourPartEnds* Ends;
   /// Current and Previous hold the deviations of the vertices from First on (those of one vertex
   /// block, the first of which is First: a vertex reads no other block's).
   std::uint32_t First;
@@ -81,13 +82,14 @@ CodingNeighbourEnds OrderNeighboursForCoding(const std::uint32_t* offsets,
 template<class Visit>
 void ForEachCodedNeighbour(const DeviationField& field, std::uint32_t vertex, Visit&& visit)
 {
-  for (std::uint32_t k = field.Offsets[vertex]; k < field.CodedEnd[vertex]; ++k)
+  const std::uint32_t first = field.Offsets[vertex];
+  for (std::uint32_t k = first; k < first + field.Ends->Coded(vertex); ++k)
   {
     visit(field.Neighbours[k]);
   }
 }
 
-/// The first of the neighbours ForEachCodedNeighbour visits (CodedEnd - Offsets of them).
+/// The first of the neighbours ForEachCodedNeighbour visits (Ends->Coded of them).
 inline const std::uint32_t* CodedNeighbours(const DeviationField& field, std::uint32_t vertex)
 {
   return field.Neighbours + field.Offsets[vertex];

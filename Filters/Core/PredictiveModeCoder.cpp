@@ -782,8 +782,7 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
     codingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
   }
   ClusterTables& tables = *state.Tables;
-  tables.CodedNeighbourEnd.resize(numberOfPoints);
-  tables.BlockNeighbourEnd.resize(numberOfPoints);
+  tables.NeighbourEnds.Reset(numberOfPoints);
   std::vector<std::uint32_t> scratch;
   for (std::size_t b = 0; b < blocks; ++b)
   {
@@ -798,8 +797,8 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
         end,
         i,
         scratch);
-      tables.CodedNeighbourEnd[i] = ends.Coded;
-      tables.BlockNeighbourEnd[i] = ends.Block;
+      const std::uint32_t first = tables.NeighbourOffsets[i];
+      tables.NeighbourEnds.Set(i, ends.Coded - first, ends.Block - first);
     }
   }
   ResetPeriodHistory(state, blocks);
@@ -818,9 +817,9 @@ public:
     std::uint8_t* counts,
     std::size_t begin,
     std::size_t end)
-    : Neighbours(state.Tables->Neighbours.data())
-    , CodedEnd(state.Tables->CodedNeighbourEnd.data())
-    , BlockEnd(state.Tables->BlockNeighbourEnd.data())
+    : Offsets(state.Tables->NeighbourOffsets.data())
+    , Neighbours(state.Tables->Neighbours.data())
+    , Ends(state.Tables->NeighbourEnds)
     , Counts(counts)
   {
     std::fill(counts + begin, counts + end, std::uint8_t{ 0 });
@@ -830,7 +829,9 @@ public:
 
   void AddCorrected(std::uint32_t vertex)
   {
-    for (std::uint32_t k = this->CodedEnd[vertex]; k < this->BlockEnd[vertex]; ++k)
+    const std::uint32_t first = this->Offsets[vertex];
+    for (std::uint32_t k = first + this->Ends.Coded(vertex); k < first + this->Ends.Block(vertex);
+         ++k)
     {
       std::uint8_t& count = this->Counts[this->Neighbours[k]];
       count = static_cast<std::uint8_t>(count + (count < 2 ? 1 : 0));
@@ -838,9 +839,9 @@ public:
   }
 
 private:
+  const std::uint32_t* Offsets;
   const std::uint32_t* Neighbours;
-  const std::uint32_t* CodedEnd;
-  const std::uint32_t* BlockEnd;
+  const NeighbourPartEnds& Ends;
   std::uint8_t* Counts;
 };
 
@@ -984,7 +985,8 @@ std::array<ResidualEvidence, 3> CorrectionEvidence(const SequenceState& state,
 {
   std::array<ResidualEvidence, 3> evidence;
   const ClusterTables& tables = *state.Tables;
-  for (std::uint32_t k = tables.NeighbourOffsets[vertex]; k < tables.CodedNeighbourEnd[vertex]; ++k)
+  const std::uint32_t first = tables.NeighbourOffsets[vertex];
+  for (std::uint32_t k = first; k < first + tables.NeighbourEnds.Coded(vertex); ++k)
   {
     AddCodeEvidence(codeMagnitudes, block, tables.Neighbours[k], evidence);
   }
@@ -1002,7 +1004,7 @@ DeviationField DeviationsOf(const SequenceState& state,
 {
   return { state.Tables->NeighbourOffsets.data(),
     state.Tables->Neighbours.data(),
-    state.Tables->CodedNeighbourEnd.data(),
+    &state.Tables->NeighbourEnds,
     static_cast<std::uint32_t>(first),
     current,
     state.LastDeviation[block].data() };

@@ -27,6 +27,7 @@
 #include "CodeMagnitudeTable.h"
 #include "DeviationPredictor.h"
 #include "ModeCoder.h"
+#include "NeighbourPartEnds.h"
 #include "RangeCoder.h"
 #include "ReferenceWindow.h"
 #include "ResidualCoder.h"
@@ -122,10 +123,10 @@ public:
     /// RMS radius of each cluster in the intra frame: turns D steps into position steps.
     std::vector<double> ClusterRadius;
     /// Mesh neighbours (CSR), for the intra predictor and the clusters; once the groups are
-    /// built, each vertex's list in the parts of OrderNeighboursForCoding, which end at
-    /// CodedNeighbourEnd and BlockNeighbourEnd.
+    /// built, each vertex's list in the parts of OrderNeighboursForCoding, the first two of which
+    /// NeighbourEnds counts.
     std::vector<std::uint32_t> NeighbourOffsets, Neighbours;
-    std::vector<std::uint32_t> CodedNeighbourEnd, BlockNeighbourEnd;
+    NeighbourPartEnds NeighbourEnds;
     /// Group b x clusters + c holds cluster c's vertices in vertex block b, in index order (CSR).
     /// Predicted frames visit the vertices group by group: a group's motion stays in registers.
     std::vector<std::uint32_t> GroupOffsets, GroupMembers;

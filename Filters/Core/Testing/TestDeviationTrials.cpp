@@ -75,7 +75,9 @@ void TestBasisPredictions()
     const std::uint32_t blockEnd = blockBegin == 0 ? 200u : 170u;
     // Each list ordered for coding, and checked against the rank tests it stands for.
     Neighbourhood ordered = mesh;
-    std::vector<std::uint32_t> codedEnd(200), scratch;
+    aoc::NeighbourPartEnds ends;
+    ends.Reset(200);
+    std::vector<std::uint32_t> scratch;
     for (std::uint32_t v = 0; v < 200; ++v)
     {
       const std::uint32_t rank = mesh.Rank[v];
@@ -83,14 +85,15 @@ void TestBasisPredictions()
       {
         continue;
       }
-      const aoc::CodingNeighbourEnds ends = aoc::OrderNeighboursForCoding(ordered.Offsets.data(),
-        ordered.Neighbours.data(),
-        mesh.Rank.data(),
-        blockBegin,
-        blockEnd,
-        v,
-        scratch);
-      codedEnd[v] = ends.Coded;
+      const aoc::CodingNeighbourEnds listEnds =
+        aoc::OrderNeighboursForCoding(ordered.Offsets.data(),
+          ordered.Neighbours.data(),
+          mesh.Rank.data(),
+          blockBegin,
+          blockEnd,
+          v,
+          scratch);
+      ends.Set(v, listEnds.Coded - mesh.Offsets[v], listEnds.Block - mesh.Offsets[v]);
       std::vector<std::uint32_t> parts[3];
       for (std::uint32_t k = mesh.Offsets[v]; k < mesh.Offsets[v + 1]; ++k)
       {
@@ -110,14 +113,14 @@ void TestBasisPredictions()
         expected.end(),
         ordered.Neighbours.begin() + mesh.Offsets[v],
         ordered.Neighbours.begin() + mesh.Offsets[v + 1]);
-      misordered += sameList && ends.Coded == mesh.Offsets[v] + parts[0].size() &&
-          ends.Block == ends.Coded + parts[1].size()
+      misordered += sameList && listEnds.Coded == mesh.Offsets[v] + parts[0].size() &&
+          listEnds.Block == listEnds.Coded + parts[1].size()
         ? 0
         : 1;
     }
     const aoc::DeviationField field{ ordered.Offsets.data(),
       ordered.Neighbours.data(),
-      codedEnd.data(),
+      &ends,
       0,
       mesh.Current.data(),
       mesh.Previous.data() };

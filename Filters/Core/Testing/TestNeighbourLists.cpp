@@ -4,6 +4,7 @@
 #include "AffineOctreeCodec.h"
 #include "AocTestSupport.h"
 #include "NeighbourLists.h"
+#include "NeighbourPartEnds.h"
 #include "TorusMesh.h"
 #include "WorkerPool.h"
 
@@ -177,6 +178,25 @@ void TestEmptyTopology()
   AOC_CHECK(lists.Neighbours.empty());
 }
 
+/// Counts of a byte and past it (a fan's centre) come back as they were set, in any order read.
+void TestPartEndsPastOneByte()
+{
+  aoc::NeighbourPartEnds ends;
+  ends.Reset(700);
+  const auto coded = [](std::uint32_t v) { return v % 300; };
+  const auto block = [](std::uint32_t v) { return v % 300 + (v % 3 == 0 ? v : 0); };
+  for (std::uint32_t v = 0; v < 700; ++v)
+  {
+    ends.Set(v, coded(v), block(v));
+  }
+  for (std::uint32_t k = 0; k < 700; ++k)
+  {
+    const std::uint32_t v = (k * 211) % 700;
+    AOC_CHECK_MSG(
+      ends.Coded(v) == coded(v) && ends.Block(v) == block(v), "vertex " + std::to_string(v));
+  }
+}
+
 } // namespace
 
 int main()
@@ -185,5 +205,6 @@ int main()
   TestSplitMeshMatchesOneThread();
   TestUnstructuredGrid();
   TestEmptyTopology();
+  TestPartEndsPastOneByte();
   return aoctest::Finish("TestNeighbourLists");
 }
