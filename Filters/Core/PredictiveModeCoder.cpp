@@ -257,7 +257,7 @@ bool IsZeroTranslation(const std::int64_t codes[12])
 std::vector<Point> ClusterCentroids(const SequenceState& state, const float* positions)
 {
   std::vector<Point> centroids(state.Tables->ClusterSize.size(), Point{ 0.0, 0.0, 0.0 });
-  for (std::size_t i = 0; i < state.Tables->ClusterOfVertex.size(); ++i)
+  for (std::size_t i = 0; i < state.Tables->NumberOfPoints; ++i)
   {
     Point& sum = centroids[state.Tables->ClusterOfVertex[i]];
     for (int axis = 0; axis < 3; ++axis)
@@ -435,6 +435,7 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
     }
   }
 
+  state.Tables->NumberOfPoints = numberOfPoints;
   state.Tables->ClusterOfVertex.assign(numberOfPoints, Unreached);
   std::uint32_t* const clusterOf = state.Tables->ClusterOfVertex.data();
   std::size_t queued = 0;
@@ -708,7 +709,7 @@ std::vector<std::size_t> BlockFirstValues(std::size_t blocks, std::size_t number
 /// motions last kept, no corrections, no deviations, fresh models.
 void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
 {
-  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t numberOfPoints = state.Tables->NumberOfPoints;
   const std::size_t clusters = state.Tables->ClusterSize.size();
   state.ClusterMotion.assign(clusters, Motion{});
   state.LastUpdate.assign(clusters, MotionUpdate::Keep);
@@ -733,7 +734,7 @@ void RequireLastDeviations(SequenceState& state, std::size_t blocks)
   {
     return;
   }
-  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t numberOfPoints = state.Tables->NumberOfPoints;
   state.LastDeviation.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b)
   {
@@ -748,7 +749,7 @@ void RequireLastDeviations(SequenceState& state, std::size_t blocks)
 /// before a vertex of rank r when begin <= rank < r (BlockCodedBefore).
 void BuildGroups(SequenceState& state, std::size_t blocks)
 {
-  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t numberOfPoints = state.Tables->NumberOfPoints;
   const std::size_t clusters = state.Tables->ClusterSize.size();
   std::vector<std::uint32_t>& offsets = state.Tables->GroupOffsets;
   offsets.assign(blocks * clusters + 1, 0);
@@ -774,6 +775,8 @@ void BuildGroups(SequenceState& state, std::size_t blocks)
   state.Tables->GroupMembers.resize(numberOfPoints);
   forEachVertex([&](std::size_t group, std::size_t i)
     { state.Tables->GroupMembers[next[group]++] = static_cast<std::uint32_t>(i); });
+  // The groups say all that the predicted frames need of the clusters' vertices.
+  std::vector<std::uint32_t>().swap(state.Tables->ClusterOfVertex);
   // Each vertex's place in the order the predicted frames visit their block's vertices, which
   // only the neighbour lists' order below needs.
   std::vector<std::uint32_t> codingRank(numberOfPoints);
@@ -1424,10 +1427,8 @@ void PredictiveModeCoder::PredictedWorkspace::PrepareFrame(const SequenceState& 
 void PredictiveModeCoder::PredictedWorkspace::AdoptCodedFrame(SequenceState& state,
   std::vector<float>& reconstruction)
 {
-  state.LastRootCubeEdge = CombineBlockGeometry(this->Geometry,
-    state.Tables->ClusterSize,
-    state.Tables->ClusterOfVertex.size(),
-    state.LastCentroids);
+  state.LastRootCubeEdge = CombineBlockGeometry(
+    this->Geometry, state.Tables->ClusterSize, state.Tables->NumberOfPoints, state.LastCentroids);
   state.ClusterMotion.swap(this->ChosenMotion);
   state.LastUpdate.swap(this->Updates);
   state.CorrectedLastFrame.swap(this->Corrected);
@@ -1468,7 +1469,7 @@ std::size_t PredictiveModeCoder::StateBytes() const
   // Deviations not made yet (since an intra frame) are counted too: the next predicted frame
   // makes them, so a copy kept as a checkpoint holds them once it is coded on from.
   std::size_t deviationBytes =
-    state.LastDeviation.empty() ? 3 * state.Tables->ClusterOfVertex.size() * sizeof(double) : 0;
+    state.LastDeviation.empty() ? 3 * state.Tables->NumberOfPoints * sizeof(double) : 0;
   for (const std::vector<double>& blockDeviations : state.LastDeviation)
   {
     deviationBytes += ElementBytes(blockDeviations);
@@ -1514,7 +1515,7 @@ void MeasureGeometry(WorkerPool& pool,
   double* edge,
   std::uint64_t* checksums)
 {
-  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t numberOfPoints = state.Tables->NumberOfPoints;
   const std::size_t clusters = state.Tables->ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
   geometry.Reset(blocks, clusters);
@@ -1566,7 +1567,7 @@ void MeasureReference(WorkerPool& pool,
   const float* positions,
   SequenceState& state)
 {
-  state.ReferenceBlockChecksum.resize(BlockCount(state.Tables->ClusterOfVertex.size()));
+  state.ReferenceBlockChecksum.resize(BlockCount(state.Tables->NumberOfPoints));
   MeasureGeometry(pool,
     geometry,
     positions,
@@ -1584,7 +1585,7 @@ void AdoptRawFrame(WorkerPool& pool,
   const std::vector<float>& positions,
   SequenceState& state)
 {
-  ResetPeriodHistory(state, BlockCount(state.Tables->ClusterOfVertex.size()));
+  ResetPeriodHistory(state, BlockCount(state.Tables->NumberOfPoints));
   MeasureReference(pool, geometry, positions.data(), state);
 }
 
@@ -1995,7 +1996,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
 {
   SequenceState& state = this->State;
   PredictedWorkspace& work = this->Work();
-  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t numberOfPoints = state.Tables->NumberOfPoints;
   const std::size_t clusters = state.Tables->ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
   const char* const wrongReference =
@@ -2613,7 +2614,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
 {
   SequenceState& state = this->State;
   PredictedWorkspace& work = this->Work();
-  const std::size_t numberOfPoints = state.Tables->ClusterOfVertex.size();
+  const std::size_t numberOfPoints = state.Tables->NumberOfPoints;
   const std::size_t clusters = state.Tables->ClusterSize.size();
   const std::size_t blocks = BlockCount(numberOfPoints);
   const char* const wrongReference = "predictive mode: a predicted packet must follow the frame "

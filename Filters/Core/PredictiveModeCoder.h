@@ -118,6 +118,8 @@ public:
   /// its period only read: shared by copies of the coder (it is most of the state).
   struct ClusterTables
   {
+    std::size_t NumberOfPoints = 0;
+    /// Each vertex's cluster, until the groups are built from it (BuildGroups).
     std::vector<std::uint32_t> ClusterOfVertex;
     std::vector<std::uint32_t> ClusterSize;
     /// RMS radius of each cluster in the intra frame: turns D steps into position steps.
