@@ -2863,8 +2863,10 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   }
 
   const bool lossless = this->Parameters.MaximumError == 0.0;
+  // The scalars by value, which the vertex loop then need not reload (250k torus, 10 frames, one
+  // thread: 2.3M instructions fewer of 2.23G).
   work.Pool.ForEach(blocks,
-    [&](std::size_t b)
+    [&, previous, centroids, step, lossless, clusters, numberOfPoints, blocks](std::size_t b)
     {
       const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
       const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
