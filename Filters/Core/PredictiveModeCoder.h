@@ -27,6 +27,7 @@
 #include "CodeMagnitudeTable.h"
 #include "DeviationPredictor.h"
 #include "ModeCoder.h"
+#include "NeighbourPartEnds.h"
 #include "RangeCoder.h"
 #include "ReferenceWindow.h"
 #include "ResidualCoder.h"
@@ -117,15 +118,17 @@ public:
   /// its period only read: shared by copies of the coder (it is most of the state).
   struct ClusterTables
   {
+    std::size_t NumberOfPoints = 0;
+    /// Each vertex's cluster, until the groups are built from it (BuildGroups).
     std::vector<std::uint32_t> ClusterOfVertex;
     std::vector<std::uint32_t> ClusterSize;
     /// RMS radius of each cluster in the intra frame: turns D steps into position steps.
     std::vector<double> ClusterRadius;
     /// Mesh neighbours (CSR), for the intra predictor and the clusters; once the groups are
-    /// built, each vertex's list in the parts of OrderNeighboursForCoding, which end at
-    /// CodedNeighbourEnd and BlockNeighbourEnd.
+    /// built, each vertex's list in the parts of OrderNeighboursForCoding, the first two of which
+    /// NeighbourEnds counts.
     std::vector<std::uint32_t> NeighbourOffsets, Neighbours;
-    std::vector<std::uint32_t> CodedNeighbourEnd, BlockNeighbourEnd;
+    NeighbourPartEnds NeighbourEnds;
     /// Group b x clusters + c holds cluster c's vertices in vertex block b, in index order (CSR).
     /// Predicted frames visit the vertices group by group: a group's motion stays in registers.
     std::vector<std::uint32_t> GroupOffsets, GroupMembers;
@@ -164,6 +167,11 @@ public:
     /// working copy of the contexts made from the ones so named needs only its stale classes
     /// copied again.
     std::uint64_t DecodedContextsId = 0;
+    /// Set when a decoder refused a predicted packet after its vertex blocks had replaced their
+    /// magnitudes and deviations (a non-finite position, found once the blocks are rebuilt): the
+    /// state then mixes two frames, and only an intra or raw frame (which reset the history) may
+    /// follow.
+    bool HistoryBroken = false;
     /// The period's latest reconstructions, which a predicted frame may be predicted from.
     ReferenceWindow Window;
     /// The cluster centroids of the window's stored frames (element k - 1 those of entry k), kept
