@@ -35,11 +35,9 @@ public:
     std::vector<float>& reconstruction,
     FrameStatistics& statistics) = 0;
   /// Decoders (intra and predicted) throw CodecError on a payload they cannot decode whole or that
-  /// decodes to a non-finite coordinate, and leave `reconstruction` as it was when they throw. The
-  /// state is left as it was too, except that a predictive decoder that found the non-finite
-  /// coordinate once its state was half replaced refuses every predicted packet after it until an
-  /// intra or raw frame (PredictiveModeCoder::SequenceState::HistoryBroken): an error, never
-  /// garbage.
+  /// decodes to a non-finite coordinate, and leave `reconstruction` and their
+  /// state as they were when they throw, so the next packet decodes as if the refused one had not
+  /// been offered.
   virtual void DecodeIntra(ByteSpan payload,
     const Topology& topology,
     std::vector<float>& reconstruction) = 0;

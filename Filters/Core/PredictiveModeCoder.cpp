@@ -745,7 +745,6 @@ void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
   state.MotionContexts = PredictiveModeCoder::MotionModels{};
   state.VertexContexts.assign(blocks, PredictiveModeCoder::VertexModels{});
   state.DecodedContextsId = 0;
-  state.HistoryBroken = false;
 }
 
 /// The last deviations of every block, all zero if no predicted frame has set them since the
@@ -951,13 +950,6 @@ struct Correction
   bool Escaped;
   /// The encoder's: the residual models' size class of each code (ResidualModels::ClassOf).
   std::uint8_t SizeClass[3] = { 0, 0, 0 };
-};
-
-/// A vertex's code magnitudes as the previous frame left them, which a decoder replaced in place.
-struct ReplacedMagnitudes
-{
-  std::uint32_t Vertex;
-  std::uint32_t Magnitude[3];
 };
 
 /// A vertex the motion alone leaves outside the bound, the motion's prediction of it, and what its
@@ -1393,14 +1385,16 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::uint8_t> Corrected, NeighbourCounts;
   std::vector<std::uint8_t> GroupCorrected;
   std::vector<DeviationPredictor> GroupPredictor;
-  /// Both sides set the frame's correction code magnitudes in the state's table in place
-  /// (SequenceState::LastCodeMagnitudes), and rebuild each block's deviations into a buffer they
-  /// borrow (BlockDeviations), which then takes the place of the block's last ones: beside the
-  /// state they hold one block's deviations a thread, not a second set of all (1M-vertex torus,
-  /// 4 blocks, one thread: 24 bytes a vertex less on either side). A decoder logs the magnitudes
-  /// it replaces (BlockReplacedMagnitudes), to put them back when it refuses the packet.
+  /// A decoder's, per vertex and axis (the deviations per vertex block): this frame's correction
+  /// code magnitudes and deviations (SequenceState::LastCodeMagnitudes, LastDeviation), which
+  /// become the state's only once the whole frame has decoded (a refused packet leaves the state
+  /// as it was). An encoder sets its magnitudes in the state's table in place, and rebuilds each
+  /// block's deviations into a buffer it borrows (BlockDeviations), which then takes the place of
+  /// the block's last ones: beside the state it holds one block's deviations a thread, not a
+  /// second set of all (1M-vertex torus, 4 blocks, one thread: 24 bytes a vertex less).
+  CodeMagnitudeTable CodeMagnitudes;
+  std::vector<std::vector<double>> Deviation;
   BufferLending<std::vector<double>> BlockDeviations;
-  std::vector<std::vector<ReplacedMagnitudes>> BlockReplacedMagnitudes;
   std::vector<std::vector<Correction>> BlockCorrections;
   /// Per block, the group being coded: its corrected vertices, and what the predictor tried and
   /// the best one so far rebuild of them.
@@ -2766,12 +2760,6 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
     return;
   }
 
-  if (state.HistoryBroken)
-  {
-    throw CodecError("predictive mode: the decoder refused a predicted packet after it had "
-                     "replaced part of its state (non-finite positions), so no predicted packet "
-                     "decodes until the next keyframe (decode from the previous keyframe)");
-  }
   std::vector<ByteSpan>& spans = work.Spans;
   spans.assign(blocks, ByteSpan{});
   ReadSizedStreams(payload, 0, spans, "predictive predicted payload");
@@ -2837,25 +2825,25 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
 
   RequireLastDeviations(state, blocks);
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
+  work.CodeMagnitudes.Resize(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
+  work.Deviation.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    work.Deviation[b].resize(state.LastDeviation[b].size());
+  }
   const bool copyWholeModels =
     work.DecodedModelsOf == 0 || work.DecodedModelsOf != state.DecodedContextsId;
   work.DecodedModels.resize(blocks);
   work.DecodedModelsStale.resize(blocks);
-  work.BlockReplacedMagnitudes.resize(blocks);
   work.BlockWrongReference.assign(blocks, 0);
   work.BlockTruncated.assign(blocks, 0);
   work.BlockNonFinite.assign(blocks, 0);
-  // First the entropy decoding of every block's flags and corrections, then the reconstruction
-  // (as in the encoder, each loop then runs at its own full speed). The magnitudes change in place
-  // in the first, the deviations in the second: a wrong reference or a truncated stream, found by
-  // the first, is refused with the magnitudes put back, the state as it was.
+  const bool lossless = this->Parameters.MaximumError == 0.0;
   work.Pool.ForEach(blocks,
     [&](std::size_t b)
     {
       const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
       const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
-      std::vector<ReplacedMagnitudes>& replaced = work.BlockReplacedMagnitudes[b];
-      replaced.clear();
       // A long-term reference's blocks need no check: the caller's frame was checked before the
       // switch, and the entry is the window's own copy.
       if (referenceBack == 0 &&
@@ -2864,6 +2852,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
         work.BlockWrongReference[b] = 1;
         return;
       }
+      // First the entropy decoding of the flags and corrections, then the reconstruction (as in
+      // the encoder, each loop then runs at its own full speed).
       RangeDecoder coder = b == 0 ? motionCoder : RangeDecoder(spans[b].Data, spans[b].Size);
       VertexModels& models = work.DecodedModels[b];
       StaleResidualClasses& stale = work.DecodedModelsStale[b];
@@ -2882,45 +2872,18 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       const std::uint8_t* groupCorrectedLast = state.GroupCorrectedLastFrame.data();
       std::uint8_t* corrected = work.Corrected.data();
       std::fill(corrected + begin, corrected + end, std::uint8_t{ 0 });
-      // The last frame's table becomes this frame's as the encoder's does: a vertex's own last
-      // magnitudes are read (CorrectionEvidence) before its new ones are set, its coded neighbours'
-      // only once set. Only the last frame's corrected vertices hold any that are not zero, so
-      // only they, and this frame's, have theirs replaced.
-      CodeMagnitudeTable& codeMagnitudes = state.LastCodeMagnitudes;
-      const auto replace = [&](std::uint32_t i, const std::uint32_t(&magnitudes)[3])
-      {
-        ReplacedMagnitudes last{ i, {} };
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          last.Magnitude[axis] = codeMagnitudes.Get(b, 3 * i + axis);
-          codeMagnitudes.Set(b, 3 * i + axis, magnitudes[axis]);
-        }
-        replaced.push_back(last);
-      };
-      constexpr std::uint32_t noMagnitudes[3] = { 0, 0, 0 };
+      CodeMagnitudeTable& codeMagnitudes = work.CodeMagnitudes;
+      codeMagnitudes.ZeroBlock(b);
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
       for (std::size_t g = b * clusters; g < (b + 1) * clusters; ++g)
       {
         const GroupRange group = GroupOf(state, g);
         work.GroupCorrected[g] = 0;
-        if (group.First == group.Last)
+        if (group.First == group.Last ||
+          coder.Decode(models.GroupCorrected[groupCorrectedLast[g]][static_cast<int>(
+            work.Updates[g - b * clusters])]) == 0)
         {
-          continue;
-        }
-        if (coder.Decode(models.GroupCorrected[groupCorrectedLast[g]][static_cast<int>(
-              work.Updates[g - b * clusters])]) == 0)
-        {
-          if (groupCorrectedLast[g])
-          {
-            for (const std::uint32_t* vertex = group.First; vertex != group.Last; ++vertex)
-            {
-              if (correctedLast[*vertex])
-              {
-                replace(*vertex, noMagnitudes);
-              }
-            }
-          }
           continue;
         }
         work.GroupCorrected[g] = 1;
@@ -2933,15 +2896,10 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
             coder.Decode(models.Corrected[correctedLast[i]][neighbours.Of(i)]));
           if (!corrected[i])
           {
-            if (correctedLast[i])
-            {
-              replace(i, noMagnitudes);
-            }
             continue;
           }
           neighbours.AddCorrected(i);
           Correction correction{ { 0, 0, 0 }, coder.Decode(models.Escape) == 1 };
-          std::uint32_t magnitudes[3] = { 0, 0, 0 };
           if (correction.Escaped)
           {
             for (int axis = 0; axis < 3; ++axis)
@@ -2957,60 +2915,21 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
               const int sizeClass = ResidualModels::ClassOf(evidence[axis]);
               stale.Mark(axis, sizeClass);
               correction.Code[axis] = models.Residual[axis].DecodeInClass(coder, sizeClass);
-              magnitudes[axis] = CodeMagnitude(correction.Code[axis]);
+              codeMagnitudes.Set(b, 3 * i + axis, CodeMagnitude(correction.Code[axis]));
             }
           }
-          replace(i, magnitudes);
           corrections.push_back(correction);
         }
       }
       work.CorrectedPerBlock[b] = corrections.size();
       work.BlockTruncated[b] = coder.IsOverrun() ? 1 : 0;
-    });
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    if (work.BlockWrongReference[b] || work.BlockTruncated[b])
-    {
-      for (std::size_t k = 0; k < blocks; ++k)
-      {
-        for (const ReplacedMagnitudes& last : work.BlockReplacedMagnitudes[k])
-        {
-          for (int axis = 0; axis < 3; ++axis)
-          {
-            state.LastCodeMagnitudes.Set(k, 3 * last.Vertex + axis, last.Magnitude[axis]);
-          }
-        }
-      }
-      if (work.BlockWrongReference[b])
-      {
-        throw CodecError(wrongReference);
-      }
-      throw CodecError(
-        "predictive predicted payload is truncated (vertex block " + std::to_string(b) + ")");
-    }
-  }
 
-  const bool lossless = this->Parameters.MaximumError == 0.0;
-  // The scalars by value, which the vertex loop then need not reload (250k torus, 10 frames, one
-  // thread: 2.3M instructions fewer of 2.23G).
-  work.Pool.ForEach(blocks,
-    [&, previous, centroids, step, lossless, clusters, numberOfPoints, blocks](std::size_t b)
-    {
-      const std::size_t begin = BlockStart(b, blocks, numberOfPoints);
-      const std::size_t end = BlockStart(b + 1, blocks, numberOfPoints);
-      const std::uint8_t* corrected = work.Corrected.data();
       float* current = work.Current.data();
-      // This frame's deviations of the block (which its later vertices predict from), those of
-      // vertex `first` on, replace the block's last ones once the block is rebuilt: only the
-      // block's own vertices read those, and all have by then.
-      const BufferLending<std::vector<double>>::Loan loan = work.BlockDeviations.Borrow();
-      std::vector<double>& blockDeviations = *loan;
-      blockDeviations.resize(3 * (end - begin));
       const auto first = static_cast<std::uint32_t>(begin);
-      double* deviation = blockDeviations.data();
+      double* deviation = work.Deviation[b].data();
       const DeviationField field = DeviationsOf(state, b, begin, deviation);
       BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
-      const Correction* correction = work.BlockCorrections[b].data();
+      const Correction* correction = corrections.data();
       PackedGeometry packed;
       for (std::uint32_t c = 0; c < clusters; ++c)
       {
@@ -3064,16 +2983,25 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       geometry.Finish();
       work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
       work.BlockNonFinite[b] = geometry.SumsAreFinite() ? 0 : 1;
-      state.LastDeviation[b].swap(blockDeviations);
     });
-  if (std::find(work.BlockNonFinite.begin(), work.BlockNonFinite.end(), 1) !=
-    work.BlockNonFinite.end())
+  for (std::size_t b = 0; b < blocks; ++b)
   {
-    // Refused here, the packet has replaced the magnitudes and deviations already: the history
-    // is broken until an intra or raw frame starts it again.
-    state.HistoryBroken = true;
-    RequireFiniteDecoded(work.Current, "predictive predicted");
-    state.HistoryBroken = false;
+    if (work.BlockWrongReference[b])
+    {
+      throw CodecError(wrongReference);
+    }
+  }
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    if (work.BlockTruncated[b])
+    {
+      throw CodecError(
+        "predictive predicted payload is truncated (vertex block " + std::to_string(b) + ")");
+    }
+    if (work.BlockNonFinite[b])
+    {
+      RequireFiniteDecoded(work.Current, "predictive predicted");
+    }
   }
 
   state.MotionContexts = motionModels;
@@ -3081,6 +3009,8 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
   state.DecodedContextsId = NextDecodedContextsId();
   work.DecodedModelsOf = state.DecodedContextsId;
   std::vector<Point> previousCentroids = std::move(state.LastCentroids);
+  state.LastCodeMagnitudes.swap(work.CodeMagnitudes);
+  state.LastDeviation.swap(work.Deviation);
   work.AdoptCodedFrame(state, reconstruction);
   PushWithCentroids(state, work.Current, std::move(previousCentroids), referenceBack);
   this->Decoded = FrameStatistics();

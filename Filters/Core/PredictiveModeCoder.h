@@ -167,11 +167,6 @@ public:
     /// working copy of the contexts made from the ones so named needs only its stale classes
     /// copied again.
     std::uint64_t DecodedContextsId = 0;
-    /// Set when a decoder refused a predicted packet after its vertex blocks had replaced their
-    /// magnitudes and deviations (a non-finite position, found once the blocks are rebuilt): the
-    /// state then mixes two frames, and only an intra or raw frame (which reset the history) may
-    /// follow.
-    bool HistoryBroken = false;
     /// The period's latest reconstructions, which a predicted frame may be predicted from.
     ReferenceWindow Window;
     /// The cluster centroids of the window's stored frames (element k - 1 those of entry k), kept

@@ -467,7 +467,7 @@ void SweepRandomPacketCorruptions(const aoc::CodecParameters& parameters,
   const aoctest::EncodedSequence& encoded)
 {
   std::mt19937_64 random(20240613);
-  std::size_t refused = 0, intactRefused = 0, decoded = 0, outsideBox = 0;
+  std::size_t refused = 0, decoded = 0, outsideBox = 0;
   double lo = INFINITY, hi = -INFINITY;
   for (const std::vector<float>& frame : encoded.Reconstructions)
   {
@@ -530,26 +530,17 @@ void SweepRandomPacketCorruptions(const aoc::CodecParameters& parameters,
     {
       ++refused;
       // A refused packet leaves the decoder on its last good frame, and the intact packet then
-      // decodes as the encoder coded it, or is refused in turn (a packet refused once it had
-      // replaced part of the state): never garbage.
+      // decodes as the encoder coded it.
       if (frame > keyframe)
       {
         AOC_CHECK(decoder.Reconstruction() == encoded.Reconstructions[frame - 1]);
-        try
-        {
-          decoder.Decode(encoded.Packets[frame].data(), encoded.Packets[frame].size());
-          AOC_CHECK(decoder.Reconstruction() == encoded.Reconstructions[frame]);
-        }
-        catch (const aoc::CodecError&)
-        {
-          ++intactRefused;
-        }
+        decoder.Decode(encoded.Packets[frame].data(), encoded.Packets[frame].size());
+        AOC_CHECK(decoder.Reconstruction() == encoded.Reconstructions[frame]);
       }
     }
   }
   std::cout << "packet corruptions: " << RandomPacketCorruptions << " trials, " << refused
-            << " clean errors (then the intact packet refused: " << intactRefused << "), "
-            << decoded << " decoded to finite coordinates (" << outsideBox
+            << " clean errors, " << decoded << " decoded to finite coordinates (" << outsideBox
             << " of them outside 10x the sequence's bounding box)\n";
   AOC_CHECK(refused > 0);
 }
