@@ -13,7 +13,7 @@
 namespace aoc
 {
 
-constexpr std::uint16_t FormatMajorVersion = 9;
+constexpr std::uint16_t FormatMajorVersion = 10;
 constexpr std::uint16_t FormatMinorVersion = 0;
 
 struct FrameRecord

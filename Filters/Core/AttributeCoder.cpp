@@ -169,7 +169,7 @@ void AttributeCoder::Start(const AttributeSet& schema, const Topology& topology)
   this->Points = topology.NumberOfPoints;
   this->Cells = NumberOfCells(topology);
   this->PointNeighbours.reset();
-  this->CellChain.reset();
+  this->CellNeighbours.reset();
   this->Incidence.reset();
   this->CodingOrder.clear();
   for (const bool cells : { true, false })
@@ -202,9 +202,10 @@ void AttributeCoder::Start(const AttributeSet& schema, const Topology& topology)
       this->PointNeighbours =
         std::make_shared<const MeshNeighbours>(MeshNeighbours::OfPoints(topology));
     }
-    if (array.Location == ArrayLocation::Cell && !this->CellChain)
+    if (array.Location == ArrayLocation::Cell && !this->CellNeighbours)
     {
-      this->CellChain = std::make_shared<const MeshNeighbours>(MeshNeighbours::Chain(this->Cells));
+      this->CellNeighbours =
+        std::make_shared<const MeshNeighbours>(MeshNeighbours::OfCells(topology));
     }
   }
   this->Bytes.assign(schema.Arrays.size(), 0);
@@ -217,7 +218,7 @@ std::shared_ptr<const MeshNeighbours> AttributeCoder::NeighboursOf(const DataArr
     case ArrayLocation::Point:
       return this->PointNeighbours;
     case ArrayLocation::Cell:
-      return this->CellChain;
+      return this->CellNeighbours;
     case ArrayLocation::Field:
       break;
   }

@@ -63,7 +63,7 @@ private:
   using ArrayCoder = std::variant<FieldCoder, ExactArrayCoder>;
   std::vector<ArrayCoder> Coders;
   AttributeSet Reconstructed;
-  std::shared_ptr<const MeshNeighbours> PointNeighbours, CellChain;
+  std::shared_ptr<const MeshNeighbours> PointNeighbours, CellNeighbours;
   /// Set when a point array has a cell array of the same quantity (CompanionOf).
   std::shared_ptr<const PointCells> Incidence;
   std::uint64_t Points = 0, Cells = 0;

@@ -16,6 +16,7 @@ add_library(AffineOctreeCore STATIC
   AttributeCoder.cpp
   CellCoder.cpp
   CellEdges.cpp
+  CellNeighbours.cpp
   CellTypeTable.cpp
   CodecParameters.cpp
   Container.cpp

@@ -1,6 +1,6 @@
 // Which already-decoded tuples an array value is predicted from: for point arrays, the point's
 // mesh neighbours with lower ids (decoders rebuild points in id order, so these are known); for
-// cell and field arrays, the tuple before it.
+// cell arrays, the lower-id cells of the same shape shifted; for field arrays, the tuple before.
 #ifndef AffineOctreeMeshNeighbours_h
 #define AffineOctreeMeshNeighbours_h
 
@@ -26,6 +26,12 @@ struct MeshNeighbours
   /// Points sharing an edge of a line, polygon or strip, or a cell of an unstructured grid (every
   /// pair of a cell of up to 8 points, the ring of a larger one).
   static MeshNeighbours OfPoints(const Topology& topology);
+  /// The cells of a cell array, in the order of cell arrays: each cell's lower-id translates (the
+  /// cells among the 32 highest-id ones below it holding each of its points whose point list is
+  /// its own less a constant; the 8 highest, for cells of up to 8 points) and the parallelograms
+  /// of two translates a < b and the first of a's neighbours that is the cell shifted by both;
+  /// the Chain when fewer than half the cells have a translate (CellNeighbours.cpp).
+  static MeshNeighbours OfCells(const Topology& topology);
   /// The chain i-1 -> i of `tuples` tuples.
   static MeshNeighbours Chain(std::uint64_t tuples);
 

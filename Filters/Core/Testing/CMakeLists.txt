@@ -43,6 +43,7 @@ add_aoc_core_test(TestZeroedArray TestZeroedArray.cpp)
 add_aoc_core_test(TestLargePageAllocator TestLargePageAllocator.cpp)
 # The predictive mode's mesh neighbour lists, the same on any thread count.
 add_aoc_core_test(TestNeighbourLists TestNeighbourLists.cpp)
+add_aoc_core_test(TestCellNeighbours TestCellNeighbours.cpp)
 # The predicted frames' 16-bit code magnitudes and their 32-bit escapes.
 add_aoc_core_test(TestCodeMagnitudeTable TestCodeMagnitudeTable.cpp)
 add_aoc_core_test(TestCellCoder TestCellCoder.cpp "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data")

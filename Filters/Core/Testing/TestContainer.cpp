@@ -213,7 +213,7 @@ void TestRoundTrip()
   }
   const std::vector<std::uint8_t> bytes = aoctest::ReadBytes(path);
   AOC_CHECK(bytes.size() == bytesWritten);
-  // The layout of FORMAT.md: magic, little-endian version 9.0, 44-byte header holding the CRC of
+  // The layout of FORMAT.md: magic, little-endian version 10.0, 44-byte header holding the CRC of
   // record 0's bytes before its check value, then frame 0: descriptor 37 << 2 | explicit time |
   // intra as a two-byte varint, the time, payload, check value (its CRC continued over the 4
   // bytes before the record, the header's CRC, and its frame number 0); every later record
@@ -222,7 +222,7 @@ void TestRoundTrip()
   // record's check value and the frame count), the trailer pointing to it.
   const std::vector<std::uint64_t> offsets = RecordOffsets(frames);
   AOC_CHECK(std::memcmp(bytes.data(), "AOCTREE\0", 8) == 0);
-  AOC_CHECK(bytes[8] == 9 && bytes[9] == 0 && bytes[10] == 0 && bytes[11] == 0);
+  AOC_CHECK(bytes[8] == 10 && bytes[9] == 0 && bytes[10] == 0 && bytes[11] == 0);
   AOC_CHECK(LoadU32(bytes, 12) == HeaderBytes);
   AOC_CHECK(LoadU32(bytes, 36) == aoc::Crc32(bytes.data() + 44, 47));
   AOC_CHECK(LoadU32(bytes, 40) == aoc::Crc32(bytes.data(), 40));

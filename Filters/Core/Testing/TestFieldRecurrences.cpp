@@ -3,8 +3,9 @@
 // of Data/beam_strike.npz (tetrahedra; displacement, velocity, point and cell von Mises). In both
 // coding modes: every value within its bound in every frame and component, the decoder equal to
 // the encoder, and the arrays' bytes below what the order-3 fit they replaced reached, so a loss
-// of the longer recurrences, of the reused weights, of the squares or of the point array's
-// prediction from its cell array shows.
+// of the longer recurrences, of the reused weights, of the squares, of the point array's
+// prediction from its cell array or of the cell array's translates (MeshNeighbours::OfCells)
+// shows.
 #include "AocCodecTestSupport.h"
 #include "AocTestSupport.h"
 #include "FieldCoder.h"
@@ -182,6 +183,11 @@ void TestBeamFields(const std::filesystem::path& data)
       // its own history).
       AOC_CHECK_MSG(arrays.size() == 4 && arrays[2] < 1000,
         label + ": point von Mises takes " + std::to_string(arrays.size() == 4 ? arrays[2] : 0));
+      // The cell von Mises (array 3) from its cells' translates and their parallelograms (10.0):
+      // 18927 and 55552 bytes (22205 and 61970 from the cell before).
+      const std::size_t cellLimit = relative > 1e-4 ? 20500 : 58500;
+      AOC_CHECK_MSG(arrays.size() == 4 && arrays[3] < cellLimit,
+        label + ": cell von Mises takes " + std::to_string(arrays.size() == 4 ? arrays[3] : 0));
     }
   }
 }

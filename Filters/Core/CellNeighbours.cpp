@@ -1,0 +1,216 @@
+// MeshNeighbours::OfCells. A cell's value is predicted from its translates: the cells of the
+// same point pattern shifted by a constant id (in a mesh generated from a structured one, the same
+// element one step along x, y, z or a diagonal). Cells sharing a face are no match: the elements
+// of a split hexahedron or a tetrahedral grid have different shapes, and a linear element's
+// stress depends on its shape (the beam's cell von Mises at REL 1e-5: 63,104 bytes from the
+// faces, 61,970 from the cell before, 58,122 from the translates, 55,552 with their
+// parallelograms).
+#include "MeshNeighbours.h"
+
+#include <algorithm>
+
+namespace aoc
+{
+
+namespace
+{
+/// The candidates for a cell's translates: at most this many of the highest-id cells below it
+/// holding each of its points (a point held by every cell must not make the lists quadratic).
+constexpr std::size_t NearestCellsOfAPoint = 32;
+/// Cells of more points (polygons, polyhedra) have no translates, and a cell keeps its highest-id
+/// translates only (a hexahedron of a grid has 13 below it, the beam's tetrahedra up to 6), so
+/// that the lists and their parallelograms cost a bounded time a cell, duplicates included.
+constexpr std::size_t MostPointsOfATranslatedCell = 8;
+constexpr std::size_t MostTranslates = 8;
+
+/// The point lists of the cells, in the order of cell arrays.
+struct CellPoints
+{
+  std::vector<const CellArray::Value*> Begin, End;
+
+  explicit CellPoints(const Topology& topology)
+  {
+    const auto add = [&](const CellArray& cells)
+    {
+      for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+      {
+        this->Begin.push_back(cells.Connectivity.data() + cells.Offsets[c]);
+        this->End.push_back(cells.Connectivity.data() + cells.Offsets[c + 1]);
+      }
+    };
+    if (topology.Kind == MeshKind::UnstructuredGrid)
+    {
+      add(topology.Cells);
+      return;
+    }
+    for (const CellArray* cells :
+      { &topology.Verts, &topology.Lines, &topology.Polys, &topology.Strips })
+    {
+      add(*cells);
+    }
+  }
+
+  std::size_t Size(std::size_t cell) const
+  {
+    return static_cast<std::size_t>(this->End[cell] - this->Begin[cell]);
+  }
+
+  /// Whether cell `other`'s list is cell `cell`'s less `shift` at every place.
+  bool Shifted(std::size_t cell, std::size_t other, std::int64_t shift) const
+  {
+    if (this->Size(cell) != this->Size(other))
+    {
+      return false;
+    }
+    for (std::size_t k = 0; k < this->Size(cell); ++k)
+    {
+      if (std::int64_t{ this->Begin[cell][k] } - this->Begin[other][k] != shift)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// The constant by which cell `other`'s ids are below cell `cell`'s (both not empty).
+  std::int64_t Shift(std::size_t cell, std::size_t other) const
+  {
+    return std::int64_t{ this->Begin[cell][0] } - this->Begin[other][0];
+  }
+};
+
+/// The cells holding each point, each once, in increasing order, as compressed rows.
+struct DistinctPointCells
+{
+  std::vector<std::uint64_t> Offsets;
+  std::vector<std::uint32_t> Cells;
+
+  DistinctPointCells(const CellPoints& points, std::uint64_t numberOfPoints)
+    : Offsets(numberOfPoints + 1, 0)
+  {
+    // A cell listing a point twice is held once: the point's row ends with it already.
+    const auto forEach = [&](const auto& visit)
+    {
+      for (std::uint32_t cell = 0; cell < points.Begin.size(); ++cell)
+      {
+        for (const CellArray::Value* p = points.Begin[cell]; p != points.End[cell]; ++p)
+        {
+          visit(cell, static_cast<std::size_t>(*p));
+        }
+      }
+    };
+    std::vector<std::uint32_t> last(numberOfPoints, ~0u);
+    forEach(
+      [&](std::uint32_t cell, std::size_t point)
+      {
+        if (last[point] != cell)
+        {
+          last[point] = cell;
+          ++this->Offsets[point + 1];
+        }
+      });
+    for (std::size_t i = 1; i < this->Offsets.size(); ++i)
+    {
+      this->Offsets[i] += this->Offsets[i - 1];
+    }
+    this->Cells.resize(this->Offsets.back());
+    std::vector<std::uint64_t> next(this->Offsets.begin(), this->Offsets.end() - 1);
+    std::fill(last.begin(), last.end(), ~0u);
+    forEach(
+      [&](std::uint32_t cell, std::size_t point)
+      {
+        if (last[point] != cell)
+        {
+          last[point] = cell;
+          this->Cells[next[point]++] = cell;
+        }
+      });
+  }
+};
+}
+
+MeshNeighbours MeshNeighbours::OfCells(const Topology& topology)
+{
+  const CellPoints points(topology);
+  const DistinctPointCells holders(points, topology.NumberOfPoints);
+  const std::size_t cells = points.Begin.size();
+  MeshNeighbours neighbours;
+  neighbours.Offsets.reserve(cells + 1);
+  neighbours.ParallelogramOffsets.reserve(cells + 1);
+  // Candidates already met for the current cell (marked with its id + 1).
+  std::vector<std::uint32_t> seen(cells, 0);
+  std::vector<std::uint32_t> candidates;
+  std::size_t translated = 0;
+  for (std::uint32_t cell = 0; cell < cells; ++cell)
+  {
+    const CellArray::Value* const end =
+      points.Size(cell) <= MostPointsOfATranslatedCell ? points.End[cell] : points.Begin[cell];
+    for (const CellArray::Value* p = points.Begin[cell]; p != end; ++p)
+    {
+      const std::uint32_t* row = holders.Cells.data() + holders.Offsets[*p];
+      const std::uint32_t* below =
+        std::lower_bound(row, holders.Cells.data() + holders.Offsets[*p + 1], cell);
+      for (const std::uint32_t* k = below -
+             std::min<std::ptrdiff_t>(
+               below - row, static_cast<std::ptrdiff_t>(NearestCellsOfAPoint));
+           k != below;
+           ++k)
+      {
+        if (seen[*k] != cell + 1)
+        {
+          seen[*k] = cell + 1;
+          candidates.push_back(*k);
+        }
+      }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    const std::size_t first = neighbours.Ids.size();
+    for (auto other = candidates.rbegin();
+         other != candidates.rend() && neighbours.Ids.size() - first < MostTranslates;
+         ++other)
+    {
+      if (points.Shifted(cell, *other, points.Shift(cell, *other)))
+      {
+        neighbours.Ids.push_back(*other);
+      }
+    }
+    std::reverse(neighbours.Ids.begin() + first, neighbours.Ids.end());
+    candidates.clear();
+    const std::size_t last = neighbours.Ids.size();
+    translated += last > first ? 1 : 0;
+    // Parallelograms: translates a, b by s_a, s_b, and c by s_a + s_b among a's neighbours, so
+    // that E(cell) ~ E(a) + E(b) - E(c) on a smooth field.
+    for (std::size_t i = first; i < last; ++i)
+    {
+      for (std::size_t j = i + 1; j < last; ++j)
+      {
+        const std::uint32_t a = neighbours.Ids[i], b = neighbours.Ids[j];
+        const std::int64_t shift = points.Shift(cell, a) + points.Shift(cell, b);
+        const std::uint32_t begin = neighbours.Offsets[a], end = neighbours.Offsets[a + 1];
+        const auto c = std::find_if(neighbours.Ids.begin() + begin,
+          neighbours.Ids.begin() + end,
+          [&](std::uint32_t other) { return points.Shifted(cell, other, shift); });
+        if (c != neighbours.Ids.begin() + end)
+        {
+          neighbours.Parallelograms.insert(neighbours.Parallelograms.end(), { a, b, *c });
+        }
+      }
+    }
+    neighbours.Offsets.push_back(static_cast<std::uint32_t>(neighbours.Ids.size()));
+    neighbours.ParallelogramOffsets.push_back(
+      static_cast<std::uint32_t>(neighbours.Parallelograms.size() / 3));
+  }
+  if (2 * translated < cells)
+  {
+    // Not a mesh of translated cells: a cell's neighbour is the cell before (as until 10.0),
+    // which the numbering of most meshes makes a nearby cell.
+    return Chain(cells);
+  }
+  if (neighbours.Parallelograms.empty())
+  {
+    neighbours.ParallelogramOffsets = { 0 };
+  }
+  return neighbours;
+}
+
+} // namespace aoc
