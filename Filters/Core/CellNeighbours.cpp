@@ -2,9 +2,10 @@
 // same point pattern shifted by a constant id (in a mesh generated from a structured one, the same
 // element one step along x, y, z or a diagonal). Cells sharing a face are no match: the elements
 // of a split hexahedron or a tetrahedral grid have different shapes, and a linear element's
-// stress depends on its shape (the beam's cell von Mises at REL 1e-5: 63,104 bytes from the
-// faces, 61,970 from the cell before, 58,122 from the translates, 55,552 with their
-// parallelograms).
+// stress depends on its shape. The beam's cell von Mises at REL 1e-5: 63,104 bytes from the
+// faces, 61,970 from the cell before, 58,122 from up to 8 translates, 55,552 with the mean of
+// all their parallelograms, 48,765 with the one of the smallest shifts, 47,969 from the 3
+// nearest translates and theirs.
 #include "MeshNeighbours.h"
 
 #include <algorithm>
@@ -17,11 +18,20 @@ namespace
 /// The candidates for a cell's translates: at most this many of the highest-id cells below it
 /// holding each of its points (a point held by every cell must not make the lists quadratic).
 constexpr std::size_t NearestCellsOfAPoint = 32;
-/// Cells of more points (polygons, polyhedra) have no translates, and a cell keeps its highest-id
-/// translates only (a hexahedron of a grid has 13 below it, the beam's tetrahedra up to 6), so
-/// that the lists and their parallelograms cost a bounded time a cell, duplicates included.
+/// Cells of more points (polygons, polyhedra) have no translates, so that the lists cost a bounded
+/// time a cell, duplicates included.
 constexpr std::size_t MostPointsOfATranslatedCell = 8;
-constexpr std::size_t MostTranslates = 8;
+/// A cell keeps its nearest translates, those of the smallest shifts (a hexahedron of a grid has
+/// 13 below it, the beam's tetrahedra up to 6): the beam's cell von Mises at REL 1e-5 took 47,379
+/// bytes with 2, 47,969 with 3, 48,176 with 4, 48,765 with 8; the hexahedral beam's (the same
+/// generator, --element hex) 11,302 / 11,116 / 11,264 / 11,337, the beam with its cells
+/// shuffled 58,035 / 57,849 / 58,809 / 60,204.
+constexpr std::size_t MostTranslates = 3;
+
+std::int64_t Distance(std::int64_t shift)
+{
+  return shift < 0 ? -shift : shift;
+}
 
 /// The point lists of the cells, in the order of cell arrays.
 struct CellPoints
@@ -139,7 +149,7 @@ MeshNeighbours MeshNeighbours::OfCells(const Topology& topology)
   neighbours.ParallelogramOffsets.reserve(cells + 1);
   // Candidates already met for the current cell (marked with its id + 1).
   std::vector<std::uint32_t> seen(cells, 0);
-  std::vector<std::uint32_t> candidates;
+  std::vector<std::uint32_t> translates;
   std::size_t translated = 0;
   for (std::uint32_t cell = 0; cell < cells; ++cell)
   {
@@ -159,32 +169,44 @@ MeshNeighbours MeshNeighbours::OfCells(const Topology& topology)
         if (seen[*k] != cell + 1)
         {
           seen[*k] = cell + 1;
-          candidates.push_back(*k);
+          if (points.Shifted(cell, *k, points.Shift(cell, *k)))
+          {
+            translates.push_back(*k);
+          }
         }
       }
     }
-    std::sort(candidates.begin(), candidates.end());
-    const std::size_t first = neighbours.Ids.size();
-    for (auto other = candidates.rbegin();
-         other != candidates.rend() && neighbours.Ids.size() - first < MostTranslates;
-         ++other)
+    // The nearest: the smallest shifts, the higher id of two as near.
+    const auto nearer = [&](std::uint32_t x, std::uint32_t y)
     {
-      if (points.Shifted(cell, *other, points.Shift(cell, *other)))
-      {
-        neighbours.Ids.push_back(*other);
-      }
-    }
-    std::reverse(neighbours.Ids.begin() + first, neighbours.Ids.end());
-    candidates.clear();
+      const std::int64_t sx = Distance(points.Shift(cell, x)), sy = Distance(points.Shift(cell, y));
+      return sx != sy ? sx < sy : x > y;
+    };
+    const std::size_t kept = std::min(translates.size(), MostTranslates);
+    std::partial_sort(translates.begin(), translates.begin() + kept, translates.end(), nearer);
+    translates.resize(kept);
+    std::sort(translates.begin(), translates.end());
+    const std::size_t first = neighbours.Ids.size();
+    neighbours.Ids.insert(neighbours.Ids.end(), translates.begin(), translates.end());
+    translates.clear();
     const std::size_t last = neighbours.Ids.size();
     translated += last > first ? 1 : 0;
-    // Parallelograms: translates a, b by s_a, s_b, and c by s_a + s_b among a's neighbours, so
-    // that E(cell) ~ E(a) + E(b) - E(c) on a smooth field.
+    // The parallelogram: translates a, b by s_a, s_b, and c by s_a + s_b among a's neighbours,
+    // so that E(cell) ~ E(a) + E(b) - E(c) on a smooth field; of those, the one of the smallest
+    // |s_a| + |s_b| (the first of two as small), a tighter one predicting better than their mean
+    // (the beam's cell von Mises at REL 1e-5: 48,765 bytes against 55,552).
+    std::int64_t smallest = -1;
+    std::uint32_t parallelogram[3] = {};
     for (std::size_t i = first; i < last; ++i)
     {
       for (std::size_t j = i + 1; j < last; ++j)
       {
         const std::uint32_t a = neighbours.Ids[i], b = neighbours.Ids[j];
+        const std::int64_t size = Distance(points.Shift(cell, a)) + Distance(points.Shift(cell, b));
+        if (smallest >= 0 && size >= smallest)
+        {
+          continue;
+        }
         const std::int64_t shift = points.Shift(cell, a) + points.Shift(cell, b);
         const std::uint32_t begin = neighbours.Offsets[a], end = neighbours.Offsets[a + 1];
         const auto c = std::find_if(neighbours.Ids.begin() + begin,
@@ -192,9 +214,17 @@ MeshNeighbours MeshNeighbours::OfCells(const Topology& topology)
           [&](std::uint32_t other) { return points.Shifted(cell, other, shift); });
         if (c != neighbours.Ids.begin() + end)
         {
-          neighbours.Parallelograms.insert(neighbours.Parallelograms.end(), { a, b, *c });
+          smallest = size;
+          parallelogram[0] = a;
+          parallelogram[1] = b;
+          parallelogram[2] = *c;
         }
       }
+    }
+    if (smallest >= 0)
+    {
+      neighbours.Parallelograms.insert(
+        neighbours.Parallelograms.end(), parallelogram, parallelogram + 3);
     }
     neighbours.Offsets.push_back(static_cast<std::uint32_t>(neighbours.Ids.size()));
     neighbours.ParallelogramOffsets.push_back(

@@ -28,9 +28,10 @@ struct MeshNeighbours
   static MeshNeighbours OfPoints(const Topology& topology);
   /// The cells of a cell array, in the order of cell arrays: each cell's lower-id translates (the
   /// cells among the 32 highest-id ones below it holding each of its points whose point list is
-  /// its own less a constant; the 8 highest, for cells of up to 8 points) and the parallelograms
-  /// of two translates a < b and the first of a's neighbours that is the cell shifted by both;
-  /// the Chain when fewer than half the cells have a translate (CellNeighbours.cpp).
+  /// its own less a constant; the 3 of the smallest shifts, for cells of up to 8 points) and one
+  /// parallelogram, two translates a < b and the first of a's neighbours that is the cell
+  /// shifted by both, of the smallest shifts; the Chain when fewer than half the cells have a
+  /// translate (CellNeighbours.cpp).
   static MeshNeighbours OfCells(const Topology& topology);
   /// The chain i-1 -> i of `tuples` tuples.
   static MeshNeighbours Chain(std::uint64_t tuples);

@@ -50,13 +50,15 @@ void TestQuadGrid()
   AOC_CHECK(NeighboursOf(neighbours, 0).empty());
   AOC_CHECK(NeighboursOf(neighbours, 1).empty());
   AOC_CHECK((NeighboursOf(neighbours, 2) == Ids{ 1 }));
-  // Quad (1, 1) touches (0, 0), (1, 0), (2, 0) and (0, 1); its parallelograms: (1, 0) and (0, 1)
-  // with (0, 0), (2, 0) and (0, 1) with (1, 0).
-  AOC_CHECK((NeighboursOf(neighbours, 5) == Ids{ 1, 2, 3, 4 }));
-  AOC_CHECK((ParallelogramsOf(neighbours, 5) == Ids{ 2, 4, 1, 3, 4, 2 }));
-  // Quad (2, 2): skewed parallelograms too, (1, 1) and (2, 1) with (1, 0).
+  // Quad (1, 1) touches (0, 0), (1, 0), (2, 0) and (0, 1), shifted by 5, 4, 3 and 1 ids: it keeps
+  // the 3 nearest. Its parallelograms: (1, 0) and (0, 1) with (0, 0) (shifts 4 + 1), (2, 0) and
+  // (0, 1) with (1, 0) (3 + 1, the smallest).
+  AOC_CHECK((NeighboursOf(neighbours, 5) == Ids{ 2, 3, 4 }));
+  AOC_CHECK((ParallelogramsOf(neighbours, 5) == Ids{ 3, 4, 2 }));
+  // Quad (2, 2): of (1, 1) and (2, 1) with (1, 0) (shifts 5 + 4), (1, 1) and (1, 2) with (0, 1)
+  // (5 + 1), (2, 1) and (1, 2) with (1, 1) (4 + 1), the last.
   AOC_CHECK((NeighboursOf(neighbours, 9) == Ids{ 5, 6, 8 }));
-  AOC_CHECK((ParallelogramsOf(neighbours, 9) == Ids{ 5, 6, 2, 5, 8, 4, 6, 8, 5 }));
+  AOC_CHECK((ParallelogramsOf(neighbours, 9) == Ids{ 6, 8, 5 }));
   AOC_CHECK(ParallelogramsOf(neighbours, 2).empty());
 }
 
@@ -79,7 +81,7 @@ void TestHexahedra()
 }
 
 /// 3 x 3 x 2 hexahedra numbered x fastest: the middle one of the upper layer touches 13 below it,
-/// and keeps the 8 highest.
+/// and keeps the 3 of the smallest shifts (1, 3 and 4 ids: the hexahedra before it in its layer).
 void TestHexahedronKeepsItsNearestTranslates()
 {
   aoc::Topology grid;
@@ -98,8 +100,8 @@ void TestHexahedronKeepsItsNearestTranslates()
     }
   }
   const aoc::MeshNeighbours neighbours = aoc::MeshNeighbours::OfCells(grid);
-  AOC_CHECK((NeighboursOf(neighbours, 13) == Ids{ 5, 6, 7, 8, 9, 10, 11, 12 }));
-  AOC_CHECK((NeighboursOf(neighbours, 4) == Ids{ 0, 1, 2, 3 }));
+  AOC_CHECK((NeighboursOf(neighbours, 13) == Ids{ 10, 11, 12 }));
+  AOC_CHECK((NeighboursOf(neighbours, 4) == Ids{ 1, 2, 3 }));
 }
 
 /// A fan of triangles round point 0 and lines from it: no cell is a translate of another, so the

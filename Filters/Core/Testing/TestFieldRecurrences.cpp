@@ -183,9 +183,9 @@ void TestBeamFields(const std::filesystem::path& data)
       // its own history).
       AOC_CHECK_MSG(arrays.size() == 4 && arrays[2] < 1000,
         label + ": point von Mises takes " + std::to_string(arrays.size() == 4 ? arrays[2] : 0));
-      // The cell von Mises (array 3) from its cells' translates and their parallelograms (10.0):
-      // 18927 and 55552 bytes (22205 and 61970 from the cell before).
-      const std::size_t cellLimit = relative > 1e-4 ? 20500 : 58500;
+      // The cell von Mises (array 3) from its cells' nearest translates and a parallelogram of
+      // them (10.0): 15628 and 47969 bytes (22205 and 61970 from the cell before).
+      const std::size_t cellLimit = relative > 1e-4 ? 17500 : 52000;
       AOC_CHECK_MSG(arrays.size() == 4 && arrays[3] < cellLimit,
         label + ": cell von Mises takes " + std::to_string(arrays.size() == 4 ? arrays[3] : 0));
     }
