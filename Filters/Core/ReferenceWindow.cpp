@@ -66,34 +66,50 @@ std::unique_ptr<double[]> ReferenceWindow::SampleOf(const float* frame) const
   return sample;
 }
 
-double ReferenceWindow::SampledSquaredDistance(const double* positions,
-  const double* frame,
-  double limit) const
+void ReferenceWindow::SampledSquaredDistances(const double* positions,
+  const double* const* frames,
+  double limit,
+  double* distances) const
 {
   const std::size_t values = this->SampleValues;
-  double sum = 0.0;
+  double sums[ScreenLanes] = {};
   const auto addValues = [&](std::size_t begin, std::size_t end)
   {
     for (std::size_t v = begin; v < end; ++v)
     {
-      const double d = positions[v] - frame[v];
-      sum += d * d;
+      const double position = positions[v];
+      for (std::size_t lane = 0; lane < ScreenLanes; ++lane)
+      {
+        const double d = position - frames[lane][v];
+        sums[lane] += d * d;
+      }
     }
   };
-  // The limit is checked once a run of vertices rather than after each: past it the sum only
-  // grows, so a later check returns a sum not below it all the same. A run of a fixed length the
+  const auto anyBelowLimit = [&]()
+  {
+    for (std::size_t lane = 0; lane < ScreenLanes; ++lane)
+    {
+      if (sums[lane] < limit)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  // The limit is checked once a run of vertices rather than after each: past it a sum only grows,
+  // so a later check finds it not below the limit all the same. A run of a fixed length the
   // compiler unrolls.
   constexpr std::size_t runValues = 3 * 8;
   std::size_t run = 0;
-  for (; run + runValues <= values && sum < limit; run += runValues)
+  for (; run + runValues <= values && anyBelowLimit(); run += runValues)
   {
     addValues(run, run + runValues);
   }
-  if (sum < limit)
+  if (anyBelowLimit())
   {
     addValues(run, values);
   }
-  return sum;
+  std::copy(sums, sums + ScreenLanes, distances);
 }
 
 std::size_t ReferenceWindow::NearerEntry(const float* positions,
@@ -106,17 +122,32 @@ std::size_t ReferenceWindow::NearerEntry(const float* positions,
   }
   const std::unique_ptr<double[]> sampledPositions = this->SampleOf(positions);
   Sample sampledPrevious = this->SampleOf(previous);
+  // Entry `back`'s sample, the previous frame's first.
+  const auto sampleOf = [&](std::size_t back)
+  { return back == 0 ? sampledPrevious.get() : this->Samples[back - 1].get(); };
   std::size_t best = 0;
-  double bestDistance = SampledSquaredDistance(
-    sampledPositions.get(), sampledPrevious.get(), std::numeric_limits<double>::infinity());
-  for (std::size_t back = 1; back < this->Entries(); ++back)
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (std::size_t first = 0; first < this->Entries(); first += ScreenLanes)
   {
-    const double distance =
-      SampledSquaredDistance(sampledPositions.get(), this->Samples[back - 1].get(), bestDistance);
-    if (distance < bestDistance)
+    const std::size_t count = std::min(ScreenLanes, this->Entries() - first);
+    const double* frames[ScreenLanes];
+    double distances[ScreenLanes];
+    // Lanes past the last entry measure the first entry again, and are not read.
+    for (std::size_t lane = 0; lane < ScreenLanes; ++lane)
     {
-      best = back;
-      bestDistance = distance;
+      frames[lane] = sampleOf(lane < count ? first + lane : first);
+    }
+    // Under the limit of the lanes' first entry, looser than the nearer entries before it in
+    // the lanes would set one by one: a sum it stops is not below that limit, so not below the
+    // nearest distance when its entry's turn comes, and every other sum is whole.
+    SampledSquaredDistances(sampledPositions.get(), frames, bestDistance, distances);
+    for (std::size_t lane = 0; lane < count; ++lane)
+    {
+      if (distances[lane] < bestDistance)
+      {
+        best = first + lane;
+        bestDistance = distances[lane];
+      }
     }
   }
   if (previousSample)

@@ -86,11 +86,19 @@ private:
   /// frame's are taken once as it is pushed, not again for every frame it is compared with.
   std::unique_ptr<double[]> SampleOf(const float* frame) const;
 
-  /// The summed squared distance between two samples, or, once its partial sum reaches `limit`,
-  /// a partial sum not below `limit`: the terms are non-negative, so the sum only grows from
-  /// there, and an entry that far cannot be the nearest. The same terms in the same order as
-  /// summed from the frames themselves, so the same sums, the same ties and the same choice.
-  double SampledSquaredDistance(const double* positions, const double* frame, double limit) const;
+  /// The summed squared distances between `positions`' sample and each of ScreenLanes frames'
+  /// samples, into `distances`; each sum a lane of its own, so that the
+  /// lanes' additions do not wait for each other as one sum's do. Each is the whole sum, or, where
+  /// the sums stop once none is below `limit`, a partial sum not below `limit`: the terms are
+  /// non-negative, so a sum only grows from there, and an entry that far cannot be the nearest.
+  /// The same terms in the same order as summed from the frames themselves, so the same sums, the
+  /// same ties and the same choice.
+  void SampledSquaredDistances(const double* positions,
+    const double* const* frames,
+    double limit,
+    double* distances) const;
+  /// The entries NearerEntry measures together.
+  static constexpr std::size_t ScreenLanes = 4;
 
   /// Shared by the coder's copies (checkpoints): a frame, once pushed, never changes (only a
   /// dropped one that no copy shares may be reused, by whoever Push returns it to).
