@@ -1,6 +1,7 @@
 #include "AffineOctreeCodec.h"
 
 #include "AttributeCoder.h"
+#include "BoundTest.h"
 #include "FiniteCheck.h"
 #include "ModeCoder.h"
 #include "OctreePartition.h"
@@ -125,18 +126,6 @@ bool UsesSecondThread(int threads)
   return threads > 1 || (threads <= 0 && std::thread::hardware_concurrency() > 1);
 }
 
-/// The squared distance of vertex `i` from its reconstruction.
-double SquaredError(const float* positions, const float* reconstruction, std::size_t i)
-{
-  double squared = 0.0;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const double d = static_cast<double>(reconstruction[3 * i + axis]) - positions[3 * i + axis];
-    squared += d * d;
-  }
-  return squared;
-}
-
 /// The largest distance of a vertex from its reconstruction; with `error` (sized to the vertices)
 /// each vertex's too. A pass over every vertex of every frame after the coder's threads are done:
 /// on one thread it was 7% of a predicted frame of the 1M-vertex torus. Without `error` it takes
@@ -152,9 +141,8 @@ double MeasureError(WorkerPool& pool,
   const auto measure = [&](std::size_t begin, std::size_t end)
   {
     double maximum = 0.0;
-    for (std::size_t i = begin; i < end; ++i)
+    const auto add = [&](std::size_t i, double squared)
     {
-      const double squared = SquaredError(positions, rebuilt, i);
       if (error)
       {
         const double distance = std::sqrt(squared);
@@ -165,6 +153,30 @@ double MeasureError(WorkerPool& pool,
       {
         maximum = std::max(maximum, squared);
       }
+    };
+    // The squares of the coordinates' differences a run of vertices at a time, in a loop over
+    // contiguous values that the compiler vectorizes, then summed vertex by vertex axis by axis
+    // as SquaredDistance sums them (the same sums): the scalar loop took 27 instructions a vertex.
+    constexpr std::size_t runVertices = 8;
+    double squares[3 * runVertices];
+    std::size_t i = begin;
+    for (; i + runVertices <= end; i += runVertices)
+    {
+      const float* runRebuilt = rebuilt + 3 * i;
+      const float* runPositions = positions + 3 * i;
+      for (std::size_t k = 0; k < 3 * runVertices; ++k)
+      {
+        const double d = static_cast<double>(runRebuilt[k]) - static_cast<double>(runPositions[k]);
+        squares[k] = d * d;
+      }
+      for (std::size_t v = 0; v < runVertices; ++v)
+      {
+        add(i + v, squares[3 * v] + squares[3 * v + 1] + squares[3 * v + 2]);
+      }
+    }
+    for (; i < end; ++i)
+    {
+      add(i, SquaredDistance(rebuilt + 3 * i, positions + 3 * i));
     }
     return maximum;
   };

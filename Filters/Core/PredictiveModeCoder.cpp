@@ -1,5 +1,6 @@
 #include "PredictiveModeCoder.h"
 
+#include "BoundTest.h"
 #include "BufferLending.h"
 #include "FiniteCheck.h"
 #include "NeighbourLists.h"
@@ -95,62 +96,10 @@ double RootCubeEdge(const float* positions, std::size_t numberOfPoints)
   return std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
 }
 
-double SquaredDistance(const float* a, const float* b)
-{
-  double squared = 0.0;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const double d = static_cast<double>(a[axis]) - static_cast<double>(b[axis]);
-    squared += d * d;
-  }
-  return squared;
-}
-
 double Distance(const float* a, const float* b)
 {
   return std::sqrt(SquaredDistance(a, b));
 }
-
-/// Tells whether Distance(a, b) <= bound with the square root only where the squared distance is
-/// within a rounding margin of bound^2: the square root is correctly rounded (monotonic), so far
-/// from the margin the comparison of squares gives the same answer.
-class BoundTest
-{
-public:
-  explicit BoundTest(double bound)
-    : Bound(bound)
-    , SurelyWithin(bound * bound * (1.0 - 1e-9))
-    , SurelyBeyond(bound * bound * (1.0 + 1e-9))
-  {
-    // Squares that underflow or overflow lose the margin: compare square roots throughout.
-    if (!(this->SurelyWithin >= std::numeric_limits<double>::min()) ||
-      !std::isfinite(this->SurelyBeyond))
-    {
-      this->SurelyWithin = -1.0;
-      this->SurelyBeyond = std::numeric_limits<double>::infinity();
-    }
-  }
-
-  bool Holds(const float* a, const float* b) const
-  {
-    return this->HoldsSquared(SquaredDistance(a, b));
-  }
-
-  /// Whether a distance whose square is `squared` is within the bound.
-  bool HoldsSquared(double squared) const
-  {
-    if (squared <= this->SurelyWithin)
-    {
-      return true;
-    }
-    return squared <= this->SurelyBeyond && std::sqrt(squared) <= this->Bound;
-  }
-
-private:
-  double Bound;
-  double SurelyWithin;
-  double SurelyBeyond;
-};
 
 /// The largest per-axis step whose rounding error stays within `bound` in Euclidean distance.
 double CorrectionStep(double bound)

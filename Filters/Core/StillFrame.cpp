@@ -1,5 +1,7 @@
 #include "StillFrame.h"
 
+#include "BoundTest.h"
+
 #include <cmath>
 
 namespace aoc
@@ -13,16 +15,10 @@ StillFrameCheck CheckStillFrame(const float* positions,
   StillFrameCheck check;
   const std::size_t numberOfPoints = previous.size() / 3;
   check.RootCubeEdge = rootCubeEdge;
-  const double bound = maximumError * check.RootCubeEdge;
+  const BoundTest withinBound(maximumError * check.RootCubeEdge);
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {
-    double squared = 0.0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const double d = static_cast<double>(previous[3 * i + axis]) - positions[3 * i + axis];
-      squared += d * d;
-    }
-    if (!(std::sqrt(squared) <= bound))
+    if (!withinBound.HoldsSquared(SquaredDistance(previous.data() + 3 * i, positions + 3 * i)))
     {
       return check;
     }
