@@ -2032,11 +2032,15 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
             const float* p = previous + 3 * *i;
             const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
             const double squared = SquaredNorm(kept(p) - x);
-            const double stillSquared = SquaredNorm(WidenToDoubles(PackFloats(p)) - x);
             keptHolds = !(squared > squaredBound);
-            stillHolds = stillHolds && !(stillSquared > squaredBound);
-            keptSquares += squared;
-            stillSquares += stillSquared;
+            // The sums only compare while still holds: once it does not, kept's test alone.
+            if (stillHolds)
+            {
+              const double stillSquared = SquaredNorm(WidenToDoubles(PackFloats(p)) - x);
+              stillHolds = !(stillSquared > squaredBound);
+              keptSquares += squared;
+              stillSquares += stillSquared;
+            }
           }
         }
         if (keptHolds)
