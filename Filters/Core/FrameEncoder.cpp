@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -249,6 +250,8 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
   AttributeCoder nextAttributes = state.Attributes;
   std::vector<std::uint8_t> packet;
   packet.push_back(PacketKindByte(frame.Intra));
+  // Where the mode coder measured the reconstruction's error while it coded the frame.
+  std::optional<double> codedSquaredError;
   if (frame.Intra)
   {
     std::vector<std::uint8_t> topologyBytes, section, payload;
@@ -317,6 +320,7 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
     if (!still.PreviousHolds)
     {
       payload = state.Coder->EncodePredicted(positions, state.Reconstruction, frame);
+      codedSquaredError = state.Coder->CodedLargestSquaredError();
       // Every mode's predicted payload ends in a range-coded stream, whose decoder reads zeros
       // past its end: a zero byte keeps a coded frame from reading as a still one.
       if (payload.empty())
@@ -341,11 +345,14 @@ std::vector<std::uint8_t> FrameEncoder::EncodeFrame(const float* positions,
 
   const std::size_t numberOfPoints = topology.NumberOfPoints;
   state.Error.resize(state.KeepsVertexErrors ? numberOfPoints : 0);
-  const double maximum = MeasureError(*state.Pool,
-    positions,
-    state.Reconstruction,
-    numberOfPoints,
-    state.KeepsVertexErrors ? state.Error.data() : nullptr);
+  // Without the vertices' errors the largest alone, which the coder may have measured already.
+  const double maximum = !state.KeepsVertexErrors && codedSquaredError
+    ? std::sqrt(*codedSquaredError)
+    : MeasureError(*state.Pool,
+        positions,
+        state.Reconstruction,
+        numberOfPoints,
+        state.KeepsVertexErrors ? state.Error.data() : nullptr);
   frame.MaxError =
     frame.RootCubeEdge > 0.0 ? maximum / frame.RootCubeEdge : (maximum > 0.0 ? INFINITY : 0.0);
   frame.Bytes = packet.size();

@@ -52,6 +52,10 @@ public:
   /// The root cube edge of the reconstruction the next predicted frame is coded against, where
   /// the coder keeps it (FrameEncoder's still check then measures it no more); nothing otherwise.
   virtual std::optional<double> ReferenceRootCubeEdge() const { return std::nullopt; }
+  /// The largest squared distance of a vertex of the frame EncodePredicted coded last from its
+  /// position (SquaredDistance of the reconstruction and the input), where the coder measured it
+  /// (FrameEncoder's error pass then measures it no more); nothing otherwise.
+  virtual std::optional<double> CodedLargestSquaredError() const { return std::nullopt; }
   /// What the last successful decode found in its payload: Matrices and DirectVertices, counted
   /// as the encoder counts them for FrameStatistics.
   const FrameStatistics& DecodedCounts() const { return this->Decoded; }

@@ -1351,6 +1351,8 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::vector<RebuiltVertex>> BlockTrial, BlockBestTrial;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
+  /// Per block, the largest squared distance of a rebuilt vertex from its position (encoder).
+  std::vector<double> BlockLargestSquaredError;
   std::vector<ByteSpan> Spans;
   /// The decoder's centroids of a long-term reference, measured beside the state (which keeps
   /// the previous frame's until the frame has decoded, as a refused packet must leave it).
@@ -2376,6 +2378,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   work.BlockPending.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
+  work.BlockLargestSquaredError.resize(blocks);
   // The blocks' streams' bytes as the blocks finish, block 0's counted from the motion stream's
   // until it does; a block that finds them bound to reach giveUpBytes is not coded, nor is the
   // frame then (at 1%, horse_gallop's and elephant_gallop's ten or so frames whose long-term
@@ -2415,6 +2418,10 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         PackedGeometry packed;
         const BoundTest withinBound(bound);
+        // SquaredDistance of every rebuilt vertex from its position (the same differences and
+        // squares, summed in order), the largest kept: FrameEncoder's error pass then measures
+        // the frame no more.
+        double largestSquaredError = 0.0;
         const IntegerBitsTable& estimatedBits = work.EstimatedBits;
         for (std::uint32_t c = 0; c < clusters; ++c)
         {
@@ -2436,15 +2443,15 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
             const float* x = positions + 3 * i;
             const PackedPoint target = WidenToDoubles(PackFloats(x));
             // Holds(out, x) in the lanes: the same differences and squares, summed in order.
-            corrected[i] = (lossless ? SameBits(out, x)
-                                     : withinBound.HoldsSquared(SquaredNorm(rounded - target)))
-              ? 0
-              : 1;
+            const double squaredError = SquaredNorm(rounded - target);
+            corrected[i] =
+              (lossless ? SameBits(out, x) : withinBound.HoldsSquared(squaredError)) ? 0 : 1;
             if (corrected[i])
             {
               pending.push_back({ i, prediction, target, BasisOf(field, i) });
               continue;
             }
+            largestSquaredError = std::max(largestSquaredError, squaredError);
             for (int axis = 0; axis < 3; ++axis)
             {
               codeMagnitudes.Set(b, 3 * i + axis, 0);
@@ -2583,8 +2590,10 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
                 rebuilt.Coded.Escaped ? 0 : CodeMagnitude(rebuilt.Coded.Code[axis]));
               current[3 * i + axis] = rebuilt.Position[axis];
             }
-            StoreCoordinates(WidenToDoubles(PackFloats(rebuilt.Position)) - pending[k].Prediction,
-              deviation + 3 * (i - first));
+            const PackedPoint position = WidenToDoubles(PackFloats(rebuilt.Position));
+            largestSquaredError =
+              std::max(largestSquaredError, SquaredNorm(position - pending[k].Target));
+            StoreCoordinates(position - pending[k].Prediction, deviation + 3 * (i - first));
           }
           // Summed in group order, as the decoder sums them.
           packed.Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
@@ -2598,6 +2607,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         geometry.IncludeBox(packed);
         geometry.Finish();
         work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
+        work.BlockLargestSquaredError[b] = largestSquaredError;
         state.LastDeviation[b].swap(blockDeviations);
       }
 
@@ -2670,6 +2680,8 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   }
 
   work.AdoptCodedFrame(state, reconstruction);
+  state.CodedLargestSquaredError =
+    *std::max_element(work.BlockLargestSquaredError.begin(), work.BlockLargestSquaredError.end());
   statistics.Matrices = updatedClusters;
   statistics.DirectVertices = correctedVertices;
   statistics.OctreeNodes = clusters;
@@ -2678,6 +2690,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   {
     reconstruction.assign(positions, positions + 3 * numberOfPoints);
     AdoptRawFrame(work.Pool, work.Geometry, reconstruction, state);
+    state.CodedLargestSquaredError = 0.0;
     statistics.Matrices = 0;
     statistics.DirectVertices = numberOfPoints;
     return StoreRawPositions(positions, numberOfPoints);

@@ -65,6 +65,11 @@ public:
   {
     return this->State.LastRootCubeEdge;
   }
+  /// Measured as the blocks were rebuilt.
+  std::optional<double> CodedLargestSquaredError() const override
+  {
+    return this->State.CodedLargestSquaredError;
+  }
   std::unique_ptr<ModeCoder> Clone() const override;
   std::size_t StateBytes() const override;
 
@@ -159,6 +164,9 @@ public:
     /// the blocks added in order), which the next predicted frame's bound and motion use.
     double LastRootCubeEdge = 0.0;
     std::vector<std::array<double, 3>> LastCentroids;
+    /// The encoder's: the largest squared distance of a vertex of the frame it coded last from
+    /// its position (CodedLargestSquaredError), kept with the state of the coding it keeps.
+    double CodedLargestSquaredError = 0.0;
     std::vector<std::uint8_t> GroupCorrectedLastFrame;
     MotionModels MotionContexts;
     std::vector<VertexModels> VertexContexts;
