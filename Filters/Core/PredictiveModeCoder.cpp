@@ -2217,7 +2217,8 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
             double bits[MotionUpdateKinds] = {};
             const double* const blockLastDeviations = state.LastDeviation[b].data();
             const std::size_t blockFirst = BlockStart(b, blocks, numberOfPoints);
-            const double* lastDeviation = nullptr;
+            // The vertex priced (its last deviation is read where lossless alone).
+            const std::uint32_t* vertex = nullptr;
             // Adds what a vertex that `update` leaves `error` from its position costs.
             const auto price = [&](int update, const PackedPoint& error)
             {
@@ -2246,6 +2247,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
               // Every lossless vertex is corrected, and the temporal deviation predictor may take
               // the vertex's last deviation off its residual: still competes on that too (Chicken
               // lossless 3.76 -> 3.78).
+              const double* const lastDeviation = blockLastDeviations + 3 * (*vertex - blockFirst);
               const double extrapolated = EstimatedCorrectionFlagBits +
                 estimatedBits.OfRounded(std::fabs(e0 + lastDeviation[0]) * inverseUnit) +
                 estimatedBits.OfRounded(std::fabs(e1 + lastDeviation[1]) * inverseUnit) +
@@ -2261,7 +2263,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
             {
               const float* p = previous + 3 * *i;
               const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
-              lastDeviation = blockLastDeviations + 3 * (*i - blockFirst);
+              vertex = i;
               if constexpr (fullUpdate)
               {
                 price(FullIndex, full(p) - x);
