@@ -1052,7 +1052,8 @@ struct FitSums
   DoublePair Normal[5];
   /// sum r_k displacement (k < 3) and sum displacement (k = 3): x and y, then z.
   DoublePair MomentXY[4];
-  double MomentZ[4];
+  /// The z moments, two a pair (k = 0, 1 | 2, 3).
+  DoublePair MomentZ[2];
 
   /// Adds a vertex at p (previous frame) moving to x; r = p - centroid, extended by 1. A product
   /// with the constant 1 is the other factor exactly.
@@ -1071,10 +1072,10 @@ struct FitSums
     {
       const double factor = k == 0 ? r0 : k == 1 ? r1 : r2;
       this->MomentXY[k] += factor * displacement.XY;
-      this->MomentZ[k] += factor * displacement.Z;
     }
     this->MomentXY[3] += displacement.XY;
-    this->MomentZ[3] += displacement.Z;
+    this->MomentZ[0] += r.XY * displacement.Z;
+    this->MomentZ[1] += DoublePair{ r2, 1.0 } * displacement.Z;
   }
 
   /// Adds another block's sums of the same cluster.
@@ -1087,6 +1088,9 @@ struct FitSums
     for (int k = 0; k < 4; ++k)
     {
       this->MomentXY[k] += part.MomentXY[k];
+    }
+    for (int k = 0; k < 2; ++k)
+    {
       this->MomentZ[k] += part.MomentZ[k];
     }
   }
@@ -1094,7 +1098,7 @@ struct FitSums
   double NormalEntry(int k) const { return this->Normal[k / 2][k % 2]; }
   double Moment(int row, int axis) const
   {
-    return axis < 2 ? this->MomentXY[row][axis] : this->MomentZ[row];
+    return axis < 2 ? this->MomentXY[row][axis] : this->MomentZ[row / 2][row % 2];
   }
 };
 
