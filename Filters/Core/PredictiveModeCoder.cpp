@@ -1,5 +1,6 @@
 #include "PredictiveModeCoder.h"
 
+#include "BoundTest.h"
 #include "BufferLending.h"
 #include "FiniteCheck.h"
 #include "NeighbourLists.h"
@@ -95,62 +96,10 @@ double RootCubeEdge(const float* positions, std::size_t numberOfPoints)
   return std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
 }
 
-double SquaredDistance(const float* a, const float* b)
-{
-  double squared = 0.0;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const double d = static_cast<double>(a[axis]) - static_cast<double>(b[axis]);
-    squared += d * d;
-  }
-  return squared;
-}
-
 double Distance(const float* a, const float* b)
 {
   return std::sqrt(SquaredDistance(a, b));
 }
-
-/// Tells whether Distance(a, b) <= bound with the square root only where the squared distance is
-/// within a rounding margin of bound^2: the square root is correctly rounded (monotonic), so far
-/// from the margin the comparison of squares gives the same answer.
-class BoundTest
-{
-public:
-  explicit BoundTest(double bound)
-    : Bound(bound)
-    , SurelyWithin(bound * bound * (1.0 - 1e-9))
-    , SurelyBeyond(bound * bound * (1.0 + 1e-9))
-  {
-    // Squares that underflow or overflow lose the margin: compare square roots throughout.
-    if (!(this->SurelyWithin >= std::numeric_limits<double>::min()) ||
-      !std::isfinite(this->SurelyBeyond))
-    {
-      this->SurelyWithin = -1.0;
-      this->SurelyBeyond = std::numeric_limits<double>::infinity();
-    }
-  }
-
-  bool Holds(const float* a, const float* b) const
-  {
-    return this->HoldsSquared(SquaredDistance(a, b));
-  }
-
-  /// Whether a distance whose square is `squared` is within the bound.
-  bool HoldsSquared(double squared) const
-  {
-    if (squared <= this->SurelyWithin)
-    {
-      return true;
-    }
-    return squared <= this->SurelyBeyond && std::sqrt(squared) <= this->Bound;
-  }
-
-private:
-  double Bound;
-  double SurelyWithin;
-  double SurelyBeyond;
-};
 
 /// The largest per-axis step whose rounding error stays within `bound` in Euclidean distance.
 double CorrectionStep(double bound)
@@ -1103,7 +1052,8 @@ struct FitSums
   DoublePair Normal[5];
   /// sum r_k displacement (k < 3) and sum displacement (k = 3): x and y, then z.
   DoublePair MomentXY[4];
-  double MomentZ[4];
+  /// The z moments, two a pair (k = 0, 1 | 2, 3).
+  DoublePair MomentZ[2];
 
   /// Adds a vertex at p (previous frame) moving to x; r = p - centroid, extended by 1. A product
   /// with the constant 1 is the other factor exactly.
@@ -1122,10 +1072,10 @@ struct FitSums
     {
       const double factor = k == 0 ? r0 : k == 1 ? r1 : r2;
       this->MomentXY[k] += factor * displacement.XY;
-      this->MomentZ[k] += factor * displacement.Z;
     }
     this->MomentXY[3] += displacement.XY;
-    this->MomentZ[3] += displacement.Z;
+    this->MomentZ[0] += r.XY * displacement.Z;
+    this->MomentZ[1] += DoublePair{ r2, 1.0 } * displacement.Z;
   }
 
   /// Adds another block's sums of the same cluster.
@@ -1138,6 +1088,9 @@ struct FitSums
     for (int k = 0; k < 4; ++k)
     {
       this->MomentXY[k] += part.MomentXY[k];
+    }
+    for (int k = 0; k < 2; ++k)
+    {
       this->MomentZ[k] += part.MomentZ[k];
     }
   }
@@ -1145,7 +1098,7 @@ struct FitSums
   double NormalEntry(int k) const { return this->Normal[k / 2][k % 2]; }
   double Moment(int row, int axis) const
   {
-    return axis < 2 ? this->MomentXY[row][axis] : this->MomentZ[row];
+    return axis < 2 ? this->MomentXY[row][axis] : this->MomentZ[row / 2][row % 2];
   }
 };
 
@@ -1402,6 +1355,8 @@ struct PredictiveModeCoder::PredictedWorkspace
   std::vector<std::vector<RebuiltVertex>> BlockTrial, BlockBestTrial;
   std::vector<std::vector<std::uint8_t>> BlockBytes;
   std::vector<std::size_t> CorrectedPerBlock;
+  /// Per block, the largest squared distance of a rebuilt vertex from its position (encoder).
+  std::vector<double> BlockLargestSquaredError;
   std::vector<ByteSpan> Spans;
   /// The decoder's centroids of a long-term reference, measured beside the state (which keeps
   /// the previous frame's until the frame has decoded, as a refused packet must leave it).
@@ -2083,11 +2038,15 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
             const float* p = previous + 3 * *i;
             const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
             const double squared = SquaredNorm(kept(p) - x);
-            const double stillSquared = SquaredNorm(WidenToDoubles(PackFloats(p)) - x);
             keptHolds = !(squared > squaredBound);
-            stillHolds = stillHolds && !(stillSquared > squaredBound);
-            keptSquares += squared;
-            stillSquares += stillSquared;
+            // The sums only compare while still holds: once it does not, kept's test alone.
+            if (stillHolds)
+            {
+              const double stillSquared = SquaredNorm(WidenToDoubles(PackFloats(p)) - x);
+              stillHolds = !(stillSquared > squaredBound);
+              keptSquares += squared;
+              stillSquares += stillSquared;
+            }
           }
         }
         if (keptHolds)
@@ -2262,7 +2221,8 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
             double bits[MotionUpdateKinds] = {};
             const double* const blockLastDeviations = state.LastDeviation[b].data();
             const std::size_t blockFirst = BlockStart(b, blocks, numberOfPoints);
-            const double* lastDeviation = nullptr;
+            // The vertex priced (its last deviation is read where lossless alone).
+            const std::uint32_t* vertex = nullptr;
             // Adds what a vertex that `update` leaves `error` from its position costs.
             const auto price = [&](int update, const PackedPoint& error)
             {
@@ -2291,6 +2251,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
               // Every lossless vertex is corrected, and the temporal deviation predictor may take
               // the vertex's last deviation off its residual: still competes on that too (Chicken
               // lossless 3.76 -> 3.78).
+              const double* const lastDeviation = blockLastDeviations + 3 * (*vertex - blockFirst);
               const double extrapolated = EstimatedCorrectionFlagBits +
                 estimatedBits.OfRounded(std::fabs(e0 + lastDeviation[0]) * inverseUnit) +
                 estimatedBits.OfRounded(std::fabs(e1 + lastDeviation[1]) * inverseUnit) +
@@ -2306,7 +2267,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
             {
               const float* p = previous + 3 * *i;
               const PackedPoint x = WidenToDoubles(PackFloats(positions + 3 * *i));
-              lastDeviation = blockLastDeviations + 3 * (*i - blockFirst);
+              vertex = i;
               if constexpr (fullUpdate)
               {
                 price(FullIndex, full(p) - x);
@@ -2423,6 +2384,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   work.BlockPending.resize(blocks);
   work.BlockTrial.resize(blocks);
   work.BlockBestTrial.resize(blocks);
+  work.BlockLargestSquaredError.resize(blocks);
   // The blocks' streams' bytes as the blocks finish, block 0's counted from the motion stream's
   // until it does; a block that finds them bound to reach giveUpBytes is not coded, nor is the
   // frame then (at 1%, horse_gallop's and elephant_gallop's ten or so frames whose long-term
@@ -2462,6 +2424,10 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         BlockGeometryAccumulator geometry(work.Geometry, b, clusters);
         PackedGeometry packed;
         const BoundTest withinBound(bound);
+        // SquaredDistance of every rebuilt vertex from its position (the same differences and
+        // squares, summed in order), the largest kept: FrameEncoder's error pass then measures
+        // the frame no more.
+        double largestSquaredError = 0.0;
         const IntegerBitsTable& estimatedBits = work.EstimatedBits;
         for (std::uint32_t c = 0; c < clusters; ++c)
         {
@@ -2483,15 +2449,15 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
             const float* x = positions + 3 * i;
             const PackedPoint target = WidenToDoubles(PackFloats(x));
             // Holds(out, x) in the lanes: the same differences and squares, summed in order.
-            corrected[i] = (lossless ? SameBits(out, x)
-                                     : withinBound.HoldsSquared(SquaredNorm(rounded - target)))
-              ? 0
-              : 1;
+            const double squaredError = SquaredNorm(rounded - target);
+            corrected[i] =
+              (lossless ? SameBits(out, x) : withinBound.HoldsSquared(squaredError)) ? 0 : 1;
             if (corrected[i])
             {
               pending.push_back({ i, prediction, target, BasisOf(field, i) });
               continue;
             }
+            largestSquaredError = std::max(largestSquaredError, squaredError);
             for (int axis = 0; axis < 3; ++axis)
             {
               codeMagnitudes.Set(b, 3 * i + axis, 0);
@@ -2630,8 +2596,10 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
                 rebuilt.Coded.Escaped ? 0 : CodeMagnitude(rebuilt.Coded.Code[axis]));
               current[3 * i + axis] = rebuilt.Position[axis];
             }
-            StoreCoordinates(WidenToDoubles(PackFloats(rebuilt.Position)) - pending[k].Prediction,
-              deviation + 3 * (i - first));
+            const PackedPoint position = WidenToDoubles(PackFloats(rebuilt.Position));
+            largestSquaredError =
+              std::max(largestSquaredError, SquaredNorm(position - pending[k].Target));
+            StoreCoordinates(position - pending[k].Prediction, deviation + 3 * (i - first));
           }
           // Summed in group order, as the decoder sums them.
           packed.Sum = { DoublePair{ 0.0, 0.0 }, 0.0 };
@@ -2645,6 +2613,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
         geometry.IncludeBox(packed);
         geometry.Finish();
         work.BlockChecksum[b] = BlockChecksum(current, b, numberOfPoints);
+        work.BlockLargestSquaredError[b] = largestSquaredError;
         state.LastDeviation[b].swap(blockDeviations);
       }
 
@@ -2717,6 +2686,8 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   }
 
   work.AdoptCodedFrame(state, reconstruction);
+  state.CodedLargestSquaredError =
+    *std::max_element(work.BlockLargestSquaredError.begin(), work.BlockLargestSquaredError.end());
   statistics.Matrices = updatedClusters;
   statistics.DirectVertices = correctedVertices;
   statistics.OctreeNodes = clusters;
@@ -2725,6 +2696,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   {
     reconstruction.assign(positions, positions + 3 * numberOfPoints);
     AdoptRawFrame(work.Pool, work.Geometry, reconstruction, state);
+    state.CodedLargestSquaredError = 0.0;
     statistics.Matrices = 0;
     statistics.DirectVertices = numberOfPoints;
     return StoreRawPositions(positions, numberOfPoints);
