@@ -29,9 +29,27 @@ public:
     this->Wide.clear();
   }
 
+  /// The counts of a vertex with more than 254 neighbours in its block.
+  struct WideCounts
+  {
+    std::uint32_t Vertex;
+    std::uint32_t Coded;
+    std::uint32_t Block;
+  };
+
   /// Vertex `vertex` has `coded` neighbours coded before it, and `block` (>= `coded`) in its
   /// block. Set at most once a vertex, in ascending vertex order (the wide list stays sorted).
   void Set(std::uint32_t vertex, std::uint32_t coded, std::uint32_t block)
+  {
+    this->SetInRange(vertex, coded, block, this->Wide);
+  }
+
+  /// Set for threads that each set a range of vertices of their own: the wide counts go to the
+  /// range's `wide` (in ascending vertex order), which AddWide adds range by range, in order.
+  void SetInRange(std::uint32_t vertex,
+    std::uint32_t coded,
+    std::uint32_t block,
+    std::vector<WideCounts>& wide)
   {
     if (block < Escape)
     {
@@ -41,7 +59,13 @@ public:
     }
     this->CodedCount[vertex] = Escape;
     this->BlockCount[vertex] = Escape;
-    this->Wide.push_back({ vertex, coded, block });
+    wide.push_back({ vertex, coded, block });
+  }
+
+  /// The wide counts of a range set by SetInRange, after those of every range before it.
+  void AddWide(const std::vector<WideCounts>& wide)
+  {
+    this->Wide.insert(this->Wide.end(), wide.begin(), wide.end());
   }
 
   /// How many of the vertex's neighbours its block coded before it.
@@ -59,13 +83,6 @@ public:
   }
 
 private:
-  struct WideCounts
-  {
-    std::uint32_t Vertex;
-    std::uint32_t Coded;
-    std::uint32_t Block;
-  };
-
   const WideCounts& WideOf(std::uint32_t vertex) const
   {
     return *std::lower_bound(this->Wide.begin(),

@@ -300,27 +300,29 @@ std::vector<Point> ClusterCentroids(const SequenceState& state, const float* pos
 /// The cluster of a vertex that no cluster has reached yet.
 constexpr std::uint32_t Unreached = std::numeric_limits<std::uint32_t>::max();
 
-/// The topology's part of BuildClusters: returns the seeds of the clusters and sets the cluster
-/// of every vertex their breadth-first search reaches (Unreached elsewhere). It reads no
-/// position, so the decoder runs it while the intra frame's positions decode.
-std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
+/// The connected components of the mesh, one after another in order of discovery (each in
+/// breadth-first order from its first member): Members[Start[c]] up to Members[Start[c + 1]].
+struct MeshComponents
+{
+  std::vector<std::uint32_t> Members;
+  std::vector<std::size_t> Start{ 0 };
+};
+
+/// The first pass of SeedClusters, on its own so that a decoder runs it beside the intra frame's
+/// positions (it reads no position) and then seeds on all its threads.
+MeshComponents ListComponents(const SequenceState& state)
 {
   const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
-  if (numberOfPoints == 0)
-  {
-    return {};
-  }
   // Locals, not the tables' members (nor offsets[v + 1] in a loop's test): every store below is
   // to a uint32 array, which the compiler must otherwise assume may change them, and so reload
   // them per neighbour.
   const std::uint32_t* const offsets = state.Tables->NeighbourOffsets.data();
   const std::uint32_t* const neighbours = state.Tables->Neighbours.data();
-
-  // The components, one after another in order of discovery (each in breadth-first order from
-  // its first member): memberOrder[componentStart[c]] up to memberOrder[componentStart[c + 1]].
+  MeshComponents components;
   std::vector<std::uint32_t> component(numberOfPoints, Unreached);
-  std::vector<std::uint32_t> memberOrder(numberOfPoints);
-  std::vector<std::size_t> componentStart{ 0 };
+  std::vector<std::uint32_t>& memberOrder = components.Members;
+  memberOrder.resize(numberOfPoints);
+  std::vector<std::size_t>& componentStart = components.Start;
   std::size_t listed = 0;
   for (std::uint32_t start = 0; start < numberOfPoints; ++start)
   {
@@ -346,12 +348,43 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
     }
     componentStart.push_back(listed);
   }
-  // Each table goes as soon as it has served: a 2-thread intra decode runs this beside the
-  // positions' decoding, whose grid codes (24 bytes a vertex) are alive meanwhile.
-  std::vector<std::uint32_t>().swap(component);
+  return components;
+}
+
+/// Breadth-first levels this wide or wider are relaxed on the pool's threads, each taking a
+/// share of the level: below it the hand-over (microseconds) costs more than the level (a few
+/// nanoseconds a neighbour). Over the seeding of the 4M-vertex torus, 57% of the vertices relaxed
+/// are in levels of 512 or more (43% on the 1M one).
+constexpr std::size_t SplitLevelVertices = 512;
+
+/// The topology's part of BuildClusters: returns the seeds of the clusters and sets the cluster
+/// of every vertex their breadth-first search reaches (Unreached elsewhere). It reads no
+/// position. The same seeds on any number of threads: a level's vertices are the same set
+/// whatever order its threads list them in, and the seeding reads that set alone.
+std::vector<std::uint32_t> SeedClusters(std::size_t count,
+  MeshComponents components,
+  SequenceState& state,
+  WorkerPool& pool)
+{
+  const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
+  if (numberOfPoints == 0)
+  {
+    return {};
+  }
+  const std::uint32_t* const offsets = state.Tables->NeighbourOffsets.data();
+  const std::uint32_t* const neighbours = state.Tables->Neighbours.data();
+  std::vector<std::uint32_t>& memberOrder = components.Members;
+  std::vector<std::size_t>& componentStart = components.Start;
 
   std::vector<std::uint32_t> seeds;
-  std::vector<std::uint32_t> hops(numberOfPoints, Unreached);
+  // Atomic for the levels relaxed on several threads (relaxed order: the pool's hand-over orders
+  // the levels); elsewhere plain loads and stores on common processors.
+  std::unique_ptr<std::atomic<std::uint32_t>[]> hops(
+    new std::atomic<std::uint32_t>[numberOfPoints]);
+  for (std::size_t i = 0; i < numberOfPoints; ++i)
+  {
+    hops[i].store(Unreached, std::memory_order_relaxed);
+  }
   // A breadth-first search queues each vertex at most once, so one buffer of numberOfPoints
   // entries, filled by index, serves every search below.
   std::vector<std::uint32_t> queue(numberOfPoints);
@@ -369,28 +402,72 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
   // Level by level: a breadth-first search from one vertex lowers each vertex's distance at
   // most once, to its level, so a level's vertices are one run of the queue and join their
   // atHops list together.
+  // The vertices each thread lowers in a level split over the threads, listed in the queue in
+  // the threads' order.
+  std::vector<std::vector<std::uint32_t>> lowered(static_cast<std::size_t>(pool.Size()));
   auto relaxFrom = [&](std::uint32_t seed)
   {
     std::uint32_t* const waiting = queue.data();
-    std::uint32_t* const distance = hops.data();
+    std::atomic<std::uint32_t>* const distance = hops.get();
     std::size_t queued = 0;
     waiting[queued++] = seed;
-    distance[seed] = 0;
+    distance[seed].store(0, std::memory_order_relaxed);
+    // Calls lower(n) for the neighbours n of waiting[first, end) still farther than `further`.
+    const auto relaxLevel =
+      [&](std::size_t first, std::size_t end, std::uint32_t further, auto&& lower)
+    {
+      for (std::size_t next = first; next < end; ++next)
+      {
+        const std::uint32_t v = waiting[next];
+        const std::uint32_t* const last = neighbours + offsets[v + 1];
+        for (const std::uint32_t* n = neighbours + offsets[v]; n != last; ++n)
+        {
+          if (distance[*n].load(std::memory_order_relaxed) > further)
+          {
+            lower(*n);
+          }
+        }
+      }
+    };
     std::size_t levelBegin = 0;
     for (std::uint32_t further = 1; levelBegin < queued; ++further)
     {
       const std::size_t levelEnd = queued;
-      for (std::size_t next = levelBegin; next < levelEnd; ++next)
+      const std::size_t width = levelEnd - levelBegin;
+      if (width < SplitLevelVertices || lowered.size() == 1)
       {
-        const std::uint32_t v = waiting[next];
-        const std::uint32_t* const end = neighbours + offsets[v + 1];
-        for (const std::uint32_t* n = neighbours + offsets[v]; n != end; ++n)
-        {
-          if (distance[*n] > further)
+        relaxLevel(levelBegin,
+          levelEnd,
+          further,
+          [&](std::uint32_t n)
           {
-            distance[*n] = further;
-            waiting[queued++] = *n;
-          }
+            distance[n].store(further, std::memory_order_relaxed);
+            waiting[queued++] = n;
+          });
+      }
+      else
+      {
+        pool.ForEach(lowered.size(),
+          [&](std::size_t part)
+          {
+            std::vector<std::uint32_t>& mine = lowered[part];
+            mine.clear();
+            relaxLevel(levelBegin + part * width / lowered.size(),
+              levelBegin + (part + 1) * width / lowered.size(),
+              further,
+              [&](std::uint32_t n)
+              {
+                // Of two threads lowering the same vertex, the exchange tells one it was first.
+                if (distance[n].exchange(further, std::memory_order_relaxed) > further)
+                {
+                  mine.push_back(n);
+                }
+              });
+          });
+        for (const std::vector<std::uint32_t>& mine : lowered)
+        {
+          std::copy(mine.begin(), mine.end(), waiting + queued);
+          queued += mine.size();
         }
       }
       if (queued > levelEnd)
@@ -413,8 +490,9 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
       const auto farthestHops = static_cast<std::uint32_t>(atHops.size() - 1);
       std::vector<std::uint32_t>& list = atHops.back();
       list.erase(
-        std::remove_if(
-          list.begin(), list.end(), [&](std::uint32_t v) { return hops[v] != farthestHops; }),
+        std::remove_if(list.begin(),
+          list.end(),
+          [&](std::uint32_t v) { return hops[v].load(std::memory_order_relaxed) != farthestHops; }),
         list.end());
       if (!list.empty())
       {
@@ -447,7 +525,8 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
   std::vector<std::uint32_t>().swap(memberOrder);
   std::vector<std::size_t>().swap(componentStart);
   std::vector<std::vector<std::uint32_t>>().swap(atHops);
-  std::vector<std::uint32_t>().swap(hops);
+  std::vector<std::vector<std::uint32_t>>().swap(lowered);
+  hops.reset();
   std::vector<std::uint32_t>().swap(placeInComponent);
   if (seeds.empty())
   {
@@ -544,9 +623,12 @@ void FinishClusters(const float* positions,
 /// enough for a cluster of their own get seeds in proportion to their size, spread by
 /// farthest-point sampling in hops, and grow by breadth-first search; vertices of smaller
 /// components (and isolated points) join the spatially nearest seed.
-void BuildClusters(const float* positions, std::size_t count, SequenceState& state)
+void BuildClusters(const float* positions,
+  std::size_t count,
+  SequenceState& state,
+  WorkerPool& pool)
 {
-  FinishClusters(positions, SeedClusters(count, state), state);
+  FinishClusters(positions, SeedClusters(count, ListComponents(state), state, pool), state);
 }
 
 std::uint32_t FloatBits(float value)
@@ -748,8 +830,9 @@ void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
 }
 
 /// The last deviations of every block, all zero if no predicted frame has set them since the
-/// period history was reset.
-void RequireLastDeviations(SequenceState& state, std::size_t blocks)
+/// period history was reset: made on the pool's threads (24 bytes a vertex and their page faults,
+/// at the first predicted frame of a period).
+void RequireLastDeviations(SequenceState& state, std::size_t blocks, WorkerPool& pool)
 {
   if (!state.LastDeviation.empty())
   {
@@ -757,73 +840,96 @@ void RequireLastDeviations(SequenceState& state, std::size_t blocks)
   }
   const std::size_t numberOfPoints = state.Tables->NumberOfPoints;
   state.LastDeviation.resize(blocks);
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    state.LastDeviation[b].assign(
-      3 * (BlockStart(b + 1, blocks, numberOfPoints) - BlockStart(b, blocks, numberOfPoints)), 0.0);
-  }
+  pool.ForEach(blocks,
+    [&](std::size_t b)
+    {
+      state.LastDeviation[b].assign(
+        3 * (BlockStart(b + 1, blocks, numberOfPoints) - BlockStart(b, blocks, numberOfPoints)),
+        0.0);
+    });
 }
 
 /// The groups of every block (counting sort by cluster, vertex order kept), the neighbour lists
 /// ordered for them, and fresh models. A block's groups list its vertices in coding order, so the
 /// coding ranks of block [begin, end) are [begin, end) too: a neighbour is in the block and coded
 /// before a vertex of rank r when begin <= rank < r (BlockCodedBefore).
-void BuildGroups(SequenceState& state, std::size_t blocks)
+void BuildGroups(SequenceState& state, std::size_t blocks, WorkerPool& pool)
 {
   const std::size_t numberOfPoints = state.Tables->NumberOfPoints;
   const std::size_t clusters = state.Tables->ClusterSize.size();
-  std::vector<std::uint32_t>& offsets = state.Tables->GroupOffsets;
+  ClusterTables& tables = *state.Tables;
+  std::vector<std::uint32_t>& offsets = tables.GroupOffsets;
   offsets.assign(blocks * clusters + 1, 0);
-  // Both passes walk the blocks' vertex ranges, so no table of each vertex's block is needed.
-  auto forEachVertex = [&](auto&& visit)
+  // A block's groups hold its vertices alone, at its own vertex range of the members: the blocks
+  // count, place and order theirs on the pool's threads, each in its own entries of the tables.
+  const auto forEachVertexOf = [&](std::size_t b, auto&& visit)
   {
-    for (std::size_t b = 0; b < blocks; ++b)
+    const std::uint32_t* const clusterOf = tables.ClusterOfVertex.data();
+    for (std::size_t i = BlockStart(b, blocks, numberOfPoints);
+         i < BlockStart(b + 1, blocks, numberOfPoints);
+         ++i)
     {
-      for (std::size_t i = BlockStart(b, blocks, numberOfPoints);
-           i < BlockStart(b + 1, blocks, numberOfPoints);
-           ++i)
-      {
-        visit(b * clusters + state.Tables->ClusterOfVertex[i], i);
-      }
+      visit(b * clusters + clusterOf[i], i);
     }
   };
-  forEachVertex([&offsets](std::size_t group, std::size_t) { ++offsets[group + 1]; });
+  pool.ForEach(blocks,
+    [&](std::size_t b)
+    { forEachVertexOf(b, [&offsets](std::size_t group, std::size_t) { ++offsets[group + 1]; }); });
   for (std::size_t g = 0; g < blocks * clusters; ++g)
   {
     offsets[g + 1] += offsets[g];
   }
   std::vector<std::uint32_t> next(offsets.begin(), offsets.end() - 1);
-  state.Tables->GroupMembers.resize(numberOfPoints);
-  forEachVertex([&](std::size_t group, std::size_t i)
-    { state.Tables->GroupMembers[next[group]++] = static_cast<std::uint32_t>(i); });
-  // The groups say all that the predicted frames need of the clusters' vertices.
-  std::vector<std::uint32_t>().swap(state.Tables->ClusterOfVertex);
-  // Each vertex's place in the order the predicted frames visit their block's vertices, which
-  // only the neighbour lists' order below needs.
-  std::vector<std::uint32_t> codingRank(numberOfPoints);
-  for (std::size_t k = 0; k < numberOfPoints; ++k)
-  {
-    codingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
-  }
-  ClusterTables& tables = *state.Tables;
-  tables.NeighbourEnds.Reset(numberOfPoints);
-  std::vector<std::uint32_t> scratch;
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    const auto begin = static_cast<std::uint32_t>(BlockStart(b, blocks, numberOfPoints));
-    const auto end = static_cast<std::uint32_t>(BlockStart(b + 1, blocks, numberOfPoints));
-    for (std::uint32_t i = begin; i < end; ++i)
+  tables.GroupMembers.resize(numberOfPoints);
+  std::uint32_t* const members = tables.GroupMembers.data();
+  pool.ForEach(blocks,
+    [&](std::size_t b)
     {
-      const CodingNeighbourEnds ends = OrderNeighboursForCoding(tables.NeighbourOffsets.data(),
-        tables.Neighbours.data(),
-        codingRank.data(),
-        begin,
-        end,
-        i,
-        scratch);
-      const std::uint32_t first = tables.NeighbourOffsets[i];
-      tables.NeighbourEnds.Set(i, ends.Coded - first, ends.Block - first);
-    }
+      forEachVertexOf(b,
+        [&](std::size_t group, std::size_t i)
+        { members[next[group]++] = static_cast<std::uint32_t>(i); });
+    });
+  // The groups say all that the predicted frames need of the clusters' vertices (freed before
+  // the ranks are made, as one pass did: the two tables never take memory together).
+  std::vector<std::uint32_t>().swap(tables.ClusterOfVertex);
+  // Each vertex's place in the order the predicted frames visit their block's vertices, which
+  // only the neighbour lists' order below needs (a list holds vertices of other blocks too, so
+  // every rank is made before any list is ordered).
+  std::vector<std::uint32_t> codingRank(numberOfPoints);
+  pool.ForEach(blocks,
+    [&](std::size_t b)
+    {
+      for (std::size_t k = BlockStart(b, blocks, numberOfPoints);
+           k < BlockStart(b + 1, blocks, numberOfPoints);
+           ++k)
+      {
+        codingRank[members[k]] = static_cast<std::uint32_t>(k);
+      }
+    });
+  tables.NeighbourEnds.Reset(numberOfPoints);
+  std::vector<std::vector<NeighbourPartEnds::WideCounts>> wide(blocks);
+  pool.ForEach(blocks,
+    [&](std::size_t b)
+    {
+      const auto begin = static_cast<std::uint32_t>(BlockStart(b, blocks, numberOfPoints));
+      const auto end = static_cast<std::uint32_t>(BlockStart(b + 1, blocks, numberOfPoints));
+      std::vector<std::uint32_t> scratch;
+      for (std::uint32_t i = begin; i < end; ++i)
+      {
+        const CodingNeighbourEnds ends = OrderNeighboursForCoding(tables.NeighbourOffsets.data(),
+          tables.Neighbours.data(),
+          codingRank.data(),
+          begin,
+          end,
+          i,
+          scratch);
+        const std::uint32_t first = tables.NeighbourOffsets[i];
+        tables.NeighbourEnds.SetInRange(i, ends.Coded - first, ends.Block - first, wide[b]);
+      }
+    });
+  for (const std::vector<NeighbourPartEnds::WideCounts>& range : wide)
+  {
+    tables.NeighbourEnds.AddWide(range);
   }
   ResetPeriodHistory(state, blocks);
 }
@@ -1808,8 +1914,9 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   }
   // Released before the cluster tables are built, which is when an intra frame peaks.
   std::vector<std::int64_t>().swap(codes);
-  BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
-  BuildGroups(state, BlockCount(numberOfPoints));
+  BuildClusters(
+    reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state, this->Work().Pool);
+  BuildGroups(state, BlockCount(numberOfPoints), this->Work().Pool);
   MeasureReference(this->Work().Pool, this->Work().Geometry, reconstruction.data(), state);
   state.Window.Reset(numberOfPoints, true);
   this->State = std::move(state);
@@ -1879,9 +1986,9 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
     RequireIntactStream(coder, "intra");
     RequireFiniteDecoded(decoded, "predictive intra");
   };
-  // The clusters' seeds and breadth-first growth need only the topology: on a second thread they
-  // are found while the positions decode (whose stream is one coder, so one thread).
-  std::vector<std::uint32_t> seeds;
+  // The clusters need only the topology: on a second thread their first pass runs while the
+  // positions decode (whose stream is one coder, so one thread), then the seeding on all.
+  MeshComponents components;
   this->Work().Pool.ForEach(2,
     [&](std::size_t task)
     {
@@ -1891,11 +1998,16 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
       }
       else
       {
-        seeds = SeedClusters(ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
+        components = ListComponents(state);
       }
     });
-  FinishClusters(decoded.data(), seeds, state);
-  BuildGroups(state, BlockCount(numberOfPoints));
+  FinishClusters(decoded.data(),
+    SeedClusters(ClusterCount(numberOfPoints, this->Parameters.MaximumError),
+      std::move(components),
+      state,
+      this->Work().Pool),
+    state);
+  BuildGroups(state, BlockCount(numberOfPoints), this->Work().Pool);
   MeasureReference(this->Work().Pool, this->Work().Geometry, decoded.data(), state);
   state.Window.Reset(numberOfPoints, false);
   reconstruction = std::move(decoded);
@@ -2140,7 +2252,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   // Until the motion is chosen nothing of the sequence state has changed: the places to give up.
   this->StopIfCancelled();
 
-  RequireLastDeviations(state, blocks);
+  RequireLastDeviations(state, blocks, work.Pool);
   // Candidate codes per cluster and update kind (keep, translation, full, still), and their bits.
   // With D kept, the best translation is the mean displacement (the relative positions average
   // to zero).
@@ -2823,14 +2935,11 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           MotionSteps(MotionBound(bound, state.LastRootCubeEdge), state.Tables->ClusterRadius[c]));
   }
 
-  RequireLastDeviations(state, blocks);
+  RequireLastDeviations(state, blocks, work.Pool);
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
   work.CodeMagnitudes.Resize(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
+  // Each block sizes its own deviations (at the first predicted frame, 24 bytes a vertex).
   work.Deviation.resize(blocks);
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    work.Deviation[b].resize(state.LastDeviation[b].size());
-  }
   const bool copyWholeModels =
     work.DecodedModelsOf == 0 || work.DecodedModelsOf != state.DecodedContextsId;
   work.DecodedModels.resize(blocks);
@@ -2876,6 +2985,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       codeMagnitudes.ZeroBlock(b);
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
+      work.Deviation[b].resize(state.LastDeviation[b].size());
       for (std::size_t g = b * clusters; g < (b + 1) * clusters; ++g)
       {
         const GroupRange group = GroupOf(state, g);
