@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -412,9 +413,13 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
     std::size_t queued = 0;
     waiting[queued++] = seed;
     distance[seed].store(0, std::memory_order_relaxed);
-    // Calls lower(n) for the neighbours n of waiting[first, end) still farther than `further`.
+    // Lists at `out` the neighbours n of waiting[first, end) still farther than `further` that
+    // lower(distance[n]) lowers to it, and returns the end of the list. Everything it reads is
+    // copied in (the list's end too): the compiler reloads what a reference reaches after every
+    // atomic access.
     const auto relaxLevel =
-      [&](std::size_t first, std::size_t end, std::uint32_t further, auto&& lower)
+      [offsets, neighbours, waiting, distance](
+        std::size_t first, std::size_t end, std::uint32_t further, auto out, auto&& lower)
     {
       for (std::size_t next = first; next < end; ++next)
       {
@@ -422,12 +427,15 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
         const std::uint32_t* const last = neighbours + offsets[v + 1];
         for (const std::uint32_t* n = neighbours + offsets[v]; n != last; ++n)
         {
-          if (distance[*n].load(std::memory_order_relaxed) > further)
+          const std::uint32_t neighbour = *n;
+          if (distance[neighbour].load(std::memory_order_relaxed) > further &&
+            lower(distance[neighbour]))
           {
-            lower(*n);
+            *out++ = neighbour;
           }
         }
       }
+      return out;
     };
     std::size_t levelBegin = 0;
     for (std::uint32_t further = 1; levelBegin < queued; ++further)
@@ -436,14 +444,16 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
       const std::size_t width = levelEnd - levelBegin;
       if (width < SplitLevelVertices || lowered.size() == 1)
       {
-        relaxLevel(levelBegin,
+        const std::uint32_t* const listed = relaxLevel(levelBegin,
           levelEnd,
           further,
-          [&](std::uint32_t n)
+          waiting + queued,
+          [further](std::atomic<std::uint32_t>& hopsOfN)
           {
-            distance[n].store(further, std::memory_order_relaxed);
-            waiting[queued++] = n;
+            hopsOfN.store(further, std::memory_order_relaxed);
+            return true;
           });
+        queued = static_cast<std::size_t>(listed - waiting);
       }
       else
       {
@@ -455,14 +465,10 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
             relaxLevel(levelBegin + part * width / lowered.size(),
               levelBegin + (part + 1) * width / lowered.size(),
               further,
-              [&](std::uint32_t n)
-              {
-                // Of two threads lowering the same vertex, the exchange tells one it was first.
-                if (distance[n].exchange(further, std::memory_order_relaxed) > further)
-                {
-                  mine.push_back(n);
-                }
-              });
+              std::back_inserter(mine),
+              // Of two threads lowering the same vertex, the exchange tells one it was first.
+              [further](std::atomic<std::uint32_t>& hopsOfN)
+              { return hopsOfN.exchange(further, std::memory_order_relaxed) > further; });
           });
         for (const std::vector<std::uint32_t>& mine : lowered)
         {
