@@ -19,7 +19,6 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
-#include <iterator>
 #include <limits>
 #include <string>
 
@@ -413,13 +412,9 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
     std::size_t queued = 0;
     waiting[queued++] = seed;
     distance[seed].store(0, std::memory_order_relaxed);
-    // Lists at `out` the neighbours n of waiting[first, end) still farther than `further` that
-    // lower(distance[n]) lowers to it, and returns the end of the list. Everything it reads is
-    // copied in (the list's end too): the compiler reloads what a reference reaches after every
-    // atomic access.
+    // Calls lower(n) for the neighbours n of waiting[first, end) still farther than `further`.
     const auto relaxLevel =
-      [offsets, neighbours, waiting, distance](
-        std::size_t first, std::size_t end, std::uint32_t further, auto out, auto&& lower)
+      [&](std::size_t first, std::size_t end, std::uint32_t further, auto&& lower)
     {
       for (std::size_t next = first; next < end; ++next)
       {
@@ -427,15 +422,12 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
         const std::uint32_t* const last = neighbours + offsets[v + 1];
         for (const std::uint32_t* n = neighbours + offsets[v]; n != last; ++n)
         {
-          const std::uint32_t neighbour = *n;
-          if (distance[neighbour].load(std::memory_order_relaxed) > further &&
-            lower(distance[neighbour]))
+          if (distance[*n].load(std::memory_order_relaxed) > further)
           {
-            *out++ = neighbour;
+            lower(*n);
           }
         }
       }
-      return out;
     };
     std::size_t levelBegin = 0;
     for (std::uint32_t further = 1; levelBegin < queued; ++further)
@@ -444,16 +436,14 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
       const std::size_t width = levelEnd - levelBegin;
       if (width < SplitLevelVertices || lowered.size() == 1)
       {
-        const std::uint32_t* const listed = relaxLevel(levelBegin,
+        relaxLevel(levelBegin,
           levelEnd,
           further,
-          waiting + queued,
-          [further](std::atomic<std::uint32_t>& hopsOfN)
+          [&](std::uint32_t n)
           {
-            hopsOfN.store(further, std::memory_order_relaxed);
-            return true;
+            distance[n].store(further, std::memory_order_relaxed);
+            waiting[queued++] = n;
           });
-        queued = static_cast<std::size_t>(listed - waiting);
       }
       else
       {
@@ -465,10 +455,14 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
             relaxLevel(levelBegin + part * width / lowered.size(),
               levelBegin + (part + 1) * width / lowered.size(),
               further,
-              std::back_inserter(mine),
-              // Of two threads lowering the same vertex, the exchange tells one it was first.
-              [further](std::atomic<std::uint32_t>& hopsOfN)
-              { return hopsOfN.exchange(further, std::memory_order_relaxed) > further; });
+              [&](std::uint32_t n)
+              {
+                // Of two threads lowering the same vertex, the exchange tells one it was first.
+                if (distance[n].exchange(further, std::memory_order_relaxed) > further)
+                {
+                  mine.push_back(n);
+                }
+              });
           });
         for (const std::vector<std::uint32_t>& mine : lowered)
         {
