@@ -526,6 +526,7 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
   std::vector<std::size_t>().swap(componentStart);
   std::vector<std::vector<std::uint32_t>>().swap(atHops);
   std::vector<std::vector<std::uint32_t>>().swap(lowered);
+  hops.reset();
   std::vector<std::uint32_t>().swap(placeInComponent);
   if (seeds.empty())
   {
@@ -544,97 +545,18 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
     clusterOf[seeds[s]] = static_cast<std::uint32_t>(s);
     queue[queued++] = seeds[s];
   }
-  // Level by level, a vertex joins the cluster of the first vertex of the level before (in queue
-  // order) that neighbours it, and the level lists its vertices in the order of those first
-  // neighbours, then of their lists. A wide level's threads list, for their share of it, the
-  // neighbours still unreached with the queue place of the vertex that reached them, keeping in
-  // `firstReacher` the least place per vertex (an atomic minimum; the distances are spent, so
-  // their table serves); then each keeps the vertices whose least place is in its share, in its
-  // listing's order: the shares, in order, make the level that one thread makes.
-  std::atomic<std::uint32_t>* const firstReacher = hops.get();
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
+  for (std::size_t next = 0; next < queued; ++next)
   {
-    firstReacher[i].store(Unreached, std::memory_order_relaxed);
-  }
-  struct Reached
-  {
-    std::uint32_t Vertex;
-    std::uint32_t Place;
-  };
-  std::vector<std::vector<Reached>> reached(static_cast<std::size_t>(pool.Size()));
-  std::vector<std::vector<std::uint32_t>> joined(reached.size());
-  for (std::size_t levelBegin = 0; levelBegin < queued;)
-  {
-    const std::size_t levelEnd = queued;
-    const std::size_t width = levelEnd - levelBegin;
-    if (width < SplitLevelVertices || reached.size() == 1)
+    const std::uint32_t v = queue[next];
+    const std::uint32_t* const end = neighbours + offsets[v + 1];
+    for (const std::uint32_t* n = neighbours + offsets[v]; n != end; ++n)
     {
-      for (std::size_t next = levelBegin; next < levelEnd; ++next)
+      if (clusterOf[*n] == Unreached)
       {
-        const std::uint32_t v = queue[next];
-        const std::uint32_t* const end = neighbours + offsets[v + 1];
-        for (const std::uint32_t* n = neighbours + offsets[v]; n != end; ++n)
-        {
-          if (clusterOf[*n] == Unreached)
-          {
-            clusterOf[*n] = clusterOf[v];
-            queue[queued++] = *n;
-          }
-        }
+        clusterOf[*n] = clusterOf[v];
+        queue[queued++] = *n;
       }
-      levelBegin = levelEnd;
-      continue;
     }
-    const auto shareBegin = [&](std::size_t share)
-    { return levelBegin + share * width / reached.size(); };
-    pool.ForEach(reached.size(),
-      [&](std::size_t share)
-      {
-        std::vector<Reached>& mine = reached[share];
-        mine.clear();
-        for (std::size_t next = shareBegin(share); next < shareBegin(share + 1); ++next)
-        {
-          const std::uint32_t v = queue[next];
-          const std::uint32_t* const end = neighbours + offsets[v + 1];
-          for (const std::uint32_t* n = neighbours + offsets[v]; n != end; ++n)
-          {
-            if (clusterOf[*n] != Unreached)
-            {
-              continue;
-            }
-            const auto place = static_cast<std::uint32_t>(next);
-            std::uint32_t least = firstReacher[*n].load(std::memory_order_relaxed);
-            while (place < least &&
-              !firstReacher[*n].compare_exchange_weak(least, place, std::memory_order_relaxed))
-            {
-            }
-            if (place < least)
-            {
-              mine.push_back({ *n, place });
-            }
-          }
-        }
-      });
-    pool.ForEach(reached.size(),
-      [&](std::size_t share)
-      {
-        std::vector<std::uint32_t>& kept = joined[share];
-        kept.clear();
-        for (const Reached& candidate : reached[share])
-        {
-          if (firstReacher[candidate.Vertex].load(std::memory_order_relaxed) == candidate.Place)
-          {
-            clusterOf[candidate.Vertex] = clusterOf[queue[candidate.Place]];
-            kept.push_back(candidate.Vertex);
-          }
-        }
-      });
-    for (const std::vector<std::uint32_t>& kept : joined)
-    {
-      std::copy(kept.begin(), kept.end(), queue.begin() + static_cast<std::ptrdiff_t>(queued));
-      queued += kept.size();
-    }
-    levelBegin = levelEnd;
   }
   return seeds;
 }
