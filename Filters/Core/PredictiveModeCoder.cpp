@@ -300,29 +300,27 @@ std::vector<Point> ClusterCentroids(const SequenceState& state, const float* pos
 /// The cluster of a vertex that no cluster has reached yet.
 constexpr std::uint32_t Unreached = std::numeric_limits<std::uint32_t>::max();
 
-/// The connected components of the mesh, one after another in order of discovery (each in
-/// breadth-first order from its first member): Members[Start[c]] up to Members[Start[c + 1]].
-struct MeshComponents
-{
-  std::vector<std::uint32_t> Members;
-  std::vector<std::size_t> Start{ 0 };
-};
-
-/// The first pass of SeedClusters, on its own so that a decoder runs it beside the intra frame's
-/// positions (it reads no position) and then seeds on all its threads.
-MeshComponents ListComponents(const SequenceState& state)
+/// The topology's part of BuildClusters: returns the seeds of the clusters and sets the cluster
+/// of every vertex their breadth-first search reaches (Unreached elsewhere). It reads no
+/// position, so the decoder runs it while the intra frame's positions decode.
+std::vector<std::uint32_t> SeedClusters(std::size_t count, SequenceState& state)
 {
   const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
+  if (numberOfPoints == 0)
+  {
+    return {};
+  }
   // Locals, not the tables' members (nor offsets[v + 1] in a loop's test): every store below is
   // to a uint32 array, which the compiler must otherwise assume may change them, and so reload
   // them per neighbour.
   const std::uint32_t* const offsets = state.Tables->NeighbourOffsets.data();
   const std::uint32_t* const neighbours = state.Tables->Neighbours.data();
-  MeshComponents components;
+
+  // The components, one after another in order of discovery (each in breadth-first order from
+  // its first member): memberOrder[componentStart[c]] up to memberOrder[componentStart[c + 1]].
   std::vector<std::uint32_t> component(numberOfPoints, Unreached);
-  std::vector<std::uint32_t>& memberOrder = components.Members;
-  memberOrder.resize(numberOfPoints);
-  std::vector<std::size_t>& componentStart = components.Start;
+  std::vector<std::uint32_t> memberOrder(numberOfPoints);
+  std::vector<std::size_t> componentStart{ 0 };
   std::size_t listed = 0;
   for (std::uint32_t start = 0; start < numberOfPoints; ++start)
   {
@@ -348,43 +346,12 @@ MeshComponents ListComponents(const SequenceState& state)
     }
     componentStart.push_back(listed);
   }
-  return components;
-}
-
-/// Breadth-first levels this wide or wider are relaxed on the pool's threads, each taking a
-/// share of the level: below it the hand-over (microseconds) costs more than the level (a few
-/// nanoseconds a neighbour). Over the seeding of the 4M-vertex torus, 57% of the vertices relaxed
-/// are in levels of 512 or more (43% on the 1M one).
-constexpr std::size_t SplitLevelVertices = 512;
-
-/// The topology's part of BuildClusters: returns the seeds of the clusters and sets the cluster
-/// of every vertex their breadth-first search reaches (Unreached elsewhere). It reads no
-/// position. The same seeds on any number of threads: a level's vertices are the same set
-/// whatever order its threads list them in, and the seeding reads that set alone.
-std::vector<std::uint32_t> SeedClusters(std::size_t count,
-  MeshComponents components,
-  SequenceState& state,
-  WorkerPool& pool)
-{
-  const std::size_t numberOfPoints = state.Tables->NeighbourOffsets.size() - 1;
-  if (numberOfPoints == 0)
-  {
-    return {};
-  }
-  const std::uint32_t* const offsets = state.Tables->NeighbourOffsets.data();
-  const std::uint32_t* const neighbours = state.Tables->Neighbours.data();
-  std::vector<std::uint32_t>& memberOrder = components.Members;
-  std::vector<std::size_t>& componentStart = components.Start;
+  // Each table goes as soon as it has served: a 2-thread intra decode runs this beside the
+  // positions' decoding, whose grid codes (24 bytes a vertex) are alive meanwhile.
+  std::vector<std::uint32_t>().swap(component);
 
   std::vector<std::uint32_t> seeds;
-  // Atomic for the levels relaxed on several threads (relaxed order: the pool's hand-over orders
-  // the levels); elsewhere plain loads and stores on common processors.
-  std::unique_ptr<std::atomic<std::uint32_t>[]> hops(
-    new std::atomic<std::uint32_t>[numberOfPoints]);
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
-  {
-    hops[i].store(Unreached, std::memory_order_relaxed);
-  }
+  std::vector<std::uint32_t> hops(numberOfPoints, Unreached);
   // A breadth-first search queues each vertex at most once, so one buffer of numberOfPoints
   // entries, filled by index, serves every search below.
   std::vector<std::uint32_t> queue(numberOfPoints);
@@ -402,72 +369,28 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
   // Level by level: a breadth-first search from one vertex lowers each vertex's distance at
   // most once, to its level, so a level's vertices are one run of the queue and join their
   // atHops list together.
-  // The vertices each thread lowers in a level split over the threads, listed in the queue in
-  // the threads' order.
-  std::vector<std::vector<std::uint32_t>> lowered(static_cast<std::size_t>(pool.Size()));
   auto relaxFrom = [&](std::uint32_t seed)
   {
     std::uint32_t* const waiting = queue.data();
-    std::atomic<std::uint32_t>* const distance = hops.get();
+    std::uint32_t* const distance = hops.data();
     std::size_t queued = 0;
     waiting[queued++] = seed;
-    distance[seed].store(0, std::memory_order_relaxed);
-    // Calls lower(n) for the neighbours n of waiting[first, end) still farther than `further`.
-    const auto relaxLevel =
-      [&](std::size_t first, std::size_t end, std::uint32_t further, auto&& lower)
-    {
-      for (std::size_t next = first; next < end; ++next)
-      {
-        const std::uint32_t v = waiting[next];
-        const std::uint32_t* const last = neighbours + offsets[v + 1];
-        for (const std::uint32_t* n = neighbours + offsets[v]; n != last; ++n)
-        {
-          if (distance[*n].load(std::memory_order_relaxed) > further)
-          {
-            lower(*n);
-          }
-        }
-      }
-    };
+    distance[seed] = 0;
     std::size_t levelBegin = 0;
     for (std::uint32_t further = 1; levelBegin < queued; ++further)
     {
       const std::size_t levelEnd = queued;
-      const std::size_t width = levelEnd - levelBegin;
-      if (width < SplitLevelVertices || lowered.size() == 1)
+      for (std::size_t next = levelBegin; next < levelEnd; ++next)
       {
-        relaxLevel(levelBegin,
-          levelEnd,
-          further,
-          [&](std::uint32_t n)
-          {
-            distance[n].store(further, std::memory_order_relaxed);
-            waiting[queued++] = n;
-          });
-      }
-      else
-      {
-        pool.ForEach(lowered.size(),
-          [&](std::size_t part)
-          {
-            std::vector<std::uint32_t>& mine = lowered[part];
-            mine.clear();
-            relaxLevel(levelBegin + part * width / lowered.size(),
-              levelBegin + (part + 1) * width / lowered.size(),
-              further,
-              [&](std::uint32_t n)
-              {
-                // Of two threads lowering the same vertex, the exchange tells one it was first.
-                if (distance[n].exchange(further, std::memory_order_relaxed) > further)
-                {
-                  mine.push_back(n);
-                }
-              });
-          });
-        for (const std::vector<std::uint32_t>& mine : lowered)
+        const std::uint32_t v = waiting[next];
+        const std::uint32_t* const end = neighbours + offsets[v + 1];
+        for (const std::uint32_t* n = neighbours + offsets[v]; n != end; ++n)
         {
-          std::copy(mine.begin(), mine.end(), waiting + queued);
-          queued += mine.size();
+          if (distance[*n] > further)
+          {
+            distance[*n] = further;
+            waiting[queued++] = *n;
+          }
         }
       }
       if (queued > levelEnd)
@@ -490,9 +413,8 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
       const auto farthestHops = static_cast<std::uint32_t>(atHops.size() - 1);
       std::vector<std::uint32_t>& list = atHops.back();
       list.erase(
-        std::remove_if(list.begin(),
-          list.end(),
-          [&](std::uint32_t v) { return hops[v].load(std::memory_order_relaxed) != farthestHops; }),
+        std::remove_if(
+          list.begin(), list.end(), [&](std::uint32_t v) { return hops[v] != farthestHops; }),
         list.end());
       if (!list.empty())
       {
@@ -525,8 +447,7 @@ std::vector<std::uint32_t> SeedClusters(std::size_t count,
   std::vector<std::uint32_t>().swap(memberOrder);
   std::vector<std::size_t>().swap(componentStart);
   std::vector<std::vector<std::uint32_t>>().swap(atHops);
-  std::vector<std::vector<std::uint32_t>>().swap(lowered);
-  hops.reset();
+  std::vector<std::uint32_t>().swap(hops);
   std::vector<std::uint32_t>().swap(placeInComponent);
   if (seeds.empty())
   {
@@ -623,12 +544,9 @@ void FinishClusters(const float* positions,
 /// enough for a cluster of their own get seeds in proportion to their size, spread by
 /// farthest-point sampling in hops, and grow by breadth-first search; vertices of smaller
 /// components (and isolated points) join the spatially nearest seed.
-void BuildClusters(const float* positions,
-  std::size_t count,
-  SequenceState& state,
-  WorkerPool& pool)
+void BuildClusters(const float* positions, std::size_t count, SequenceState& state)
 {
-  FinishClusters(positions, SeedClusters(count, ListComponents(state), state, pool), state);
+  FinishClusters(positions, SeedClusters(count, state), state);
 }
 
 std::uint32_t FloatBits(float value)
@@ -1914,8 +1832,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   }
   // Released before the cluster tables are built, which is when an intra frame peaks.
   std::vector<std::int64_t>().swap(codes);
-  BuildClusters(
-    reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state, this->Work().Pool);
+  BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
   BuildGroups(state, BlockCount(numberOfPoints), this->Work().Pool);
   MeasureReference(this->Work().Pool, this->Work().Geometry, reconstruction.data(), state);
   state.Window.Reset(numberOfPoints, true);
@@ -1986,9 +1903,9 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
     RequireIntactStream(coder, "intra");
     RequireFiniteDecoded(decoded, "predictive intra");
   };
-  // The clusters need only the topology: on a second thread their first pass runs while the
-  // positions decode (whose stream is one coder, so one thread), then the seeding on all.
-  MeshComponents components;
+  // The clusters' seeds and breadth-first growth need only the topology: on a second thread they
+  // are found while the positions decode (whose stream is one coder, so one thread).
+  std::vector<std::uint32_t> seeds;
   this->Work().Pool.ForEach(2,
     [&](std::size_t task)
     {
@@ -1998,15 +1915,10 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
       }
       else
       {
-        components = ListComponents(state);
+        seeds = SeedClusters(ClusterCount(numberOfPoints, this->Parameters.MaximumError), state);
       }
     });
-  FinishClusters(decoded.data(),
-    SeedClusters(ClusterCount(numberOfPoints, this->Parameters.MaximumError),
-      std::move(components),
-      state,
-      this->Work().Pool),
-    state);
+  FinishClusters(decoded.data(), seeds, state);
   BuildGroups(state, BlockCount(numberOfPoints), this->Work().Pool);
   MeasureReference(this->Work().Pool, this->Work().Geometry, decoded.data(), state);
   state.Window.Reset(numberOfPoints, false);
