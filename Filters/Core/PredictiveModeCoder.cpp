@@ -697,8 +697,9 @@ void ResetPeriodHistory(SequenceState& state, std::size_t blocks)
 }
 
 /// The last deviations of every block, all zero if no predicted frame has set them since the
-/// period history was reset.
-void RequireLastDeviations(SequenceState& state, std::size_t blocks)
+/// period history was reset: made on the pool's threads (24 bytes a vertex and their page faults,
+/// at the first predicted frame of a period).
+void RequireLastDeviations(SequenceState& state, std::size_t blocks, WorkerPool& pool)
 {
   if (!state.LastDeviation.empty())
   {
@@ -706,73 +707,96 @@ void RequireLastDeviations(SequenceState& state, std::size_t blocks)
   }
   const std::size_t numberOfPoints = state.Tables->NumberOfPoints;
   state.LastDeviation.resize(blocks);
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    state.LastDeviation[b].assign(
-      3 * (BlockStart(b + 1, blocks, numberOfPoints) - BlockStart(b, blocks, numberOfPoints)), 0.0);
-  }
+  pool.ForEach(blocks,
+    [&](std::size_t b)
+    {
+      state.LastDeviation[b].assign(
+        3 * (BlockStart(b + 1, blocks, numberOfPoints) - BlockStart(b, blocks, numberOfPoints)),
+        0.0);
+    });
 }
 
 /// The groups of every block (counting sort by cluster, vertex order kept), the neighbour lists
 /// ordered for them, and fresh models. A block's groups list its vertices in coding order, so the
 /// coding ranks of block [begin, end) are [begin, end) too: a neighbour is in the block and coded
 /// before a vertex of rank r when begin <= rank < r (BlockCodedBefore).
-void BuildGroups(SequenceState& state, std::size_t blocks)
+void BuildGroups(SequenceState& state, std::size_t blocks, WorkerPool& pool)
 {
   const std::size_t numberOfPoints = state.Tables->NumberOfPoints;
   const std::size_t clusters = state.Tables->ClusterSize.size();
-  std::vector<std::uint32_t>& offsets = state.Tables->GroupOffsets;
+  ClusterTables& tables = *state.Tables;
+  std::vector<std::uint32_t>& offsets = tables.GroupOffsets;
   offsets.assign(blocks * clusters + 1, 0);
-  // Both passes walk the blocks' vertex ranges, so no table of each vertex's block is needed.
-  auto forEachVertex = [&](auto&& visit)
+  // A block's groups hold its vertices alone, at its own vertex range of the members: the blocks
+  // count, place and order theirs on the pool's threads, each in its own entries of the tables.
+  const auto forEachVertexOf = [&](std::size_t b, auto&& visit)
   {
-    for (std::size_t b = 0; b < blocks; ++b)
+    const std::uint32_t* const clusterOf = tables.ClusterOfVertex.data();
+    for (std::size_t i = BlockStart(b, blocks, numberOfPoints);
+         i < BlockStart(b + 1, blocks, numberOfPoints);
+         ++i)
     {
-      for (std::size_t i = BlockStart(b, blocks, numberOfPoints);
-           i < BlockStart(b + 1, blocks, numberOfPoints);
-           ++i)
-      {
-        visit(b * clusters + state.Tables->ClusterOfVertex[i], i);
-      }
+      visit(b * clusters + clusterOf[i], i);
     }
   };
-  forEachVertex([&offsets](std::size_t group, std::size_t) { ++offsets[group + 1]; });
+  pool.ForEach(blocks,
+    [&](std::size_t b)
+    { forEachVertexOf(b, [&offsets](std::size_t group, std::size_t) { ++offsets[group + 1]; }); });
   for (std::size_t g = 0; g < blocks * clusters; ++g)
   {
     offsets[g + 1] += offsets[g];
   }
   std::vector<std::uint32_t> next(offsets.begin(), offsets.end() - 1);
-  state.Tables->GroupMembers.resize(numberOfPoints);
-  forEachVertex([&](std::size_t group, std::size_t i)
-    { state.Tables->GroupMembers[next[group]++] = static_cast<std::uint32_t>(i); });
-  // The groups say all that the predicted frames need of the clusters' vertices.
-  std::vector<std::uint32_t>().swap(state.Tables->ClusterOfVertex);
-  // Each vertex's place in the order the predicted frames visit their block's vertices, which
-  // only the neighbour lists' order below needs.
-  std::vector<std::uint32_t> codingRank(numberOfPoints);
-  for (std::size_t k = 0; k < numberOfPoints; ++k)
-  {
-    codingRank[state.Tables->GroupMembers[k]] = static_cast<std::uint32_t>(k);
-  }
-  ClusterTables& tables = *state.Tables;
-  tables.NeighbourEnds.Reset(numberOfPoints);
-  std::vector<std::uint32_t> scratch;
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    const auto begin = static_cast<std::uint32_t>(BlockStart(b, blocks, numberOfPoints));
-    const auto end = static_cast<std::uint32_t>(BlockStart(b + 1, blocks, numberOfPoints));
-    for (std::uint32_t i = begin; i < end; ++i)
+  tables.GroupMembers.resize(numberOfPoints);
+  std::uint32_t* const members = tables.GroupMembers.data();
+  pool.ForEach(blocks,
+    [&](std::size_t b)
     {
-      const CodingNeighbourEnds ends = OrderNeighboursForCoding(tables.NeighbourOffsets.data(),
-        tables.Neighbours.data(),
-        codingRank.data(),
-        begin,
-        end,
-        i,
-        scratch);
-      const std::uint32_t first = tables.NeighbourOffsets[i];
-      tables.NeighbourEnds.Set(i, ends.Coded - first, ends.Block - first);
-    }
+      forEachVertexOf(b,
+        [&](std::size_t group, std::size_t i)
+        { members[next[group]++] = static_cast<std::uint32_t>(i); });
+    });
+  // The groups say all that the predicted frames need of the clusters' vertices (freed before
+  // the ranks are made, as one pass did: the two tables never take memory together).
+  std::vector<std::uint32_t>().swap(tables.ClusterOfVertex);
+  // Each vertex's place in the order the predicted frames visit their block's vertices, which
+  // only the neighbour lists' order below needs (a list holds vertices of other blocks too, so
+  // every rank is made before any list is ordered).
+  std::vector<std::uint32_t> codingRank(numberOfPoints);
+  pool.ForEach(blocks,
+    [&](std::size_t b)
+    {
+      for (std::size_t k = BlockStart(b, blocks, numberOfPoints);
+           k < BlockStart(b + 1, blocks, numberOfPoints);
+           ++k)
+      {
+        codingRank[members[k]] = static_cast<std::uint32_t>(k);
+      }
+    });
+  tables.NeighbourEnds.Reset(numberOfPoints);
+  std::vector<std::vector<NeighbourPartEnds::WideCounts>> wide(blocks);
+  pool.ForEach(blocks,
+    [&](std::size_t b)
+    {
+      const auto begin = static_cast<std::uint32_t>(BlockStart(b, blocks, numberOfPoints));
+      const auto end = static_cast<std::uint32_t>(BlockStart(b + 1, blocks, numberOfPoints));
+      std::vector<std::uint32_t> scratch;
+      for (std::uint32_t i = begin; i < end; ++i)
+      {
+        const CodingNeighbourEnds ends = OrderNeighboursForCoding(tables.NeighbourOffsets.data(),
+          tables.Neighbours.data(),
+          codingRank.data(),
+          begin,
+          end,
+          i,
+          scratch);
+        const std::uint32_t first = tables.NeighbourOffsets[i];
+        tables.NeighbourEnds.SetInRange(i, ends.Coded - first, ends.Block - first, wide[b]);
+      }
+    });
+  for (const std::vector<NeighbourPartEnds::WideCounts>& range : wide)
+  {
+    tables.NeighbourEnds.AddWide(range);
   }
   ResetPeriodHistory(state, blocks);
 }
@@ -1764,7 +1788,7 @@ std::vector<std::uint8_t> PredictiveModeCoder::EncodeIntra(const float* position
   // Released before the cluster tables are built, which is when an intra frame peaks.
   std::vector<std::int64_t>().swap(codes);
   BuildClusters(reconstruction.data(), ClusterCount(numberOfPoints, maximumError), state);
-  BuildGroups(state, BlockCount(numberOfPoints));
+  BuildGroups(state, BlockCount(numberOfPoints), this->Work().Pool);
   MeasureReference(this->Work().Pool, this->Work().Geometry, reconstruction.data(), state);
   state.Window.Reset(numberOfPoints, true);
   this->State = std::move(state);
@@ -1850,7 +1874,7 @@ void PredictiveModeCoder::DecodeIntra(ByteSpan payload,
       }
     });
   FinishClusters(decoded.data(), seeds, state);
-  BuildGroups(state, BlockCount(numberOfPoints));
+  BuildGroups(state, BlockCount(numberOfPoints), this->Work().Pool);
   MeasureReference(this->Work().Pool, this->Work().Geometry, decoded.data(), state);
   state.Window.Reset(numberOfPoints, false);
   reconstruction = std::move(decoded);
@@ -2099,7 +2123,7 @@ std::optional<std::vector<std::uint8_t>> PredictiveModeCoder::EncodePredictedFra
   // Until the motion is chosen nothing of the sequence state has changed: the places to give up.
   this->StopIfCancelled();
 
-  RequireLastDeviations(state, blocks);
+  RequireLastDeviations(state, blocks, work.Pool);
   // Candidate codes per cluster and update kind (keep, translation, full, still), and their bits.
   // With D kept, the best translation is the mean displacement (the relative positions average
   // to zero).
@@ -2795,14 +2819,11 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
           MotionSteps(MotionBound(bound, state.LastRootCubeEdge), state.Tables->ClusterRadius[c]));
   }
 
-  RequireLastDeviations(state, blocks);
+  RequireLastDeviations(state, blocks, work.Pool);
   work.PrepareFrame(state, numberOfPoints, blocks, clusters);
   work.CodeMagnitudes.Resize(3 * numberOfPoints, BlockFirstValues(blocks, numberOfPoints));
+  // Each block sizes its own deviations (at the first predicted frame, 24 bytes a vertex).
   work.Deviation.resize(blocks);
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    work.Deviation[b].resize(state.LastDeviation[b].size());
-  }
   const bool copyWholeModels =
     work.DecodedModelsOf == 0 || work.DecodedModelsOf != state.DecodedContextsId;
   work.DecodedModels.resize(blocks);
@@ -2848,6 +2869,7 @@ void PredictiveModeCoder::DecodePredicted(ByteSpan payload, std::vector<float>& 
       codeMagnitudes.ZeroBlock(b);
       std::vector<Correction>& corrections = work.BlockCorrections[b];
       corrections.clear();
+      work.Deviation[b].resize(state.LastDeviation[b].size());
       for (std::size_t g = b * clusters; g < (b + 1) * clusters; ++g)
       {
         const GroupRange group = GroupOf(state, g);
