@@ -1,6 +1,7 @@
 #include "ArrayCompanion.h"
 
 #include "FloatValues.h"
+#include "MeshNeighbours.h"
 #include "ModeCoder.h"
 
 #include <cmath>
@@ -25,16 +26,7 @@ void ForEachCellPoint(const Topology& topology, const Visit& visit)
       }
     }
   };
-  if (topology.Kind == MeshKind::UnstructuredGrid)
-  {
-    walk(topology.Cells);
-    return;
-  }
-  for (const CellArray* cells :
-    { &topology.Verts, &topology.Lines, &topology.Polys, &topology.Strips })
-  {
-    walk(*cells);
-  }
+  ForEachCellArray(topology, walk);
 }
 }
 

@@ -48,16 +48,7 @@ struct CellPoints
         this->End.push_back(cells.Connectivity.data() + cells.Offsets[c + 1]);
       }
     };
-    if (topology.Kind == MeshKind::UnstructuredGrid)
-    {
-      add(topology.Cells);
-      return;
-    }
-    for (const CellArray* cells :
-      { &topology.Verts, &topology.Lines, &topology.Polys, &topology.Strips })
-    {
-      add(*cells);
-    }
+    ForEachCellArray(topology, add);
   }
 
   std::size_t Size(std::size_t cell) const

@@ -7,6 +7,7 @@
 #include "AffineOctreeCodec.h"
 
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 namespace aoc
@@ -43,6 +44,23 @@ struct MeshNeighbours
 
 /// The number of cells a cell array of `topology` has a tuple for.
 std::uint64_t NumberOfCells(const Topology& topology);
+
+/// Calls visit(cells) for each cell array of `topology` in the order of its cell data: the grid's
+/// cells, or a polygonal mesh's verts, lines, polys and strips.
+template<class Visit>
+void ForEachCellArray(const Topology& topology, const Visit& visit)
+{
+  if (topology.Kind == MeshKind::UnstructuredGrid)
+  {
+    visit(topology.Cells);
+    return;
+  }
+  for (const CellArray* cells :
+    { &topology.Verts, &topology.Lines, &topology.Polys, &topology.Strips })
+  {
+    visit(*cells);
+  }
+}
 
 } // namespace aoc
 
