@@ -182,11 +182,22 @@ void AttributeCoder::Start(const AttributeSet& schema, const Topology& topology)
       }
     }
   }
+  // The cells of each point, which the companion means and the cell neighbours both read: made
+  // once for both.
+  std::shared_ptr<const PointCells> incidence;
+  const auto incidenceOf = [&]()
+  {
+    if (!incidence)
+    {
+      incidence = std::make_shared<const PointCells>(PointCells::Of(topology));
+    }
+    return incidence;
+  };
   for (std::size_t i = 0; i < schema.Arrays.size(); ++i)
   {
     if (this->CellArrayOf(i) && !this->Incidence)
     {
-      this->Incidence = std::make_shared<const PointCells>(PointCells::Of(topology));
+      this->Incidence = incidenceOf();
     }
   }
   for (const DataArray& array : schema.Arrays)
@@ -205,7 +216,9 @@ void AttributeCoder::Start(const AttributeSet& schema, const Topology& topology)
     if (array.Location == ArrayLocation::Cell && !this->CellNeighbours)
     {
       this->CellNeighbours =
-        std::make_shared<const MeshNeighbours>(MeshNeighbours::OfCells(topology));
+        std::make_shared<const MeshNeighbours>(MeshNeighbours::OfCells(topology, *incidenceOf()));
+      // Kept only where a companion reads it (Incidence), not beside the point neighbours.
+      incidence.reset();
     }
   }
   this->Bytes.assign(schema.Arrays.size(), 0);

@@ -8,6 +8,8 @@
 // nearest translates and theirs.
 #include "MeshNeighbours.h"
 
+#include "ArrayCompanion.h"
+
 #include <algorithm>
 
 namespace aoc
@@ -80,60 +82,11 @@ struct CellPoints
   }
 };
 
-/// The cells holding each point, each once, in increasing order, as compressed rows.
-struct DistinctPointCells
-{
-  std::vector<std::uint64_t> Offsets;
-  std::vector<std::uint32_t> Cells;
-
-  DistinctPointCells(const CellPoints& points, std::uint64_t numberOfPoints)
-    : Offsets(numberOfPoints + 1, 0)
-  {
-    // A cell listing a point twice is held once: the point's row ends with it already.
-    const auto forEach = [&](const auto& visit)
-    {
-      for (std::uint32_t cell = 0; cell < points.Begin.size(); ++cell)
-      {
-        for (const CellArray::Value* p = points.Begin[cell]; p != points.End[cell]; ++p)
-        {
-          visit(cell, static_cast<std::size_t>(*p));
-        }
-      }
-    };
-    std::vector<std::uint32_t> last(numberOfPoints, ~0u);
-    forEach(
-      [&](std::uint32_t cell, std::size_t point)
-      {
-        if (last[point] != cell)
-        {
-          last[point] = cell;
-          ++this->Offsets[point + 1];
-        }
-      });
-    for (std::size_t i = 1; i < this->Offsets.size(); ++i)
-    {
-      this->Offsets[i] += this->Offsets[i - 1];
-    }
-    this->Cells.resize(this->Offsets.back());
-    std::vector<std::uint64_t> next(this->Offsets.begin(), this->Offsets.end() - 1);
-    std::fill(last.begin(), last.end(), ~0u);
-    forEach(
-      [&](std::uint32_t cell, std::size_t point)
-      {
-        if (last[point] != cell)
-        {
-          last[point] = cell;
-          this->Cells[next[point]++] = cell;
-        }
-      });
-  }
-};
 }
 
-MeshNeighbours MeshNeighbours::OfCells(const Topology& topology)
+MeshNeighbours MeshNeighbours::OfCells(const Topology& topology, const PointCells& holders)
 {
   const CellPoints points(topology);
-  const DistinctPointCells holders(points, topology.NumberOfPoints);
   const std::size_t cells = points.Begin.size();
   MeshNeighbours neighbours;
   neighbours.Offsets.reserve(cells + 1);
@@ -151,12 +104,17 @@ MeshNeighbours MeshNeighbours::OfCells(const Topology& topology)
       const std::uint32_t* row = holders.Cells.data() + holders.Offsets[*p];
       const std::uint32_t* below =
         std::lower_bound(row, holders.Cells.data() + holders.Offsets[*p + 1], cell);
-      for (const std::uint32_t* k = below -
-             std::min<std::ptrdiff_t>(
-               below - row, static_cast<std::ptrdiff_t>(NearestCellsOfAPoint));
-           k != below;
-           ++k)
+      // The nearest distinct cells below, from the nearest down: a cell listing the point twice
+      // is in the row twice, side by side, and counts once.
+      std::size_t met = 0;
+      for (const std::uint32_t* k = below; k != row && met < NearestCellsOfAPoint;)
       {
+        --k;
+        if (k + 1 != below && k[1] == *k)
+        {
+          continue;
+        }
+        ++met;
         if (seen[*k] != cell + 1)
         {
           seen[*k] = cell + 1;

@@ -13,6 +13,8 @@
 namespace aoc
 {
 
+struct PointCells;
+
 /// Compressed rows: the lower-id neighbours of point i are Ids[Offsets[i]] .. Ids[Offsets[i+1]-1].
 struct MeshNeighbours
 {
@@ -32,8 +34,8 @@ struct MeshNeighbours
   /// its own less a constant; the 3 of the smallest shifts, for cells of up to 8 points) and one
   /// parallelogram, two translates a < b and the first of a's neighbours that is the cell
   /// shifted by both, of the smallest shifts; the Chain when fewer than half the cells have a
-  /// translate (CellNeighbours.cpp).
-  static MeshNeighbours OfCells(const Topology& topology);
+  /// translate (CellNeighbours.cpp). `holders`: the cells of each point (PointCells::Of).
+  static MeshNeighbours OfCells(const Topology& topology, const PointCells& holders);
   /// The chain i-1 -> i of `tuples` tuples.
   static MeshNeighbours Chain(std::uint64_t tuples);
 

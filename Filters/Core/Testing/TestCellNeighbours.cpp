@@ -2,6 +2,7 @@
 // section"): a cell's lower-id translates and their parallelograms, across the kinds of a
 // polygonal mesh and in an unstructured grid, and the chain when the cells are not translates.
 #include "AocTestSupport.h"
+#include "ArrayCompanion.h"
 #include "MeshNeighbours.h"
 
 #include <cstdint>
@@ -45,7 +46,8 @@ void TestQuadGrid()
       AddCell(mesh.Polys, { p, p + 1, p + 5, p + 4 });
     }
   }
-  const aoc::MeshNeighbours neighbours = aoc::MeshNeighbours::OfCells(mesh);
+  const aoc::MeshNeighbours neighbours =
+    aoc::MeshNeighbours::OfCells(mesh, aoc::PointCells::Of(mesh));
   AOC_CHECK(neighbours.Tuples() == 10);
   AOC_CHECK(NeighboursOf(neighbours, 0).empty());
   AOC_CHECK(NeighboursOf(neighbours, 1).empty());
@@ -73,7 +75,8 @@ void TestHexahedra()
     AddCell(grid.Cells, { x, x + 1, x + 4, x + 3, x + 6, x + 7, x + 10, x + 9 });
     grid.CellTypes.push_back(12);
   }
-  const aoc::MeshNeighbours neighbours = aoc::MeshNeighbours::OfCells(grid);
+  const aoc::MeshNeighbours neighbours =
+    aoc::MeshNeighbours::OfCells(grid, aoc::PointCells::Of(grid));
   AOC_CHECK(neighbours.Tuples() == 2);
   AOC_CHECK(NeighboursOf(neighbours, 0).empty());
   AOC_CHECK((NeighboursOf(neighbours, 1) == Ids{ 0 }));
@@ -99,7 +102,8 @@ void TestHexahedronKeepsItsNearestTranslates()
       }
     }
   }
-  const aoc::MeshNeighbours neighbours = aoc::MeshNeighbours::OfCells(grid);
+  const aoc::MeshNeighbours neighbours =
+    aoc::MeshNeighbours::OfCells(grid, aoc::PointCells::Of(grid));
   AOC_CHECK((NeighboursOf(neighbours, 13) == Ids{ 10, 11, 12 }));
   AOC_CHECK((NeighboursOf(neighbours, 4) == Ids{ 1, 2, 3 }));
 }
@@ -117,18 +121,41 @@ void TestUntranslatedCellsTakeTheChain()
     AddCell(fan.Polys, { 0, k, k + 1 });
     AddCell(fan.Lines, { 0, k });
   }
-  const aoc::MeshNeighbours neighbours = aoc::MeshNeighbours::OfCells(fan);
+  const aoc::MeshNeighbours neighbours =
+    aoc::MeshNeighbours::OfCells(fan, aoc::PointCells::Of(fan));
   const aoc::MeshNeighbours chain = aoc::MeshNeighbours::Chain(2 * triangles);
   AOC_CHECK(neighbours.Offsets == chain.Offsets);
   AOC_CHECK(neighbours.Ids == chain.Ids);
   AOC_CHECK(!neighbours.HasParallelograms());
 }
 
+/// Polygons (k, k+1, k+1, k+2) list a point twice: each is its two predecessors translated (by
+/// 1 and 2), each named once though its points' rows hold it twice.
+void TestCellListingAPointTwice()
+{
+  aoc::Topology strip;
+  const int polygons = 10;
+  strip.NumberOfPoints = polygons + 2;
+  for (int k = 0; k < polygons; ++k)
+  {
+    AddCell(strip.Polys, { k, k + 1, k + 1, k + 2 });
+  }
+  const aoc::MeshNeighbours neighbours =
+    aoc::MeshNeighbours::OfCells(strip, aoc::PointCells::Of(strip));
+  AOC_CHECK((NeighboursOf(neighbours, 1) == Ids{ 0 }));
+  for (std::uint32_t k = 2; k < polygons; ++k)
+  {
+    AOC_CHECK_MSG(
+      (NeighboursOf(neighbours, k) == Ids{ k - 2, k - 1 }), "polygon " + std::to_string(k));
+  }
+}
+
 void TestNoCells()
 {
   aoc::Topology empty;
   empty.NumberOfPoints = 3;
-  const aoc::MeshNeighbours neighbours = aoc::MeshNeighbours::OfCells(empty);
+  const aoc::MeshNeighbours neighbours =
+    aoc::MeshNeighbours::OfCells(empty, aoc::PointCells::Of(empty));
   AOC_CHECK(neighbours.Tuples() == 0);
   AOC_CHECK(neighbours.Ids.empty());
 }
@@ -140,6 +167,7 @@ int main()
   TestHexahedra();
   TestHexahedronKeepsItsNearestTranslates();
   TestUntranslatedCellsTakeTheChain();
+  TestCellListingAPointTwice();
   TestNoCells();
   return aoctest::Finish("TestCellNeighbours");
 }

@@ -178,22 +178,43 @@ void TestEmptyTopology()
   AOC_CHECK(lists.Neighbours.empty());
 }
 
-/// Counts of a byte and past it (a fan's centre) come back as they were set, in any order read.
+/// Counts of a byte and past it (a fan's centre) come back as they were set, in any order read:
+/// set vertex after vertex, or range by range as the blocks' threads set them (SetInRange, each
+/// range's wide counts added in order, as BuildGroups does).
 void TestPartEndsPastOneByte()
 {
-  aoc::NeighbourPartEnds ends;
-  ends.Reset(700);
   const auto coded = [](std::uint32_t v) { return v % 300; };
   const auto block = [](std::uint32_t v) { return v % 300 + (v % 3 == 0 ? v : 0); };
+  aoc::NeighbourPartEnds ends;
+  ends.Reset(700);
   for (std::uint32_t v = 0; v < 700; ++v)
   {
     ends.Set(v, coded(v), block(v));
   }
-  for (std::uint32_t k = 0; k < 700; ++k)
+  aoc::NeighbourPartEnds ranges;
+  ranges.Reset(700);
+  const std::uint32_t rangeEnds[] = { 250, 520, 700 };
+  std::vector<std::vector<aoc::NeighbourPartEnds::WideCounts>> wide(3);
+  // The last range first, as a thread may finish its range before another's.
+  for (int r = 2; r >= 0; --r)
   {
-    const std::uint32_t v = (k * 211) % 700;
-    AOC_CHECK_MSG(
-      ends.Coded(v) == coded(v) && ends.Block(v) == block(v), "vertex " + std::to_string(v));
+    for (std::uint32_t v = r == 0 ? 0 : rangeEnds[r - 1]; v < rangeEnds[r]; ++v)
+    {
+      ranges.SetInRange(v, coded(v), block(v), wide[r]);
+    }
+  }
+  for (const std::vector<aoc::NeighbourPartEnds::WideCounts>& range : wide)
+  {
+    ranges.AddWide(range);
+  }
+  for (const aoc::NeighbourPartEnds* set : { &ends, &ranges })
+  {
+    for (std::uint32_t k = 0; k < 700; ++k)
+    {
+      const std::uint32_t v = (k * 211) % 700;
+      AOC_CHECK_MSG(
+        set->Coded(v) == coded(v) && set->Block(v) == block(v), "vertex " + std::to_string(v));
+    }
   }
 }
 
